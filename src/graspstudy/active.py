@@ -1,0 +1,24 @@
+"""Query strategies (Sec. III-D): small pure functions ``(model, X_pool) -> index``."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .metrics import binary_entropy
+
+
+def uncertainty_sampling(model, X_pool) -> int:
+    """The pool position with the largest binary entropy H(p(y|x)); ties by lower position.
+
+    ``X_pool`` is whatever ``model.predict_proba`` takes: grasp rows, or Gram indices.
+    """
+    if len(X_pool) == 0:
+        raise ValueError("X_pool is empty: nothing left to query")
+    return int(np.argmax(binary_entropy(model.predict_proba(X_pool))))
+
+
+def random_sampling(rng: np.random.Generator, X_pool) -> int:
+    """A pool position drawn uniformly with ``rng``."""
+    if len(X_pool) == 0:
+        raise ValueError("X_pool is empty: nothing left to query")
+    return int(rng.integers(len(X_pool)))

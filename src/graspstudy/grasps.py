@@ -1,0 +1,65 @@
+"""Grasp rows ``x, y, z, qw, qx, qy, qz`` (object frame, metres, unit quaternion scalar first).
+
+Validation lives here, at the boundary, so the numerical core can assume clean input.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+GRASP_COLUMNS = ("x", "y", "z", "qw", "qx", "qy", "qz")
+QUATERNION_TOLERANCE = 1e-3
+
+
+def as_grasp_rows(X, name: str = "X") -> np.ndarray:
+    """Return ``X`` as a float (n, 7) array, or raise ``ValueError`` naming the bad row."""
+    X = np.asarray(X, dtype=float)
+    if X.ndim != 2 or X.shape[1] != 7:
+        raise ValueError(
+            f"{name}: expected grasp rows of shape (n, 7) with columns "
+            f"{', '.join(GRASP_COLUMNS)}; got shape {X.shape}"
+        )
+    bad = ~np.isfinite(X).all(axis=1)
+    if bad.any():
+        row = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name}: row {row} has a non-finite value: {X[row].tolist()}")
+    norms = np.linalg.norm(X[:, 3:], axis=1)
+    off = np.abs(norms - 1.0) > QUATERNION_TOLERANCE
+    if off.any():
+        row = int(np.flatnonzero(off)[0])
+        raise ValueError(
+            f"{name}: row {row} has a quaternion of norm {norms[row]:.6g}; "
+            f"unit quaternions (qw, qx, qy, qz) must be within {QUATERNION_TOLERANCE} of norm 1"
+        )
+    return X
+
+
+def as_labels(y, n: int, name: str = "y", both_classes: bool = True) -> np.ndarray:
+    """Return labels as an int array of -1/+1 of length ``n``, or raise ``ValueError``."""
+    y = np.asarray(y)
+    if y.ndim != 1 or len(y) != n:
+        raise ValueError(f"{name}: expected {n} labels, got shape {y.shape}")
+    bad = ~np.isin(y, (-1, 1))
+    if bad.any():
+        row = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name}: row {row} has label {y[row]!r}; labels must be -1 or +1")
+    y = y.astype(int)
+    if both_classes and not ((y == 1).any() and (y == -1).any()):
+        raise ValueError(f"{name}: both classes (-1 and +1) must be present, got only {y[0]:+d}")
+    return y
+
+
+def standardize_positions(X, reference=None) -> np.ndarray:
+    """Positions to zero mean and unit variance per axis (Sec. V-A), quaternions unchanged.
+
+    The statistics come from ``reference`` (default ``X`` itself), so an object's hypotheses
+    and any subset of them share one scaling.
+    """
+    X = as_grasp_rows(X)
+    ref = X if reference is None else as_grasp_rows(reference, "reference")
+    mean = ref[:, :3].mean(axis=0)
+    std = ref[:, :3].std(axis=0)
+    std[std == 0] = 1.0
+    out = X.copy()
+    out[:, :3] = (X[:, :3] - mean) / std
+    return out

@@ -1,0 +1,178 @@
+"""The evaluation protocol of Sec. V-A: folds and realizations, learning curves, model selection.
+
+A *labeled set* is a balanced set of grasps with known labels (200 in the paper), given as
+``labeled`` (their row indices in a :class:`ProjectedGram`) and ``y`` (their labels).
+Realizations hold *positions* into that set.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .active import random_sampling, uncertainty_sampling
+from .grasps import as_labels
+from .metrics import cross_entropy_perplexity, error_rate, perplexity
+
+STRATEGIES = ("random", "uncertainty")
+PAPER_NEIGHBORS = (10, 20, 30, 50)
+PAPER_EPSILONS = (1e-2, 1e-3, 1e-4)
+
+
+@dataclass(frozen=True)
+class Realization:
+    """One of the n_folds x n_train_sets training sets, with its validation fold and pool."""
+
+    number: int
+    fold: int
+    validation: np.ndarray
+    initial: np.ndarray
+    pool: np.ndarray
+
+
+def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> list[Realization]:
+    """Balanced, non-overlapping validation folds; from the rest of each fold, ``n_train_sets``
+    random balanced initial training sets of ``n_initial``; the remainder is the pool.
+
+    Deterministic for a given ``seed``; realization ``f * n_train_sets + t`` is set t of fold f.
+    """
+    y = as_labels(y, len(np.asarray(y)), "y")
+    positives, negatives = np.flatnonzero(y == 1), np.flatnonzero(y == -1)
+    for name, value in (("n_folds", n_folds), ("n_train_sets", n_train_sets),
+                        ("n_initial", n_initial)):
+        if not (isinstance(value, (int, np.integer)) and value >= 1):
+            raise ValueError(f"{name} must be a positive integer, got {value!r}")
+    if n_folds < 2:
+        raise ValueError(f"n_folds must be at least 2, got {n_folds}")
+    if len(positives) != len(negatives):
+        raise ValueError(f"the labeled set must be balanced: {len(positives)} successes, "
+                         f"{len(negatives)} failures")
+    if len(positives) % n_folds:
+        raise ValueError(f"n_folds={n_folds} does not divide the {len(positives)} grasps per class")
+    per_class_train = len(positives) - len(positives) // n_folds
+    if n_initial % 2 or n_initial // 2 >= per_class_train:
+        raise ValueError(f"n_initial={n_initial} must be even and leave a pool "
+                         f"(at most {2 * per_class_train - 2})")
+    rng = np.random.default_rng(seed)
+    folds_pos = np.array_split(rng.permutation(positives), n_folds)
+    folds_neg = np.array_split(rng.permutation(negatives), n_folds)
+    realizations = []
+    for fold in range(n_folds):
+        validation = np.sort(np.concatenate([folds_pos[fold], folds_neg[fold]]))
+        rest_pos = np.sort(np.concatenate([p for f, p in enumerate(folds_pos) if f != fold]))
+        rest_neg = np.sort(np.concatenate([p for f, p in enumerate(folds_neg) if f != fold]))
+        for _ in range(n_train_sets):
+            initial = np.sort(np.concatenate([rng.choice(rest_pos, n_initial // 2, replace=False),
+                                              rng.choice(rest_neg, n_initial // 2, replace=False)]))
+            pool = np.setdiff1d(np.concatenate([rest_pos, rest_neg]), initial)
+            realizations.append(Realization(len(realizations), fold, validation, initial, pool))
+    return realizations
+
+
+def _fit(model, gram, labeled, y, unlabeled, warm_start=None):
+    if unlabeled is None:
+        return model.fit_indices(gram, labeled, y, warm_start=warm_start)
+    return model.fit_indices(gram, labeled, y, unlabeled, warm_start=warm_start)
+
+
+def _scores(prefix, model, indices, y) -> dict:
+    proba = model.predict_proba(indices)
+    return {f"{prefix}error": error_rate(y, proba), f"{prefix}perplexity": perplexity(proba),
+            f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba)}
+
+
+def learning_curve(model, gram, labeled, y, realization: Realization, strategy="uncertainty",
+                   n_added=50, unlabeled=None, seed=0, test=None, warm_start=True,
+                   on_step=None) -> pd.DataFrame:
+    """Grow the training set one query at a time from the realization's pool, refitting each time.
+
+    ``model``: an unfitted KLR or SSKLR (refit in place); ``unlabeled``: Gram indices for SSKLR.
+    One row per step 0..n_added: realization, fold, step, n_labeled, queried (the Gram index
+    of the grasp added at that step, -1 at step 0), and validation error, perplexity and
+    cross-entropy perplexity; ``test=(indices, labels)`` adds the same on a test set.
+    ``on_step(step, model)`` is called after each fit (for progress or recording).
+    """
+    if strategy not in STRATEGIES:
+        raise ValueError(f"strategy must be one of {STRATEGIES}, got {strategy!r}")
+    labeled = np.asarray(labeled)
+    y = as_labels(y, len(labeled), "y")
+    if n_added > len(realization.pool):
+        raise ValueError(f"n_added={n_added} exceeds the pool of {len(realization.pool)}")
+    rng = np.random.default_rng([seed, realization.number])
+    train = list(realization.initial)
+    pool = list(realization.pool)
+    validation = labeled[realization.validation], y[realization.validation]
+    rows, previous, queried = [], None, -1
+    for step in range(n_added + 1):
+        if step:
+            X_pool = labeled[pool]
+            position = (uncertainty_sampling(model, X_pool) if strategy == "uncertainty"
+                        else random_sampling(rng, X_pool))
+            chosen = pool.pop(position)
+            train.append(chosen)
+            queried = int(labeled[chosen])
+        _fit(model, gram, labeled[train], y[train], unlabeled, previous if warm_start else None)
+        previous = model
+        row = {"realization": realization.number, "fold": realization.fold, "step": step,
+               "n_labeled": len(train), "queried": queried}
+        row.update(_scores("", model, *validation))
+        if test is not None:
+            row.update(_scores("test_", model, *test))
+        rows.append(row)
+        if on_step is not None:
+            on_step(step, model)
+    return pd.DataFrame(rows)
+
+
+def paper_grid(semi_supervised: bool) -> list[dict]:
+    """The grid of Sec. V-A: n_neighbors in {10, 20, 30, 50} x epsilon in {1e-2, 1e-3, 1e-4}."""
+    if not semi_supervised:
+        return [{"epsilon": e} for e in PAPER_EPSILONS]
+    return [{"n_neighbors": k, "epsilon": e}
+            for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)]
+
+
+def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=None):
+    """The paper's selection: fit each grid point on every realization's initial set and
+    pick the lowest validation error averaged over realizations (ties: first in the grid).
+
+    ``make_model(**params)`` builds an unfitted model. Returns (best params, table).
+    """
+    labeled = np.asarray(labeled)
+    y = as_labels(y, len(labeled), "y")
+    rows = []
+    for params in grid:
+        errors = []
+        for realization in realizations:
+            model = _fit(make_model(**params), gram, labeled[realization.initial],
+                         y[realization.initial], unlabeled)
+            val = realization.validation
+            errors.append(error_rate(y[val], model.predict_proba(labeled[val])))
+        rows.append({**params, "mean_error": float(np.mean(errors)),
+                     "std_error": float(np.std(errors))})
+    table = pd.DataFrame(rows)
+    best = grid[int(np.argmin(table["mean_error"].to_numpy()))]
+    return dict(best), table
+
+
+def select_model_nested(make_model, grid, gram, labeled, y, n_folds=4, n_train_sets=5,
+                        n_initial=10, seed=0, unlabeled=None) -> dict[int, dict]:
+    """The honest selection: for each outer fold, choose by the same protocol run inside the
+    other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen.
+
+    Returns {fold: params}.
+    """
+    labeled = np.asarray(labeled)
+    y = as_labels(y, len(labeled), "y")
+    outer = make_realizations(y, n_folds, n_train_sets, n_initial, seed)
+    chosen = {}
+    for fold in range(n_folds):
+        validation = next(r.validation for r in outer if r.fold == fold)
+        side = np.setdiff1d(np.arange(len(y)), validation)
+        inner = make_realizations(y[side], n_folds - 1, n_train_sets, n_initial, [seed, fold])
+        chosen[fold], _ = select_model(make_model, grid, gram, labeled[side], y[side], inner,
+                                       unlabeled)
+    return chosen

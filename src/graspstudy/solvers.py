@@ -1,0 +1,219 @@
+"""Solvers for the (SS)KLR problem of eq. (3) in representer form.
+
+Maximize over alpha::
+
+    R(alpha) = c's - (1/n) sum_i log(exp(s_i) + exp(-s_i)) - epsilon alpha' K alpha,  s = K alpha
+
+with K positive semidefinite (n x n) and c_i = p_j(x_i, +1) - p_j(x_i, -1). R is concave and
+its maximizer is the fixed point alpha = (c - tanh(s)/n) / (2 epsilon).
+
+Both solvers return a :class:`Solution`; ``newton`` also certifies its answer with the
+duality gap of the MaxEnt dual (Sec. III-B), ``D(mu) - R(alpha) >= R* - R(alpha)``.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse.linalg
+from scipy.special import expit, xlogy
+
+SOLVERS = ("newton", "clarabel")
+# Above this size the Newton system is solved by preconditioned conjugate gradients.
+DIRECT_SIZE = 1200
+
+
+@dataclass
+class Solution:
+    alpha: np.ndarray
+    s: np.ndarray
+    objective: float
+    iterations: int
+    gap: float = float("nan")
+
+
+def log2cosh(s):
+    """log(exp(s) + exp(-s)), stable for large |s|."""
+    return np.logaddexp(s, -s)
+
+
+def objective(c, s, alpha_K_alpha, epsilon) -> float:
+    """R of eq. (3) from the scores s = K alpha and the penalty alpha' K alpha."""
+    return float(c @ s - log2cosh(s).mean() - epsilon * alpha_K_alpha)
+
+
+def dual_objective(c, s, Kv, epsilon) -> float:
+    """The MaxEnt dual at mu = tanh(s): an upper bound on max R.
+
+    ``Kv`` is K (c - mu/n). The dual is (1/n) sum g*(mu_i) + v'Kv / (4 epsilon) with
+    g*(mu) = p log p + (1 - p) log(1 - p), p = (1 + mu)/2, the negative binary entropy.
+    """
+    n = len(c)
+    p, q = expit(2 * s), expit(-2 * s)
+    v = c - (p - q) / n
+    return float((xlogy(p, p) + xlogy(q, q)).mean() + v @ Kv / (4 * epsilon))
+
+
+def gradient_residual(c, s, alpha, epsilon):
+    """r with grad R = K r: zero exactly at the fixed point."""
+    return c - np.tanh(s) / len(c) - 2 * epsilon * alpha
+
+
+class _NewtonSystem:
+    """Solves (a I + S K S) w = b, a = 2 epsilon n, S = diag(sech s): the Newton step's core."""
+
+    def __init__(self, K, s, a, head):
+        self.K, self.a = K, a
+        self.S = 1.0 / np.cosh(np.clip(s, -350, 350))
+        n = len(s)
+        if n <= DIRECT_SIZE or head is None:
+            M = (self.S[:, None] * K) * self.S[None, :]
+            M[np.diag_indices(n)] += a
+            self.factor = scipy.linalg.cho_factor(M, lower=True, check_finite=False)
+            return
+        self.factor = None
+        values, vectors = head
+        # Eigenpairs above a dominate the spectrum; the rest is within a of zero, so
+        # a I + S (head part) S leaves the preconditioned system with condition <= 2.
+        keep = values > a
+        if not keep.any():  # the whole spectrum is within a of zero: a I alone is close
+            keep[:1] = True
+        self.Y = self.S[:, None] * vectors[:, keep]
+        inner = np.diag(a / values[keep]) + self.Y.T @ self.Y
+        self.inner = scipy.linalg.cho_factor(inner, lower=True, check_finite=False)
+
+    def _matvec(self, x):
+        return self.a * x + self.S * (self.K @ (self.S * x))
+
+    def _precondition(self, x):
+        # Woodbury: (a I + Y Y')^-1 with Y = S V_head W_head^(1/2) folded into `inner`.
+        return (x - self.Y @ scipy.linalg.cho_solve(self.inner, self.Y.T @ x)) / self.a
+
+    def solve(self, b, rtol):
+        if self.factor is not None:
+            return scipy.linalg.cho_solve(self.factor, b, check_finite=False), 1
+        n = len(b)
+        A = scipy.sparse.linalg.LinearOperator((n, n), matvec=self._matvec, dtype=float)
+        M = scipy.sparse.linalg.LinearOperator((n, n), matvec=self._precondition, dtype=float)
+        count = [0]
+
+        def callback(_):
+            count[0] += 1
+
+        w, _info = scipy.sparse.linalg.cg(A, b, rtol=rtol, M=M, maxiter=200, callback=callback)
+        return w, count[0]
+
+
+def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-11, max_iter=100) -> Solution:
+    """Damped Newton on R, stopping when the duality gap is below ``tol * max(1, |R|)``.
+
+    ``head`` = (values, vectors): the largest eigenpairs of a PSD matrix whose principal
+    block K is (for example the object's projected Gram restricted to these rows); it only
+    preconditions the linear algebra, the answer is exact either way. ``alpha0`` warm-starts.
+    """
+    n = len(c)
+    a = 2 * epsilon * n
+    alpha = np.zeros(n) if alpha0 is None else np.array(alpha0, dtype=float)
+    s = K @ alpha
+    R = objective(c, s, alpha @ s, epsilon)
+    gap = np.inf
+    for iteration in range(1, max_iter + 1):
+        r = gradient_residual(c, s, alpha, epsilon)
+        Kr = K @ r
+        gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
+        if gap <= tol * max(1.0, abs(R)):
+            return Solution(alpha, s, R, iteration - 1, gap)
+        system = _NewtonSystem(K, s, a, head)
+        w, _ = system.solve(system.S * Kr, rtol=min(1e-3, max(1e-10, gap)))
+        step = (r - system.S * w) / (2 * epsilon)
+        q = K @ step
+        slope = r @ q
+        if slope <= 0:  # inexact direction not ascending: fall back to the preconditioned gradient
+            step, q = r / (2 * epsilon), Kr / (2 * epsilon)
+            slope = r @ q
+        t = 1.0
+        while True:
+            s_t = s + t * q
+            penalty = alpha @ s + 2 * t * (step @ s) + t * t * (step @ q)
+            R_t = objective(c, s_t, penalty, epsilon)
+            if R_t >= R + 1e-4 * t * slope or t < 1e-10:
+                break
+            t /= 2
+        alpha = alpha + t * step
+        s = K @ alpha  # recomputed, not accumulated, so rounding cannot drift
+        R = objective(c, s, alpha @ s, epsilon)
+    warnings.warn(f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}")
+    return Solution(alpha, s, R, max_iter, gap)
+
+
+def psd_factor(K):
+    """(V, sqrt W) over the eigenvalues that count as nonzero: K = L L' with L = V diag(sqrt W)."""
+    W, V = scipy.linalg.eigh(K, check_finite=False)
+    kept = W > 1e-10 * max(W[-1], 1e-300)
+    return V[:, kept], np.sqrt(W[kept])
+
+
+class ClarabelProblem:
+    """Eq. (3) in cvxpy with the factored kernel (s = L z, penalty |z|^2), solved by Clarabel.
+
+    Canonicalized once per (n, rank) and re-solved with new parameters (cvxpy's DPP).
+    The plain form ``quad_form(alpha, K)`` fails on numerically singular Gram matrices.
+    """
+
+    _cache: dict = {}
+
+    def __init__(self, n: int, rank: int):
+        import cvxpy as cp
+
+        self.cp = cp
+        self.L = cp.Parameter((n, rank))
+        self.c = cp.Parameter(n)
+        self.epsilon = cp.Parameter(nonneg=True)
+        self.s = cp.Variable(n)
+        self.z = cp.Variable(rank)
+        # log(e^s + e^-s) = logistic(2 s) - s
+        fit = self.c @ self.s - cp.sum(cp.logistic(2 * self.s) - self.s) / n
+        self.problem = cp.Problem(
+            cp.Maximize(fit - self.epsilon * cp.sum_squares(self.z)), [self.s == self.L @ self.z]
+        )
+
+    @classmethod
+    def for_shape(cls, n: int, rank: int) -> "ClarabelProblem":
+        key = (n, rank)
+        if key not in cls._cache:
+            if len(cls._cache) > 8:
+                cls._cache.clear()
+            cls._cache[key] = cls(n, rank)
+        return cls._cache[key]
+
+    def solve(self, L, c, epsilon):
+        self.L.value, self.c.value, self.epsilon.value = L, c, epsilon
+        self.problem.solve(
+            solver="CLARABEL", tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10, max_iter=400
+        )
+        status = self.problem.status
+        if status not in ("optimal", "optimal_inaccurate"):
+            raise RuntimeError(f"Clarabel did not solve the (SS)KLR problem: status {status}")
+        if status == "optimal_inaccurate":
+            warnings.warn("Clarabel: solution may be inaccurate")
+        return self.s.value, self.z.value, self.problem.solver_stats.num_iters
+
+
+def solve_clarabel(K, c, epsilon) -> Solution:
+    V, root_w = psd_factor(K)
+    L = V * root_w
+    s, z, iterations = ClarabelProblem.for_shape(len(c), len(root_w)).solve(L, c, epsilon)
+    # alpha = V W^(-1/2) z reproduces the solver's s = K alpha and penalty |z|^2 exactly.
+    alpha = V @ (z / root_w)
+    return Solution(alpha, K @ alpha, objective(c, s, z @ z, epsilon), iterations)
+
+
+def solve(K, c, epsilon, solver="newton", **options) -> Solution:
+    if solver == "newton":
+        return solve_newton(K, c, epsilon, **options)
+    if solver == "clarabel":
+        return solve_clarabel(K, c, epsilon)
+    raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
