@@ -42,7 +42,7 @@ def as_labels(y, n: int, name: str = "y", both_classes: bool = True) -> np.ndarr
     bad = ~np.isin(y, (-1, 1))
     if bad.any():
         row = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name}: row {row} has label {y[row]!r}; labels must be -1 or +1")
+        raise ValueError(f"{name}: row {row} has label {y[row].item()!r}; labels must be -1 or +1")
     y = y.astype(int)
     if both_classes and not ((y == 1).any() and (y == -1).any()):
         raise ValueError(f"{name}: both classes (-1 and +1) must be present, got only {y[0]:+d}")

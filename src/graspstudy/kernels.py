@@ -147,7 +147,7 @@ class ProjectedGram:
 
     @property
     def negative_mass_fraction(self) -> float:
-        """The removed negative spectral mass relative to the trace of K (= the number of points)."""
+        """The removed negative spectral mass relative to the trace of K (the point count)."""
         return self.negative_mass / len(self.points)
 
     def block(self, rows, cols=None) -> np.ndarray:

@@ -66,7 +66,8 @@ class _KernelLogisticRegression:
             if value is not None and not np.isclose(value, getattr(gram, name), rtol=1e-9):
                 raise ValueError(f"{name}={value} differs from the Gram's {getattr(gram, name)}")
         if gram.rotation != self.rotation:
-            raise ValueError(f"rotation={self.rotation!r} differs from the Gram's {gram.rotation!r}")
+            raise ValueError(f"rotation={self.rotation!r} differs from the Gram's "
+                             f"{gram.rotation!r}")
         labeled = _as_indices(labeled, len(gram.points), "labeled")
         unlabeled = _as_indices(unlabeled, len(gram.points), "unlabeled")
         if len(np.intersect1d(labeled, unlabeled)):
@@ -169,7 +170,8 @@ class SSKLR(_KernelLogisticRegression):
     def _check_params(self):
         super()._check_params()
         if not (isinstance(self.n_neighbors, (int, np.integer)) and self.n_neighbors >= 0):
-            raise ValueError(f"n_neighbors must be a non-negative integer, got {self.n_neighbors!r}")
+            raise ValueError("n_neighbors must be a non-negative integer, "
+                             f"got {self.n_neighbors!r}")
 
     def fit(self, X_l, y_l, X_u=None):
         self._check_params()

@@ -13,6 +13,7 @@ duality gap of the MaxEnt dual (Sec. III-B), ``D(mu) - R(alpha) >= R* - R(alpha)
 
 from __future__ import annotations
 
+import hashlib
 import warnings
 from dataclasses import dataclass
 
@@ -116,9 +117,14 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-11, max_iter=100)
     """
     n = len(c)
     a = 2 * epsilon * n
-    alpha = np.zeros(n) if alpha0 is None else np.array(alpha0, dtype=float)
-    s = K @ alpha
-    R = objective(c, s, alpha @ s, epsilon)
+    alpha = np.zeros(n)
+    s = np.zeros(n)
+    R = objective(c, s, 0.0, epsilon)
+    if alpha0 is not None:  # keep the warm start only where it beats the origin
+        s0 = K @ alpha0
+        R0 = objective(c, s0, alpha0 @ s0, epsilon)
+        if R0 > R:
+            alpha, s, R = np.array(alpha0, dtype=float), s0, R0
     gap = np.inf
     for iteration in range(1, max_iter + 1):
         r = gradient_residual(c, s, alpha, epsilon)
@@ -145,7 +151,8 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-11, max_iter=100)
         alpha = alpha + t * step
         s = K @ alpha  # recomputed, not accumulated, so rounding cannot drift
         R = objective(c, s, alpha @ s, epsilon)
-    warnings.warn(f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}")
+    warnings.warn(f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}",
+                  stacklevel=3)
     return Solution(alpha, s, R, max_iter, gap)
 
 
@@ -159,55 +166,55 @@ def psd_factor(K):
 class ClarabelProblem:
     """Eq. (3) in cvxpy with the factored kernel (s = L z, penalty |z|^2), solved by Clarabel.
 
-    Canonicalized once per (n, rank) and re-solved with new parameters (cvxpy's DPP).
-    The plain form ``quad_form(alpha, K)`` fails on numerically singular Gram matrices.
+    The plain form ``quad_form(alpha, K)`` fails on numerically singular Gram matrices, so
+    K = L L' is factored once per Gram block. The problem is canonicalized once per block,
+    with c and epsilon as parameters (cvxpy's DPP): re-solving it for another soft labeling
+    or regularization (the model-selection grid) skips canonicalization. L is a constant:
+    as a parameter, cvxpy's canonicalization grows with its n x rank entries.
     """
 
     _cache: dict = {}
 
-    def __init__(self, n: int, rank: int):
+    def __init__(self, K):
         import cvxpy as cp
 
-        self.cp = cp
-        self.L = cp.Parameter((n, rank))
+        n = len(K)
+        self.V, self.root_w = psd_factor(K)
         self.c = cp.Parameter(n)
         self.epsilon = cp.Parameter(nonneg=True)
         self.s = cp.Variable(n)
-        self.z = cp.Variable(rank)
+        self.z = cp.Variable(len(self.root_w))
         # log(e^s + e^-s) = logistic(2 s) - s
         fit = self.c @ self.s - cp.sum(cp.logistic(2 * self.s) - self.s) / n
-        self.problem = cp.Problem(
-            cp.Maximize(fit - self.epsilon * cp.sum_squares(self.z)), [self.s == self.L @ self.z]
-        )
+        self.problem = cp.Problem(cp.Maximize(fit - self.epsilon * cp.sum_squares(self.z)),
+                                  [self.s == (self.V * self.root_w) @ self.z])
 
     @classmethod
-    def for_shape(cls, n: int, rank: int) -> "ClarabelProblem":
-        key = (n, rank)
+    def for_matrix(cls, K) -> ClarabelProblem:
+        key = (K.shape, hashlib.sha1(np.ascontiguousarray(K).data).hexdigest())
         if key not in cls._cache:
-            if len(cls._cache) > 8:
-                cls._cache.clear()
-            cls._cache[key] = cls(n, rank)
+            cls._cache.clear()  # one block at a time: each holds a dense factor of K
+            cls._cache[key] = cls(K)
         return cls._cache[key]
 
-    def solve(self, L, c, epsilon):
-        self.L.value, self.c.value, self.epsilon.value = L, c, epsilon
+    def solve(self, c, epsilon):
+        self.c.value, self.epsilon.value = c, epsilon
         self.problem.solve(
-            solver="CLARABEL", tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10, max_iter=400
+            solver="CLARABEL", tol_gap_abs=1e-9, tol_gap_rel=1e-9, tol_feas=1e-9, max_iter=400
         )
         status = self.problem.status
         if status not in ("optimal", "optimal_inaccurate"):
             raise RuntimeError(f"Clarabel did not solve the (SS)KLR problem: status {status}")
         if status == "optimal_inaccurate":
-            warnings.warn("Clarabel: solution may be inaccurate")
+            warnings.warn("Clarabel: solution may be inaccurate", stacklevel=3)
         return self.s.value, self.z.value, self.problem.solver_stats.num_iters
 
 
 def solve_clarabel(K, c, epsilon) -> Solution:
-    V, root_w = psd_factor(K)
-    L = V * root_w
-    s, z, iterations = ClarabelProblem.for_shape(len(c), len(root_w)).solve(L, c, epsilon)
+    problem = ClarabelProblem.for_matrix(K)
+    s, z, iterations = problem.solve(c, epsilon)
     # alpha = V W^(-1/2) z reproduces the solver's s = K alpha and penalty |z|^2 exactly.
-    alpha = V @ (z / root_w)
+    alpha = problem.V @ (z / problem.root_w)
     return Solution(alpha, K @ alpha, objective(c, s, z @ z, epsilon), iterations)
 
 

@@ -1,0 +1,39 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+from conftest import random_grasps
+
+from graspstudy import ProjectedGram
+from graspstudy.cli import main
+
+
+def test_help_runs_as_a_command():
+    out = subprocess.run([sys.executable, "-m", "graspstudy.cli", "--help"], capture_output=True,
+                         text=True, check=True)
+    assert "gram" in out.stdout
+
+
+def test_gram_command_writes_the_projected_gram(tmp_path, capsys):
+    X = random_grasps(80, 3)
+    X[:, :3] *= 0.05  # metres, as in hypotheses files
+    path = tmp_path / "hypotheses.parquet"
+    pd.DataFrame(X, columns=["x", "y", "z", "qw", "qx", "qy", "qz"]).to_parquet(path)
+    assert main(["gram", str(path), str(tmp_path / "gram.npz"),
+                 "--summary", str(tmp_path / "gram.json")]) == 0
+    summary = json.loads((tmp_path / "gram.json").read_text())
+    gram = ProjectedGram.load(tmp_path / "gram.npz")
+    assert summary["points"] == 80 and summary["rank"] == gram.rank
+    # positions were standardized before the kernel
+    np.testing.assert_allclose(gram.points[:, :3].std(axis=0), 1.0)
+
+
+def test_gram_command_refuses_a_table_without_grasp_columns(tmp_path, capsys):
+    path = tmp_path / "bad.parquet"
+    pd.DataFrame({"x": [0.0], "y": [0.0]}).to_parquet(path)
+    assert main(["gram", str(path), str(tmp_path / "gram.npz")]) == 2
+    err = capsys.readouterr().err
+    assert "bad.parquet: missing columns z, qw, qx, qy, qz" in err
+    assert not (tmp_path / "gram.npz").exists()

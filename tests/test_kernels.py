@@ -1,0 +1,110 @@
+import numpy as np
+import pytest
+from conftest import random_grasps
+
+from graspstudy import ProjectedGram, bandwidths, joint_kernel, rotation_distance
+from graspstudy.kernels import BANDWIDTH_SUBSAMPLE
+
+
+@pytest.mark.parametrize("rotation", ["geodesic", "chordal"])
+def test_kernel_symmetric_with_unit_diagonal(rotation):
+    X = random_grasps(80)
+    K = joint_kernel(X, X, 0.7, 0.4, rotation)
+    np.testing.assert_allclose(K, K.T, atol=1e-15)
+    np.testing.assert_allclose(np.diag(K), 1.0, atol=1e-12)
+    assert ((K > 0) & (K <= 1 + 1e-12)).all()
+
+
+@pytest.mark.parametrize("rotation", ["geodesic", "chordal"])
+def test_kernel_invariant_to_quaternion_sign(rotation):
+    A, B = random_grasps(30, 1), random_grasps(40, 2)
+    flipped_A, flipped_B = A.copy(), B.copy()
+    flipped_A[:, 3:] *= -1
+    flipped_B[::2, 3:] *= -1
+    K = joint_kernel(A, B, 0.5, 0.3, rotation)
+    np.testing.assert_allclose(joint_kernel(flipped_A, B, 0.5, 0.3, rotation), K, atol=1e-14)
+    np.testing.assert_allclose(joint_kernel(A, flipped_B, 0.5, 0.3, rotation), K, atol=1e-14)
+
+
+def test_rotation_distance_is_the_smaller_angle():
+    A, B = random_grasps(200, 3), random_grasps(150, 4)
+    f = rotation_distance(A, B)
+    assert f.min() >= 0 and f.max() <= np.pi / 2 + 1e-12
+    # the angle between r_a and r_b or -r_b, whichever is smaller (the paper's f)
+    dots = np.clip(A[:, 3:] @ B[:, 3:].T, -1, 1)
+    np.testing.assert_allclose(f, np.minimum(np.arccos(dots), np.arccos(-dots)), atol=1e-7)
+    np.testing.assert_allclose(np.diag(rotation_distance(A, A)), 0, atol=1e-7)
+
+
+def test_rotation_distance_of_a_known_rotation():
+    identity = np.array([[0, 0, 0, 1, 0, 0, 0.0]])
+    half = 0.6  # rotation of 2 * 0.6 rad about z: the rotation angle is 1.2 rad, f is half of it
+    about_z = np.array([[0, 0, 0, np.cos(half), 0, 0, np.sin(half)]])
+    assert rotation_distance(identity, about_z)[0, 0] == pytest.approx(half)
+
+
+def _rotation_only(n, seed):
+    X = random_grasps(n, seed)
+    X[:, :3] = 0  # positions identical: the kernel is its rotation part alone
+    return X
+
+
+def test_chordal_kernel_is_positive_semidefinite():
+    X = _rotation_only(400, 5)
+    for sigma_r in (0.15, 0.4, 1.0):
+        K = joint_kernel(X, X, 1.0, sigma_r, "chordal")
+        assert np.linalg.eigvalsh(K).min() > -1e-10 * len(X)
+
+
+def test_geodesic_kernel_is_indefinite_and_the_projection_handles_it():
+    X = _rotation_only(400, 6)
+    K = joint_kernel(X, X, 1.0, 1.0, "geodesic")
+    assert np.linalg.eigvalsh(K).min() < -0.1  # measured: far from round-off
+    gram = ProjectedGram.compute(X, 1.0, 1.0, "geodesic")
+    assert gram.negative_mass > 0.1
+    assert gram.negative_mass_fraction == pytest.approx(gram.negative_mass / len(X))
+    scale = np.linalg.eigvalsh(gram.matrix).max()
+    assert np.linalg.eigvalsh(gram.matrix).min() > -1e-10 * scale
+    block = np.random.default_rng(0).choice(len(X), 120, replace=False)
+    assert np.linalg.eigvalsh(gram.block(block)).min() > -1e-10 * scale
+    # the projection is the nearest PSD matrix: it keeps the positive part exactly
+    W, V = np.linalg.eigh(K)
+    np.testing.assert_allclose(gram.matrix, (V * np.maximum(W, 0)) @ V.T, atol=1e-9)
+
+
+def test_projection_leaves_a_psd_kernel_unchanged():
+    X = random_grasps(150, 7)
+    K = joint_kernel(X, X, 0.8, 0.3, "chordal")
+    gram = ProjectedGram.compute(X, 0.8, 0.3, "chordal")
+    assert gram.negative_mass < 1e-9
+    np.testing.assert_allclose(gram.matrix, K, atol=1e-8)
+
+
+def test_gram_save_load_roundtrip(tmp_path):
+    X = random_grasps(60, 8)
+    gram = ProjectedGram.compute(X, 0.8, 0.3)
+    gram.save(tmp_path / "gram.npz")
+    loaded = ProjectedGram.load(tmp_path / "gram.npz")
+    np.testing.assert_array_equal(loaded.matrix, gram.matrix)
+    assert (loaded.sigma_s, loaded.sigma_r, loaded.rotation, loaded.rank) == (
+        gram.sigma_s, gram.sigma_r, gram.rotation, gram.rank)
+    assert list(tmp_path.iterdir()) == [tmp_path / "gram.npz"]  # no temporary left behind
+
+
+@pytest.mark.parametrize("rotation", ["geodesic", "chordal"])
+def test_bandwidths_are_stds_of_pairwise_distances(rotation):
+    X = random_grasps(50, 9)
+    sigma_s, sigma_r = bandwidths(X, rotation)
+    a, b = np.triu_indices(len(X), 1)
+    positions = np.linalg.norm(X[a, :3] - X[b, :3], axis=1)
+    angles = np.array([rotation_distance(X[i:i + 1], X[j:j + 1])[0, 0] for i, j in zip(a, b)])
+    expected_r = angles if rotation == "geodesic" else np.sin(angles)
+    assert sigma_s == pytest.approx(positions.std(), rel=1e-10)
+    assert sigma_r == pytest.approx(expected_r.std(), rel=1e-6)
+
+
+def test_bandwidths_of_large_sets_use_a_fixed_subsample():
+    X = random_grasps(BANDWIDTH_SUBSAMPLE + 500, 10)
+    assert bandwidths(X) == bandwidths(X.copy())
+    sigma_s, _ = bandwidths(X)
+    assert sigma_s == pytest.approx(np.sqrt(6) * np.sqrt(1 - 8 / (3 * np.pi)) * 1.0, rel=0.05)

@@ -1,0 +1,144 @@
+import numpy as np
+import pytest
+from conftest import random_grasps, smooth_labels
+
+from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths, joint_kernel, soft_labels, solvers
+
+
+def _problem(l, u, seed=0):
+    X = random_grasps(l + u, seed)
+    y = smooth_labels(X)
+    order = np.r_[np.flatnonzero(y == 1)[: l // 2], np.flatnonzero(y == -1)[: l - l // 2]]
+    rest = np.setdiff1d(np.arange(l + u), order)
+    return X[order], y[order], X[rest]
+
+
+def test_soft_joint_sums_to_one_and_puts_kernel_mass_on_neighbours():
+    rng = np.random.default_rng(0)
+    K_ul = rng.uniform(0.1, 0.9, size=(40, 6))
+    y = np.array([1, 1, 1, -1, -1, -1])
+    joint = soft_labels(K_ul, y, n_neighbors=5)
+    assert joint.shape == (46, 2)
+    assert joint.sum() == pytest.approx(1.0)
+    Z = 6 + np.sort(K_ul, axis=0)[-5:].sum()
+    np.testing.assert_allclose(joint[np.arange(6), (y == 1).astype(int)], 1 / Z)
+    # each labeled point spreads over exactly its 5 nearest unlabeled points
+    for k in range(6):
+        nearest = np.argsort(-K_ul[:, k])[:5]
+        column = int(y[k] == 1)
+        assert (joint[6 + nearest, column] > 0).all()
+    assert (joint[6:] > 0).any(axis=1).sum() <= 30
+
+
+def test_soft_labels_break_ties_by_lower_index():
+    K_ul = np.full((10, 1), 0.5)
+    joint = soft_labels(K_ul, np.array([1]), n_neighbors=3)
+    assert np.flatnonzero(joint[1:, 1]).tolist() == [0, 1, 2]
+
+
+def test_a_point_in_several_neighbourhoods_collects_from_all():
+    K_ul = np.array([[0.9, 0.8], [0.1, 0.2]])
+    joint = soft_labels(K_ul, np.array([1, -1]), n_neighbors=1)
+    Z = 2 + 0.9 + 0.8
+    np.testing.assert_allclose(joint[2], [0.8 / Z, 0.9 / Z])
+    np.testing.assert_allclose(joint[3], [0, 0])
+
+
+def test_ssklr_without_unlabeled_points_equals_klr():
+    X, y, _ = _problem(30, 0)
+    sigma_s, sigma_r = bandwidths(X)
+    klr = KLR(1e-3, sigma_s, sigma_r).fit(X, y)
+    ssklr = SSKLR(1e-3, 20, sigma_s, sigma_r).fit(X, y, np.empty((0, 7)))
+    test = random_grasps(50, 99)
+    assert ssklr.objective_ == pytest.approx(klr.objective_, abs=1e-12)
+    np.testing.assert_allclose(ssklr.alpha_, klr.alpha_, atol=1e-9)
+    np.testing.assert_allclose(ssklr.predict_proba(test), klr.predict_proba(test), atol=1e-10)
+
+
+def test_gradient_of_R_matches_finite_differences():
+    X, y, U = _problem(12, 30, seed=1)
+    rows = np.vstack([X, U])
+    sigma_s, sigma_r = bandwidths(rows)
+    K = ProjectedGram.compute(rows, sigma_s, sigma_r).matrix
+    c = soft_labels(joint_kernel(U, X, sigma_s, sigma_r), y, 10) @ [-1, 1]
+    epsilon = 1e-2
+    rng = np.random.default_rng(2)
+    alpha = rng.normal(size=len(c))
+
+    def R(a):
+        s = K @ a
+        return solvers.objective(c, s, a @ s, epsilon)
+
+    analytic = K @ solvers.gradient_residual(c, K @ alpha, alpha, epsilon)
+    h = 1e-6
+    numeric = np.array([(R(alpha + h * e) - R(alpha - h * e)) / (2 * h) for e in np.eye(len(c))])
+    np.testing.assert_allclose(analytic, numeric, rtol=1e-5, atol=1e-8)
+
+
+@pytest.mark.parametrize("l, u, epsilon, n_neighbors", [
+    (40, 0, 1e-2, 0), (20, 180, 1e-3, 30), (60, 440, 1e-4, 50), (10, 490, 1e-3, 10),
+])
+def test_newton_and_clarabel_agree(l, u, epsilon, n_neighbors):
+    X, y, U = _problem(l, u, seed=l + u)
+    sigma_s, sigma_r = bandwidths(np.vstack([X, U]))
+    test = random_grasps(200, 7)
+    models = {}
+    for solver in ("newton", "clarabel"):
+        model = SSKLR(epsilon, n_neighbors, sigma_s, sigma_r, solver=solver)
+        models[solver] = model.fit(X, y, U)
+    R_newton, R_clarabel = models["newton"].objective_, models["clarabel"].objective_
+    assert abs(R_newton - R_clarabel) <= 1e-6 * max(1.0, abs(R_newton))
+    assert models["newton"].duality_gap_ <= 1e-9 * max(1.0, abs(R_newton))
+    for points in (X, U if len(U) else X, test):
+        np.testing.assert_allclose(models["newton"].predict_proba(points),
+                                   models["clarabel"].predict_proba(points), atol=1e-4)
+
+
+def test_preconditioned_newton_matches_the_direct_solve(monkeypatch):
+    X, y, U = _problem(40, 1400, seed=3)
+    rows = np.vstack([X, U])
+    sigma_s, sigma_r = bandwidths(rows)
+    gram = ProjectedGram.compute(rows, sigma_s, sigma_r)
+    labeled, unlabeled = np.arange(40), np.arange(40, len(rows))
+    fits = {}
+    for direct_size in (10**6, 100):  # direct Cholesky, then conjugate gradients
+        monkeypatch.setattr(solvers, "DIRECT_SIZE", direct_size)
+        fits[direct_size] = SSKLR(1e-4, 30).fit_indices(gram, labeled, y, unlabeled)
+    a, b = fits.values()
+    assert a.objective_ == pytest.approx(b.objective_, rel=1e-10)
+    np.testing.assert_allclose(a.predict_proba(unlabeled), b.predict_proba(unlabeled), atol=1e-7)
+
+
+def test_fit_on_a_gram_equals_fit_on_rows_and_warm_start_is_exact():
+    X, y, U = _problem(20, 200, seed=4)
+    rows = np.vstack([X, U])
+    sigma_s, sigma_r = bandwidths(rows)
+    on_rows = SSKLR(1e-3, 20, sigma_s, sigma_r).fit(X, y, U)
+    gram = ProjectedGram.compute(rows, sigma_s, sigma_r)
+    labeled, unlabeled = np.arange(20), np.arange(20, 220)
+    on_gram = SSKLR(1e-3, 20).fit_indices(gram, labeled, y, unlabeled)
+    assert on_gram.objective_ == pytest.approx(on_rows.objective_, rel=1e-10)
+    np.testing.assert_allclose(on_gram.predict_proba(labeled), on_rows.predict_proba(X), atol=1e-8)
+    smaller = SSKLR(1e-3, 20).fit_indices(gram, labeled[:-2], y[:-2], unlabeled)
+    warm = SSKLR(1e-3, 20).fit_indices(gram, labeled, y, unlabeled, warm_start=smaller)
+    assert warm.objective_ == pytest.approx(on_gram.objective_, rel=1e-10)
+
+
+def test_model_learns_a_smooth_rule():
+    X, y, U = _problem(60, 400, seed=5)
+    model = SSKLR(1e-3, 30).fit(X, y, U)
+    test = random_grasps(400, 11)
+    accuracy = np.mean(model.predict(test) == smooth_labels(test))
+    assert accuracy > 0.7
+    proba = model.predict_proba(test)
+    np.testing.assert_allclose(proba.sum(axis=1), 1)
+    np.testing.assert_array_equal(model.classes_, [-1, 1])
+    np.testing.assert_array_equal(model.predict(test), np.where(model.decision_function(test) > 0,
+                                                                1, -1))
+
+
+def test_deterministic():
+    X, y, U = _problem(20, 100, seed=6)
+    a = SSKLR(1e-3, 10).fit(X, y, U)
+    b = SSKLR(1e-3, 10).fit(X, y, U)
+    np.testing.assert_array_equal(a.alpha_, b.alpha_)

@@ -1,0 +1,169 @@
+import numpy as np
+import pytest
+from conftest import random_grasps, smooth_labels
+
+from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths
+from graspstudy.active import random_sampling, uncertainty_sampling
+from graspstudy.metrics import binary_entropy, cross_entropy_perplexity, error_rate, perplexity
+from graspstudy.protocol import (
+    learning_curve,
+    make_realizations,
+    paper_grid,
+    select_model,
+    select_model_nested,
+)
+
+
+def _balanced_labels(n=200, seed=0):
+    return np.random.default_rng(seed).permutation(np.r_[np.ones(n // 2), -np.ones(n // 2)])
+
+
+def test_realizations_are_balanced_disjoint_and_deterministic():
+    y = _balanced_labels()
+    realizations = make_realizations(y, seed=3)
+    assert len(realizations) == 20
+    validations = {r.fold: r.validation for r in realizations}
+    assert sorted(np.concatenate(list(validations.values()))) == list(range(200))
+    for r in realizations:
+        assert r.fold == r.number // 5
+        assert len(r.validation) == 50 and y[r.validation].sum() == 0
+        assert len(r.initial) == 10 and y[r.initial].sum() == 0
+        assert len(r.pool) == 140
+        parts = np.concatenate([r.validation, r.initial, r.pool])
+        assert len(np.unique(parts)) == 200
+    again = make_realizations(y, seed=3)
+    assert all((a.initial == b.initial).all() and (a.pool == b.pool).all()
+               for a, b in zip(realizations, again))
+    other = make_realizations(y, seed=4)
+    assert any((a.initial != b.initial).any() for a, b in zip(realizations, other))
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"n_folds": 3}, "does not divide"),
+    ({"n_initial": 7}, "must be even"),
+    ({"n_train_sets": 0}, "n_train_sets must be a positive integer"),
+])
+def test_bad_protocol_parameters_raise(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        make_realizations(_balanced_labels(), **kwargs)
+
+
+def test_unbalanced_labeled_set_raises():
+    with pytest.raises(ValueError, match="balanced"):
+        make_realizations(np.r_[np.ones(120), -np.ones(80)])
+
+
+class _FixedModel:
+    def __init__(self, p):
+        self.p = np.asarray(p)
+
+    def predict_proba(self, X):
+        return np.column_stack([1 - self.p[X], self.p[X]])
+
+
+def test_uncertainty_sampling_takes_the_maximum_entropy_point_ties_lower():
+    model = _FixedModel([0.9, 0.2, 0.55, 0.45, 0.99])
+    assert uncertainty_sampling(model, np.arange(5)) == 2
+    assert uncertainty_sampling(_FixedModel([0.9, 0.3, 0.7]), np.arange(3)) == 1
+    with pytest.raises(ValueError, match="empty"):
+        uncertainty_sampling(model, np.arange(0))
+    rng = np.random.default_rng(0)
+    assert 0 <= random_sampling(rng, np.arange(5)) < 5
+
+
+def test_metrics():
+    proba = np.array([[0.9, 0.1], [0.2, 0.8], [0.5, 0.5], [0.3, 0.7]])
+    y = np.array([-1, 1, 1, -1])
+    assert error_rate(y, proba) == pytest.approx(0.5)  # the tie counts as -1
+    H = binary_entropy(proba)
+    assert H[2] == pytest.approx(1.0)
+    assert perplexity(proba) == pytest.approx(2 ** H.mean())
+    assert perplexity(np.array([[0.5, 0.5]])) == pytest.approx(2.0)
+    assert perplexity(np.array([[0.0, 1.0]])) == pytest.approx(1.0)
+    expected = 2 ** -np.mean(np.log2([0.9, 0.8, 0.5, 0.3]))
+    assert cross_entropy_perplexity(y, proba) == pytest.approx(expected)
+    assert cross_entropy_perplexity([1], [[1.0, 0.0]]) == np.inf  # confidently wrong
+
+
+@pytest.fixture(scope="module")
+def study_problem():
+    X = random_grasps(700, 21)
+    y_all = smooth_labels(X)
+    positives, negatives = np.flatnonzero(y_all == 1)[:60], np.flatnonzero(y_all == -1)[:60]
+    labeled = np.sort(np.r_[positives, negatives])
+    unlabeled = np.setdiff1d(np.arange(len(X)), labeled)[:400]
+    sigma_s, sigma_r = bandwidths(X)
+    gram = ProjectedGram.compute(X, sigma_s, sigma_r)
+    return gram, labeled, y_all[labeled], unlabeled
+
+
+@pytest.mark.parametrize("strategy", ["uncertainty", "random"])
+def test_learning_curve_steps(study_problem, strategy):
+    gram, labeled, y, unlabeled = study_problem
+    realization = make_realizations(y, n_train_sets=1)[0]
+    candidates = labeled[realization.pool]
+    entropies = []  # after each fit: the entropy of every initial pool point
+
+    def record(step, model):
+        entropies.append(dict(zip(candidates.tolist(),
+                                  binary_entropy(model.predict_proba(candidates)))))
+
+    curve = learning_curve(SSKLR(1e-3, 10), gram, labeled, y, realization, strategy, n_added=8,
+                           unlabeled=unlabeled, on_step=record)
+    assert list(curve["step"]) == list(range(9))
+    assert list(curve["n_labeled"]) == list(range(10, 19))
+    queried = curve["queried"].to_numpy()
+    assert queried[0] == -1 and len(set(queried[1:])) == 8
+    assert set(queried[1:]) <= set(candidates)
+    assert ((curve["error"] >= 0) & (curve["error"] <= 1)).all()
+    assert ((curve["perplexity"] >= 1) & (curve["perplexity"] <= 2)).all()
+    if strategy == "uncertainty":
+        remaining = set(candidates.tolist())
+        for step in range(1, 9):
+            before = {k: v for k, v in entropies[step - 1].items() if k in remaining}
+            assert queried[step] == max(sorted(before), key=lambda k: before[k])
+            remaining.discard(queried[step])
+
+
+def test_learning_curve_is_deterministic_and_warm_start_exact(study_problem):
+    gram, labeled, y, unlabeled = study_problem
+    realization = make_realizations(y, n_train_sets=1)[1]
+    run = lambda warm: learning_curve(KLR(1e-2), gram, labeled, y, realization, "random",  # noqa
+                                      n_added=5, seed=7, warm_start=warm)
+    a, b, cold = run(True), run(True), run(False)
+    assert a.equals(b)
+    np.testing.assert_array_equal(a["queried"], cold["queried"])
+    np.testing.assert_allclose(a["perplexity"], cold["perplexity"], rtol=1e-8)
+
+
+def test_model_selection_picks_the_lowest_mean_error(study_problem):
+    gram, labeled, y, unlabeled = study_problem
+    realizations = make_realizations(y, n_train_sets=2)
+    grid = paper_grid(semi_supervised=True)
+    assert len(grid) == 12
+    best, table = select_model(lambda **p: SSKLR(**p), grid[:4], gram, labeled, y, realizations,
+                               unlabeled)
+    assert len(table) == 4
+    assert table["mean_error"].min() == table.loc[table["mean_error"].idxmin(), "mean_error"]
+    row = table.iloc[int(np.argmin(table["mean_error"].to_numpy()))]
+    assert best == {"n_neighbors": int(row["n_neighbors"]), "epsilon": row["epsilon"]}
+
+
+def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
+    gram, labeled, y, unlabeled = study_problem
+    outer = {r.fold: set(labeled[r.validation]) for r in make_realizations(y, n_train_sets=1)}
+    seen = []
+    import graspstudy.protocol as protocol
+    original = protocol.select_model
+
+    def spy(make_model, grid, gram_, labeled_, y_, realizations, unlabeled_=None):
+        seen.append(set(labeled_.tolist()))
+        return original(make_model, grid, gram_, labeled_, y_, realizations, unlabeled_)
+
+    monkeypatch.setattr(protocol, "select_model", spy)
+    chosen = select_model_nested(lambda **p: KLR(**p), paper_grid(False), gram, labeled, y,
+                                 n_train_sets=1)
+    assert sorted(chosen) == [0, 1, 2, 3]
+    for fold, points in enumerate(seen):
+        assert not points & outer[fold]
+        assert len(points) == 45 * 2
