@@ -5,6 +5,8 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= 2
 CONFIG ?= config.yaml
+# the rules call the `graspstudy` command installed in .venv
+export PATH := $(abspath $(BIN)):$(PATH)
 
 .PHONY: study test smoke lint bench clean
 

@@ -1,2 +1,27 @@
 # The default study: the paper's setup (Erkan et al., IROS 2010, Sec. V).
+# Every random choice derives from this seed and the names of the object and stage.
 seed: 0
+
+# Objects to study: a library object by name (optionally `type:` and parameter overrides,
+# e.g. `small_box: {type: box, extents: [0.05, 0.05, 0.05]}`), or a user mesh in metres,
+# e.g. `my_mug: {mesh: data/mug.stl, density: 800}`. More objects are one line each.
+objects:
+  table_tennis_paddle: {}
+  watering_can: {}
+
+# ECV-like edge descriptors (Sec. II).
+descriptors:
+  segment_length: 0.007        # m, about an ECV segment
+  feature_angle_deg: 30.0      # dihedral angle above which a mesh edge is a feature edge
+  position_noise: 0.0015       # m, standard deviation per axis
+  direction_noise_deg: 3.0
+  camera_distance: 0.6         # m
+  viewpoints: [[0, 35], [-40, 35], [40, 35]]   # (azimuth, elevation) in degrees, one side
+
+# Grasp hypotheses from co-planar descriptor pairs.
+hypotheses:
+  count: 6000
+  coplanarity_tolerance_deg: 10.0
+  min_distance: 0.01           # m between the pair's descriptors
+  max_distance: 0.12
+  min_spread_deg: 20.0

@@ -1,11 +1,24 @@
 """graspstudy: learning grasp affordances under limited supervision (Erkan et al., IROS 2010)."""
 
+from .active import random_sampling, uncertainty_sampling
 from .grasps import GRASP_COLUMNS, as_grasp_rows, standardize_positions
 from .kernels import ProjectedGram, bandwidths, joint_kernel, rotation_distance
 from .learning import KLR, SSKLR, soft_labels
+from .metrics import binary_entropy, cross_entropy_perplexity, error_rate, perplexity
+from .protocol import (
+                       Realization,
+                       learning_curve,
+                       make_realizations,
+                       paper_grid,
+                       select_model,
+                       select_model_nested,
+)
 
 __all__ = [
-    "GRASP_COLUMNS", "KLR", "SSKLR", "ProjectedGram", "as_grasp_rows", "bandwidths",
-    "joint_kernel", "rotation_distance", "soft_labels", "standardize_positions",
+    "GRASP_COLUMNS", "KLR", "SSKLR", "ProjectedGram", "Realization", "as_grasp_rows",
+    "bandwidths", "binary_entropy", "cross_entropy_perplexity", "error_rate", "joint_kernel",
+    "learning_curve", "make_realizations", "paper_grid", "perplexity", "random_sampling",
+    "rotation_distance", "select_model", "select_model_nested", "soft_labels",
+    "standardize_positions", "uncertainty_sampling",
 ]
 __version__ = "0.1.0"

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import scipy.linalg
 from scipy.spatial.distance import cdist, pdist
 
 from .grasps import as_grasp_rows
+from .io import atomic_output
 
 ROTATIONS = ("geodesic", "chordal")
 # Above this many points, bandwidths use a fixed-seed subsample (about 2 million pairs).
@@ -157,26 +155,18 @@ class ProjectedGram:
 
     def save(self, path) -> None:
         """Write atomically (a temporary file renamed into place)."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                np.savez(
-                    fh,
-                    points=self.points,
-                    bandwidths=np.array([self.sigma_s, self.sigma_r]),
-                    rotation=np.array(self.rotation),
-                    matrix=self.matrix,
-                    head_values=self.head_values,
-                    head_vectors=self.head_vectors,
-                    negative_mass=np.array(self.negative_mass),
-                    rank=np.array(self.rank),
-                )
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        with atomic_output(path) as tmp, open(tmp, "wb") as fh:
+            np.savez(
+                fh,
+                points=self.points,
+                bandwidths=np.array([self.sigma_s, self.sigma_r]),
+                rotation=np.array(self.rotation),
+                matrix=self.matrix,
+                head_values=self.head_values,
+                head_vectors=self.head_vectors,
+                negative_mass=np.array(self.negative_mass),
+                rank=np.array(self.rank),
+            )
 
     @classmethod
     def load(cls, path):

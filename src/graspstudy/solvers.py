@@ -174,6 +174,7 @@ class ClarabelProblem:
     """
 
     _cache: dict = {}
+    threads = 0  # Clarabel's threads (0: all cores); the benchmark sets 1
 
     def __init__(self, K):
         import cvxpy as cp
@@ -199,9 +200,11 @@ class ClarabelProblem:
 
     def solve(self, c, epsilon):
         self.c.value, self.epsilon.value = c, epsilon
-        self.problem.solve(
-            solver="CLARABEL", tol_gap_abs=1e-9, tol_gap_rel=1e-9, tol_feas=1e-9, max_iter=400
-        )
+        # faer's supernodal LDL: the KKT system holds the dense factor L, where it is
+        # several times faster than the default QDLDL (measured: 4.5 s vs 26 s at n = 1000).
+        self.problem.solve(solver="CLARABEL", tol_gap_abs=1e-9, tol_gap_rel=1e-9,
+                           tol_feas=1e-9, max_iter=400, direct_solve_method="faer",
+                           max_threads=self.threads)
         status = self.problem.status
         if status not in ("optimal", "optimal_inaccurate"):
             raise RuntimeError(f"Clarabel did not solve the (SS)KLR problem: status {status}")

@@ -1,6 +1,37 @@
-# Helpers shared by the rules: the study's targets from the config.
+# Helpers shared by the rules: config checks beyond the schema, seeds and the targets.
+import json
+
+from snakemake.exceptions import WorkflowError
+
+from graspstudy.objects import check_spec
+from graspstudy.seeds import derive_seed
+
+OBJECTS = list(config["objects"])
+
+for _name, _spec in config["objects"].items():
+    try:
+        check_spec(_name, _spec or {})
+    except ValueError as error:
+        raise WorkflowError(f"config.yaml: {error}") from None
+
+wildcard_constraints:
+    object="|".join(OBJECTS),
+
+
+def object_spec(wildcards):
+    """The object's config entry as JSON for `graspstudy object --spec`."""
+    return json.dumps(config["objects"][wildcards.object] or {})
+
+
+def stage_seed(stage):
+    return lambda wildcards: derive_seed(config["seed"], wildcards.object, stage)
+
+
+def stage_params(section, exclude=()):
+    """A config section as JSON for a stage's --params, without the keys given elsewhere."""
+    return json.dumps({k: v for k, v in config.get(section, {}).items() if k not in exclude})
 
 
 def all_targets():
     """Every final output of the study for the configured objects."""
-    return []
+    return expand("results/{object}/hypotheses.png", object=OBJECTS)

@@ -1,10 +1,54 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: graspstudy configuration
+description: graspstudy configuration (config.yaml)
 type: object
 additionalProperties: false
+required: [objects]
 properties:
   seed:
     type: integer
     minimum: 0
     default: 0
     description: the seed every random choice of the study derives from
+  objects:
+    type: object
+    minProperties: 1
+    description: >
+      objects to study, by name: a library object (`type` and parameter overrides) or a user
+      mesh (`mesh`: path in metres); parameters are checked against the object's builder
+    propertyNames:
+      pattern: "^[A-Za-z0-9_-]+$"
+    additionalProperties:
+      type: [object, "null"]
+      properties:
+        type: {type: string}
+        mesh: {type: string}
+        density: {type: number, exclusiveMinimum: 0}
+        friction: {type: number, exclusiveMinimum: 0}
+        parts: {type: array, items: {type: string}}
+  descriptors:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      segment_length: {type: number, exclusiveMinimum: 0, default: 0.007}
+      feature_angle_deg: {type: number, exclusiveMinimum: 0, maximum: 180, default: 30.0}
+      position_noise: {type: number, minimum: 0, default: 0.0015}
+      direction_noise_deg: {type: number, minimum: 0, default: 3.0}
+      camera_distance: {type: number, exclusiveMinimum: 0, default: 0.6}
+      occlusion_tolerance: {type: number, minimum: 0, default: 0.002}
+      viewpoints:
+        type: array
+        minItems: 1
+        items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+        default: [[0, 35], [-40, 35], [40, 35]]
+  hypotheses:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      count: {type: integer, minimum: 2, default: 6000}
+      coplanarity_tolerance_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90,
+                                  default: 10.0}
+      min_distance: {type: number, exclusiveMinimum: 0, default: 0.01}
+      max_distance: {type: number, exclusiveMinimum: 0, default: 0.12}
+      min_spread_deg: {type: number, minimum: 0, exclusiveMaximum: 90, default: 20.0}

@@ -1,0 +1,94 @@
+"""Figures of the study (matplotlib, headless): PNG and PDF."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
+from scipy.spatial.transform import Rotation  # noqa: E402
+
+from .io import atomic_output  # noqa: E402
+
+ARROW_LENGTH = 0.03  # m: approach arrows end at the grasp position
+COLORS = {"success": "#2ca02c", "failure": "#d62728", "hypothesis": "#1f77b4",
+          "descriptor": "#ff7f0e"}
+
+
+def save_figure(fig, path, formats=None) -> list[Path]:
+    """Save atomically (temporary file, then rename) as PNG, and as PDF beside it if asked."""
+    path = Path(path)
+    written = []
+    for suffix in formats or (path.suffix,):
+        target = path.with_suffix(suffix)
+        with atomic_output(target) as tmp:
+            fig.savefig(tmp, format=suffix[1:], dpi=150, bbox_inches="tight",
+                        metadata=_metadata(suffix))
+        written.append(target)
+    plt.close(fig)
+    return written
+
+
+def _metadata(suffix):
+    # no creation dates: the same inputs give the same bytes
+    if suffix == ".pdf":
+        return {"CreationDate": None, "ModDate": None}
+    if suffix == ".png":
+        return {"Software": None}
+    return None
+
+
+def approach_arrows(rows, length=ARROW_LENGTH):
+    """(tails, vectors) of arrows along each grasp's approach axis z ending at its position."""
+    z = Rotation.from_quat(rows[:, 3:], scalar_first=True).as_matrix()[:, :, 2]
+    return rows[:, :3] - length * z, length * z
+
+
+def draw_object(ax, mesh, alpha=0.25):
+    ax.add_collection3d(Poly3DCollection(mesh.triangles, facecolor="0.7", edgecolor="none",
+                                         alpha=alpha))
+    low, high = mesh.bounds
+    margin = ARROW_LENGTH
+    centre, half = (low + high) / 2, (high - low).max() / 2 + margin
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.view_init(elev=35, azim=-60)
+
+
+def draw_grasps(ax, rows, color, label=None, linewidth=0.6):
+    tails, vectors = approach_arrows(rows)
+    ax.quiver(*tails.T, *vectors.T, color=color, linewidth=linewidth, arrow_length_ratio=0.25,
+              label=label)
+
+
+def plot_hypotheses(obj, descriptors, hypotheses, path, max_arrows=400, seed=0):
+    """Fig. 2(c): the object, its descriptors and (a sample of) the hypotheses as approach
+    arrows, over two views."""
+    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
+    rng = np.random.default_rng(seed)
+    shown = rows[np.sort(rng.choice(len(rows), min(max_arrows, len(rows)), replace=False))]
+    positions = descriptors[["px", "py", "pz"]].to_numpy()
+    directions = descriptors[["dx", "dy", "dz"]].to_numpy()
+    half = 0.0035
+    segments = np.stack([positions - half * directions, positions + half * directions], axis=1)
+    fig = plt.figure(figsize=(11, 5.2))
+    for k, (elevation, azimuth) in enumerate(((35, -60), (10, 30))):
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        draw_object(ax, obj.mesh)
+        ax.add_collection3d(Line3DCollection(segments, colors=COLORS["descriptor"],
+                                             linewidths=1.5, label="descriptors"))
+        draw_grasps(ax, shown, COLORS["hypothesis"], label="hypotheses (approach)")
+        ax.view_init(elev=elevation, azim=azimuth)
+    fig.axes[0].legend(loc="upper left", fontsize=8)
+    fig.suptitle(f"{obj.name}: {len(descriptors)} edge descriptors, {len(rows)} grasp "
+                 f"hypotheses ({len(shown)} shown)")
+    return save_figure(fig, path)

@@ -1,0 +1,370 @@
+"""Procedural household objects and user meshes as graspable rigid bodies (metres, kg/m^3).
+
+Each object is a union of convex primitives: ``parts`` are those pieces exactly (what the
+physics simulates) and ``mesh`` is their watertight boolean union (what vision sees and what
+recordings show). Dimensions follow common real objects; solid stand-ins for hollow objects
+(mug, bottle, watering can) carry an *effective* density so their mass is realistic.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import trimesh
+from trimesh.transformations import rotation_matrix
+
+from .io import atomic_output, write_json
+
+SECTIONS = 48  # facets around a cylinder: about 1 cm per facet on a 15 cm disc
+MESH_SUFFIXES = (".obj", ".stl", ".ply", ".glb")
+LARGE_MESH = 2.0  # metres across: beyond this a mesh is probably in millimetres
+
+
+@dataclass
+class GraspObject:
+    name: str
+    mesh: trimesh.Trimesh
+    parts: list[trimesh.Trimesh]
+    densities: list[float]  # kg/m^3, one per part
+    friction: float
+    params: dict = field(default_factory=dict)
+
+    @property
+    def mass(self) -> float:
+        return self.mass_properties()[0]
+
+    def mass_properties(self):
+        """(mass, centre of mass, inertia about it), counting overlapping parts once: each
+        part contributes only what earlier parts do not already cover."""
+        if not hasattr(self, "_mass_properties"):
+            mass, first_moment, inertia = 0.0, np.zeros(3), np.zeros((3, 3))
+            covered = None
+            for part, density in zip(self.parts, self.densities):
+                piece = part if covered is None else trimesh.boolean.difference(
+                    [part, covered], engine="manifold")
+                covered = part if covered is None else trimesh.boolean.union(
+                    [covered, part], engine="manifold")
+                if piece.volume <= 0:
+                    continue
+                piece.density = density
+                mass += piece.mass
+                first_moment += piece.mass * piece.center_mass
+                inertia += piece.moment_inertia_frame(np.eye(4))  # about the object origin
+            com = first_moment / mass
+            inertia -= mass * (com @ com * np.eye(3) - np.outer(com, com))
+            self._mass_properties = (float(mass), com, inertia)
+        return self._mass_properties
+
+    @property
+    def extents(self) -> np.ndarray:
+        return self.mesh.extents
+
+    def summary(self) -> dict:
+        return {"name": self.name, "mass": self.mass, "friction": self.friction,
+                "extents": self.extents.tolist(), "densities": self.densities,
+                "parts": [f"parts/part_{i:03d}.obj" for i in range(len(self.parts))],
+                "params": self.params}
+
+    def save(self, directory) -> None:
+        """``object.glb`` (visual mesh), ``parts/part_NNN.obj`` (convex collision parts) and,
+        last, ``object.json``; each file is written atomically."""
+        directory = Path(directory)
+        for stale in (directory / "parts").glob("part_*.obj"):
+            stale.unlink()
+        with atomic_output(directory / "object.glb") as tmp:
+            self.mesh.export(tmp, file_type="glb")
+        for i, part in enumerate(self.parts):
+            with atomic_output(directory / "parts" / f"part_{i:03d}.obj") as tmp:
+                part.export(tmp, file_type="obj", include_normals=False)
+        write_json(self.summary(), directory / "object.json")
+
+    @classmethod
+    def load(cls, directory) -> GraspObject:
+        """Read an object written by :meth:`save`."""
+        directory = Path(directory)
+        info = json.loads((directory / "object.json").read_text())
+        mesh = _single_mesh(trimesh.load(directory / "object.glb", force="mesh"))
+        parts = [_single_mesh(trimesh.load(directory / p, force="mesh")) for p in info["parts"]]
+        return cls(info["name"], mesh, parts, info["densities"], info["friction"], info["params"])
+
+
+def _single_mesh(mesh) -> trimesh.Trimesh:
+    """A plain Trimesh; duplicate vertices (as STL stores them) are merged only when the mesh
+    is not closed as it is, since merging can collapse the fine features of a union."""
+    plain = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+    if plain.is_watertight:
+        return plain
+    return trimesh.Trimesh(mesh.vertices, mesh.faces, process=True)
+
+
+# --- primitives -------------------------------------------------------------------------
+
+
+def _box(extents, at=(0, 0, 0), rotation=None):
+    box = trimesh.creation.box(extents=extents)
+    if rotation is not None:
+        box.apply_transform(rotation)
+    box.apply_translation(at)
+    return box
+
+
+def _cylinder(radius, height, at=(0, 0, 0), rotation=None, sections=SECTIONS):
+    cylinder = trimesh.creation.cylinder(radius=radius, height=height, sections=sections)
+    if rotation is not None:
+        cylinder.apply_transform(rotation)
+    cylinder.apply_translation(at)
+    return cylinder
+
+
+def _frustum(r_bottom, r_top, z_bottom, z_top, sections=SECTIONS):
+    angles = np.linspace(0, 2 * np.pi, sections, endpoint=False)
+    ring = np.column_stack([np.cos(angles), np.sin(angles)])
+    points = np.vstack([np.column_stack([r_bottom * ring, np.full(sections, z_bottom)]),
+                        np.column_stack([r_top * ring, np.full(sections, z_top)])])
+    return trimesh.convex.convex_hull(points)
+
+
+def _about(axis, angle):
+    return rotation_matrix(angle, axis)
+
+
+# --- the library ------------------------------------------------------------------------
+# Each builder returns (parts, densities, friction); dimensions in metres.
+
+
+def table_tennis_paddle(blade_diameter=0.15, blade_thickness=0.01, handle_length=0.10,
+                        handle_width=0.025, handle_thickness=0.022, density=650.0,
+                        friction=0.8):
+    """ITTF-style paddle: a 15 cm round blade, 1 cm thick with its rubbers, and a 10 cm
+    handle along -x. Plywood and rubber, about 650 kg/m^3: about 150 g in all."""
+    radius = blade_diameter / 2
+    blade = _cylinder(radius, blade_thickness)
+    handle = _box((handle_length + 0.01, handle_width, handle_thickness),
+                  at=(-(radius + handle_length / 2 - 0.005), 0, 0))
+    return [blade, handle], [density] * 2, friction
+
+
+def watering_can(body_radius=0.08, body_height=0.2, spout_length=0.25, spout_radius=0.012,
+                 handle_height=0.08, handle_thickness=0.02, density=120.0, friction=0.6):
+    """A garden watering can (about 5 l): upright cylindrical body with the object frame at
+    its centre, a spout rising at 45 degrees from the lower side (+x), and a top handle arch
+    from the spout side to the back. Hollow plastic, so about 120 kg/m^3 effective (0.6 kg)."""
+    half = body_height / 2
+    body = _cylinder(body_radius, body_height)
+    tilt = _about((0, 1, 0), np.pi / 4)
+    spout_centre = np.array([body_radius + spout_length * np.sin(np.pi / 4) / 2 - 0.03, 0,
+                             -half + 0.05 + spout_length * np.cos(np.pi / 4) / 2])
+    spout = _cylinder(spout_radius, spout_length, at=spout_centre, rotation=tilt, sections=24)
+    post_x = 0.6 * body_radius
+    top = half + handle_height
+    posts = [_box((handle_thickness, handle_thickness, handle_height + 0.02),
+                  at=(x, 0, half + handle_height / 2 - 0.01)) for x in (post_x, -post_x)]
+    bar = _box((2 * post_x + handle_thickness, handle_thickness, handle_thickness),
+               at=(0, 0, top - handle_thickness / 2))
+    parts = [body, spout, *posts, bar]
+    return parts, [density] * len(parts), friction
+
+
+def mug(radius=0.04, height=0.095, handle_width=0.035, handle_height=0.07,
+        handle_thickness=0.012, density=730.0, friction=0.5):
+    """A coffee mug, 8 cm across and 9.5 cm tall, with a C-shaped handle on +x leaving a
+    finger hole. Solid stand-in for 350 g of ceramic: 730 kg/m^3 effective."""
+    body = _cylinder(radius, height)
+    outer = radius + handle_width
+    t = handle_thickness
+    arms = [_box((handle_width + 0.005, t, t), at=(radius + handle_width / 2 - 0.0025, 0, z))
+            for z in (handle_height / 2 - t / 2, -handle_height / 2 + t / 2)]
+    upright = _box((t, t, handle_height), at=(outer - t / 2, 0, 0))
+    parts = [body, *arms, upright]
+    return parts, [density] * len(parts), friction
+
+
+def bottle(radius=0.035, body_height=0.18, shoulder_height=0.04, neck_radius=0.013,
+           neck_height=0.05, density=900.0, friction=0.4):
+    """A 0.7 l drinks bottle: cylindrical body, conical shoulder, neck; filled, 900 kg/m^3."""
+    half = body_height / 2
+    body = _cylinder(radius, body_height)
+    shoulder = _frustum(radius, neck_radius, half, half + shoulder_height)
+    neck = _cylinder(neck_radius, neck_height, at=(0, 0, half + shoulder_height + neck_height / 2
+                                                  - 0.002))
+    return [body, shoulder, neck], [density] * 3, friction
+
+
+def hammer(handle_length=0.3, handle_radius=0.014, head_length=0.11, head_width=0.026,
+           wood_density=700.0, steel_density=7850.0, friction=0.6):
+    """A claw-hammer stand-in: 30 cm wooden handle along x, 11 cm steel head at its +x end
+    (along y): 0.13 kg of wood and 0.6 kg of steel, so the centre of mass sits near the head."""
+    handle = _cylinder(handle_radius, handle_length, rotation=_about((0, 1, 0), np.pi / 2),
+                       sections=24)
+    head = _box((head_width, head_length, head_width),
+                at=(handle_length / 2 - head_width / 2, 0, 0))
+    # the head first: where the two overlap, the material is steel
+    return [head, handle], [steel_density, wood_density], friction
+
+
+def bowl(radius=0.08, height=0.06, wall_thickness=0.008, base_radius=0.045, segments=16,
+         density=2300.0, friction=0.5):
+    """A 16 cm ceramic bowl: a base disc and a flared wall of 16 slanted slabs (hollow, so the
+    real ceramic density applies)."""
+    base = _cylinder(base_radius, wall_thickness, at=(0, 0, -height / 2 + wall_thickness / 2))
+    slant = np.arctan2(radius - base_radius, height)
+    length = np.hypot(radius - base_radius, height)
+    width = 2 * radius * np.tan(np.pi / segments) + 0.004
+    parts = [base]
+    for k in range(segments):
+        phi = 2 * np.pi * k / segments
+        r_mid = (radius + base_radius) / 2
+        rotation = _about((0, 0, 1), phi) @ _about((0, 1, 0), -slant)
+        parts.append(_box((wall_thickness, width, length), rotation=rotation,
+                          at=(r_mid * np.cos(phi), r_mid * np.sin(phi), 0)))
+    return parts, [density] * len(parts), friction
+
+
+def book(width=0.17, length=0.24, thickness=0.03, density=750.0, friction=0.5):
+    """A hardback book lying flat, 24 x 17 x 3 cm, paper at 750 kg/m^3 (about 0.9 kg)."""
+    return [_box((length, width, thickness))], [density], friction
+
+
+def box(extents=(0.06, 0.06, 0.06), density=500.0, friction=0.5):
+    """A box centred on the origin."""
+    return [_box(tuple(float(e) for e in extents))], [density], friction
+
+
+def cylinder(radius=0.03, height=0.1, density=500.0, friction=0.5):
+    """A cylinder centred on the origin, axis along z."""
+    return [_cylinder(radius, height)], [density], friction
+
+
+def sphere(radius=0.03, density=500.0, friction=0.5):
+    """A sphere centred on the origin."""
+    return [trimesh.creation.icosphere(subdivisions=3, radius=radius)], [density], friction
+
+
+LIBRARY = {f.__name__: f for f in (table_tennis_paddle, watering_can, mug, bottle, hammer, bowl,
+                                   book, box, cylinder, sphere)}
+
+
+def object_names() -> list[str]:
+    """The names ``make_object`` knows."""
+    return list(LIBRARY)
+
+
+def make_object(name: str, **params) -> GraspObject:
+    """Build a library object; ``params`` override its dimensions, ``density`` and ``friction``."""
+    if name not in LIBRARY:
+        raise ValueError(f"unknown object {name!r}; known: {', '.join(LIBRARY)}")
+    builder = LIBRARY[name]
+    for key in ("density", "friction"):
+        if key in params and not float(params[key]) > 0:
+            raise ValueError(f"object {name!r}: {key} must be positive, got {params[key]}")
+    arguments = dict(params)
+    # objects of several materials (the hammer) take one density override for all parts
+    uniform_density = None
+    if "density" in arguments and "density" not in inspect.signature(builder).parameters:
+        uniform_density = float(arguments.pop("density"))
+    try:
+        parts, densities, friction = builder(**arguments)
+    except TypeError as error:
+        raise ValueError(f"object {name!r}: {error}") from None
+    if uniform_density is not None:
+        densities = [uniform_density] * len(parts)
+    mesh = _union(parts, name)
+    return GraspObject(name, mesh, parts, [float(d) for d in densities], float(friction),
+                       dict(params))
+
+
+def object_from_spec(name: str, spec: dict) -> GraspObject:
+    """An object from its config entry: ``{"mesh": path, ...}`` for a user mesh, otherwise a
+    library object (``type``, default the entry's name) with parameter overrides."""
+    spec = dict(spec or {})
+    if "mesh" in spec:
+        path = spec.pop("mesh")
+        return load_object(path, name=name, **spec)
+    kind = spec.pop("type", name)
+    obj = make_object(kind, **spec)
+    obj.name = name
+    return obj
+
+
+def check_spec(name: str, spec: dict) -> None:
+    """Refuse an unknown object type or parameter before any work, naming it."""
+    spec = dict(spec or {})
+    if "mesh" in spec:
+        allowed = set(inspect.signature(load_object).parameters) - {"path", "name"}
+        kind = "mesh"
+    else:
+        kind = spec.pop("type", name)
+        if kind not in LIBRARY:
+            raise ValueError(f"objects.{name}: unknown object type {kind!r}; known: "
+                             f"{', '.join(LIBRARY)} (or give a mesh: path)")
+        allowed = set(inspect.signature(LIBRARY[kind]).parameters) | {"density", "friction"}
+    spec.pop("mesh", None)
+    for key in spec:
+        if key not in allowed:
+            raise ValueError(f"objects.{name}.{key}: not a parameter of {kind}; known: "
+                             f"{', '.join(sorted(allowed))}")
+
+
+def _union(parts, name) -> trimesh.Trimesh:
+    mesh = parts[0].copy() if len(parts) == 1 else trimesh.boolean.union(parts, engine="manifold")
+    mesh = _single_mesh(mesh)
+    if not mesh.is_watertight:
+        raise ValueError(f"object {name!r}: the union of its parts is not watertight")
+    return mesh
+
+
+def load_object(path, name=None, density=1000.0, friction=0.5, parts=None,
+                seed=0) -> GraspObject:
+    """A user mesh (OBJ, STL, PLY or GLB, metres) as an object.
+
+    Its convex pieces are ``parts`` (mesh files) if given, the mesh itself if it is convex,
+    else a CoACD convex decomposition (deterministic for ``seed``).
+    """
+    path = Path(path)
+    if path.suffix.lower() not in MESH_SUFFIXES:
+        raise ValueError(f"{path}: unsupported mesh format; use one of {', '.join(MESH_SUFFIXES)}")
+    if not path.is_file():
+        raise ValueError(f"{path}: no such mesh file")
+    mesh = _single_mesh(trimesh.load(path, force="mesh"))
+    _check_mesh(mesh, path)
+    if parts:
+        pieces = [_single_mesh(trimesh.load(p, force="mesh")) for p in parts]
+        bad = [p for p, piece in zip(parts, pieces) if not piece.is_convex]
+        if bad:
+            raise ValueError(f"{bad[0]}: a part must be convex")
+    elif mesh.is_convex:
+        pieces = [mesh.copy()]
+    else:
+        pieces = convex_decomposition(mesh, seed)
+    if not float(density) > 0 or not float(friction) > 0:
+        raise ValueError(f"{path}: density and friction must be positive")
+    params = {"mesh": str(path), "density": density, "friction": friction}
+    return GraspObject(name or path.stem, mesh, pieces, [float(density)] * len(pieces),
+                       float(friction), params)
+
+
+def _check_mesh(mesh, path) -> None:
+    if len(mesh.faces) == 0:
+        raise ValueError(f"{path}: the mesh is empty (no faces)")
+    if not mesh.is_watertight:
+        raise ValueError(f"{path}: the mesh is not watertight (it has holes or open edges)")
+    if not mesh.volume > 1e-9 or mesh.extents.min() < 1e-4:
+        raise ValueError(f"{path}: the mesh is degenerate (volume {mesh.volume:.3g} m^3, "
+                         f"extents {np.round(mesh.extents, 5).tolist()} m)")
+    if mesh.extents.max() > LARGE_MESH:
+        warnings.warn(f"{path}: the mesh is {mesh.extents.max():.1f} m across; is it in "
+                      "millimetres? Meshes are read in metres.", stacklevel=3)
+
+
+def convex_decomposition(mesh, seed=0) -> list[trimesh.Trimesh]:
+    """CoACD's approximate convex decomposition (collision-aware, deterministic for a seed)."""
+    import coacd
+
+    coacd.set_log_level("error")
+    result = coacd.run_coacd(coacd.Mesh(mesh.vertices, mesh.faces), threshold=0.05, seed=seed)
+    return [trimesh.Trimesh(vertices, faces) for vertices, faces in result]
