@@ -1,13 +1,20 @@
 # graspstudy: the study as a Snakemake workflow. Stages live in workflow/rules/*.smk.
 from snakemake.utils import min_version, validate
 
+from graspstudy.config import check_config_or_stop
+
 min_version("9.0")
 
 
-configfile: "config.yaml"
+# `--configfile FILE` replaces config.yaml rather than extending it.
+if not config:
+
+    configfile: f"{workflow.basedir}/config.yaml"
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+SCHEMA = f"{workflow.basedir}/workflow/schemas/config.schema.yaml"
+check_config_or_stop(config, SCHEMA)
+validate(config, SCHEMA)  # fills in the schema's defaults
 
 
 include: "workflow/rules/common.smk"

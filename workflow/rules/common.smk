@@ -1,18 +1,9 @@
 # Helpers shared by the rules: config checks beyond the schema, seeds and the targets.
 import json
 
-from snakemake.exceptions import WorkflowError
-
-from graspstudy.objects import check_spec
 from graspstudy.seeds import derive_seed
 
 OBJECTS = list(config["objects"])
-
-for _name, _spec in config["objects"].items():
-    try:
-        check_spec(_name, _spec or {})
-    except ValueError as error:
-        raise WorkflowError(f"config.yaml: {error}") from None
 
 wildcard_constraints:
     object="|".join(OBJECTS),

@@ -1,0 +1,52 @@
+"""Checks of the study's configuration that stop a run before any job, in one line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from .objects import check_spec
+
+
+def _where(path) -> str:
+    return ".".join(str(p) for p in path) or "(top level)"
+
+
+def schema_errors(config: dict, schema_path) -> list[str]:
+    """One line per problem, naming the key: unknown keys, wrong types, bad values."""
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    validator = jsonschema.Draft202012Validator(schema)
+    lines = []
+    for error in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path))):
+        where = _where(error.absolute_path)
+        if error.validator == "additionalProperties":
+            known = sorted(error.schema.get("properties", {}))
+            extra = sorted(set(error.instance) - set(known))
+            lines.append(f"{_where([*error.absolute_path, extra[0]])}: unknown key; known: "
+                         f"{', '.join(known)}")
+        elif error.validator == "type":
+            lines.append(f"{where}: expected {error.validator_value}, got {error.instance!r}")
+        else:
+            lines.append(f"{where}: {error.message}")
+    return lines
+
+
+def check_config(config: dict, schema_path) -> None:
+    """Raise ``ValueError`` with the first problem of ``config`` against the schema."""
+    errors = schema_errors(config, schema_path)
+    if errors:
+        raise ValueError(errors[0])
+    for name, spec in config["objects"].items():
+        check_spec(name, spec or {})
+
+
+def check_config_or_stop(config: dict, schema_path) -> None:
+    """For the Snakefile: a bad config ends the run before any job, with one line."""
+    from snakemake.exceptions import WorkflowError
+
+    try:
+        check_config(config, schema_path)
+    except ValueError as error:
+        raise WorkflowError(f"config: {error}") from None

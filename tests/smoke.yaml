@@ -1,0 +1,8 @@
+# A small configuration that runs every stage of the workflow in a few minutes on 2 cores:
+#   snakemake --cores 2 --configfile tests/smoke.yaml
+seed: 0
+objects:
+  table_tennis_paddle: {}
+  watering_can: {}
+hypotheses:
+  count: 600

@@ -1,0 +1,30 @@
+"""The object, descriptor and hypothesis stages of the workflow on a small config."""
+
+import numpy as np
+import pandas as pd
+from runner import snakemake
+
+from graspstudy.objects import GraspObject
+
+
+def test_stages_write_their_outputs(tmp_path):
+    config = tmp_path / "small.yaml"
+    config.write_text("seed: 3\nobjects:\n  small_box: {type: box, extents: [0.05, 0.04, 0.03]}\n"
+                      "  table_tennis_paddle: {}\nhypotheses:\n  count: 300\n")
+    run = snakemake(tmp_path, "--configfile", str(config))
+    assert run.returncode == 0, run.stderr[-3000:]
+    for name in ("small_box", "table_tennis_paddle"):
+        folder = tmp_path / "results" / name
+        obj = GraspObject.load(folder)
+        assert obj.name == name and obj.mesh.is_watertight
+        hypotheses = pd.read_parquet(folder / "hypotheses.parquet")
+        assert len(hypotheses) == 300
+        descriptors = pd.read_parquet(folder / "descriptors.parquet")
+        assert set(hypotheses["descriptor_a"]) <= set(descriptors["id"])
+        assert (folder / "hypotheses.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (folder / "hypotheses.rrd").stat().st_size > 1000
+        for stage in ("object", "descriptors", "hypotheses", "hypotheses_overview"):
+            assert (tmp_path / "results" / "benchmarks" / stage / f"{name}.tsv").exists()
+            assert (tmp_path / "results" / "logs" / stage / f"{name}.log").exists()
+    np.testing.assert_allclose(GraspObject.load(tmp_path / "results" / "small_box").extents,
+                               (0.05, 0.04, 0.03))
