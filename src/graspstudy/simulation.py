@@ -1,0 +1,528 @@
+"""The labeling oracle: a SAPIEN (PhysX, CPU) simulation of the Barrett hand executing a grasp.
+
+One trial, in a fresh scene so that every label depends on its pose alone (deterministic,
+whatever the chunking):
+
+1. The object sits in its own frame, which is the world frame, held still (kinematic).
+2. The hand starts at the pre-grasp pose, the grasp pose moved back ``pregrasp_distance``
+   along its -z; a hand already touching the object there is ``collision_at_pregrasp``.
+3. Guarded approach along +z to the grasp pose, stopping at the first contact.
+4. The fingers close with limited effort until they stall; a finger whose proximal link is
+   blocked by contact lets its distal link close on (TorqueSwitch breakaway).
+5. The object is released (dynamic, gravity on); the hand lifts ``lift_height`` and shakes
+   (oscillating translation and rotation, ACRONYM-style).
+6. The hold is tested under gravity along the six axis directions of the hand frame
+   (as DexGraspNet does), so an object resting on an upturned palm does not pass.
+
+Outcome: ``held`` (touching two fingers, or a finger and the palm, and moved little relative
+to the hand), ``slipped`` (still touching the hand but moved or not held between two
+links), ``dropped`` (lost), ``no_contact`` (the closed hand never touched it),
+``collision_at_pregrasp``, or ``sim_unstable`` (NaN or exploding state, caught).
+
+Gravity acts on the object only, as an applied force, so its direction can turn with the
+hand in step 6; the hand itself is carried by its (virtual) arm and feels none.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .grasps import as_grasp_rows
+from .hand import (
+    DISTAL_JOINTS,
+    DISTAL_LIMIT,
+    DISTAL_RATIO,
+    PROXIMAL_JOINTS,
+    PROXIMAL_LIMIT,
+    SPREAD_JOINTS,
+    WRIST_JOINTS,
+    simulation_urdf,
+)
+
+OUTCOMES = ("held", "slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable")
+RESULT_COLUMNS = ("success", "outcome", "displacement", "rotation", "contact_links",
+                  "time_held")
+
+# Every physics and trial parameter, with units; config.yaml's `simulation:` overrides them.
+DEFAULTS = {
+    "timestep": 1 / 240,              # s
+    "solver_position_iterations": 8,  # PhysX TGS iterations, hand and object
+    "solver_velocity_iterations": 1,
+    "contact_offset": 0.005,          # m, PhysX contact generation distance
+    "gravity": 9.81,                  # m/s^2
+    "finger_friction": 1.0,           # rubber pads; PhysX averages it with the object's
+    "spread": 0.0,                    # rad, the preshape of fingers 1 and 2 (0 .. pi)
+    "pregrasp_distance": 0.10,        # m behind the grasp pose, along -z
+    "approach_speed": 0.3,            # m/s
+    "close_speed": 3.0,               # rad/s of the proximal command
+    "proximal_effort": 1.5,           # N m, limited effort of the flexion motors
+    "distal_effort": 0.5,             # N m
+    "close_time": 0.8,                # s at most to close
+    "stall_velocity": 0.05,           # rad/s: below this for stall_time the fingers stalled
+    "stall_time": 0.05,               # s
+    "lift_height": 0.10,              # m, straight up in the world
+    "lift_time": 0.35,                # s
+    "shake_time": 1.0,                # s
+    "shake_amplitude": 0.015,         # m of oscillating translation
+    "shake_angle": 0.2,               # rad of oscillating rotation
+    "shake_frequency": 2.0,           # Hz
+    "hold_time": 0.15,                # s with gravity along each of the six hand axes
+    "max_displacement": 0.03,         # m relative to the hand, still a hold
+    "max_rotation": 0.5,              # rad relative to the hand, still a hold
+    "lost_time": 0.1,                 # s without any contact: dropped
+    "max_speed": 20.0,                # m/s: faster means the simulation exploded
+    "record_every": 4,                # steps per recorded frame
+}
+
+WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
+FINGER_GAINS = {"spread": (20.0, 0.2, 2.0), "proximal": (10.0, 0.1), "distal": (2.0, 0.02)}
+BACKLASH = 0.01  # rad a stalled finger can still be pushed back
+
+
+def check_params(params) -> dict:
+    unknown = sorted(set(params) - set(DEFAULTS))
+    if unknown:
+        raise ValueError(f"unknown simulation parameter {unknown[0]!r}; known: "
+                         f"{', '.join(DEFAULTS)}")
+    p = {**DEFAULTS, **params}
+    for key, value in p.items():
+        if key == "spread":
+            if not 0 <= value <= np.pi:
+                raise ValueError(f"simulation parameter spread must be in [0, pi], got {value}")
+        elif not (isinstance(value, (int, float)) and value > 0):
+            raise ValueError(f"simulation parameter {key} must be positive, got {value!r}")
+    return p
+
+
+@lru_cache(maxsize=1)
+def _hand_urdf() -> str:
+    folder = Path(tempfile.mkdtemp(prefix="graspstudy-hand-"))
+    return str(simulation_urdf(folder / "barrett_bh8_282_collision.urdf"))
+
+
+@lru_cache(maxsize=1)
+def _hand_builder():
+    """The hand's articulation builder, parsed once per process (parsing costs more than a
+    short trial) and built into each trial's fresh scene."""
+    import sapien
+    from sapien import physx
+
+    scene = sapien.Scene([physx.PhysxCpuSystem()])
+    loader = scene.create_urdf_loader()
+    loader.fix_root_link = True
+    return loader.load_file_as_articulation_builder(_hand_urdf()), scene
+
+
+def _configure_physx(p):
+    from sapien import physx
+
+    # gravity is applied to the object by hand (it turns with the hand in the hold test)
+    physx.set_scene_config(gravity=np.zeros(3, dtype=np.float32),
+                           enable_enhanced_determinism=True, cpu_workers=0)
+    physx.set_body_config(solver_position_iterations=int(p["solver_position_iterations"]),
+                          solver_velocity_iterations=int(p["solver_velocity_iterations"]))
+    physx.set_shape_config(contact_offset=p["contact_offset"], rest_offset=0.0)
+
+
+class _Unstable(Exception):
+    pass
+
+
+@dataclass
+class _Trace:
+    """What a recording needs, gathered cheaply during the trial and sent at the end."""
+
+    times: list = field(default_factory=list)
+    palm: list = field(default_factory=list)
+    joints: list = field(default_factory=list)  # per frame: relative poses of moving links
+    object: list = field(default_factory=list)
+    contacts: list = field(default_factory=list)
+    phases: list = field(default_factory=list)  # (time, phase)
+
+
+def _pose_row(pose) -> np.ndarray:
+    return np.concatenate([pose.p, pose.q])  # x, y, z, qw, qx, qy, qz
+
+
+class GraspTrial:
+    """One grasp of ``obj`` at ``pose`` (a grasp row in the object frame), in its own scene."""
+
+    def __init__(self, obj, pose, params, rng, trace=False):
+        import sapien
+        from sapien import physx
+
+        self.sapien, self.physx = sapien, physx
+        self.p = params
+        self.obj = obj
+        self.rng = rng
+        self.trace = _Trace() if trace else None
+        self.dt = params["timestep"]
+        self.time = 0.0
+        self.step_count = 0
+        self.scene = sapien.Scene([physx.PhysxCpuSystem()])
+        self.scene.set_timestep(self.dt)
+        self.body = self._add_object(obj)
+        self.grasp = sapien.Pose(p=pose[:3], q=pose[3:])
+        self.hand = self._add_hand()
+
+    # --- scene ------------------------------------------------------------------------
+
+    def _add_object(self, obj):
+        sapien, physx = self.sapien, self.physx
+        body = physx.PhysxRigidDynamicComponent()
+        material = physx.PhysxMaterial(obj.friction, obj.friction, 0.0)
+        for part in obj.parts:
+            shape = physx.PhysxCollisionShapeConvexMesh(
+                np.asarray(part.vertices, dtype=np.float32), np.ones(3, dtype=np.float32),
+                material)
+            body.attach(shape)
+        mass, com, inertia = obj.mass_properties()
+        values, axes = np.linalg.eigh(inertia)
+        if np.linalg.det(axes) < 0:
+            axes[:, 0] *= -1
+        from scipy.spatial.transform import Rotation
+
+        body.set_mass(mass)
+        body.set_cmass_local_pose(sapien.Pose(p=com, q=Rotation.from_matrix(axes).as_quat(
+            scalar_first=True)))
+        body.set_inertia(np.maximum(values, 1e-9).astype(np.float32))
+        body.set_disable_gravity(True)
+        body.set_kinematic(True)
+        entity = sapien.Entity()
+        entity.set_name("object")
+        entity.add_component(body)
+        self.scene.add_entity(entity)
+        self.gravity_force = np.array([0.0, 0.0, -mass * self.p["gravity"]])
+        return body
+
+    def _add_hand(self):
+        physx = self.physx
+        builder, _ = _hand_builder()
+        builder.set_scene(self.scene)
+        hand = builder.build(fix_root_link=True)
+        hand.set_root_pose(self.grasp)
+        pad = physx.PhysxMaterial(self.p["finger_friction"], self.p["finger_friction"], 0.0)
+        self.links = {link.name: link for link in hand.links}
+        self.finger_of = {}
+        for link in hand.links:
+            link.disable_gravity = True
+            for shape in link.collision_shapes:
+                groups = shape.get_collision_groups()
+                groups[2] = 1  # the hand's links never collide with each other
+                shape.set_collision_groups(groups)
+                if link.name.startswith("f"):
+                    shape.set_physical_material(pad)
+            if link.name.startswith(("f1", "f2", "f3")) and "knuckle" not in link.name:
+                self.finger_of[link.entity] = link.name[:2]
+            elif link.name == "palm" or "knuckle" in link.name:
+                self.finger_of[link.entity] = "palm"
+        hand.set_solver_position_iterations(int(self.p["solver_position_iterations"]))
+        hand.set_solver_velocity_iterations(int(self.p["solver_velocity_iterations"]))
+        self.joints = {joint.name: joint for joint in hand.active_joints}
+        self.index = {joint.name: i for i, joint in enumerate(hand.active_joints)}
+        for i, name in enumerate(WRIST_JOINTS):
+            kind = "prismatic" if i < 3 else "revolute"
+            self.joints[name].set_drive_property(*WRIST_GAINS[kind])
+        for name in SPREAD_JOINTS:
+            self.joints[name].set_drive_property(*FINGER_GAINS["spread"])
+        for name in PROXIMAL_JOINTS:
+            self.joints[name].set_drive_property(*FINGER_GAINS["proximal"],
+                                                 self.p["proximal_effort"])
+        for name in DISTAL_JOINTS:
+            self.joints[name].set_drive_property(*FINGER_GAINS["distal"], self.p["distal_effort"])
+        qpos = np.zeros(hand.dof)
+        qpos[self.index["wrist_z"]] = -self.p["pregrasp_distance"]
+        for name in SPREAD_JOINTS:
+            qpos[self.index[name]] = self.p["spread"]
+        hand.set_qpos(qpos)
+        self.target = qpos.copy()
+        self.hand = hand
+        self._apply_targets(self.joints)
+        return hand
+
+    def _apply_targets(self, names):
+        for name in names:
+            self.joints[name].set_drive_target(float(self.target[self.index[name]]))
+
+    # --- stepping and sensing -----------------------------------------------------------
+
+    def _step(self, gravity=None):
+        if gravity is not None:
+            self.body.add_force_torque(gravity.astype(np.float32), np.zeros(3, np.float32))
+        self.scene.step()
+        self.time += self.dt
+        self.step_count += 1
+        if self.step_count % 4:
+            return
+        pose = self.body.entity_pose
+        if not (np.all(np.isfinite(pose.p)) and np.all(np.isfinite(pose.q))):
+            raise _Unstable("non-finite object pose")
+        if np.linalg.norm(self.body.linear_velocity) > self.p["max_speed"]:
+            raise _Unstable("object speed beyond max_speed")
+        qpos = self.hand.qpos
+        if not np.all(np.isfinite(qpos)):
+            raise _Unstable("non-finite hand state")
+        if self.trace is not None and self.step_count % int(self.p["record_every"]) == 0:
+            self._record_frame()
+
+    def _contacts(self):
+        """(set of touching hand parts among f1, f2, f3, palm; contact points)."""
+        parts, points = set(), []
+        for contact in self.scene.get_contacts():
+            a, b = (body.entity for body in contact.bodies)
+            other = b if a is self.body.entity else a if b is self.body.entity else None
+            if other is None or other not in self.finger_of:
+                continue
+            touching = [pt for pt in contact.points if pt.separation < 1e-3]
+            if touching:
+                parts.add(self.finger_of[other])
+                points.extend(pt.position for pt in touching)
+        return parts, points
+
+    def _hand_frame(self):
+        """The tool frame's pose in the world (the grasp frame, moved with the hand)."""
+        return self.links["wrist_yaw_link"].entity_pose
+
+    def _relative_object_pose(self):
+        return self._hand_frame().inv() * self.body.entity_pose
+
+    def _phase(self, name):
+        if self.trace is not None:
+            self.trace.phases.append((self.time, name))
+
+    def _record_frame(self):
+        t = self.trace
+        t.times.append(self.time)
+        t.palm.append(_pose_row(self.links["palm"].entity_pose))
+        t.joints.append([_pose_row(self.links[self._parent[c]].entity_pose.inv()
+                                   * self.links[c].entity_pose) for c in self._moving])
+        t.object.append(_pose_row(self.body.entity_pose))
+        t.contacts.append(np.array(self._contacts()[1], dtype=np.float32).reshape(-1, 3))
+
+    @property
+    def _moving(self):
+        return [self.joints[name].child_link.name for name in self.joints
+                if name not in WRIST_JOINTS]
+
+    @property
+    def _parent(self):
+        return {self.joints[name].child_link.name: self.joints[name].parent_link.name
+                for name in self.joints if name not in WRIST_JOINTS}
+
+    # --- the phases -----------------------------------------------------------------------
+
+    def _approach(self):
+        self._phase("approach")
+        z = self.index["wrist_z"]
+        speed = self.p["approach_speed"] * self.dt
+        while self.target[z] < 0:
+            self.target[z] = min(0.0, self.target[z] + speed)
+            self._apply_targets(("wrist_z",))
+            self._step()
+            if self._contacts()[0]:
+                self.target[z] = self.hand.qpos[z]  # guarded: stop at first contact
+                self._apply_targets(("wrist_z",))
+                return
+
+    def _close(self):
+        self._phase("close")
+        prox = [self.index[n] for n in PROXIMAL_JOINTS]
+        dist = [self.index[n] for n in DISTAL_JOINTS]
+        fingers = [n[:2] for n in PROXIMAL_JOINTS]
+        broken_away = [False] * 3
+        still = 0
+        steps = int(self.p["close_time"] / self.dt)
+        touching = set()
+        for step in range(steps):
+            qpos, qvel = self.hand.qpos, self.hand.qvel
+            if step % 2 == 0:
+                touching = self._contacts_by_link()
+            for k, (i, j) in enumerate(zip(prox, dist)):
+                self.target[i] = min(PROXIMAL_LIMIT, self.target[i] + self.p["close_speed"]
+                                     * self.dt)
+                blocked = (f"{fingers[k]}_proximal_link" in touching
+                           and abs(qvel[i]) < self.p["stall_velocity"])
+                broken_away[k] |= blocked  # TorqueSwitch: the distal link closes on alone
+                self.target[j] = DISTAL_LIMIT if broken_away[k] else min(
+                    DISTAL_LIMIT, DISTAL_RATIO * qpos[i])
+            self._apply_targets(PROXIMAL_JOINTS + DISTAL_JOINTS)
+            self._step()
+            moving = np.abs(self.hand.qvel[prox + dist]).max()
+            still = still + 1 if moving < self.p["stall_velocity"] else 0
+            if step * self.dt > 0.1 and still * self.dt >= self.p["stall_time"]:
+                break
+        self._lock_fingers()
+
+    def _lock_fingers(self):
+        """The BH8's worm drives are not backdrivable: a stalled finger cannot be pushed
+        open, while its motor keeps its grip. Each finger joint's lower limit moves up to
+        where it stalled; the effort-limited drive keeps pressing."""
+        qpos = self.hand.qpos
+        for name in PROXIMAL_JOINTS + DISTAL_JOINTS:
+            joint = self.joints[name]
+            upper = PROXIMAL_LIMIT if name in PROXIMAL_JOINTS else DISTAL_LIMIT
+            joint.set_limits(np.array([[max(0.0, qpos[self.index[name]] - BACKLASH), upper]]))
+
+    def _contacts_by_link(self):
+        names = set()
+        for contact in self.scene.get_contacts():
+            a, b = (body.entity for body in contact.bodies)
+            if self.body.entity in (a, b):
+                other = b if a is self.body.entity else a
+                if any(pt.separation < 1e-3 for pt in contact.points):
+                    names.add(other.name)
+        return names
+
+    def _move_wrist(self, offset_world, angles, duration, gravity_of=None, monitor=None):
+        """Drive the wrist along a path: ``offset_world(s)`` (m, world) and ``angles(s)``
+        (roll, pitch, yaw) for s in [0, 1], over ``duration`` seconds."""
+        rotation = self.grasp.to_transformation_matrix()[:3, :3]
+        wrist = [self.index[n] for n in WRIST_JOINTS]
+        start = self.target[wrist].copy()
+        steps = max(1, int(round(duration / self.dt)))
+        for k in range(1, steps + 1):
+            s = k / steps
+            self.target[wrist[:3]] = start[:3] + rotation.T @ offset_world(s)
+            self.target[wrist[3:]] = start[3:] + angles(s)
+            self._apply_targets(WRIST_JOINTS)
+            self._step(self.gravity_force if gravity_of is None else gravity_of(s))
+            if monitor is not None and k % 4 == 0 and monitor():
+                return False
+        return True
+
+    def run(self) -> dict:
+        try:
+            return self._run()
+        except _Unstable:
+            return self._result("sim_unstable")
+        except RuntimeError as error:  # PhysX faults surface as runtime errors
+            if "nan" in str(error).lower() or "physx" in str(error).lower():
+                return self._result("sim_unstable")
+            raise
+
+    def _result(self, outcome, displacement=np.nan, rotation=np.nan, links=0, held=0.0):
+        if self.trace is not None:
+            self.trace.phases.append((self.time, outcome))
+        return {"success": outcome == "held", "outcome": outcome,
+                "displacement": float(displacement), "rotation": float(rotation),
+                "contact_links": int(links), "time_held": float(held)}
+
+    def _run(self) -> dict:
+        self._phase("pregrasp")
+        self._step()
+        if self._contacts()[0]:
+            return self._result("collision_at_pregrasp")
+        self._approach()
+        self._close()
+        parts, _ = self._contacts()
+        if not parts:
+            return self._result("no_contact")
+        reference = self._relative_object_pose()
+        self.body.set_kinematic(False)
+        released = self.time
+        lost = [0]
+
+        def dropped():  # called every 4 steps
+            lost[0] = 0 if self._contacts()[0] else lost[0] + 4
+            return lost[0] * self.dt >= self.p["lost_time"]
+
+        self._phase("lift")
+        lift = np.array([0.0, 0.0, self.p["lift_height"]])
+        ramp = lambda s: (1 - np.cos(np.pi * s)) / 2  # noqa: E731
+        ok = self._move_wrist(lambda s: lift * ramp(s), lambda s: np.zeros(3),
+                              self.p["lift_time"], monitor=dropped)
+        if ok:
+            self._phase("shake")
+            cycles = self.p["shake_frequency"] * self.p["shake_time"]
+            phase = self.rng.uniform(0, 2 * np.pi, 3)
+            amplitude, angle = self.p["shake_amplitude"], self.p["shake_angle"]
+            wave = lambda s: np.sin(2 * np.pi * cycles * s + phase)  # noqa: E731
+            ok = self._move_wrist(lambda s: lift + amplitude * wave(s),
+                                  lambda s: angle * wave(s) * np.array([1.0, 1.0, 0.5]),
+                                  self.p["shake_time"], monitor=dropped)
+        if ok:
+            self._phase("hold")
+            frame = self._hand_frame().to_transformation_matrix()[:3, :3]
+            weight = np.linalg.norm(self.gravity_force)
+            for axis in range(3):
+                for sign in (1.0, -1.0):
+                    force = sign * weight * frame[:, axis]
+                    ok = self._move_wrist(lambda s: lift, lambda s: np.zeros(3),
+                                          self.p["hold_time"], gravity_of=lambda s, f=force: f,
+                                          monitor=dropped)
+                    if not ok:
+                        break
+                if not ok:
+                    break
+        held_for = self.time - released
+        parts, _ = self._contacts()
+        if not ok or not parts:
+            return self._result("dropped", links=len(parts), held=held_for)
+        moved = reference.inv() * self._relative_object_pose()
+        displacement = float(np.linalg.norm(moved.p))
+        rotation = float(2 * np.arccos(min(1.0, abs(moved.q[0]))))
+        grasped = len(parts - {"palm"}) >= 2 or ("palm" in parts and len(parts) >= 2)
+        steady = (displacement <= self.p["max_displacement"]
+                  and rotation <= self.p["max_rotation"])
+        outcome = "held" if grasped and steady else "slipped"
+        return self._result(outcome, displacement, rotation, len(parts), held_for)
+
+
+def simulate_grasps(obj, poses, seed=0, record_dir=None, ids=None, progress=False,
+                    **params) -> pd.DataFrame:
+    """Execute each grasp row of ``poses`` (object frame) in SAPIEN; one result row each, in
+    order: ``success``, ``outcome``, ``displacement`` and ``rotation`` of the object relative
+    to the hand since release (m, rad), ``contact_links`` (hand parts touching it at the
+    end), ``time_held`` (s from release until lost or the end).
+
+    ``record_dir``: write ``{id}.rrd`` there for each grasp (``ids`` name them; default the
+    row numbers). ``seed`` varies the shaking phases; the same inputs give the same labels.
+    """
+    poses = as_grasp_rows(poses, "poses")
+    p = check_params(params)
+    ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
+    if len(ids) != len(poses):
+        raise ValueError(f"ids: {len(ids)} given for {len(poses)} poses")
+    _configure_physx(p)
+    import sapien
+
+    sapien.set_log_level("error")
+    rows = []
+    iterator = range(len(poses))
+    if progress:
+        from tqdm import tqdm
+
+        iterator = tqdm(iterator, desc=f"grasping {obj.name}", unit="grasp")
+    for i in iterator:
+        rng = np.random.default_rng([seed, int(ids[i])])
+        trial = GraspTrial(obj, poses[i], p, rng, trace=record_dir is not None)
+        result = trial.run()
+        rows.append(result)
+        if record_dir is not None:
+            from .recording import write_grasp_recording
+
+            write_grasp_recording(trial, result, Path(record_dir) / f"{ids[i]}.rrd",
+                                  f"{obj.name}-{ids[i]}")
+    table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
+    return table
+
+
+def bare_step_rate(obj, pose, steps=600, **params) -> float:
+    """PhysX steps per second of the same scene with no controller: the floor of a trial."""
+    import time
+
+    p = check_params(params)
+    _configure_physx(p)
+    trial = GraspTrial(obj, as_grasp_rows([pose])[0], p, np.random.default_rng(0))
+    start = time.perf_counter()
+    for _ in range(steps):
+        trial.scene.step()
+    return steps / (time.perf_counter() - start)
+
+
