@@ -19,6 +19,7 @@ validate(config, SCHEMA)  # fills in the schema's defaults
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/objects.smk"
+include: "workflow/rules/labels.smk"
 
 
 rule all:

@@ -25,3 +25,17 @@ hypotheses:
   min_distance: 0.01           # m between the pair's descriptors
   max_distance: 0.12
   min_spread_deg: 20.0
+
+# The labeling oracle: a SAPIEN simulation of the Barrett hand (graspstudy.simulation.DEFAULTS
+# lists every parameter with its unit; any of them can be set here).
+simulation:
+  spread: 0.0                  # rad, preshape of fingers 1 and 2 (0 .. pi)
+  finger_friction: 1.0
+labels:
+  chunks: 8                    # parallel labeling jobs per object
+recordings: labeled            # which grasps get a rerun recording: all, labeled or none
+
+# The data of the study (Sec. V-A): 100 successes + 100 failures labeled, 4000 unlabeled.
+dataset:
+  per_class: 100
+  unlabeled: 4000

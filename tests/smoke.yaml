@@ -5,4 +5,9 @@ objects:
   table_tennis_paddle: {}
   watering_can: {}
 hypotheses:
-  count: 600
+  count: 1200
+labels:
+  chunks: 2
+dataset:
+  per_class: 10
+  unlabeled: 300

@@ -11,6 +11,8 @@ import json
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from . import __version__
 
 
@@ -83,6 +85,98 @@ def _overview(args) -> None:
     write_hypotheses_recording(obj, descriptors, hypotheses, args.recording)
 
 
+def _label(args) -> None:
+    from .grasps import GRASP_COLUMNS
+    from .io import write_parquet
+    from .objects import GraspObject
+    from .simulation import check_params, simulate_grasps
+
+    check_params(args.params)
+    obj = GraspObject.load(args.object)
+    hypotheses = _read_table(args.hypotheses, GRASP_COLUMNS)
+    if not 0 <= args.chunk < args.chunks:
+        raise ValueError(f"--chunk {args.chunk} is outside 0..{args.chunks - 1}")
+    rows = np.array_split(np.arange(len(hypotheses)), args.chunks)[args.chunk]
+    part = hypotheses.iloc[rows]
+    labels = simulate_grasps(obj, part[list(GRASP_COLUMNS)].to_numpy(), seed=args.seed,
+                             ids=part["id"].to_numpy(), progress=args.progress, **args.params)
+    labels.insert(0, "id", part["id"].to_numpy())
+    write_parquet(labels, args.output)
+    counts = labels["outcome"].value_counts()
+    print(f"{obj.name}: {len(labels)} grasps, " + ", ".join(f"{k} {v}" for k, v in
+                                                            counts.items()))
+
+
+def _merge(args) -> None:
+    import pandas as pd
+
+    from .io import write_parquet
+
+    table = pd.concat([pd.read_parquet(p) for p in args.chunks], ignore_index=True)
+    table = table.sort_values("id", kind="stable").reset_index(drop=True)
+    if table["id"].duplicated().any():
+        raise ValueError("chunks overlap: an id appears twice")
+    write_parquet(table, args.output)
+    print(f"{len(table)} rows from {len(args.chunks)} chunks")
+
+
+def _record(args) -> None:
+    from .grasps import GRASP_COLUMNS
+    from .objects import GraspObject
+    from .simulation import check_params, simulate_grasps
+
+    check_params(args.params)
+    obj = GraspObject.load(args.object)
+    hypotheses = _read_table(args.hypotheses, GRASP_COLUMNS).set_index("id", drop=False)
+    ids = _read_ids(args.ids) if args.ids else hypotheses["id"].to_numpy()
+    missing = sorted(set(ids) - set(hypotheses.index))
+    if missing:
+        raise ValueError(f"{args.ids}: id {missing[0]} is not a hypothesis of {obj.name}")
+    chosen = hypotheses.loc[ids]
+    args.output.mkdir(parents=True, exist_ok=True)
+    simulate_grasps(obj, chosen[list(GRASP_COLUMNS)].to_numpy(), seed=args.seed, ids=ids,
+                    record_dir=args.output, progress=args.progress, **args.params)
+    print(f"{obj.name}: {len(ids)} recordings in {args.output}")
+
+
+def _read_ids(path):
+    data = json.loads(Path(path).read_text())
+    ids = data["recorded"] if isinstance(data, dict) else data
+    return np.asarray(ids, dtype=int)
+
+
+def _outcomes(args) -> None:
+    from .descriptors import DESCRIPTOR_COLUMNS
+    from .figures import plot_outcomes
+    from .grasps import GRASP_COLUMNS
+    from .objects import GraspObject
+    from .recording import write_hypotheses_recording
+
+    obj = GraspObject.load(args.object)
+    descriptors = _read_table(args.descriptors, DESCRIPTOR_COLUMNS)
+    hypotheses = _read_table(args.hypotheses, GRASP_COLUMNS)
+    labels = _read_table(args.labels, ("id", "success", "outcome"))
+    if not np.array_equal(labels["id"].to_numpy(), hypotheses["id"].to_numpy()):
+        raise ValueError(f"{args.labels}: ids do not match {args.hypotheses}")
+    plot_outcomes(obj, hypotheses, labels, args.figure)
+    write_hypotheses_recording(obj, descriptors, hypotheses, args.recording,
+                               outcomes=labels["success"].to_numpy())
+
+
+def _dataset(args) -> None:
+    from .io import write_json
+    from .protocol import choose_dataset
+
+    labels = _read_table(args.labels, ("id", "success"))
+    data = choose_dataset(labels["id"].to_numpy(), labels["success"].to_numpy(),
+                          args.per_class, args.unlabeled, args.seed)
+    data["recorded"] = {"all": labels["id"].tolist(), "labeled": data["labeled"],
+                        "none": []}[args.record]
+    write_json(data, args.output)
+    print(f"{len(data['labeled'])} labeled, {len(data['unlabeled'])} unlabeled, "
+          f"{len(data['test'])} test, {len(data['recorded'])} to record")
+
+
 def _gram(args) -> None:
     from .grasps import GRASP_COLUMNS, as_grasp_rows, standardize_positions
     from .io import write_json
@@ -143,6 +237,49 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("hypotheses", type=Path)
     sub.add_argument("--figure", type=Path, required=True, help="PNG to write")
     sub.add_argument("--recording", type=Path, required=True, help=".rrd to write")
+
+    sub = command("label", _label, "execute grasp hypotheses in SAPIEN and label them")
+    sub.add_argument("object", type=Path, help="the object's folder")
+    sub.add_argument("hypotheses", type=Path, help="hypotheses.parquet")
+    sub.add_argument("output", type=Path, help="labels (parquet) for this chunk")
+    sub.add_argument("--chunk", type=int, default=0, help="which chunk (0-based)")
+    sub.add_argument("--chunks", type=int, default=1, help="how many chunks in all")
+    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--params", type=_json, default={}, help="simulation parameters as JSON")
+    sub.add_argument("--progress", action="store_true", help="show a progress bar")
+
+    sub = command("merge", _merge, "merge chunk tables into one, ordered by id")
+    sub.add_argument("output", type=Path)
+    sub.add_argument("chunks", type=Path, nargs="+")
+
+    sub = command("record", _record, "re-run grasps with a rerun recording of each")
+    sub.add_argument("object", type=Path, help="the object's folder")
+    sub.add_argument("hypotheses", type=Path, help="hypotheses.parquet")
+    sub.add_argument("output", type=Path, help="folder for {id}.rrd")
+    sub.add_argument("--ids", type=Path, help="JSON list of ids, or {'recorded': [...]}; "
+                                              "default: every hypothesis")
+    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--params", type=_json, default={}, help="simulation parameters as JSON")
+    sub.add_argument("--progress", action="store_true", help="show a progress bar")
+
+    sub = command("outcomes", _outcomes,
+                  "figure and rerun overview of every hypothesis coloured by its outcome")
+    sub.add_argument("object", type=Path)
+    sub.add_argument("descriptors", type=Path)
+    sub.add_argument("hypotheses", type=Path)
+    sub.add_argument("labels", type=Path)
+    sub.add_argument("--figure", type=Path, required=True, help="PNG to write")
+    sub.add_argument("--recording", type=Path, required=True, help=".rrd to write")
+
+    sub = command("dataset", _dataset,
+                  "choose the balanced labeled set, the unlabeled set and the test set")
+    sub.add_argument("labels", type=Path, help="labels.parquet")
+    sub.add_argument("output", type=Path, help="dataset.json")
+    sub.add_argument("--per-class", type=int, default=100)
+    sub.add_argument("--unlabeled", type=int, default=4000)
+    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--record", choices=("all", "labeled", "none"), default="labeled",
+                     help="which grasps get a rerun recording")
 
     sub = command("gram", _gram,
                   "compute and cache the projected joint-kernel Gram of an object's hypotheses")

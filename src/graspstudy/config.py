@@ -8,6 +8,7 @@ import jsonschema
 import yaml
 
 from .objects import check_spec
+from .simulation import check_params
 
 
 def _where(path) -> str:
@@ -40,6 +41,10 @@ def check_config(config: dict, schema_path) -> None:
         raise ValueError(errors[0])
     for name, spec in config["objects"].items():
         check_spec(name, spec or {})
+    try:
+        check_params(config.get("simulation") or {})
+    except ValueError as error:
+        raise ValueError(f"simulation: {error}") from None
 
 
 def check_config_or_stop(config: dict, schema_path) -> None:

@@ -92,3 +92,25 @@ def plot_hypotheses(obj, descriptors, hypotheses, path, max_arrows=400, seed=0):
     fig.suptitle(f"{obj.name}: {len(descriptors)} edge descriptors, {len(rows)} grasp "
                  f"hypotheses ({len(shown)} shown)")
     return save_figure(fig, path)
+
+
+def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
+    """Fig. 2(a, b): successful and unsuccessful hypotheses on the object, side by side."""
+    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
+    success = labels["success"].to_numpy(dtype=bool)
+    rng = np.random.default_rng(seed)
+    fig = plt.figure(figsize=(11, 5.2))
+    for k, (mask, name, color) in enumerate(((success, "successful", COLORS["success"]),
+                                             (~success, "unsuccessful", COLORS["failure"]))):
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        draw_object(ax, obj.mesh)
+        chosen = np.flatnonzero(mask)
+        if len(chosen) > max_arrows:
+            chosen = np.sort(rng.choice(chosen, max_arrows, replace=False))
+        if len(chosen):
+            draw_grasps(ax, rows[chosen], color)
+        ax.set_title(f"{name}: {int(mask.sum())} of {len(rows)}")
+    counts = labels["outcome"].value_counts()
+    fig.suptitle(f"{obj.name}: simulated outcomes (" + ", ".join(
+        f"{k} {v}" for k, v in counts.items()) + ")", fontsize=10)
+    return save_figure(fig, path)

@@ -64,12 +64,14 @@ def _inertial(link, mass=0.01, inertia=1e-5):
                   ixy="0", ixz="0", iyz="0")
 
 
-def simulation_urdf(path) -> Path:
+def simulation_urdf(path, depth=None) -> Path:
     """Write the collision-only hand with its virtual wrist to ``path`` and return it.
 
     The wrist's root link is fixed at the grasp (tool) frame; with every wrist joint at zero
-    the tool frame, at :func:`grasp_centre_depth` in front of the palm, coincides with it.
+    the tool frame, ``depth`` in front of the palm (default :func:`grasp_centre_depth`),
+    coincides with it.
     """
+    depth = grasp_centre_depth() if depth is None else float(depth)
     tree = ET.parse(urdf_path())
     robot = tree.getroot()
     for link in robot.iter("link"):
@@ -99,7 +101,7 @@ def simulation_urdf(path) -> Path:
     mount = ET.Element("joint", name="wrist_mount", type="fixed")
     ET.SubElement(mount, "parent", link=parent)
     ET.SubElement(mount, "child", link="palm")
-    ET.SubElement(mount, "origin", xyz=f"0 0 {-grasp_centre_depth():.6f}")
+    ET.SubElement(mount, "origin", xyz=f"0 0 {-depth:.6f}")
     joints.append(mount)
     for i, element in enumerate(links + joints):
         robot.insert(i, element)

@@ -33,6 +33,30 @@ class Realization:
     pool: np.ndarray
 
 
+def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0) -> dict:
+    """The study's data per object (Sec. V-A): a balanced labeled set (``per_class``
+    successes and as many failures, drawn with ``seed``), an unlabeled set of
+    ``n_unlabeled`` other hypotheses, and the rest as a test set. Ids are sorted."""
+    ids = np.asarray(ids)
+    success = np.asarray(success, dtype=bool)
+    positives, negatives = ids[success], ids[~success]
+    if min(len(positives), len(negatives)) < per_class:
+        raise ValueError(f"a balanced labeled set needs {per_class} successes and {per_class} "
+                         f"failures; the labels have {len(positives)} and {len(negatives)}")
+    rng = np.random.default_rng(seed)
+    labeled = np.sort(np.concatenate([rng.choice(positives, per_class, replace=False),
+                                      rng.choice(negatives, per_class, replace=False)]))
+    others = np.setdiff1d(ids, labeled)
+    if len(others) < n_unlabeled:
+        raise ValueError(f"{n_unlabeled} unlabeled hypotheses asked for, only {len(others)} "
+                         "remain beside the labeled set")
+    unlabeled = np.sort(rng.choice(others, n_unlabeled, replace=False))
+    return {"labeled": labeled.tolist(),
+            "labels": np.where(np.isin(labeled, positives), 1, -1).tolist(),
+            "unlabeled": unlabeled.tolist(),
+            "test": np.setdiff1d(others, unlabeled).tolist()}
+
+
 def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> list[Realization]:
     """Balanced, non-overlapping validation folds; from the rest of each fold, ``n_train_sets``
     random balanced initial training sets of ``n_initial``; the remainder is the pool.

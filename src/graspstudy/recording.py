@@ -16,11 +16,11 @@ RGB = {"object": (180, 180, 180), "descriptor": (255, 127, 14), "hypothesis": (3
 
 
 @contextmanager
-def recording(path, recording_id):
+def recording(path, recording_id, blueprint=None):
     """A rerun recording stream that saves to ``path`` atomically when the block ends."""
     with atomic_output(path) as tmp:
         rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
-        rec.save(tmp)
+        rec.save(tmp, default_blueprint=blueprint)
         try:
             yield rec
             rec.flush()
@@ -58,3 +58,62 @@ def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None
             outcomes = np.asarray(outcomes, dtype=bool)
             for name, mask in (("success", outcomes), ("failure", ~outcomes)):
                 log_grasps(rec, f"hypotheses/{name}", rows[mask], RGB[name])
+
+
+def grasp_blueprint():
+    """The default layout of a grasp recording: the 3D scene, the phases and the outcome."""
+    import rerun.blueprint as rrb
+
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="grasp", origin="/"),
+            rrb.Vertical(rrb.TextDocumentView(name="outcome", origin="/outcome"),
+                         rrb.TextLogView(name="phases", origin="/phase")),
+            column_shares=[3, 1],
+        ),
+        collapse_panels=True,
+    )
+
+
+def _transform_columns(rows, **frames):
+    n = len(rows)
+    rows = np.asarray(rows, dtype=float).reshape(n, 7)
+    extra = {key: [value] * n for key, value in frames.items()}
+    return rr.Transform3D.columns(translation=rows[:, :3], quaternion=rows[:, [4, 5, 6, 3]],
+                                  **extra)
+
+
+def write_grasp_recording(trial, result, path, recording_id):
+    """One simulated grasp: the object and the hand (its URDF's geometry, static), their
+    poses on the ``sim_time`` timeline, contact points, the phases and the outcome."""
+    from rerun.urdf import UrdfTree
+
+    from .hand import urdf_path
+
+    trace = trial.trace
+    with recording(path, recording_id, grasp_blueprint()) as rec:
+        rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        log_mesh(rec, "object/mesh", trial.obj.mesh)
+        UrdfTree.from_file_path(urdf_path(), entity_path_prefix="hand").log_urdf_to_recording(rec)
+        summary = "\n".join(f"- **{k}**: {v}" for k, v in result.items())
+        rec.log("outcome", rr.TextDocument(f"# {result['outcome']}\n\n{summary}",
+                                           media_type=rr.MediaType.MARKDOWN), static=True)
+        for time, phase in trace.phases:
+            rec.set_time("sim_time", duration=time)
+            rec.log("phase", rr.TextLog(phase))
+        if not trace.times:
+            return
+        times = [rr.TimeColumn("sim_time", duration=np.asarray(trace.times))]
+        rec.send_columns("object", times, _transform_columns(trace.object))
+        rec.send_columns("hand/pose", times,
+                         _transform_columns(trace.palm, parent_frame="tf#/", child_frame="palm"))
+        joints = np.asarray(trace.joints)  # frames x links x 7
+        for k, (child, parent) in enumerate(trial.moving_links):
+            rec.send_columns(f"hand/joints/{child}", times,
+                             _transform_columns(joints[:, k], parent_frame=parent,
+                                                child_frame=child))
+        lengths = [len(c) for c in trace.contacts]
+        if sum(lengths):
+            positions = np.concatenate([c for c in trace.contacts if len(c)])
+            rec.send_columns("contacts", times,
+                             rr.Points3D.columns(positions=positions).partition(lengths))

@@ -1,5 +1,8 @@
 """The labeling oracle: a SAPIEN (PhysX, CPU) simulation of the Barrett hand executing a grasp.
 
+The grasp pose places the hand's tool frame (``grasp_depth`` in front of the palm, +z the
+approach, +y the closing direction of finger 3) at the hypothesis.
+
 One trial, in a fresh scene so that every label depends on its pose alone (deterministic,
 whatever the chunking):
 
@@ -26,6 +29,7 @@ hand in step 6; the hand itself is carried by its (virtual) arm and feels none.
 from __future__ import annotations
 
 import tempfile
+import warnings
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -58,6 +62,10 @@ DEFAULTS = {
     "gravity": 9.81,                  # m/s^2
     "finger_friction": 1.0,           # rubber pads; PhysX averages it with the object's
     "spread": 0.0,                    # rad, the preshape of fingers 1 and 2 (0 .. pi)
+    # m in front of the palm where the grasp pose puts the hand's tool frame: deep enough
+    # that the fingers envelop the edge rather than pinch it with their tips (where the
+    # fingertips of the closing hand meet is 0.135 m; see hand.grasp_centre_depth)
+    "grasp_depth": 0.09,
     "pregrasp_distance": 0.10,        # m behind the grasp pose, along -z
     "approach_speed": 0.3,            # m/s
     "close_speed": 3.0,               # rad/s of the proximal command
@@ -100,14 +108,14 @@ def check_params(params) -> dict:
     return p
 
 
-@lru_cache(maxsize=1)
-def _hand_urdf() -> str:
+@lru_cache(maxsize=4)
+def _hand_urdf(depth) -> str:
     folder = Path(tempfile.mkdtemp(prefix="graspstudy-hand-"))
-    return str(simulation_urdf(folder / "barrett_bh8_282_collision.urdf"))
+    return str(simulation_urdf(folder / "barrett_bh8_282_collision.urdf", depth))
 
 
-@lru_cache(maxsize=1)
-def _hand_builder():
+@lru_cache(maxsize=4)
+def _hand_builder(depth):
     """The hand's articulation builder, parsed once per process (parsing costs more than a
     short trial) and built into each trial's fresh scene."""
     import sapien
@@ -116,10 +124,12 @@ def _hand_builder():
     scene = sapien.Scene([physx.PhysxCpuSystem()])
     loader = scene.create_urdf_loader()
     loader.fix_root_link = True
-    return loader.load_file_as_articulation_builder(_hand_urdf()), scene
+    return loader.load_file_as_articulation_builder(_hand_urdf(depth)), scene
 
 
 def _configure_physx(p):
+    # no render device here, and none is needed: SAPIEN's fallback notice is noise
+    warnings.filterwarnings("ignore", message="Failed to find system libvulkan")
     from sapien import physx
 
     # gravity is applied to the object by hand (it turns with the hand in the hold test)
@@ -203,7 +213,7 @@ class GraspTrial:
 
     def _add_hand(self):
         physx = self.physx
-        builder, _ = _hand_builder()
+        builder, _ = _hand_builder(self.p["grasp_depth"])
         builder.set_scene(self.scene)
         hand = builder.build(fix_root_link=True)
         hand.set_root_pose(self.grasp)
@@ -226,6 +236,9 @@ class GraspTrial:
         hand.set_solver_velocity_iterations(int(self.p["solver_velocity_iterations"]))
         self.joints = {joint.name: joint for joint in hand.active_joints}
         self.index = {joint.name: i for i, joint in enumerate(hand.active_joints)}
+        # (child, parent) link names of the finger joints, for recordings
+        self.moving_links = [(j.child_link.name, j.parent_link.name)
+                             for name, j in self.joints.items() if name not in WRIST_JOINTS]
         for i, name in enumerate(WRIST_JOINTS):
             kind = "prismatic" if i < 3 else "revolute"
             self.joints[name].set_drive_property(*WRIST_GAINS[kind])
@@ -300,20 +313,11 @@ class GraspTrial:
         t = self.trace
         t.times.append(self.time)
         t.palm.append(_pose_row(self.links["palm"].entity_pose))
-        t.joints.append([_pose_row(self.links[self._parent[c]].entity_pose.inv()
-                                   * self.links[c].entity_pose) for c in self._moving])
+        t.joints.append([_pose_row(self.links[parent].entity_pose.inv()
+                                   * self.links[child].entity_pose)
+                         for child, parent in self.moving_links])
         t.object.append(_pose_row(self.body.entity_pose))
         t.contacts.append(np.array(self._contacts()[1], dtype=np.float32).reshape(-1, 3))
-
-    @property
-    def _moving(self):
-        return [self.joints[name].child_link.name for name in self.joints
-                if name not in WRIST_JOINTS]
-
-    @property
-    def _parent(self):
-        return {self.joints[name].child_link.name: self.joints[name].parent_link.name
-                for name in self.joints if name not in WRIST_JOINTS}
 
     # --- the phases -----------------------------------------------------------------------
 

@@ -23,6 +23,12 @@ def stage_params(section, exclude=()):
     return json.dumps({k: v for k, v in config.get(section, {}).items() if k not in exclude})
 
 
+def label_chunks(wildcards):
+    return expand("results/{object}/labels/chunk_{chunk}.parquet", object=wildcards.object,
+                  chunk=range(config["labels"]["chunks"]))
+
+
 def all_targets():
     """Every final output of the study for the configured objects."""
-    return expand("results/{object}/hypotheses.png", object=OBJECTS)
+    return expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
+                   "results/{object}/recordings"], object=OBJECTS)

@@ -41,6 +41,29 @@ properties:
         minItems: 1
         items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
         default: [[0, 35], [-40, 35], [40, 35]]
+  simulation:
+    type: object
+    default: {}
+    description: >
+      physics and grasp-trial parameters overriding graspstudy.simulation.DEFAULTS (each key
+      is checked there, with its unit)
+  labels:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      chunks: {type: integer, minimum: 1, default: 8, description: parallel labeling jobs per object}
+  recordings:
+    enum: [all, labeled, none]
+    default: labeled
+    description: which executed grasps get a rerun recording
+  dataset:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      per_class: {type: integer, minimum: 1, default: 100, description: successes (and failures) in the labeled set}
+      unlabeled: {type: integer, minimum: 0, default: 4000, description: size of the unlabeled set}
   hypotheses:
     type: object
     additionalProperties: false

@@ -11,7 +11,7 @@
     proximal flexion 0-140 degrees (2.44 rad), distal 0-48 degrees (0.84 rad), the distal
     coupled to the proximal at about 1/3 (0.84 / 2.44) until TorqueSwitch breakaway.
   - BH8-282 datasheet: about 1.2 kg with its wrist; masses here: palm 0.5 kg, spread knuckle
-    0.14 kg, proximal 0.06 kg, distal 0.04 kg per finger (about 1.08 kg in all).
+    0.14 kg, proximal 0.06 kg, distal 0.04 kg per finger (about 1.2 kg in all).
   - Shapes: the palm is a 90 mm cylinder 75 mm deep behind the palm surface; finger links are
     boxes about the size of the real aluminium links (24 x 18 mm proximal, 22 x 16 mm distal).
     Collision geometry uses the same primitives as the visuals.

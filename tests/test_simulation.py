@@ -1,0 +1,92 @@
+"""Physical sanity cases a fake oracle cannot pass, determinism, and recordings."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from graspstudy import make_object
+from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS, check_params, simulate_grasps
+
+FROM_BELOW = [1.0, 0.0, 0.0, 0.0]  # approach +z: the hand comes up from below
+
+
+def _grasp(position, quaternion=FROM_BELOW):
+    return np.array([*position, *quaternion])
+
+
+@pytest.fixture(scope="module")
+def box():
+    return make_object("box", extents=(0.05, 0.05, 0.05))
+
+
+def test_a_centred_enveloping_grasp_on_a_small_box_holds(box):
+    from_above = Rotation.from_euler("x", np.pi).as_quat(scalar_first=True)
+    result = simulate_grasps(box, [_grasp([0, 0, 0]), _grasp([0, 0, 0], from_above)])
+    assert list(result.columns) == list(RESULT_COLUMNS)
+    assert result["success"].all() and (result["outcome"] == "held").all()
+    assert (result["contact_links"] >= 2).all()
+    assert (result["displacement"] < 0.01).all()
+
+
+def test_a_grasp_30_cm_away_touches_nothing(box):
+    result = simulate_grasps(box, [_grasp([0.3, 0, 0])])
+    assert result["outcome"].item() == "no_contact" and not result["success"].item()
+
+
+def test_a_hand_placed_inside_the_object_fails(box):
+    inside = make_object("box", extents=(0.3, 0.3, 0.3))
+    result = simulate_grasps(inside, [_grasp([0, 0, 0])])
+    assert result["outcome"].item() == "collision_at_pregrasp"
+
+
+def test_a_heavy_slippery_object_slips_out():
+    heavy = make_object("box", extents=(0.05, 0.05, 0.05), density=8000.0, friction=0.05)
+    result = simulate_grasps(heavy, [_grasp([0, 0, 0])])
+    assert result["outcome"].item() in ("slipped", "dropped")
+
+
+def test_an_object_on_an_upturned_palm_is_not_a_grasp():
+    # a wide plate the fingers cannot close around, resting on the palm side of the hand
+    plate = make_object("box", extents=(0.3, 0.3, 0.01))
+    result = simulate_grasps(plate, [_grasp([0, 0, -0.02])])
+    assert not result["success"].item()
+
+
+def test_labels_are_deterministic_and_independent_of_batching(box):
+    poses = np.array([_grasp([0, 0, 0]), _grasp([0.01, 0.005, 0.0]), _grasp([0.02, 0, 0.01])])
+    together = simulate_grasps(box, poses, seed=3)
+    again = simulate_grasps(box, poses, seed=3)
+    alone = simulate_grasps(box, poses[1:2], seed=3, ids=[1])
+    assert together.equals(again)
+    assert together.iloc[[1]].reset_index(drop=True).equals(alone)
+    assert set(together["outcome"]) <= set(OUTCOMES)
+
+
+def test_bad_simulation_parameters_are_refused():
+    with pytest.raises(ValueError, match="unknown simulation parameter 'spred'"):
+        check_params({"spred": 1.0})
+    with pytest.raises(ValueError, match="spread must be in"):
+        check_params({"spread": 4.0})
+    with pytest.raises(ValueError, match="timestep must be positive"):
+        check_params({"timestep": -1})
+
+
+def test_an_exploding_simulation_is_labeled_not_raised(box):
+    result = simulate_grasps(box, [_grasp([0, 0, 0])], max_speed=1e-6, timestep=1 / 240)
+    assert result["outcome"].item() == "sim_unstable"
+
+
+def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path):
+    simulate_grasps(box, [_grasp([0, 0, 0])], record_dir=tmp_path, ids=[7])
+    path = tmp_path / "7.rrd"
+    rerun = Path(sys.executable).parent / "rerun"
+    subprocess.run([str(rerun), "rrd", "verify", str(path)], check=True, capture_output=True)
+    printed = subprocess.run([str(rerun), "rrd", "print", str(path)], check=True,
+                             capture_output=True, text=True).stdout
+    for entity in ("/object/mesh", "/hand/pose", "/hand/joints/f3_distal_link", "/contacts",
+                   "/phase", "/outcome", "visual_geometries/palm"):
+        assert entity in printed

@@ -1,0 +1,123 @@
+# Grasp execution in SAPIEN as the labeling oracle, chunked; the dataset; recordings.
+
+
+rule label_chunk:
+    input:
+        object=rules.object.output.json,
+        hypotheses=rules.hypotheses.output,
+    output:
+        "results/{object}/labels/chunk_{chunk}.parquet",
+    params:
+        chunks=config["labels"]["chunks"],
+        seed=stage_seed("labels"),
+        config=stage_params("simulation"),
+    log:
+        "results/logs/label/{object}_{chunk}.log",
+    benchmark:
+        "results/benchmarks/label/{object}_{chunk}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=60,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy label results/{wildcards.object} {input.hypotheses} {output} "
+        "--chunk {wildcards.chunk} --chunks {params.chunks} --seed {params.seed} "
+        "--params '{params.config}' > {log} 2>&1"
+
+
+rule labels:
+    input:
+        label_chunks,
+    output:
+        "results/{object}/labels.parquet",
+    log:
+        "results/logs/labels/{object}.log",
+    benchmark:
+        "results/benchmarks/labels/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy merge {output} {input} > {log} 2>&1"
+
+
+rule outcomes:
+    input:
+        object=rules.object.output.json,
+        descriptors=rules.descriptors.output,
+        hypotheses=rules.hypotheses.output,
+        labels=rules.labels.output,
+    output:
+        figure=report("results/{object}/outcomes.png", caption="../report/outcomes.rst",
+                      category="Hypotheses", subcategory="{object}"),
+        recording="results/{object}/outcomes.rrd",
+    log:
+        "results/logs/outcomes/{object}.log",
+    benchmark:
+        "results/benchmarks/outcomes/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy outcomes results/{wildcards.object} {input.descriptors} "
+        "{input.hypotheses} {input.labels} --figure {output.figure} "
+        "--recording {output.recording} > {log} 2>&1"
+
+
+rule dataset:
+    input:
+        rules.labels.output,
+    output:
+        "results/{object}/dataset.json",
+    params:
+        per_class=config["dataset"]["per_class"],
+        unlabeled=config["dataset"]["unlabeled"],
+        record=config["recordings"],
+        seed=stage_seed("dataset"),
+    log:
+        "results/logs/dataset/{object}.log",
+    benchmark:
+        "results/benchmarks/dataset/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy dataset {input} {output} --per-class {params.per_class} "
+        "--unlabeled {params.unlabeled} --seed {params.seed} --record {params.record} "
+        "> {log} 2>&1"
+
+
+rule recordings:
+    input:
+        object=rules.object.output.json,
+        hypotheses=rules.hypotheses.output,
+        dataset=rules.dataset.output,
+    output:
+        directory("results/{object}/recordings"),
+    params:
+        seed=stage_seed("labels"),
+        config=stage_params("simulation"),
+    log:
+        "results/logs/recordings/{object}.log",
+    benchmark:
+        "results/benchmarks/recordings/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy record results/{wildcards.object} {input.hypotheses} {output} "
+        "--ids {input.dataset} --seed {params.seed} --params '{params.config}' > {log} 2>&1"
