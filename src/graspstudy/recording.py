@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from contextlib import contextmanager
+from functools import lru_cache
 
 import numpy as np
 import rerun as rr
@@ -60,6 +61,7 @@ def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None
                 log_grasps(rec, f"hypotheses/{name}", rows[mask], RGB[name])
 
 
+@lru_cache(maxsize=1)
 def grasp_blueprint():
     """The default layout of a grasp recording: the 3D scene, the phases and the outcome."""
     import rerun.blueprint as rrb
@@ -75,6 +77,16 @@ def grasp_blueprint():
     )
 
 
+@lru_cache(maxsize=1)
+def _hand_tree():
+    """The hand's URDF as rerun reads it: its visual and collision geometry, logged as is."""
+    from rerun.urdf import UrdfTree
+
+    from .hand import urdf_path
+
+    return UrdfTree.from_file_path(urdf_path(), entity_path_prefix="hand")
+
+
 def _transform_columns(rows, **frames):
     n = len(rows)
     rows = np.asarray(rows, dtype=float).reshape(n, 7)
@@ -86,15 +98,11 @@ def _transform_columns(rows, **frames):
 def write_grasp_recording(trial, result, path, recording_id):
     """One simulated grasp: the object and the hand (its URDF's geometry, static), their
     poses on the ``sim_time`` timeline, contact points, the phases and the outcome."""
-    from rerun.urdf import UrdfTree
-
-    from .hand import urdf_path
-
     trace = trial.trace
     with recording(path, recording_id, grasp_blueprint()) as rec:
         rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         log_mesh(rec, "object/mesh", trial.obj.mesh)
-        UrdfTree.from_file_path(urdf_path(), entity_path_prefix="hand").log_urdf_to_recording(rec)
+        _hand_tree().log_urdf_to_recording(rec)
         summary = "\n".join(f"- **{k}**: {v}" for k, v in result.items())
         rec.log("outcome", rr.TextDocument(f"# {result['outcome']}\n\n{summary}",
                                            media_type=rr.MediaType.MARKDOWN), static=True)

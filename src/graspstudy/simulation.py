@@ -81,11 +81,13 @@ DEFAULTS = {
     "shake_angle": 0.2,               # rad of oscillating rotation
     "shake_frequency": 2.0,           # Hz
     "hold_time": 0.15,                # s with gravity along each of the six hand axes
-    "max_displacement": 0.03,         # m relative to the hand, still a hold
-    "max_rotation": 0.5,              # rad relative to the hand, still a hold
+    # after lift and shake, relative to the hand: how far the object point at the grasp
+    # centre moved, and how far the object turned, for a grasp that still holds
+    "max_displacement": 0.03,         # m
+    "max_rotation": 0.5,              # rad
     "lost_time": 0.1,                 # s without any contact: dropped
     "max_speed": 20.0,                # m/s: faster means the simulation exploded
-    "record_every": 4,                # steps per recorded frame
+    "record_every": 8,                # steps per recorded frame (30 frames/s at 1/240 s)
 }
 
 WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
@@ -450,6 +452,7 @@ class GraspTrial:
             ok = self._move_wrist(lambda s: lift + amplitude * wave(s),
                                   lambda s: angle * wave(s) * np.array([1.0, 1.0, 0.5]),
                                   self.p["shake_time"], monitor=dropped)
+        moved = reference.inv() * self._relative_object_pose()  # after lift and shake
         if ok:
             self._phase("hold")
             frame = self._hand_frame().to_transformation_matrix()[:3, :3]
@@ -468,8 +471,8 @@ class GraspTrial:
         parts, _ = self._contacts()
         if not ok or not parts:
             return self._result("dropped", links=len(parts), held=held_for)
-        moved = reference.inv() * self._relative_object_pose()
-        displacement = float(np.linalg.norm(moved.p))
+        # how far the object point that sat at the grasp centre moved, relative to the hand
+        displacement = float(np.linalg.norm((reference * moved * reference.inv()).p))
         rotation = float(2 * np.arccos(min(1.0, abs(moved.q[0]))))
         grasped = len(parts - {"palm"}) >= 2 or ("palm" in parts and len(parts) >= 2)
         steady = (displacement <= self.p["max_displacement"]

@@ -1,0 +1,50 @@
+"""The label, dataset, outcomes and recordings stages on a small object."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+from runner import snakemake
+
+from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS
+
+CONFIG = """seed: 1
+objects:
+  small_box: {type: box, extents: [0.05, 0.04, 0.04]}
+hypotheses:
+  count: 60
+labels:
+  chunks: 2
+dataset:
+  per_class: 3
+  unlabeled: 20
+recordings: labeled
+"""
+
+
+def test_label_stage_in_chunks(tmp_path):
+    (tmp_path / "small.yaml").write_text(CONFIG)
+    run = snakemake(tmp_path, "--configfile", str(tmp_path / "small.yaml"))
+    assert run.returncode == 0, run.stderr[-3000:]
+    folder = tmp_path / "results" / "small_box"
+    labels = pd.read_parquet(folder / "labels.parquet")
+    hypotheses = pd.read_parquet(folder / "hypotheses.parquet")
+    assert list(labels["id"]) == list(hypotheses["id"])
+    assert list(labels.columns) == ["id", *RESULT_COLUMNS]
+    assert set(labels["outcome"]) <= set(OUTCOMES)
+    assert (labels["success"] == (labels["outcome"] == "held")).all()
+    chunks = sorted((folder / "labels").glob("chunk_*.parquet"))
+    assert len(chunks) == 2
+    dataset = json.loads((folder / "dataset.json").read_text())
+    assert sorted(dataset["labels"]) == [-1] * 3 + [1] * 3
+    success = labels.set_index("id")["success"]
+    assert [1 if success[i] else -1 for i in dataset["labeled"]] == dataset["labels"]
+    recordings = sorted((folder / "recordings").glob("*.rrd"))
+    assert sorted(int(p.stem) for p in recordings) == dataset["labeled"]
+    rerun = Path(sys.executable).parent / "rerun"
+    subprocess.run([str(rerun), "rrd", "verify", *map(str, recordings)], check=True,
+                   capture_output=True)
+    assert (folder / "outcomes.png").stat().st_size > 10000
+    assert (folder / "outcomes.rrd").exists()
