@@ -92,6 +92,7 @@ DEFAULTS = {
 
 WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
 FINGER_GAINS = {"spread": (20.0, 0.2, 2.0), "proximal": (10.0, 0.1), "distal": (2.0, 0.02)}
+ZERO_TORQUE = np.zeros(3, dtype=np.float32)
 BACKLASH = 0.01  # rad a stalled finger can still be pushed back
 
 
@@ -269,7 +270,7 @@ class GraspTrial:
 
     def _step(self, gravity=None):
         if gravity is not None:
-            self.body.add_force_torque(gravity.astype(np.float32), np.zeros(3, np.float32))
+            self.body.add_force_torque(gravity, ZERO_TORQUE)
         self.scene.step()
         self.time += self.dt
         self.step_count += 1
@@ -387,19 +388,27 @@ class GraspTrial:
 
     def _move_wrist(self, offset_world, angles, duration, gravity_of=None, monitor=None):
         """Drive the wrist along a path: ``offset_world(s)`` (m, world) and ``angles(s)``
-        (roll, pitch, yaw) for s in [0, 1], over ``duration`` seconds."""
+        (roll, pitch, yaw) for an array s of path fractions in (0, 1], over ``duration``
+        seconds, under the object's weight (or the force ``gravity_of``)."""
         rotation = self.grasp.to_transformation_matrix()[:3, :3]
         wrist = [self.index[n] for n in WRIST_JOINTS]
-        start = self.target[wrist].copy()
         steps = max(1, int(round(duration / self.dt)))
-        for k in range(1, steps + 1):
-            s = k / steps
-            self.target[wrist[:3]] = start[:3] + rotation.T @ offset_world(s)
-            self.target[wrist[3:]] = start[3:] + angles(s)
-            self._apply_targets(WRIST_JOINTS)
-            self._step(self.gravity_force if gravity_of is None else gravity_of(s))
+        s = (np.arange(1, steps + 1) / steps)[:, None]
+        # the whole path at once: world offsets into the wrist's (grasp) frame
+        path = np.empty((steps, 6))
+        offsets = np.broadcast_to(offset_world(s), (steps, 3))
+        path[:, :3] = self.target[wrist[:3]] + offsets @ rotation
+        path[:, 3:] = self.target[wrist[3:]] + np.broadcast_to(angles(s), (steps, 3))
+        gravity = (self.gravity_force if gravity_of is None else gravity_of).astype(np.float32)
+        drives = [self.joints[n] for n in WRIST_JOINTS]
+        for k, row in enumerate(path.tolist(), start=1):
+            for joint, value in zip(drives, row):
+                joint.set_drive_target(value)
+            self._step(gravity)
             if monitor is not None and k % 4 == 0 and monitor():
+                self.target[wrist] = row
                 return False
+        self.target[wrist] = path[-1]
         return True
 
     def run(self) -> dict:
@@ -461,7 +470,7 @@ class GraspTrial:
                 for sign in (1.0, -1.0):
                     force = sign * weight * frame[:, axis]
                     ok = self._move_wrist(lambda s: lift, lambda s: np.zeros(3),
-                                          self.p["hold_time"], gravity_of=lambda s, f=force: f,
+                                          self.p["hold_time"], gravity_of=force,
                                           monitor=dropped)
                     if not ok:
                         break
