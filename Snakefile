@@ -20,6 +20,7 @@ validate(config, SCHEMA)  # fills in the schema's defaults
 include: "workflow/rules/common.smk"
 include: "workflow/rules/objects.smk"
 include: "workflow/rules/labels.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:

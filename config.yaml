@@ -39,3 +39,15 @@ recordings: labeled            # which grasps get a rerun recording: all, labele
 dataset:
   per_class: 100
   unlabeled: 4000
+
+# The offline study (Sec. V-B): 4 folds x 5 initial training sets of 10, 50 samples added one
+# at a time, the paper's grid for n_neighbors and epsilon chosen at the initial step.
+study:
+  offline: [table_tennis_paddle]
+  models: [klr, ssklr]
+  strategies: [random, uncertainty]
+  folds: 4
+  train_sets: 5
+  initial: 10
+  added: 50
+  chunk: 5                     # realizations per curve job

@@ -9,5 +9,12 @@ hypotheses:
 labels:
   chunks: 2
 dataset:
-  per_class: 10
+  per_class: 12
   unlabeled: 300
+study:
+  offline: [table_tennis_paddle]
+  folds: 3
+  train_sets: 2
+  initial: 4
+  added: 4
+  chunk: 2

@@ -112,10 +112,11 @@ def _merge(args) -> None:
 
     from .io import write_parquet
 
+    keys = args.by.split(",")
     table = pd.concat([pd.read_parquet(p) for p in args.chunks], ignore_index=True)
-    table = table.sort_values("id", kind="stable").reset_index(drop=True)
-    if table["id"].duplicated().any():
-        raise ValueError("chunks overlap: an id appears twice")
+    table = table.sort_values(keys, kind="stable").reset_index(drop=True)
+    if table.duplicated(keys).any():
+        raise ValueError(f"chunks overlap: a row's {', '.join(keys)} appears twice")
     write_parquet(table, args.output)
     print(f"{len(table)} rows from {len(args.chunks)} chunks")
 
@@ -175,6 +176,80 @@ def _dataset(args) -> None:
     write_json(data, args.output)
     print(f"{len(data['labeled'])} labeled, {len(data['unlabeled'])} unlabeled, "
           f"{len(data['test'])} test, {len(data['recorded'])} to record")
+
+
+def _protocol(args) -> dict:
+    return {"folds": args.folds, "train_sets": args.train_sets, "initial": args.initial,
+            "added": getattr(args, "added", 50)}
+
+
+def _select(args) -> None:
+    from .io import write_json
+    from .study import StudyData, run_selection
+
+    data = StudyData.load(args.gram, args.dataset, args.labels)
+    result = run_selection(data, args.model, _protocol(args), args.seed, not args.no_nested)
+    write_json(result, args.output)
+    print(f"{args.model}: paper's choice {result['paper']}"
+          + (f", nested {result['nested']}" if "nested" in result else ""))
+
+
+def _curves(args) -> None:
+    from .io import write_parquet
+    from .study import StudyData, run_curves
+
+    data = StudyData.load(args.gram, args.dataset, args.labels)
+    selection = json.loads(args.selection.read_text())
+    numbers = list(range(args.first, args.last + 1))
+    bar = None
+    if args.progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(numbers), desc=f"{args.model} {args.strategy}", unit="curve")
+    table = run_curves(data, args.model, args.strategy, selection["paper"], _protocol(args),
+                       args.seed, numbers, progress=(lambda _: bar.update()) if bar else None)
+    write_parquet(table, args.output)
+    last = table[table["step"] == table["step"].max()]
+    print(f"{args.model} {args.strategy}: {len(numbers)} curves, final validation error "
+          f"{last['error'].mean():.3f}")
+
+
+def _aggregate(args) -> None:
+    import pandas as pd
+
+    from .io import atomic_output, write_parquet
+    from .summary import curve_statistics, summary_table
+
+    frames = []
+    for path in args.curves:
+        table = pd.read_parquet(path)
+        table.insert(0, "object", Path(path).parent.parent.name)  # results/{object}/curves/
+        frames.append(table)
+    curves = pd.concat(frames, ignore_index=True)
+    stats = curve_statistics(curves)
+    write_parquet(stats, args.statistics)
+    with atomic_output(args.summary) as tmp:
+        summary_table(stats).to_csv(tmp, index=False, float_format="%.6g")
+    print(f"{len(curves)} curve rows from {len(args.curves)} files")
+
+
+def _paper_figures(args) -> None:
+    import pandas as pd
+
+    from .figures import PAPER_FIGURES, plot_curves
+
+    stats = pd.read_parquet(args.statistics)
+    for obj in sorted(stats["object"].unique()):
+        for name, (metric, strategies, title) in PAPER_FIGURES.items():
+            plot_curves(stats, obj, metric, strategies, title,
+                        args.output / f"{obj}_{name}.png")
+    print(f"figures in {args.output}")
+
+
+def _add_protocol(sub):
+    sub.add_argument("--folds", type=int, default=4)
+    sub.add_argument("--train-sets", type=int, default=5)
+    sub.add_argument("--initial", type=int, default=10)
 
 
 def _gram(args) -> None:
@@ -251,6 +326,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = command("merge", _merge, "merge chunk tables into one, ordered by id")
     sub.add_argument("output", type=Path)
     sub.add_argument("chunks", type=Path, nargs="+")
+    sub.add_argument("--by", default="id", help="comma-separated columns to order by")
 
     sub = command("record", _record, "re-run grasps with a rerun recording of each")
     sub.add_argument("object", type=Path, help="the object's folder")
@@ -280,6 +356,42 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("--seed", type=int, default=0)
     sub.add_argument("--record", choices=("all", "labeled", "none"), default="labeled",
                      help="which grasps get a rerun recording")
+
+    sub = command("select", _select,
+                  "model selection on the paper's grid at the initial step (and nested)")
+    sub.add_argument("gram", type=Path)
+    sub.add_argument("dataset", type=Path)
+    sub.add_argument("labels", type=Path)
+    sub.add_argument("output", type=Path, help="selection JSON")
+    sub.add_argument("--model", choices=("klr", "ssklr"), required=True)
+    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--no-nested", action="store_true", help="skip the nested selection")
+    _add_protocol(sub)
+
+    sub = command("curves", _curves, "learning curves for a range of realizations")
+    sub.add_argument("gram", type=Path)
+    sub.add_argument("dataset", type=Path)
+    sub.add_argument("labels", type=Path)
+    sub.add_argument("selection", type=Path)
+    sub.add_argument("output", type=Path, help="curves (parquet)")
+    sub.add_argument("--model", choices=("klr", "ssklr"), required=True)
+    sub.add_argument("--strategy", choices=("random", "uncertainty"), required=True)
+    sub.add_argument("--first", type=int, default=0, help="first realization")
+    sub.add_argument("--last", type=int, default=19, help="last realization (inclusive)")
+    sub.add_argument("--added", type=int, default=50, help="samples added per curve")
+    sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument("--progress", action="store_true")
+    _add_protocol(sub)
+
+    sub = command("aggregate", _aggregate,
+                  "statistics over realizations and the summary table")
+    sub.add_argument("statistics", type=Path, help="curve statistics (parquet)")
+    sub.add_argument("summary", type=Path, help="summary.csv")
+    sub.add_argument("curves", type=Path, nargs="+", help="results/{object}/curves/*.parquet")
+
+    sub = command("figures", _paper_figures, "the paper's Fig. 3-7 from the curve statistics")
+    sub.add_argument("statistics", type=Path)
+    sub.add_argument("output", type=Path, help="folder for the PNG and PDF files")
 
     sub = command("gram", _gram,
                   "compute and cache the projected joint-kernel Gram of an object's hypotheses")

@@ -114,3 +114,43 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
     fig.suptitle(f"{obj.name}: simulated outcomes (" + ", ".join(
         f"{k} {v}" for k, v in counts.items()) + ")", fontsize=10)
     return save_figure(fig, path)
+
+
+MODEL_NAMES = {"klr": "KLR", "ssklr": "SSKLR"}
+STYLES = {("klr", "random"): ("#1f77b4", "-"), ("ssklr", "random"): ("#d62728", "-"),
+          ("klr", "uncertainty"): ("#1f77b4", "--"), ("ssklr", "uncertainty"): ("#d62728", "--")}
+PAPER_FIGURES = {
+    # name: (metric, strategies, title)
+    "fig3_error_random": ("error", ("random",), "Error, random sampling (Fig. 3)"),
+    "fig4_error_active": ("error", ("uncertainty",), "Error, uncertainty sampling (Fig. 4)"),
+    "fig5_perplexity_random": ("perplexity", ("random",), "Perplexity, random sampling (Fig. 5)"),
+    "fig6_perplexity_active": ("perplexity", ("uncertainty",),
+                               "Perplexity, uncertainty sampling (Fig. 6)"),
+    "fig7_error_all": ("error", ("random", "uncertainty"), "Error, all four (Fig. 7)"),
+}
+
+
+def plot_curves(stats, obj, metric, strategies, title, path):
+    """Mean over realizations with a one-standard-deviation band, against added samples."""
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    rows = stats[stats["object"] == obj]
+    for (model, strategy), group in rows.groupby(["model", "strategy"], sort=True):
+        if strategy not in strategies:
+            continue
+        color, line = STYLES.get((model, strategy), ("0.3", "-"))
+        mean, std = group[f"{metric}_mean"].to_numpy(), group[f"{metric}_std"].to_numpy()
+        label = MODEL_NAMES.get(model, model) if len(strategies) == 1 else (
+            f"{'active ' if strategy == 'uncertainty' else ''}{MODEL_NAMES.get(model, model)}")
+        ax.plot(group["step"], mean, line, color=color, label=label, linewidth=1.8)
+        if len(strategies) == 1:
+            ax.fill_between(group["step"], mean - std, mean + std, color=color, alpha=0.15,
+                            linewidth=0)
+    n = int(rows["realizations"].max()) if len(rows) else 0
+    ax.set_xlabel("labeled samples added to the initial 10")
+    ax.set_ylabel({"error": "validation error", "perplexity": "perplexity (bits)"}.get(
+        metric, metric))
+    ax.set_title(f"{obj}: {title}\nmean over {n} realizations" +
+                 (" ± 1 std" if len(strategies) == 1 else ""), fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    return save_figure(fig, path, formats=(".png", ".pdf"))

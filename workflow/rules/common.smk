@@ -1,12 +1,17 @@
 # Helpers shared by the rules: config checks beyond the schema, seeds and the targets.
 import json
 
+from graspstudy.figures import PAPER_FIGURES
 from graspstudy.seeds import derive_seed
 
 OBJECTS = list(config["objects"])
 
 wildcard_constraints:
     object="|".join(OBJECTS),
+    model="klr|ssklr",
+    strategy="random|uncertainty",
+    chunk=r"\d+",
+    part=r"\d+",
 
 
 def object_spec(wildcards):
@@ -28,7 +33,34 @@ def label_chunks(wildcards):
                   chunk=range(config["labels"]["chunks"]))
 
 
+STUDY = config["study"]
+OFFLINE = STUDY["offline"]
+PAPER_FIGURE_NAMES = list(PAPER_FIGURES)
+
+
+def protocol_args():
+    return (f"--folds {STUDY['folds']} --train-sets {STUDY['train_sets']} "
+            f"--initial {STUDY['initial']}")
+
+
+def n_realizations():
+    return STUDY["folds"] * STUDY["train_sets"]
+
+
+def curve_parts(wildcards):
+    parts = range(-(-n_realizations() // STUDY["chunk"]))
+    return expand("results/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
+                  object=wildcards.object, model=wildcards.model,
+                  strategy=wildcards.strategy, part=parts)
+
+
+def study_curves():
+    return expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
+                  model=STUDY["models"], strategy=STUDY["strategies"])
+
+
 def all_targets():
     """Every final output of the study for the configured objects."""
-    return expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
-                   "results/{object}/recordings"], object=OBJECTS)
+    per_object = expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
+                         "results/{object}/recordings"], object=OBJECTS)
+    return per_object + ["results/summary.csv"] + rules.paper_figures.output

@@ -64,6 +64,31 @@ properties:
     properties:
       per_class: {type: integer, minimum: 1, default: 100, description: successes (and failures) in the labeled set}
       unlabeled: {type: integer, minimum: 0, default: 4000, description: size of the unlabeled set}
+  study:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      offline:
+        type: array
+        items: {type: string}
+        default: [table_tennis_paddle]
+        description: objects of the offline study (Sec. V-B); each must be under objects
+      models:
+        type: array
+        items: {enum: [klr, ssklr]}
+        minItems: 1
+        default: [klr, ssklr]
+      strategies:
+        type: array
+        items: {enum: [random, uncertainty]}
+        minItems: 1
+        default: [random, uncertainty]
+      folds: {type: integer, minimum: 2, default: 4, description: validation folds}
+      train_sets: {type: integer, minimum: 1, default: 5, description: initial training sets per fold}
+      initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
+      added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
+      chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
   hypotheses:
     type: object
     additionalProperties: false

@@ -1,0 +1,105 @@
+"""The offline study of Sec. V-B on one object: model selection and learning curves.
+
+Everything works on the object's projected Gram (all its hypotheses, computed once) and its
+``dataset.json`` (the balanced labeled set, the unlabeled set, the test set).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .kernels import ProjectedGram
+from .learning import KLR, SSKLR
+from .protocol import (
+    learning_curve,
+    make_realizations,
+    paper_grid,
+    select_model,
+    select_model_nested,
+)
+
+MODELS = ("klr", "ssklr")
+
+
+@dataclass
+class StudyData:
+    """One object's inputs to learning: its Gram, labeled set, unlabeled set, test set."""
+
+    gram: ProjectedGram
+    labeled: np.ndarray
+    labels: np.ndarray
+    unlabeled: np.ndarray
+    test: np.ndarray
+    test_labels: np.ndarray
+
+    @classmethod
+    def load(cls, gram_path, dataset_path, labels_path):
+        gram = ProjectedGram.load(gram_path)
+        data = json.loads(Path(dataset_path).read_text())
+        table = pd.read_parquet(labels_path).set_index("id")
+        if len(table) != len(gram.points):
+            raise ValueError(f"{labels_path}: {len(table)} labels for a Gram of "
+                             f"{len(gram.points)} hypotheses")
+        test = np.asarray(data["test"], dtype=int)
+        return cls(gram, np.asarray(data["labeled"], dtype=int),
+                   np.asarray(data["labels"], dtype=int),
+                   np.asarray(data["unlabeled"], dtype=int), test,
+                   np.where(table.loc[test, "success"].to_numpy(dtype=bool), 1, -1))
+
+
+def model_factory(name: str, gram: ProjectedGram, solver="newton"):
+    """``make(**params)`` for a study model; returns (factory, grid, uses unlabeled data)."""
+    if name == "klr":
+        return (lambda **p: KLR(rotation=gram.rotation, solver=solver, **p),
+                paper_grid(False), False)
+    if name == "ssklr":
+        return (lambda **p: SSKLR(rotation=gram.rotation, solver=solver, **p),
+                paper_grid(True), True)
+    raise ValueError(f"model must be one of {MODELS}, got {name!r}")
+
+
+def realizations(data: StudyData, protocol: dict, seed: int):
+    return make_realizations(data.labels, protocol["folds"], protocol["train_sets"],
+                             protocol["initial"], seed)
+
+
+def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
+                  nested: bool = True) -> dict:
+    """The paper's selection (validation error at the initial step, averaged over the
+    realizations) and, if ``nested``, the honest one per fold."""
+    make, grid, semi = model_factory(model, data.gram)
+    unlabeled = data.unlabeled if semi else None
+    best, table = select_model(make, grid, data.gram, data.labeled, data.labels,
+                               realizations(data, protocol, seed), unlabeled)
+    result = {"model": model, "paper": best, "grid": table.to_dict(orient="records")}
+    if nested and protocol["folds"] >= 3:  # inner folds need at least two
+        chosen = select_model_nested(make, grid, data.gram, data.labeled, data.labels,
+                                     protocol["folds"], protocol["train_sets"],
+                                     protocol["initial"], seed, unlabeled)
+        result["nested"] = {str(fold): params for fold, params in chosen.items()}
+    return result
+
+
+def run_curves(data: StudyData, model: str, strategy: str, params: dict, protocol: dict,
+               seed: int, numbers, progress=None) -> pd.DataFrame:
+    """Learning curves of ``model`` with ``strategy`` for the given realization numbers."""
+    make, _, semi = model_factory(model, data.gram)
+    every = realizations(data, protocol, seed)
+    frames = []
+    for number in numbers:
+        curve = learning_curve(make(**params), data.gram, data.labeled, data.labels,
+                               every[number], strategy, protocol["added"],
+                               data.unlabeled if semi else None, seed,
+                               test=(data.test, data.test_labels) if len(data.test) else None)
+        frames.append(curve)
+        if progress is not None:
+            progress(number)
+    table = pd.concat(frames, ignore_index=True)
+    table.insert(0, "strategy", strategy)
+    table.insert(0, "model", model)
+    return table

@@ -1,0 +1,138 @@
+# The offline study (Sec. V-B): the Gram, model selection, learning curves, figures, summary.
+
+
+rule gram:
+    input:
+        rules.hypotheses.output,
+    output:
+        gram="results/{object}/gram.npz",
+        summary="results/{object}/gram.json",
+    log:
+        "results/logs/gram/{object}.log",
+    benchmark:
+        "results/benchmarks/gram/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy gram {input} {output.gram} --summary {output.summary} > {log} 2>&1"
+
+
+rule select:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+    output:
+        "results/{object}/selection/{model}.json",
+    params:
+        protocol=protocol_args(),
+        seed=stage_seed("protocol"),
+    log:
+        "results/logs/select/{object}_{model}.log",
+    benchmark:
+        "results/benchmarks/select/{object}_{model}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy select {input.gram} {input.dataset} {input.labels} {output} "
+        "--model {wildcards.model} --seed {params.seed} {params.protocol} > {log} 2>&1"
+
+
+rule curves_part:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+        selection=rules.select.output,
+    output:
+        "results/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
+    params:
+        protocol=protocol_args(),
+        added=config["study"]["added"],
+        seed=stage_seed("protocol"),
+        first=lambda w: int(w.part) * config["study"]["chunk"],
+        last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_{part}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_{part}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy curves {input.gram} {input.dataset} {input.labels} {input.selection} "
+        "{output} --model {wildcards.model} --strategy {wildcards.strategy} "
+        "--first {params.first} --last {params.last} --added {params.added} "
+        "--seed {params.seed} {params.protocol} > {log} 2>&1"
+
+
+rule curves:
+    input:
+        curve_parts,
+    output:
+        "results/{object}/curves/{model}_{strategy}.parquet",
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy merge {output} {input} --by realization,step > {log} 2>&1"
+
+
+rule aggregate:
+    input:
+        study_curves(),
+    output:
+        statistics="results/curve_statistics.parquet",
+        summary=report("results/summary.csv", caption="../report/summary.rst",
+                       category="Summary"),
+    log:
+        "results/logs/aggregate.log",
+    benchmark:
+        "results/benchmarks/aggregate.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy aggregate {output.statistics} {output.summary} {input} > {log} 2>&1"
+
+
+rule paper_figures:
+    input:
+        rules.aggregate.output.statistics,
+    output:
+        report(expand("results/figures/{object}_{figure}.{ext}", object=OFFLINE,
+                      figure=PAPER_FIGURE_NAMES, ext=("png", "pdf")),
+               caption="../report/curves.rst", category="Curves"),
+    log:
+        "results/logs/paper_figures.log",
+    benchmark:
+        "results/benchmarks/paper_figures.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy figures {input} results/figures > {log} 2>&1"
