@@ -37,3 +37,18 @@ def test_gram_command_refuses_a_table_without_grasp_columns(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "bad.parquet: missing columns z, qw, qx, qy, qz" in err
     assert not (tmp_path / "gram.npz").exists()
+
+
+def test_outputs_are_written_atomically(tmp_path):
+    from graspstudy.io import atomic_output
+
+    target = tmp_path / "table.parquet"
+    target.write_text("the previous, complete result")
+    try:
+        with atomic_output(target) as tmp:
+            tmp.write_text("half of the new one")
+            raise KeyboardInterrupt  # the job is killed mid-write
+    except KeyboardInterrupt:
+        pass
+    assert target.read_text() == "the previous, complete result"
+    assert list(tmp_path.iterdir()) == [target]  # no temporary left behind

@@ -146,7 +146,8 @@ def plot_curves(stats, obj, metric, strategies, title, path):
             ax.fill_between(group["step"], mean - std, mean + std, color=color, alpha=0.15,
                             linewidth=0)
     n = int(rows["realizations"].max()) if len(rows) else 0
-    ax.set_xlabel("labeled samples added to the initial 10")
+    initial = int(rows.loc[rows["step"] == 0, "n_labeled_mean"].max()) if len(rows) else 0
+    ax.set_xlabel(f"labeled samples added to the initial {initial}")
     ax.set_ylabel({"error": "validation error", "perplexity": "perplexity (bits)"}.get(
         metric, metric))
     ax.set_title(f"{obj}: {title}\nmean over {n} realizations" +

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-METRICS = ("error", "perplexity", "cross_entropy_perplexity", "test_error", "test_perplexity",
-           "test_cross_entropy_perplexity")
+METRICS = ("n_labeled", "error", "perplexity", "cross_entropy_perplexity", "test_error",
+           "test_perplexity", "test_cross_entropy_perplexity")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added
 
 

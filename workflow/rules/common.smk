@@ -60,7 +60,12 @@ def study_curves():
 
 
 def all_targets():
-    """Every final output of the study for the configured objects."""
+    """Every output of the study, intermediates included: deleting any of them reruns it
+    and, through its newer timestamp, only what depends on it."""
     per_object = expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
-                         "results/{object}/recordings"], object=OBJECTS)
-    return per_object + ["results/summary.csv"] + rules.paper_figures.output
+                         "results/{object}/recordings", "results/{object}/labels.parquet",
+                         "results/{object}/dataset.json"], object=OBJECTS)
+    offline = expand(["results/{object}/gram.npz", "results/{object}/selection/{model}.json"],
+                     object=OFFLINE, model=STUDY["models"])
+    return per_object + offline + study_curves() + ["results/summary.csv"] + \
+        rules.paper_figures.output
