@@ -20,6 +20,7 @@ $(STAMP): $(BIN)/python pyproject.toml requirements.lock
 
 study: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG)
+	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG) --report results/report.html
 
 smoke: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile tests/smoke.yaml

@@ -188,10 +188,9 @@ def _select(args) -> None:
     from .study import StudyData, run_selection
 
     data = StudyData.load(args.gram, args.dataset, args.labels)
-    result = run_selection(data, args.model, _protocol(args), args.seed, not args.no_nested)
+    result = run_selection(data, args.model, _protocol(args), args.seed, args.nested)
     write_json(result, args.output)
-    print(f"{args.model}: paper's choice {result['paper']}"
-          + (f", nested {result['nested']}" if "nested" in result else ""))
+    print(f"{args.model}: {result.get('paper') or result.get('nested')}")
 
 
 def _curves(args) -> None:
@@ -365,7 +364,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("output", type=Path, help="selection JSON")
     sub.add_argument("--model", choices=("klr", "ssklr"), required=True)
     sub.add_argument("--seed", type=int, default=0)
-    sub.add_argument("--no-nested", action="store_true", help="skip the nested selection")
+    sub.add_argument("--nested", action="store_true",
+                     help="the honest nested selection (one choice per fold) instead")
     _add_protocol(sub)
 
     sub = command("curves", _curves, "learning curves for a range of realizations")

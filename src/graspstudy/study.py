@@ -69,20 +69,22 @@ def realizations(data: StudyData, protocol: dict, seed: int):
 
 
 def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
-                  nested: bool = True) -> dict:
+                  nested: bool = False) -> dict:
     """The paper's selection (validation error at the initial step, averaged over the
-    realizations) and, if ``nested``, the honest one per fold."""
+    realizations), or with ``nested`` the honest one per fold, which never sees the
+    fold it is judged on (it needs at least 3 folds)."""
     make, grid, semi = model_factory(model, data.gram)
     unlabeled = data.unlabeled if semi else None
-    best, table = select_model(make, grid, data.gram, data.labeled, data.labels,
-                               realizations(data, protocol, seed), unlabeled)
-    result = {"model": model, "paper": best, "grid": table.to_dict(orient="records")}
-    if nested and protocol["folds"] >= 3:  # inner folds need at least two
-        chosen = select_model_nested(make, grid, data.gram, data.labeled, data.labels,
-                                     protocol["folds"], protocol["train_sets"],
-                                     protocol["initial"], seed, unlabeled)
-        result["nested"] = {str(fold): params for fold, params in chosen.items()}
-    return result
+    if not nested:
+        best, table = select_model(make, grid, data.gram, data.labeled, data.labels,
+                                   realizations(data, protocol, seed), unlabeled)
+        return {"model": model, "paper": best, "grid": table.to_dict(orient="records")}
+    if protocol["folds"] < 3:
+        raise ValueError(f"nested selection needs at least 3 folds, got {protocol['folds']}")
+    chosen = select_model_nested(make, grid, data.gram, data.labeled, data.labels,
+                                 protocol["folds"], protocol["train_sets"],
+                                 protocol["initial"], seed, unlabeled)
+    return {"model": model, "nested": {str(fold): params for fold, params in chosen.items()}}
 
 
 def run_curves(data: StudyData, model: str, strategy: str, params: dict, protocol: dict,

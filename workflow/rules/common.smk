@@ -65,7 +65,8 @@ def all_targets():
     per_object = expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
                          "results/{object}/recordings", "results/{object}/labels.parquet",
                          "results/{object}/dataset.json"], object=OBJECTS)
-    offline = expand(["results/{object}/gram.npz", "results/{object}/selection/{model}.json"],
+    offline = expand(["results/{object}/gram.npz", "results/{object}/selection/{model}.json",
+                      "results/{object}/selection/{model}_nested.json"],
                      object=OFFLINE, model=STUDY["models"])
     return per_object + offline + study_curves() + ["results/summary.csv"] + \
         rules.paper_figures.output

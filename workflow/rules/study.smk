@@ -46,6 +46,31 @@ rule select:
         "--model {wildcards.model} --seed {params.seed} {params.protocol} > {log} 2>&1"
 
 
+rule select_nested:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+    output:
+        "results/{object}/selection/{model}_nested.json",
+    params:
+        protocol=protocol_args(),
+        seed=stage_seed("protocol"),
+    log:
+        "results/logs/select_nested/{object}_{model}.log",
+    benchmark:
+        "results/benchmarks/select_nested/{object}_{model}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=120,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy select {input.gram} {input.dataset} {input.labels} {output} --nested "
+        "--model {wildcards.model} --seed {params.seed} {params.protocol} > {log} 2>&1"
+
+
 rule curves_part:
     input:
         gram=rules.gram.output.gram,
