@@ -40,3 +40,16 @@ def test_workflow_stops_before_any_job(tmp_path):
     assert run.returncode != 0
     assert "config: hypotheses.cuont: unknown key" in run.stderr + run.stdout
     assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"study": {"folds": 3}}, "study.folds: 3 folds do not divide the 100"),
+    ({"study": {"offline": ["teapot"]}}, "study.offline: 'teapot' is not one of the objects"),
+    ({"study": {"added": 200}}, "study.added: 200 samples to add"),
+    ({"hypotheses": {"count": -5}}, "hypotheses.count"),
+    ({"dataset": {"per_class": 0}}, "dataset.per_class"),
+])
+def test_bad_protocol_in_config_is_named(change, message):
+    config = {**_default(), **change}
+    with pytest.raises(ValueError, match=message):
+        check_config(config, SCHEMA)

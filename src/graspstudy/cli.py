@@ -245,6 +245,24 @@ def _paper_figures(args) -> None:
     print(f"figures in {args.output}")
 
 
+def _affordance(args) -> None:
+    from .figures import plot_affordance
+    from .grasps import GRASP_COLUMNS
+    from .objects import GraspObject
+    from .recording import write_affordance_recording
+    from .study import StudyData, model_factory
+
+    data = StudyData.load(args.gram, args.dataset, args.labels)
+    params = json.loads(args.selection.read_text())["paper"]
+    make, _, semi = model_factory("ssklr", data.gram)
+    model = make(**params).fit_indices(data.gram, data.labeled, data.labels, data.unlabeled)
+    probability = model.predict_proba(np.arange(len(data.gram.points)))[:, 1]
+    obj = GraspObject.load(args.object)
+    hypotheses = _read_table(args.hypotheses, GRASP_COLUMNS)
+    plot_affordance(obj, hypotheses, probability, args.figure)
+    write_affordance_recording(obj, hypotheses, probability, args.recording)
+
+
 def _add_protocol(sub):
     sub.add_argument("--folds", type=int, default=4)
     sub.add_argument("--train-sets", type=int, default=5)
@@ -392,6 +410,17 @@ def build_parser() -> argparse.ArgumentParser:
     sub = command("figures", _paper_figures, "the paper's Fig. 3-7 from the curve statistics")
     sub.add_argument("statistics", type=Path)
     sub.add_argument("output", type=Path, help="folder for the PNG and PDF files")
+
+    sub = command("affordance", _affordance,
+                  "figure and rerun recording of the learned affordance of every hypothesis")
+    sub.add_argument("gram", type=Path)
+    sub.add_argument("dataset", type=Path)
+    sub.add_argument("labels", type=Path)
+    sub.add_argument("selection", type=Path, help="the SSKLR selection JSON")
+    sub.add_argument("object", type=Path)
+    sub.add_argument("hypotheses", type=Path)
+    sub.add_argument("--figure", type=Path, required=True)
+    sub.add_argument("--recording", type=Path, required=True)
 
     sub = command("gram", _gram,
                   "compute and cache the projected joint-kernel Gram of an object's hypotheses")

@@ -45,6 +45,26 @@ def check_config(config: dict, schema_path) -> None:
         check_params(config.get("simulation") or {})
     except ValueError as error:
         raise ValueError(f"simulation: {error}") from None
+    _check_study(config)
+
+
+def _check_study(config: dict) -> None:
+    """The protocol must fit the data: folds divide each class, the pool is big enough."""
+    study = config.get("study") or {}
+    for name in study.get("offline", []):
+        if name not in config["objects"]:
+            raise ValueError(f"study.offline: {name!r} is not one of the objects "
+                             f"({', '.join(config['objects'])})")
+    per_class = (config.get("dataset") or {}).get("per_class", 100)
+    folds = study.get("folds", 4)
+    if per_class % folds:
+        raise ValueError(f"study.folds: {folds} folds do not divide the {per_class} grasps "
+                         "per class of dataset.per_class")
+    initial, added = study.get("initial", 10), study.get("added", 50)
+    pool = 2 * (per_class - per_class // folds) - initial
+    if initial % 2 or pool < added:
+        raise ValueError(f"study.added: {added} samples to add, but each realization's pool "
+                         f"holds {pool} (study.initial {initial} must be even and leave room)")
 
 
 def check_config_or_stop(config: dict, schema_path) -> None:

@@ -155,3 +155,22 @@ def plot_curves(stats, obj, metric, strategies, title, path):
     ax.grid(alpha=0.3)
     ax.legend()
     return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
+def plot_affordance(obj, hypotheses, probability, path, max_arrows=600, seed=0):
+    """The learned affordance: hypotheses as approach arrows coloured by p(success)."""
+    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
+    rng = np.random.default_rng(seed)
+    shown = np.sort(rng.choice(len(rows), min(max_arrows, len(rows)), replace=False))
+    cmap = matplotlib.colormaps["RdYlGn"]
+    fig = plt.figure(figsize=(7, 5.6))
+    ax = fig.add_subplot(projection="3d")
+    draw_object(ax, obj.mesh)
+    tails, vectors = approach_arrows(rows[shown])
+    ax.quiver(*tails.T, *vectors.T, colors=cmap(probability[shown]), linewidth=0.7,
+              arrow_length_ratio=0.25)
+    mappable = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, 1))
+    fig.colorbar(mappable, ax=ax, shrink=0.6, label="p(success)")
+    ax.set_title(f"{obj.name}: learned grasp affordance (SSKLR on the labeled set)",
+                 fontsize=10)
+    return save_figure(fig, path)

@@ -125,3 +125,18 @@ def write_grasp_recording(trial, result, path, recording_id):
             positions = np.concatenate([c for c in trace.contacts if len(c)])
             rec.send_columns("contacts", times,
                              rr.Points3D.columns(positions=positions).partition(lengths))
+
+
+def write_affordance_recording(obj, hypotheses, probability, path):
+    """Every hypothesis as an approach arrow coloured by the learned p(success) (red 0 to
+    green 1), with the probability as its label."""
+    import matplotlib
+
+    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
+    colors = (matplotlib.colormaps["RdYlGn"](np.asarray(probability))[:, :3] * 255).astype(
+        np.uint8)
+    with recording(path, f"{obj.name}-affordance") as rec:
+        rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        log_mesh(rec, "object/mesh", obj.mesh)
+        log_grasps(rec, "affordance", rows, colors,
+                   labels=[f"p = {p:.2f}" for p in probability])

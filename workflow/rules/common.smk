@@ -65,8 +65,11 @@ def all_targets():
     per_object = expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
                          "results/{object}/recordings", "results/{object}/labels.parquet",
                          "results/{object}/dataset.json"], object=OBJECTS)
-    offline = expand(["results/{object}/gram.npz", "results/{object}/selection/{model}.json",
-                      "results/{object}/selection/{model}_nested.json"],
-                     object=OFFLINE, model=STUDY["models"])
+    affordance = expand(["results/{object}/affordance.png"], object=OFFLINE) \
+        if "ssklr" in STUDY["models"] else []
+    offline = affordance + expand(["results/{object}/gram.npz",
+                                   "results/{object}/selection/{model}.json",
+                                   "results/{object}/selection/{model}_nested.json"],
+                                  object=OFFLINE, model=STUDY["models"])
     return per_object + offline + study_curves() + ["results/summary.csv"] + \
         rules.paper_figures.output

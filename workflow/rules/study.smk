@@ -161,3 +161,31 @@ rule paper_figures:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy figures {input} results/figures > {log} 2>&1"
+
+
+rule affordance:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+        selection="results/{object}/selection/ssklr.json",
+        object=rules.object.output.json,
+        hypotheses=rules.hypotheses.output,
+    output:
+        figure=report("results/{object}/affordance.png", caption="../report/affordance.rst",
+                      category="Affordance", subcategory="{object}"),
+        recording="results/{object}/affordance.rrd",
+    log:
+        "results/logs/affordance/{object}.log",
+    benchmark:
+        "results/benchmarks/affordance/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=10,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy affordance {input.gram} {input.dataset} {input.labels} {input.selection} "
+        "results/{wildcards.object} {input.hypotheses} --figure {output.figure} "
+        "--recording {output.recording} > {log} 2>&1"
