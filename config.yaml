@@ -44,7 +44,7 @@ dataset:
 # at a time, the paper's grid for n_neighbors and epsilon chosen at the initial step.
 study:
   offline: [table_tennis_paddle]
-  models: [klr, ssklr]
+  models: [klr, ssklr, selftraining]   # selftraining: the baseline of the paper's ref. [20]
   strategies: [random, uncertainty]
   folds: 4
   train_sets: 5

@@ -13,6 +13,7 @@ dataset:
   unlabeled: 300
 study:
   offline: [table_tennis_paddle]
+  models: [klr, ssklr, selftraining]
   folds: 3
   train_sets: 2
   initial: 4

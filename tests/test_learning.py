@@ -142,3 +142,18 @@ def test_deterministic():
     a = SSKLR(1e-3, 10).fit(X, y, U)
     b = SSKLR(1e-3, 10).fit(X, y, U)
     np.testing.assert_array_equal(a.alpha_, b.alpha_)
+
+
+def test_self_training_adds_confident_pseudo_labels_and_still_learns():
+    from graspstudy import SelfTrainingKLR
+
+    X, y, U = _problem(20, 300, seed=8)
+    rows = np.vstack([X, U])
+    gram = ProjectedGram.compute(rows, *bandwidths(rows))
+    labeled, unlabeled = np.arange(20), np.arange(20, 320)
+    model = SelfTrainingKLR(1e-3, rounds=3, per_round=5).fit_indices(gram, labeled, y,
+                                                                      unlabeled)
+    assert model.pseudo_labeled_ == 30  # 3 rounds x 5 per class
+    assert len(model.train_indices_) == 50
+    truth = smooth_labels(U)
+    assert np.mean(model.predict(unlabeled) == truth) > 0.6

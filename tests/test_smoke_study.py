@@ -38,7 +38,7 @@ def test_every_output_exists_and_is_well_formed(study):
     assert expected <= set(curves.columns)
     assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
     summary = pd.read_csv(results / "summary.csv")
-    assert len(summary) == 4 and summary["error_mean@0"].between(0, 1).all()
+    assert len(summary) == 6 and summary["error_mean@0"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     assert len(figures) == 5 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)

@@ -3,7 +3,7 @@
 from .active import random_sampling, uncertainty_sampling
 from .grasps import GRASP_COLUMNS, as_grasp_rows, standardize_positions
 from .kernels import ProjectedGram, bandwidths, joint_kernel, rotation_distance
-from .learning import KLR, SSKLR, soft_labels
+from .learning import KLR, SSKLR, SelfTrainingKLR, soft_labels
 from .metrics import binary_entropy, cross_entropy_perplexity, error_rate, perplexity
 from .objects import GraspObject, load_object, make_object, object_names
 from .protocol import (
@@ -17,10 +17,10 @@ from .protocol import (
 
 __all__ = [
     "GRASP_COLUMNS", "GraspObject", "KLR", "ProjectedGram", "Realization", "SSKLR",
-    "as_grasp_rows", "bandwidths", "binary_entropy", "cross_entropy_perplexity", "error_rate",
-    "joint_kernel", "learning_curve", "load_object", "make_object", "make_realizations",
-    "object_names", "paper_grid", "perplexity", "random_sampling", "rotation_distance",
-    "select_model", "select_model_nested", "soft_labels", "standardize_positions",
-    "uncertainty_sampling",
+    "SelfTrainingKLR", "as_grasp_rows", "bandwidths", "binary_entropy",
+    "cross_entropy_perplexity", "error_rate", "joint_kernel", "learning_curve", "load_object",
+    "make_object", "make_realizations", "object_names", "paper_grid", "perplexity",
+    "random_sampling", "rotation_distance", "select_model", "select_model_nested",
+    "soft_labels", "standardize_positions", "uncertainty_sampling",
 ]
 __version__ = "0.1.0"

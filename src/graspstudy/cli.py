@@ -380,7 +380,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("dataset", type=Path)
     sub.add_argument("labels", type=Path)
     sub.add_argument("output", type=Path, help="selection JSON")
-    sub.add_argument("--model", choices=("klr", "ssklr"), required=True)
+    sub.add_argument("--model", choices=("klr", "ssklr", "selftraining"), required=True)
     sub.add_argument("--seed", type=int, default=0)
     sub.add_argument("--nested", action="store_true",
                      help="the honest nested selection (one choice per fold) instead")
@@ -392,7 +392,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("labels", type=Path)
     sub.add_argument("selection", type=Path)
     sub.add_argument("output", type=Path, help="curves (parquet)")
-    sub.add_argument("--model", choices=("klr", "ssklr"), required=True)
+    sub.add_argument("--model", choices=("klr", "ssklr", "selftraining"), required=True)
     sub.add_argument("--strategy", choices=("random", "uncertainty"), required=True)
     sub.add_argument("--first", type=int, default=0, help="first realization")
     sub.add_argument("--last", type=int, default=19, help="last realization (inclusive)")

@@ -116,9 +116,11 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
     return save_figure(fig, path)
 
 
-MODEL_NAMES = {"klr": "KLR", "ssklr": "SSKLR"}
+MODEL_NAMES = {"klr": "KLR", "ssklr": "SSKLR", "selftraining": "self-training KLR"}
 STYLES = {("klr", "random"): ("#1f77b4", "-"), ("ssklr", "random"): ("#d62728", "-"),
-          ("klr", "uncertainty"): ("#1f77b4", "--"), ("ssklr", "uncertainty"): ("#d62728", "--")}
+          ("klr", "uncertainty"): ("#1f77b4", "--"), ("ssklr", "uncertainty"): ("#d62728", "--"),
+          ("selftraining", "random"): ("#2ca02c", "-"),
+          ("selftraining", "uncertainty"): ("#2ca02c", "--")}
 PAPER_FIGURES = {
     # name: (metric, strategies, title)
     "fig3_error_random": ("error", ("random",), "Error, random sampling (Fig. 3)"),

@@ -201,6 +201,43 @@ class SSKLR(_KernelLogisticRegression):
         return joint[:, 1] - joint[:, 0]
 
 
+class SelfTrainingKLR(KLR):
+    """Self-training KLR, the semi-supervised baseline of the paper's ref. [20]: fit KLR on
+    the labeled grasps, then for ``rounds`` rounds add the ``per_round`` most confident
+    unlabeled grasps of each class (with their predicted labels) and refit. Only for fits
+    on a Gram (``fit_indices``); the final model is a KLR on labeled plus pseudo-labeled."""
+
+    def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
+                 solver="newton", tol=1e-11, max_iter=100, rounds=5, per_round=10):
+        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
+        self.rounds = rounds
+        self.per_round = per_round
+
+    def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
+        labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
+        self._fit_on_indices = True
+        train, targets = labeled, y
+        remaining = unlabeled
+        self._fit(gram, train, targets / len(targets), warm_start)
+        for _ in range(self.rounds):
+            if len(remaining) == 0:
+                break
+            p = self.predict_proba(remaining)[:, 1]
+            chosen = []
+            for label, confidence in ((1, p), (-1, 1 - p)):
+                order = np.argsort(-confidence, kind="stable")[: self.per_round]
+                chosen += [(remaining[i], label) for i in order if confidence[i] > 0.5]
+            if not chosen:
+                break
+            picked = np.array([c[0] for c in chosen])
+            train = np.concatenate([train, picked])
+            targets = np.concatenate([targets, [c[1] for c in chosen]])
+            remaining = np.setdiff1d(remaining, picked)
+            self._fit(gram, train, targets / len(targets), self)
+        self.pseudo_labeled_ = len(train) - len(labeled)
+        return self
+
+
 def _as_indices(index, size, name) -> np.ndarray:
     index = np.asarray(index)
     if index.size == 0:

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .kernels import ProjectedGram
-from .learning import KLR, SSKLR
+from .learning import KLR, SSKLR, SelfTrainingKLR
 from .protocol import (
     learning_curve,
     make_realizations,
@@ -23,7 +23,7 @@ from .protocol import (
     select_model_nested,
 )
 
-MODELS = ("klr", "ssklr")
+MODELS = ("klr", "ssklr", "selftraining")
 
 
 @dataclass
@@ -60,6 +60,9 @@ def model_factory(name: str, gram: ProjectedGram, solver="newton"):
     if name == "ssklr":
         return (lambda **p: SSKLR(rotation=gram.rotation, solver=solver, **p),
                 paper_grid(True), True)
+    if name == "selftraining":
+        return (lambda **p: SelfTrainingKLR(rotation=gram.rotation, solver=solver, **p),
+                paper_grid(False), True)
     raise ValueError(f"model must be one of {MODELS}, got {name!r}")
 
 

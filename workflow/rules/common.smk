@@ -8,7 +8,7 @@ OBJECTS = list(config["objects"])
 
 wildcard_constraints:
     object="|".join(OBJECTS),
-    model="klr|ssklr",
+    model="klr|ssklr|selftraining",
     strategy="random|uncertainty",
     chunk=r"\d+",
     part=r"\d+",

@@ -76,9 +76,9 @@ properties:
         description: objects of the offline study (Sec. V-B); each must be under objects
       models:
         type: array
-        items: {enum: [klr, ssklr]}
+        items: {enum: [klr, ssklr, selftraining]}
         minItems: 1
-        default: [klr, ssklr]
+        default: [klr, ssklr, selftraining]
       strategies:
         type: array
         items: {enum: [random, uncertainty]}
