@@ -51,3 +51,16 @@ study:
   initial: 10
   added: 50
   chunk: 5                     # realizations per curve job
+
+# The on-policy evaluation (Sec. V-C): from 20 labeled grasps, 15 more by random (RS) and by
+# uncertainty sampling (AS), each executed in SAPIEN when queried; then the 10 hypotheses the
+# two models disagree on most are executed; repeated over 10 seeds.
+onpolicy:
+  objects: [watering_can]
+  params:
+    initial_per_class: 10
+    queries: 15
+    disagreements: 10
+    seeds: 10
+    n_neighbors: 30            # K of the paper's Fig. 3
+    epsilon: 0.001

@@ -19,3 +19,6 @@ study:
   initial: 4
   added: 4
   chunk: 2
+onpolicy:
+  objects: [watering_can]
+  params: {initial_per_class: 3, queries: 3, disagreements: 4, seeds: 2}

@@ -263,6 +263,47 @@ def _affordance(args) -> None:
     write_affordance_recording(obj, hypotheses, probability, args.recording)
 
 
+def _onpolicy(args) -> None:
+    import pandas as pd
+
+    from .figures import plot_initial_set
+    from .io import atomic_output, write_json
+    from .kernels import ProjectedGram
+    from .objects import GraspObject
+    from .onpolicy import DEFAULTS, run_seed, summarize
+    from .seeds import derive_seed
+    from .simulation import check_params
+
+    params = {**DEFAULTS, **args.params}
+    unknown = sorted(set(params) - set(DEFAULTS))
+    if unknown:
+        raise ValueError(f"unknown on-policy parameter {unknown[0]!r}")
+    check_params(args.sim_params)
+    obj = GraspObject.load(args.object)
+    hypotheses = _read_table(args.hypotheses, ("id", "x", "y", "z", "qw", "qx", "qy", "qz"))
+    labels = _read_table(args.labels, ("id", "success"))
+    gram = ProjectedGram.load(args.gram)
+    unlabeled = np.asarray(json.loads(args.dataset.read_text())["unlabeled"], dtype=int)
+    queries, tests = [], []
+    for k in range(params["seeds"]):
+        seed = derive_seed(args.seed, "onpolicy", k)
+        folder = args.recordings / f"repetition_{k}" if args.recordings else None
+        q, t, initial, initial_y = run_seed(obj, hypotheses, labels, gram, unlabeled, seed,
+                                            params, args.sim_params, folder)
+        queries.append(q.assign(repetition=k))
+        tests.append(t.assign(repetition=k))
+        if k == 0:
+            plot_initial_set(obj, hypotheses, initial, initial_y, args.figure)
+    tests = pd.concat(tests, ignore_index=True)
+    with atomic_output(args.output) as tmp:
+        pd.concat([pd.concat(queries, ignore_index=True).assign(kind="query"),
+                   tests.assign(kind="disagreement")], ignore_index=True).to_csv(
+            tmp, index=False, float_format="%.6g")
+    summary = summarize(tests)
+    write_json({**summary, "params": params}, args.summary)
+    print(json.dumps(summary))
+
+
 def _add_protocol(sub):
     sub.add_argument("--folds", type=int, default=4)
     sub.add_argument("--train-sets", type=int, default=5)
@@ -421,6 +462,21 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("hypotheses", type=Path)
     sub.add_argument("--figure", type=Path, required=True)
     sub.add_argument("--recording", type=Path, required=True)
+
+    sub = command("onpolicy", _onpolicy,
+                  "the on-policy evaluation (Sec. V-C) with SAPIEN executing each query")
+    sub.add_argument("object", type=Path)
+    sub.add_argument("hypotheses", type=Path)
+    sub.add_argument("labels", type=Path, help="labels.parquet (for the initial set only)")
+    sub.add_argument("gram", type=Path)
+    sub.add_argument("dataset", type=Path, help="dataset.json (its unlabeled set)")
+    sub.add_argument("output", type=Path, help="onpolicy.csv: every query and test")
+    sub.add_argument("summary", type=Path, help="onpolicy.json")
+    sub.add_argument("--figure", type=Path, required=True, help="Fig. 8(b): the initial set")
+    sub.add_argument("--recordings", type=Path, help="folder for the executed grasps' .rrd")
+    sub.add_argument("--params", type=_json, default={}, help="on-policy parameters as JSON")
+    sub.add_argument("--sim-params", type=_json, default={}, help="simulation parameters")
+    sub.add_argument("--seed", type=int, default=0)
 
     sub = command("gram", _gram,
                   "compute and cache the projected joint-kernel Gram of an object's hypotheses")

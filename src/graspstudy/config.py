@@ -51,10 +51,12 @@ def check_config(config: dict, schema_path) -> None:
 def _check_study(config: dict) -> None:
     """The protocol must fit the data: folds divide each class, the pool is big enough."""
     study = config.get("study") or {}
-    for name in study.get("offline", []):
-        if name not in config["objects"]:
-            raise ValueError(f"study.offline: {name!r} is not one of the objects "
-                             f"({', '.join(config['objects'])})")
+    for key, names in (("study.offline", study.get("offline", [])),
+                       ("onpolicy.objects", (config.get("onpolicy") or {}).get("objects", []))):
+        for name in names:
+            if name not in config["objects"]:
+                raise ValueError(f"{key}: {name!r} is not one of the objects "
+                                 f"({', '.join(config['objects'])})")
     per_class = (config.get("dataset") or {}).get("per_class", 100)
     folds = study.get("folds", 4)
     if per_class % folds:

@@ -176,3 +176,18 @@ def plot_affordance(obj, hypotheses, probability, path, max_arrows=600, seed=0):
     ax.set_title(f"{obj.name}: learned grasp affordance (SSKLR on the labeled set)",
                  fontsize=10)
     return save_figure(fig, path)
+
+
+def plot_initial_set(obj, hypotheses, ids, labels, path):
+    """Fig. 8(b): the initial training set of the on-policy evaluation, green successes and
+    red failures."""
+    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()[np.asarray(ids)]
+    labels = np.asarray(labels)
+    fig = plt.figure(figsize=(6.5, 5.6))
+    ax = fig.add_subplot(projection="3d")
+    draw_object(ax, obj.mesh)
+    draw_grasps(ax, rows[labels == 1], COLORS["success"], label="successful", linewidth=1.5)
+    draw_grasps(ax, rows[labels == -1], COLORS["failure"], label="unsuccessful", linewidth=1.5)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"{obj.name}: the initial {len(rows)} labeled grasps (Fig. 8b)", fontsize=10)
+    return save_figure(fig, path)

@@ -34,6 +34,7 @@ def label_chunks(wildcards):
 
 
 STUDY = config["study"]
+ONPOLICY = config["onpolicy"]
 OFFLINE = STUDY["offline"]
 PAPER_FIGURE_NAMES = list(PAPER_FIGURES)
 
@@ -71,5 +72,6 @@ def all_targets():
                                    "results/{object}/selection/{model}.json",
                                    "results/{object}/selection/{model}_nested.json"],
                                   object=OFFLINE, model=STUDY["models"])
-    return per_object + offline + study_curves() + ["results/summary.csv"] + \
+    onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
+    return per_object + offline + onpolicy + study_curves() + ["results/summary.csv"] + \
         rules.paper_figures.output

@@ -189,3 +189,38 @@ rule affordance:
         "graspstudy affordance {input.gram} {input.dataset} {input.labels} {input.selection} "
         "results/{wildcards.object} {input.hypotheses} --figure {output.figure} "
         "--recording {output.recording} > {log} 2>&1"
+
+
+rule onpolicy:
+    input:
+        object=rules.object.output.json,
+        hypotheses=rules.hypotheses.output,
+        labels=rules.labels.output,
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+    output:
+        table="results/{object}/onpolicy.csv",
+        summary="results/{object}/onpolicy.json",
+        figure=report("results/{object}/onpolicy_initial.png",
+                      caption="../report/onpolicy.rst", category="On-policy",
+                      subcategory="{object}"),
+        recordings=directory("results/{object}/onpolicy_recordings"),
+    params:
+        config=lambda w: json.dumps(ONPOLICY["params"]),
+        sim=stage_params("simulation"),
+        seed=stage_seed("onpolicy"),
+    log:
+        "results/logs/onpolicy/{object}.log",
+    benchmark:
+        "results/benchmarks/onpolicy/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy onpolicy results/{wildcards.object} {input.hypotheses} {input.labels} "
+        "{input.gram} {input.dataset} {output.table} {output.summary} "
+        "--figure {output.figure} --recordings {output.recordings} --params '{params.config}' "
+        "--sim-params '{params.sim}' --seed {params.seed} > {log} 2>&1"

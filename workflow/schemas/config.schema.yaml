@@ -89,6 +89,27 @@ properties:
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
       chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+  onpolicy:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      objects:
+        type: array
+        items: {type: string}
+        default: [watering_can]
+        description: objects of the on-policy evaluation (Sec. V-C)
+      params:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          initial_per_class: {type: integer, minimum: 1, default: 10}
+          queries: {type: integer, minimum: 1, default: 15}
+          disagreements: {type: integer, minimum: 1, default: 10}
+          seeds: {type: integer, minimum: 1, default: 10}
+          n_neighbors: {type: integer, minimum: 0, default: 30}
+          epsilon: {type: number, exclusiveMinimum: 0, default: 0.001}
   hypotheses:
     type: object
     additionalProperties: false
