@@ -64,3 +64,10 @@ onpolicy:
     seeds: 10
     n_neighbors: 30            # K of the paper's Fig. 3
     epsilon: 0.001
+
+# Every realization's initial models solved by both solvers (newton and cvxpy/Clarabel).
+# SSKLR is checked on a 500-point subsample of the unlabeled set: at u = 4000 one Clarabel
+# solve takes about 45 minutes on one core (set unlabeled: 4000, realizations: 2 for that).
+solver_check:
+  unlabeled: 500
+  realizations: -1

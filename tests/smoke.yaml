@@ -22,3 +22,6 @@ study:
 onpolicy:
   objects: [watering_can]
   params: {initial_per_class: 3, queries: 3, disagreements: 4, seeds: 2}
+solver_check:
+  unlabeled: 100
+  realizations: -1

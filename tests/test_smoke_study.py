@@ -1,6 +1,7 @@
 """The smoke configuration end to end, as a user runs it: every stage, well-formed outputs,
 the report, recordings that verify; then determinism, resume and an interrupted job."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -42,6 +43,11 @@ def test_every_output_exists_and_is_well_formed(study):
     figures = sorted((results / "figures").glob("*.png"))
     assert len(figures) == 5 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
+    check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
+    assert check["agree"].all() and set(check["model"]) == {"klr", "ssklr"}
+    onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
+    assert onpolicy["tests"] == 8 and 0 <= onpolicy["active_share"] <= 1
+    assert (results / "table_tennis_paddle" / "affordance.png").read_bytes()[:8] == PNG
     html = (results / "report.html").read_text(errors="ignore")
     assert "summary.csv" in html and "fig3_error_random" in html
 

@@ -304,6 +304,27 @@ def _onpolicy(args) -> None:
     print(json.dumps(summary))
 
 
+def _solver_check(args) -> None:
+    from .io import atomic_output
+    from .study import StudyData, solver_check
+
+    data = StudyData.load(args.gram, args.dataset, args.labels)
+    selections = {json.loads(p.read_text())["model"]: json.loads(p.read_text())["paper"]
+                  for p in args.selections}
+    numbers = None if args.realizations < 0 else range(args.realizations)
+    table = solver_check(data, selections, _protocol(args), args.seed, args.unlabeled,
+                         numbers)
+    with atomic_output(args.output) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.3e")
+    worst = table.loc[~table["agree"]]
+    print(table.to_string(index=False))
+    if len(worst):
+        first = worst.iloc[0]
+        raise ValueError(f"newton and clarabel disagree on realization {first.realization} "
+                         f"({first.model}): |dR| = {first.objective_difference:.2e}, "
+                         f"max |dp| = {first.max_probability_difference:.2e}")
+
+
 def _add_protocol(sub):
     sub.add_argument("--folds", type=int, default=4)
     sub.add_argument("--train-sets", type=int, default=5)
@@ -477,6 +498,20 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("--params", type=_json, default={}, help="on-policy parameters as JSON")
     sub.add_argument("--sim-params", type=_json, default={}, help="simulation parameters")
     sub.add_argument("--seed", type=int, default=0)
+
+    sub = command("solver-check", _solver_check,
+                  "certify the fast solver against cvxpy/Clarabel on each realization")
+    sub.add_argument("gram", type=Path)
+    sub.add_argument("dataset", type=Path)
+    sub.add_argument("labels", type=Path)
+    sub.add_argument("output", type=Path, help="solver_check.csv")
+    sub.add_argument("selections", type=Path, nargs="+", help="selection JSON files")
+    sub.add_argument("--unlabeled", type=int, default=500,
+                     help="unlabeled points in the SSKLR check")
+    sub.add_argument("--realizations", type=int, default=-1,
+                     help="how many realizations to check (-1: all)")
+    sub.add_argument("--seed", type=int, default=0)
+    _add_protocol(sub)
 
     sub = command("gram", _gram,
                   "compute and cache the projected joint-kernel Gram of an object's hypotheses")

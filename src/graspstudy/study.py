@@ -108,3 +108,46 @@ def run_curves(data: StudyData, model: str, strategy: str, params: dict, protoco
     table.insert(0, "strategy", strategy)
     table.insert(0, "model", model)
     return table
+
+
+OBJECTIVE_TOLERANCE = 1e-6  # relative to max(1, |R|)
+PROBABILITY_TOLERANCE = 1e-4
+
+
+def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
+                 unlabeled: int, realizations_checked=None) -> pd.DataFrame:
+    """Solve each realization's initial KLR and SSKLR with both solvers and compare:
+    |dR| and the largest difference of p(success) over all hypotheses. SSKLR uses a
+    fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
+    grows with its cube: about 45 min per solve at u = 4000 on one core)."""
+    every = realizations(data, protocol, seed)
+    numbers = range(len(every)) if realizations_checked is None else realizations_checked
+    rng = np.random.default_rng(seed)
+    subset = np.sort(rng.choice(data.unlabeled, min(unlabeled, len(data.unlabeled)),
+                                replace=False))
+    everything = np.arange(len(data.gram.points))
+    rows = []
+    for number in numbers:
+        r = every[number]
+        for model in [m for m in ("klr", "ssklr") if m in selections]:
+            fits = {}
+            for solver in ("newton", "clarabel"):
+                make, _, semi = model_factory(model, data.gram, solver)
+                fitted = make(**selections[model])
+                args = (data.gram, data.labeled[r.initial], data.labels[r.initial])
+                fits[solver] = fitted.fit_indices(*args, subset) if semi else \
+                    fitted.fit_indices(*args)
+            R = fits["newton"].objective_
+            rows.append({
+                "realization": number, "model": model, "unlabeled": len(subset) if
+                model == "ssklr" else 0, "objective": R,
+                "objective_difference": abs(R - fits["clarabel"].objective_),
+                "max_probability_difference": float(np.abs(
+                    fits["newton"].predict_proba(everything)[:, 1]
+                    - fits["clarabel"].predict_proba(everything)[:, 1]).max()),
+            })
+    table = pd.DataFrame(rows)
+    table["agree"] = ((table["objective_difference"]
+                       <= OBJECTIVE_TOLERANCE * np.maximum(1, table["objective"].abs()))
+                      & (table["max_probability_difference"] <= PROBABILITY_TOLERANCE))
+    return table

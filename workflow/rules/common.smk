@@ -73,5 +73,6 @@ def all_targets():
                                    "results/{object}/selection/{model}_nested.json"],
                                   object=OFFLINE, model=STUDY["models"])
     onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
+    onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
     return per_object + offline + onpolicy + study_curves() + ["results/summary.csv"] + \
         rules.paper_figures.output

@@ -224,3 +224,35 @@ rule onpolicy:
         "{input.gram} {input.dataset} {output.table} {output.summary} "
         "--figure {output.figure} --recordings {output.recordings} --params '{params.config}' "
         "--sim-params '{params.sim}' --seed {params.seed} > {log} 2>&1"
+
+
+rule solver_check:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+        selections=expand("results/{{object}}/selection/{model}.json",
+                          model=[m for m in STUDY["models"] if m in ("klr", "ssklr")]),
+    output:
+        report("results/{object}/solver_check.csv", caption="../report/solver_check.rst",
+               category="Solver check"),
+    params:
+        protocol=protocol_args(),
+        seed=stage_seed("protocol"),
+        unlabeled=config["solver_check"]["unlabeled"],
+        realizations=config["solver_check"]["realizations"],
+    log:
+        "results/logs/solver_check/{object}.log",
+    benchmark:
+        "results/benchmarks/solver_check/{object}.tsv"
+    threads: 2
+    resources:
+        mem_mb=8000,
+        runtime=120,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy solver-check {input.gram} {input.dataset} {input.labels} {output} "
+        "{input.selections} --unlabeled {params.unlabeled} "
+        "--realizations {params.realizations} --seed {params.seed} {params.protocol} "
+        "> {log} 2>&1"

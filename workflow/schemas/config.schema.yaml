@@ -89,6 +89,16 @@ properties:
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
       chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+  solver_check:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      each realization's initial KLR and SSKLR solved by both solvers; a disagreement beyond
+      |dR| <= 1e-6 max(1, |R|) or |dp| <= 1e-4 fails the run
+    properties:
+      unlabeled: {type: integer, minimum: 0, default: 500, description: unlabeled points in the SSKLR check}
+      realizations: {type: integer, minimum: -1, default: -1, description: how many (-1 all)}
   onpolicy:
     type: object
     additionalProperties: false
