@@ -227,8 +227,24 @@ def _aggregate(args) -> None:
     curves = pd.concat(frames, ignore_index=True)
     stats = curve_statistics(curves)
     write_parquet(stats, args.statistics)
+    summary = summary_table(stats)
+    selection = {}
+    for path in args.selections or []:
+        data = json.loads(Path(path).read_text())
+        key = (Path(path).parent.parent.name, data["model"])
+        entry = selection.setdefault(key, {})
+        if "paper" in data:
+            entry["selected"] = json.dumps(data["paper"], sort_keys=True)
+            entry["selection_error"] = min(row["mean_error"] for row in data["grid"])
+        else:
+            entry["nested_selected"] = json.dumps(data["nested"], sort_keys=True)
+            entry["nested_selection_error"] = data["mean_error"]
+    for column in ("selected", "selection_error", "nested_selected",
+                   "nested_selection_error"):
+        summary[column] = [selection.get((o, m), {}).get(column) for o, m in
+                           zip(summary["object"], summary["model"])]
     with atomic_output(args.summary) as tmp:
-        summary_table(stats).to_csv(tmp, index=False, float_format="%.6g")
+        summary.to_csv(tmp, index=False, float_format="%.6g")
     print(f"{len(curves)} curve rows from {len(args.curves)} files")
 
 
@@ -468,6 +484,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("statistics", type=Path, help="curve statistics (parquet)")
     sub.add_argument("summary", type=Path, help="summary.csv")
     sub.add_argument("curves", type=Path, nargs="+", help="results/{object}/curves/*.parquet")
+    sub.add_argument("--selections", type=Path, nargs="*",
+                     help="selection JSON files (paper and nested) for the summary")
 
     sub = command("figures", _paper_figures, "the paper's Fig. 3-7 from the curve statistics")
     sub.add_argument("statistics", type=Path)

@@ -141,7 +141,7 @@ class KLR(_KernelLogisticRegression):
     """
 
     def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
-                 solver="newton", tol=1e-11, max_iter=100):
+                 solver="newton", tol=1e-13, max_iter=100):
         super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
 
     def fit(self, X, y):
@@ -163,7 +163,7 @@ class SSKLR(_KernelLogisticRegression):
     """Semi-supervised KLR (Sec. III-C): soft labels (eq. 2) for unlabeled grasps, eq. (3)."""
 
     def __init__(self, epsilon=1e-3, n_neighbors=30, sigma_s=None, sigma_r=None,
-                 rotation="geodesic", solver="newton", tol=1e-11, max_iter=100):
+                 rotation="geodesic", solver="newton", tol=1e-13, max_iter=100):
         super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
         self.n_neighbors = n_neighbors
 
@@ -208,7 +208,7 @@ class SelfTrainingKLR(KLR):
     on a Gram (``fit_indices``); the final model is a KLR on labeled plus pseudo-labeled."""
 
     def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
-                 solver="newton", tol=1e-11, max_iter=100, rounds=5, per_round=10):
+                 solver="newton", tol=1e-13, max_iter=100, rounds=5, per_round=10):
         super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
         self.rounds = rounds
         self.per_round = per_round

@@ -108,8 +108,12 @@ class _NewtonSystem:
         return w, count[0]
 
 
-def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-11, max_iter=100) -> Solution:
+def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100) -> Solution:
     """Damped Newton on R, stopping when the duality gap is below ``tol * max(1, |R|)``.
+
+    The default is tight because at small epsilon R is flat along some directions: a gap of
+    4e-10 still left p(success) 1.4e-4 away from the optimum on a paddle realization, one
+    iteration more (gap 1e-14) brought it within 4e-5 of Clarabel's solution.
 
     ``head`` = (values, vectors): the largest eigenpairs of a PSD matrix whose principal
     block K is (for example the object's projected Gram restricted to these rows); it only

@@ -15,6 +15,7 @@ import pandas as pd
 
 from .kernels import ProjectedGram
 from .learning import KLR, SSKLR, SelfTrainingKLR
+from .metrics import error_rate
 from .protocol import (
     learning_curve,
     make_realizations,
@@ -87,7 +88,16 @@ def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
     chosen = select_model_nested(make, grid, data.gram, data.labeled, data.labels,
                                  protocol["folds"], protocol["train_sets"],
                                  protocol["initial"], seed, unlabeled)
-    return {"model": model, "nested": {str(fold): params for fold, params in chosen.items()}}
+    # the honest estimate: each outer fold judged with the choice made without it
+    errors = []
+    for r in realizations(data, protocol, seed):
+        fitted = make(**chosen[r.fold])
+        args = (data.gram, data.labeled[r.initial], data.labels[r.initial])
+        fitted = fitted.fit_indices(*args, unlabeled) if semi else fitted.fit_indices(*args)
+        validation = data.labeled[r.validation]
+        errors.append(error_rate(data.labels[r.validation], fitted.predict_proba(validation)))
+    return {"model": model, "nested": {str(fold): params for fold, params in chosen.items()},
+            "mean_error": float(np.mean(errors)), "std_error": float(np.std(errors))}
 
 
 def run_curves(data: StudyData, model: str, strategy: str, params: dict, protocol: dict,

@@ -123,7 +123,10 @@ rule curves:
 
 rule aggregate:
     input:
-        study_curves(),
+        curves=study_curves(),
+        selections=expand(["results/{object}/selection/{model}.json",
+                           "results/{object}/selection/{model}_nested.json"],
+                          object=OFFLINE, model=STUDY["models"]),
     output:
         statistics="results/curve_statistics.parquet",
         summary=report("results/summary.csv", caption="../report/summary.rst",
@@ -139,7 +142,8 @@ rule aggregate:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy aggregate {output.statistics} {output.summary} {input} > {log} 2>&1"
+        "graspstudy aggregate {output.statistics} {output.summary} {input.curves} "
+        "--selections {input.selections} > {log} 2>&1"
 
 
 rule paper_figures:
