@@ -21,6 +21,8 @@ dataset:
   per_class: 3
   unlabeled: 20
 recordings: labeled
+study: {offline: []}
+onpolicy: {objects: []}
 """
 
 

@@ -10,7 +10,9 @@ from graspstudy.objects import GraspObject
 def test_stages_write_their_outputs(tmp_path):
     config = tmp_path / "small.yaml"
     config.write_text("seed: 3\nobjects:\n  small_box: {type: box, extents: [0.05, 0.04, 0.03]}\n"
-                      "  table_tennis_paddle: {}\nhypotheses:\n  count: 300\n")
+                      "  table_tennis_paddle: {}\nhypotheses:\n  count: 300\n"
+                      "study: {offline: []}\nonpolicy: {objects: []}\ndataset: {per_class: 5, "
+                      "unlabeled: 50}\n")
     run = snakemake(tmp_path, "--configfile", str(config))
     assert run.returncode == 0, run.stderr[-3000:]
     for name in ("small_box", "table_tennis_paddle"):

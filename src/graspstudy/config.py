@@ -57,6 +57,8 @@ def _check_study(config: dict) -> None:
             if name not in config["objects"]:
                 raise ValueError(f"{key}: {name!r} is not one of the objects "
                                  f"({', '.join(config['objects'])})")
+    if not study.get("offline", ["table_tennis_paddle"]):
+        return  # no offline study: its protocol does not constrain the data
     per_class = (config.get("dataset") or {}).get("per_class", 100)
     folds = study.get("folds", 4)
     if per_class % folds:

@@ -74,5 +74,5 @@ def all_targets():
                                   object=OFFLINE, model=STUDY["models"])
     onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
     onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
-    return per_object + offline + onpolicy + study_curves() + ["results/summary.csv"] + \
-        rules.paper_figures.output
+    summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
+    return per_object + offline + onpolicy + study_curves() + summary
