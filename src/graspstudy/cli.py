@@ -287,13 +287,11 @@ def _onpolicy(args) -> None:
     from .kernels import ProjectedGram
     from .objects import GraspObject
     from .onpolicy import DEFAULTS, run_seed, summarize
+    from .params import with_defaults
     from .seeds import derive_seed
     from .simulation import check_params
 
-    params = {**DEFAULTS, **args.params}
-    unknown = sorted(set(params) - set(DEFAULTS))
-    if unknown:
-        raise ValueError(f"unknown on-policy parameter {unknown[0]!r}")
+    params = with_defaults(args.params, DEFAULTS, "on-policy")
     check_params(args.sim_params)
     obj = GraspObject.load(args.object)
     hypotheses = _read_table(args.hypotheses, ("id", "x", "y", "z", "qw", "qx", "qy", "qz"))
@@ -339,6 +337,12 @@ def _solver_check(args) -> None:
         raise ValueError(f"newton and clarabel disagree on realization {first.realization} "
                          f"({first.model}): |dR| = {first.objective_difference:.2e}, "
                          f"max |dp| = {first.max_probability_difference:.2e}")
+
+
+def _add_study_inputs(sub):
+    sub.add_argument("gram", type=Path, help="the object's gram.npz")
+    sub.add_argument("dataset", type=Path, help="its dataset.json")
+    sub.add_argument("labels", type=Path, help="its labels.parquet")
 
 
 def _add_protocol(sub):
@@ -454,9 +458,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     sub = command("select", _select,
                   "model selection on the paper's grid at the initial step (and nested)")
-    sub.add_argument("gram", type=Path)
-    sub.add_argument("dataset", type=Path)
-    sub.add_argument("labels", type=Path)
+    _add_study_inputs(sub)
     sub.add_argument("output", type=Path, help="selection JSON")
     sub.add_argument("--model", choices=("klr", "ssklr", "selftraining"), required=True)
     sub.add_argument("--seed", type=int, default=0)
@@ -465,9 +467,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_protocol(sub)
 
     sub = command("curves", _curves, "learning curves for a range of realizations")
-    sub.add_argument("gram", type=Path)
-    sub.add_argument("dataset", type=Path)
-    sub.add_argument("labels", type=Path)
+    _add_study_inputs(sub)
     sub.add_argument("selection", type=Path)
     sub.add_argument("output", type=Path, help="curves (parquet)")
     sub.add_argument("--model", choices=("klr", "ssklr", "selftraining"), required=True)
@@ -493,9 +493,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     sub = command("affordance", _affordance,
                   "figure and rerun recording of the learned affordance of every hypothesis")
-    sub.add_argument("gram", type=Path)
-    sub.add_argument("dataset", type=Path)
-    sub.add_argument("labels", type=Path)
+    _add_study_inputs(sub)
     sub.add_argument("selection", type=Path, help="the SSKLR selection JSON")
     sub.add_argument("object", type=Path)
     sub.add_argument("hypotheses", type=Path)
@@ -519,9 +517,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     sub = command("solver-check", _solver_check,
                   "certify the fast solver against cvxpy/Clarabel on each realization")
-    sub.add_argument("gram", type=Path)
-    sub.add_argument("dataset", type=Path)
-    sub.add_argument("labels", type=Path)
+    _add_study_inputs(sub)
     sub.add_argument("output", type=Path, help="solver_check.csv")
     sub.add_argument("selections", type=Path, nargs="+", help="selection JSON files")
     sub.add_argument("--unlabeled", type=int, default=500,

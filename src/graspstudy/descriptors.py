@@ -17,6 +17,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .params import with_defaults
+
 DESCRIPTOR_COLUMNS = ("id", "px", "py", "pz", "dx", "dy", "dz", "source", "camera")
 DEFAULTS = {
     "segment_length": 0.007,      # m, about an ECV segment
@@ -40,11 +42,7 @@ def camera_positions(center, viewpoints, distance) -> np.ndarray:
 
 
 def _check(params) -> dict:
-    unknown = sorted(set(params) - set(DEFAULTS))
-    if unknown:
-        raise ValueError(f"unknown descriptor parameter {unknown[0]!r}; known: "
-                         f"{', '.join(DEFAULTS)}")
-    merged = {**DEFAULTS, **params}
+    merged = with_defaults(params, DEFAULTS, "descriptor")
     for key in ("segment_length", "camera_distance"):
         if not merged[key] > 0:
             raise ValueError(f"descriptor parameter {key} must be positive, got {merged[key]}")

@@ -13,6 +13,7 @@ import pandas as pd
 from scipy.spatial.transform import Rotation
 
 from .grasps import GRASP_COLUMNS
+from .params import with_defaults
 
 DEFAULTS = {
     "coplanarity_tolerance_deg": 10.0,  # largest angle between the second segment and the plane
@@ -25,11 +26,7 @@ MAX_BATCHES = 500
 
 
 def _check(params) -> dict:
-    unknown = sorted(set(params) - set(DEFAULTS))
-    if unknown:
-        raise ValueError(f"unknown hypothesis parameter {unknown[0]!r}; known: "
-                         f"{', '.join(DEFAULTS)}")
-    p = {**DEFAULTS, **params}
+    p = with_defaults(params, DEFAULTS, "hypothesis")
     if not 0 < p["min_distance"] < p["max_distance"]:
         raise ValueError("hypothesis parameters need 0 < min_distance < max_distance, got "
                          f"{p['min_distance']} and {p['max_distance']}")

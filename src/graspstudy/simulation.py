@@ -48,6 +48,7 @@ from .hand import (
     WRIST_JOINTS,
     simulation_urdf,
 )
+from .params import with_defaults
 
 OUTCOMES = ("held", "slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable")
 RESULT_COLUMNS = ("success", "outcome", "displacement", "rotation", "contact_links",
@@ -97,11 +98,7 @@ BACKLASH = 0.01  # rad a stalled finger can still be pushed back
 
 
 def check_params(params) -> dict:
-    unknown = sorted(set(params) - set(DEFAULTS))
-    if unknown:
-        raise ValueError(f"unknown simulation parameter {unknown[0]!r}; known: "
-                         f"{', '.join(DEFAULTS)}")
-    p = {**DEFAULTS, **params}
+    p = with_defaults(params, DEFAULTS, "simulation")
     for key, value in p.items():
         if key == "spread":
             if not 0 <= value <= np.pi:
