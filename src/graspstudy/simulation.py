@@ -284,9 +284,8 @@ class GraspTrial:
         if self.trace is not None and self.step_count % int(self.p["record_every"]) == 0:
             self._record_frame()
 
-    def _contacts(self):
-        """(set of touching hand parts among f1, f2, f3, palm; contact points)."""
-        parts, points = set(), []
+    def _object_contacts(self):
+        """(hand link entity, its contact points within 1 mm) for each link touching the object."""
         for contact in self.scene.get_contacts():
             a, b = (body.entity for body in contact.bodies)
             other = b if a is self.body.entity else a if b is self.body.entity else None
@@ -294,8 +293,14 @@ class GraspTrial:
                 continue
             touching = [pt for pt in contact.points if pt.separation < 1e-3]
             if touching:
-                parts.add(self.finger_of[other])
-                points.extend(pt.position for pt in touching)
+                yield other, touching
+
+    def _contacts(self):
+        """(set of touching hand parts among f1, f2, f3, palm; contact points)."""
+        parts, points = set(), []
+        for link, touching in self._object_contacts():
+            parts.add(self.finger_of[link])
+            points.extend(pt.position for pt in touching)
         return parts, points
 
     def _hand_frame(self):
@@ -374,14 +379,7 @@ class GraspTrial:
             joint.set_limits(np.array([[max(0.0, qpos[self.index[name]] - BACKLASH), upper]]))
 
     def _contacts_by_link(self):
-        names = set()
-        for contact in self.scene.get_contacts():
-            a, b = (body.entity for body in contact.bodies)
-            if self.body.entity in (a, b):
-                other = b if a is self.body.entity else a
-                if any(pt.separation < 1e-3 for pt in contact.points):
-                    names.add(other.name)
-        return names
+        return {link.name for link, _ in self._object_contacts()}
 
     def _move_wrist(self, offset_world, angles, duration, gravity_of=None, monitor=None):
         """Drive the wrist along a path: ``offset_world(s)`` (m, world) and ``angles(s)``
