@@ -3,8 +3,9 @@
     python benchmarks/bench_simulation.py [--grasps 200]
 
 For the paddle and the watering can: trials/s without and with a rerun recording, the time
-spent inside PhysX's step (the bare stepping time of the same trials) and the ratio of the
-whole trial to it (our overhead). Targets: >= 25 trials/s, within 1.3x of bare stepping;
+spent inside PhysX's step (the bare stepping time of the same trials), the time building the
+trials' fresh scenes (object and hand), and the ratio of the whole trial to the bare stepping
+(our overhead, scene building included). Targets: >= 25 trials/s, within 1.3x of bare stepping;
 recording at most 25% more.
 """
 
@@ -17,36 +18,43 @@ import tempfile  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-import sapien  # noqa: E402
-
 from graspstudy import make_object  # noqa: E402
 from graspstudy.descriptors import extract_descriptors  # noqa: E402
 from graspstudy.grasps import GRASP_COLUMNS  # noqa: E402
 from graspstudy.hypotheses import generate_hypotheses  # noqa: E402
-from graspstudy.simulation import simulate_grasps  # noqa: E402
+from graspstudy.simulation import GraspTrial, simulate_grasps  # noqa: E402
 
 
 class StepTimer:
-    """Wraps sapien.Scene.step to add up the time spent in PhysX."""
+    """Adds up the time spent inside PhysX's step, by wrapping each trial's bare step, and
+    the time spent building the trials' scenes."""
 
     def __init__(self):
-        self.seconds, self.steps = 0.0, 0
-        self.original = sapien.Scene.step
+        self.seconds, self.steps, self.build_seconds = 0.0, 0, 0.0
+        self.original = GraspTrial.__init__
 
     def __enter__(self):
-        timer = self
+        timer, original = self, self.original
 
-        def step(scene):
+        def init(trial, *args, **kwargs):
             start = time.perf_counter()
-            timer.original(scene)
-            timer.seconds += time.perf_counter() - start
-            timer.steps += 1
+            original(trial, *args, **kwargs)
+            timer.build_seconds += time.perf_counter() - start
+            bare = trial.step_physics
 
-        sapien.Scene.step = step
+            def step():
+                start = time.perf_counter()
+                bare()
+                timer.seconds += time.perf_counter() - start
+                timer.steps += 1
+
+            trial.step_physics = step
+
+        GraspTrial.__init__ = init
         return self
 
     def __exit__(self, *exc):
-        sapien.Scene.step = self.original
+        GraspTrial.__init__ = self.original
 
 
 def main():
@@ -55,7 +63,7 @@ def main():
     args = parser.parse_args()
     simulate_grasps(make_object("box"), [[0, 0, 0, 1, 0, 0, 0]])  # warm the hand builder
     print(f"{'object':>20} {'record':>6} {'trials/s':>9} {'steps':>7} {'physx s':>8} "
-          f"{'total s':>8} {'ratio':>6} {'KB/grasp':>9}")
+          f"{'build s':>8} {'total s':>8} {'ratio':>6} {'KB/grasp':>9}")
     for name in ("table_tennis_paddle", "watering_can"):
         obj = make_object(name)
         hypotheses = generate_hypotheses(obj, extract_descriptors(obj, seed=0), n=args.grasps,
@@ -70,8 +78,8 @@ def main():
             size = (sum(p.stat().st_size for p in folder.iterdir()) / len(poses) / 1024
                     if record else 0.0)
             print(f"{name:>20} {str(record):>6} {len(poses) / total:>9.1f} {timer.steps:>7} "
-                  f"{timer.seconds:>8.2f} {total:>8.2f} {total / timer.seconds:>6.2f} "
-                  f"{size:>9.0f}")
+                  f"{timer.seconds:>8.2f} {timer.build_seconds:>8.2f} {total:>8.2f} "
+                  f"{total / timer.seconds:>6.2f} {size:>9.0f}")
 
 
 if __name__ == "__main__":

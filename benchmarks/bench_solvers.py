@@ -37,8 +37,10 @@ def main():
     parser.add_argument("--unlabeled", type=int, default=4000)
     parser.add_argument("--labeled", type=int, default=60)
     parser.add_argument("--skip-clarabel", action="store_true")
+    parser.add_argument("--verbose", action="store_true", help="Clarabel's iteration log")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/out/solvers.json"))
     args = parser.parse_args()
+    ClarabelProblem.verbose = args.verbose
 
     X, y = paddle_like_hypotheses(args.hypotheses, seed=0)
     X = standardize_positions(X)

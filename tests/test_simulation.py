@@ -90,3 +90,27 @@ def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path):
     for entity in ("/object/mesh", "/hand/pose", "/hand/joints/f3_distal_link", "/contacts",
                    "/phase", "/outcome", "visual_geometries/palm"):
         assert entity in printed
+
+
+def test_recorded_finger_joint_values_give_the_simulated_link_poses(box):
+    """Recordings keep joint values and let rerun's URDF kinematics place the links: the
+    poses so computed are the ones the simulation had."""
+    from graspstudy.recording import _hand_tree
+    from graspstudy.simulation import GraspTrial, _configure_physx
+
+    params = check_params({})
+    _configure_physx(params)
+    trial = GraspTrial(box, _grasp([0, 0, 0]), params, np.random.default_rng(0), trace=True)
+    trial._step()
+    trial._approach()
+    trial._close()
+    values = trial.hand.qpos
+    for name in trial.finger_joint_names:
+        joint = _hand_tree().get_joint_by_name(name)
+        computed = joint.compute_transform(float(values[trial.index[name]]), clamp=False)
+        simulated = (trial.links[joint.parent_link].entity_pose.inv()
+                     * trial.links[joint.child_link].entity_pose)
+        translation = np.asarray(computed.translation.as_arrow_array().to_pylist()[0])
+        xyzw = np.asarray(computed.quaternion.as_arrow_array().to_pylist()[0])
+        np.testing.assert_allclose(translation, simulated.p, atol=1e-5)
+        assert abs(abs(xyzw @ np.r_[simulated.q[1:], simulated.q[0]]) - 1) < 1e-6

@@ -60,6 +60,20 @@ class GraspObject:
             self._mass_properties = (float(mass), com, inertia)
         return self._mass_properties
 
+    def principal_inertia(self):
+        """(mass, centre of mass, principal axes as a wxyz quaternion, principal moments):
+        what a physics engine takes."""
+        if not hasattr(self, "_principal_inertia"):
+            from scipy.spatial.transform import Rotation
+
+            mass, com, inertia = self.mass_properties()
+            moments, axes = np.linalg.eigh(inertia)
+            if np.linalg.det(axes) < 0:
+                axes[:, 0] *= -1
+            quaternion = Rotation.from_matrix(axes).as_quat(scalar_first=True)
+            self._principal_inertia = (mass, com, quaternion, np.maximum(moments, 1e-9))
+        return self._principal_inertia
+
     @property
     def extents(self) -> np.ndarray:
         return self.mesh.extents

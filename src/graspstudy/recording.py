@@ -20,7 +20,10 @@ RGB = {"object": (180, 180, 180), "descriptor": (255, 127, 14), "hypothesis": (3
 def recording(path, recording_id, blueprint=None):
     """A rerun recording stream that saves to ``path`` atomically when the block ends."""
     with atomic_output(path) as tmp:
-        rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
+        # a short-lived stream: its batcher need not wait to gather rows (measured: 2-3 ms
+        # less per grasp recording than the default)
+        rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False,
+                                 batcher_config=rr.ChunkBatcherConfig.LOW_LATENCY())
         rec.save(tmp, default_blueprint=blueprint)
         try:
             yield rec
@@ -68,7 +71,11 @@ def grasp_blueprint():
 
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial3DView(name="grasp", origin="/"),
+            # the collision geometry is the visual geometry again: hidden, as in rerun's
+            # URDF example
+            rrb.Spatial3DView(name="grasp", origin="/", overrides={
+                f"hand/{_hand_tree().name}/collision_geometries": rrb.EntityBehavior(
+                    visible=False)}),
             rrb.Vertical(rrb.TextDocumentView(name="outcome", origin="/outcome"),
                          rrb.TextLogView(name="phases", origin="/phase")),
             column_shares=[3, 1],
@@ -115,11 +122,13 @@ def write_grasp_recording(trial, result, path, recording_id):
         rec.send_columns("object", times, _transform_columns(trace.object))
         rec.send_columns("hand/pose", times,
                          _transform_columns(trace.palm, parent_frame="tf#/", child_frame="palm"))
-        joints = np.asarray(trace.joints)  # frames x links x 7
-        for k, (child, parent) in enumerate(trial.moving_links):
-            rec.send_columns(f"hand/joints/{child}", times,
-                             _transform_columns(joints[:, k], parent_frame=parent,
-                                                child_frame=child))
+        # the finger links' poses from their joint values, through the URDF's kinematics
+        values = np.asarray(trace.joints)  # frames x finger joints
+        tree = _hand_tree()
+        for k, name in enumerate(trial.finger_joint_names):
+            joint = tree.get_joint_by_name(name)
+            rec.send_columns(f"hand/joints/{joint.child_link}", times,
+                             joint.compute_transform_columns(values[:, k], clamp=False))
         lengths = [len(c) for c in trace.contacts]
         if sum(lengths):
             positions = np.concatenate([c for c in trace.contacts if len(c)])

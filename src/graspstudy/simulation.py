@@ -32,6 +32,7 @@ import tempfile
 import warnings
 from dataclasses import dataclass, field
 from functools import lru_cache
+from operator import itemgetter
 from pathlib import Path
 
 import numpy as np
@@ -115,16 +116,23 @@ def _hand_urdf(depth) -> str:
 
 
 @lru_cache(maxsize=4)
-def _hand_builder(depth):
-    """The hand's articulation builder, parsed once per process (parsing costs more than a
-    short trial) and built into each trial's fresh scene."""
+def _hand_builder(depth, finger_friction):
+    """The hand's articulation builder, parsed and configured once per process (that costs
+    more than a short trial) and built into each trial's fresh scene."""
     import sapien
     from sapien import physx
 
     scene = sapien.Scene([physx.PhysxCpuSystem()])
     loader = scene.create_urdf_loader()
     loader.fix_root_link = True
-    return loader.load_file_as_articulation_builder(_hand_urdf(depth)), scene
+    builder = loader.load_file_as_articulation_builder(_hand_urdf(depth))
+    pad = physx.PhysxMaterial(finger_friction, finger_friction, 0.0)
+    for link in builder.link_builders:
+        link.collision_groups[2] = 1  # the hand's links never collide with each other
+        if link.name.startswith("f"):
+            for record in link.collision_records:
+                record.material = pad
+    return builder, scene
 
 
 def _configure_physx(p):
@@ -150,7 +158,7 @@ class _Trace:
 
     times: list = field(default_factory=list)
     palm: list = field(default_factory=list)
-    joints: list = field(default_factory=list)  # per frame: relative poses of moving links
+    joints: list = field(default_factory=list)  # per frame: the finger joint values
     object: list = field(default_factory=list)
     contacts: list = field(default_factory=list)
     phases: list = field(default_factory=list)  # (time, phase)
@@ -173,10 +181,14 @@ class GraspTrial:
         self.rng = rng
         self.trace = _Trace() if trace else None
         self.dt = params["timestep"]
+        self.max_speed_squared = params["max_speed"] ** 2
+        self.record_every = int(params["record_every"])
         self.time = 0.0
         self.step_count = 0
         self.scene = sapien.Scene([physx.PhysxCpuSystem()])
         self.scene.set_timestep(self.dt)
+        self.system = self.scene.physx_system
+        self.step_physics = self.system.step  # the bare PhysX step (the benchmark times it)
         self.body = self._add_object(obj)
         self.grasp = sapien.Pose(p=pose[:3], q=pose[3:])
         self.hand = self._add_hand()
@@ -192,16 +204,10 @@ class GraspTrial:
                 np.asarray(part.vertices, dtype=np.float32), np.ones(3, dtype=np.float32),
                 material)
             body.attach(shape)
-        mass, com, inertia = obj.mass_properties()
-        values, axes = np.linalg.eigh(inertia)
-        if np.linalg.det(axes) < 0:
-            axes[:, 0] *= -1
-        from scipy.spatial.transform import Rotation
-
+        mass, com, axes, moments = obj.principal_inertia()
         body.set_mass(mass)
-        body.set_cmass_local_pose(sapien.Pose(p=com, q=Rotation.from_matrix(axes).as_quat(
-            scalar_first=True)))
-        body.set_inertia(np.maximum(values, 1e-9).astype(np.float32))
+        body.set_cmass_local_pose(sapien.Pose(p=com, q=axes))
+        body.set_inertia(moments.astype(np.float32))
         body.set_disable_gravity(True)
         body.set_kinematic(True)
         entity = sapien.Entity()
@@ -212,33 +218,25 @@ class GraspTrial:
         return body
 
     def _add_hand(self):
-        physx = self.physx
-        builder, _ = _hand_builder(self.p["grasp_depth"])
+        builder, _ = _hand_builder(self.p["grasp_depth"], self.p["finger_friction"])
         builder.set_scene(self.scene)
         hand = builder.build(fix_root_link=True)
         hand.set_root_pose(self.grasp)
-        pad = physx.PhysxMaterial(self.p["finger_friction"], self.p["finger_friction"], 0.0)
         self.links = {link.name: link for link in hand.links}
-        self.finger_of = {}
+        self.part_of = {}  # link component -> the hand part it belongs to: f1, f2, f3 or palm
         for link in hand.links:
             link.disable_gravity = True
-            for shape in link.collision_shapes:
-                groups = shape.get_collision_groups()
-                groups[2] = 1  # the hand's links never collide with each other
-                shape.set_collision_groups(groups)
-                if link.name.startswith("f"):
-                    shape.set_physical_material(pad)
             if link.name.startswith(("f1", "f2", "f3")) and "knuckle" not in link.name:
-                self.finger_of[link.entity] = link.name[:2]
+                self.part_of[link] = link.name[:2]
             elif link.name == "palm" or "knuckle" in link.name:
-                self.finger_of[link.entity] = "palm"
+                self.part_of[link] = "palm"
         hand.set_solver_position_iterations(int(self.p["solver_position_iterations"]))
         hand.set_solver_velocity_iterations(int(self.p["solver_velocity_iterations"]))
         self.joints = {joint.name: joint for joint in hand.active_joints}
         self.index = {joint.name: i for i, joint in enumerate(hand.active_joints)}
-        # (child, parent) link names of the finger joints, for recordings
-        self.moving_links = [(j.child_link.name, j.parent_link.name)
-                             for name, j in self.joints.items() if name not in WRIST_JOINTS]
+        # the finger joints (not the virtual wrist), whose values recordings keep
+        self.finger_joint_names = [name for name in self.joints if name not in WRIST_JOINTS]
+        self._finger_values = itemgetter(*(self.index[n] for n in self.finger_joint_names))
         for i, name in enumerate(WRIST_JOINTS):
             kind = "prismatic" if i < 3 else "revolute"
             self.joints[name].set_drive_property(*WRIST_GAINS[kind])
@@ -268,38 +266,46 @@ class GraspTrial:
     def _step(self, gravity=None):
         if gravity is not None:
             self.body.add_force_torque(gravity, ZERO_TORQUE)
-        self.scene.step()
+        self.step_physics()
         self.time += self.dt
         self.step_count += 1
-        if self.step_count % 4:
-            return
-        pose = self.body.entity_pose
-        if not (np.all(np.isfinite(pose.p)) and np.all(np.isfinite(pose.q))):
-            raise _Unstable("non-finite object pose")
-        if np.linalg.norm(self.body.linear_velocity) > self.p["max_speed"]:
-            raise _Unstable("object speed beyond max_speed")
-        qpos = self.hand.qpos
-        if not np.all(np.isfinite(qpos)):
-            raise _Unstable("non-finite hand state")
-        if self.trace is not None and self.step_count % int(self.p["record_every"]) == 0:
+        if self.step_count % 8 == 0:
+            self._check_stable()
+        if self.trace is not None and self.step_count % self.record_every == 0:
             self._record_frame()
 
+    def _check_stable(self):
+        # written so that NaN fails each comparison
+        pose = self.body.entity_pose
+        if not abs(float(pose.p.sum()) + float(pose.q.sum())) < np.inf:
+            raise _Unstable("non-finite object pose")
+        velocity = self.body.linear_velocity
+        if not float(velocity @ velocity) <= self.max_speed_squared:
+            raise _Unstable("object speed beyond max_speed")
+        if not abs(float(self.hand.qpos.sum())) < np.inf:
+            raise _Unstable("non-finite hand state")
+
     def _object_contacts(self):
-        """(hand link entity, its contact points within 1 mm) for each link touching the object."""
-        for contact in self.scene.get_contacts():
-            a, b = (body.entity for body in contact.bodies)
-            other = b if a is self.body.entity else a if b is self.body.entity else None
-            if other is None or other not in self.finger_of:
+        """(hand link component, its contact points within 1 mm) for each link touching the
+        object."""
+        body, part_of = self.body, self.part_of
+        for contact in self.system.get_contacts():
+            a, b = contact.bodies
+            other = b if a is body else a if b is body else None
+            if other is None or other not in part_of:
                 continue
             touching = [pt for pt in contact.points if pt.separation < 1e-3]
             if touching:
                 yield other, touching
 
+    def _touching(self) -> bool:
+        return next(self._object_contacts(), None) is not None
+
     def _contacts(self):
         """(set of touching hand parts among f1, f2, f3, palm; contact points)."""
         parts, points = set(), []
         for link, touching in self._object_contacts():
-            parts.add(self.finger_of[link])
+            parts.add(self.part_of[link])
             points.extend(pt.position for pt in touching)
         return parts, points
 
@@ -318,9 +324,7 @@ class GraspTrial:
         t = self.trace
         t.times.append(self.time)
         t.palm.append(_pose_row(self.links["palm"].entity_pose))
-        t.joints.append([_pose_row(self.links[parent].entity_pose.inv()
-                                   * self.links[child].entity_pose)
-                         for child, parent in self.moving_links])
+        t.joints.append(self._finger_values(self.hand.qpos.tolist()))
         t.object.append(_pose_row(self.body.entity_pose))
         t.contacts.append(np.array(self._contacts()[1], dtype=np.float32).reshape(-1, 3))
 
@@ -334,38 +338,49 @@ class GraspTrial:
             self.target[z] = min(0.0, self.target[z] + speed)
             self._apply_targets(("wrist_z",))
             self._step()
-            if self._contacts()[0]:
+            if self._touching():
                 self.target[z] = self.hand.qpos[z]  # guarded: stop at first contact
                 self._apply_targets(("wrist_z",))
                 return
 
     def _close(self):
         self._phase("close")
-        prox = [self.index[n] for n in PROXIMAL_JOINTS]
-        dist = [self.index[n] for n in DISTAL_JOINTS]
-        fingers = [n[:2] for n in PROXIMAL_JOINTS]
+        prox = np.array([self.index[n] for n in PROXIMAL_JOINTS])
+        drives = [self.joints[n] for n in PROXIMAL_JOINTS + DISTAL_JOINTS]
+        finger_joints = [self.index[n] for n in PROXIMAL_JOINTS + DISTAL_JOINTS]
+        finger_velocities = itemgetter(*finger_joints)
+        proximal_links = [self.links[f"{n[:2]}_proximal_link"] for n in PROXIMAL_JOINTS]
+        proximal = self.target[prox].tolist()
+        step_angle = self.p["close_speed"] * self.dt
+        stall_velocity = self.p["stall_velocity"]
         broken_away = [False] * 3
         still = 0
         steps = int(self.p["close_time"] / self.dt)
-        touching = set()
+        qvel = self.hand.qvel.tolist()
         for step in range(steps):
-            qpos, qvel = self.hand.qpos, self.hand.qvel
-            if step % 2 == 0:
-                touching = self._contacts_by_link()
-            for k, (i, j) in enumerate(zip(prox, dist)):
-                self.target[i] = min(PROXIMAL_LIMIT, self.target[i] + self.p["close_speed"]
-                                     * self.dt)
-                blocked = (f"{fingers[k]}_proximal_link" in touching
-                           and abs(qvel[i]) < self.p["stall_velocity"])
-                broken_away[k] |= blocked  # TorqueSwitch: the distal link closes on alone
-                self.target[j] = DISTAL_LIMIT if broken_away[k] else min(
-                    DISTAL_LIMIT, DISTAL_RATIO * qpos[i])
-            self._apply_targets(PROXIMAL_JOINTS + DISTAL_JOINTS)
+            # TorqueSwitch: a finger whose proximal joint stalls with its proximal link on the
+            # object is blocked; from then on its distal link closes on alone. The contacts
+            # (costly to read) are read every other step, and only for stalled fingers.
+            stalled = [k for k in range(3) if not broken_away[k]
+                       and abs(qvel[prox[k]]) < stall_velocity] if step % 2 == 0 else []
+            if stalled:
+                touching = {link for link, _ in self._object_contacts()}
+                for k in stalled:
+                    broken_away[k] = proximal_links[k] in touching
+            coupled = (DISTAL_RATIO * self.hand.qpos[prox]).tolist()  # float32, as PhysX's
+            distal = [0.0] * 3
+            for k in range(3):
+                proximal[k] = min(PROXIMAL_LIMIT, proximal[k] + step_angle)
+                distal[k] = DISTAL_LIMIT if broken_away[k] else min(DISTAL_LIMIT, coupled[k])
+            for joint, value in zip(drives, proximal + distal):
+                joint.set_drive_target(value)
             self._step()
-            moving = np.abs(self.hand.qvel[prox + dist]).max()
-            still = still + 1 if moving < self.p["stall_velocity"] else 0
+            qvel = self.hand.qvel.tolist()
+            moving = max(map(abs, finger_velocities(qvel)))
+            still = still + 1 if moving < stall_velocity else 0
             if step * self.dt > 0.1 and still * self.dt >= self.p["stall_time"]:
                 break
+        self.target[finger_joints] = proximal + distal
         self._lock_fingers()
 
     def _lock_fingers(self):
@@ -377,9 +392,6 @@ class GraspTrial:
             joint = self.joints[name]
             upper = PROXIMAL_LIMIT if name in PROXIMAL_JOINTS else DISTAL_LIMIT
             joint.set_limits(np.array([[max(0.0, qpos[self.index[name]] - BACKLASH), upper]]))
-
-    def _contacts_by_link(self):
-        return {link.name for link, _ in self._object_contacts()}
 
     def _move_wrist(self, offset_world, angles, duration, gravity_of=None, monitor=None):
         """Drive the wrist along a path: ``offset_world(s)`` (m, world) and ``angles(s)``
@@ -396,9 +408,12 @@ class GraspTrial:
         path[:, 3:] = self.target[wrist[3:]] + np.broadcast_to(angles(s), (steps, 3))
         gravity = (self.gravity_force if gravity_of is None else gravity_of).astype(np.float32)
         drives = [self.joints[n] for n in WRIST_JOINTS]
+        previous = [None] * 6
         for k, row in enumerate(path.tolist(), start=1):
-            for joint, value in zip(drives, row):
-                joint.set_drive_target(value)
+            for joint, value, last in zip(drives, row, previous):
+                if value != last:  # still wrist axes keep their targets
+                    joint.set_drive_target(value)
+            previous = row
             self._step(gravity)
             if monitor is not None and k % 4 == 0 and monitor():
                 self.target[wrist] = row
@@ -426,7 +441,7 @@ class GraspTrial:
     def _run(self) -> dict:
         self._phase("pregrasp")
         self._step()
-        if self._contacts()[0]:
+        if self._touching():
             return self._result("collision_at_pregrasp")
         self._approach()
         self._close()
@@ -439,7 +454,7 @@ class GraspTrial:
         lost = [0]
 
         def dropped():  # called every 4 steps
-            lost[0] = 0 if self._contacts()[0] else lost[0] + 4
+            lost[0] = 0 if self._touching() else lost[0] + 4
             return lost[0] * self.dt >= self.p["lost_time"]
 
         self._phase("lift")

@@ -179,6 +179,7 @@ class ClarabelProblem:
 
     _cache: dict = {}
     threads = 0  # Clarabel's threads (0: all cores); the benchmark sets 1
+    verbose = False  # Clarabel's per-iteration log, for long solves
 
     def __init__(self, K):
         import cvxpy as cp
@@ -208,7 +209,7 @@ class ClarabelProblem:
         # several times faster than the default QDLDL (measured: 4.5 s vs 26 s at n = 1000).
         self.problem.solve(solver="CLARABEL", tol_gap_abs=1e-9, tol_gap_rel=1e-9,
                            tol_feas=1e-9, max_iter=400, direct_solve_method="faer",
-                           max_threads=self.threads)
+                           max_threads=self.threads, verbose=self.verbose)
         status = self.problem.status
         if status not in ("optimal", "optimal_inaccurate"):
             raise RuntimeError(f"Clarabel did not solve the (SS)KLR problem: status {status}")
