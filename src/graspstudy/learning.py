@@ -80,8 +80,12 @@ class _KernelLogisticRegression:
         K = gram.block(train)
         options = {}
         if self.solver == "newton":
+            # the preconditioner uses only the eigenpairs above 2 epsilon n (at least one)
+            above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
+            above = above if len(above) else np.arange(1)
             options = {"tol": self.tol, "max_iter": self.max_iter,
-                       "head": (gram.head_values, gram.head_vectors[train])}
+                       "head": (gram.head_values[above],
+                                gram.head_vectors[np.ix_(train, above)])}
             if warm_start is not None:
                 options["alpha0"] = warm_start._alpha_on(gram, train)
         solution = solve(K, c, self.epsilon, self.solver, **options)

@@ -66,8 +66,9 @@ def gradient_residual(c, s, alpha, epsilon):
 class _NewtonSystem:
     """Solves (a I + S K S) w = b, a = 2 epsilon n, S = diag(sech s): the Newton step's core."""
 
-    def __init__(self, K, s, a, head):
+    def __init__(self, K, s, a, head, K_single=None):
         self.K, self.a = K, a
+        self.K_single = K_single
         self.S = 1.0 / np.cosh(np.clip(s, -350, 350))
         n = len(s)
         if n <= DIRECT_SIZE or head is None:
@@ -87,7 +88,11 @@ class _NewtonSystem:
         self.inner = scipy.linalg.cho_factor(inner, lower=True, check_finite=False)
 
     def _matvec(self, x):
-        return self.a * x + self.S * (self.K @ (self.S * x))
+        # in single precision: these products only steer the Newton direction (the line
+        # search and the stopping gap use K itself), and on large K they are memory-bound
+        v = (self.S * x).astype(np.float32)
+        v[np.abs(v) < 1e-30] = 0  # no subnormals: they make single precision crawl
+        return self.a * x + self.S * (self.K_single @ v)
 
     def _precondition(self, x):
         # Woodbury: (a I + Y Y')^-1 with Y = S V_head W_head^(1/2) folded into `inner`.
@@ -121,6 +126,7 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100)
     """
     n = len(c)
     a = 2 * epsilon * n
+    K_single = K.astype(np.float32) if n > DIRECT_SIZE and head is not None else None
     alpha = np.zeros(n)
     s = np.zeros(n)
     R = objective(c, s, 0.0, epsilon)
@@ -130,13 +136,24 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100)
         if R0 > R:
             alpha, s, R = np.array(alpha0, dtype=float), s0, R0
     gap = np.inf
+    exact = True  # whether s and R were computed from alpha (not updated along the steps)
     for iteration in range(1, max_iter + 1):
         r = gradient_residual(c, s, alpha, epsilon)
         Kr = K @ r
         gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
         if gap <= tol * max(1.0, abs(R)):
-            return Solution(alpha, s, R, iteration - 1, gap)
-        system = _NewtonSystem(K, s, a, head)
+            if exact:
+                return Solution(alpha, s, R, iteration - 1, gap)
+            # certify on s = K alpha itself, so that rounding along the steps cannot count
+            s = K @ alpha
+            R = objective(c, s, alpha @ s, epsilon)
+            exact = True
+            r = gradient_residual(c, s, alpha, epsilon)
+            Kr = K @ r
+            gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
+            if gap <= tol * max(1.0, abs(R)):
+                return Solution(alpha, s, R, iteration - 1, gap)
+        system = _NewtonSystem(K, s, a, head, K_single)
         w, _ = system.solve(system.S * Kr, rtol=min(1e-3, max(1e-10, gap)))
         step = (r - system.S * w) / (2 * epsilon)
         q = K @ step
@@ -153,8 +170,7 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100)
                 break
             t /= 2
         alpha = alpha + t * step
-        s = K @ alpha  # recomputed, not accumulated, so rounding cannot drift
-        R = objective(c, s, alpha @ s, epsilon)
+        s, R, exact = s_t, R_t, False  # s + t K step: one product with K per step
     warnings.warn(f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}",
                   stacklevel=3)
     return Solution(alpha, s, R, max_iter, gap)
