@@ -108,3 +108,21 @@ def test_bandwidths_of_large_sets_use_a_fixed_subsample():
     assert bandwidths(X) == bandwidths(X.copy())
     sigma_s, _ = bandwidths(X)
     assert sigma_s == pytest.approx(np.sqrt(6) * np.sqrt(1 - 8 / (3 * np.pi)) * 1.0, rel=0.05)
+
+
+def test_blocks_grown_step_by_step_equal_the_gathered_ones():
+    X = random_grasps(80, seed=3)
+    gram = ProjectedGram.compute(X, *bandwidths(X))
+    rng = np.random.default_rng(0)
+    order = rng.permutation(80)
+    test = order[60:]
+    for n in range(10, 30):  # an active-learning curve: one more training point per step
+        train = order[:n]
+        for rows, cols, dtype in ((train, None, np.float64), (train, None, np.float32),
+                                  (test, train, np.float64)):
+            block = gram.block(rows, cols, dtype)
+            expected = gram.matrix[np.ix_(rows, train)].astype(dtype)
+            np.testing.assert_array_equal(block, expected)
+            assert block.dtype == dtype and not block.flags.writeable
+    shuffled = rng.permutation(order[:30])  # not an extension: gathered anew
+    np.testing.assert_array_equal(gram.block(shuffled), gram.matrix[np.ix_(shuffled, shuffled)])

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
@@ -86,6 +86,46 @@ def bandwidths(X, rotation: str = "geodesic") -> tuple[float, float]:
     return sigma_s, sigma_r
 
 
+RECENT_BLOCKS = 6  # a curve step's: the fit's (and its single-precision copy), validation,
+# test and pool predictions, and one to spare
+SPARE = 64  # rows and columns of room a block keeps for the grasps queried next
+
+
+class _GrowingBlock:
+    """matrix[rows][:, cols] in a buffer with room to append rows and columns: an active-
+    learning curve asks, step after step, for the previous block plus the queried grasp."""
+
+    def __init__(self, matrix, rows, cols, dtype):
+        self.rows, self.cols, self.dtype = rows, cols, dtype
+        self.buffer = np.empty((len(rows) + SPARE, len(cols) + SPARE), dtype=dtype)
+        self.buffer[:len(rows), :len(cols)] = matrix[np.ix_(rows, cols)]
+
+    def view(self):
+        view = self.buffer[:len(self.rows), :len(self.cols)]
+        view.flags.writeable = False
+        return view
+
+    def extend(self, matrix, rows, cols, dtype):
+        """The block for ``rows``, ``cols`` if they append at most one entry each to this
+        block's and it has room (writing only the new row and column); else None."""
+        if dtype != self.dtype or not (_appends(self.rows, rows) and _appends(self.cols, cols)):
+            return None
+        if len(rows) > self.buffer.shape[0] or len(cols) > self.buffer.shape[1]:
+            return None
+        if len(rows) > len(self.rows):
+            self.buffer[len(rows) - 1, :len(cols)] = matrix[rows[-1], cols]
+        if len(cols) > len(self.cols):
+            self.buffer[:len(rows), len(cols) - 1] = matrix[rows, cols[-1]]
+        self.rows, self.cols = rows, cols
+        return self.view()
+
+
+def _appends(old, new) -> bool:
+    """Whether ``new`` is ``old`` or ``old`` with one more entry at the end."""
+    return (len(new) - len(old) in (0, 1) and len(new) > 1
+            and np.array_equal(new[:len(old)], old))
+
+
 @dataclass
 class ProjectedGram:
     """The kernel matrix of a point set, projected onto the positive semidefinite cone.
@@ -105,6 +145,8 @@ class ProjectedGram:
     head_vectors: np.ndarray
     negative_mass: float  # sum of |W| over the negative eigenvalues the projection removed
     rank: int
+    # the last few blocks taken, grown in place of gathered anew (see `block`)
+    _recent: list = field(default_factory=list, init=False, repr=False, compare=False)
 
     @classmethod
     def compute(cls, points, sigma_s: float, sigma_r: float, rotation: str = "geodesic",
@@ -148,10 +190,19 @@ class ProjectedGram:
         """The removed negative spectral mass relative to the trace of K (the point count)."""
         return self.negative_mass / len(self.points)
 
-    def block(self, rows, cols=None) -> np.ndarray:
+    def block(self, rows, cols=None, dtype=np.float64) -> np.ndarray:
+        """``matrix[rows][:, cols]``, read-only. Blocks that extend a recent one by a row
+        and a column (an active-learning step) are grown in place, not gathered anew."""
         rows = np.asarray(rows)
         cols = rows if cols is None else np.asarray(cols)
-        return self.matrix[np.ix_(rows, cols)]
+        for k, entry in enumerate(self._recent):
+            view = entry.extend(self.matrix, rows, cols, dtype)
+            if view is not None:
+                self._recent.insert(0, self._recent.pop(k))
+                return view
+        entry = _GrowingBlock(self.matrix, rows, cols, dtype)
+        self._recent = [entry] + self._recent[:RECENT_BLOCKS - 1]
+        return entry.view()
 
     def save(self, path) -> None:
         """Write atomically (a temporary file renamed into place)."""

@@ -7,7 +7,7 @@ from scipy.special import expit
 
 from .grasps import as_grasp_rows, as_labels
 from .kernels import ProjectedGram, bandwidths, joint_kernel
-from .solvers import SOLVERS, solve
+from .solvers import DIRECT_SIZE, SOLVERS, solve
 
 
 def soft_labels(K_ul, y, n_neighbors: int) -> np.ndarray:
@@ -86,6 +86,8 @@ class _KernelLogisticRegression:
             options = {"tol": self.tol, "max_iter": self.max_iter,
                        "head": (gram.head_values[above],
                                 gram.head_vectors[np.ix_(train, above)])}
+            if len(train) > DIRECT_SIZE:
+                options["K_single"] = gram.block(train, dtype=np.float32)
             if warm_start is not None:
                 options["alpha0"] = warm_start._alpha_on(gram, train)
         solution = solve(K, c, self.epsilon, self.solver, **options)
@@ -196,8 +198,11 @@ class SSKLR(_KernelLogisticRegression):
         K_ul = joint_kernel(points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r,
                             gram.rotation)
         self._fit_on_indices = True
-        return self._fit(gram, np.concatenate([labeled, unlabeled]), self._coefficients(K_ul, y),
-                         warm_start)
+        # unlabeled first: the labeled set grows at the end, so that the Gram block of the
+        # next active-learning step extends this one
+        c = self._coefficients(K_ul, y)
+        return self._fit(gram, np.concatenate([unlabeled, labeled]),
+                         np.concatenate([c[len(labeled):], c[:len(labeled)]]), warm_start)
 
     def _coefficients(self, K_ul, y):
         joint = soft_labels(K_ul, y, self.n_neighbors)

@@ -167,16 +167,22 @@ def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=Non
     """
     labeled = np.asarray(labeled)
     y = as_labels(y, len(labeled), "y")
-    rows = []
-    for params in grid:
-        errors = []
-        for realization in realizations:
+    errors = np.zeros((len(grid), len(realizations)))
+    # realization by realization, so that the grid shares its Gram blocks; each fit warm-
+    # starts from the previous one with the same soft labels (the grid orders epsilon from
+    # large to small within them): the same certified optimum, found in fewer iterations
+    for j, realization in enumerate(realizations):
+        previous, previous_labels = None, None
+        for i, params in enumerate(grid):
+            soft = {k: v for k, v in params.items() if k != "epsilon"}
             model = _fit(make_model(**params), gram, labeled[realization.initial],
-                         y[realization.initial], unlabeled)
+                         y[realization.initial], unlabeled,
+                         previous if soft == previous_labels else None)
+            previous, previous_labels = model, soft
             val = realization.validation
-            errors.append(error_rate(y[val], model.predict_proba(labeled[val])))
-        rows.append({**params, "mean_error": float(np.mean(errors)),
-                     "std_error": float(np.std(errors))})
+            errors[i, j] = error_rate(y[val], model.predict_proba(labeled[val]))
+    rows = [{**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
+            for i, params in enumerate(grid)]
     table = pd.DataFrame(rows)
     best = grid[int(np.argmin(table["mean_error"].to_numpy()))]
     return dict(best), table

@@ -113,7 +113,8 @@ class _NewtonSystem:
         return w, count[0]
 
 
-def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100) -> Solution:
+def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100,
+                 K_single=None) -> Solution:
     """Damped Newton on R, stopping when the duality gap is below ``tol * max(1, |R|)``.
 
     The default is tight because at small epsilon R is flat along some directions: a gap of
@@ -123,10 +124,12 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100)
     ``head`` = (values, vectors): the largest eigenpairs of a PSD matrix whose principal
     block K is (for example the object's projected Gram restricted to these rows); it only
     preconditions the linear algebra, the answer is exact either way. ``alpha0`` warm-starts.
+    ``K_single``: K in single precision, if the caller has it (used inside CG only).
     """
     n = len(c)
     a = 2 * epsilon * n
-    K_single = K.astype(np.float32) if n > DIRECT_SIZE and head is not None else None
+    if K_single is None and n > DIRECT_SIZE and head is not None:
+        K_single = K.astype(np.float32)
     alpha = np.zeros(n)
     s = np.zeros(n)
     R = objective(c, s, 0.0, epsilon)
