@@ -51,6 +51,9 @@ study:
   initial: 10
   added: 50
   chunk: 5                     # realizations per curve job
+  # beyond the paper: these models' curves again with the chordal kernel (positive
+  # semidefinite) in place of the geodesic one, with the same hyperparameters
+  kernel_comparison: [klr, ssklr]
 
 # The on-policy evaluation (Sec. V-C): from 20 labeled grasps, 15 more by random (RS) and by
 # uncertainty sampling (AS), each executed in SAPIEN when queried; then the 10 hypotheses the

@@ -34,14 +34,30 @@ def test_every_output_exists_and_is_well_formed(study):
         assert {"id", "success", "outcome"} <= set(labels.columns)
     curves = pd.read_parquet(results / "table_tennis_paddle" / "curves"
                              / "ssklr_uncertainty.parquet")
-    expected = {"model", "strategy", "realization", "fold", "step", "n_labeled", "queried",
-                "error", "perplexity", "cross_entropy_perplexity", "test_error"}
-    assert expected <= set(curves.columns)
+    expected = {"kernel", "model", "strategy", "realization", "fold", "step", "n_labeled",
+                "queried", "error", "perplexity", "cross_entropy_perplexity", "test_error"}
+    assert expected <= set(curves.columns) and set(curves["kernel"]) == {"geodesic"}
     assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
+    chordal = pd.read_parquet(results / "table_tennis_paddle" / "curves"
+                              / "ssklr_uncertainty_chordal.parquet")
+    assert set(chordal["kernel"]) == {"chordal"} and len(chordal) == len(curves)
     summary = pd.read_csv(results / "summary.csv")
-    assert len(summary) == 6 and summary["error_mean@0"].between(0, 1).all()
+    assert len(summary) == 6 + 4 and summary["error_mean@0"].between(0, 1).all()
+    assert set(summary["kernel"]) == {"geodesic", "chordal"}
+    # paired tests at the checkpoints reached (4 added: only the initial step)
+    tests = summary.filter(like="p_vs_")
+    assert set(tests.columns) == {"p_vs_klr@0", "p_vs_random@0"}
+    assert tests.stack().dropna().between(0, 1).all()
+    ssklr = summary[summary["model"] == "ssklr"]
+    active = summary["strategy"] == "uncertainty"
+    assert ssklr["p_vs_klr@0"].notna().all()
+    assert summary.loc[active, "p_vs_random@0"].notna().all()
+    assert summary.loc[summary["model"] == "klr", "p_vs_klr@0"].isna().all()
+    spectra = pd.read_csv(results / "kernels.csv")
+    assert {"object", "kernel", "rank", "negative_mass"} <= set(spectra.columns)
+    assert len(spectra) == 3  # paddle and can geodesic, paddle chordal
     figures = sorted((results / "figures").glob("*.png"))
-    assert len(figures) == 5 and all(f.read_bytes()[:8] == PNG for f in figures)
+    assert len(figures) == 6 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     assert check["agree"].all() and set(check["model"]) == {"klr", "ssklr"}

@@ -227,7 +227,7 @@ def _aggregate(args) -> None:
     curves = pd.concat(frames, ignore_index=True)
     stats = curve_statistics(curves)
     write_parquet(stats, args.statistics)
-    summary = summary_table(stats)
+    summary = summary_table(stats, curves)
     selection = {}
     for path in args.selections or []:
         data = json.loads(Path(path).read_text())
@@ -243,6 +243,7 @@ def _aggregate(args) -> None:
                    "nested_selection_error"):
         summary[column] = [selection.get((o, m), {}).get(column) for o, m in
                            zip(summary["object"], summary["model"])]
+    # every kernel's curves use the hyperparameters selected with the main kernel
     with atomic_output(args.summary) as tmp:
         summary.to_csv(tmp, index=False, float_format="%.6g")
     print(f"{len(curves)} curve rows from {len(args.curves)} files")
@@ -251,14 +252,33 @@ def _aggregate(args) -> None:
 def _paper_figures(args) -> None:
     import pandas as pd
 
-    from .figures import PAPER_FIGURES, plot_curves
+    from .figures import PAPER_FIGURES, plot_curves, plot_kernel_comparison
 
     stats = pd.read_parquet(args.statistics)
     for obj in sorted(stats["object"].unique()):
+        if args.kernels:
+            plot_kernel_comparison(stats, obj, args.output / f"{obj}_kernels.png")
+            continue
         for name, (metric, strategies, title) in PAPER_FIGURES.items():
             plot_curves(stats, obj, metric, strategies, title,
                         args.output / f"{obj}_{name}.png")
     print(f"figures in {args.output}")
+
+
+def _spectra(args) -> None:
+    import pandas as pd
+
+    from .io import atomic_output
+
+    rows = []
+    for path in args.grams:
+        summary = json.loads(Path(path).read_text())
+        rows.append({"object": Path(path).parent.name, "kernel": summary["rotation"],
+                     **{k: v for k, v in summary.items() if k != "rotation"}})
+    table = pd.DataFrame(rows).sort_values(["object", "kernel"])
+    with atomic_output(args.output) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    print(table.to_string(index=False))
 
 
 def _affordance(args) -> None:
@@ -490,6 +510,13 @@ def build_parser() -> argparse.ArgumentParser:
     sub = command("figures", _paper_figures, "the paper's Fig. 3-7 from the curve statistics")
     sub.add_argument("statistics", type=Path)
     sub.add_argument("output", type=Path, help="folder for the PNG and PDF files")
+    sub.add_argument("--kernels", action="store_true",
+                     help="the kernel comparison ({object}_kernels) instead of Fig. 3-7")
+
+    sub = command("spectra", _spectra,
+                  "one table of the kernels' bandwidths, ranks and removed negative mass")
+    sub.add_argument("output", type=Path, help="kernels.csv")
+    sub.add_argument("grams", type=Path, nargs="+", help="results/{object}/gram*.json")
 
     sub = command("affordance", _affordance,
                   "figure and rerun recording of the learned affordance of every hypothesis")

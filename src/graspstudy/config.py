@@ -57,6 +57,11 @@ def _check_study(config: dict) -> None:
             if name not in config["objects"]:
                 raise ValueError(f"{key}: {name!r} is not one of the objects "
                                  f"({', '.join(config['objects'])})")
+    models = study.get("models", ["klr", "ssklr", "selftraining"])
+    for model in study.get("kernel_comparison", ["klr", "ssklr"]):
+        if model not in models:
+            raise ValueError(f"study.kernel_comparison: {model!r} is not one of study.models "
+                             f"({', '.join(models)})")
     if not study.get("offline", ["table_tennis_paddle"]):
         return  # no offline study: its protocol does not constrain the data
     per_class = (config.get("dataset") or {}).get("per_class", 100)

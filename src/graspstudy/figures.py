@@ -13,6 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noq
 from scipy.spatial.transform import Rotation  # noqa: E402
 
 from .io import atomic_output  # noqa: E402
+from .summary import MAIN_KERNEL  # noqa: E402
 
 ARROW_LENGTH = 0.03  # m: approach arrows end at the grasp position
 COLORS = {"success": "#2ca02c", "failure": "#d62728", "hypothesis": "#1f77b4",
@@ -132,10 +133,10 @@ PAPER_FIGURES = {
 }
 
 
-def plot_curves(stats, obj, metric, strategies, title, path):
+def plot_curves(stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL):
     """Mean over realizations with a one-standard-deviation band, against added samples."""
     fig, ax = plt.subplots(figsize=(6, 4.2))
-    rows = stats[stats["object"] == obj]
+    rows = stats[(stats["object"] == obj) & (stats["kernel"] == kernel)]
     for (model, strategy), group in rows.groupby(["model", "strategy"], sort=True):
         if strategy not in strategies:
             continue
@@ -156,6 +157,39 @@ def plot_curves(stats, obj, metric, strategies, title, path):
                  (" ± 1 std" if len(strategies) == 1 else ""), fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend()
+    return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
+def plot_kernel_comparison(stats, obj, path, metric="error"):
+    """The paper's geodesic kernel (projected onto the PSD cone) against the chordal one, per
+    strategy: mean validation error over realizations with one-standard-deviation bands."""
+    rows = stats[stats["object"] == obj]
+    kernels = sorted(rows["kernel"].unique(), key=lambda k: k != MAIN_KERNEL)
+    compared = rows[rows["kernel"] != MAIN_KERNEL][["model", "strategy"]].drop_duplicates()
+    strategies = sorted(compared["strategy"].unique())
+    fig, axes = plt.subplots(1, len(strategies), figsize=(5.2 * len(strategies), 4.2),
+                             sharey=True, squeeze=False)
+    for ax, strategy in zip(axes[0], strategies):
+        for model in sorted(compared.loc[compared["strategy"] == strategy, "model"]):
+            color = STYLES.get((model, "random"), ("0.3", "-"))[0]
+            for kernel, line in zip(kernels, ("-", ":", "-.")):
+                group = rows[(rows["kernel"] == kernel) & (rows["model"] == model)
+                             & (rows["strategy"] == strategy)]
+                mean = group[f"{metric}_mean"].to_numpy()
+                std = group[f"{metric}_std"].to_numpy()
+                ax.plot(group["step"], mean, line, color=color, linewidth=1.8,
+                        label=f"{MODEL_NAMES.get(model, model)}, {kernel}")
+                ax.fill_between(group["step"], mean - std, mean + std, color=color,
+                                alpha=0.08, linewidth=0)
+        ax.set_title(f"{'uncertainty' if strategy == 'uncertainty' else 'random'} sampling",
+                     fontsize=10)
+        ax.set_xlabel("labeled samples added")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0][0].set_ylabel("validation error" if metric == "error" else metric)
+    n = int(rows["realizations"].max()) if len(rows) else 0
+    fig.suptitle(f"{obj}: kernels compared (same n_neighbors and epsilon), mean ± 1 std "
+                 f"over {n} realizations", fontsize=10)
     return save_figure(fig, path, formats=(".png", ".pdf"))
 
 

@@ -117,6 +117,7 @@ def run_curves(data: StudyData, model: str, strategy: str, params: dict, protoco
     table = pd.concat(frames, ignore_index=True)
     table.insert(0, "strategy", strategy)
     table.insert(0, "model", model)
+    table.insert(0, "kernel", data.gram.rotation)
     return table
 
 

@@ -4,17 +4,20 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy.stats import wilcoxon
 
 METRICS = ("n_labeled", "error", "perplexity", "cross_entropy_perplexity", "test_error",
            "test_perplexity", "test_cross_entropy_perplexity")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added
+KEYS = ["object", "kernel", "model", "strategy"]  # one curve (over realizations) per key
+MAIN_KERNEL = "geodesic"  # the paper's; other kernels are the comparison
 
 
 def curve_statistics(curves: pd.DataFrame) -> pd.DataFrame:
-    """Mean and standard deviation of each metric over realizations, per model, strategy
-    and step (the curves and one-standard-deviation bands of Fig. 3-7)."""
+    """Mean and standard deviation of each metric over realizations, per object, kernel,
+    model, strategy and step (the curves and one-standard-deviation bands of Fig. 3-7)."""
     metrics = [m for m in METRICS if m in curves.columns]
-    grouped = curves.groupby(["object", "model", "strategy", "step"], sort=True)[metrics]
+    grouped = curves.groupby([*KEYS, "step"], sort=True)[metrics]
     stats = grouped.agg(["mean", "std"])
     stats.columns = [f"{metric}_{stat}" for metric, stat in stats.columns]
     stats["realizations"] = grouped.size()
@@ -23,21 +26,54 @@ def curve_statistics(curves: pd.DataFrame) -> pd.DataFrame:
 
 def samples_to_reach(stats: pd.DataFrame, threshold: float) -> pd.Series:
     """Added samples until the mean validation error first reaches ``threshold`` (NaN if
-    never), per object, model and strategy (the paper: 17 active vs 40 random for KLR)."""
+    never), per curve (the paper: 17 active vs 40 random for KLR)."""
     def first(group):
         hit = group.loc[group["error_mean"] <= threshold, "step"]
         return float(hit.iloc[0]) if len(hit) else np.nan
 
-    return stats.groupby(["object", "model", "strategy"]).apply(first, include_groups=False)
+    return stats.groupby(KEYS).apply(first, include_groups=False)
 
 
-def summary_table(stats: pd.DataFrame, threshold: float = 0.10) -> pd.DataFrame:
-    """One row per object, model and strategy: metrics after 0, 10, 25 and 50 added samples
-    and the samples needed to reach ``threshold`` validation error."""
+def paired_p_value(a, b) -> float:
+    """Two-sided Wilcoxon signed-rank test of paired samples; 1 when they never differ."""
+    difference = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    if not np.any(difference):
+        return 1.0
+    return float(wilcoxon(a, b).pvalue)
+
+
+def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="random"):
+    """Per curve, the Wilcoxon signed-rank p-value of its validation error against the
+    baseline model's (same strategy) and against the baseline strategy's (same model), at
+    each checkpoint, paired by realization: every curve starts from the same realizations."""
+    errors = curves.pivot_table(index=["object", "kernel", "step", "realization"],
+                                columns=["model", "strategy"], values="error")
+    rows = []
+    for (obj, kernel), table in errors.groupby(level=["object", "kernel"]):
+        for model, strategy in table.columns:
+            row = {"object": obj, "kernel": kernel, "model": model, "strategy": strategy}
+            for added in CHECKPOINTS:
+                if added not in table.index.get_level_values("step"):
+                    continue
+                at = table.xs(added, level="step")
+                for name, other in (("klr", (baseline_model, strategy)),
+                                    ("random", (model, baseline_strategy))):
+                    if other != (model, strategy) and other in at.columns:
+                        pair = at[[(model, strategy), other]].dropna()
+                        row[f"p_vs_{name}@{added}"] = paired_p_value(pair.iloc[:, 0],
+                                                                     pair.iloc[:, 1])
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def summary_table(stats: pd.DataFrame, curves: pd.DataFrame | None = None,
+                  threshold: float = 0.10) -> pd.DataFrame:
+    """One row per curve: metrics after 0, 10, 25 and 50 added samples, the samples needed
+    to reach ``threshold`` validation error and, given the ``curves``, the paired tests."""
     rows = []
     reach = samples_to_reach(stats, threshold)
-    for key, group in stats.groupby(["object", "model", "strategy"], sort=True):
-        row = dict(zip(("object", "model", "strategy"), key))
+    for key, group in stats.groupby(KEYS, sort=True):
+        row = dict(zip(KEYS, key))
         indexed = group.set_index("step")
         for added in CHECKPOINTS:
             if added in indexed.index:
@@ -47,4 +83,7 @@ def summary_table(stats: pd.DataFrame, threshold: float = 0.10) -> pd.DataFrame:
                         row[f"{column}@{added}"] = round(float(indexed.loc[added, column]), 6)
         row[f"samples_to_{threshold:.0%}_error"] = reach[key]
         rows.append(row)
-    return pd.DataFrame(rows)
+    table = pd.DataFrame(rows)
+    if curves is not None:
+        table = table.merge(paired_tests(curves), on=KEYS, how="left")
+    return table

@@ -48,16 +48,34 @@ def n_realizations():
     return STUDY["folds"] * STUDY["train_sets"]
 
 
-def curve_parts(wildcards):
-    parts = range(-(-n_realizations() // STUDY["chunk"]))
-    return expand("results/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
-                  object=wildcards.object, model=wildcards.model,
-                  strategy=wildcards.strategy, part=parts)
+def curve_parts(suffix=""):
+    """The realization chunks of one curve (``suffix``: "_chordal" for the kernel comparison)."""
+    def parts(wildcards):
+        return expand("results/{object}/curves/parts/{model}_{strategy}{suffix}_{part}.parquet",
+                      object=wildcards.object, model=wildcards.model,
+                      strategy=wildcards.strategy, suffix=suffix,
+                      part=range(-(-n_realizations() // STUDY["chunk"])))
+    return parts
+
+
+# models whose curves are also run with the chordal kernel (the kernel comparison)
+KERNEL_MODELS = STUDY.get("kernel_comparison", [])
 
 
 def study_curves():
     return expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
-                  model=STUDY["models"], strategy=STUDY["strategies"])
+                  model=STUDY["models"], strategy=STUDY["strategies"]) + \
+        expand("results/{object}/curves/{model}_{strategy}_chordal.parquet", object=OFFLINE,
+               model=KERNEL_MODELS, strategy=STUDY["strategies"])
+
+
+def gram_summaries():
+    """The Gram summaries the study computes: every offline and on-policy object's, and the
+    chordal kernel's where it is compared."""
+    grams = expand("results/{object}/gram.json", object=sorted(set(OFFLINE)
+                                                                | set(ONPOLICY["objects"])))
+    return grams + (expand("results/{object}/gram_chordal.json", object=OFFLINE)
+                    if KERNEL_MODELS else [])
 
 
 def all_targets():
@@ -75,4 +93,7 @@ def all_targets():
     onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
     onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
     summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
-    return per_object + offline + onpolicy + study_curves() + summary
+    if OFFLINE and KERNEL_MODELS:
+        summary += rules.kernel_figure.output
+    spectra = ["results/kernels.csv"] if gram_summaries() else []
+    return per_object + offline + onpolicy + study_curves() + summary + spectra

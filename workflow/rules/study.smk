@@ -7,6 +7,8 @@ rule gram:
     output:
         gram="results/{object}/gram.npz",
         summary="results/{object}/gram.json",
+    params:
+        rotation="geodesic",
     log:
         "results/logs/gram/{object}.log",
     benchmark:
@@ -18,7 +20,23 @@ rule gram:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy gram {input} {output.gram} --summary {output.summary} > {log} 2>&1"
+        "graspstudy gram {input} {output.gram} --summary {output.summary} "
+        "--rotation {params.rotation} > {log} 2>&1"
+
+
+# The kernel comparison: the positive semidefinite chordal kernel in place of the paper's
+# geodesic one, with the hyperparameters selected for the geodesic kernel (only the kernel
+# differs between the two sets of curves).
+use rule gram as gram_chordal with:
+    output:
+        gram="results/{object}/gram_chordal.npz",
+        summary="results/{object}/gram_chordal.json",
+    params:
+        rotation="chordal",
+    log:
+        "results/logs/gram/{object}_chordal.log",
+    benchmark:
+        "results/benchmarks/gram/{object}_chordal.tsv"
 
 
 rule select:
@@ -102,9 +120,23 @@ rule curves_part:
         "--seed {params.seed} {params.protocol} > {log} 2>&1"
 
 
+use rule curves_part as curves_part_chordal with:
+    input:
+        gram=rules.gram_chordal.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+        selection=rules.select.output,
+    output:
+        "results/{object}/curves/parts/{model}_{strategy}_chordal_{part}.parquet",
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_chordal_{part}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_chordal_{part}.tsv"
+
+
 rule curves:
     input:
-        curve_parts,
+        curve_parts(),
     output:
         "results/{object}/curves/{model}_{strategy}.parquet",
     log:
@@ -119,6 +151,17 @@ rule curves:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy merge {output} {input} --by realization,step > {log} 2>&1"
+
+
+use rule curves as curves_chordal with:
+    input:
+        curve_parts("_chordal"),
+    output:
+        "results/{object}/curves/{model}_{strategy}_chordal.parquet",
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_chordal.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_chordal.tsv"
 
 
 rule aggregate:
@@ -165,6 +208,46 @@ rule paper_figures:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy figures {input} results/figures > {log} 2>&1"
+
+
+rule kernel_figure:
+    input:
+        rules.aggregate.output.statistics,
+    output:
+        report(expand("results/figures/{object}_kernels.{ext}", object=OFFLINE,
+                      ext=("png", "pdf")),
+               caption="../report/kernels.rst", category="Kernels"),
+    log:
+        "results/logs/kernel_figure.log",
+    benchmark:
+        "results/benchmarks/kernel_figure.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy figures {input} results/figures --kernels > {log} 2>&1"
+
+
+rule spectra:
+    input:
+        gram_summaries(),
+    output:
+        report("results/kernels.csv", caption="../report/spectra.rst", category="Kernels"),
+    log:
+        "results/logs/spectra.log",
+    benchmark:
+        "results/benchmarks/spectra.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy spectra {output} {input} > {log} 2>&1"
 
 
 rule affordance:

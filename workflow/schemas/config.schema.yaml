@@ -89,6 +89,13 @@ properties:
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
       chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+      kernel_comparison:
+        type: array
+        items: {enum: [klr, ssklr, selftraining]}
+        default: [klr, ssklr]
+        description: >
+          models whose curves are run again with the PSD chordal kernel in place of the
+          paper's geodesic one (each must be under study.models); [] skips the comparison
   solver_check:
     type: object
     additionalProperties: false

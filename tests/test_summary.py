@@ -1,0 +1,50 @@
+"""Aggregation: statistics over realizations and the paired tests of the summary."""
+
+import numpy as np
+import pandas as pd
+from scipy.stats import wilcoxon
+
+from graspstudy.summary import curve_statistics, paired_tests, summary_table
+
+
+def _curves(errors):
+    """errors[(model, strategy)] = array (realizations x steps)."""
+    rows = []
+    for (model, strategy), table in errors.items():
+        for realization, curve in enumerate(table):
+            for step, error in enumerate(curve):
+                rows.append({"object": "box", "kernel": "geodesic", "model": model,
+                             "strategy": strategy, "realization": realization,
+                             "fold": realization % 4, "step": step, "n_labeled": 10 + step,
+                             "error": error, "perplexity": 1.5})
+    return pd.DataFrame(rows)
+
+
+def test_paired_tests_pair_by_realization():
+    rng = np.random.default_rng(0)
+    base = rng.uniform(0.2, 0.5, (12, 11))  # realizations differ a lot from one another
+    curves = _curves({("klr", "random"): base, ("ssklr", "random"): base - 0.01,
+                      ("klr", "uncertainty"): base.copy(),
+                      ("ssklr", "uncertainty"): base + rng.normal(0, 0.01, base.shape)})
+    tests = paired_tests(curves).set_index(["model", "strategy"])
+    # a small but consistent improvement is significant only when paired
+    assert tests.loc[("ssklr", "random"), "p_vs_klr@0"] < 0.001
+    assert tests.loc[("ssklr", "random"), "p_vs_klr@10"] < 0.001
+    assert tests.loc[("klr", "uncertainty"), "p_vs_random@10"] == 1.0  # identical curves
+    active = curves.query("model == 'ssklr' and strategy == 'uncertainty' and step == 10")
+    expected = wilcoxon(active["error"], base[:, 10]).pvalue
+    assert np.isclose(tests.loc[("ssklr", "uncertainty"), "p_vs_klr@10"], expected)
+    assert np.isnan(tests.loc[("klr", "random"), "p_vs_klr@10"])  # no test against itself
+
+
+def test_summary_rows_per_curve_with_checkpoints_and_tests():
+    rng = np.random.default_rng(1)
+    base = rng.uniform(0.2, 0.5, (6, 51))
+    base[:, 30:] = 0.05  # every realization reaches 10% error after 30 added samples
+    curves = _curves({("klr", "random"): base, ("ssklr", "random"): base - 0.01})
+    summary = summary_table(curve_statistics(curves), curves)
+    assert len(summary) == 2
+    row = summary.set_index("model").loc["klr"]
+    assert row["samples_to_10%_error"] == 30
+    assert np.isclose(row["error_mean@25"], base[:, 25].mean())
+    assert {f"p_vs_klr@{k}" for k in (0, 10, 25, 50)} <= set(summary.columns)
