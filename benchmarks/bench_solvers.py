@@ -38,9 +38,12 @@ def main():
     parser.add_argument("--labeled", type=int, default=60)
     parser.add_argument("--skip-clarabel", action="store_true")
     parser.add_argument("--verbose", action="store_true", help="Clarabel's iteration log")
+    parser.add_argument("--clarabel-iterations", type=int, default=ClarabelProblem.max_iter,
+                        help="Clarabel's iteration limit (at u = 4000 it stalls near 3e-7)")
     parser.add_argument("--out", type=Path, default=Path("benchmarks/out/solvers.json"))
     args = parser.parse_args()
     ClarabelProblem.verbose = args.verbose
+    ClarabelProblem.max_iter = args.clarabel_iterations
 
     X, y = paddle_like_hypotheses(args.hypotheses, seed=0)
     X = standardize_positions(X)
@@ -66,6 +69,7 @@ def main():
         fits[solver] = SSKLR(1e-3, 30, solver=solver).fit_indices(gram, labeled, y[labeled],
                                                                   unlabeled)
         results[f"{solver}_seconds"] = time.perf_counter() - t0
+        results[f"{solver}_iterations"] = int(fits[solver].n_iter_)
         print(f"{solver:>8}: {results[f'{solver}_seconds']:8.2f} s, "
               f"R = {fits[solver].objective_:.12f}")
     if "clarabel" in fits:

@@ -199,6 +199,10 @@ class ClarabelProblem:
     _cache: dict = {}
     threads = 0  # Clarabel's threads (0: all cores); the benchmark sets 1
     verbose = False  # Clarabel's per-iteration log, for long solves
+    # Interior-point iterations at most. Large problems (u = 4000) stall at a relative gap of
+    # about 3e-7, short of the 1e-9 asked for: the answer is then kept, with a warning, and
+    # judged by its agreement with the certified Newton solution.
+    max_iter = 60
 
     def __init__(self, K):
         import cvxpy as cp
@@ -227,13 +231,14 @@ class ClarabelProblem:
         # faer's supernodal LDL: the KKT system holds the dense factor L, where it is
         # several times faster than the default QDLDL (measured: 4.5 s vs 26 s at n = 1000).
         self.problem.solve(solver="CLARABEL", tol_gap_abs=1e-9, tol_gap_rel=1e-9,
-                           tol_feas=1e-9, max_iter=400, direct_solve_method="faer",
+                           tol_feas=1e-9, max_iter=self.max_iter, direct_solve_method="faer",
                            max_threads=self.threads, verbose=self.verbose)
         status = self.problem.status
-        if status not in ("optimal", "optimal_inaccurate"):
+        if status not in ("optimal", "optimal_inaccurate", "user_limit") or self.s.value is None:
             raise RuntimeError(f"Clarabel did not solve the (SS)KLR problem: status {status}")
-        if status == "optimal_inaccurate":
-            warnings.warn("Clarabel: solution may be inaccurate", stacklevel=3)
+        if status != "optimal":
+            warnings.warn(f"Clarabel stopped with status {status}: the solution may be "
+                          "inaccurate", stacklevel=3)
         return self.s.value, self.z.value, self.problem.solver_stats.num_iters
 
 
