@@ -1,5 +1,6 @@
 import numpy as np
 import pytest
+from runner import ROOT, snakemake
 from scipy.spatial.transform import Rotation
 
 
@@ -20,3 +21,16 @@ def smooth_labels(X):
 @pytest.fixture
 def grasps():
     return random_grasps
+
+
+@pytest.fixture(scope="session")
+def smoke_study(tmp_path_factory):
+    """The smoke configuration run once, locally, with its report: the outputs every
+    end-to-end test (local and on SLURM) checks or compares against."""
+    workdir = tmp_path_factory.mktemp("smoke")
+    config = str(ROOT / "tests" / "smoke.yaml")
+    run = snakemake(workdir, "--configfile", config)
+    assert run.returncode == 0, run.stderr[-4000:]
+    report = snakemake(workdir, "--configfile", config, "--report", "results/report.html")
+    assert report.returncode == 0, report.stderr[-4000:]
+    return workdir

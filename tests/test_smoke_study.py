@@ -14,14 +14,9 @@ SMOKE = str(ROOT / "tests" / "smoke.yaml")
 PNG = b"\x89PNG\r\n\x1a\n"
 
 
-@pytest.fixture(scope="module")
-def study(tmp_path_factory):
-    workdir = tmp_path_factory.mktemp("smoke")
-    run = snakemake(workdir, "--configfile", SMOKE)
-    assert run.returncode == 0, run.stderr[-4000:]
-    report = snakemake(workdir, "--configfile", SMOKE, "--report", "results/report.html")
-    assert report.returncode == 0, report.stderr[-4000:]
-    return workdir
+@pytest.fixture
+def study(smoke_study):
+    return smoke_study
 
 
 def test_every_output_exists_and_is_well_formed(study):

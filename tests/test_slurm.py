@@ -1,0 +1,36 @@
+"""Scale-out: the smoke study through snakemake-executor-plugin-slurm on a real one-node
+SLURM cluster (started here, see slurm_cluster.py) gives the same curves and summary as a
+local run."""
+
+import pytest
+from runner import ROOT, snakemake
+from slurm_cluster import SlurmUnavailable, one_node_cluster
+
+SMOKE = str(ROOT / "tests" / "smoke.yaml")
+COMPARED = ("summary.csv", "curve_statistics.parquet",
+            "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
+            "table_tennis_paddle/curves/klr_random_chordal.parquet",
+            "table_tennis_paddle/labels.parquet", "watering_can/onpolicy.json")
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory):
+    try:
+        with one_node_cluster(tmp_path_factory.mktemp("slurm")) as env:
+            yield env
+    except SlurmUnavailable as error:
+        pytest.skip(str(error))
+
+
+def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_path):
+    run = snakemake(tmp_path, "--configfile", SMOKE,
+                    "--workflow-profile", str(ROOT / "workflow" / "profiles" / "slurm"),
+                    # no accounting database on the test cluster: no account, no sacct
+                    "--slurm-no-account", "--slurm-status-command", "squeue",
+                    "--slurm-init-seconds-before-status-checks", "1",
+                    env=cluster, timeout=1500)
+    assert run.returncode == 0, run.stderr[-4000:]
+    assert "slurm" in run.stderr.lower()
+    for relative in COMPARED:
+        assert (tmp_path / "results" / relative).read_bytes() == \
+            (smoke_study / "results" / relative).read_bytes(), relative
