@@ -4,6 +4,7 @@ from .active import random_sampling, uncertainty_sampling
 from .grasps import GRASP_COLUMNS, as_grasp_rows, standardize_positions
 from .kernels import ProjectedGram, bandwidths, joint_kernel, rotation_distance
 from .learning import KLR, SSKLR, SelfTrainingKLR, soft_labels
+from .lowrank import LowRankGram
 from .metrics import binary_entropy, cross_entropy_perplexity, error_rate, perplexity
 from .objects import GraspObject, load_object, make_object, object_names
 from .protocol import (
@@ -16,7 +17,7 @@ from .protocol import (
 )
 
 __all__ = [
-    "GRASP_COLUMNS", "GraspObject", "KLR", "ProjectedGram", "Realization", "SSKLR",
+    "GRASP_COLUMNS", "GraspObject", "KLR", "LowRankGram", "ProjectedGram", "Realization", "SSKLR",
     "SelfTrainingKLR", "as_grasp_rows", "bandwidths", "binary_entropy",
     "cross_entropy_perplexity", "error_rate", "joint_kernel", "learning_curve", "load_object",
     "make_object", "make_realizations", "object_names", "paper_grid", "perplexity",

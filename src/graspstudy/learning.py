@@ -7,6 +7,7 @@ from scipy.special import expit
 
 from .grasps import as_grasp_rows, as_labels
 from .kernels import ProjectedGram, bandwidths, joint_kernel
+from .lowrank import LowRankGram, solve_low_rank
 from .solvers import DIRECT_SIZE, SOLVERS, solve
 
 
@@ -37,7 +38,7 @@ class _KernelLogisticRegression:
 
     classes_ = np.array([-1, 1])
 
-    def __init__(self, epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter):
+    def __init__(self, epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank=None):
         self.epsilon = epsilon
         self.sigma_s = sigma_s
         self.sigma_r = sigma_r
@@ -45,23 +46,36 @@ class _KernelLogisticRegression:
         self.solver = solver
         self.tol = tol
         self.max_iter = max_iter
+        self.rank = rank
 
     def _check_params(self):
         if not self.epsilon > 0:
             raise ValueError(f"epsilon must be positive, got {self.epsilon}")
         if self.solver not in SOLVERS:
             raise ValueError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
+        if self.rank is not None:
+            if not (isinstance(self.rank, (int, np.integer)) and self.rank >= 1):
+                raise ValueError(f"rank must be a positive integer or None, got {self.rank!r}")
+            if self.solver != "newton":
+                raise ValueError("the low-rank option (rank=) is solved by solver='newton'")
 
-    def _own_gram(self, X):
-        """A projected Gram over the training rows themselves (the default point set)."""
+    def _own_gram(self, X, candidates=None):
+        """The kernel over the training rows themselves: their projected Gram, or with
+        ``rank`` a Nyström factor with landmarks among ``candidates`` (default all)."""
         sigma_s, sigma_r = self.sigma_s, self.sigma_r
         if sigma_s is None or sigma_r is None:
             sigma_s, sigma_r = bandwidths(X, self.rotation)
+        if self.rank is not None:
+            return LowRankGram.compute(X, sigma_s, sigma_r, self.rotation, self.rank,
+                                       candidates)
         K = joint_kernel(X, X, sigma_s, sigma_r, self.rotation)
-        return K, lambda: ProjectedGram.from_matrix(X, K, sigma_s, sigma_r, self.rotation, None)
+        return ProjectedGram.from_matrix(X, K, sigma_s, sigma_r, self.rotation, None)
 
     def _check_gram(self, gram, labeled, y, unlabeled):
         self._check_params()
+        if self.rank is not None and not isinstance(gram, LowRankGram):
+            raise ValueError("rank= applies to fit on grasp rows; to fit on indices at low "
+                             "rank, pass a LowRankGram")
         for name, value in (("sigma_s", self.sigma_s), ("sigma_r", self.sigma_r)):
             if value is not None and not np.isclose(value, getattr(gram, name), rtol=1e-9):
                 raise ValueError(f"{name}={value} differs from the Gram's {getattr(gram, name)}")
@@ -77,6 +91,8 @@ class _KernelLogisticRegression:
         return labeled, as_labels(y, len(labeled)), unlabeled
 
     def _fit(self, gram, train, c, warm_start=None):
+        if isinstance(gram, LowRankGram):
+            return self._fit_low_rank(gram, train, c, warm_start)
         K = gram.block(train)
         options = {}
         if self.solver == "newton":
@@ -96,14 +112,32 @@ class _KernelLogisticRegression:
             # the canonical representer: alpha in the span of the kept eigenvectors
             V = gram.head_vectors[train]
             alpha = V @ (V.T @ alpha)
+        self.alpha_ = alpha
+        return self._fitted(gram, train, c, solution)
+
+    def _fitted(self, gram, train, c, solution):
+        # set only now: a model may warm-start from its own previous fit (self-training)
         self.gram_ = gram
         self.train_indices_ = train
-        self.alpha_ = alpha
+        self.c_ = c
         self.objective_ = solution.objective
         self.n_iter_ = solution.iterations
         self.duality_gap_ = solution.gap
-        self.c_ = c
         return self
+
+    def _fit_low_rank(self, gram, train, c, warm_start):
+        if self.solver != "newton":
+            raise ValueError("a LowRankGram is solved by solver='newton'")
+        v0 = None
+        if warm_start is not None:
+            if getattr(warm_start, "gram_", None) is not gram:
+                raise ValueError("warm_start must be a model fit on the same Gram")
+            v0 = warm_start.weights_
+        solution = solve_low_rank(gram.rows(train), c, self.epsilon, v0, self.tol,
+                                  self.max_iter)
+        self.weights_ = solution.alpha  # the feature-space weights v, s(x) = phi(x) . v
+        self.alpha_ = None
+        return self._fitted(gram, train, c, solution)
 
     def _alpha_on(self, gram, train):
         if getattr(self, "gram_", None) is not gram:
@@ -121,13 +155,18 @@ class _KernelLogisticRegression:
         if not hasattr(self, "alpha_"):
             raise ValueError("this model is not fitted yet: call fit first")
         X = np.asarray(X)
+        low_rank = isinstance(self.gram_, LowRankGram)
         if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
             index = _as_indices(X, len(self.gram_.points), "X")
+            if low_rank:
+                return self.gram_.rows(index) @ self.weights_
             return self.gram_.block(index, self.train_indices_) @ self.alpha_
         if self._fit_on_indices:
             raise ValueError("this model was fit on a Gram: pass integer indices into it")
         X = as_grasp_rows(X)
         gram = self.gram_
+        if low_rank:
+            return gram.features_of(X) @ self.weights_
         K = joint_kernel(X, gram.points, gram.sigma_s, gram.sigma_r, gram.rotation)
         return K @ self.alpha_
 
@@ -144,19 +183,20 @@ class KLR(_KernelLogisticRegression):
     """Kernel logistic regression (eq. 1) with the joint kernel: eq. (3) with no unlabeled data.
 
     ``sigma_s``/``sigma_r`` default to the bandwidths of the training rows (Sec. III-A).
+    ``rank``: fit on rows with a Nyström factor of that rank instead of the exact kernel
+    (``graspstudy.lowrank``; its ``trace_error`` tells what it leaves out).
     """
 
     def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
-                 solver="newton", tol=1e-13, max_iter=100):
-        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
+                 solver="newton", tol=1e-13, max_iter=100, rank=None):
+        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank)
 
     def fit(self, X, y):
         self._check_params()
         X = as_grasp_rows(X)
         y = as_labels(y, len(X))
-        _, project = self._own_gram(X)
         self._fit_on_indices = False
-        return self._fit(project(), np.arange(len(X)), y / len(y))
+        return self._fit(self._own_gram(X), np.arange(len(X)), y / len(y))
 
     def fit_indices(self, gram: ProjectedGram, labeled, y, warm_start=None):
         """Fit on rows ``labeled`` of a precomputed projected Gram (no eigendecomposition)."""
@@ -166,11 +206,14 @@ class KLR(_KernelLogisticRegression):
 
 
 class SSKLR(_KernelLogisticRegression):
-    """Semi-supervised KLR (Sec. III-C): soft labels (eq. 2) for unlabeled grasps, eq. (3)."""
+    """Semi-supervised KLR (Sec. III-C): soft labels (eq. 2) for unlabeled grasps, eq. (3).
+
+    ``rank``: as for KLR; the landmarks are then drawn from the unlabeled rows.
+    """
 
     def __init__(self, epsilon=1e-3, n_neighbors=30, sigma_s=None, sigma_r=None,
-                 rotation="geodesic", solver="newton", tol=1e-13, max_iter=100):
-        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
+                 rotation="geodesic", solver="newton", tol=1e-13, max_iter=100, rank=None):
+        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank)
         self.n_neighbors = n_neighbors
 
     def _check_params(self):
@@ -185,10 +228,12 @@ class SSKLR(_KernelLogisticRegression):
         y_l = as_labels(y_l, len(X_l), "y_l")
         X_u = np.empty((0, 7)) if X_u is None else as_grasp_rows(X_u, "X_u")
         X = np.vstack([X_l, X_u])
-        K, project = self._own_gram(X)
-        c = self._coefficients(K[len(X_l):, : len(X_l)], y_l)  # the raw kernel, before projection
+        # low rank: landmarks among the unlabeled rows when there are enough of them
+        unlabeled = np.arange(len(X_l), len(X))
+        gram = self._own_gram(X, unlabeled if self.rank and len(X_u) >= self.rank else None)
+        K_ul = joint_kernel(X_u, X_l, gram.sigma_s, gram.sigma_r, self.rotation)  # raw kernel
         self._fit_on_indices = False
-        return self._fit(project(), np.arange(len(X)), c)
+        return self._fit(gram, np.arange(len(X)), self._coefficients(K_ul, y_l))
 
     def fit_indices(self, gram: ProjectedGram, labeled, y, unlabeled=(), warm_start=None):
         """Fit on rows of a precomputed projected Gram: ``labeled`` with labels ``y``, and
