@@ -19,6 +19,7 @@ study:
   initial: 4
   added: 4
   chunk: 2
+  unlabeled_sizes: [100]        # beside the 300 of the main curves
 onpolicy:
   objects: [watering_can]
   params: {initial_per_class: 3, queries: 3, disagreements: 4, seeds: 2}

@@ -167,3 +167,17 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
     for fold, points in enumerate(seen):
         assert not points & outer[fold]
         assert len(points) == 45 * 2
+
+
+def test_smaller_unlabeled_sets_are_nested_and_change_nothing_else():
+    from graspstudy.study import StudyData
+
+    data = StudyData(gram=None, labeled=np.arange(10), labels=np.r_[np.ones(5), -np.ones(5)],
+                     unlabeled=np.arange(100, 400), test=np.arange(10, 20),
+                     test_labels=np.ones(10))
+    small, medium = data.with_unlabeled(50, seed=3), data.with_unlabeled(120, seed=3)
+    assert len(small.unlabeled) == 50 and set(small.unlabeled) <= set(medium.unlabeled)
+    assert set(medium.unlabeled) <= set(data.unlabeled)
+    assert small.labeled is data.labeled and small.test is data.test
+    with pytest.raises(ValueError, match="outside 1..300"):
+        data.with_unlabeled(301, seed=3)

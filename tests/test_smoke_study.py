@@ -51,8 +51,18 @@ def test_every_output_exists_and_is_well_formed(study):
     spectra = pd.read_csv(results / "kernels.csv")
     assert {"object", "kernel", "rank", "negative_mass"} <= set(spectra.columns)
     assert len(spectra) == 3  # paddle and can geodesic, paddle chordal
+    # the unlabeled-set size changes the unlabeled set only: same realizations, same
+    # randomly queried grasps, other errors
+    small = pd.read_parquet(results / "table_tennis_paddle" / "curves"
+                            / "ssklr_random_u100.parquet")
+    full = pd.read_parquet(results / "table_tennis_paddle" / "curves" / "ssklr_random.parquet")
+    assert set(small["unlabeled"]) == {100} and set(full["unlabeled"]) == {300}
+    for column in ("realization", "fold", "step", "n_labeled", "queried"):
+        assert small[column].tolist() == full[column].tolist(), column
+    sizes = pd.read_csv(results / "unlabeled_size.csv")
+    assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
-    assert len(figures) == 6 and all(f.read_bytes()[:8] == PNG for f in figures)
+    assert len(figures) == 7 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     assert check["agree"].all() and set(check["model"]) == {"klr", "ssklr"}

@@ -48,6 +48,11 @@ def test_workflow_stops_before_any_job(tmp_path):
     ({"study": {"added": 200}}, "study.added: 200 samples to add"),
     ({"hypotheses": {"count": -5}}, "hypotheses.count"),
     ({"dataset": {"per_class": 0}}, "dataset.per_class"),
+    ({"study": {"unlabeled_sizes": [4000]}}, "study.unlabeled_sizes: 4000 is not below"),
+    ({"study": {"models": ["klr"], "kernel_comparison": ["ssklr"]}},
+     "study.kernel_comparison: 'ssklr' is not one of study.models"),
+    ({"study": {"models": ["klr"], "kernel_comparison": [], "unlabeled_sizes": [100]}},
+     "study.unlabeled_sizes: needs ssklr"),
 ])
 def test_bad_protocol_in_config_is_named(change, message):
     config = {**_default(), **change}

@@ -198,6 +198,8 @@ def _curves(args) -> None:
     from .study import StudyData, run_curves
 
     data = StudyData.load(args.gram, args.dataset, args.labels)
+    if args.unlabeled_size is not None:
+        data = data.with_unlabeled(args.unlabeled_size, args.seed)
     selection = json.loads(args.selection.read_text())
     numbers = list(range(args.first, args.last + 1))
     bar = None
@@ -263,6 +265,26 @@ def _paper_figures(args) -> None:
             plot_curves(stats, obj, metric, strategies, title,
                         args.output / f"{obj}_{name}.png")
     print(f"figures in {args.output}")
+
+
+def _unlabeled_size(args) -> None:
+    import pandas as pd
+
+    from .figures import plot_unlabeled_size
+    from .io import atomic_output
+    from .summary import unlabeled_size_table
+
+    frames = []
+    for path in args.curves:
+        table = pd.read_parquet(path)
+        table.insert(0, "object", Path(path).parent.parent.name)  # results/{object}/curves/
+        frames.append(table)
+    table = unlabeled_size_table(pd.concat(frames, ignore_index=True))
+    with atomic_output(args.output) as tmp:
+        table.to_csv(tmp, index=False, float_format="%.6g")
+    for obj in sorted(table["object"].unique()):
+        plot_unlabeled_size(table, obj, args.figures / f"{obj}_unlabeled_size.png")
+    print(table.to_string(index=False))
 
 
 def _spectra(args) -> None:
@@ -495,6 +517,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("--first", type=int, default=0, help="first realization")
     sub.add_argument("--last", type=int, default=19, help="last realization (inclusive)")
     sub.add_argument("--added", type=int, default=50, help="samples added per curve")
+    sub.add_argument("--unlabeled-size", type=int,
+                     help="use this many of the unlabeled grasps (a nested fixed-seed subset)")
     sub.add_argument("--seed", type=int, default=0)
     sub.add_argument("--progress", action="store_true")
     _add_protocol(sub)
@@ -512,6 +536,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("output", type=Path, help="folder for the PNG and PDF files")
     sub.add_argument("--kernels", action="store_true",
                      help="the kernel comparison ({object}_kernels) instead of Fig. 3-7")
+
+    sub = command("unlabeled-size", _unlabeled_size,
+                  "SSKLR's error against the unlabeled-set size: table and figure")
+    sub.add_argument("output", type=Path, help="unlabeled_size.csv")
+    sub.add_argument("figures", type=Path, help="folder for {object}_unlabeled_size.png/pdf")
+    sub.add_argument("curves", type=Path, nargs="+", help="SSKLR curves at several sizes")
 
     sub = command("spectra", _spectra,
                   "one table of the kernels' bandwidths, ranks and removed negative mass")

@@ -62,6 +62,14 @@ def _check_study(config: dict) -> None:
         if model not in models:
             raise ValueError(f"study.kernel_comparison: {model!r} is not one of study.models "
                              f"({', '.join(models)})")
+    sizes = study.get("unlabeled_sizes", [])
+    unlabeled = (config.get("dataset") or {}).get("unlabeled", 4000)
+    if sizes and "ssklr" not in models:
+        raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
+    for size in sizes:
+        if size >= unlabeled:
+            raise ValueError(f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
+                             f"({unlabeled}), the size of the main curves")
     if not study.get("offline", ["table_tennis_paddle"]):
         return  # no offline study: its protocol does not constrain the data
     per_class = (config.get("dataset") or {}).get("per_class", 100)

@@ -193,6 +193,30 @@ def plot_kernel_comparison(stats, obj, path, metric="error"):
     return save_figure(fig, path, formats=(".png", ".pdf"))
 
 
+def plot_unlabeled_size(table, obj, path):
+    """Does more unlabeled data keep helping? SSKLR's validation error after 10, 25 and 50
+    added samples against the size of the unlabeled set, random and active."""
+    rows = table[table["object"] == obj]
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    shades = dict(zip(sorted(rows["step"].unique()), ("0.65", "0.4", "0.1")))
+    for (strategy, step), group in rows.groupby(["strategy", "step"], sort=True):
+        color = shades.get(step, "0.3")
+        line = "--" if strategy == "uncertainty" else "-"
+        ax.errorbar(group["unlabeled"], group["error_mean"], yerr=group["error_std"],
+                    fmt=line + "o", color=color, capsize=2, markersize=3, linewidth=1.4,
+                    label=f"{'active' if strategy == 'uncertainty' else 'random'}, "
+                          f"{step} added")
+    ax.set_xscale("log")
+    ax.set_xlabel("unlabeled grasps u (log scale)")
+    ax.set_ylabel("validation error")
+    n = int(rows["realizations"].max()) if len(rows) else 0
+    ax.set_title(f"{obj}: SSKLR against the size of the unlabeled set\nmean ± 1 std over "
+                 f"{n} realizations", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
 def plot_affordance(obj, hypotheses, probability, path, max_arrows=600, seed=0):
     """The learned affordance: hypotheses as approach arrows coloured by p(success)."""
     rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()

@@ -7,7 +7,7 @@ Everything works on the object's projected Gram (all its hypotheses, computed on
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -51,6 +51,14 @@ class StudyData:
                    np.asarray(data["labels"], dtype=int),
                    np.asarray(data["unlabeled"], dtype=int), test,
                    np.where(table.loc[test, "success"].to_numpy(dtype=bool), 1, -1))
+
+    def with_unlabeled(self, size: int, seed: int) -> StudyData:
+        """The same data with the first ``size`` unlabeled grasps of a fixed-seed shuffle:
+        the sets of different sizes are nested, and nothing else changes."""
+        if not 0 < size <= len(self.unlabeled):
+            raise ValueError(f"unlabeled size {size} is outside 1..{len(self.unlabeled)}")
+        order = np.random.default_rng(seed).permutation(self.unlabeled)
+        return replace(self, unlabeled=np.sort(order[:size]))
 
 
 def model_factory(name: str, gram: ProjectedGram, solver="newton"):
@@ -115,6 +123,7 @@ def run_curves(data: StudyData, model: str, strategy: str, params: dict, protoco
         if progress is not None:
             progress(number)
     table = pd.concat(frames, ignore_index=True)
+    table.insert(0, "unlabeled", len(data.unlabeled) if semi else 0)
     table.insert(0, "strategy", strategy)
     table.insert(0, "model", model)
     table.insert(0, "kernel", data.gram.rotation)

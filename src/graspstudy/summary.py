@@ -87,3 +87,16 @@ def summary_table(stats: pd.DataFrame, curves: pd.DataFrame | None = None,
     if curves is not None:
         table = table.merge(paired_tests(curves), on=KEYS, how="left")
     return table
+
+
+def unlabeled_size_table(curves: pd.DataFrame) -> pd.DataFrame:
+    """Validation error (mean and standard deviation over realizations) after each reached
+    checkpoint but the initial step (or the last step, if none is reached), per object,
+    model, strategy and unlabeled-set size."""
+    reached = [k for k in CHECKPOINTS if k and k in set(curves["step"])] or [
+        int(curves["step"].max())]
+    at = curves[curves["step"].isin(reached)]
+    table = at.groupby(["object", "model", "strategy", "unlabeled", "step"], sort=True)[
+        "error"].agg(["mean", "std", "size"])
+    return table.rename(columns={"mean": "error_mean", "std": "error_std",
+                                 "size": "realizations"}).reset_index()

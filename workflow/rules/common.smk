@@ -12,6 +12,7 @@ wildcard_constraints:
     strategy="random|uncertainty",
     chunk=r"\d+",
     part=r"\d+",
+    size=r"\d+",
 
 
 def object_spec(wildcards):
@@ -69,6 +70,18 @@ def study_curves():
                model=KERNEL_MODELS, strategy=STUDY["strategies"])
 
 
+# smaller unlabeled sets for SSKLR (the study's full set is the main curves)
+UNLABELED_SIZES = STUDY.get("unlabeled_sizes", [])
+
+
+def unlabeled_size_curves():
+    """SSKLR's curves at each unlabeled-set size, the full size (the main curves) included."""
+    return expand("results/{object}/curves/ssklr_{strategy}_u{size}.parquet", object=OFFLINE,
+                  strategy=STUDY["strategies"], size=UNLABELED_SIZES) + \
+        expand("results/{object}/curves/ssklr_{strategy}.parquet", object=OFFLINE,
+               strategy=STUDY["strategies"])
+
+
 def gram_summaries():
     """The Gram summaries the study computes: every offline and on-policy object's, and the
     chordal kernel's where it is compared."""
@@ -95,5 +108,7 @@ def all_targets():
     summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
     if OFFLINE and KERNEL_MODELS:
         summary += rules.kernel_figure.output
+    if OFFLINE and UNLABELED_SIZES:
+        summary += rules.unlabeled_size.output
     spectra = ["results/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra

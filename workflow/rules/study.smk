@@ -103,6 +103,7 @@ rule curves_part:
         seed=stage_seed("protocol"),
         first=lambda w: int(w.part) * config["study"]["chunk"],
         last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
+        extra="",
     log:
         "results/logs/curves/{object}_{model}_{strategy}_{part}.log",
     benchmark:
@@ -117,7 +118,25 @@ rule curves_part:
         "graspstudy curves {input.gram} {input.dataset} {input.labels} {input.selection} "
         "{output} --model {wildcards.model} --strategy {wildcards.strategy} "
         "--first {params.first} --last {params.last} --added {params.added} "
-        "--seed {params.seed} {params.protocol} > {log} 2>&1"
+        "--seed {params.seed} {params.protocol} {params.extra} > {log} 2>&1"
+
+
+# Beyond the paper: SSKLR with smaller unlabeled sets (nested subsets of the study's), the
+# labeled sets, realizations and test set unchanged.
+use rule curves_part as curves_part_unlabeled with:
+    output:
+        "results/{object}/curves/parts/{model}_{strategy}_u{size}_{part}.parquet",
+    params:
+        protocol=protocol_args(),
+        added=config["study"]["added"],
+        seed=stage_seed("protocol"),
+        first=lambda w: int(w.part) * config["study"]["chunk"],
+        last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
+        extra=lambda w: f"--unlabeled-size {w.size}",
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_u{size}_{part}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_u{size}_{part}.tsv"
 
 
 use rule curves_part as curves_part_chordal with:
@@ -151,6 +170,40 @@ rule curves:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy merge {output} {input} --by realization,step > {log} 2>&1"
+
+
+use rule curves as curves_unlabeled with:
+    input:
+        lambda w: curve_parts(f"_u{w.size}")(w),
+    output:
+        "results/{object}/curves/{model}_{strategy}_u{size}.parquet",
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_u{size}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_u{size}.tsv"
+
+
+rule unlabeled_size:
+    input:
+        unlabeled_size_curves(),
+    output:
+        table=report("results/unlabeled_size.csv", caption="../report/unlabeled_size.rst",
+                     category="Unlabeled data"),
+        figures=report(expand("results/figures/{object}_unlabeled_size.{ext}",
+                              object=OFFLINE, ext=("png", "pdf")),
+                       caption="../report/unlabeled_size.rst", category="Unlabeled data"),
+    log:
+        "results/logs/unlabeled_size.log",
+    benchmark:
+        "results/benchmarks/unlabeled_size.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy unlabeled-size {output.table} results/figures {input} > {log} 2>&1"
 
 
 use rule curves as curves_chordal with:

@@ -89,6 +89,13 @@ properties:
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
       chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+      unlabeled_sizes:
+        type: array
+        items: {type: integer, minimum: 1}
+        default: []
+        description: >
+          smaller unlabeled sets (nested subsets of dataset.unlabeled) on which SSKLR's curves
+          are run again, for the error-against-u figure; needs ssklr under study.models
       kernel_comparison:
         type: array
         items: {enum: [klr, ssklr, selftraining]}
