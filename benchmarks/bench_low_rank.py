@@ -51,9 +51,9 @@ def problem(u, seed=0):
     return X[keep], y[keep], np.arange(200), np.arange(200, 200 + u)
 
 
-def timed(function):
+def timed(function, *args, **kwargs):
     start = time.perf_counter()
-    value = function()
+    value = function(*args, **kwargs)
     return value, time.perf_counter() - start
 
 
@@ -63,20 +63,19 @@ def run_size(u, rank, sigma):
     realization = make_realizations(y[labeled], seed=2)[0]
     row = {"unlabeled": u, "rank": rank}
     grams = {}
-    grams["low_rank"], row["low_rank_factor_seconds"] = timed(lambda: LowRankGram.compute(
-        X, *sigma, rank=rank, candidates=unlabeled))
+    grams["low_rank"], row["low_rank_factor_seconds"] = timed(
+        LowRankGram.compute, X, *sigma, rank=rank, candidates=unlabeled)
     row["trace_error_per_point"] = grams["low_rank"].trace_error / len(X)
     if u <= EXACT_LIMIT:
-        grams["exact"], row["exact_gram_seconds"] = timed(
-            lambda: ProjectedGram.compute(X, *sigma))
+        grams["exact"], row["exact_gram_seconds"] = timed(ProjectedGram.compute, X, *sigma)
     fits = {}
     for name, gram in grams.items():
         model = SSKLR(1e-3, 30, sigma_s=sigma[0], sigma_r=sigma[1])
-        fits[name], row[f"{name}_fit_seconds"] = timed(lambda: model.fit_indices(
-            gram, fit_labeled, y[fit_labeled], unlabeled))
-        curve, row[f"{name}_curve_seconds"] = timed(lambda: learning_curve(
-            SSKLR(1e-3, 30, sigma_s=sigma[0], sigma_r=sigma[1]), gram, labeled, y[labeled],
-            realization, "uncertainty", n_added=50, unlabeled=unlabeled))
+        fits[name], row[f"{name}_fit_seconds"] = timed(
+            model.fit_indices, gram, fit_labeled, y[fit_labeled], unlabeled)
+        curve, row[f"{name}_curve_seconds"] = timed(
+            learning_curve, SSKLR(1e-3, 30, sigma_s=sigma[0], sigma_r=sigma[1]), gram,
+            labeled, y[labeled], realization, "uncertainty", n_added=50, unlabeled=unlabeled)
         row[f"{name}_final_error"] = float(curve["error"].iloc[-1])
     if "exact" in fits:
         everything = np.arange(len(X))

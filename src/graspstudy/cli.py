@@ -254,9 +254,13 @@ def _aggregate(args) -> None:
 def _paper_figures(args) -> None:
     import pandas as pd
 
-    from .figures import PAPER_FIGURES, plot_curves, plot_kernel_comparison
+    from .figures import PAPER_FIGURES, plot_curves, plot_kernel_comparison, plot_objects
 
     stats = pd.read_parquet(args.statistics)
+    if args.objects:
+        plot_objects(stats, args.output / "objects.png")
+        print(f"figures in {args.output}")
+        return
     for obj in sorted(stats["object"].unique()):
         if args.kernels:
             plot_kernel_comparison(stats, obj, args.output / f"{obj}_kernels.png")
@@ -536,6 +540,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("output", type=Path, help="folder for the PNG and PDF files")
     sub.add_argument("--kernels", action="store_true",
                      help="the kernel comparison ({object}_kernels) instead of Fig. 3-7")
+    sub.add_argument("--objects", action="store_true",
+                     help="the objects side by side (objects.png) instead of Fig. 3-7")
 
     sub = command("unlabeled-size", _unlabeled_size,
                   "SSKLR's error against the unlabeled-set size: table and figure")

@@ -160,6 +160,34 @@ def plot_curves(stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL)
     return save_figure(fig, path, formats=(".png", ".pdf"))
 
 
+def plot_objects(stats, path, metric="error"):
+    """The objects side by side: the main kernel's four error curves (Fig. 7) per object."""
+    rows = stats[stats["kernel"] == MAIN_KERNEL]
+    objects = sorted(rows["object"].unique())
+    columns = min(3, len(objects))
+    lines = -(-len(objects) // columns)
+    fig, axes = plt.subplots(lines, columns, figsize=(4.2 * columns, 3.3 * lines),
+                             sharex=True, sharey=True, squeeze=False)
+    for ax, obj in zip(axes.flat, objects):
+        for (model, strategy), group in rows[rows["object"] == obj].groupby(
+                ["model", "strategy"], sort=True):
+            color, line = STYLES.get((model, strategy), ("0.3", "-"))
+            ax.plot(group["step"], group[f"{metric}_mean"], line, color=color, linewidth=1.5,
+                    label=f"{'active ' if strategy == 'uncertainty' else ''}"
+                          f"{MODEL_NAMES.get(model, model)}")
+        ax.set_title(obj, fontsize=9)
+        ax.grid(alpha=0.3)
+    for ax in axes.flat[len(objects):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("labeled samples added")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("validation error" if metric == "error" else metric)
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("The objects compared: mean validation error over realizations", fontsize=10)
+    return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
 def plot_kernel_comparison(stats, obj, path, metric="error"):
     """The paper's geodesic kernel (projected onto the PSD cone) against the chordal one, per
     strategy: mean validation error over realizations with one-standard-deviation bands."""

@@ -108,6 +108,8 @@ def all_targets():
     summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
     if OFFLINE and KERNEL_MODELS:
         summary += rules.kernel_figure.output
+    if len(OFFLINE) > 1:
+        summary += rules.objects_figure.output
     if OFFLINE and UNLABELED_SIZES:
         summary += rules.unlabeled_size.output
     spectra = ["results/kernels.csv"] if gram_summaries() else []

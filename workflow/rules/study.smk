@@ -284,6 +284,26 @@ rule kernel_figure:
         "graspstudy figures {input} results/figures --kernels > {log} 2>&1"
 
 
+rule objects_figure:
+    input:
+        rules.aggregate.output.statistics,
+    output:
+        report(expand("results/figures/objects.{ext}", ext=("png", "pdf")),
+               caption="../report/objects.rst", category="Objects"),
+    log:
+        "results/logs/objects_figure.log",
+    benchmark:
+        "results/benchmarks/objects_figure.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy figures {input} results/figures --objects > {log} 2>&1"
+
+
 rule spectra:
     input:
         gram_summaries(),
