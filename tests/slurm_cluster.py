@@ -4,9 +4,14 @@
 missing (root only), writes a ``slurm.conf`` for this machine (``select/cons_tres``, its core
 count and memory, every state, spool, log and socket file under ``folder``), starts
 ``munged``, ``slurmctld`` and ``slurmd`` in the foreground as child processes, waits for the
-node to be idle, and yields the environment (``SLURM_CONF``) that points SLURM's commands at
-it. On exit it stops exactly the daemons it started. There is no accounting database, so
-``sacct`` does not work: clients query job states with ``squeue``.
+node to be idle, and yields the environment for SLURM's commands. On exit it stops exactly
+the daemons it started and removes the configuration it wrote. There is no accounting
+database, so ``sacct`` does not work: clients query job states with ``squeue``.
+
+The configuration goes where SLURM looks by default, ``/etc/slurm/slurm.conf``, as on a real
+cluster: the Snakemake job-step executor strips ``SLURM_CONF`` from the environment of the
+``srun`` it starts inside a job. A machine that already has that file is left alone (the
+test is skipped).
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ from pathlib import Path
 DAEMONS = ("munged", "slurmctld", "slurmd")
 PACKAGES = ("slurm-wlm", "munge")
 SBIN = ("/usr/sbin", "/usr/bin", "/sbin")
+CONFIG = Path("/etc/slurm/slurm.conf")
 
 
 class SlurmUnavailable(RuntimeError):
@@ -61,12 +67,12 @@ def _memory_mb() -> int:
     raise RuntimeError("no MemTotal in /proc/meminfo")
 
 
-def write_config(folder: Path, host: str) -> Path:
+def write_config(config: Path, folder: Path, host: str) -> Path:
     """slurm.conf for one node: this machine's cores and (most of) its memory."""
     for sub in ("state", "spool", "log", "munge"):
         (folder / sub).mkdir(parents=True, exist_ok=True)
     memory = int(_memory_mb() * 0.9)  # below the detected size, or slurmd drains the node
-    config = folder / "slurm.conf"
+    config.parent.mkdir(parents=True, exist_ok=True)
     config.write_text(f"""\
 ClusterName=graspstudy-test
 SlurmctldHost={host}
@@ -119,19 +125,22 @@ def _wait_idle(env, timeout=60.0) -> None:
 
 
 @contextlib.contextmanager
-def one_node_cluster(folder: Path):
+def one_node_cluster(folder: Path, config: Path = CONFIG):
     ensure_installed()
+    if config.exists():
+        raise SlurmUnavailable(f"{config} exists: this machine has a SLURM configuration of "
+                               "its own, which the test does not touch")
     folder = Path(folder)
     host = socket.gethostname().split(".")[0]
-    config = write_config(folder, host)
-    env = {**os.environ, "SLURM_CONF": str(config),
+    env = {**{k: v for k, v in os.environ.items() if k != "SLURM_CONF"},
            "PATH": os.pathsep.join([os.environ.get("PATH", ""), *SBIN])}
     munge = folder / "munge"
     key = munge / "munge.key"
-    key.write_bytes(os.urandom(1024))
-    key.chmod(0o400)
     started = []
     try:
+        write_config(config, folder, host)
+        key.write_bytes(os.urandom(1024))
+        key.chmod(0o400)
         started.append(_start([_which("munged"), "--foreground", "--force",
                                f"--key-file={key}", f"--socket={munge / 'munge.socket'}",
                                f"--pid-file={munge / 'munged.pid'}",
@@ -156,3 +165,4 @@ def one_node_cluster(folder: Path):
             except subprocess.TimeoutExpired:
                 process.kill()
                 process.wait()
+        config.unlink(missing_ok=True)

@@ -2,7 +2,10 @@
 SLURM cluster (started here, see slurm_cluster.py) gives the same curves and summary as a
 local run."""
 
+from pathlib import Path
+
 import pytest
+import yaml
 from runner import ROOT, snakemake
 from slurm_cluster import SlurmUnavailable, one_node_cluster
 
@@ -23,7 +26,14 @@ def cluster(tmp_path_factory):
 
 
 def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_path):
-    run = snakemake(tmp_path, "--configfile", SMOKE,
+    # fewer, longer jobs than the local run (one labeling job per object, one curve job per
+    # curve): how work is cut into jobs must not change any result
+    config = yaml.safe_load(Path(SMOKE).read_text())
+    config["labels"]["chunks"] = 1
+    config["study"]["chunk"] = config["study"]["folds"] * config["study"]["train_sets"]
+    cluster_config = tmp_path / "smoke_slurm.yaml"
+    cluster_config.write_text(yaml.safe_dump(config))
+    run = snakemake(tmp_path, "--configfile", str(cluster_config),
                     "--workflow-profile", str(ROOT / "workflow" / "profiles" / "slurm"),
                     # no accounting database on the test cluster: no account, no sacct
                     "--slurm-no-account", "--slurm-status-command", "squeue",
