@@ -51,6 +51,7 @@ study:
   initial: 10
   added: 50
   chunk: 5                     # realizations per curve job
+  solver: newton               # or clarabel: every step by cvxpy/Clarabel (hours at this scale)
   # beyond the paper: these models' curves again with the chordal kernel (positive
   # semidefinite) in place of the geodesic one, with the same hyperparameters
   kernel_comparison: [klr, ssklr]

@@ -181,3 +181,25 @@ def test_smaller_unlabeled_sets_are_nested_and_change_nothing_else():
     assert small.labeled is data.labeled and small.test is data.test
     with pytest.raises(ValueError, match="outside 1..300"):
         data.with_unlabeled(301, seed=3)
+
+
+def test_curves_on_clarabel_match_the_fast_solver():
+    """`study.solver: clarabel` runs every step on cvxpy/Clarabel: the same curves."""
+    from conftest import random_grasps, smooth_labels
+
+    from graspstudy import ProjectedGram, bandwidths
+    from graspstudy.study import StudyData, clarabel_estimate, run_curves
+
+    X = random_grasps(70, seed=4, spread=0.6)
+    y = smooth_labels(X)
+    gram = ProjectedGram.compute(X, *bandwidths(X))
+    labeled = np.r_[np.flatnonzero(y == 1)[:6], np.flatnonzero(y == -1)[:6]]
+    data = StudyData(gram, labeled, y[labeled], np.setdiff1d(np.arange(70), labeled)[:40],
+                     np.zeros(0, dtype=int), np.zeros(0, dtype=int))
+    protocol = {"folds": 3, "train_sets": 1, "initial": 4, "added": 3}
+    params = {"epsilon": 1e-2, "n_neighbors": 5}
+    fast, convex = (run_curves(data, "ssklr", "uncertainty", params, protocol, 0, [0, 1],
+                               solver=solver) for solver in ("newton", "clarabel"))
+    assert fast["queried"].tolist() == convex["queried"].tolist()
+    np.testing.assert_allclose(fast["perplexity"], convex["perplexity"], atol=1e-4)
+    assert clarabel_estimate(4060, 1) > 40 * 60 > clarabel_estimate(1060, 100)

@@ -202,13 +202,26 @@ def _curves(args) -> None:
         data = data.with_unlabeled(args.unlabeled_size, args.seed)
     selection = json.loads(args.selection.read_text())
     numbers = list(range(args.first, args.last + 1))
+    if args.solver == "clarabel":
+        from .study import clarabel_estimate
+
+        n = args.initial + args.added + (len(data.unlabeled) if args.model != "klr" else 0)
+        fits = len(numbers) * (args.added + 1)
+        seconds = clarabel_estimate(n, fits)
+        estimate = (f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} min"
+                    if seconds < 7200 else f"{seconds / 3600:.1f} h")
+        print(f"graspstudy curves: solving every step with cvxpy/Clarabel: {fits} fits of up "
+              f"to {n} points, about {estimate} on one core "
+              "(the default solver, newton, gives the same certified answers in seconds)",
+              file=sys.stderr, flush=True)
     bar = None
     if args.progress:
         from tqdm import tqdm
 
         bar = tqdm(total=len(numbers), desc=f"{args.model} {args.strategy}", unit="curve")
     table = run_curves(data, args.model, args.strategy, selection["paper"], _protocol(args),
-                       args.seed, numbers, progress=(lambda _: bar.update()) if bar else None)
+                       args.seed, numbers, progress=(lambda _: bar.update()) if bar else None,
+                       solver=args.solver)
     write_parquet(table, args.output)
     last = table[table["step"] == table["step"].max()]
     print(f"{args.model} {args.strategy}: {len(numbers)} curves, final validation error "
@@ -521,6 +534,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_argument("--first", type=int, default=0, help="first realization")
     sub.add_argument("--last", type=int, default=19, help="last realization (inclusive)")
     sub.add_argument("--added", type=int, default=50, help="samples added per curve")
+    sub.add_argument("--solver", choices=("newton", "clarabel"), default="newton",
+                     help="the solver of every step (clarabel: slow at paper scale)")
     sub.add_argument("--unlabeled-size", type=int,
                      help="use this many of the unlabeled grasps (a nested fixed-seed subset)")
     sub.add_argument("--seed", type=int, default=0)

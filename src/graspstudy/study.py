@@ -108,10 +108,21 @@ def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
             "mean_error": float(np.mean(errors)), "std_error": float(np.std(errors))}
 
 
+# Clarabel's time for one SSKLR solve, measured on one core (benchmarks/bench_solvers.py):
+# 5.5 s at n = 1060 and 46 min at n = 4060 training points, about n^4.6 between them.
+CLARABEL_SECONDS = (1060, 5.5, 4.6)
+
+
+def clarabel_estimate(n: int, fits: int) -> float:
+    """Seconds that ``fits`` Clarabel solves of n training points take, by the law above."""
+    n0, seconds, power = CLARABEL_SECONDS
+    return fits * seconds * (n / n0) ** power
+
+
 def run_curves(data: StudyData, model: str, strategy: str, params: dict, protocol: dict,
-               seed: int, numbers, progress=None) -> pd.DataFrame:
+               seed: int, numbers, progress=None, solver="newton") -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers."""
-    make, _, semi = model_factory(model, data.gram)
+    make, _, semi = model_factory(model, data.gram, solver)
     every = realizations(data, protocol, seed)
     frames = []
     for number in numbers:

@@ -104,6 +104,7 @@ rule curves_part:
         first=lambda w: int(w.part) * config["study"]["chunk"],
         last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
         extra="",
+        solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_{part}.log",
     benchmark:
@@ -118,7 +119,8 @@ rule curves_part:
         "graspstudy curves {input.gram} {input.dataset} {input.labels} {input.selection} "
         "{output} --model {wildcards.model} --strategy {wildcards.strategy} "
         "--first {params.first} --last {params.last} --added {params.added} "
-        "--seed {params.seed} {params.protocol} {params.extra} > {log} 2>&1"
+        "--seed {params.seed} {params.protocol} {params.extra} --solver {params.solver} "
+        "> {log} 2>&1"
 
 
 # Beyond the paper: SSKLR with smaller unlabeled sets (nested subsets of the study's), the
@@ -133,6 +135,7 @@ use rule curves_part as curves_part_unlabeled with:
         first=lambda w: int(w.part) * config["study"]["chunk"],
         last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
         extra=lambda w: f"--unlabeled-size {w.size}",
+        solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_u{size}_{part}.log",
     benchmark:

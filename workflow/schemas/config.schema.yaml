@@ -89,6 +89,12 @@ properties:
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
       chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+      solver:
+        enum: [newton, clarabel]
+        default: newton
+        description: >
+          the solver of every curve step: newton (fast, exact, certified by its duality gap)
+          or clarabel (cvxpy/Clarabel, the convex-solver reference: hours at paper scale)
       unlabeled_sizes:
         type: array
         items: {type: integer, minimum: 1}
