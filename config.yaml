@@ -52,6 +52,9 @@ study:
   added: 50
   chunk: 5                     # realizations per curve job
   solver: newton               # or clarabel: every step by cvxpy/Clarabel (hours at this scale)
+  # beyond the paper: SSKLR's curves again with smaller unlabeled sets (nested subsets of the
+  # 4000), for the error-against-u figure (about 4 more minutes on 2 cores)
+  unlabeled_sizes: [250, 500, 1000, 2000]
   # beyond the paper: these models' curves again with the chordal kernel (positive
   # semidefinite) in place of the geodesic one, with the same hyperparameters
   kernel_comparison: [klr, ssklr]
