@@ -48,3 +48,15 @@ def test_summary_rows_per_curve_with_checkpoints_and_tests():
     assert row["samples_to_10%_error"] == 30
     assert np.isclose(row["error_mean@25"], base[:, 25].mean())
     assert {f"p_vs_klr@{k}" for k in (0, 10, 25, 50)} <= set(summary.columns)
+
+
+def test_the_objects_figure_puts_each_object_in_a_panel(tmp_path):
+    from graspstudy.figures import plot_objects
+
+    rng = np.random.default_rng(2)
+    curves = pd.concat([_curves({("klr", "random"): rng.uniform(0.1, 0.4, (4, 6)),
+                                 ("ssklr", "uncertainty"): rng.uniform(0.1, 0.4, (4, 6))})
+                        .assign(object=name) for name in ("box", "mug", "bowl", "hammer")])
+    paths = plot_objects(curve_statistics(curves), tmp_path / "objects.png")
+    assert [p.suffix for p in paths] == [".png", ".pdf"]
+    assert paths[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and paths[0].stat().st_size > 10000
