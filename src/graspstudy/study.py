@@ -150,7 +150,7 @@ def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
     """Solve each realization's initial KLR and SSKLR with both solvers and compare:
     |dR| and the largest difference of p(success) over all hypotheses. SSKLR uses a
     fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
-    grows with its cube: about 45 min per solve at u = 4000 on one core)."""
+    grows steeply with n: about 45 min per solve at u = 4000 on one core)."""
     every = realizations(data, protocol, seed)
     numbers = range(len(every)) if realizations_checked is None else realizations_checked
     rng = np.random.default_rng(seed)
