@@ -228,18 +228,19 @@ def _curves(args) -> None:
           f"{last['error'].mean():.3f}")
 
 
-def _aggregate(args) -> None:
+def _read_curves(paths):
+    """Curve tables of results/{object}/curves/*.parquet, with their object's name."""
     import pandas as pd
 
-    from .io import atomic_output, write_parquet
+    return pd.concat([pd.read_parquet(path).assign(object=Path(path).parent.parent.name)
+                      for path in paths], ignore_index=True)
+
+
+def _aggregate(args) -> None:
+    from .io import write_csv, write_parquet
     from .summary import curve_statistics, summary_table
 
-    frames = []
-    for path in args.curves:
-        table = pd.read_parquet(path)
-        table.insert(0, "object", Path(path).parent.parent.name)  # results/{object}/curves/
-        frames.append(table)
-    curves = pd.concat(frames, ignore_index=True)
+    curves = _read_curves(args.curves)
     stats = curve_statistics(curves)
     write_parquet(stats, args.statistics)
     summary = summary_table(stats, curves)
@@ -259,8 +260,7 @@ def _aggregate(args) -> None:
         summary[column] = [selection.get((o, m), {}).get(column) for o, m in
                            zip(summary["object"], summary["model"])]
     # every kernel's curves use the hyperparameters selected with the main kernel
-    with atomic_output(args.summary) as tmp:
-        summary.to_csv(tmp, index=False, float_format="%.6g")
+    write_csv(summary, args.summary)
     print(f"{len(curves)} curve rows from {len(args.curves)} files")
 
 
@@ -285,20 +285,12 @@ def _paper_figures(args) -> None:
 
 
 def _unlabeled_size(args) -> None:
-    import pandas as pd
-
     from .figures import plot_unlabeled_size
-    from .io import atomic_output
+    from .io import write_csv
     from .summary import unlabeled_size_table
 
-    frames = []
-    for path in args.curves:
-        table = pd.read_parquet(path)
-        table.insert(0, "object", Path(path).parent.parent.name)  # results/{object}/curves/
-        frames.append(table)
-    table = unlabeled_size_table(pd.concat(frames, ignore_index=True))
-    with atomic_output(args.output) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    table = unlabeled_size_table(_read_curves(args.curves))
+    write_csv(table, args.output)
     for obj in sorted(table["object"].unique()):
         plot_unlabeled_size(table, obj, args.figures / f"{obj}_unlabeled_size.png")
     print(table.to_string(index=False))
@@ -307,7 +299,7 @@ def _unlabeled_size(args) -> None:
 def _spectra(args) -> None:
     import pandas as pd
 
-    from .io import atomic_output
+    from .io import write_csv
 
     rows = []
     for path in args.grams:
@@ -315,8 +307,7 @@ def _spectra(args) -> None:
         rows.append({"object": Path(path).parent.name, "kernel": summary["rotation"],
                      **{k: v for k, v in summary.items() if k != "rotation"}})
     table = pd.DataFrame(rows).sort_values(["object", "kernel"])
-    with atomic_output(args.output) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.6g")
+    write_csv(table, args.output)
     print(table.to_string(index=False))
 
 

@@ -34,3 +34,8 @@ def write_parquet(table, path) -> None:
 def write_json(data, path) -> None:
     with atomic_output(path) as tmp:
         tmp.write_text(json.dumps(data, indent=2) + "\n")
+
+
+def write_csv(table, path, float_format="%.6g") -> None:
+    with atomic_output(path) as tmp:
+        table.to_csv(tmp, index=False, float_format=float_format)

@@ -102,11 +102,6 @@ class LowRankGram:
     def rows(self, index) -> np.ndarray:
         return self.features[np.asarray(index)]
 
-    def block(self, rows, cols=None) -> np.ndarray:
-        """The approximate kernel block Phi[rows] Phi[cols]' (for small blocks)."""
-        cols = rows if cols is None else cols
-        return self.rows(rows) @ self.rows(cols).T
-
 
 def solve_low_rank(Phi, c, epsilon, v0=None, tol=1e-13, max_iter=100) -> Solution:
     """Damped Newton on v for s = Phi v, stopping on the duality gap (relative to
