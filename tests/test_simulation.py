@@ -1,5 +1,6 @@
 """Physical sanity cases a fake oracle cannot pass, determinism, and recordings."""
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -88,14 +89,30 @@ def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path):
     printed = subprocess.run([str(rerun), "rrd", "print", str(path)], check=True,
                              capture_output=True, text=True).stdout
     for entity in ("/object/mesh", "/hand/pose", "/hand/joints/f3_distal_link", "/contacts",
-                   "/phase", "/outcome", "visual_geometries/palm"):
+                   "/phase", "/outcome", "visual_geometries/palm", "/viewport"):
         assert entity in printed
+    assert "collision_geometries" not in printed  # the same shapes as the visual ones
+    assert "make_default: true" in printed  # the blueprint is the application's default
 
 
-def test_recorded_finger_joint_values_give_the_simulated_link_poses(box):
+def test_recording_many_grasps_leaves_no_threads_behind(box, tmp_path):
+    import threading
+
+    def threads():
+        return len(list(Path(f"/proc/{os.getpid()}/task").iterdir()))
+
+    simulate_grasps(box, [_grasp([0, 0, 0.3])], record_dir=tmp_path)  # one-off set-up
+    before = threads()
+    simulate_grasps(box, [_grasp([0, 0, 0.3])] * 10, record_dir=tmp_path)
+    assert threads() <= before + 1, threading.enumerate()
+
+
+def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_path):
     """Recordings keep joint values and let rerun's URDF kinematics place the links: the
-    poses so computed are the ones the simulation had."""
-    from graspstudy.recording import _hand_tree
+    transforms in the file are the link poses the simulation had."""
+    from rerun.chunk import RrdReader
+
+    from graspstudy.recording import GraspRecorder, _hand_tree
     from graspstudy.simulation import GraspTrial, _configure_physx
 
     params = check_params({})
@@ -104,13 +121,17 @@ def test_recorded_finger_joint_values_give_the_simulated_link_poses(box):
     trial._step()
     trial._approach()
     trial._close()
-    values = trial.hand.qpos
+    trial._record_frame()  # the last frame is the state below
+    GraspRecorder(box).write(trial, trial._result("held"), tmp_path / "g.rrd", "box-g")
+    recorded = {chunk.entity_path: chunk.to_record_batch()
+                for chunk in RrdReader(tmp_path / "g.rrd").stream().to_chunks()}
     for name in trial.finger_joint_names:
         joint = _hand_tree().get_joint_by_name(name)
-        computed = joint.compute_transform(float(values[trial.index[name]]), clamp=False)
+        batch = recorded[f"/hand/joints/{joint.child_link}"]
+        translation = np.asarray(batch.column("Transform3D:translation").to_pylist()[-1][0])
+        xyzw = np.asarray(batch.column("Transform3D:quaternion").to_pylist()[-1][0])
+        assert batch.column("Transform3D:child_frame").to_pylist()[-1] == [joint.child_link]
         simulated = (trial.links[joint.parent_link].entity_pose.inv()
                      * trial.links[joint.child_link].entity_pose)
-        translation = np.asarray(computed.translation.as_arrow_array().to_pylist()[0])
-        xyzw = np.asarray(computed.quaternion.as_arrow_array().to_pylist()[0])
         np.testing.assert_allclose(translation, simulated.p, atol=1e-5)
         assert abs(abs(xyzw @ np.r_[simulated.q[1:], simulated.q[0]]) - 1) < 1e-6

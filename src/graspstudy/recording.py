@@ -1,9 +1,12 @@
-"""rerun recordings: the hypotheses overview of an object (and, later, every grasp)."""
+"""rerun recordings: the hypotheses overview of an object, every simulated grasp, the
+learned affordance."""
 
 from __future__ import annotations
 
 from contextlib import contextmanager
+import tempfile
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 import rerun as rr
@@ -17,14 +20,11 @@ RGB = {"object": (180, 180, 180), "descriptor": (255, 127, 14), "hypothesis": (3
 
 
 @contextmanager
-def recording(path, recording_id, blueprint=None):
+def recording(path, recording_id):
     """A rerun recording stream that saves to ``path`` atomically when the block ends."""
     with atomic_output(path) as tmp:
-        # a short-lived stream: its batcher need not wait to gather rows (measured: 2-3 ms
-        # less per grasp recording than the default)
-        rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False,
-                                 batcher_config=rr.ChunkBatcherConfig.LOW_LATENCY())
-        rec.save(tmp, default_blueprint=blueprint)
+        rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
+        rec.save(tmp)
         try:
             yield rec
             rec.flush()
@@ -71,22 +71,51 @@ def grasp_blueprint():
 
     return rrb.Blueprint(
         rrb.Horizontal(
-            # the collision geometry is the visual geometry again: hidden, as in rerun's
-            # URDF example
-            rrb.Spatial3DView(name="grasp", origin="/", overrides={
-                f"hand/{_hand_tree().name}/collision_geometries": rrb.EntityBehavior(
-                    visible=False)}),
+            rrb.Spatial3DView(name="grasp", origin="/"),
             rrb.Vertical(rrb.TextDocumentView(name="outcome", origin="/outcome"),
                          rrb.TextLogView(name="phases", origin="/phase")),
             column_shares=[3, 1],
         ),
-        collapse_panels=True,
     )
+
+
+class _BlueprintSource:
+    """The grasp blueprint, encoded from its Python description once, as chunks replayed
+    into every grasp recording (encoding it anew would cost more than the rest of a
+    recording). This is what ``RecordingStream.send_blueprint`` does, less the encoding: a
+    blueprint stream whose fresh memory sink is handed to the recording, as the default
+    blueprint of the application."""
+
+    def __init__(self):
+        import rerun_bindings
+        from rerun.chunk import RrdReader
+
+        with tempfile.TemporaryDirectory() as folder:
+            path = Path(folder) / "grasp.rbl"
+            grasp_blueprint().save(APP_ID, path)
+            reader = RrdReader(path)
+            self.chunks = reader.stream(store=reader.blueprints()[0]).to_chunks()
+        self.stream = rr.RecordingStream._from_native(rerun_bindings.new_blueprint(
+            application_id=APP_ID, make_default=False, make_thread_default=False,
+            default_enabled=True))
+
+    def send_to(self, recording):
+        import rerun_bindings
+
+        memory = self.stream.memory_recording()  # a fresh sink: the last one was handed on
+        rr.send_chunks(self.chunks, recording=self.stream)
+        rerun_bindings.send_blueprint(memory.storage, False, True,  # not active, default
+                                      recording=recording.to_native())
+
+
+@lru_cache(maxsize=1)
+def _blueprint_source():
+    return _BlueprintSource()
 
 
 @lru_cache(maxsize=1)
 def _hand_tree():
-    """The hand's URDF as rerun reads it: its visual and collision geometry, logged as is."""
+    """The hand's URDF as rerun reads it."""
     from rerun.urdf import UrdfTree
 
     from .hand import urdf_path
@@ -94,46 +123,151 @@ def _hand_tree():
     return UrdfTree.from_file_path(urdf_path(), entity_path_prefix="hand")
 
 
-def _transform_columns(rows, **frames):
-    n = len(rows)
-    rows = np.asarray(rows, dtype=float).reshape(n, 7)
-    extra = {key: [value] * n for key, value in frames.items()}
-    return rr.Transform3D.columns(translation=rows[:, :3], quaternion=rows[:, [4, 5, 6, 3]],
-                                  **extra)
+@lru_cache(maxsize=1)
+def _hand_chunks():
+    """The hand's visual geometry and static joint transforms as rerun's URDF loader emits
+    them, once per process. The collision geometry (the same primitives again) is left out,
+    and the loader's one-row chunks are merged into one chunk per entity: a chunk costs
+    about 2 KB of metadata in every file."""
+    tree = _hand_tree()
+    chunks = tree.stream().drop(content=f"/hand/{tree.name}/collision_geometries/**")
+    return _merge_static(chunks.to_chunks())
 
 
-def write_grasp_recording(trial, result, path, recording_id):
-    """One simulated grasp: the object and the hand (its URDF's geometry, static), their
-    poses on the ``sim_time`` timeline, contact points, the phases and the outcome."""
+def _merge_static(chunks):
+    """One chunk per entity for the one-row static ``chunks`` (others are kept as they are)."""
+    import pyarrow as pa
+    from rerun.chunk import Chunk
+
+    single = [c for c in chunks if c.is_static and c.num_rows == 1]
+    fields, columns = [], []
+    for chunk in single:
+        batch = chunk.to_record_batch()
+        for field, column in zip(batch.schema, batch.columns):
+            if field.metadata.get(b"rerun:kind") != b"data":
+                continue  # the row ids: fresh ones are made
+            metadata = {**field.metadata, b"rerun:entity_path": chunk.entity_path.encode()}
+            fields.append(field.with_name(f"{chunk.entity_path}:{field.name}")
+                          .with_metadata(metadata))
+            columns.append(column)
+    merged = Chunk.from_record_batch(pa.RecordBatch.from_arrays(columns, schema=pa.schema(fields)),
+                                     index=None) if single else []
+    return merged + [c for c in chunks if not (c.is_static and c.num_rows == 1)]
+
+
+def _static_chunk(entity, archetype):
+    from rerun.chunk import Chunk
+
+    return Chunk.from_columns(entity, [], [batch.partition([len(batch.as_arrow_array())])
+                                           for batch in archetype.as_component_batches()])
+
+
+def _pose_columns(rows, parent_frame=None, child_frame=None):
+    """Transform3D columns of grasp-order pose rows (x, y, z, qw, qx, qy, qz)."""
+    rows = np.asarray(rows, dtype=np.float32).reshape(-1, 7)
+    return _transform_columns(rows[:, :3], rows[:, [4, 5, 6, 3]], parent_frame, child_frame)
+
+
+def _transform_columns(translations, xyzw, parent_frame=None, child_frame=None):
+    # built from component batches: Transform3D.columns costs twice as much, and a
+    # recording has a dozen such columns
+    components, archetype = rr.components, rr.Transform3D
+    columns = [rr.ComponentColumn(archetype.descriptor_translation(),
+                                  components.Translation3DBatch(translations)),
+               rr.ComponentColumn(archetype.descriptor_quaternion(),
+                                  components.RotationQuatBatch(xyzw))]
+    for descriptor, frame in ((archetype.descriptor_parent_frame(), parent_frame),
+                              (archetype.descriptor_child_frame(), child_frame)):
+        if frame is not None:
+            columns.append(rr.ComponentColumn(
+                descriptor, components.TransformFrameIdBatch([frame] * len(translations))))
+    return columns
+
+
+class GraspRecorder:
+    """Writes the recordings of grasps of ``obj``, one self-contained .rrd each: the object
+    and the hand (static), their poses on the ``sim_time`` timeline, contact points, the
+    phases and the outcome, with the default blueprint. What every grasp shares (the hand,
+    the object, the blueprint) is encoded once."""
+
+    def __init__(self, obj):
+        mesh = obj.mesh
+        self.static = _hand_chunks() + _merge_static([
+            _static_chunk("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP),
+            _static_chunk("object/mesh", rr.Mesh3D(
+                vertex_positions=mesh.vertices, triangle_indices=mesh.faces,
+                vertex_normals=mesh.vertex_normals, albedo_factor=RGB["object"]))])
+
+    def write(self, trial, result, path, recording_id):
+        import rerun_bindings
+
+        stream = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
+        memory = stream.memory_recording()
+        _blueprint_source().send_to(stream)
+        rr.send_chunks(self.static + _trial_chunks(trial, result), recording=stream)
+        data = memory.storage.drain_as_bytes()
+        # rerun keeps a dropped memory-sink stream (and its two threads) alive until it is
+        # disconnected and swept, as rr.init sweeps: thousands of grasps would leave
+        # thousands of threads
+        stream.disconnect()
+        del stream, memory
+        rerun_bindings.flush_and_cleanup_orphaned_recordings()
+        with atomic_output(path) as tmp:
+            tmp.write_bytes(data)
+
+
+def _trial_chunks(trial, result):
+    """The chunks of one trial's trace: poses, finger joints, contacts, phases, outcome."""
+    from rerun.chunk import Chunk
+
     trace = trial.trace
-    with recording(path, recording_id, grasp_blueprint()) as rec:
-        rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        log_mesh(rec, "object/mesh", trial.obj.mesh)
-        _hand_tree().log_urdf_to_recording(rec)
-        summary = "\n".join(f"- **{k}**: {v}" for k, v in result.items())
-        rec.log("outcome", rr.TextDocument(f"# {result['outcome']}\n\n{summary}",
-                                           media_type=rr.MediaType.MARKDOWN), static=True)
-        for time, phase in trace.phases:
-            rec.set_time("sim_time", duration=time)
-            rec.log("phase", rr.TextLog(phase))
-        if not trace.times:
-            return
-        times = [rr.TimeColumn("sim_time", duration=np.asarray(trace.times))]
-        rec.send_columns("object", times, _transform_columns(trace.object))
-        rec.send_columns("hand/pose", times,
-                         _transform_columns(trace.palm, parent_frame="tf#/", child_frame="palm"))
-        # the finger links' poses from their joint values, through the URDF's kinematics
-        values = np.asarray(trace.joints)  # frames x finger joints
-        tree = _hand_tree()
-        for k, name in enumerate(trial.finger_joint_names):
-            joint = tree.get_joint_by_name(name)
-            rec.send_columns(f"hand/joints/{joint.child_link}", times,
-                             joint.compute_transform_columns(values[:, k], clamp=False))
-        lengths = [len(c) for c in trace.contacts]
-        if sum(lengths):
-            positions = np.concatenate([c for c in trace.contacts if len(c)])
-            rec.send_columns("contacts", times,
-                             rr.Points3D.columns(positions=positions).partition(lengths))
+    summary = "\n".join(f"- **{k}**: {v}" for k, v in result.items())
+    chunks = [_static_chunk("outcome", rr.TextDocument(f"# {result['outcome']}\n\n{summary}",
+                                                       media_type=rr.MediaType.MARKDOWN))]
+    if trace.phases:
+        phase_times, phases = zip(*trace.phases)
+        chunks.append(Chunk.from_columns(
+            "phase", [rr.TimeColumn("sim_time", duration=np.asarray(phase_times))],
+            rr.TextLog.columns(text=list(phases))))
+    if not trace.times:
+        return chunks
+    times = [rr.TimeColumn("sim_time", duration=np.asarray(trace.times))]
+    chunks.append(Chunk.from_columns("object", times, _pose_columns(trace.object)))
+    chunks.append(Chunk.from_columns("hand/pose", times, _pose_columns(
+        trace.palm, parent_frame="tf#/", child_frame="palm")))
+    # the finger links' poses from their joint values, through rerun's URDF kinematics
+    chunks += [Chunk.from_columns(f"hand/joints/{child}", times, columns)
+               for child, columns in _finger_joint_columns(trial.finger_joint_names,
+                                                           trace.joints)]
+    lengths = [len(c) for c in trace.contacts]
+    if sum(lengths):
+        positions = np.concatenate([c for c in trace.contacts if len(c)])
+        chunks.append(Chunk.from_columns(
+            "contacts", times, rr.Points3D.columns(positions=positions).partition(lengths)))
+    return chunks
+
+
+def _finger_joint_columns(names, values):
+    """(child link, its Transform3D columns) per finger joint, for per-frame joint values
+    (frames x joints), computed by rerun's URDF kinematics for all frames at once."""
+    import pyarrow as pa
+
+    values = np.asarray(values, dtype=float)
+    frames, joints = values.shape
+    batches = _hand_tree().compute_joint_transform_batches(
+        pa.ListArray.from_arrays(np.arange(0, frames * joints + 1, joints, dtype=np.int32),
+                                 pa.array(list(names) * frames)),
+        pa.ListArray.from_arrays(np.arange(0, frames * joints + 1, joints, dtype=np.int32),
+                                 pa.array(values.ravel())))
+    flat = batches.flatten()  # frame-major: frame 0's joints, frame 1's, ...
+    translations = flat.field("translation").flatten().to_numpy().reshape(frames, joints, 3)
+    xyzw = flat.field("quaternion").flatten().to_numpy().reshape(frames, joints, 4)
+    parents = flat.field("parent_frame").to_pylist()[:joints]
+    children = flat.field("child_frame").to_pylist()[:joints]
+    tree = _hand_tree()
+    for k, name in enumerate(names):
+        child = tree.get_joint_by_name(name).child_link
+        yield child, _transform_columns(translations[:, k], xyzw[:, k], parents[k], children[k])
 
 
 def write_affordance_recording(obj, hypotheses, probability, path):

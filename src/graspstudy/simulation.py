@@ -525,16 +525,19 @@ def simulate_grasps(obj, poses, seed=0, record_dir=None, ids=None, progress=Fals
         from tqdm import tqdm
 
         iterator = tqdm(iterator, desc=f"grasping {obj.name}", unit="grasp")
+    recorder = None
+    if record_dir is not None:
+        from .recording import GraspRecorder
+
+        recorder = GraspRecorder(obj)
     for i in iterator:
         rng = np.random.default_rng([seed, int(ids[i])])
-        trial = GraspTrial(obj, poses[i], p, rng, trace=record_dir is not None)
+        trial = GraspTrial(obj, poses[i], p, rng, trace=recorder is not None)
         result = trial.run()
         rows.append(result)
-        if record_dir is not None:
-            from .recording import write_grasp_recording
-
-            write_grasp_recording(trial, result, Path(record_dir) / f"{ids[i]}.rrd",
-                                  f"{obj.name}-{ids[i]}")
+        if recorder is not None:
+            recorder.write(trial, result, Path(record_dir) / f"{ids[i]}.rrd",
+                           f"{obj.name}-{ids[i]}")
     table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     return table
 
