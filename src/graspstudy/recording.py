@@ -3,8 +3,8 @@ learned affordance."""
 
 from __future__ import annotations
 
-from contextlib import contextmanager
 import tempfile
+from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
 
