@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from graspstudy import make_object
-from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS, check_params, simulate_grasps
+from graspstudy import make_object, simulate_grasps
+from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS, check_params
 
 FROM_BELOW = [1.0, 0.0, 0.0, 0.0]  # approach +z: the hand comes up from below
 
@@ -88,7 +88,7 @@ def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path):
     subprocess.run([str(rerun), "rrd", "verify", str(path)], check=True, capture_output=True)
     printed = subprocess.run([str(rerun), "rrd", "print", str(path)], check=True,
                              capture_output=True, text=True).stdout
-    for entity in ("/object/mesh", "/hand/pose", "/hand/joints/f3_distal_link", "/contacts",
+    for entity in ("/object/mesh", "/hand/transforms", "/contacts",
                    "/phase", "/outcome", "visual_geometries/palm", "/viewport"):
         assert entity in printed
     assert "collision_geometries" not in printed  # the same shapes as the visual ones
@@ -123,14 +123,17 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
     trial._close()
     trial._record_frame()  # the last frame is the state below
     GraspRecorder(box).write(trial, trial._result("held"), tmp_path / "g.rrd", "box-g")
-    recorded = {chunk.entity_path: chunk.to_record_batch()
-                for chunk in RrdReader(tmp_path / "g.rrd").stream().to_chunks()}
+    chunks = RrdReader(tmp_path / "g.rrd").stream().to_chunks()
+    batch = next(c for c in chunks if c.entity_path == "/hand/transforms").to_record_batch()
+    last = {}  # child frame -> its last recorded (translation, xyzw)
+    for child, translation, xyzw in zip(batch.column("Transform3D:child_frame").to_pylist(),
+                                        batch.column("Transform3D:translation").to_pylist(),
+                                        batch.column("Transform3D:quaternion").to_pylist()):
+        last[child[0]] = np.asarray(translation[0]), np.asarray(xyzw[0])
+    assert len(last) == len(trial.finger_joint_names) + 1  # and the palm
     for name in trial.finger_joint_names:
         joint = _hand_tree().get_joint_by_name(name)
-        batch = recorded[f"/hand/joints/{joint.child_link}"]
-        translation = np.asarray(batch.column("Transform3D:translation").to_pylist()[-1][0])
-        xyzw = np.asarray(batch.column("Transform3D:quaternion").to_pylist()[-1][0])
-        assert batch.column("Transform3D:child_frame").to_pylist()[-1] == [joint.child_link]
+        translation, xyzw = last[joint.child_link]
         simulated = (trial.links[joint.parent_link].entity_pose.inv()
                      * trial.links[joint.child_link].entity_pose)
         np.testing.assert_allclose(translation, simulated.p, atol=1e-5)

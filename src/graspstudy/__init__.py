@@ -15,6 +15,7 @@ from .protocol import (
                        select_model,
                        select_model_nested,
 )
+from .simulation import simulate_grasps
 
 __all__ = [
     "GRASP_COLUMNS", "GraspObject", "KLR", "LowRankGram", "ProjectedGram", "Realization", "SSKLR",
@@ -22,6 +23,6 @@ __all__ = [
     "cross_entropy_perplexity", "error_rate", "joint_kernel", "learning_curve", "load_object",
     "make_object", "make_realizations", "object_names", "paper_grid", "perplexity",
     "random_sampling", "rotation_distance", "select_model", "select_model_nested",
-    "soft_labels", "standardize_positions", "uncertainty_sampling",
+    "simulate_grasps", "soft_labels", "standardize_positions", "uncertainty_sampling",
 ]
 __version__ = "0.1.0"

@@ -162,25 +162,22 @@ def _static_chunk(entity, archetype):
                                            for batch in archetype.as_component_batches()])
 
 
-def _pose_columns(rows, parent_frame=None, child_frame=None):
-    """Transform3D columns of grasp-order pose rows (x, y, z, qw, qx, qy, qz)."""
-    rows = np.asarray(rows, dtype=np.float32).reshape(-1, 7)
-    return _transform_columns(rows[:, :3], rows[:, [4, 5, 6, 3]], parent_frame, child_frame)
+def _transform_columns(translations, xyzw, parent_frames=None, child_frames=None):
+    """Transform3D columns, one row per transform; frames (strings) per row when given.
+    Built from component batches: Transform3D.columns converts each frame name in Python
+    and costs several times as much."""
+    import pyarrow as pa
 
-
-def _transform_columns(translations, xyzw, parent_frame=None, child_frame=None):
-    # built from component batches: Transform3D.columns costs twice as much, and a
-    # recording has a dozen such columns
     components, archetype = rr.components, rr.Transform3D
     columns = [rr.ComponentColumn(archetype.descriptor_translation(),
                                   components.Translation3DBatch(translations)),
                rr.ComponentColumn(archetype.descriptor_quaternion(),
                                   components.RotationQuatBatch(xyzw))]
-    for descriptor, frame in ((archetype.descriptor_parent_frame(), parent_frame),
-                              (archetype.descriptor_child_frame(), child_frame)):
-        if frame is not None:
+    for descriptor, frames in ((archetype.descriptor_parent_frame(), parent_frames),
+                               (archetype.descriptor_child_frame(), child_frames)):
+        if frames is not None:
             columns.append(rr.ComponentColumn(
-                descriptor, components.TransformFrameIdBatch([frame] * len(translations))))
+                descriptor, components.TransformFrameIdBatch(pa.array(frames, pa.utf8()))))
     return columns
 
 
@@ -217,7 +214,8 @@ class GraspRecorder:
 
 
 def _trial_chunks(trial, result):
-    """The chunks of one trial's trace: poses, finger joints, contacts, phases, outcome."""
+    """The chunks of one trial's trace: the object's pose, the hand's frames, contacts,
+    phases and the outcome."""
     from rerun.chunk import Chunk
 
     trace = trial.trace
@@ -231,43 +229,49 @@ def _trial_chunks(trial, result):
             rr.TextLog.columns(text=list(phases))))
     if not trace.times:
         return chunks
-    times = [rr.TimeColumn("sim_time", duration=np.asarray(trace.times))]
-    chunks.append(Chunk.from_columns("object", times, _pose_columns(trace.object)))
-    chunks.append(Chunk.from_columns("hand/pose", times, _pose_columns(
-        trace.palm, parent_frame="tf#/", child_frame="palm")))
-    # the finger links' poses from their joint values, through rerun's URDF kinematics
-    chunks += [Chunk.from_columns(f"hand/joints/{child}", times, columns)
-               for child, columns in _finger_joint_columns(trial.finger_joint_names,
-                                                           trace.joints)]
+    times = np.asarray(trace.times)
+    pose = np.asarray(trace.object, dtype=np.float32)
+    chunks.append(Chunk.from_columns("object", [rr.TimeColumn("sim_time", duration=times)],
+                                     _transform_columns(pose[:, :3], pose[:, [4, 5, 6, 3]])))
+    # every frame of the hand on one entity, as rerun's URDF example logs them: per recorded
+    # frame one row for the palm in the world and one per finger joint
+    per_frame, columns = _hand_transform_columns(trial.finger_joint_names, trace.palm,
+                                                 trace.joints)
+    chunks.append(Chunk.from_columns(
+        "hand/transforms", [rr.TimeColumn("sim_time", duration=np.repeat(times, per_frame))],
+        columns))
     lengths = [len(c) for c in trace.contacts]
     if sum(lengths):
         positions = np.concatenate([c for c in trace.contacts if len(c)])
         chunks.append(Chunk.from_columns(
-            "contacts", times, rr.Points3D.columns(positions=positions).partition(lengths)))
+            "contacts", [rr.TimeColumn("sim_time", duration=times)],
+            rr.Points3D.columns(positions=positions).partition(lengths)))
     return chunks
 
 
-def _finger_joint_columns(names, values):
-    """(child link, its Transform3D columns) per finger joint, for per-frame joint values
-    (frames x joints), computed by rerun's URDF kinematics for all frames at once."""
+def _hand_transform_columns(joint_names, palm, joint_values):
+    """(rows per frame, Transform3D columns) of the hand's frames for per-frame palm poses
+    (grasp-order rows in the world) and finger joint values (frames x joints): the palm's
+    pose, then each joint's transform from rerun's URDF kinematics, for all frames at once."""
     import pyarrow as pa
 
-    values = np.asarray(values, dtype=float)
+    values = np.asarray(joint_values, dtype=float)
     frames, joints = values.shape
-    batches = _hand_tree().compute_joint_transform_batches(
-        pa.ListArray.from_arrays(np.arange(0, frames * joints + 1, joints, dtype=np.int32),
-                                 pa.array(list(names) * frames)),
-        pa.ListArray.from_arrays(np.arange(0, frames * joints + 1, joints, dtype=np.int32),
-                                 pa.array(values.ravel())))
-    flat = batches.flatten()  # frame-major: frame 0's joints, frame 1's, ...
-    translations = flat.field("translation").flatten().to_numpy().reshape(frames, joints, 3)
-    xyzw = flat.field("quaternion").flatten().to_numpy().reshape(frames, joints, 4)
-    parents = flat.field("parent_frame").to_pylist()[:joints]
-    children = flat.field("child_frame").to_pylist()[:joints]
-    tree = _hand_tree()
-    for k, name in enumerate(names):
-        child = tree.get_joint_by_name(name).child_link
-        yield child, _transform_columns(translations[:, k], xyzw[:, k], parents[k], children[k])
+    offsets = np.arange(0, frames * joints + 1, joints, dtype=np.int32)
+    flat = _hand_tree().compute_joint_transform_batches(
+        pa.ListArray.from_arrays(offsets, pa.array(list(joint_names) * frames)),
+        pa.ListArray.from_arrays(offsets, pa.array(values.ravel()))).flatten()
+    translations = np.empty((frames, joints + 1, 3), dtype=np.float32)
+    xyzw = np.empty((frames, joints + 1, 4), dtype=np.float32)
+    palm = np.asarray(palm, dtype=np.float32)
+    translations[:, 0], xyzw[:, 0] = palm[:, :3], palm[:, [4, 5, 6, 3]]
+    translations[:, 1:] = flat.field("translation").flatten().to_numpy().reshape(
+        frames, joints, 3)
+    xyzw[:, 1:] = flat.field("quaternion").flatten().to_numpy().reshape(frames, joints, 4)
+    parents = ["tf#/"] + flat.field("parent_frame")[:joints].to_pylist()
+    children = ["palm"] + flat.field("child_frame")[:joints].to_pylist()
+    return joints + 1, _transform_columns(translations.reshape(-1, 3), xyzw.reshape(-1, 4),
+                                          parents * frames, children * frames)
 
 
 def write_affordance_recording(obj, hypotheses, probability, path):
