@@ -34,6 +34,7 @@ from graspstudy import (  # noqa: E402
     make_realizations,
     standardize_positions,
 )
+from graspstudy.io import write_json  # noqa: E402
 
 EXACT_LIMIT = 4000  # above this the projected Gram (and its eigendecomposition) is too big
 
@@ -115,8 +116,7 @@ def main():
               f"{row.get('exact_curve_seconds', float('nan')):>13.1f} "
               f"{row.get('max_probability_difference', float('nan')):>9.3g} "
               f"{row['trace_error_per_point']:>12.3g}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(rows, indent=2) + "\n")
+    write_json(rows, args.out)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,6 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core, before numpy loa
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
-import json  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -25,6 +24,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from synthetic import paddle_like_hypotheses  # noqa: E402
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths, standardize_positions  # noqa: E402
+from graspstudy.io import write_json  # noqa: E402
 from graspstudy.protocol import learning_curve, make_realizations  # noqa: E402
 from graspstudy.solvers import ClarabelProblem  # noqa: E402
 
@@ -97,8 +97,7 @@ def main():
     print(f"51-step SSKLR curve (u = {args.unlabeled}, uncertainty, warm starts): "
           f"{results['curve_seconds']:.1f} s; error {curve['error'].iloc[0]:.2f} -> "
           f"{curve['error'].iloc[-1]:.2f}")
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(results, indent=2) + "\n")
+    write_json(results, args.out)
 
 
 if __name__ == "__main__":

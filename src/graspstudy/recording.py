@@ -12,6 +12,7 @@ import numpy as np
 import rerun as rr
 
 from .figures import approach_arrows
+from .grasps import GRASP_COLUMNS
 from .io import atomic_output
 
 APP_ID = "graspstudy"
@@ -47,7 +48,7 @@ def log_grasps(rec, entity, rows, colors, labels=None):
 def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None):
     """The object, its descriptors, and every hypothesis as an approach arrow (coloured by
     outcome when ``outcomes``, a bool array of successes, is given)."""
-    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
+    rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
     positions = descriptors[["px", "py", "pz"]].to_numpy()
     directions = descriptors[["dx", "dy", "dz"]].to_numpy()
     segments = np.stack([positions - 0.0035 * directions, positions + 0.0035 * directions], 1)
@@ -140,6 +141,7 @@ def _merge_static(chunks):
     from rerun.chunk import Chunk
 
     single = [c for c in chunks if c.is_static and c.num_rows == 1]
+    others = [c for c in chunks if not (c.is_static and c.num_rows == 1)]
     fields, columns = [], []
     for chunk in single:
         batch = chunk.to_record_batch()
@@ -152,7 +154,7 @@ def _merge_static(chunks):
             columns.append(column)
     merged = Chunk.from_record_batch(pa.RecordBatch.from_arrays(columns, schema=pa.schema(fields)),
                                      index=None) if single else []
-    return merged + [c for c in chunks if not (c.is_static and c.num_rows == 1)]
+    return merged + others
 
 
 def _static_chunk(entity, archetype):
@@ -160,6 +162,12 @@ def _static_chunk(entity, archetype):
 
     return Chunk.from_columns(entity, [], [batch.partition([len(batch.as_arrow_array())])
                                            for batch in archetype.as_component_batches()])
+
+
+def _translation_xyzw(rows):
+    """Translations and rerun's x, y, z, w quaternions of grasp-order pose rows."""
+    rows = np.asarray(rows, dtype=np.float32)
+    return rows[:, :3], rows[:, [4, 5, 6, 3]]
 
 
 def _transform_columns(translations, xyzw, parent_frames=None, child_frames=None):
@@ -189,11 +197,11 @@ class GraspRecorder:
 
     def __init__(self, obj):
         mesh = obj.mesh
-        self.static = _hand_chunks() + _merge_static([
+        self.static = _hand_chunks() + [
             _static_chunk("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP),
             _static_chunk("object/mesh", rr.Mesh3D(
                 vertex_positions=mesh.vertices, triangle_indices=mesh.faces,
-                vertex_normals=mesh.vertex_normals, albedo_factor=RGB["object"]))])
+                vertex_normals=mesh.vertex_normals, albedo_factor=RGB["object"]))]
 
     def write(self, trial, result, path, recording_id):
         import rerun_bindings
@@ -230,9 +238,8 @@ def _trial_chunks(trial, result):
     if not trace.times:
         return chunks
     times = np.asarray(trace.times)
-    pose = np.asarray(trace.object, dtype=np.float32)
     chunks.append(Chunk.from_columns("object", [rr.TimeColumn("sim_time", duration=times)],
-                                     _transform_columns(pose[:, :3], pose[:, [4, 5, 6, 3]])))
+                                     _transform_columns(*_translation_xyzw(trace.object))))
     # every frame of the hand on one entity, as rerun's URDF example logs them: per recorded
     # frame one row for the palm in the world and one per finger joint
     per_frame, columns = _hand_transform_columns(trial.finger_joint_names, trace.palm,
@@ -263,8 +270,7 @@ def _hand_transform_columns(joint_names, palm, joint_values):
         pa.ListArray.from_arrays(offsets, pa.array(values.ravel()))).flatten()
     translations = np.empty((frames, joints + 1, 3), dtype=np.float32)
     xyzw = np.empty((frames, joints + 1, 4), dtype=np.float32)
-    palm = np.asarray(palm, dtype=np.float32)
-    translations[:, 0], xyzw[:, 0] = palm[:, :3], palm[:, [4, 5, 6, 3]]
+    translations[:, 0], xyzw[:, 0] = _translation_xyzw(palm)
     translations[:, 1:] = flat.field("translation").flatten().to_numpy().reshape(
         frames, joints, 3)
     xyzw[:, 1:] = flat.field("quaternion").flatten().to_numpy().reshape(frames, joints, 4)
@@ -279,7 +285,7 @@ def write_affordance_recording(obj, hypotheses, probability, path):
     green 1), with the probability as its label."""
     import matplotlib
 
-    rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
+    rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
     colors = (matplotlib.colormaps["RdYlGn"](np.asarray(probability))[:, :3] * 255).astype(
         np.uint8)
     with recording(path, f"{obj.name}-affordance") as rec:

@@ -309,16 +309,6 @@ class GraspTrial:
             points.extend(pt.position for pt in touching)
         return parts, points
 
-    def _contact_points(self) -> list:
-        """The points (within 1 mm) where the hand touches the object: ``_contacts`` without
-        the parts, for every recorded frame."""
-        body, part_of, points = self.body, self.part_of, []
-        for contact in self.system.get_contacts():
-            a, b = contact.bodies
-            if (b in part_of) if a is body else (b is body and a in part_of):
-                points.extend(pt.position for pt in contact.points if pt.separation < 1e-3)
-        return points
-
     def _hand_frame(self):
         """The tool frame's pose in the world (the grasp frame, moved with the hand)."""
         return self.links["wrist_yaw_link"].entity_pose
@@ -336,7 +326,7 @@ class GraspTrial:
         t.palm.append(_pose_row(self.links["palm"].entity_pose))
         t.joints.append(self._finger_values(self.hand.qpos.tolist()))
         t.object.append(_pose_row(self.body.entity_pose))
-        t.contacts.append(np.array(self._contact_points(), dtype=np.float32).reshape(-1, 3))
+        t.contacts.append(np.array(self._contacts()[1], dtype=np.float32).reshape(-1, 3))
 
     # --- the phases -----------------------------------------------------------------------
 
