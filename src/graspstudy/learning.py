@@ -1,14 +1,21 @@
-"""KLR (Sec. III-B) and semi-supervised KLR with soft labels (Sec. III-C), scikit-learn style."""
+"""KLR (Sec. III-B), semi-supervised KLR with soft labels (Sec. III-C) and self-training KLR,
+as scikit-learn estimators."""
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from scipy.special import expit
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.utils.validation import check_is_fitted
 
 from .grasps import as_grasp_rows, as_labels
-from .kernels import ProjectedGram, bandwidths, joint_kernel
+from .kernels import ROTATIONS, ProjectedGram, bandwidths, joint_kernel
 from .lowrank import LowRankGram, solve_low_rank
 from .solvers import DIRECT_SIZE, SOLVERS, solve
+
+CLASSES = np.array([-1, 1])
 
 
 def soft_labels(K_ul, y, n_neighbors: int) -> np.ndarray:
@@ -33,31 +40,73 @@ def soft_labels(K_ul, y, n_neighbors: int) -> np.ndarray:
     return joint / joint.sum()
 
 
-class _KernelLogisticRegression:
-    """Shared machinery: the model of eq. (3) over a projected Gram, two solvers."""
+class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
+    """Shared machinery: the model of eq. (3) over a projected Gram, two solvers.
 
-    classes_ = np.array([-1, 1])
+    One fit contract for every model: ``fit(X, y, X_unlabeled=None)`` on grasp rows, where
+    rows of ``X`` whose label is NaN (scikit-activeml's ``MISSING_LABEL``) join the
+    unlabeled set, and ``fit_indices(gram, labeled, y, unlabeled=())`` on a precomputed Gram.
+    Models that do not use unlabeled grasps (KLR) ignore them.
+    """
 
-    def __init__(self, epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank=None):
-        self.epsilon = epsilon
-        self.sigma_s = sigma_s
-        self.sigma_r = sigma_r
-        self.rotation = rotation
-        self.solver = solver
-        self.tol = tol
-        self.max_iter = max_iter
-        self.rank = rank
+    uses_unlabeled = False  # whether fits use the unlabeled grasps
 
     def _check_params(self):
         if not self.epsilon > 0:
             raise ValueError(f"epsilon must be positive, got {self.epsilon}")
         if self.solver not in SOLVERS:
             raise ValueError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
-        if self.rank is not None:
-            if not (isinstance(self.rank, (int, np.integer)) and self.rank >= 1):
-                raise ValueError(f"rank must be a positive integer or None, got {self.rank!r}")
+        if self.rotation not in ROTATIONS:
+            raise ValueError(f"rotation must be one of {ROTATIONS}, got {self.rotation!r}")
+        rank = getattr(self, "rank", None)
+        if rank is not None:
+            if not (isinstance(rank, (int, np.integer)) and rank >= 1):
+                raise ValueError(f"rank must be a positive integer or None, got {rank!r}")
             if self.solver != "newton":
                 raise ValueError("the low-rank option (rank=) is solved by solver='newton'")
+
+    # --- the two entry points ------------------------------------------------------------
+
+    def fit(self, X, y, X_unlabeled=None):
+        """Fit on grasp rows ``X`` with labels ``y`` (-1/+1; NaN marks an unlabeled row) and
+        optional unlabeled rows ``X_unlabeled``; bandwidths default to those of all rows
+        the model uses."""
+        self._check_params()
+        X_l, y_l, X_u = _split_labeled(X, y, X_unlabeled)
+        if not self.uses_unlabeled:
+            X_u = X_u[:0]
+        rows = np.vstack([X_l, X_u])
+        labeled, unlabeled = np.arange(len(X_l)), np.arange(len(X_l), len(rows))
+        rank = getattr(self, "rank", None)
+        # low rank: landmarks among the unlabeled rows when there are enough of them
+        candidates = unlabeled if rank and len(unlabeled) >= rank else None
+        gram = self._own_gram(rows, candidates)
+        self._fit_on_indices = False
+        self._fit_gram(gram, labeled, y_l, unlabeled, None)
+        return self._keep_for_prediction(gram)
+
+    def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
+        """Fit on rows of a precomputed ``ProjectedGram`` (or ``LowRankGram``): ``labeled``
+        with labels ``y``, and ``unlabeled`` (ignored by models without unlabeled data).
+        No eigendecomposition per fit; ``warm_start``: a model fit on the same Gram."""
+        labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
+        self._fit_on_indices = True
+        return self._fit_gram(gram, labeled, y, unlabeled if self.uses_unlabeled
+                              else unlabeled[:0], warm_start)
+
+    def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
+        raise NotImplementedError
+
+    def _keep_for_prediction(self, gram):
+        """After a fit on rows: keep what predicting new rows needs (the training rows and
+        bandwidths), not the training rows' Gram, so that a fitted model pickles small."""
+        if isinstance(gram, LowRankGram):
+            return self  # predictions go through its feature map
+        self.X_train_ = gram.points[self.train_indices_]
+        self.gram_ = None
+        return self
+
+    # --- shared machinery ----------------------------------------------------------------
 
     def _own_gram(self, X, candidates=None):
         """The kernel over the training rows themselves: their projected Gram, or with
@@ -65,15 +114,15 @@ class _KernelLogisticRegression:
         sigma_s, sigma_r = self.sigma_s, self.sigma_r
         if sigma_s is None or sigma_r is None:
             sigma_s, sigma_r = bandwidths(X, self.rotation)
-        if self.rank is not None:
-            return LowRankGram.compute(X, sigma_s, sigma_r, self.rotation, self.rank,
-                                       candidates)
+        rank = getattr(self, "rank", None)
+        if rank is not None:
+            return LowRankGram.compute(X, sigma_s, sigma_r, self.rotation, rank, candidates)
         K = joint_kernel(X, X, sigma_s, sigma_r, self.rotation)
         return ProjectedGram.from_matrix(X, K, sigma_s, sigma_r, self.rotation, None)
 
     def _check_gram(self, gram, labeled, y, unlabeled):
         self._check_params()
-        if self.rank is not None and not isinstance(gram, LowRankGram):
+        if getattr(self, "rank", None) is not None and not isinstance(gram, LowRankGram):
             raise ValueError("rank= applies to fit on grasp rows; to fit on indices at low "
                              "rank, pass a LowRankGram")
         for name, value in (("sigma_s", self.sigma_s), ("sigma_r", self.sigma_r)):
@@ -117,7 +166,10 @@ class _KernelLogisticRegression:
 
     def _fitted(self, gram, train, c, solution):
         # set only now: a model may warm-start from its own previous fit (self-training)
+        self.classes_ = CLASSES.copy()
+        self.n_features_in_ = 7
         self.gram_ = gram
+        self.sigma_s_, self.sigma_r_ = gram.sigma_s, gram.sigma_r
         self.train_indices_ = train
         self.c_ = c
         self.objective_ = solution.objective
@@ -146,28 +198,31 @@ class _KernelLogisticRegression:
         full[self.train_indices_] = self.alpha_
         return full[train]
 
+    # --- prediction ----------------------------------------------------------------------
+
     def decision_function(self, X) -> np.ndarray:
         """The score s(x) = sum_i alpha_i k(x_i, x).
 
         ``X``: grasp rows (m, 7) for a model fit on rows, or integer indices into the
         Gram for a model fit with ``fit_indices`` (then the projected kernel is used).
         """
-        if not hasattr(self, "alpha_"):
-            raise ValueError("this model is not fitted yet: call fit first")
+        check_is_fitted(self, "alpha_")
         X = np.asarray(X)
-        low_rank = isinstance(self.gram_, LowRankGram)
+        gram = self.gram_
+        low_rank = isinstance(gram, LowRankGram)
         if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
-            index = _as_indices(X, len(self.gram_.points), "X")
+            if gram is None:
+                raise ValueError("this model was fit on grasp rows: pass rows, not indices")
+            index = _as_indices(X, len(gram.points), "X")
             if low_rank:
-                return self.gram_.rows(index) @ self.weights_
-            return self.gram_.block(index, self.train_indices_) @ self.alpha_
+                return gram.rows(index) @ self.weights_
+            return gram.block(index, self.train_indices_) @ self.alpha_
         if self._fit_on_indices:
             raise ValueError("this model was fit on a Gram: pass integer indices into it")
         X = as_grasp_rows(X)
-        gram = self.gram_
         if low_rank:
             return gram.features_of(X) @ self.weights_
-        K = joint_kernel(X, gram.points, gram.sigma_s, gram.sigma_r, gram.rotation)
+        K = joint_kernel(X, self.X_train_, self.sigma_s_, self.sigma_r_, self.rotation)
         return K @ self.alpha_
 
     def predict_proba(self, X) -> np.ndarray:
@@ -176,7 +231,7 @@ class _KernelLogisticRegression:
         return np.column_stack([1 - p, p])
 
     def predict(self, X) -> np.ndarray:
-        return np.where(self.decision_function(X) > 0, 1, -1)
+        return self.classes_[(self.decision_function(X) > 0).astype(int)]
 
 
 class KLR(_KernelLogisticRegression):
@@ -184,37 +239,46 @@ class KLR(_KernelLogisticRegression):
 
     ``sigma_s``/``sigma_r`` default to the bandwidths of the training rows (Sec. III-A).
     ``rank``: fit on rows with a Nyström factor of that rank instead of the exact kernel
-    (``graspstudy.lowrank``; its ``trace_error`` tells what it leaves out).
+    (``graspstudy.lowrank``; its ``trace_error`` tells what it leaves out). Unlabeled rows
+    given to ``fit`` or ``fit_indices`` are ignored.
     """
 
     def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
                  solver="newton", tol=1e-13, max_iter=100, rank=None):
-        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank)
+        self.epsilon = epsilon
+        self.sigma_s = sigma_s
+        self.sigma_r = sigma_r
+        self.rotation = rotation
+        self.solver = solver
+        self.tol = tol
+        self.max_iter = max_iter
+        self.rank = rank
 
-    def fit(self, X, y):
-        self._check_params()
-        X = as_grasp_rows(X)
-        y = as_labels(y, len(X))
-        self._fit_on_indices = False
-        return self._fit(self._own_gram(X), np.arange(len(X)), y / len(y))
-
-    def fit_indices(self, gram: ProjectedGram, labeled, y, warm_start=None):
-        """Fit on rows ``labeled`` of a precomputed projected Gram (no eigendecomposition)."""
-        labeled, y, _ = self._check_gram(gram, labeled, y, [])
-        self._fit_on_indices = True
+    def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
         return self._fit(gram, labeled, y / len(y), warm_start)
 
 
 class SSKLR(_KernelLogisticRegression):
     """Semi-supervised KLR (Sec. III-C): soft labels (eq. 2) for unlabeled grasps, eq. (3).
 
+    ``n_neighbors`` (K): the unlabeled grasps each labeled grasp gives soft labels to. A K
+    larger than the unlabeled set is clipped to its size, with a warning.
     ``rank``: as for KLR; the landmarks are then drawn from the unlabeled rows.
     """
 
+    uses_unlabeled = True
+
     def __init__(self, epsilon=1e-3, n_neighbors=30, sigma_s=None, sigma_r=None,
                  rotation="geodesic", solver="newton", tol=1e-13, max_iter=100, rank=None):
-        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank)
+        self.epsilon = epsilon
         self.n_neighbors = n_neighbors
+        self.sigma_s = sigma_s
+        self.sigma_r = sigma_r
+        self.rotation = rotation
+        self.solver = solver
+        self.tol = tol
+        self.max_iter = max_iter
+        self.rank = rank
 
     def _check_params(self):
         super()._check_params()
@@ -222,54 +286,52 @@ class SSKLR(_KernelLogisticRegression):
             raise ValueError("n_neighbors must be a non-negative integer, "
                              f"got {self.n_neighbors!r}")
 
-    def fit(self, X_l, y_l, X_u=None):
-        self._check_params()
-        X_l = as_grasp_rows(X_l, "X_l")
-        y_l = as_labels(y_l, len(X_l), "y_l")
-        X_u = np.empty((0, 7)) if X_u is None else as_grasp_rows(X_u, "X_u")
-        X = np.vstack([X_l, X_u])
-        # low rank: landmarks among the unlabeled rows when there are enough of them
-        unlabeled = np.arange(len(X_l), len(X))
-        gram = self._own_gram(X, unlabeled if self.rank and len(X_u) >= self.rank else None)
-        K_ul = joint_kernel(X_u, X_l, gram.sigma_s, gram.sigma_r, self.rotation)  # raw kernel
-        self._fit_on_indices = False
-        return self._fit(gram, np.arange(len(X)), self._coefficients(K_ul, y_l))
-
-    def fit_indices(self, gram: ProjectedGram, labeled, y, unlabeled=(), warm_start=None):
-        """Fit on rows of a precomputed projected Gram: ``labeled`` with labels ``y``, and
-        ``unlabeled``. Neighbourhoods use the raw kernel between those rows."""
-        labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
+    def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
+        """Neighbourhoods use the raw kernel between the rows. Unlabeled first: the labeled
+        set grows at the end, so that the Gram block of the next active-learning step
+        extends this one."""
+        if self.n_neighbors > len(unlabeled):
+            warnings.warn(f"SSKLR: n_neighbors={self.n_neighbors} exceeds the "
+                          f"{len(unlabeled)} unlabeled grasps; each labeled grasp gives soft "
+                          f"labels to all {len(unlabeled)}", UserWarning, stacklevel=3)
         points = gram.points
         K_ul = joint_kernel(points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r,
                             gram.rotation)
-        self._fit_on_indices = True
-        # unlabeled first: the labeled set grows at the end, so that the Gram block of the
-        # next active-learning step extends this one
-        c = self._coefficients(K_ul, y)
+        joint = soft_labels(K_ul, y, self.n_neighbors)
+        self.soft_joint_ = joint
+        c = joint[:, 1] - joint[:, 0]
         return self._fit(gram, np.concatenate([unlabeled, labeled]),
                          np.concatenate([c[len(labeled):], c[:len(labeled)]]), warm_start)
 
-    def _coefficients(self, K_ul, y):
-        joint = soft_labels(K_ul, y, self.n_neighbors)
-        self.soft_joint_ = joint
-        return joint[:, 1] - joint[:, 0]
 
-
-class SelfTrainingKLR(KLR):
+class SelfTrainingKLR(_KernelLogisticRegression):
     """Self-training KLR, the semi-supervised baseline of the paper's ref. [20]: fit KLR on
     the labeled grasps, then for ``rounds`` rounds add the ``per_round`` most confident
-    unlabeled grasps of each class (with their predicted labels) and refit. Only for fits
-    on a Gram (``fit_indices``); the final model is a KLR on labeled plus pseudo-labeled."""
+    unlabeled grasps of each class (with their predicted labels) and refit. The final model
+    is a KLR on labeled plus pseudo-labeled grasps (``pseudo_labeled_`` of them)."""
+
+    uses_unlabeled = True
 
     def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
                  solver="newton", tol=1e-13, max_iter=100, rounds=5, per_round=10):
-        super().__init__(epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter)
+        self.epsilon = epsilon
+        self.sigma_s = sigma_s
+        self.sigma_r = sigma_r
+        self.rotation = rotation
+        self.solver = solver
+        self.tol = tol
+        self.max_iter = max_iter
         self.rounds = rounds
         self.per_round = per_round
 
-    def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
-        labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
-        self._fit_on_indices = True
+    def _check_params(self):
+        super()._check_params()
+        for name in ("rounds", "per_round"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, np.integer)) and value >= 0):
+                raise ValueError(f"{name} must be a non-negative integer, got {value!r}")
+
+    def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
         train, targets = labeled, y
         remaining = unlabeled
         self._fit(gram, train, targets / len(targets), warm_start)
@@ -290,6 +352,23 @@ class SelfTrainingKLR(KLR):
             self._fit(gram, train, targets / len(targets), self)
         self.pseudo_labeled_ = len(train) - len(labeled)
         return self
+
+
+MODELS = {"klr": KLR, "ssklr": SSKLR, "selftraining": SelfTrainingKLR}
+
+
+def _split_labeled(X, y, X_unlabeled):
+    """(labeled rows, their labels, unlabeled rows) from rows ``X`` with labels ``y``, where
+    NaN marks an unlabeled row (scikit-activeml's convention), and ``X_unlabeled``."""
+    X = as_grasp_rows(X, "X")
+    y = np.asarray(y)
+    if y.ndim != 1 or len(y) != len(X):
+        raise ValueError(f"y: expected {len(X)} labels, got shape {y.shape}")
+    missing = np.isnan(y) if y.dtype.kind == "f" else np.zeros(len(y), dtype=bool)
+    X_u = X[missing]
+    if X_unlabeled is not None:
+        X_u = np.vstack([X_u, as_grasp_rows(X_unlabeled, "X_unlabeled")])
+    return X[~missing], as_labels(y[~missing], int((~missing).sum())), X_u
 
 
 def _as_indices(index, size, name) -> np.ndarray:

@@ -96,12 +96,6 @@ def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> lis
     return realizations
 
 
-def _fit(model, gram, labeled, y, unlabeled, warm_start=None):
-    if unlabeled is None:
-        return model.fit_indices(gram, labeled, y, warm_start=warm_start)
-    return model.fit_indices(gram, labeled, y, unlabeled, warm_start=warm_start)
-
-
 def _scores(prefix, model, indices, y) -> dict:
     proba = model.predict_proba(indices)
     return {f"{prefix}error": error_rate(y, proba), f"{prefix}perplexity": perplexity(proba),
@@ -109,11 +103,12 @@ def _scores(prefix, model, indices, y) -> dict:
 
 
 def learning_curve(model, gram, labeled, y, realization: Realization, strategy="uncertainty",
-                   n_added=50, unlabeled=None, seed=0, test=None, warm_start=True,
+                   n_added=50, unlabeled=(), seed=0, test=None, warm_start=True,
                    on_step=None) -> pd.DataFrame:
     """Grow the training set one query at a time from the realization's pool, refitting each time.
 
-    ``model``: an unfitted KLR or SSKLR (refit in place); ``unlabeled``: Gram indices for SSKLR.
+    ``model``: an unfitted model (refit in place); ``unlabeled``: Gram indices of the
+    unlabeled set (models without unlabeled data ignore it).
     One row per step 0..n_added: realization, fold, step, n_labeled, queried (the Gram index
     of the grasp added at that step, -1 at step 0), and validation error, perplexity and
     cross-entropy perplexity; ``test=(indices, labels)`` adds the same on a test set.
@@ -138,7 +133,8 @@ def learning_curve(model, gram, labeled, y, realization: Realization, strategy="
             chosen = pool.pop(position)
             train.append(chosen)
             queried = int(labeled[chosen])
-        _fit(model, gram, labeled[train], y[train], unlabeled, previous if warm_start else None)
+        model.fit_indices(gram, labeled[train], y[train], unlabeled,
+                          warm_start=previous if warm_start else None)
         previous = model
         row = {"realization": realization.number, "fold": realization.fold, "step": step,
                "n_labeled": len(train), "queried": queried}
@@ -159,7 +155,7 @@ def paper_grid(semi_supervised: bool) -> list[dict]:
             for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)]
 
 
-def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=None):
+def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=()):
     """The paper's selection: fit each grid point on every realization's initial set and
     pick the lowest validation error averaged over realizations (ties: first in the grid).
 
@@ -175,9 +171,9 @@ def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=Non
         previous, previous_labels = None, None
         for i, params in enumerate(grid):
             soft = {k: v for k, v in params.items() if k != "epsilon"}
-            model = _fit(make_model(**params), gram, labeled[realization.initial],
-                         y[realization.initial], unlabeled,
-                         previous if soft == previous_labels else None)
+            model = make_model(**params).fit_indices(
+                gram, labeled[realization.initial], y[realization.initial], unlabeled,
+                warm_start=previous if soft == previous_labels else None)
             previous, previous_labels = model, soft
             val = realization.validation
             errors[i, j] = error_rate(y[val], model.predict_proba(labeled[val]))
@@ -189,7 +185,7 @@ def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=Non
 
 
 def select_model_nested(make_model, grid, gram, labeled, y, n_folds=4, n_train_sets=5,
-                        n_initial=10, seed=0, unlabeled=None) -> dict[int, dict]:
+                        n_initial=10, seed=0, unlabeled=()) -> dict[int, dict]:
     """The honest selection: for each outer fold, choose by the same protocol run inside the
     other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen.
 

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .kernels import ProjectedGram
-from .learning import KLR, SSKLR, SelfTrainingKLR
+from .learning import MODELS
 from .metrics import error_rate
 from .protocol import (
     learning_curve,
@@ -23,8 +23,6 @@ from .protocol import (
     select_model,
     select_model_nested,
 )
-
-MODELS = ("klr", "ssklr", "selftraining")
 
 
 @dataclass
@@ -62,17 +60,14 @@ class StudyData:
 
 
 def model_factory(name: str, gram: ProjectedGram, solver="newton"):
-    """``make(**params)`` for a study model; returns (factory, grid, uses unlabeled data)."""
-    if name == "klr":
-        return (lambda **p: KLR(rotation=gram.rotation, solver=solver, **p),
-                paper_grid(False), False)
-    if name == "ssklr":
-        return (lambda **p: SSKLR(rotation=gram.rotation, solver=solver, **p),
-                paper_grid(True), True)
-    if name == "selftraining":
-        return (lambda **p: SelfTrainingKLR(rotation=gram.rotation, solver=solver, **p),
-                paper_grid(False), True)
-    raise ValueError(f"model must be one of {MODELS}, got {name!r}")
+    """``make(**params)`` for a study model on ``gram``'s kernel; returns (factory, the
+    paper's grid for it, whether it uses unlabeled data)."""
+    if name not in MODELS:
+        raise ValueError(f"model must be one of {tuple(MODELS)}, got {name!r}")
+    model = MODELS[name]
+    grid = paper_grid("n_neighbors" in model().get_params())
+    return (lambda **p: model(rotation=gram.rotation, solver=solver, **p), grid,
+            model.uses_unlabeled)
 
 
 def realizations(data: StudyData, protocol: dict, seed: int):
@@ -85,8 +80,8 @@ def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
     """The paper's selection (validation error at the initial step, averaged over the
     realizations), or with ``nested`` the honest one per fold, which never sees the
     fold it is judged on (it needs at least 3 folds)."""
-    make, grid, semi = model_factory(model, data.gram)
-    unlabeled = data.unlabeled if semi else None
+    make, grid, _ = model_factory(model, data.gram)
+    unlabeled = data.unlabeled
     if not nested:
         best, table = select_model(make, grid, data.gram, data.labeled, data.labels,
                                    realizations(data, protocol, seed), unlabeled)
@@ -99,9 +94,8 @@ def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
     # the honest estimate: each outer fold judged with the choice made without it
     errors = []
     for r in realizations(data, protocol, seed):
-        fitted = make(**chosen[r.fold])
-        args = (data.gram, data.labeled[r.initial], data.labels[r.initial])
-        fitted = fitted.fit_indices(*args, unlabeled) if semi else fitted.fit_indices(*args)
+        fitted = make(**chosen[r.fold]).fit_indices(
+            data.gram, data.labeled[r.initial], data.labels[r.initial], unlabeled)
         validation = data.labeled[r.validation]
         errors.append(error_rate(data.labels[r.validation], fitted.predict_proba(validation)))
     return {"model": model, "nested": {str(fold): params for fold, params in chosen.items()},
@@ -128,7 +122,7 @@ def run_curves(data: StudyData, model: str, strategy: str, params: dict, protoco
     for number in numbers:
         curve = learning_curve(make(**params), data.gram, data.labeled, data.labels,
                                every[number], strategy, protocol["added"],
-                               data.unlabeled if semi else None, seed,
+                               data.unlabeled, seed,
                                test=(data.test, data.test_labels) if len(data.test) else None)
         frames.append(curve)
         if progress is not None:
@@ -163,11 +157,9 @@ def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
         for model in [m for m in ("klr", "ssklr") if m in selections]:
             fits = {}
             for solver in ("newton", "clarabel"):
-                make, _, semi = model_factory(model, data.gram, solver)
-                fitted = make(**selections[model])
-                args = (data.gram, data.labeled[r.initial], data.labels[r.initial])
-                fits[solver] = fitted.fit_indices(*args, subset) if semi else \
-                    fitted.fit_indices(*args)
+                make, _, _ = model_factory(model, data.gram, solver)
+                fits[solver] = make(**selections[model]).fit_indices(
+                    data.gram, data.labeled[r.initial], data.labels[r.initial], subset)
             R = fits["newton"].objective_
             rows.append({
                 "realization": number, "model": model, "unlabeled": len(subset) if
