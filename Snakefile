@@ -1,7 +1,7 @@
 # graspstudy: the study as a Snakemake workflow. Stages live in workflow/rules/*.smk.
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
-from graspstudy.config import check_config_or_stop
+from graspstudy.config import checked_config_or_stop
 
 min_version("9.0")
 
@@ -13,8 +13,8 @@ if not config:
 
 
 SCHEMA = f"{workflow.basedir}/workflow/schemas/config.schema.yaml"
-check_config_or_stop(config, SCHEMA)
-validate(config, SCHEMA)  # fills in the schema's defaults
+# one line naming the first problem, before any job; then every default filled in
+config.update(checked_config_or_stop(config, SCHEMA))
 
 
 include: "workflow/rules/common.smk"

@@ -18,7 +18,7 @@ study:
   train_sets: 2
   initial: 4
   added: 4
-  chunk: 2
+  realizations_per_job: 2
   unlabeled_sizes: [100]        # beside the 300 of the main curves
 onpolicy:
   objects: [watering_can]

@@ -48,7 +48,8 @@ def test_ssklr_without_unlabeled_points_equals_klr():
     X, y, _ = _problem(30, 0)
     sigma_s, sigma_r = bandwidths(X)
     klr = KLR(1e-3, sigma_s, sigma_r).fit(X, y)
-    ssklr = SSKLR(1e-3, 20, sigma_s, sigma_r).fit(X, y, np.empty((0, 7)))
+    with pytest.warns(UserWarning, match="n_neighbors=20 exceeds the 0 unlabeled"):
+        ssklr = SSKLR(1e-3, 20, sigma_s, sigma_r).fit(X, y, np.empty((0, 7)))
     test = random_grasps(50, 99)
     assert ssklr.objective_ == pytest.approx(klr.objective_, abs=1e-12)
     np.testing.assert_allclose(ssklr.alpha_, klr.alpha_, atol=1e-9)

@@ -73,8 +73,33 @@ def test_unknown_object_and_parameter_are_refused():
         make_object("teapot")
     with pytest.raises(ValueError, match="objects.small.extent: not a parameter of box"):
         check_spec("small", {"type": "box", "extent": [1, 1, 1]})
-    with pytest.raises(ValueError, match="density must be positive"):
+    with pytest.raises(ValueError, match="density: must be a positive number, got -1"):
         make_object("box", density=-1)
+
+
+@pytest.mark.parametrize("name, params, message", [
+    ("box", {"extents": [-0.1, 0.1, 0.1]}, "extents: must be three positive lengths"),
+    ("box", {"extents": [0.1, 0.1]}, "extents: must be three positive lengths"),
+    ("cylinder", {"radius": 0}, "radius: must be a positive number, got 0"),
+    ("sphere", {"radius": float("nan")}, "radius: must be a positive number"),
+    ("mug", {"height": "tall"}, "height: must be a positive number"),
+    ("bowl", {"segments": 2}, "segments: must be an integer of at least 3"),
+    ("bowl", {"base_radius": 0.1}, "base_radius: 0.1 must be < radius"),
+    ("bottle", {"neck_radius": 0.05}, "neck_radius: 0.05 must be < radius"),
+    ("table_tennis_paddle", {"friction": -0.2}, "friction: must be a positive number"),
+])
+def test_every_library_parameter_is_range_checked(name, params, message):
+    with pytest.raises(ValueError, match=f"object '{name}': {message}"):
+        make_object(name, **params)
+    with pytest.raises(ValueError, match=f"objects.mine.{message}"):  # in a config, too
+        check_spec("mine", {"type": name, **params})
+
+
+def test_a_missing_mesh_file_is_found_with_the_config(tmp_path):
+    with pytest.raises(ValueError, match="objects.mine.mesh: no such mesh file: .*mug.stl"):
+        check_spec("mine", {"mesh": str(tmp_path / "mug.stl")})
+    with pytest.raises(ValueError, match="objects.mine.mesh: .*unsupported mesh format"):
+        check_spec("mine", {"mesh": str(tmp_path / "mug.step")})
 
 
 def test_user_mesh_becomes_an_object(tmp_path):

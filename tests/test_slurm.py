@@ -30,7 +30,7 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     # curve): how work is cut into jobs must not change any result
     config = yaml.safe_load(Path(SMOKE).read_text())
     config["labels"]["chunks"] = 1
-    config["study"]["chunk"] = config["study"]["folds"] * config["study"]["train_sets"]
+    config["study"]["realizations_per_job"] = config["study"]["folds"] * config["study"]["train_sets"]
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))
     run = snakemake(tmp_path, "--configfile", str(cluster_config),

@@ -26,18 +26,18 @@ def test_non_finite_value_names_the_row():
     with pytest.raises(ValueError, match="row 4 has a non-finite value"):
         KLR().fit(X, y)
     X[4, 2] = np.inf
-    with pytest.raises(ValueError, match="X_u: row 4"):
+    with pytest.raises(ValueError, match="X_unlabeled: row 4"):
         SSKLR().fit(random_grasps(10), y, X)
 
 
 def test_quaternion_off_unit_norm_names_the_row():
     X, y = _labeled()
     X[7, 3:] *= 1.01
-    with pytest.raises(ValueError, match="X_l: row 7 has a quaternion of norm 1.01"):
-        SSKLR().fit(X, y, random_grasps(20))
+    with pytest.raises(ValueError, match="X: row 7 has a quaternion of norm 1.01"):
+        SSKLR().fit(X, y, random_grasps(40))
     X[7, 3:] /= 1.01
     X[7, 3:] *= 1 + 5e-4  # within the 1e-3 tolerance
-    SSKLR().fit(X, y, random_grasps(20))
+    SSKLR().fit(X, y, random_grasps(40))
 
 
 @pytest.mark.parametrize("labels, message", [

@@ -1,7 +1,13 @@
-"""Checks of the study's configuration that stop a run before any job, in one line."""
+"""Checks of the study's configuration that stop a run before any job, in one line.
+
+The schema (``workflow/schemas/config.schema.yaml``) is the one place defaults live: a
+config is checked against it as given, then completed from it (Snakemake's ``validate``
+on a copy), and the checks that relate sections to each other read the completed copy.
+"""
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import jsonschema
@@ -9,6 +15,12 @@ import yaml
 
 from .objects import check_spec
 from .simulation import check_params
+
+# keys that were renamed: the old name stops the run with the new one
+RENAMED = {("study", "chunk"): "study.realizations_per_job (realizations per curve job; "
+                               "labels.chunks stays the number of labeling jobs)"}
+# the offline study's preferred object, and the on-policy evaluation's (Sec. V-B, V-C)
+PAPER_OBJECTS = ("table_tennis_paddle", "watering_can")
 
 
 def _where(path) -> str:
@@ -19,7 +31,8 @@ def schema_errors(config: dict, schema_path) -> list[str]:
     """One line per problem, naming the key: unknown keys, wrong types, bad values."""
     schema = yaml.safe_load(Path(schema_path).read_text())
     validator = jsonschema.Draft202012Validator(schema)
-    lines = []
+    lines = [f"{section}.{key}: renamed to {new}" for (section, key), new in RENAMED.items()
+             if isinstance(config.get(section), dict) and key in config[section]]
     for error in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path))):
         where = _where(error.absolute_path)
         if error.validator == "additionalProperties":
@@ -34,8 +47,31 @@ def schema_errors(config: dict, schema_path) -> list[str]:
     return lines
 
 
-def check_config(config: dict, schema_path) -> None:
-    """Raise ``ValueError`` with the first problem of ``config`` against the schema."""
+def default_objects(objects) -> tuple[list[str], list[str]]:
+    """The defaults of ``study.offline`` and ``onpolicy.objects`` for these objects: the
+    paper's objects where they are configured (the paddle offline, the watering can
+    on-policy); otherwise the first configured object offline and none on-policy."""
+    names = list(objects)
+    offline = [PAPER_OBJECTS[0]] if PAPER_OBJECTS[0] in names else names[:1]
+    onpolicy = [PAPER_OBJECTS[1]] if PAPER_OBJECTS[1] in names else []
+    return offline, onpolicy
+
+
+def completed(config: dict, schema_path) -> dict:
+    """A copy of ``config`` with every default filled in: the schema's, and the study's
+    objects from the configured ones (``default_objects``)."""
+    from snakemake.utils import validate
+
+    config = copy.deepcopy(config)
+    offline, onpolicy = default_objects(config["objects"])
+    config.setdefault("study", {}).setdefault("offline", offline)
+    config.setdefault("onpolicy", {}).setdefault("objects", onpolicy)
+    validate(config, str(schema_path), set_default=True)
+    return config
+
+
+def checked_config(config: dict, schema_path) -> dict:
+    """``config`` completed with its defaults, or ``ValueError`` with its first problem."""
     errors = schema_errors(config, schema_path)
     if errors:
         raise ValueError(errors[0])
@@ -45,50 +81,56 @@ def check_config(config: dict, schema_path) -> None:
         check_params(config.get("simulation") or {})
     except ValueError as error:
         raise ValueError(f"simulation: {error}") from None
+    config = completed(config, schema_path)
     _check_study(config)
+    return config
+
+
+def check_config(config: dict, schema_path) -> None:
+    """Raise ``ValueError`` with the first problem of ``config``."""
+    checked_config(config, schema_path)
 
 
 def _check_study(config: dict) -> None:
     """The protocol must fit the data: folds divide each class, the pool is big enough."""
-    study = config.get("study") or {}
-    for key, names in (("study.offline", study.get("offline", [])),
-                       ("onpolicy.objects", (config.get("onpolicy") or {}).get("objects", []))):
+    study, dataset = config["study"], config["dataset"]
+    for key, names in (("study.offline", study["offline"]),
+                       ("onpolicy.objects", config["onpolicy"]["objects"])):
         for name in names:
             if name not in config["objects"]:
                 raise ValueError(f"{key}: {name!r} is not one of the objects "
                                  f"({', '.join(config['objects'])})")
-    models = study.get("models", ["klr", "ssklr", "selftraining"])
-    for model in study.get("kernel_comparison", ["klr", "ssklr"]):
+    models = study["models"]
+    for model in study["kernel_comparison"]:
         if model not in models:
             raise ValueError(f"study.kernel_comparison: {model!r} is not one of study.models "
                              f"({', '.join(models)})")
-    sizes = study.get("unlabeled_sizes", [])
-    unlabeled = (config.get("dataset") or {}).get("unlabeled", 4000)
+    sizes = study["unlabeled_sizes"]
     if sizes and "ssklr" not in models:
         raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
     for size in sizes:
-        if size >= unlabeled:
+        if size >= dataset["unlabeled"]:
             raise ValueError(f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
-                             f"({unlabeled}), the size of the main curves")
-    if not study.get("offline", ["table_tennis_paddle"]):
+                             f"({dataset['unlabeled']}), the size of the main curves")
+    if not study["offline"]:
         return  # no offline study: its protocol does not constrain the data
-    per_class = (config.get("dataset") or {}).get("per_class", 100)
-    folds = study.get("folds", 4)
+    per_class, folds = dataset["per_class"], study["folds"]
     if per_class % folds:
         raise ValueError(f"study.folds: {folds} folds do not divide the {per_class} grasps "
                          "per class of dataset.per_class")
-    initial, added = study.get("initial", 10), study.get("added", 50)
+    initial, added = study["initial"], study["added"]
     pool = 2 * (per_class - per_class // folds) - initial
     if initial % 2 or pool < added:
         raise ValueError(f"study.added: {added} samples to add, but each realization's pool "
                          f"holds {pool} (study.initial {initial} must be even and leave room)")
 
 
-def check_config_or_stop(config: dict, schema_path) -> None:
-    """For the Snakefile: a bad config ends the run before any job, with one line."""
+def checked_config_or_stop(config: dict, schema_path) -> dict:
+    """For the Snakefile: the completed config, or the run ends before any job with one
+    line naming the problem."""
     from snakemake.exceptions import WorkflowError
 
     try:
-        check_config(config, schema_path)
+        return checked_config(config, schema_path)
     except ValueError as error:
         raise WorkflowError(f"config: {error}") from None

@@ -39,3 +39,15 @@ def write_json(data, path) -> None:
 def write_csv(table, path, float_format="%.6g") -> None:
     with atomic_output(path) as tmp:
         table.to_csv(tmp, index=False, float_format=float_format)
+
+
+def read_table(path, columns):
+    """A Parquet table with at least ``columns``; a missing one raises ``ValueError`` naming
+    the file and the columns."""
+    import pandas as pd
+
+    table = pd.read_parquet(path)
+    missing = [c for c in columns if c not in table.columns]
+    if missing:
+        raise ValueError(f"{path}: missing columns {', '.join(missing)}")
+    return table

@@ -8,7 +8,7 @@ import numpy as np
 import scipy.linalg
 from scipy.spatial.distance import cdist, pdist
 
-from .grasps import as_grasp_rows
+from .grasps import as_grasp_rows, standardize_positions
 from .io import atomic_output
 
 ROTATIONS = ("geodesic", "chordal")
@@ -179,6 +179,20 @@ class ProjectedGram:
             negative_mass=float(-W[W < 0].sum()),
             rank=int(kept.sum()),
         )
+
+    @classmethod
+    def of_hypotheses(cls, rows, rotation: str = "geodesic", name: str = "hypotheses"):
+        """The Gram of an object's hypotheses as the study learns on them: positions
+        standardized (Sec. V-A), bandwidths from the points (Sec. III-A)."""
+        points = standardize_positions(as_grasp_rows(rows, name))
+        return cls.compute(points, *bandwidths(points, rotation), rotation)
+
+    def summary(self) -> dict:
+        """Size, kernel, bandwidths, rank and the negative spectral mass removed."""
+        return {"points": len(self.points), "rotation": self.rotation,
+                "sigma_s": self.sigma_s, "sigma_r": self.sigma_r, "rank": self.rank,
+                "negative_mass": self.negative_mass,
+                "negative_mass_fraction": self.negative_mass_fraction}
 
     @property
     def holds_range_basis(self) -> bool:

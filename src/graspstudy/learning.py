@@ -231,7 +231,8 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         return np.column_stack([1 - p, p])
 
     def predict(self, X) -> np.ndarray:
-        return self.classes_[(self.decision_function(X) > 0).astype(int)]
+        score = self.decision_function(X)
+        return self.classes_[(score > 0).astype(int)]
 
 
 class KLR(_KernelLogisticRegression):

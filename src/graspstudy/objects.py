@@ -268,23 +268,81 @@ def object_names() -> list[str]:
     return list(LIBRARY)
 
 
+# Relations between a builder's parameters that its geometry needs, with the reason.
+RELATIONS = {
+    "table_tennis_paddle": [("handle_width", "<", "blade_diameter", "the handle must be "
+                             "narrower than the blade")],
+    "watering_can": [("spout_radius", "<", "body_radius", "the spout must be narrower than "
+                      "the body"), ("handle_thickness", "<", "body_radius", "the handle "
+                      "posts must stand on the body")],
+    "mug": [("handle_height", "<=", "height", "the handle must fit on the body"),
+            ("handle_thickness", "<", "handle_height", "the handle must have a finger hole")],
+    "bottle": [("neck_radius", "<", "radius", "the neck must be narrower than the body")],
+    "hammer": [("head_width", "<", "handle_length", "the head must sit on the handle"),
+               ("handle_radius", "<", "head_length", "the handle must be thinner than the "
+                "head is long")],
+    "bowl": [("base_radius", "<", "radius", "the wall must flare outwards"),
+             ("wall_thickness", "<", "height", "the wall must be thinner than the bowl is "
+              "tall"), ("wall_thickness", "<", "base_radius", "the base must be wider than "
+              "the wall is thick")],
+}
+
+
+def check_params(name: str, params: dict, prefix: str | None = None) -> None:
+    """Refuse a library parameter that is unknown, of the wrong type or out of range
+    (lengths, densities and frictions positive and finite, ``segments`` an integer of at
+    least 3, ``extents`` three of them), naming it, before anything is built."""
+    prefix = f"object {name!r}: " if prefix is None else prefix
+    builder = LIBRARY[name]
+    signature = inspect.signature(builder).parameters
+    allowed = set(signature) | {"density", "friction"}
+    for key, value in params.items():
+        if key not in allowed:
+            raise ValueError(f"{prefix}{key}: not a parameter of {name}; known: "
+                             f"{', '.join(sorted(allowed))}")
+        if key == "extents":
+            values = np.asarray(value, dtype=float) if _numeric(value) else None
+            if values is None or values.shape != (3,) or not (np.isfinite(values).all()
+                                                               and (values > 0).all()):
+                raise ValueError(f"{prefix}extents: must be three positive lengths (m), "
+                                 f"got {value!r}")
+        elif key == "segments":
+            if not (isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+                    and value >= 3):
+                raise ValueError(f"{prefix}segments: must be an integer of at least 3, "
+                                 f"got {value!r}")
+        elif not (isinstance(value, (int, float, np.number)) and not isinstance(value, bool)
+                  and np.isfinite(value) and value > 0):
+            raise ValueError(f"{prefix}{key}: must be a positive number, got {value!r}")
+    values = {k: v.default for k, v in signature.items()} | dict(params)
+    for low, relation, high, reason in RELATIONS.get(name, []):
+        ok = values[low] < values[high] if relation == "<" else values[low] <= values[high]
+        if not ok:
+            raise ValueError(f"{prefix}{low}: {values[low]} must be {relation} {high} "
+                             f"({values[high]}): {reason}")
+
+
+def _numeric(value) -> bool:
+    try:
+        np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
 def make_object(name: str, **params) -> GraspObject:
-    """Build a library object; ``params`` override its dimensions, ``density`` and ``friction``."""
+    """Build a library object; ``params`` override its dimensions, ``density`` and ``friction``
+    (each checked by ``check_params``)."""
     if name not in LIBRARY:
         raise ValueError(f"unknown object {name!r}; known: {', '.join(LIBRARY)}")
+    check_params(name, params)
     builder = LIBRARY[name]
-    for key in ("density", "friction"):
-        if key in params and not float(params[key]) > 0:
-            raise ValueError(f"object {name!r}: {key} must be positive, got {params[key]}")
     arguments = dict(params)
     # objects of several materials (the hammer) take one density override for all parts
     uniform_density = None
     if "density" in arguments and "density" not in inspect.signature(builder).parameters:
         uniform_density = float(arguments.pop("density"))
-    try:
-        parts, densities, friction = builder(**arguments)
-    except TypeError as error:
-        raise ValueError(f"object {name!r}: {error}") from None
+    parts, densities, friction = builder(**arguments)
     if uniform_density is not None:
         densities = [uniform_density] * len(parts)
     mesh = _union(parts, name)
@@ -306,22 +364,27 @@ def object_from_spec(name: str, spec: dict) -> GraspObject:
 
 
 def check_spec(name: str, spec: dict) -> None:
-    """Refuse an unknown object type or parameter before any work, naming it."""
+    """Refuse an unknown object type, an unknown or out-of-range parameter, or a mesh file
+    that is not there, before any work, naming it."""
     spec = dict(spec or {})
     if "mesh" in spec:
+        path = Path(spec.pop("mesh"))
+        if path.suffix.lower() not in MESH_SUFFIXES:
+            raise ValueError(f"objects.{name}.mesh: {path}: unsupported mesh format; use one "
+                             f"of {', '.join(MESH_SUFFIXES)}")
+        if not path.is_file():
+            raise ValueError(f"objects.{name}.mesh: no such mesh file: {path}")
         allowed = set(inspect.signature(load_object).parameters) - {"path", "name"}
-        kind = "mesh"
-    else:
-        kind = spec.pop("type", name)
-        if kind not in LIBRARY:
-            raise ValueError(f"objects.{name}: unknown object type {kind!r}; known: "
-                             f"{', '.join(LIBRARY)} (or give a mesh: path)")
-        allowed = set(inspect.signature(LIBRARY[kind]).parameters) | {"density", "friction"}
-    spec.pop("mesh", None)
-    for key in spec:
-        if key not in allowed:
-            raise ValueError(f"objects.{name}.{key}: not a parameter of {kind}; known: "
-                             f"{', '.join(sorted(allowed))}")
+        for key in spec:
+            if key not in allowed:
+                raise ValueError(f"objects.{name}.{key}: not a parameter of mesh; known: "
+                                 f"{', '.join(sorted(allowed))}")
+        return
+    kind = spec.pop("type", name)
+    if kind not in LIBRARY:
+        raise ValueError(f"objects.{name}: unknown object type {kind!r}; known: "
+                         f"{', '.join(LIBRARY)} (or give a mesh: path)")
+    check_params(kind, spec, f"objects.{name}.")
 
 
 def _union(parts, name) -> trimesh.Trimesh:

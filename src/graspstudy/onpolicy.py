@@ -15,6 +15,7 @@ from scipy.stats import binomtest
 from .active import random_sampling, uncertainty_sampling
 from .grasps import GRASP_COLUMNS
 from .learning import SSKLR
+from .params import with_defaults
 from .simulation import simulate_grasps
 
 DEFAULTS = {"initial_per_class": 10, "queries": 15, "disagreements": 10, "seeds": 10,
@@ -39,9 +40,35 @@ class Oracle:
         return np.where(result["success"].to_numpy(), 1, -1)
 
 
+def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, record_dir=None):
+    """The whole evaluation: ``params["seeds"]`` repetitions, each with a seed derived from
+    ``seed`` (recordings under ``record_dir/repetition_K``). Returns (every executed query
+    and test as one table, with ``repetition`` and ``kind``; the summary; the first
+    repetition's initial set and its labels, for Fig. 8b)."""
+    from pathlib import Path
+
+    from .seeds import derive_seed
+
+    p = with_defaults(params, DEFAULTS, "on-policy")
+    queries, tests, first = [], [], None
+    for k in range(p["seeds"]):
+        folder = Path(record_dir) / f"repetition_{k}" if record_dir is not None else None
+        q, t, initial, initial_y = run_seed(obj, hypotheses, labels, gram, unlabeled,
+                                            derive_seed(seed, "onpolicy", k), p, sim_params,
+                                            folder)
+        queries.append(q.assign(repetition=k))
+        tests.append(t.assign(repetition=k))
+        first = first or (initial, initial_y)
+    tests = pd.concat(tests, ignore_index=True)
+    table = pd.concat([pd.concat(queries, ignore_index=True).assign(kind="query"),
+                       tests.assign(kind="disagreement")], ignore_index=True)
+    return table, {**summarize(tests), "params": p}, first
+
+
 def run_seed(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params,
              record_dir=None):
-    """One repetition: returns (per-query table, per-test table) for this seed."""
+    """One repetition: returns (per-query table, per-test table, the initial set's Gram
+    indices, their labels) for this seed."""
     p = {**DEFAULTS, **params}
     rng = np.random.default_rng(seed)
     success = labels.set_index("id").loc[hypotheses["id"], "success"].to_numpy(dtype=bool)

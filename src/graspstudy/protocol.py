@@ -18,6 +18,7 @@ from .grasps import as_labels
 from .metrics import cross_entropy_perplexity, error_rate, perplexity
 
 STRATEGIES = ("random", "uncertainty")
+RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
 PAPER_NEIGHBORS = (10, 20, 30, 50)
 PAPER_EPSILONS = (1e-2, 1e-3, 1e-4)
 
@@ -33,10 +34,14 @@ class Realization:
     pool: np.ndarray
 
 
-def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0) -> dict:
+def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0,
+                   record="labeled") -> dict:
     """The study's data per object (Sec. V-A): a balanced labeled set (``per_class``
     successes and as many failures, drawn with ``seed``), an unlabeled set of
-    ``n_unlabeled`` other hypotheses, and the rest as a test set. Ids are sorted."""
+    ``n_unlabeled`` other hypotheses, the rest as a test set, and the ids to record
+    (``record``: all, labeled or none). Ids are sorted."""
+    if record not in RECORDINGS:
+        raise ValueError(f"record must be one of {RECORDINGS}, got {record!r}")
     ids = np.asarray(ids)
     success = np.asarray(success, dtype=bool)
     positives, negatives = ids[success], ids[~success]
@@ -54,7 +59,27 @@ def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0) -> dic
     return {"labeled": labeled.tolist(),
             "labels": np.where(np.isin(labeled, positives), 1, -1).tolist(),
             "unlabeled": unlabeled.tolist(),
-            "test": np.setdiff1d(others, unlabeled).tolist()}
+            "test": np.setdiff1d(others, unlabeled).tolist(),
+            "recorded": {"all": ids.tolist(), "labeled": labeled.tolist(), "none": []}[record]}
+
+
+def realization_jobs(total: int, per_job: int) -> int:
+    """How many jobs run ``total`` realizations, ``per_job`` each (the last may hold fewer)."""
+    return -(-total // per_job)
+
+
+def realization_numbers(total: int, part: int | None = None, per_job: int | None = None):
+    """The realizations of job ``part`` when each job runs ``per_job`` of ``total``; all of
+    them when ``part`` is None."""
+    if part is None:
+        return range(total)
+    if per_job is None or per_job < 1:
+        raise ValueError(f"per_job must be a positive integer, got {per_job!r}")
+    jobs = realization_jobs(total, per_job)
+    if not 0 <= part < jobs:
+        raise ValueError(f"part {part} is outside 0..{jobs - 1} ({total} realizations, "
+                         f"{per_job} per job)")
+    return range(part * per_job, min((part + 1) * per_job, total))
 
 
 def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> list[Realization]:

@@ -113,6 +113,19 @@ def clarabel_estimate(n: int, fits: int) -> float:
     return fits * seconds * (n / n0) ** power
 
 
+def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) -> str:
+    """What solving ``curves`` learning curves with cvxpy/Clarabel will cost, in words."""
+    _, _, semi = model_factory(model, data.gram)
+    n = protocol["initial"] + protocol["added"] + (len(data.unlabeled) if semi else 0)
+    fits = curves * (protocol["added"] + 1)
+    seconds = clarabel_estimate(n, fits)
+    estimate = (f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} min"
+                if seconds < 7200 else f"{seconds / 3600:.1f} h")
+    return (f"solving every step with cvxpy/Clarabel: {fits} fits of up to {n} points, about "
+            f"{estimate} on one core (the default solver, newton, gives the same certified "
+            "answers in seconds)")
+
+
 def run_curves(data: StudyData, model: str, strategy: str, params: dict, protocol: dict,
                seed: int, numbers, progress=None, solver="newton") -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers."""
@@ -133,6 +146,13 @@ def run_curves(data: StudyData, model: str, strategy: str, params: dict, protoco
     table.insert(0, "model", model)
     table.insert(0, "kernel", data.gram.rotation)
     return table
+
+
+def affordance(data: StudyData, params: dict) -> np.ndarray:
+    """SSKLR's p(success) of every hypothesis, fit on the whole labeled and unlabeled set."""
+    make, _, _ = model_factory("ssklr", data.gram)
+    model = make(**params).fit_indices(data.gram, data.labeled, data.labels, data.unlabeled)
+    return model.predict_proba(np.arange(len(data.gram.points)))[:, 1]
 
 
 OBJECTIVE_TOLERANCE = 1e-6  # relative to max(1, |R|)
@@ -174,3 +194,13 @@ def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
                        <= OBJECTIVE_TOLERANCE * np.maximum(1, table["objective"].abs()))
                       & (table["max_probability_difference"] <= PROBABILITY_TOLERANCE))
     return table
+
+
+def require_agreement(table: pd.DataFrame) -> None:
+    """Raise ``ValueError`` naming the first realization where the solvers disagree."""
+    worst = table.loc[~table["agree"]]
+    if len(worst):
+        first = worst.iloc[0]
+        raise ValueError(f"newton and clarabel disagree on realization {first.realization} "
+                         f"({first.model}): |dR| = {first.objective_difference:.2e}, "
+                         f"max |dp| = {first.max_probability_difference:.2e}")

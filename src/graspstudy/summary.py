@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 from scipy.stats import wilcoxon
@@ -100,3 +103,45 @@ def unlabeled_size_table(curves: pd.DataFrame) -> pd.DataFrame:
         "error"].agg(["mean", "std", "size"])
     return table.rename(columns={"mean": "error_mean", "std": "error_std",
                                  "size": "realizations"}).reset_index()
+
+
+def read_curves(paths) -> pd.DataFrame:
+    """Curve tables of ``results/{object}/curves/*.parquet``, with their object's name."""
+    return pd.concat([pd.read_parquet(path).assign(object=Path(path).parent.parent.name)
+                      for path in paths], ignore_index=True)
+
+
+SELECTION_COLUMNS = ("selected", "selection_error", "nested_selected",
+                     "nested_selection_error")
+
+
+def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
+    """The summary with each model's selections (``results/{object}/selection/*.json``):
+    the paper's choice and its grid error, the nested choices and their honest error.
+    Every kernel's curves use the hyperparameters selected with the main kernel."""
+    selection = {}
+    for path in paths:
+        data = json.loads(Path(path).read_text())
+        entry = selection.setdefault((Path(path).parent.parent.name, data["model"]), {})
+        if "paper" in data:
+            entry["selected"] = json.dumps(data["paper"], sort_keys=True)
+            entry["selection_error"] = min(row["mean_error"] for row in data["grid"])
+        else:
+            entry["nested_selected"] = json.dumps(data["nested"], sort_keys=True)
+            entry["nested_selection_error"] = data["mean_error"]
+    summary = summary.copy()
+    for column in SELECTION_COLUMNS:
+        summary[column] = [selection.get((o, m), {}).get(column) for o, m in
+                           zip(summary["object"], summary["model"])]
+    return summary
+
+
+def kernel_table(paths) -> pd.DataFrame:
+    """One row per Gram summary (``results/{object}/gram*.json``): object, kernel,
+    bandwidths, rank and the negative spectral mass the projection removed."""
+    rows = []
+    for path in paths:
+        summary = json.loads(Path(path).read_text())
+        rows.append({"object": Path(path).parent.name, "kernel": summary["rotation"],
+                     **{k: v for k, v in summary.items() if k != "rotation"}})
+    return pd.DataFrame(rows).sort_values(["object", "kernel"])

@@ -1,7 +1,9 @@
-# Helpers shared by the rules: config checks beyond the schema, seeds and the targets.
+# Helpers shared by the rules: wildcard constraints, stage seeds and parameters, targets.
+# (The config is checked and completed in the Snakefile, by graspstudy.config.)
 import json
 
 from graspstudy.figures import PAPER_FIGURES
+from graspstudy.protocol import realization_jobs
 from graspstudy.seeds import derive_seed
 
 OBJECTS = list(config["objects"])
@@ -41,8 +43,9 @@ PAPER_FIGURE_NAMES = list(PAPER_FIGURES)
 
 
 def protocol_args():
-    return (f"--folds {STUDY['folds']} --train-sets {STUDY['train_sets']} "
-            f"--initial {STUDY['initial']}")
+    """The protocol's options, one list element per word (quoted one by one in shell)."""
+    return ["--folds", STUDY["folds"], "--train-sets", STUDY["train_sets"], "--initial",
+            STUDY["initial"]]
 
 
 def n_realizations():
@@ -55,7 +58,8 @@ def curve_parts(suffix=""):
         return expand("results/{object}/curves/parts/{model}_{strategy}{suffix}_{part}.parquet",
                       object=wildcards.object, model=wildcards.model,
                       strategy=wildcards.strategy, suffix=suffix,
-                      part=range(-(-n_realizations() // STUDY["chunk"])))
+                      part=range(realization_jobs(n_realizations(),
+                                                  STUDY["realizations_per_job"])))
     return parts
 
 

@@ -22,9 +22,9 @@ rule label_chunk:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy label results/{wildcards.object} {input.hypotheses} {output} "
-        "--chunk {wildcards.chunk} --chunks {params.chunks} --seed {params.seed} "
-        "--params '{params.config}' > {log} 2>&1"
+        "graspstudy label results/{wildcards.object:q} {input.hypotheses:q} {output:q} "
+        "--chunk {wildcards.chunk:q} --chunks {params.chunks:q} --seed {params.seed:q} "
+        "--params {params.config:q} > {log:q} 2>&1"
 
 
 rule labels:
@@ -43,7 +43,7 @@ rule labels:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy merge {output} {input} > {log} 2>&1"
+        "graspstudy merge {output:q} {input:q} > {log:q} 2>&1"
 
 
 rule outcomes:
@@ -67,9 +67,9 @@ rule outcomes:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy outcomes results/{wildcards.object} {input.descriptors} "
-        "{input.hypotheses} {input.labels} --figure {output.figure} "
-        "--recording {output.recording} > {log} 2>&1"
+        "graspstudy outcomes results/{wildcards.object:q} {input.descriptors:q} "
+        "{input.hypotheses:q} {input.labels:q} --figure {output.figure:q} "
+        "--recording {output.recording:q} > {log:q} 2>&1"
 
 
 rule dataset:
@@ -93,9 +93,9 @@ rule dataset:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy dataset {input} {output} --per-class {params.per_class} "
-        "--unlabeled {params.unlabeled} --seed {params.seed} --record {params.record} "
-        "> {log} 2>&1"
+        "graspstudy dataset {input:q} {output:q} --per-class {params.per_class:q} "
+        "--unlabeled {params.unlabeled:q} --seed {params.seed:q} --record {params.record:q} "
+        "> {log:q} 2>&1"
 
 
 rule recordings:
@@ -119,5 +119,5 @@ rule recordings:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy record results/{wildcards.object} {input.hypotheses} {output} "
-        "--ids {input.dataset} --seed {params.seed} --params '{params.config}' > {log} 2>&1"
+        "graspstudy record results/{wildcards.object:q} {input.hypotheses:q} {output:q} "
+        "--ids {input.dataset:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"

@@ -19,8 +19,8 @@ rule object:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy object {wildcards.object} results/{wildcards.object} "
-        "--spec '{params.spec}' > {log} 2>&1"
+        "graspstudy object {wildcards.object:q} results/{wildcards.object:q} "
+        "--spec {params.spec:q} > {log:q} 2>&1"
 
 
 rule descriptors:
@@ -42,8 +42,8 @@ rule descriptors:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy descriptors results/{wildcards.object} {output} --seed {params.seed} "
-        "--params '{params.config}' > {log} 2>&1"
+        "graspstudy descriptors results/{wildcards.object:q} {output:q} --seed {params.seed:q} "
+        "--params {params.config:q} > {log:q} 2>&1"
 
 
 rule hypotheses:
@@ -67,8 +67,8 @@ rule hypotheses:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy hypotheses results/{wildcards.object} {input.descriptors} {output} "
-        "--count {params.n} --seed {params.seed} --params '{params.config}' > {log} 2>&1"
+        "graspstudy hypotheses results/{wildcards.object:q} {input.descriptors:q} {output:q} "
+        "--count {params.n:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
 
 
 rule hypotheses_overview:
@@ -91,5 +91,5 @@ rule hypotheses_overview:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy overview results/{wildcards.object} {input.descriptors} {input.hypotheses} "
-        "--figure {output.figure} --recording {output.recording} > {log} 2>&1"
+        "graspstudy overview results/{wildcards.object:q} {input.descriptors:q} {input.hypotheses:q} "
+        "--figure {output.figure:q} --recording {output.recording:q} > {log:q} 2>&1"

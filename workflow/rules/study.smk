@@ -20,8 +20,8 @@ rule gram:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy gram {input} {output.gram} --summary {output.summary} "
-        "--rotation {params.rotation} > {log} 2>&1"
+        "graspstudy gram {input:q} {output.gram:q} --summary {output.summary:q} "
+        "--rotation {params.rotation:q} > {log:q} 2>&1"
 
 
 # The kernel comparison: the positive semidefinite chordal kernel in place of the paper's
@@ -60,8 +60,8 @@ rule select:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy select {input.gram} {input.dataset} {input.labels} {output} "
-        "--model {wildcards.model} --seed {params.seed} {params.protocol} > {log} 2>&1"
+        "graspstudy select {input.gram:q} {input.dataset:q} {input.labels:q} {output:q} "
+        "--model {wildcards.model:q} --seed {params.seed:q} {params.protocol:q} > {log:q} 2>&1"
 
 
 rule select_nested:
@@ -85,8 +85,8 @@ rule select_nested:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy select {input.gram} {input.dataset} {input.labels} {output} --nested "
-        "--model {wildcards.model} --seed {params.seed} {params.protocol} > {log} 2>&1"
+        "graspstudy select {input.gram:q} {input.dataset:q} {input.labels:q} {output:q} --nested "
+        "--model {wildcards.model:q} --seed {params.seed:q} {params.protocol:q} > {log:q} 2>&1"
 
 
 rule curves_part:
@@ -101,9 +101,8 @@ rule curves_part:
         protocol=protocol_args(),
         added=config["study"]["added"],
         seed=stage_seed("protocol"),
-        first=lambda w: int(w.part) * config["study"]["chunk"],
-        last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
-        extra="",
+        per_job=STUDY["realizations_per_job"],
+        extra=[],
         solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_{part}.log",
@@ -116,11 +115,11 @@ rule curves_part:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy curves {input.gram} {input.dataset} {input.labels} {input.selection} "
-        "{output} --model {wildcards.model} --strategy {wildcards.strategy} "
-        "--first {params.first} --last {params.last} --added {params.added} "
-        "--seed {params.seed} {params.protocol} {params.extra} --solver {params.solver} "
-        "> {log} 2>&1"
+        "graspstudy curves {input.gram:q} {input.dataset:q} {input.labels:q} {input.selection:q} "
+        "{output:q} --model {wildcards.model:q} --strategy {wildcards.strategy:q} "
+        "--part {wildcards.part:q} --per-job {params.per_job:q} --added {params.added:q} "
+        "--seed {params.seed:q} {params.protocol:q} {params.extra:q} --solver {params.solver:q} "
+        "> {log:q} 2>&1"
 
 
 # Beyond the paper: SSKLR with smaller unlabeled sets (nested subsets of the study's), the
@@ -132,9 +131,8 @@ use rule curves_part as curves_part_unlabeled with:
         protocol=protocol_args(),
         added=config["study"]["added"],
         seed=stage_seed("protocol"),
-        first=lambda w: int(w.part) * config["study"]["chunk"],
-        last=lambda w: min((int(w.part) + 1) * config["study"]["chunk"], n_realizations()) - 1,
-        extra=lambda w: f"--unlabeled-size {w.size}",
+        per_job=STUDY["realizations_per_job"],
+        extra=lambda w: ["--unlabeled-size", w.size],
         solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_u{size}_{part}.log",
@@ -172,7 +170,7 @@ rule curves:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy merge {output} {input} --by realization,step > {log} 2>&1"
+        "graspstudy merge {output:q} {input:q} --by realization,step > {log:q} 2>&1"
 
 
 use rule curves as curves_unlabeled with:
@@ -206,7 +204,7 @@ rule unlabeled_size:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy unlabeled-size {output.table} results/figures {input} > {log} 2>&1"
+        "graspstudy unlabeled-size {output.table:q} results/figures {input:q} > {log:q} 2>&1"
 
 
 use rule curves as curves_chordal with:
@@ -241,8 +239,8 @@ rule aggregate:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy aggregate {output.statistics} {output.summary} {input.curves} "
-        "--selections {input.selections} > {log} 2>&1"
+        "graspstudy aggregate {output.statistics:q} {output.summary:q} {input.curves:q} "
+        "--selections {input.selections:q} > {log:q} 2>&1"
 
 
 rule paper_figures:
@@ -263,7 +261,7 @@ rule paper_figures:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy figures {input} results/figures > {log} 2>&1"
+        "graspstudy figures {input:q} results/figures > {log:q} 2>&1"
 
 
 rule kernel_figure:
@@ -284,7 +282,7 @@ rule kernel_figure:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy figures {input} results/figures --kernels > {log} 2>&1"
+        "graspstudy figures {input:q} results/figures --kernels > {log:q} 2>&1"
 
 
 rule objects_figure:
@@ -304,7 +302,7 @@ rule objects_figure:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy figures {input} results/figures --objects > {log} 2>&1"
+        "graspstudy figures {input:q} results/figures --objects > {log:q} 2>&1"
 
 
 rule spectra:
@@ -323,7 +321,7 @@ rule spectra:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy spectra {output} {input} > {log} 2>&1"
+        "graspstudy spectra {output:q} {input:q} > {log:q} 2>&1"
 
 
 rule affordance:
@@ -349,9 +347,9 @@ rule affordance:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy affordance {input.gram} {input.dataset} {input.labels} {input.selection} "
-        "results/{wildcards.object} {input.hypotheses} --figure {output.figure} "
-        "--recording {output.recording} > {log} 2>&1"
+        "graspstudy affordance {input.gram:q} {input.dataset:q} {input.labels:q} {input.selection:q} "
+        "results/{wildcards.object:q} {input.hypotheses:q} --figure {output.figure:q} "
+        "--recording {output.recording:q} > {log:q} 2>&1"
 
 
 rule onpolicy:
@@ -383,10 +381,10 @@ rule onpolicy:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy onpolicy results/{wildcards.object} {input.hypotheses} {input.labels} "
-        "{input.gram} {input.dataset} {output.table} {output.summary} "
-        "--figure {output.figure} --recordings {output.recordings} --params '{params.config}' "
-        "--sim-params '{params.sim}' --seed {params.seed} > {log} 2>&1"
+        "graspstudy onpolicy results/{wildcards.object:q} {input.hypotheses:q} {input.labels:q} "
+        "{input.gram:q} {input.dataset:q} {output.table:q} {output.summary:q} "
+        "--figure {output.figure:q} --recordings {output.recordings:q} --params {params.config:q} "
+        "--sim-params {params.sim:q} --seed {params.seed:q} > {log:q} 2>&1"
 
 
 rule solver_check:
@@ -415,7 +413,7 @@ rule solver_check:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy solver-check {input.gram} {input.dataset} {input.labels} {output} "
-        "{input.selections} --unlabeled {params.unlabeled} "
-        "--realizations {params.realizations} --seed {params.seed} {params.protocol} "
-        "> {log} 2>&1"
+        "graspstudy solver-check {input.gram:q} {input.dataset:q} {input.labels:q} {output:q} "
+        "{input.selections:q} --unlabeled {params.unlabeled:q} "
+        "--realizations {params.realizations:q} --seed {params.seed:q} {params.protocol:q} "
+        "> {log:q} 2>&1"

@@ -72,8 +72,9 @@ properties:
       offline:
         type: array
         items: {type: string}
-        default: [table_tennis_paddle]
-        description: objects of the offline study (Sec. V-B); each must be under objects
+        description: >
+          objects of the offline study (Sec. V-B); each must be under objects. Default: the
+          paddle if it is configured, else the first configured object
       models:
         type: array
         items: {enum: [klr, ssklr, selftraining]}
@@ -88,7 +89,7 @@ properties:
       train_sets: {type: integer, minimum: 1, default: 5, description: initial training sets per fold}
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
-      chunk: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+      realizations_per_job: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
       solver:
         enum: [newton, clarabel]
         default: newton
@@ -127,8 +128,9 @@ properties:
       objects:
         type: array
         items: {type: string}
-        default: [watering_can]
-        description: objects of the on-policy evaluation (Sec. V-C)
+        description: >
+          objects of the on-policy evaluation (Sec. V-C). Default: the watering can if it is
+          configured, else none
       params:
         type: object
         additionalProperties: false
