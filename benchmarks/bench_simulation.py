@@ -24,25 +24,26 @@ from graspstudy import make_object  # noqa: E402
 from graspstudy.descriptors import extract_descriptors  # noqa: E402
 from graspstudy.grasps import GRASP_COLUMNS  # noqa: E402
 from graspstudy.hypotheses import generate_hypotheses  # noqa: E402
-from graspstudy.simulation import GraspTrial, simulate_grasps  # noqa: E402
+from graspstudy.scene import GraspScene  # noqa: E402
+from graspstudy.simulation import simulate_grasps  # noqa: E402
 
 
 class StepTimer:
-    """Adds up the time spent inside PhysX's step, by wrapping each trial's bare step, and
-    the time spent building the trials' scenes."""
+    """Adds up the time spent inside PhysX's step, by wrapping each trial scene's bare step,
+    and the time spent building the trials' scenes."""
 
     def __init__(self):
         self.seconds, self.steps, self.build_seconds = 0.0, 0, 0.0
-        self.original = GraspTrial.__init__
+        self.original = GraspScene.__init__
 
     def __enter__(self):
         timer, original = self, self.original
 
-        def init(trial, *args, **kwargs):
+        def init(scene, *args, **kwargs):
             start = time.perf_counter()
-            original(trial, *args, **kwargs)
+            original(scene, *args, **kwargs)
             timer.build_seconds += time.perf_counter() - start
-            bare = trial.step_physics
+            bare = scene.step_physics
 
             def step():
                 start = time.perf_counter()
@@ -50,13 +51,13 @@ class StepTimer:
                 timer.seconds += time.perf_counter() - start
                 timer.steps += 1
 
-            trial.step_physics = step
+            scene.step_physics = step
 
-        GraspTrial.__init__ = init
+        GraspScene.__init__ = init
         return self
 
     def __exit__(self, *exc):
-        GraspTrial.__init__ = self.original
+        GraspScene.__init__ = self.original
 
 
 def timed_run(obj, poses, record):

@@ -113,16 +113,19 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
     from rerun.chunk import RrdReader
 
     from graspstudy.recording import GraspRecorder, _hand_tree
-    from graspstudy.simulation import GraspTrial, _configure_physx
+    from graspstudy.scene import configure_physx
+    from graspstudy.simulation import GraspTrial
 
     params = check_params({})
-    _configure_physx(params)
-    trial = GraspTrial(box, _grasp([0, 0, 0]), params, np.random.default_rng(0), trace=True)
+    configure_physx(params)
+    trial = GraspTrial(box, _grasp([0, 0, 0]), params, np.random.default_rng(0), record=True)
     trial._step()
     trial._approach()
     trial._close()
-    trial._record_frame()  # the last frame is the state below
-    GraspRecorder(box).write(trial, trial._result("held"), tmp_path / "g.rrd", "box-g")
+    trial.record_frame()  # the last frame is the state below
+    result = {"success": True, "outcome": "held", "displacement": 0.0, "rotation": 0.0,
+              "contact_links": 3, "time_held": 0.0}
+    GraspRecorder(box).write(trial.trace, result, tmp_path / "g.rrd", "box-g")
     chunks = RrdReader(tmp_path / "g.rrd").stream().to_chunks()
     batch = next(c for c in chunks if c.entity_path == "/hand/transforms").to_record_batch()
     last = {}  # child frame -> its last recorded (translation, xyzw)
@@ -130,11 +133,13 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
                                         batch.column("Transform3D:translation").to_pylist(),
                                         batch.column("Transform3D:quaternion").to_pylist()):
         last[child[0]] = np.asarray(translation[0]), np.asarray(xyzw[0])
-    assert len(last) == len(trial.finger_joint_names) + 1  # and the palm
-    for name in trial.finger_joint_names:
+    names = trial.trace.finger_joint_names
+    assert len(last) == len(names) + 1  # and the palm
+    links = trial.scene.links
+    for name in names:
         joint = _hand_tree().get_joint_by_name(name)
         translation, xyzw = last[joint.child_link]
-        simulated = (trial.links[joint.parent_link].entity_pose.inv()
-                     * trial.links[joint.child_link].entity_pose)
+        simulated = (links[joint.parent_link].entity_pose.inv()
+                     * links[joint.child_link].entity_pose)
         np.testing.assert_allclose(translation, simulated.p, atol=1e-5)
         assert abs(abs(xyzw @ np.r_[simulated.q[1:], simulated.q[0]]) - 1) < 1e-6

@@ -238,7 +238,7 @@ def _outcomes(args) -> None:
         raise ValueError(f"{args.labels}: ids do not match {args.hypotheses}")
     plot_outcomes(obj, hypotheses, labels, args.figure)
     write_hypotheses_recording(obj, descriptors, hypotheses, args.recording,
-                               outcomes=labels["success"].to_numpy())
+                               outcomes=labels["outcome"].to_numpy())
 
 
 @command("dataset", "choose the balanced labeled set, the unlabeled set and the test set",

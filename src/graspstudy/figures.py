@@ -10,12 +10,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
-from scipy.spatial.transform import Rotation  # noqa: E402
 
+from .grasps import ARROW_LENGTH, approach_arrows  # noqa: E402
 from .io import atomic_output  # noqa: E402
-from .summary import MAIN_KERNEL  # noqa: E402
+from .kernels import MAIN_KERNEL  # noqa: E402
 
-ARROW_LENGTH = 0.03  # m: approach arrows end at the grasp position
 COLORS = {"success": "#2ca02c", "failure": "#d62728", "hypothesis": "#1f77b4",
           "descriptor": "#ff7f0e"}
 
@@ -41,12 +40,6 @@ def _metadata(suffix):
     if suffix == ".png":
         return {"Software": None}
     return None
-
-
-def approach_arrows(rows, length=ARROW_LENGTH):
-    """(tails, vectors) of arrows along each grasp's approach axis z ending at its position."""
-    z = Rotation.from_quat(rows[:, 3:], scalar_first=True).as_matrix()[:, :, 2]
-    return rows[:, :3] - length * z, length * z
 
 
 def draw_object(ax, mesh, alpha=0.25):

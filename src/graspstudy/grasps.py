@@ -9,6 +9,7 @@ import numpy as np
 
 GRASP_COLUMNS = ("x", "y", "z", "qw", "qx", "qy", "qz")
 QUATERNION_TOLERANCE = 1e-3
+ARROW_LENGTH = 0.03  # m: approach arrows (figures, recordings) end at the grasp position
 
 
 def as_grasp_rows(X, name: str = "X") -> np.ndarray:
@@ -63,3 +64,12 @@ def standardize_positions(X, reference=None) -> np.ndarray:
     out = X.copy()
     out[:, :3] = (X[:, :3] - mean) / std
     return out
+
+
+def approach_arrows(rows, length=ARROW_LENGTH):
+    """(tails, vectors) of arrows along each grasp's approach axis z ending at its position."""
+    from scipy.spatial.transform import Rotation
+
+    rows = np.asarray(rows, dtype=float)
+    z = Rotation.from_quat(rows[:, 3:], scalar_first=True).as_matrix()[:, :, 2]
+    return rows[:, :3] - length * z, length * z

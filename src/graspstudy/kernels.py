@@ -12,6 +12,7 @@ from .grasps import as_grasp_rows, standardize_positions
 from .io import atomic_output
 
 ROTATIONS = ("geodesic", "chordal")
+MAIN_KERNEL = "geodesic"  # the paper's; the chordal one is the comparison
 # Above this many points, bandwidths use a fixed-seed subsample (about 2 million pairs).
 BANDWIDTH_SUBSAMPLE = 2000
 BANDWIDTH_SEED = 0

@@ -11,20 +11,44 @@ from pathlib import Path
 import numpy as np
 import rerun as rr
 
-from .figures import approach_arrows
-from .grasps import GRASP_COLUMNS
+from .grasps import GRASP_COLUMNS, approach_arrows
 from .io import atomic_output
 
 APP_ID = "graspstudy"
 RGB = {"object": (180, 180, 180), "descriptor": (255, 127, 14), "hypothesis": (31, 119, 180),
        "success": (44, 160, 44), "failure": (214, 39, 40)}
+CONTACT_RADIUS = 0.002  # m: contact points big enough to see at the default zoom
+# how a result row's values read in a recording's outcome panel: each to its unit's precision
+RESULT_FORMATS = {"displacement": lambda v: f"{1000 * v:.1f} mm",
+                  "rotation": lambda v: f"{v:.3f} rad ({np.degrees(v):.1f} deg)",
+                  "time_held": lambda v: f"{v:.2f} s"}
+
+
+def recording_id(name: str, path) -> str:
+    """A recording's ID, its own for every file of a study (the object, the file's folder
+    and its name), and the same on every run: files opened together stay apart."""
+    path = Path(path)
+    return f"{name}/{path.parent.name}/{path.stem}"
+
+
+def outcome_markdown(result: dict) -> str:
+    """The outcome panel of a grasp recording: the outcome and each value in its unit."""
+    def value(key, v):
+        if isinstance(v, float) and np.isnan(v):
+            return "n/a"
+        return RESULT_FORMATS[key](v) if key in RESULT_FORMATS else str(v)
+
+    lines = "\n".join(f"- **{k}**: {value(k, v)}" for k, v in result.items())
+    return f"# {result['outcome']}\n\n{lines}"
 
 
 @contextmanager
-def recording(path, recording_id):
-    """A rerun recording stream that saves to ``path`` atomically when the block ends."""
+def recording(path, name):
+    """A rerun recording stream of object ``name`` that saves to ``path`` atomically when
+    the block ends."""
     with atomic_output(path) as tmp:
-        rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
+        rec = rr.RecordingStream(APP_ID, recording_id=recording_id(name, path),
+                                 send_properties=False)
         rec.save(tmp)
         try:
             yield rec
@@ -40,29 +64,79 @@ def log_mesh(rec, entity, mesh, color=RGB["object"]):
 
 
 def log_grasps(rec, entity, rows, colors, labels=None):
+    """Grasp rows as approach arrows; ``labels`` show when an arrow is hovered."""
     tails, vectors = approach_arrows(rows)
     rec.log(entity, rr.Arrows3D(origins=tails, vectors=vectors, colors=colors, radii=0.0006,
-                                labels=labels), static=True)
+                                labels=labels, show_labels=False), static=True)
+
+
+def overview_blueprint(obj, title, legend):
+    """An overview's layout: the 3D view from an oblique eye (the flat objects are not seen
+    edge-on) beside a legend (markdown)."""
+    import rerun.blueprint as rrb
+
+    low, high = obj.mesh.bounds
+    centre, size = (low + high) / 2, float(np.linalg.norm(high - low))
+    eye = centre + 1.6 * size * np.array([0.55, -0.65, 0.55])
+    return rrb.Blueprint(rrb.Horizontal(
+        rrb.Spatial3DView(name=title, origin="/", eye_controls=rrb.EyeControls3D(
+            position=eye, look_target=centre, eye_up=(0.0, 0.0, 1.0))),
+        rrb.TextDocumentView(name="legend", origin="/legend"), column_shares=[3, 1]),
+        collapse_panels=False), legend
+
+
+def _start_overview(rec, obj, title, legend):
+    blueprint, text = overview_blueprint(obj, title, legend)
+    rec.send_blueprint(blueprint, make_active=True, make_default=True)
+    rec.log("legend", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
+    rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    log_mesh(rec, "object/mesh", obj.mesh)
+
+
+def _swatch(name):
+    return "#{:02x}{:02x}{:02x}".format(*RGB[name])
 
 
 def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None):
     """The object, its descriptors, and every hypothesis as an approach arrow (coloured by
-    outcome when ``outcomes``, a bool array of successes, is given)."""
+    outcome when ``outcomes``, one outcome name per hypothesis, is given), labeled with its
+    id (and outcome)."""
+    from .outcomes import OUTCOMES
+
     rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
+    ids = hypotheses["id"].to_numpy()
     positions = descriptors[["px", "py", "pz"]].to_numpy()
     directions = descriptors[["dx", "dy", "dz"]].to_numpy()
     segments = np.stack([positions - 0.0035 * directions, positions + 0.0035 * directions], 1)
-    with recording(path, f"{obj.name}-hypotheses") as rec:
-        rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        log_mesh(rec, "object/mesh", obj.mesh)
+    arrows = "an approach arrow per grasp hypothesis, ending at the grasp position"
+    if outcomes is None:
+        legend = (f"# {obj.name}: hypotheses\n\n- grey: the object\n- orange "
+                  f"({_swatch('descriptor')}): edge descriptors\n- blue "
+                  f"({_swatch('hypothesis')}): {arrows}\n\nHover an arrow for its id.")
+    else:
+        outcomes = np.asarray(outcomes, dtype=str)
+        unknown = sorted(set(outcomes) - set(OUTCOMES))
+        if unknown:
+            raise ValueError(f"outcomes: {unknown[0]!r} is not one of {OUTCOMES}")
+        counts = {o: int((outcomes == o).sum()) for o in OUTCOMES}
+        legend = (f"# {obj.name}: simulated outcomes\n\n{arrows}:\n\n- green "
+                  f"({_swatch('success')}): held ({counts['held']})\n- red "
+                  f"({_swatch('failure')}): failed ("
+                  + ", ".join(f"{o} {n}" for o, n in counts.items() if o != "held" and n)
+                  + ")\n\nHover an arrow for its id and outcome.")
+    title = "hypotheses" if outcomes is None else "outcomes"
+    with recording(path, obj.name) as rec:
+        _start_overview(rec, obj, title, legend)
         rec.log("object/descriptors", rr.LineStrips3D(segments, colors=RGB["descriptor"],
                                                        radii=0.0008), static=True)
         if outcomes is None:
-            log_grasps(rec, "hypotheses", rows, RGB["hypothesis"])
+            log_grasps(rec, "hypotheses", rows, RGB["hypothesis"],
+                       labels=[f"id {i}" for i in ids])
         else:
-            outcomes = np.asarray(outcomes, dtype=bool)
-            for name, mask in (("success", outcomes), ("failure", ~outcomes)):
-                log_grasps(rec, f"hypotheses/{name}", rows[mask], RGB[name])
+            held = outcomes == "held"
+            for name, mask in (("success", held), ("failure", ~held)):
+                log_grasps(rec, f"hypotheses/{name}", rows[mask], RGB[name],
+                           labels=[f"id {i}: {o}" for i, o in zip(ids[mask], outcomes[mask])])
 
 
 @lru_cache(maxsize=1)
@@ -203,13 +277,15 @@ class GraspRecorder:
                 vertex_positions=mesh.vertices, triangle_indices=mesh.faces,
                 vertex_normals=mesh.vertex_normals, albedo_factor=RGB["object"]))]
 
-    def write(self, trial, result, path, recording_id):
+    def write(self, trace, result, path, recording_id):
+        """Write the recording of one trial's ``trace`` (a ``TrialTrace``) and its result
+        row to ``path``, with the ID ``recording_id``."""
         import rerun_bindings
 
         stream = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
         memory = stream.memory_recording()
         _blueprint_source().send_to(stream)
-        rr.send_chunks(self.static + _trial_chunks(trial, result), recording=stream)
+        rr.send_chunks(self.static + _trial_chunks(trace, result), recording=stream)
         data = memory.storage.drain_as_bytes()
         # rerun keeps a dropped memory-sink stream (and its two threads) alive until it is
         # disconnected and swept, as rr.init sweeps: thousands of grasps would leave
@@ -221,14 +297,12 @@ class GraspRecorder:
             tmp.write_bytes(data)
 
 
-def _trial_chunks(trial, result):
+def _trial_chunks(trace, result):
     """The chunks of one trial's trace: the object's pose, the hand's frames, contacts,
     phases and the outcome."""
     from rerun.chunk import Chunk
 
-    trace = trial.trace
-    summary = "\n".join(f"- **{k}**: {v}" for k, v in result.items())
-    chunks = [_static_chunk("outcome", rr.TextDocument(f"# {result['outcome']}\n\n{summary}",
+    chunks = [_static_chunk("outcome", rr.TextDocument(outcome_markdown(result),
                                                        media_type=rr.MediaType.MARKDOWN))]
     if trace.phases:
         phase_times, phases = zip(*trace.phases)
@@ -242,7 +316,7 @@ def _trial_chunks(trial, result):
                                      _transform_columns(*_translation_xyzw(trace.object))))
     # every frame of the hand on one entity, as rerun's URDF example logs them: per recorded
     # frame one row for the palm in the world and one per finger joint
-    per_frame, columns = _hand_transform_columns(trial.finger_joint_names, trace.palm,
+    per_frame, columns = _hand_transform_columns(trace.finger_joint_names, trace.palm,
                                                  trace.joints)
     chunks.append(Chunk.from_columns(
         "hand/transforms", [rr.TimeColumn("sim_time", duration=np.repeat(times, per_frame))],
@@ -252,7 +326,9 @@ def _trial_chunks(trial, result):
         positions = np.concatenate([c for c in trace.contacts if len(c)])
         chunks.append(Chunk.from_columns(
             "contacts", [rr.TimeColumn("sim_time", duration=times)],
-            rr.Points3D.columns(positions=positions).partition(lengths)))
+            rr.Points3D.columns(positions=positions,
+                                radii=np.full(len(positions), CONTACT_RADIUS, np.float32)
+                                ).partition(lengths)))
     return chunks
 
 
@@ -288,8 +364,11 @@ def write_affordance_recording(obj, hypotheses, probability, path):
     rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
     colors = (matplotlib.colormaps["RdYlGn"](np.asarray(probability))[:, :3] * 255).astype(
         np.uint8)
-    with recording(path, f"{obj.name}-affordance") as rec:
-        rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        log_mesh(rec, "object/mesh", obj.mesh)
+    legend = (f"# {obj.name}: learned affordance\n\nAn approach arrow per grasp hypothesis, "
+              "coloured by SSKLR's p(success): red 0, yellow 0.5, green 1.\n\nHover an "
+              "arrow for its id and p(success).")
+    with recording(path, obj.name) as rec:
+        _start_overview(rec, obj, "affordance", legend)
         log_grasps(rec, "affordance", rows, colors,
-                   labels=[f"p = {p:.2f}" for p in probability])
+                   labels=[f"id {i}: p(success) = {p:.2f}"
+                           for i, p in zip(hypotheses["id"], probability)])

@@ -13,7 +13,6 @@ METRICS = ("n_labeled", "error", "perplexity", "cross_entropy_perplexity", "test
            "test_perplexity", "test_cross_entropy_perplexity")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added
 KEYS = ["object", "kernel", "model", "strategy"]  # one curve (over realizations) per key
-MAIN_KERNEL = "geodesic"  # the paper's; other kernels are the comparison
 
 
 def curve_statistics(curves: pd.DataFrame) -> pd.DataFrame:
