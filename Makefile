@@ -8,7 +8,7 @@ CONFIG ?= config.yaml
 # the rules call the `graspstudy` command installed in .venv
 export PATH := $(abspath $(BIN)):$(PATH)
 
-.PHONY: study test smoke lint bench clean
+.PHONY: study test test-fast smoke lint format unlock bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -18,19 +18,33 @@ $(STAMP): $(BIN)/python pyproject.toml requirements.lock
 	$(BIN)/pip install --quiet -c requirements.lock -e '.[test]'
 	touch $@
 
+# ARGS: more Snakemake options, e.g. ARGS=--rerun-incomplete to resume an interrupted run
 study: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG)
+	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG) $(ARGS)
 	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG) --report results/report.html
 
 smoke: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES) --configfile tests/smoke.yaml
+	$(BIN)/snakemake --cores $(CORES) --configfile tests/smoke.yaml $(ARGS)
 
+# everything, as CI runs it (the 15 slowest tests are listed at the end)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+# the edit-test loop: everything but the Snakemake and SLURM runs (marked `workflow`)
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -m "not workflow"
+
 lint: $(STAMP)
 	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
 	$(BIN)/snakemake --lint
+
+format: $(STAMP)
+	$(BIN)/ruff format .
+
+# after a crash or kill: release Snakemake's lock (then `make study ARGS=--rerun-incomplete`)
+unlock: $(STAMP)
+	$(BIN)/snakemake --unlock --configfile $(CONFIG)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_solvers.py

@@ -8,8 +8,7 @@ from conftest import random_grasps, smooth_labels
 from sklearn.base import clone
 from sklearn.model_selection import GridSearchCV, cross_val_score
 
-from graspstudy import KLR, SSKLR, ProjectedGram, SelfTrainingKLR, bandwidths
-from graspstudy import uncertainty_sampling
+from graspstudy import KLR, SSKLR, ProjectedGram, SelfTrainingKLR, bandwidths, uncertainty_sampling
 
 MODELS = [KLR(epsilon=1e-2), SSKLR(epsilon=1e-2, n_neighbors=10),
           SelfTrainingKLR(epsilon=1e-2, rounds=2, per_round=3)]

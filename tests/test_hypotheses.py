@@ -36,8 +36,17 @@ def test_noiseless_descriptors_lie_on_mesh_edges_along_them(paddle):
     table = extract_descriptors(paddle, seed=0, **NOISELESS)
     points = table[["px", "py", "pz"]].to_numpy()
     assert _distance_to_edges(points, paddle.mesh).max() < 1e-9
-    assert {"feature", "contour"} >= set(table["source"])
-    assert (table["source"] == "feature").sum() > 100  # the blade's rims
+    counts = table["source"].value_counts()
+    assert set(counts.index) == {"feature", "contour"}
+    assert counts["feature"] > 100  # the blade's rims
+    assert counts["contour"] > 0  # the handle's rounded-off silhouette
+
+
+def test_descriptors_come_from_feature_edges_and_occluding_contours(can):
+    _, descriptors, _ = can
+    counts = descriptors["source"].value_counts()
+    assert set(counts.index) == {"feature", "contour"}
+    assert counts["feature"] > 100 and counts["contour"] > 100  # rims; the body's silhouette
 
 
 def test_descriptors_lie_within_the_noise_of_the_contours(paddle):

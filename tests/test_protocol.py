@@ -144,9 +144,19 @@ def test_model_selection_picks_the_lowest_mean_error(study_problem):
     best, table = select_model(lambda **p: SSKLR(**p), grid[:4], gram, labeled, y, realizations,
                                unlabeled)
     assert len(table) == 4
-    assert table["mean_error"].min() == table.loc[table["mean_error"].idxmin(), "mean_error"]
-    row = table.iloc[int(np.argmin(table["mean_error"].to_numpy()))]
-    assert best == {"n_neighbors": int(row["n_neighbors"]), "epsilon": row["epsilon"]}
+    # the expected choice, computed independently: every grid point fit cold on every
+    # realization's initial set, judged on its validation fold
+    expected = []
+    for params in grid[:4]:
+        errors = []
+        for r in realizations:
+            model = SSKLR(**params).fit_indices(gram, labeled[r.initial], y[r.initial],
+                                                unlabeled)
+            predicted = model.predict(labeled[r.validation])
+            errors.append(np.mean(predicted != y[r.validation]))
+        expected.append(np.mean(errors))
+    np.testing.assert_allclose(table["mean_error"], expected, atol=1e-12)
+    assert best == grid[min(range(4), key=lambda i: (expected[i], i))]
 
 
 def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):

@@ -9,3 +9,18 @@ def test_readme_example_runs():
     namespace = {}
     exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102
     assert namespace["model"].predict_proba(namespace["X_u"]).shape == (500, 2)
+
+
+def test_the_functions_the_readme_presents_are_importable_from_graspstudy():
+    import re
+
+    import graspstudy
+
+    text = (Path(__file__).parents[1] / "README.md").read_text()
+    api = text.split("## Objects, descriptors, hypotheses", 1)[1].split("## Command line")[0]
+    names = {n.split(".")[0] for n in re.findall(r"`([A-Za-z_][\w.]*)\(", api)}
+    # the library objects' builders are named by make_object, not exported themselves
+    names -= {"box", "cylinder", "sphere", "fit", "fit_indices", "exp", "R"}
+    assert {"extract_descriptors", "generate_hypotheses", "simulate_grasps"} <= names
+    missing = sorted(n for n in names if not hasattr(graspstudy, n))
+    assert not missing, f"the README presents {missing}, which graspstudy does not export"

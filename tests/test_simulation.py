@@ -50,11 +50,46 @@ def test_a_heavy_slippery_object_slips_out():
     assert result["outcome"].item() in ("slipped", "dropped")
 
 
-def test_an_object_on_an_upturned_palm_is_not_a_grasp():
-    # a wide plate the fingers cannot close around, resting on the palm side of the hand
-    plate = make_object("box", extents=(0.3, 0.3, 0.01))
-    result = simulate_grasps(plate, [_grasp([0, 0, -0.02])])
-    assert not result["success"].item()
+def test_an_object_resting_on_an_upturned_hand_is_dropped():
+    # a 14 cm ball on the hand held up from below: the fingers touch it but cannot close
+    # around it, so it falls off once gravity turns with the hand
+    from graspstudy.scene import configure_physx
+    from graspstudy.simulation import GraspTrial
+
+    ball = make_object("sphere", radius=0.07)
+    params = check_params({})
+    configure_physx(params)
+    trial = GraspTrial(ball, _grasp([0, 0, -0.05]), params, np.random.default_rng(0))
+    result = trial.run()
+    assert result["outcome"] == "dropped"
+    assert trial.trace.after_close  # it was touched: not a grasp that missed
+    assert simulate_grasps(ball, [_grasp([0, 0, -0.05])])["outcome"].item() == "dropped"
+
+
+def test_a_collision_at_pregrasp_recording_still_shows_the_object_and_the_hand(tmp_path):
+    from rerun.chunk import RrdReader
+
+    inside = make_object("box", extents=(0.3, 0.3, 0.3))
+    result = simulate_grasps(inside, [_grasp([0, 0, 0])], record_dir=tmp_path, ids=[3])
+    assert result["outcome"].item() == "collision_at_pregrasp"
+    chunks = {c.entity_path: c for c in RrdReader(tmp_path / "3.rrd").stream().to_chunks()}
+    pose = chunks["/object"].to_record_batch()
+    np.testing.assert_allclose(pose.column("Transform3D:translation").to_pylist()[0][0],
+                               [0, 0, 0], atol=1e-6)  # the object in its own frame
+    palm = chunks["/hand/transforms"].to_record_batch()
+    assert palm.column("Transform3D:child_frame").to_pylist()[0] == ["palm"]
+    outcome = chunks["/outcome"].to_record_batch().column("TextDocument:text").to_pylist()
+    assert "collision_at_pregrasp" in outcome[0][0] and "n/a" in outcome[0][0]
+
+
+def test_the_outcome_panel_rounds_to_each_unit():
+    from graspstudy.recording import outcome_markdown
+
+    text = outcome_markdown({"success": True, "outcome": "held", "displacement": 0.0123456,
+                             "rotation": 0.1234567, "contact_links": 3,
+                             "time_held": 2.2500000000000657})
+    assert "**displacement**: 12.3 mm" in text and "**time_held**: 2.25 s" in text
+    assert "**rotation**: 0.123 rad (7.1 deg)" in text and "2.2500000" not in text
 
 
 def test_labels_are_deterministic_and_independent_of_batching(box):

@@ -9,6 +9,8 @@ import yaml
 from runner import ROOT, snakemake
 from slurm_cluster import SlurmUnavailable, one_node_cluster
 
+pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
+
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
 COMPARED = ("summary.csv", "curve_statistics.parquet",
             "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
@@ -30,7 +32,8 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     # curve): how work is cut into jobs must not change any result
     config = yaml.safe_load(Path(SMOKE).read_text())
     config["labels"]["chunks"] = 1
-    config["study"]["realizations_per_job"] = config["study"]["folds"] * config["study"]["train_sets"]
+    study = config["study"]
+    study["realizations_per_job"] = study["folds"] * study["train_sets"]
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))
     run = snakemake(tmp_path, "--configfile", str(cluster_config),

@@ -10,6 +10,8 @@ import pandas as pd
 import pytest
 from runner import ROOT, snakemake
 
+pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
+
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -79,6 +81,15 @@ def test_recordings_verify(study):
     rerun = Path(sys.executable).parent / "rerun"
     subprocess.run([str(rerun), "rrd", "verify", *map(str, recordings[:6])], check=True,
                    capture_output=True)
+
+
+def test_every_recording_of_the_study_has_its_own_id(study):
+    from rerun.chunk import RrdReader
+
+    files = sorted((study / "results").rglob("*.rrd"))
+    assert len(files) > 24 + 2 * 2  # grasps, on-policy grasps, overviews of both objects
+    ids = [RrdReader(path).recordings()[0].recording_id for path in files]
+    assert len(set(ids)) == len(ids), [i for i in ids if ids.count(i) > 1][:4]
 
 
 def test_a_second_run_gives_identical_curves_and_summary(study, tmp_path):

@@ -33,6 +33,7 @@ def test_bad_config_is_named(change, message):
         check_config(config, SCHEMA)
 
 
+@pytest.mark.workflow
 def test_workflow_stops_before_any_job(tmp_path):
     config = tmp_path / "bad.yaml"
     config.write_text("objects:\n  table_tennis_paddle: {}\nhypotheses:\n  cuont: 5\n")
@@ -58,3 +59,66 @@ def test_bad_protocol_in_config_is_named(change, message):
     config = {**_default(), **change}
     with pytest.raises(ValueError, match=message):
         check_config(config, SCHEMA)
+
+
+def test_a_renamed_key_names_its_new_name():
+    config = {**_default(), "study": {**_default()["study"], "chunk": 5}}
+    del config["study"]["realizations_per_job"]
+    with pytest.raises(ValueError, match="study.chunk: renamed to study.realizations_per_job"):
+        check_config(config, SCHEMA)
+
+
+def test_the_study_objects_follow_the_configured_ones():
+    from graspstudy.config import checked_config
+
+    mesh_only = checked_config({"objects": {"hammer": {}}}, SCHEMA)
+    assert mesh_only["study"]["offline"] == ["hammer"]
+    assert mesh_only["onpolicy"]["objects"] == []
+    both = checked_config({"objects": {"watering_can": {}, "table_tennis_paddle": {}}}, SCHEMA)
+    assert both["study"]["offline"] == ["table_tennis_paddle"]
+    assert both["onpolicy"]["objects"] == ["watering_can"]
+    assert both["study"]["realizations_per_job"] == 5  # the schema's defaults, filled in
+    assert both["onpolicy"]["params"]["seeds"] == 10
+
+
+def _mesh(path):
+    import trimesh
+
+    trimesh.creation.annulus(r_min=0.03, r_max=0.04, height=0.09).export(path)  # a cup wall
+
+
+@pytest.mark.workflow
+def test_a_config_of_one_user_mesh_plans_the_whole_study(tmp_path):
+    _mesh(tmp_path / "mug.stl")
+    config = tmp_path / "mine.yaml"
+    config.write_text("objects:\n  mine: {mesh: mug.stl}\n")
+    dry = snakemake(tmp_path, "--configfile", str(config), "-n")
+    assert dry.returncode == 0, (dry.stdout + dry.stderr)[-3000:]
+    assert "MissingInputException" not in dry.stdout + dry.stderr
+    assert "results/mine/curves/ssklr_uncertainty.parquet" in dry.stdout
+    assert "onpolicy" not in dry.stdout.split("Job stats:")[1]
+
+
+@pytest.mark.workflow
+def test_a_missing_mesh_stops_the_run_before_any_job(tmp_path):
+    config = tmp_path / "mine.yaml"
+    config.write_text("objects:\n  mine: {mesh: data/mug.stl}\n")
+    run = snakemake(tmp_path, "--configfile", str(config))
+    assert run.returncode != 0
+    assert "config: objects.mine.mesh: no such mesh file: data/mug.stl" in run.stdout + run.stderr
+    assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.workflow
+def test_a_mesh_path_with_a_space_and_an_apostrophe_works(tmp_path):
+    folder = tmp_path / "Bob's meshes"
+    folder.mkdir()
+    _mesh(folder / "my mug.stl")
+    config = tmp_path / "mine.yaml"
+    config.write_text('objects:\n  mine: {mesh: "Bob\'s meshes/my mug.stl", density: 800}\n')
+    run = snakemake(tmp_path, "results/mine/object.json", "--configfile", str(config))
+    assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
+    from graspstudy.objects import GraspObject
+
+    obj = GraspObject.load(tmp_path / "results" / "mine")
+    assert obj.name == "mine" and obj.mesh.is_watertight

@@ -6,9 +6,12 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+import pytest
 from runner import snakemake
 
 from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS
+
+pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 
 CONFIG = """seed: 1
 objects:

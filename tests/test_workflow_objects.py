@@ -2,9 +2,12 @@
 
 import numpy as np
 import pandas as pd
+import pytest
 from runner import snakemake
 
 from graspstudy.objects import GraspObject
+
+pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 
 
 def test_stages_write_their_outputs(tmp_path):
