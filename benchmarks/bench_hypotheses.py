@@ -31,8 +31,10 @@ def main():
         t1 = time.perf_counter()
         generate_hypotheses(obj, descriptors, n=args.count, seed=0)
         t2 = time.perf_counter()
-        print(f"{name:>20} {len(descriptors):>11} {t1 - t0:>7.3f} {t2 - t1:>7.3f} "
-              f"{args.count / (t2 - t0):>9.0f}")
+        print(
+            f"{name:>20} {len(descriptors):>11} {t1 - t0:>7.3f} {t2 - t1:>7.3f} "
+            f"{args.count / (t2 - t0):>9.0f}"
+        )
 
 
 if __name__ == "__main__":

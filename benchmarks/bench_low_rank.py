@@ -44,8 +44,10 @@ def problem(u, seed=0):
     X, y = paddle_like_hypotheses(u + 2000, seed=seed)
     X = standardize_positions(X)
     rng = np.random.default_rng(seed)
-    labeled = np.r_[rng.choice(np.flatnonzero(y == 1), 100, replace=False),
-                    rng.choice(np.flatnonzero(y == -1), 100, replace=False)]
+    labeled = np.r_[
+        rng.choice(np.flatnonzero(y == 1), 100, replace=False),
+        rng.choice(np.flatnonzero(y == -1), 100, replace=False),
+    ]
     rest = np.setdiff1d(np.arange(len(X)), labeled)
     unlabeled = np.sort(rng.choice(rest, u, replace=False))
     keep = np.r_[labeled, unlabeled]
@@ -65,7 +67,8 @@ def run_size(u, rank, sigma):
     row = {"unlabeled": u, "rank": rank}
     grams = {}
     grams["low_rank"], row["low_rank_factor_seconds"] = timed(
-        LowRankGram.compute, X, *sigma, rank=rank, candidates=unlabeled)
+        LowRankGram.compute, X, *sigma, rank=rank, candidates=unlabeled
+    )
     row["trace_error_per_point"] = grams["low_rank"].trace_error / len(X)
     if u <= EXACT_LIMIT:
         grams["exact"], row["exact_gram_seconds"] = timed(ProjectedGram.compute, X, *sigma)
@@ -73,15 +76,26 @@ def run_size(u, rank, sigma):
     for name, gram in grams.items():
         model = SSKLR(1e-3, 30, sigma_s=sigma[0], sigma_r=sigma[1])
         fits[name], row[f"{name}_fit_seconds"] = timed(
-            model.fit_indices, gram, fit_labeled, y[fit_labeled], unlabeled)
+            model.fit_indices, gram, fit_labeled, y[fit_labeled], unlabeled
+        )
         curve, row[f"{name}_curve_seconds"] = timed(
-            learning_curve, SSKLR(1e-3, 30, sigma_s=sigma[0], sigma_r=sigma[1]), gram,
-            labeled, y[labeled], realization, "uncertainty", n_added=50, unlabeled=unlabeled)
+            learning_curve,
+            SSKLR(1e-3, 30, sigma_s=sigma[0], sigma_r=sigma[1]),
+            gram,
+            labeled,
+            y[labeled],
+            realization,
+            "uncertainty",
+            n_added=50,
+            unlabeled=unlabeled,
+        )
         row[f"{name}_final_error"] = float(curve["error"].iloc[-1])
     if "exact" in fits:
         everything = np.arange(len(X))
-        difference = np.abs(fits["exact"].predict_proba(everything)[:, 1]
-                            - fits["low_rank"].predict_proba(everything)[:, 1])
+        difference = np.abs(
+            fits["exact"].predict_proba(everything)[:, 1]
+            - fits["low_rank"].predict_proba(everything)[:, 1]
+        )
         row["max_probability_difference"] = float(difference.max())
         row["mean_probability_difference"] = float(difference.mean())
         row["objective_difference"] = abs(fits["exact"].objective_ - fits["low_rank"].objective_)
@@ -107,15 +121,19 @@ def main():
         row = run_size(u, args.rank, sigma)
         rows.append(row)
         print(json.dumps(row), flush=True)
-    print(f"{'u':>7} {'low fit s':>9} {'low curve s':>11} {'exact fit s':>11} "
-          f"{'exact curve s':>13} {'max |dp|':>9} {'trace err/pt':>12}")
+    print(
+        f"{'u':>7} {'low fit s':>9} {'low curve s':>11} {'exact fit s':>11} "
+        f"{'exact curve s':>13} {'max |dp|':>9} {'trace err/pt':>12}"
+    )
     for row in rows:
-        print(f"{row['unlabeled']:>7} {row['low_rank_fit_seconds']:>9.2f} "
-              f"{row['low_rank_curve_seconds']:>11.1f} "
-              f"{row.get('exact_fit_seconds', float('nan')):>11.2f} "
-              f"{row.get('exact_curve_seconds', float('nan')):>13.1f} "
-              f"{row.get('max_probability_difference', float('nan')):>9.3g} "
-              f"{row['trace_error_per_point']:>12.3g}")
+        print(
+            f"{row['unlabeled']:>7} {row['low_rank_fit_seconds']:>9.2f} "
+            f"{row['low_rank_curve_seconds']:>11.1f} "
+            f"{row.get('exact_fit_seconds', float('nan')):>11.2f} "
+            f"{row.get('exact_curve_seconds', float('nan')):>13.1f} "
+            f"{row.get('max_probability_difference', float('nan')):>9.3g} "
+            f"{row['trace_error_per_point']:>12.3g}"
+        )
     write_json(rows, args.out)
 
 

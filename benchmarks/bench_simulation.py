@@ -67,25 +67,34 @@ def timed_run(obj, poses, record):
         start = time.perf_counter()
         simulate_grasps(obj, poses, record_dir=folder)
         total = time.perf_counter() - start
-    size = (sum(p.stat().st_size for p in folder.iterdir()) / len(poses) / 1024
-            if record else 0.0)
+    size = sum(p.stat().st_size for p in folder.iterdir()) / len(poses) / 1024 if record else 0.0
     return total, timer.seconds, timer.steps, timer.build_seconds, size
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--grasps", type=int, default=200)
-    parser.add_argument("--rounds", type=int, default=3,
-                        help="runs of each configuration, interleaved; medians are shown")
+    parser.add_argument(
+        "--rounds",
+        type=int,
+        default=3,
+        help="runs of each configuration, interleaved; medians are shown",
+    )
     args = parser.parse_args()
-    simulate_grasps(make_object("box"), [[0, 0, 0, 1, 0, 0, 0]],  # warm the hand builder
-                    record_dir=tempfile.mkdtemp())  # and the recorder's one-off set-up
-    print(f"{'object':>20} {'record':>6} {'trials/s':>9} {'steps':>7} {'physx s':>8} "
-          f"{'build s':>8} {'total s':>8} {'ratio':>6} {'KB/grasp':>9} {'+recording':>10}")
+    simulate_grasps(
+        make_object("box"),
+        [[0, 0, 0, 1, 0, 0, 0]],  # warm the hand builder
+        record_dir=tempfile.mkdtemp(),
+    )  # and the recorder's one-off set-up
+    print(
+        f"{'object':>20} {'record':>6} {'trials/s':>9} {'steps':>7} {'physx s':>8} "
+        f"{'build s':>8} {'total s':>8} {'ratio':>6} {'KB/grasp':>9} {'+recording':>10}"
+    )
     for name in ("table_tennis_paddle", "watering_can"):
         obj = make_object(name)
-        hypotheses = generate_hypotheses(obj, extract_descriptors(obj, seed=0), n=args.grasps,
-                                         seed=0)
+        hypotheses = generate_hypotheses(
+            obj, extract_descriptors(obj, seed=0), n=args.grasps, seed=0
+        )
         poses = hypotheses[list(GRASP_COLUMNS)].to_numpy()
         # without and with recording in turn, so that drifts of the machine hit both alike
         runs = {False: [], True: []}
@@ -95,9 +104,11 @@ def main():
         medians = {record: np.median(np.array(rows), axis=0) for record, rows in runs.items()}
         for record, (total, physx, steps, build, size) in medians.items():
             extra = f"{medians[True][0] / medians[False][0] - 1:+.0%}" if record else ""
-            print(f"{name:>20} {str(record):>6} {len(poses) / total:>9.1f} {steps:>7.0f} "
-                  f"{physx:>8.2f} {build:>8.2f} {total:>8.2f} {total / physx:>6.2f} "
-                  f"{size:>9.0f} {extra:>10}")
+            print(
+                f"{name:>20} {str(record):>6} {len(poses) / total:>9.1f} {steps:>7.0f} "
+                f"{physx:>8.2f} {build:>8.2f} {total:>8.2f} {total / physx:>6.2f} "
+                f"{size:>9.0f} {extra:>10}"
+            )
 
 
 if __name__ == "__main__":

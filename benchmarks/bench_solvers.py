@@ -38,8 +38,12 @@ def main():
     parser.add_argument("--labeled", type=int, default=60)
     parser.add_argument("--skip-clarabel", action="store_true")
     parser.add_argument("--verbose", action="store_true", help="Clarabel's iteration log")
-    parser.add_argument("--clarabel-iterations", type=int, default=ClarabelProblem.max_iter,
-                        help="Clarabel's iteration limit (at u = 4000 it stalls near 3e-7)")
+    parser.add_argument(
+        "--clarabel-iterations",
+        type=int,
+        default=ClarabelProblem.max_iter,
+        help="Clarabel's iteration limit (at u = 4000 it stalls near 3e-7)",
+    )
     parser.add_argument("--out", type=Path, default=Path("benchmarks/out/solvers.json"))
     args = parser.parse_args()
     ClarabelProblem.verbose = args.verbose
@@ -51,52 +55,83 @@ def main():
     sigma_s, sigma_r = bandwidths(X)
     gram = ProjectedGram.compute(X, sigma_s, sigma_r)
     gram_seconds = time.perf_counter() - t0
-    print(f"projected Gram of {len(X)} hypotheses: {gram_seconds:.1f} s "
-          f"(rank {gram.rank}, negative mass {gram.negative_mass:.3g})")
+    print(
+        f"projected Gram of {len(X)} hypotheses: {gram_seconds:.1f} s "
+        f"(rank {gram.rank}, negative mass {gram.negative_mass:.3g})"
+    )
 
     rng = np.random.default_rng(1)
     half = args.labeled // 2
-    labeled = np.r_[rng.choice(np.flatnonzero(y == 1), half, replace=False),
-                    rng.choice(np.flatnonzero(y == -1), args.labeled - half, replace=False)]
-    unlabeled = rng.choice(np.setdiff1d(np.arange(len(X)), labeled), args.unlabeled,
-                           replace=False)
-    results = {"hypotheses": len(X), "labeled": args.labeled, "unlabeled": args.unlabeled,
-               "gram_seconds": gram_seconds, "rank": gram.rank,
-               "negative_mass": gram.negative_mass}
+    labeled = np.r_[
+        rng.choice(np.flatnonzero(y == 1), half, replace=False),
+        rng.choice(np.flatnonzero(y == -1), args.labeled - half, replace=False),
+    ]
+    unlabeled = rng.choice(np.setdiff1d(np.arange(len(X)), labeled), args.unlabeled, replace=False)
+    results = {
+        "hypotheses": len(X),
+        "labeled": args.labeled,
+        "unlabeled": args.unlabeled,
+        "gram_seconds": gram_seconds,
+        "rank": gram.rank,
+        "negative_mass": gram.negative_mass,
+    }
     fits = {}
     for solver in ("newton",) if args.skip_clarabel else ("newton", "clarabel"):
         t0 = time.perf_counter()
-        fits[solver] = SSKLR(1e-3, 30, solver=solver).fit_indices(gram, labeled, y[labeled],
-                                                                  unlabeled)
+        fits[solver] = SSKLR(1e-3, 30, solver=solver).fit_indices(
+            gram, labeled, y[labeled], unlabeled
+        )
         results[f"{solver}_seconds"] = time.perf_counter() - t0
         results[f"{solver}_iterations"] = int(fits[solver].n_iter_)
-        print(f"{solver:>8}: {results[f'{solver}_seconds']:8.2f} s, "
-              f"R = {fits[solver].objective_:.12f}")
+        print(
+            f"{solver:>8}: {results[f'{solver}_seconds']:8.2f} s, "
+            f"R = {fits[solver].objective_:.12f}"
+        )
     if "clarabel" in fits:
         everything = np.arange(len(X))
         results["speedup"] = results["clarabel_seconds"] / results["newton_seconds"]
-        results["objective_difference"] = abs(fits["newton"].objective_
-                                              - fits["clarabel"].objective_)
-        results["max_probability_difference"] = float(np.abs(
-            fits["newton"].predict_proba(everything)
-            - fits["clarabel"].predict_proba(everything)).max())
-        print(f"newton is {results['speedup']:.0f}x faster; |dR| = "
-              f"{results['objective_difference']:.2e}, max |dp| = "
-              f"{results['max_probability_difference']:.2e}")
+        results["objective_difference"] = abs(
+            fits["newton"].objective_ - fits["clarabel"].objective_
+        )
+        results["max_probability_difference"] = float(
+            np.abs(
+                fits["newton"].predict_proba(everything)
+                - fits["clarabel"].predict_proba(everything)
+            ).max()
+        )
+        print(
+            f"newton is {results['speedup']:.0f}x faster; |dR| = "
+            f"{results['objective_difference']:.2e}, max |dp| = "
+            f"{results['max_probability_difference']:.2e}"
+        )
 
     # One 51-step curve (10 initial + 50 queries) from a balanced labeled set of 200.
     pool = np.setdiff1d(np.arange(len(X)), unlabeled)
-    labeled_set = np.sort(np.r_[rng.choice(pool[y[pool] == 1], 100, replace=False),
-                                rng.choice(pool[y[pool] == -1], 100, replace=False)])
+    labeled_set = np.sort(
+        np.r_[
+            rng.choice(pool[y[pool] == 1], 100, replace=False),
+            rng.choice(pool[y[pool] == -1], 100, replace=False),
+        ]
+    )
     realization = make_realizations(y[labeled_set], seed=2)[0]
     t0 = time.perf_counter()
-    curve = learning_curve(SSKLR(1e-3, 30), gram, labeled_set, y[labeled_set], realization,
-                           "uncertainty", n_added=50, unlabeled=unlabeled)
+    curve = learning_curve(
+        SSKLR(1e-3, 30),
+        gram,
+        labeled_set,
+        y[labeled_set],
+        realization,
+        "uncertainty",
+        n_added=50,
+        unlabeled=unlabeled,
+    )
     results["curve_seconds"] = time.perf_counter() - t0
     results["curve_final_error"] = float(curve["error"].iloc[-1])
-    print(f"51-step SSKLR curve (u = {args.unlabeled}, uncertainty, warm starts): "
-          f"{results['curve_seconds']:.1f} s; error {curve['error'].iloc[0]:.2f} -> "
-          f"{curve['error'].iloc[-1]:.2f}")
+    print(
+        f"51-step SSKLR curve (u = {args.unlabeled}, uncertainty, warm starts): "
+        f"{results['curve_seconds']:.1f} s; error {curve['error'].iloc[0]:.2f} -> "
+        f"{curve['error'].iloc[-1]:.2f}"
+    )
     write_json(results, args.out)
 
 

@@ -44,11 +44,14 @@ def ensure_installed() -> None:
     if all(_which(d) for d in DAEMONS):
         return
     if os.geteuid() != 0 or not _which("apt-get"):
-        raise SlurmUnavailable("slurm-wlm and munge are not installed, and installing them "
-                               "needs root and apt-get")
+        raise SlurmUnavailable(
+            "slurm-wlm and munge are not installed, and installing them needs root and apt-get"
+        )
     env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
-    for command in (["apt-get", "update", "-qq"],
-                    ["apt-get", "install", "-y", "-qq", "--no-install-recommends", *PACKAGES]):
+    for command in (
+        ["apt-get", "update", "-qq"],
+        ["apt-get", "install", "-y", "-qq", "--no-install-recommends", *PACKAGES],
+    ):
         done = subprocess.run(command, capture_output=True, text=True, env=env)
         if done.returncode:
             raise SlurmUnavailable(f"{' '.join(command)} failed: {done.stderr[-500:]}")
@@ -82,13 +85,13 @@ SlurmctldPort={_free_port()}
 SlurmdPort={_free_port()}
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket={folder / 'munge' / 'munge.socket'}
-StateSaveLocation={folder / 'state'}
-SlurmdSpoolDir={folder / 'spool'}
-SlurmctldPidFile={folder / 'slurmctld.pid'}
-SlurmdPidFile={folder / 'slurmd.pid'}
-SlurmctldLogFile={folder / 'log' / 'slurmctld.log'}
-SlurmdLogFile={folder / 'log' / 'slurmd.log'}
+AuthInfo=socket={folder / "munge" / "munge.socket"}
+StateSaveLocation={folder / "state"}
+SlurmdSpoolDir={folder / "spool"}
+SlurmctldPidFile={folder / "slurmctld.pid"}
+SlurmdPidFile={folder / "slurmd.pid"}
+SlurmctldLogFile={folder / "log" / "slurmctld.log"}
+SlurmdLogFile={folder / "log" / "slurmd.log"}
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
@@ -106,34 +109,41 @@ PartitionName=test Nodes={host} Default=YES MaxTime=INFINITE State=UP
 
 
 def _start(command, log: Path, env) -> subprocess.Popen:
-    return subprocess.Popen(command, stdout=log.open("w"), stderr=subprocess.STDOUT, env=env,
-                            start_new_session=True)
+    return subprocess.Popen(
+        command, stdout=log.open("w"), stderr=subprocess.STDOUT, env=env, start_new_session=True
+    )
 
 
 def _wait_idle(env, timeout=60.0) -> None:
     deadline = time.monotonic() + timeout
     state = ""
     while time.monotonic() < deadline:
-        done = subprocess.run([_which("sinfo"), "-h", "-o", "%T"], capture_output=True,
-                              text=True, env=env)
+        done = subprocess.run(
+            [_which("sinfo"), "-h", "-o", "%T"], capture_output=True, text=True, env=env
+        )
         state = done.stdout.strip()
         if done.returncode == 0 and state.startswith("idle"):
             return
         time.sleep(0.5)
-    raise RuntimeError(f"the SLURM node did not become idle within {timeout:.0f} s "
-                       f"(state {state!r})")
+    raise RuntimeError(
+        f"the SLURM node did not become idle within {timeout:.0f} s (state {state!r})"
+    )
 
 
 @contextlib.contextmanager
 def one_node_cluster(folder: Path, config: Path = CONFIG):
     ensure_installed()
     if config.exists():
-        raise SlurmUnavailable(f"{config} exists: this machine has a SLURM configuration of "
-                               "its own, which the test does not touch")
+        raise SlurmUnavailable(
+            f"{config} exists: this machine has a SLURM configuration of "
+            "its own, which the test does not touch"
+        )
     folder = Path(folder)
     host = socket.gethostname().split(".")[0]
-    env = {**{k: v for k, v in os.environ.items() if k != "SLURM_CONF"},
-           "PATH": os.pathsep.join([os.environ.get("PATH", ""), *SBIN])}
+    env = {
+        **{k: v for k, v in os.environ.items() if k != "SLURM_CONF"},
+        "PATH": os.pathsep.join([os.environ.get("PATH", ""), *SBIN]),
+    }
     munge = folder / "munge"
     key = munge / "munge.key"
     started = []
@@ -141,19 +151,39 @@ def one_node_cluster(folder: Path, config: Path = CONFIG):
         write_config(config, folder, host)
         key.write_bytes(os.urandom(1024))
         key.chmod(0o400)
-        started.append(_start([_which("munged"), "--foreground", "--force",
-                               f"--key-file={key}", f"--socket={munge / 'munge.socket'}",
-                               f"--pid-file={munge / 'munged.pid'}",
-                               f"--log-file={munge / 'munged.log'}",
-                               f"--seed-file={munge / 'munged.seed'}"],
-                              folder / "log" / "munged.out", env))
+        started.append(
+            _start(
+                [
+                    _which("munged"),
+                    "--foreground",
+                    "--force",
+                    f"--key-file={key}",
+                    f"--socket={munge / 'munge.socket'}",
+                    f"--pid-file={munge / 'munged.pid'}",
+                    f"--log-file={munge / 'munged.log'}",
+                    f"--seed-file={munge / 'munged.seed'}",
+                ],
+                folder / "log" / "munged.out",
+                env,
+            )
+        )
         deadline = time.monotonic() + 10
         while not (munge / "munge.socket").exists() and time.monotonic() < deadline:
             time.sleep(0.1)
-        started.append(_start([_which("slurmctld"), "-D", "-i", "-f", str(config)],
-                              folder / "log" / "slurmctld.out", env))
-        started.append(_start([_which("slurmd"), "-D", "-N", host, "-f", str(config)],
-                              folder / "log" / "slurmd.out", env))
+        started.append(
+            _start(
+                [_which("slurmctld"), "-D", "-i", "-f", str(config)],
+                folder / "log" / "slurmctld.out",
+                env,
+            )
+        )
+        started.append(
+            _start(
+                [_which("slurmd"), "-D", "-N", host, "-f", str(config)],
+                folder / "log" / "slurmd.out",
+                env,
+            )
+        )
         _wait_idle(env)
         yield env
     finally:

@@ -11,8 +11,12 @@ from graspstudy.cli import main
 
 
 def test_help_runs_as_a_command():
-    out = subprocess.run([sys.executable, "-m", "graspstudy.cli", "--help"], capture_output=True,
-                         text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "graspstudy.cli", "--help"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert "gram" in out.stdout
 
 
@@ -21,8 +25,18 @@ def test_gram_command_writes_the_projected_gram(tmp_path, capsys):
     X[:, :3] *= 0.05  # metres, as in hypotheses files
     path = tmp_path / "hypotheses.parquet"
     pd.DataFrame(X, columns=["x", "y", "z", "qw", "qx", "qy", "qz"]).to_parquet(path)
-    assert main(["gram", str(path), str(tmp_path / "gram.npz"),
-                 "--summary", str(tmp_path / "gram.json")]) == 0
+    assert (
+        main(
+            [
+                "gram",
+                str(path),
+                str(tmp_path / "gram.npz"),
+                "--summary",
+                str(tmp_path / "gram.json"),
+            ]
+        )
+        == 0
+    )
     summary = json.loads((tmp_path / "gram.json").read_text())
     gram = ProjectedGram.load(tmp_path / "gram.npz")
     assert summary["points"] == 80 and summary["rank"] == gram.rank

@@ -10,8 +10,11 @@ from sklearn.model_selection import GridSearchCV, cross_val_score
 
 from graspstudy import KLR, SSKLR, ProjectedGram, SelfTrainingKLR, bandwidths, uncertainty_sampling
 
-MODELS = [KLR(epsilon=1e-2), SSKLR(epsilon=1e-2, n_neighbors=10),
-          SelfTrainingKLR(epsilon=1e-2, rounds=2, per_round=3)]
+MODELS = [
+    KLR(epsilon=1e-2),
+    SSKLR(epsilon=1e-2, n_neighbors=10),
+    SelfTrainingKLR(epsilon=1e-2, rounds=2, per_round=3),
+]
 
 
 def _problem(l=30, u=200, seed=0):
@@ -63,8 +66,7 @@ def test_missing_labels_mark_the_unlabeled_rows():
         np.testing.assert_array_equal(b.alpha_, a.alpha_)
     # KLR ignores the unlabeled rows, in either form
     klr = KLR(epsilon=1e-2)
-    np.testing.assert_array_equal(clone(klr).fit(rows, partial).alpha_,
-                                  clone(klr).fit(X, y).alpha_)
+    np.testing.assert_array_equal(clone(klr).fit(rows, partial).alpha_, clone(klr).fit(X, y).alpha_)
     np.testing.assert_array_equal(clone(klr).fit(X, y, U).alpha_, clone(klr).fit(X, y).alpha_)
 
 
@@ -75,10 +77,12 @@ def test_self_training_on_rows_self_trains_as_on_its_gram():
     rows = np.vstack([X, U])
     gram = ProjectedGram.compute(rows, *bandwidths(rows), head_size=None)
     on_gram = SelfTrainingKLR(1e-3, rounds=3, per_round=5).fit_indices(
-        gram, np.arange(20), y, np.arange(20, 320))
+        gram, np.arange(20), y, np.arange(20, 320)
+    )
     assert on_rows.objective_ == pytest.approx(on_gram.objective_, rel=1e-10)
-    np.testing.assert_allclose(on_rows.predict_proba(U), on_gram.predict_proba(
-        np.arange(20, 320)), atol=1e-6)
+    np.testing.assert_allclose(
+        on_rows.predict_proba(U), on_gram.predict_proba(np.arange(20, 320)), atol=1e-6
+    )
 
 
 def test_one_fit_indices_contract_for_every_model():

@@ -39,8 +39,10 @@ def test_urdf_joint_limits_and_axes():
 
 def test_masses_add_up_to_the_datasheets():
     root = ET.parse(urdf_path()).getroot()
-    masses = {link.get("name"): float(link.find("inertial/mass").get("value"))
-              for link in root.iter("link")}
+    masses = {
+        link.get("name"): float(link.find("inertial/mass").get("value"))
+        for link in root.iter("link")
+    }
     assert masses["palm"] == 0.5 and masses["f1_proximal_link"] == 0.06
     assert sum(masses.values()) == pytest.approx(1.2, abs=0.05)
 

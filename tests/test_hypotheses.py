@@ -84,11 +84,14 @@ def test_descriptors_deterministic_per_seed(paddle):
     assert not a.equals(extract_descriptors(paddle, seed=4))
 
 
-@pytest.mark.parametrize("params, message", [
-    ({"segment_lenght": 0.01}, "unknown descriptor parameter 'segment_lenght'"),
-    ({"segment_length": 0}, "segment_length must be positive"),
-    ({"position_noise": -1}, "position_noise must be >= 0"),
-])
+@pytest.mark.parametrize(
+    "params, message",
+    [
+        ({"segment_lenght": 0.01}, "unknown descriptor parameter 'segment_lenght'"),
+        ({"segment_length": 0}, "segment_length must be positive"),
+        ({"position_noise": -1}, "position_noise must be >= 0"),
+    ],
+)
 def test_bad_descriptor_parameters(paddle, params, message):
     with pytest.raises(ValueError, match=message):
         extract_descriptors(paddle, **params)
@@ -117,8 +120,9 @@ def test_hypothesis_frames_follow_the_pair(can):
     da = d.loc[table["descriptor_a"], ["dx", "dy", "dz"]].to_numpy()
     db = d.loc[table["descriptor_b"], ["dx", "dy", "dz"]].to_numpy()
     np.testing.assert_allclose(table[["x", "y", "z"]].to_numpy(), pa)  # at the first descriptor
-    frames = Rotation.from_quat(table[["qw", "qx", "qy", "qz"]].to_numpy(),
-                                scalar_first=True).as_matrix()
+    frames = Rotation.from_quat(
+        table[["qw", "qx", "qy", "qz"]].to_numpy(), scalar_first=True
+    ).as_matrix()
     x, z = frames[:, :, 0], frames[:, :, 2]
     np.testing.assert_allclose(np.abs((x * da).sum(1)), 1.0, atol=1e-9)  # x along the edge
     offset = (pb - pa) / np.linalg.norm(pb - pa, axis=1, keepdims=True)
@@ -132,8 +136,9 @@ def test_hypothesis_frames_follow_the_pair(can):
 
 def test_both_approach_sides_are_hypotheses(can):
     _, _, table = can
-    z = Rotation.from_quat(table[["qw", "qx", "qy", "qz"]].to_numpy(),
-                           scalar_first=True).as_matrix()[:, :, 2]
+    z = Rotation.from_quat(
+        table[["qw", "qx", "qy", "qz"]].to_numpy(), scalar_first=True
+    ).as_matrix()[:, :, 2]
     np.testing.assert_allclose(z[0::2], -z[1::2], atol=1e-12)
     assert set(table["side"]) == {1, -1}
     pairs = table[["descriptor_a", "descriptor_b"]].drop_duplicates()

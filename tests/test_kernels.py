@@ -87,7 +87,11 @@ def test_gram_save_load_roundtrip(tmp_path):
     loaded = ProjectedGram.load(tmp_path / "gram.npz")
     np.testing.assert_array_equal(loaded.matrix, gram.matrix)
     assert (loaded.sigma_s, loaded.sigma_r, loaded.rotation, loaded.rank) == (
-        gram.sigma_s, gram.sigma_r, gram.rotation, gram.rank)
+        gram.sigma_s,
+        gram.sigma_r,
+        gram.rotation,
+        gram.rank,
+    )
     assert list(tmp_path.iterdir()) == [tmp_path / "gram.npz"]  # no temporary left behind
 
 
@@ -97,7 +101,7 @@ def test_bandwidths_are_stds_of_pairwise_distances(rotation):
     sigma_s, sigma_r = bandwidths(X, rotation)
     a, b = np.triu_indices(len(X), 1)
     positions = np.linalg.norm(X[a, :3] - X[b, :3], axis=1)
-    angles = np.array([rotation_distance(X[i:i + 1], X[j:j + 1])[0, 0] for i, j in zip(a, b)])
+    angles = np.array([rotation_distance(X[i : i + 1], X[j : j + 1])[0, 0] for i, j in zip(a, b)])
     expected_r = angles if rotation == "geodesic" else np.sin(angles)
     assert sigma_s == pytest.approx(positions.std(), rel=1e-10)
     assert sigma_r == pytest.approx(expected_r.std(), rel=1e-6)
@@ -118,8 +122,11 @@ def test_blocks_grown_step_by_step_equal_the_gathered_ones():
     test = order[60:]
     for n in range(10, 30):  # an active-learning curve: one more training point per step
         train = order[:n]
-        for rows, cols, dtype in ((train, None, np.float64), (train, None, np.float32),
-                                  (test, train, np.float64)):
+        for rows, cols, dtype in (
+            (train, None, np.float64),
+            (train, None, np.float32),
+            (test, train, np.float64),
+        ):
             block = gram.block(rows, cols, dtype)
             expected = gram.matrix[np.ix_(rows, train)].astype(dtype)
             np.testing.assert_array_equal(block, expected)

@@ -76,9 +76,15 @@ def test_gradient_of_R_matches_finite_differences():
     np.testing.assert_allclose(analytic, numeric, rtol=1e-5, atol=1e-8)
 
 
-@pytest.mark.parametrize("l, u, epsilon, n_neighbors", [
-    (40, 0, 1e-2, 0), (20, 180, 1e-3, 30), (60, 440, 1e-4, 50), (10, 490, 1e-3, 10),
-])
+@pytest.mark.parametrize(
+    "l, u, epsilon, n_neighbors",
+    [
+        (40, 0, 1e-2, 0),
+        (20, 180, 1e-3, 30),
+        (60, 440, 1e-4, 50),
+        (10, 490, 1e-3, 10),
+    ],
+)
 def test_newton_and_clarabel_agree(l, u, epsilon, n_neighbors):
     X, y, U = _problem(l, u, seed=l + u)
     sigma_s, sigma_r = bandwidths(np.vstack([X, U]))
@@ -91,8 +97,11 @@ def test_newton_and_clarabel_agree(l, u, epsilon, n_neighbors):
     assert abs(R_newton - R_clarabel) <= 1e-6 * max(1.0, abs(R_newton))
     assert models["newton"].duality_gap_ <= 1e-9 * max(1.0, abs(R_newton))
     for points in (X, U if len(U) else X, test):
-        np.testing.assert_allclose(models["newton"].predict_proba(points),
-                                   models["clarabel"].predict_proba(points), atol=1e-4)
+        np.testing.assert_allclose(
+            models["newton"].predict_proba(points),
+            models["clarabel"].predict_proba(points),
+            atol=1e-4,
+        )
 
 
 def test_preconditioned_newton_matches_the_direct_solve(monkeypatch):
@@ -134,8 +143,9 @@ def test_model_learns_a_smooth_rule():
     proba = model.predict_proba(test)
     np.testing.assert_allclose(proba.sum(axis=1), 1)
     np.testing.assert_array_equal(model.classes_, [-1, 1])
-    np.testing.assert_array_equal(model.predict(test), np.where(model.decision_function(test) > 0,
-                                                                1, -1))
+    np.testing.assert_array_equal(
+        model.predict(test), np.where(model.decision_function(test) > 0, 1, -1)
+    )
 
 
 def test_deterministic():
@@ -152,8 +162,7 @@ def test_self_training_adds_confident_pseudo_labels_and_still_learns():
     rows = np.vstack([X, U])
     gram = ProjectedGram.compute(rows, *bandwidths(rows))
     labeled, unlabeled = np.arange(20), np.arange(20, 320)
-    model = SelfTrainingKLR(1e-3, rounds=3, per_round=5).fit_indices(gram, labeled, y,
-                                                                      unlabeled)
+    model = SelfTrainingKLR(1e-3, rounds=3, per_round=5).fit_indices(gram, labeled, y, unlabeled)
     assert model.pseudo_labeled_ == 30  # 3 rounds x 5 per class
     assert len(model.train_indices_) == 50
     truth = smooth_labels(U)

@@ -20,8 +20,9 @@ def test_every_object_is_watertight_with_convex_parts_that_cover_it(name):
     assert all(part.is_convex and part.is_watertight for part in obj.parts)
     # the mesh is the union of the parts: every surface point lies on some part
     points, _ = trimesh.sample.sample_surface(obj.mesh, 300, seed=0)
-    distance = np.min([np.abs(trimesh.proximity.signed_distance(p, points)) for p in obj.parts],
-                      axis=0)
+    distance = np.min(
+        [np.abs(trimesh.proximity.signed_distance(p, points)) for p in obj.parts], axis=0
+    )
     assert distance.max() < 1e-6
     assert 0.01 < obj.mass < 3.0  # household objects a hand can lift
 
@@ -77,17 +78,20 @@ def test_unknown_object_and_parameter_are_refused():
         make_object("box", density=-1)
 
 
-@pytest.mark.parametrize("name, params, message", [
-    ("box", {"extents": [-0.1, 0.1, 0.1]}, "extents: must be three positive lengths"),
-    ("box", {"extents": [0.1, 0.1]}, "extents: must be three positive lengths"),
-    ("cylinder", {"radius": 0}, "radius: must be a positive number, got 0"),
-    ("sphere", {"radius": float("nan")}, "radius: must be a positive number"),
-    ("mug", {"height": "tall"}, "height: must be a positive number"),
-    ("bowl", {"segments": 2}, "segments: must be an integer of at least 3"),
-    ("bowl", {"base_radius": 0.1}, "base_radius: 0.1 must be < radius"),
-    ("bottle", {"neck_radius": 0.05}, "neck_radius: 0.05 must be < radius"),
-    ("table_tennis_paddle", {"friction": -0.2}, "friction: must be a positive number"),
-])
+@pytest.mark.parametrize(
+    "name, params, message",
+    [
+        ("box", {"extents": [-0.1, 0.1, 0.1]}, "extents: must be three positive lengths"),
+        ("box", {"extents": [0.1, 0.1]}, "extents: must be three positive lengths"),
+        ("cylinder", {"radius": 0}, "radius: must be a positive number, got 0"),
+        ("sphere", {"radius": float("nan")}, "radius: must be a positive number"),
+        ("mug", {"height": "tall"}, "height: must be a positive number"),
+        ("bowl", {"segments": 2}, "segments: must be an integer of at least 3"),
+        ("bowl", {"base_radius": 0.1}, "base_radius: 0.1 must be < radius"),
+        ("bottle", {"neck_radius": 0.05}, "neck_radius: 0.05 must be < radius"),
+        ("table_tennis_paddle", {"friction": -0.2}, "friction: must be a positive number"),
+    ],
+)
 def test_every_library_parameter_is_range_checked(name, params, message):
     with pytest.raises(ValueError, match=f"object '{name}': {message}"):
         make_object(name, **params)
@@ -123,8 +127,9 @@ def _open_box():
 EMPTY_PLY = "ply\nformat ascii 1.0\nelement vertex 0\nelement face 0\nend_header\n"
 
 
-@pytest.mark.parametrize("kind, message", [("empty", "empty"), ("open", "not watertight"),
-                                           ("flat", "degenerate")])
+@pytest.mark.parametrize(
+    "kind, message", [("empty", "empty"), ("open", "not watertight"), ("flat", "degenerate")]
+)
 def test_bad_meshes_are_refused_with_one_line(tmp_path, kind, message):
     path = tmp_path / "bad.ply"
     if kind == "empty":

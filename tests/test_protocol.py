@@ -32,17 +32,22 @@ def test_realizations_are_balanced_disjoint_and_deterministic():
         parts = np.concatenate([r.validation, r.initial, r.pool])
         assert len(np.unique(parts)) == 200
     again = make_realizations(y, seed=3)
-    assert all((a.initial == b.initial).all() and (a.pool == b.pool).all()
-               for a, b in zip(realizations, again))
+    assert all(
+        (a.initial == b.initial).all() and (a.pool == b.pool).all()
+        for a, b in zip(realizations, again)
+    )
     other = make_realizations(y, seed=4)
     assert any((a.initial != b.initial).any() for a, b in zip(realizations, other))
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    ({"n_folds": 3}, "does not divide"),
-    ({"n_initial": 7}, "must be even"),
-    ({"n_train_sets": 0}, "n_train_sets must be a positive integer"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"n_folds": 3}, "does not divide"),
+        ({"n_initial": 7}, "must be even"),
+        ({"n_train_sets": 0}, "n_train_sets must be a positive integer"),
+    ],
+)
 def test_bad_protocol_parameters_raise(kwargs, message):
     with pytest.raises(ValueError, match=message):
         make_realizations(_balanced_labels(), **kwargs)
@@ -105,11 +110,21 @@ def test_learning_curve_steps(study_problem, strategy):
     entropies = []  # after each fit: the entropy of every initial pool point
 
     def record(step, model):
-        entropies.append(dict(zip(candidates.tolist(),
-                                  binary_entropy(model.predict_proba(candidates)))))
+        entropies.append(
+            dict(zip(candidates.tolist(), binary_entropy(model.predict_proba(candidates))))
+        )
 
-    curve = learning_curve(SSKLR(1e-3, 10), gram, labeled, y, realization, strategy, n_added=8,
-                           unlabeled=unlabeled, on_step=record)
+    curve = learning_curve(
+        SSKLR(1e-3, 10),
+        gram,
+        labeled,
+        y,
+        realization,
+        strategy,
+        n_added=8,
+        unlabeled=unlabeled,
+        on_step=record,
+    )
     assert list(curve["step"]) == list(range(9))
     assert list(curve["n_labeled"]) == list(range(10, 19))
     queried = curve["queried"].to_numpy()
@@ -128,8 +143,12 @@ def test_learning_curve_steps(study_problem, strategy):
 def test_learning_curve_is_deterministic_and_warm_start_exact(study_problem):
     gram, labeled, y, unlabeled = study_problem
     realization = make_realizations(y, n_train_sets=1)[1]
-    run = lambda warm: learning_curve(KLR(1e-2), gram, labeled, y, realization, "random",  # noqa
-                                      n_added=5, seed=7, warm_start=warm)
+
+    def run(warm):
+        return learning_curve(
+            KLR(1e-2), gram, labeled, y, realization, "random", n_added=5, seed=7, warm_start=warm
+        )
+
     a, b, cold = run(True), run(True), run(False)
     assert a.equals(b)
     np.testing.assert_array_equal(a["queried"], cold["queried"])
@@ -141,8 +160,9 @@ def test_model_selection_picks_the_lowest_mean_error(study_problem):
     realizations = make_realizations(y, n_train_sets=2)
     grid = paper_grid(semi_supervised=True)
     assert len(grid) == 12
-    best, table = select_model(lambda **p: SSKLR(**p), grid[:4], gram, labeled, y, realizations,
-                               unlabeled)
+    best, table = select_model(
+        lambda **p: SSKLR(**p), grid[:4], gram, labeled, y, realizations, unlabeled
+    )
     assert len(table) == 4
     # the expected choice, computed independently: every grid point fit cold on every
     # realization's initial set, judged on its validation fold
@@ -150,8 +170,7 @@ def test_model_selection_picks_the_lowest_mean_error(study_problem):
     for params in grid[:4]:
         errors = []
         for r in realizations:
-            model = SSKLR(**params).fit_indices(gram, labeled[r.initial], y[r.initial],
-                                                unlabeled)
+            model = SSKLR(**params).fit_indices(gram, labeled[r.initial], y[r.initial], unlabeled)
             predicted = model.predict(labeled[r.validation])
             errors.append(np.mean(predicted != y[r.validation]))
         expected.append(np.mean(errors))
@@ -164,6 +183,7 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
     outer = {r.fold: set(labeled[r.validation]) for r in make_realizations(y, n_train_sets=1)}
     seen = []
     import graspstudy.protocol as protocol
+
     original = protocol.select_model
 
     def spy(make_model, grid, gram_, labeled_, y_, realizations, unlabeled_=None):
@@ -171,8 +191,9 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
         return original(make_model, grid, gram_, labeled_, y_, realizations, unlabeled_)
 
     monkeypatch.setattr(protocol, "select_model", spy)
-    chosen = select_model_nested(lambda **p: KLR(**p), paper_grid(False), gram, labeled, y,
-                                 n_train_sets=1)
+    chosen = select_model_nested(
+        lambda **p: KLR(**p), paper_grid(False), gram, labeled, y, n_train_sets=1
+    )
     assert sorted(chosen) == [0, 1, 2, 3]
     for fold, points in enumerate(seen):
         assert not points & outer[fold]
@@ -182,9 +203,14 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
 def test_smaller_unlabeled_sets_are_nested_and_change_nothing_else():
     from graspstudy.study import StudyData
 
-    data = StudyData(gram=None, labeled=np.arange(10), labels=np.r_[np.ones(5), -np.ones(5)],
-                     unlabeled=np.arange(100, 400), test=np.arange(10, 20),
-                     test_labels=np.ones(10))
+    data = StudyData(
+        gram=None,
+        labeled=np.arange(10),
+        labels=np.r_[np.ones(5), -np.ones(5)],
+        unlabeled=np.arange(100, 400),
+        test=np.arange(10, 20),
+        test_labels=np.ones(10),
+    )
     small, medium = data.with_unlabeled(50, seed=3), data.with_unlabeled(120, seed=3)
     assert len(small.unlabeled) == 50 and set(small.unlabeled) <= set(medium.unlabeled)
     assert set(medium.unlabeled) <= set(data.unlabeled)
@@ -204,12 +230,20 @@ def test_curves_on_clarabel_match_the_fast_solver():
     y = smooth_labels(X)
     gram = ProjectedGram.compute(X, *bandwidths(X))
     labeled = np.r_[np.flatnonzero(y == 1)[:6], np.flatnonzero(y == -1)[:6]]
-    data = StudyData(gram, labeled, y[labeled], np.setdiff1d(np.arange(70), labeled)[:40],
-                     np.zeros(0, dtype=int), np.zeros(0, dtype=int))
+    data = StudyData(
+        gram,
+        labeled,
+        y[labeled],
+        np.setdiff1d(np.arange(70), labeled)[:40],
+        np.zeros(0, dtype=int),
+        np.zeros(0, dtype=int),
+    )
     protocol = {"folds": 3, "train_sets": 1, "initial": 4, "added": 3}
     params = {"epsilon": 1e-2, "n_neighbors": 5}
-    fast, convex = (run_curves(data, "ssklr", "uncertainty", params, protocol, 0, [0, 1],
-                               solver=solver) for solver in ("newton", "clarabel"))
+    fast, convex = (
+        run_curves(data, "ssklr", "uncertainty", params, protocol, 0, [0, 1], solver=solver)
+        for solver in ("newton", "clarabel")
+    )
     assert fast["queried"].tolist() == convex["queried"].tolist()
     np.testing.assert_allclose(fast["perplexity"], convex["perplexity"], atol=1e-4)
     assert clarabel_estimate(4060, 1) > 40 * 60 > clarabel_estimate(1060, 100)

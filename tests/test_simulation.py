@@ -74,8 +74,9 @@ def test_a_collision_at_pregrasp_recording_still_shows_the_object_and_the_hand(t
     assert result["outcome"].item() == "collision_at_pregrasp"
     chunks = {c.entity_path: c for c in RrdReader(tmp_path / "3.rrd").stream().to_chunks()}
     pose = chunks["/object"].to_record_batch()
-    np.testing.assert_allclose(pose.column("Transform3D:translation").to_pylist()[0][0],
-                               [0, 0, 0], atol=1e-6)  # the object in its own frame
+    np.testing.assert_allclose(
+        pose.column("Transform3D:translation").to_pylist()[0][0], [0, 0, 0], atol=1e-6
+    )  # the object in its own frame
     palm = chunks["/hand/transforms"].to_record_batch()
     assert palm.column("Transform3D:child_frame").to_pylist()[0] == ["palm"]
     outcome = chunks["/outcome"].to_record_batch().column("TextDocument:text").to_pylist()
@@ -85,9 +86,16 @@ def test_a_collision_at_pregrasp_recording_still_shows_the_object_and_the_hand(t
 def test_the_outcome_panel_rounds_to_each_unit():
     from graspstudy.recording import outcome_markdown
 
-    text = outcome_markdown({"success": True, "outcome": "held", "displacement": 0.0123456,
-                             "rotation": 0.1234567, "contact_links": 3,
-                             "time_held": 2.2500000000000657})
+    text = outcome_markdown(
+        {
+            "success": True,
+            "outcome": "held",
+            "displacement": 0.0123456,
+            "rotation": 0.1234567,
+            "contact_links": 3,
+            "time_held": 2.2500000000000657,
+        }
+    )
     assert "**displacement**: 12.3 mm" in text and "**time_held**: 2.25 s" in text
     assert "**rotation**: 0.123 rad (7.1 deg)" in text and "2.2500000" not in text
 
@@ -121,10 +129,18 @@ def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path):
     path = tmp_path / "7.rrd"
     rerun = Path(sys.executable).parent / "rerun"
     subprocess.run([str(rerun), "rrd", "verify", str(path)], check=True, capture_output=True)
-    printed = subprocess.run([str(rerun), "rrd", "print", str(path)], check=True,
-                             capture_output=True, text=True).stdout
-    for entity in ("/object/mesh", "/hand/transforms", "/contacts",
-                   "/phase", "/outcome", "visual_geometries/palm", "/viewport"):
+    printed = subprocess.run(
+        [str(rerun), "rrd", "print", str(path)], check=True, capture_output=True, text=True
+    ).stdout
+    for entity in (
+        "/object/mesh",
+        "/hand/transforms",
+        "/contacts",
+        "/phase",
+        "/outcome",
+        "visual_geometries/palm",
+        "/viewport",
+    ):
         assert entity in printed
     assert "collision_geometries" not in printed  # the same shapes as the visual ones
     assert "make_default: true" in printed  # the blueprint is the application's default
@@ -158,15 +174,23 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
     trial._approach()
     trial._close()
     trial.record_frame()  # the last frame is the state below
-    result = {"success": True, "outcome": "held", "displacement": 0.0, "rotation": 0.0,
-              "contact_links": 3, "time_held": 0.0}
+    result = {
+        "success": True,
+        "outcome": "held",
+        "displacement": 0.0,
+        "rotation": 0.0,
+        "contact_links": 3,
+        "time_held": 0.0,
+    }
     GraspRecorder(box).write(trial.trace, result, tmp_path / "g.rrd", "box-g")
     chunks = RrdReader(tmp_path / "g.rrd").stream().to_chunks()
     batch = next(c for c in chunks if c.entity_path == "/hand/transforms").to_record_batch()
     last = {}  # child frame -> its last recorded (translation, xyzw)
-    for child, translation, xyzw in zip(batch.column("Transform3D:child_frame").to_pylist(),
-                                        batch.column("Transform3D:translation").to_pylist(),
-                                        batch.column("Transform3D:quaternion").to_pylist()):
+    for child, translation, xyzw in zip(
+        batch.column("Transform3D:child_frame").to_pylist(),
+        batch.column("Transform3D:translation").to_pylist(),
+        batch.column("Transform3D:quaternion").to_pylist(),
+    ):
         last[child[0]] = np.asarray(translation[0]), np.asarray(xyzw[0])
     names = trial.trace.finger_joint_names
     assert len(last) == len(names) + 1  # and the palm
@@ -174,7 +198,6 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
     for name in names:
         joint = _hand_tree().get_joint_by_name(name)
         translation, xyzw = last[joint.child_link]
-        simulated = (links[joint.parent_link].entity_pose.inv()
-                     * links[joint.child_link].entity_pose)
+        simulated = links[joint.parent_link].entity_pose.inv() * links[joint.child_link].entity_pose
         np.testing.assert_allclose(translation, simulated.p, atol=1e-5)
         assert abs(abs(xyzw @ np.r_[simulated.q[1:], simulated.q[0]]) - 1) < 1e-6

@@ -12,10 +12,14 @@ from slurm_cluster import SlurmUnavailable, one_node_cluster
 pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
-COMPARED = ("summary.csv", "curve_statistics.parquet",
-            "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
-            "table_tennis_paddle/curves/klr_random_chordal.parquet",
-            "table_tennis_paddle/labels.parquet", "watering_can/onpolicy.json")
+COMPARED = (
+    "summary.csv",
+    "curve_statistics.parquet",
+    "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
+    "table_tennis_paddle/curves/klr_random_chordal.parquet",
+    "table_tennis_paddle/labels.parquet",
+    "watering_can/onpolicy.json",
+)
 
 
 @pytest.fixture(scope="module")
@@ -36,14 +40,24 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     study["realizations_per_job"] = study["folds"] * study["train_sets"]
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))
-    run = snakemake(tmp_path, "--configfile", str(cluster_config),
-                    "--workflow-profile", str(ROOT / "workflow" / "profiles" / "slurm"),
-                    # no accounting database on the test cluster: no account, no sacct
-                    "--slurm-no-account", "--slurm-status-command", "squeue",
-                    "--slurm-init-seconds-before-status-checks", "1",
-                    env=cluster, timeout=1500)
+    run = snakemake(
+        tmp_path,
+        "--configfile",
+        str(cluster_config),
+        "--workflow-profile",
+        str(ROOT / "workflow" / "profiles" / "slurm"),
+        # no accounting database on the test cluster: no account, no sacct
+        "--slurm-no-account",
+        "--slurm-status-command",
+        "squeue",
+        "--slurm-init-seconds-before-status-checks",
+        "1",
+        env=cluster,
+        timeout=1500,
+    )
     assert run.returncode == 0, run.stderr[-4000:]
     assert "slurm" in run.stderr.lower()
     for relative in COMPARED:
-        assert (tmp_path / "results" / relative).read_bytes() == \
-            (smoke_study / "results" / relative).read_bytes(), relative
+        assert (tmp_path / "results" / relative).read_bytes() == (
+            smoke_study / "results" / relative
+        ).read_bytes(), relative

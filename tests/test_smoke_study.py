@@ -29,14 +29,28 @@ def test_every_output_exists_and_is_well_formed(study):
             assert (folder / png).read_bytes()[:8] == PNG
         labels = pd.read_parquet(folder / "labels.parquet")
         assert {"id", "success", "outcome"} <= set(labels.columns)
-    curves = pd.read_parquet(results / "table_tennis_paddle" / "curves"
-                             / "ssklr_uncertainty.parquet")
-    expected = {"kernel", "model", "strategy", "realization", "fold", "step", "n_labeled",
-                "queried", "error", "perplexity", "cross_entropy_perplexity", "test_error"}
+    curves = pd.read_parquet(
+        results / "table_tennis_paddle" / "curves" / "ssklr_uncertainty.parquet"
+    )
+    expected = {
+        "kernel",
+        "model",
+        "strategy",
+        "realization",
+        "fold",
+        "step",
+        "n_labeled",
+        "queried",
+        "error",
+        "perplexity",
+        "cross_entropy_perplexity",
+        "test_error",
+    }
     assert expected <= set(curves.columns) and set(curves["kernel"]) == {"geodesic"}
     assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
-    chordal = pd.read_parquet(results / "table_tennis_paddle" / "curves"
-                              / "ssklr_uncertainty_chordal.parquet")
+    chordal = pd.read_parquet(
+        results / "table_tennis_paddle" / "curves" / "ssklr_uncertainty_chordal.parquet"
+    )
     assert set(chordal["kernel"]) == {"chordal"} and len(chordal) == len(curves)
     summary = pd.read_csv(results / "summary.csv")
     assert len(summary) == 6 + 4 and summary["error_mean@0"].between(0, 1).all()
@@ -55,8 +69,9 @@ def test_every_output_exists_and_is_well_formed(study):
     assert len(spectra) == 3  # paddle and can geodesic, paddle chordal
     # the unlabeled-set size changes the unlabeled set only: same realizations, same
     # randomly queried grasps, other errors
-    small = pd.read_parquet(results / "table_tennis_paddle" / "curves"
-                            / "ssklr_random_u100.parquet")
+    small = pd.read_parquet(
+        results / "table_tennis_paddle" / "curves" / "ssklr_random_u100.parquet"
+    )
     full = pd.read_parquet(results / "table_tennis_paddle" / "curves" / "ssklr_random.parquet")
     assert set(small["unlabeled"]) == {100} and set(full["unlabeled"]) == {300}
     for column in ("realization", "fold", "step", "n_labeled", "queried"):
@@ -79,8 +94,9 @@ def test_recordings_verify(study):
     recordings = sorted((study / "results" / "table_tennis_paddle" / "recordings").glob("*.rrd"))
     assert len(recordings) == 24  # the labeled set: 12 successes, 12 failures
     rerun = Path(sys.executable).parent / "rerun"
-    subprocess.run([str(rerun), "rrd", "verify", *map(str, recordings[:6])], check=True,
-                   capture_output=True)
+    subprocess.run(
+        [str(rerun), "rrd", "verify", *map(str, recordings[:6])], check=True, capture_output=True
+    )
 
 
 def test_every_recording_of_the_study_has_its_own_id(study):
@@ -95,11 +111,15 @@ def test_every_recording_of_the_study_has_its_own_id(study):
 def test_a_second_run_gives_identical_curves_and_summary(study, tmp_path):
     again = snakemake(tmp_path, "--configfile", SMOKE)
     assert again.returncode == 0, again.stderr[-4000:]
-    for relative in ("summary.csv", "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
-                     "table_tennis_paddle/curves/klr_random.parquet",
-                     "table_tennis_paddle/labels.parquet"):
-        assert (tmp_path / "results" / relative).read_bytes() == \
-            (study / "results" / relative).read_bytes(), relative
+    for relative in (
+        "summary.csv",
+        "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
+        "table_tennis_paddle/curves/klr_random.parquet",
+        "table_tennis_paddle/labels.parquet",
+    ):
+        assert (tmp_path / "results" / relative).read_bytes() == (
+            study / "results" / relative
+        ).read_bytes(), relative
 
 
 def _planned_rules(workdir):

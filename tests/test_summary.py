@@ -13,19 +13,34 @@ def _curves(errors):
     for (model, strategy), table in errors.items():
         for realization, curve in enumerate(table):
             for step, error in enumerate(curve):
-                rows.append({"object": "box", "kernel": "geodesic", "model": model,
-                             "strategy": strategy, "realization": realization,
-                             "fold": realization % 4, "step": step, "n_labeled": 10 + step,
-                             "error": error, "perplexity": 1.5})
+                rows.append(
+                    {
+                        "object": "box",
+                        "kernel": "geodesic",
+                        "model": model,
+                        "strategy": strategy,
+                        "realization": realization,
+                        "fold": realization % 4,
+                        "step": step,
+                        "n_labeled": 10 + step,
+                        "error": error,
+                        "perplexity": 1.5,
+                    }
+                )
     return pd.DataFrame(rows)
 
 
 def test_paired_tests_pair_by_realization():
     rng = np.random.default_rng(0)
     base = rng.uniform(0.2, 0.5, (12, 11))  # realizations differ a lot from one another
-    curves = _curves({("klr", "random"): base, ("ssklr", "random"): base - 0.01,
-                      ("klr", "uncertainty"): base.copy(),
-                      ("ssklr", "uncertainty"): base + rng.normal(0, 0.01, base.shape)})
+    curves = _curves(
+        {
+            ("klr", "random"): base,
+            ("ssklr", "random"): base - 0.01,
+            ("klr", "uncertainty"): base.copy(),
+            ("ssklr", "uncertainty"): base + rng.normal(0, 0.01, base.shape),
+        }
+    )
     tests = paired_tests(curves).set_index(["model", "strategy"])
     # a small but consistent improvement is significant only when paired
     assert tests.loc[("ssklr", "random"), "p_vs_klr@0"] < 0.001
@@ -54,9 +69,17 @@ def test_the_objects_figure_puts_each_object_in_a_panel(tmp_path):
     from graspstudy.figures import plot_objects
 
     rng = np.random.default_rng(2)
-    curves = pd.concat([_curves({("klr", "random"): rng.uniform(0.1, 0.4, (4, 6)),
-                                 ("ssklr", "uncertainty"): rng.uniform(0.1, 0.4, (4, 6))})
-                        .assign(object=name) for name in ("box", "mug", "bowl", "hammer")])
+    curves = pd.concat(
+        [
+            _curves(
+                {
+                    ("klr", "random"): rng.uniform(0.1, 0.4, (4, 6)),
+                    ("ssklr", "uncertainty"): rng.uniform(0.1, 0.4, (4, 6)),
+                }
+            ).assign(object=name)
+            for name in ("box", "mug", "bowl", "hammer")
+        ]
+    )
     paths = plot_objects(curve_statistics(curves), tmp_path / "objects.png")
     assert [p.suffix for p in paths] == [".png", ".pdf"]
     assert paths[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and paths[0].stat().st_size > 10000

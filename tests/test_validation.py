@@ -11,10 +11,13 @@ def _labeled(n=10):
     return random_grasps(n, 1), np.r_[np.ones(n // 2), -np.ones(n - n // 2)].astype(int)
 
 
-@pytest.mark.parametrize("bad, message", [
-    (np.zeros((5, 6)), r"shape \(n, 7\).*got shape \(5, 6\)"),
-    (np.zeros(7), r"got shape \(7,\)"),
-])
+@pytest.mark.parametrize(
+    "bad, message",
+    [
+        (np.zeros((5, 6)), r"shape \(n, 7\).*got shape \(5, 6\)"),
+        (np.zeros(7), r"got shape \(7,\)"),
+    ],
+)
 def test_wrong_shape(bad, message):
     with pytest.raises(ValueError, match=message):
         joint_kernel(bad, random_grasps(3), 1.0, 1.0)
@@ -40,11 +43,14 @@ def test_quaternion_off_unit_norm_names_the_row():
     SSKLR().fit(X, y, random_grasps(40))
 
 
-@pytest.mark.parametrize("labels, message", [
-    ([1, 0, 1, -1, 1, -1, 1, -1, 1, -1], "row 1 has label 0"),
-    ([1] * 10, "both classes"),
-    ([1, -1], "expected 10 labels"),
-])
+@pytest.mark.parametrize(
+    "labels, message",
+    [
+        ([1, 0, 1, -1, 1, -1, 1, -1, 1, -1], "row 1 has label 0"),
+        ([1] * 10, "both classes"),
+        ([1, -1], "expected 10 labels"),
+    ],
+)
 def test_bad_labels(labels, message):
     X, _ = _labeled()
     with pytest.raises(ValueError, match=message):

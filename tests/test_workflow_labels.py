@@ -49,7 +49,8 @@ def test_label_stage_in_chunks(tmp_path):
     recordings = sorted((folder / "recordings").glob("*.rrd"))
     assert sorted(int(p.stem) for p in recordings) == dataset["labeled"]
     rerun = Path(sys.executable).parent / "rerun"
-    subprocess.run([str(rerun), "rrd", "verify", *map(str, recordings)], check=True,
-                   capture_output=True)
+    subprocess.run(
+        [str(rerun), "rrd", "verify", *map(str, recordings)], check=True, capture_output=True
+    )
     assert (folder / "outcomes.png").stat().st_size > 10000
     assert (folder / "outcomes.rrd").exists()

@@ -12,10 +12,12 @@ pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 
 def test_stages_write_their_outputs(tmp_path):
     config = tmp_path / "small.yaml"
-    config.write_text("seed: 3\nobjects:\n  small_box: {type: box, extents: [0.05, 0.04, 0.03]}\n"
-                      "  table_tennis_paddle: {}\nhypotheses:\n  count: 300\n"
-                      "study: {offline: []}\nonpolicy: {objects: []}\ndataset: {per_class: 5, "
-                      "unlabeled: 50}\n")
+    config.write_text(
+        "seed: 3\nobjects:\n  small_box: {type: box, extents: [0.05, 0.04, 0.03]}\n"
+        "  table_tennis_paddle: {}\nhypotheses:\n  count: 300\n"
+        "study: {offline: []}\nonpolicy: {objects: []}\ndataset: {per_class: 5, "
+        "unlabeled: 50}\n"
+    )
     run = snakemake(tmp_path, "--configfile", str(config))
     assert run.returncode == 0, run.stderr[-3000:]
     for name in ("small_box", "table_tennis_paddle"):
@@ -31,5 +33,6 @@ def test_stages_write_their_outputs(tmp_path):
         for stage in ("object", "descriptors", "hypotheses", "hypotheses_overview"):
             assert (tmp_path / "results" / "benchmarks" / stage / f"{name}.tsv").exists()
             assert (tmp_path / "results" / "logs" / stage / f"{name}.log").exists()
-    np.testing.assert_allclose(GraspObject.load(tmp_path / "results" / "small_box").extents,
-                               (0.05, 0.04, 0.03))
+    np.testing.assert_allclose(
+        GraspObject.load(tmp_path / "results" / "small_box").extents, (0.05, 0.04, 0.03)
+    )

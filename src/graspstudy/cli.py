@@ -32,9 +32,11 @@ def arg(*flags, **options):
 def command(name, help_text, *arguments, exclusive=()):
     """Register the decorated handler as subcommand ``name`` with ``arguments``;
     ``exclusive``: groups of arguments of which at most one may be given."""
+
     def register(handler):
         COMMANDS.append((name, help_text, arguments, exclusive, handler))
         return handler
+
     return register
 
 
@@ -56,17 +58,26 @@ DESCRIPTORS = arg("descriptors", type=Path, help="descriptors.parquet")
 FIGURE = arg("--figure", type=Path, required=True, help="PNG to write")
 RECORDING = arg("--recording", type=Path, required=True, help=".rrd to write")
 SIM_PARAMS = arg("--params", type=_json, default={}, help="simulation parameters as JSON")
-STUDY_INPUTS = (arg("gram", type=Path, help="the object's gram.npz"),
-                arg("dataset", type=Path, help="its dataset.json"),
-                arg("labels", type=Path, help="its labels.parquet"))
-PROTOCOL = (arg("--folds", type=int, default=4), arg("--train-sets", type=int, default=5),
-            arg("--initial", type=int, default=10))
+STUDY_INPUTS = (
+    arg("gram", type=Path, help="the object's gram.npz"),
+    arg("dataset", type=Path, help="its dataset.json"),
+    arg("labels", type=Path, help="its labels.parquet"),
+)
+PROTOCOL = (
+    arg("--folds", type=int, default=4),
+    arg("--train-sets", type=int, default=5),
+    arg("--initial", type=int, default=10),
+)
 MODEL = arg("--model", choices=tuple(MODELS), required=True)
 
 
 def _protocol(args) -> dict:
-    return {"folds": args.folds, "train_sets": args.train_sets, "initial": args.initial,
-            "added": getattr(args, "added", 50)}
+    return {
+        "folds": args.folds,
+        "train_sets": args.train_sets,
+        "initial": args.initial,
+        "added": getattr(args, "added", 50),
+    }
 
 
 def _study_data(args):
@@ -78,25 +89,39 @@ def _study_data(args):
 # --- objects, descriptors, hypotheses ---------------------------------------------------
 
 
-@command("object", "build an object (library or mesh) and write its folder",
-         arg("name", help="the object's name in the study"),
-         arg("output", type=Path, help="folder for object.glb, parts/, object.json"),
-         arg("--spec", type=_json, default={},
-             help='its config entry as JSON, e.g. \'{"type": "box", "extents": '
-                  '[0.05, 0.05, 0.05]}\' or \'{"mesh": "mug.stl"}\''))
+@command(
+    "object",
+    "build an object (library or mesh) and write its folder",
+    arg("name", help="the object's name in the study"),
+    arg("output", type=Path, help="folder for object.glb, parts/, object.json"),
+    arg(
+        "--spec",
+        type=_json,
+        default={},
+        help='its config entry as JSON, e.g. \'{"type": "box", "extents": '
+        '[0.05, 0.05, 0.05]}\' or \'{"mesh": "mug.stl"}\'',
+    ),
+)
 def _object(args) -> None:
     from .objects import check_spec, object_from_spec
 
     check_spec(args.name, args.spec)
     obj = object_from_spec(args.name, args.spec)
     obj.save(args.output)
-    print(f"{obj.name}: {len(obj.parts)} convex parts, {obj.mass:.3f} kg, "
-          f"extents {[round(float(e), 3) for e in obj.extents]} m")
+    print(
+        f"{obj.name}: {len(obj.parts)} convex parts, {obj.mass:.3f} kg, "
+        f"extents {[round(float(e), 3) for e in obj.extents]} m"
+    )
 
 
-@command("descriptors", "extract ECV-like edge descriptors",
-         OBJECT, arg("output", type=Path, help="descriptors.parquet"), SEED,
-         arg("--params", type=_json, default={}, help="descriptor parameters as JSON"))
+@command(
+    "descriptors",
+    "extract ECV-like edge descriptors",
+    OBJECT,
+    arg("output", type=Path, help="descriptors.parquet"),
+    SEED,
+    arg("--params", type=_json, default={}, help="descriptor parameters as JSON"),
+)
 def _descriptors(args) -> None:
     from .descriptors import extract_descriptors
     from .io import write_parquet
@@ -105,14 +130,22 @@ def _descriptors(args) -> None:
     obj = GraspObject.load(args.object)
     table = extract_descriptors(obj, seed=args.seed, **args.params)
     write_parquet(table, args.output)
-    print(f"{obj.name}: {len(table)} descriptors "
-          f"({', '.join(f'{k} {v}' for k, v in table['source'].value_counts().items())})")
+    print(
+        f"{obj.name}: {len(table)} descriptors "
+        f"({', '.join(f'{k} {v}' for k, v in table['source'].value_counts().items())})"
+    )
 
 
-@command("hypotheses", "grasp hypotheses from co-planar descriptor pairs",
-         OBJECT, DESCRIPTORS, arg("output", type=Path, help="hypotheses.parquet"),
-         arg("--count", type=int, default=6000), SEED,
-         arg("--params", type=_json, default={}, help="hypothesis parameters as JSON"))
+@command(
+    "hypotheses",
+    "grasp hypotheses from co-planar descriptor pairs",
+    OBJECT,
+    DESCRIPTORS,
+    arg("output", type=Path, help="hypotheses.parquet"),
+    arg("--count", type=int, default=6000),
+    SEED,
+    arg("--params", type=_json, default={}, help="hypothesis parameters as JSON"),
+)
 def _hypotheses(args) -> None:
     from .descriptors import DESCRIPTOR_COLUMNS
     from .hypotheses import generate_hypotheses
@@ -126,8 +159,15 @@ def _hypotheses(args) -> None:
     print(f"{obj.name}: {len(table)} hypotheses from {len(descriptors)} descriptors")
 
 
-@command("overview", "the Fig. 2(c) figure and rerun recording of an object's hypotheses",
-         OBJECT, DESCRIPTORS, HYPOTHESES, FIGURE, RECORDING)
+@command(
+    "overview",
+    "the Fig. 2(c) figure and rerun recording of an object's hypotheses",
+    OBJECT,
+    DESCRIPTORS,
+    HYPOTHESES,
+    FIGURE,
+    RECORDING,
+)
 def _overview(args) -> None:
     from .descriptors import DESCRIPTOR_COLUMNS
     from .figures import plot_hypotheses
@@ -146,11 +186,18 @@ def _overview(args) -> None:
 # --- labels -------------------------------------------------------------------------------
 
 
-@command("label", "execute grasp hypotheses in SAPIEN and label them",
-         OBJECT, HYPOTHESES, arg("output", type=Path, help="labels (parquet) for this chunk"),
-         arg("--chunk", type=int, default=0, help="which chunk (0-based)"),
-         arg("--chunks", type=int, default=1, help="how many chunks in all"),
-         SEED, SIM_PARAMS, PROGRESS)
+@command(
+    "label",
+    "execute grasp hypotheses in SAPIEN and label them",
+    OBJECT,
+    HYPOTHESES,
+    arg("output", type=Path, help="labels (parquet) for this chunk"),
+    arg("--chunk", type=int, default=0, help="which chunk (0-based)"),
+    arg("--chunks", type=int, default=1, help="how many chunks in all"),
+    SEED,
+    SIM_PARAMS,
+    PROGRESS,
+)
 def _label(args) -> None:
     from .grasps import GRASP_COLUMNS
     from .io import read_table, write_parquet
@@ -163,18 +210,27 @@ def _label(args) -> None:
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
     part = hypotheses.iloc[np.array_split(np.arange(len(hypotheses)), args.chunks)[args.chunk]]
-    labels = simulate_grasps(obj, part[list(GRASP_COLUMNS)].to_numpy(), seed=args.seed,
-                             ids=part["id"].to_numpy(), progress=args.progress, **args.params)
+    labels = simulate_grasps(
+        obj,
+        part[list(GRASP_COLUMNS)].to_numpy(),
+        seed=args.seed,
+        ids=part["id"].to_numpy(),
+        progress=args.progress,
+        **args.params,
+    )
     labels.insert(0, "id", part["id"].to_numpy())
     write_parquet(labels, args.output)
     counts = labels["outcome"].value_counts()
-    print(f"{obj.name}: {len(labels)} grasps, " + ", ".join(f"{k} {v}" for k, v in
-                                                            counts.items()))
+    print(f"{obj.name}: {len(labels)} grasps, " + ", ".join(f"{k} {v}" for k, v in counts.items()))
 
 
-@command("merge", "merge chunk tables into one, ordered by id",
-         arg("output", type=Path), arg("chunks", type=Path, nargs="+"),
-         arg("--by", default="id", help="comma-separated columns to order by"))
+@command(
+    "merge",
+    "merge chunk tables into one, ordered by id",
+    arg("output", type=Path),
+    arg("chunks", type=Path, nargs="+"),
+    arg("--by", default="id", help="comma-separated columns to order by"),
+)
 def _merge(args) -> None:
     import pandas as pd
 
@@ -189,11 +245,21 @@ def _merge(args) -> None:
     print(f"{len(table)} rows from {len(args.chunks)} chunks")
 
 
-@command("record", "re-run grasps with a rerun recording of each",
-         OBJECT, HYPOTHESES, arg("output", type=Path, help="folder for {id}.rrd"),
-         arg("--ids", type=Path, help="JSON list of ids, or {'recorded': [...]}; "
-                                      "default: every hypothesis"),
-         SEED, SIM_PARAMS, PROGRESS)
+@command(
+    "record",
+    "re-run grasps with a rerun recording of each",
+    OBJECT,
+    HYPOTHESES,
+    arg("output", type=Path, help="folder for {id}.rrd"),
+    arg(
+        "--ids",
+        type=Path,
+        help="JSON list of ids, or {'recorded': [...]}; default: every hypothesis",
+    ),
+    SEED,
+    SIM_PARAMS,
+    PROGRESS,
+)
 def _record(args) -> None:
     from .grasps import GRASP_COLUMNS
     from .io import read_table
@@ -209,8 +275,15 @@ def _record(args) -> None:
         raise ValueError(f"{args.ids}: id {missing[0]} is not a hypothesis of {obj.name}")
     chosen = hypotheses.loc[ids]
     args.output.mkdir(parents=True, exist_ok=True)
-    simulate_grasps(obj, chosen[list(GRASP_COLUMNS)].to_numpy(), seed=args.seed, ids=ids,
-                    record_dir=args.output, progress=args.progress, **args.params)
+    simulate_grasps(
+        obj,
+        chosen[list(GRASP_COLUMNS)].to_numpy(),
+        seed=args.seed,
+        ids=ids,
+        record_dir=args.output,
+        progress=args.progress,
+        **args.params,
+    )
     print(f"{obj.name}: {len(ids)} recordings in {args.output}")
 
 
@@ -220,8 +293,16 @@ def _read_ids(path):
     return np.asarray(ids, dtype=int)
 
 
-@command("outcomes", "figure and rerun overview of every hypothesis coloured by its outcome",
-         OBJECT, DESCRIPTORS, HYPOTHESES, arg("labels", type=Path), FIGURE, RECORDING)
+@command(
+    "outcomes",
+    "figure and rerun overview of every hypothesis coloured by its outcome",
+    OBJECT,
+    DESCRIPTORS,
+    HYPOTHESES,
+    arg("labels", type=Path),
+    FIGURE,
+    RECORDING,
+)
 def _outcomes(args) -> None:
     from .descriptors import DESCRIPTOR_COLUMNS
     from .figures import plot_outcomes
@@ -237,44 +318,63 @@ def _outcomes(args) -> None:
     if not np.array_equal(labels["id"].to_numpy(), hypotheses["id"].to_numpy()):
         raise ValueError(f"{args.labels}: ids do not match {args.hypotheses}")
     plot_outcomes(obj, hypotheses, labels, args.figure)
-    write_hypotheses_recording(obj, descriptors, hypotheses, args.recording,
-                               outcomes=labels["outcome"].to_numpy())
+    write_hypotheses_recording(
+        obj, descriptors, hypotheses, args.recording, outcomes=labels["outcome"].to_numpy()
+    )
 
 
-@command("dataset", "choose the balanced labeled set, the unlabeled set and the test set",
-         arg("labels", type=Path, help="labels.parquet"),
-         arg("output", type=Path, help="dataset.json"),
-         arg("--per-class", type=int, default=100), arg("--unlabeled", type=int, default=4000),
-         SEED, arg("--record", choices=RECORDINGS, default="labeled",
-                   help="which grasps get a rerun recording"))
+@command(
+    "dataset",
+    "choose the balanced labeled set, the unlabeled set and the test set",
+    arg("labels", type=Path, help="labels.parquet"),
+    arg("output", type=Path, help="dataset.json"),
+    arg("--per-class", type=int, default=100),
+    arg("--unlabeled", type=int, default=4000),
+    SEED,
+    arg(
+        "--record", choices=RECORDINGS, default="labeled", help="which grasps get a rerun recording"
+    ),
+)
 def _dataset(args) -> None:
     from .io import read_table, write_json
     from .protocol import choose_dataset
 
     labels = read_table(args.labels, ("id", "success"))
-    data = choose_dataset(labels["id"].to_numpy(), labels["success"].to_numpy(),
-                          args.per_class, args.unlabeled, args.seed, args.record)
+    data = choose_dataset(
+        labels["id"].to_numpy(),
+        labels["success"].to_numpy(),
+        args.per_class,
+        args.unlabeled,
+        args.seed,
+        args.record,
+    )
     write_json(data, args.output)
-    print(f"{len(data['labeled'])} labeled, {len(data['unlabeled'])} unlabeled, "
-          f"{len(data['test'])} test, {len(data['recorded'])} to record")
+    print(
+        f"{len(data['labeled'])} labeled, {len(data['unlabeled'])} unlabeled, "
+        f"{len(data['test'])} test, {len(data['recorded'])} to record"
+    )
 
 
 # --- the offline study --------------------------------------------------------------------
 
 
-@command("gram", "compute and cache the projected joint-kernel Gram of an object's hypotheses",
-         arg("hypotheses", type=Path, help="hypotheses.parquet (x, y, z, qw, qx, qy, qz)"),
-         arg("output", type=Path, help="where to write the Gram (.npz)"),
-         arg("--rotation", choices=ROTATIONS, default="geodesic"),
-         arg("--summary", type=Path, help="also write the summary JSON here"))
+@command(
+    "gram",
+    "compute and cache the projected joint-kernel Gram of an object's hypotheses",
+    arg("hypotheses", type=Path, help="hypotheses.parquet (x, y, z, qw, qx, qy, qz)"),
+    arg("output", type=Path, help="where to write the Gram (.npz)"),
+    arg("--rotation", choices=ROTATIONS, default="geodesic"),
+    arg("--summary", type=Path, help="also write the summary JSON here"),
+)
 def _gram(args) -> None:
     from .grasps import GRASP_COLUMNS
     from .io import read_table, write_json
     from .kernels import ProjectedGram
 
     table = read_table(args.hypotheses, GRASP_COLUMNS)
-    gram = ProjectedGram.of_hypotheses(table[list(GRASP_COLUMNS)].to_numpy(), args.rotation,
-                                       str(args.hypotheses))
+    gram = ProjectedGram.of_hypotheses(
+        table[list(GRASP_COLUMNS)].to_numpy(), args.rotation, str(args.hypotheses)
+    )
     gram.save(args.output)
     summary = gram.summary()
     if args.summary:
@@ -282,33 +382,55 @@ def _gram(args) -> None:
     print(json.dumps(summary, indent=2))
 
 
-@command("select", "model selection on the paper's grid at the initial step (and nested)",
-         *STUDY_INPUTS, arg("output", type=Path, help="selection JSON"), MODEL, SEED,
-         arg("--nested", action="store_true",
-             help="the honest nested selection (one choice per fold) instead"),
-         *PROTOCOL)
+@command(
+    "select",
+    "model selection on the paper's grid at the initial step (and nested)",
+    *STUDY_INPUTS,
+    arg("output", type=Path, help="selection JSON"),
+    MODEL,
+    SEED,
+    arg(
+        "--nested",
+        action="store_true",
+        help="the honest nested selection (one choice per fold) instead",
+    ),
+    *PROTOCOL,
+)
 def _select(args) -> None:
     from .io import write_json
     from .study import run_selection
 
-    result = run_selection(_study_data(args), args.model, _protocol(args), args.seed,
-                           args.nested)
+    result = run_selection(_study_data(args), args.model, _protocol(args), args.seed, args.nested)
     write_json(result, args.output)
     print(f"{args.model}: {result.get('paper') or result.get('nested')}")
 
 
-@command("curves", "learning curves for the realizations of one job (default: all)",
-         *STUDY_INPUTS, arg("selection", type=Path),
-         arg("output", type=Path, help="curves (parquet)"), MODEL,
-         arg("--strategy", choices=STRATEGIES, required=True),
-         arg("--part", type=int, help="which job (0-based) of --per-job realizations each"),
-         arg("--per-job", type=int, help="realizations per job"),
-         arg("--added", type=int, default=50, help="samples added per curve"),
-         arg("--solver", choices=SOLVERS, default="newton",
-             help="the solver of every step (clarabel: slow at paper scale)"),
-         arg("--unlabeled-size", type=int,
-             help="use this many of the unlabeled grasps (a nested fixed-seed subset)"),
-         SEED, PROGRESS, *PROTOCOL)
+@command(
+    "curves",
+    "learning curves for the realizations of one job (default: all)",
+    *STUDY_INPUTS,
+    arg("selection", type=Path),
+    arg("output", type=Path, help="curves (parquet)"),
+    MODEL,
+    arg("--strategy", choices=STRATEGIES, required=True),
+    arg("--part", type=int, help="which job (0-based) of --per-job realizations each"),
+    arg("--per-job", type=int, help="realizations per job"),
+    arg("--added", type=int, default=50, help="samples added per curve"),
+    arg(
+        "--solver",
+        choices=SOLVERS,
+        default="newton",
+        help="the solver of every step (clarabel: slow at paper scale)",
+    ),
+    arg(
+        "--unlabeled-size",
+        type=int,
+        help="use this many of the unlabeled grasps (a nested fixed-seed subset)",
+    ),
+    SEED,
+    PROGRESS,
+    *PROTOCOL,
+)
 def _curves(args) -> None:
     from .io import write_parquet
     from .protocol import realization_numbers
@@ -329,39 +451,63 @@ def _curves(args) -> None:
         from tqdm import tqdm
 
         bar = tqdm(total=len(numbers), desc=f"{args.model} {args.strategy}", unit="curve")
-    table = run_curves(data, args.model, args.strategy, selection["paper"], _protocol(args),
-                       args.seed, numbers, progress=(lambda _: bar.update()) if bar else None,
-                       solver=args.solver)
+    table = run_curves(
+        data,
+        args.model,
+        args.strategy,
+        selection["paper"],
+        _protocol(args),
+        args.seed,
+        numbers,
+        progress=(lambda _: bar.update()) if bar else None,
+        solver=args.solver,
+    )
     write_parquet(table, args.output)
     last = table[table["step"] == table["step"].max()]
-    print(f"{args.model} {args.strategy}: {len(numbers)} curves, final validation error "
-          f"{last['error'].mean():.3f}")
+    print(
+        f"{args.model} {args.strategy}: {len(numbers)} curves, final validation error "
+        f"{last['error'].mean():.3f}"
+    )
 
 
-@command("solver-check", "certify the fast solver against cvxpy/Clarabel on each realization",
-         *STUDY_INPUTS, arg("output", type=Path, help="solver_check.csv"),
-         arg("selections", type=Path, nargs="+", help="selection JSON files"),
-         arg("--unlabeled", type=int, default=500, help="unlabeled points in the SSKLR check"),
-         arg("--realizations", type=int, default=-1,
-             help="how many realizations to check (-1: all)"),
-         SEED, *PROTOCOL)
+@command(
+    "solver-check",
+    "certify the fast solver against cvxpy/Clarabel on each realization",
+    *STUDY_INPUTS,
+    arg("output", type=Path, help="solver_check.csv"),
+    arg("selections", type=Path, nargs="+", help="selection JSON files"),
+    arg("--unlabeled", type=int, default=500, help="unlabeled points in the SSKLR check"),
+    arg("--realizations", type=int, default=-1, help="how many realizations to check (-1: all)"),
+    SEED,
+    *PROTOCOL,
+)
 def _solver_check(args) -> None:
     from .io import write_csv
     from .study import require_agreement, solver_check
 
-    selections = {json.loads(p.read_text())["model"]: json.loads(p.read_text())["paper"]
-                  for p in args.selections}
+    selections = {
+        json.loads(p.read_text())["model"]: json.loads(p.read_text())["paper"]
+        for p in args.selections
+    }
     numbers = None if args.realizations < 0 else range(args.realizations)
-    table = solver_check(_study_data(args), selections, _protocol(args), args.seed,
-                         args.unlabeled, numbers)
+    table = solver_check(
+        _study_data(args), selections, _protocol(args), args.seed, args.unlabeled, numbers
+    )
     write_csv(table, args.output, float_format="%.3e")
     print(table.to_string(index=False))
     require_agreement(table)
 
 
-@command("affordance", "figure and rerun recording of the learned affordance of every hypothesis",
-         *STUDY_INPUTS, arg("selection", type=Path, help="the SSKLR selection JSON"),
-         OBJECT, HYPOTHESES, FIGURE, RECORDING)
+@command(
+    "affordance",
+    "figure and rerun recording of the learned affordance of every hypothesis",
+    *STUDY_INPUTS,
+    arg("selection", type=Path, help="the SSKLR selection JSON"),
+    OBJECT,
+    HYPOTHESES,
+    FIGURE,
+    RECORDING,
+)
 def _affordance(args) -> None:
     from .figures import plot_affordance
     from .grasps import GRASP_COLUMNS
@@ -377,15 +523,22 @@ def _affordance(args) -> None:
     write_affordance_recording(obj, hypotheses, probability, args.recording)
 
 
-@command("onpolicy", "the on-policy evaluation (Sec. V-C) with SAPIEN executing each query",
-         OBJECT, HYPOTHESES, arg("labels", type=Path, help="labels.parquet (initial set only)"),
-         arg("gram", type=Path), arg("dataset", type=Path, help="dataset.json (its unlabeled set)"),
-         arg("output", type=Path, help="onpolicy.csv: every query and test"),
-         arg("summary", type=Path, help="onpolicy.json"),
-         arg("--figure", type=Path, required=True, help="Fig. 8(b): the initial set"),
-         arg("--recordings", type=Path, help="folder for the executed grasps' .rrd"),
-         arg("--params", type=_json, default={}, help="on-policy parameters as JSON"),
-         arg("--sim-params", type=_json, default={}, help="simulation parameters"), SEED)
+@command(
+    "onpolicy",
+    "the on-policy evaluation (Sec. V-C) with SAPIEN executing each query",
+    OBJECT,
+    HYPOTHESES,
+    arg("labels", type=Path, help="labels.parquet (initial set only)"),
+    arg("gram", type=Path),
+    arg("dataset", type=Path, help="dataset.json (its unlabeled set)"),
+    arg("output", type=Path, help="onpolicy.csv: every query and test"),
+    arg("summary", type=Path, help="onpolicy.json"),
+    arg("--figure", type=Path, required=True, help="Fig. 8(b): the initial set"),
+    arg("--recordings", type=Path, help="folder for the executed grasps' .rrd"),
+    arg("--params", type=_json, default={}, help="on-policy parameters as JSON"),
+    arg("--sim-params", type=_json, default={}, help="simulation parameters"),
+    SEED,
+)
 def _onpolicy(args) -> None:
     from .figures import plot_initial_set
     from .grasps import GRASP_COLUMNS
@@ -403,9 +556,17 @@ def _onpolicy(args) -> None:
     labels = read_table(args.labels, ("id", "success"))
     gram = ProjectedGram.load(args.gram)
     unlabeled = np.asarray(json.loads(args.dataset.read_text())["unlabeled"], dtype=int)
-    table, summary, (initial, initial_y) = run(obj, hypotheses, labels, gram, unlabeled,
-                                               args.seed, args.params, args.sim_params,
-                                               args.recordings)
+    table, summary, (initial, initial_y) = run(
+        obj,
+        hypotheses,
+        labels,
+        gram,
+        unlabeled,
+        args.seed,
+        args.params,
+        args.sim_params,
+        args.recordings,
+    )
     plot_initial_set(obj, hypotheses, initial, initial_y, args.figure)
     write_csv(table, args.output)
     write_json(summary, args.summary)
@@ -415,12 +576,20 @@ def _onpolicy(args) -> None:
 # --- the whole study ----------------------------------------------------------------------
 
 
-@command("aggregate", "statistics over realizations and the summary table",
-         arg("statistics", type=Path, help="curve statistics (parquet)"),
-         arg("summary", type=Path, help="summary.csv"),
-         arg("curves", type=Path, nargs="+", help="results/{object}/curves/*.parquet"),
-         arg("--selections", type=Path, nargs="*", default=[],
-             help="selection JSON files (paper and nested) for the summary"))
+@command(
+    "aggregate",
+    "statistics over realizations and the summary table",
+    arg("statistics", type=Path, help="curve statistics (parquet)"),
+    arg("summary", type=Path, help="summary.csv"),
+    arg("curves", type=Path, nargs="+", help="results/{object}/curves/*.parquet"),
+    arg(
+        "--selections",
+        type=Path,
+        nargs="*",
+        default=[],
+        help="selection JSON files (paper and nested) for the summary",
+    ),
+)
 def _aggregate(args) -> None:
     from .io import write_csv, write_parquet
     from .summary import add_selections, curve_statistics, read_curves, summary_table
@@ -432,14 +601,23 @@ def _aggregate(args) -> None:
     print(f"{len(curves)} curve rows from {len(args.curves)} files")
 
 
-@command("figures", "the paper's Fig. 3-7 from the curve statistics",
-         arg("statistics", type=Path),
-         arg("output", type=Path, help="folder for the PNG and PDF files"),
-         arg("--kernels", action="store_true",
-             help="the kernel comparison ({object}_kernels) instead of Fig. 3-7"),
-         arg("--objects", action="store_true",
-             help="the objects side by side (objects.png) instead of Fig. 3-7"),
-         exclusive=[("--kernels", "--objects")])
+@command(
+    "figures",
+    "the paper's Fig. 3-7 from the curve statistics",
+    arg("statistics", type=Path),
+    arg("output", type=Path, help="folder for the PNG and PDF files"),
+    arg(
+        "--kernels",
+        action="store_true",
+        help="the kernel comparison ({object}_kernels) instead of Fig. 3-7",
+    ),
+    arg(
+        "--objects",
+        action="store_true",
+        help="the objects side by side (objects.png) instead of Fig. 3-7",
+    ),
+    exclusive=[("--kernels", "--objects")],
+)
 def _figures(args) -> None:
     import pandas as pd
 
@@ -457,10 +635,13 @@ def _figures(args) -> None:
     print(f"figures in {args.output}")
 
 
-@command("unlabeled-size", "SSKLR's error against the unlabeled-set size: table and figure",
-         arg("output", type=Path, help="unlabeled_size.csv"),
-         arg("figures", type=Path, help="folder for {object}_unlabeled_size.png/pdf"),
-         arg("curves", type=Path, nargs="+", help="SSKLR curves at several sizes"))
+@command(
+    "unlabeled-size",
+    "SSKLR's error against the unlabeled-set size: table and figure",
+    arg("output", type=Path, help="unlabeled_size.csv"),
+    arg("figures", type=Path, help="folder for {object}_unlabeled_size.png/pdf"),
+    arg("curves", type=Path, nargs="+", help="SSKLR curves at several sizes"),
+)
 def _unlabeled_size(args) -> None:
     from .figures import plot_unlabeled_size
     from .io import write_csv
@@ -473,9 +654,12 @@ def _unlabeled_size(args) -> None:
     print(table.to_string(index=False))
 
 
-@command("spectra", "one table of the kernels' bandwidths, ranks and removed negative mass",
-         arg("output", type=Path, help="kernels.csv"),
-         arg("grams", type=Path, nargs="+", help="results/{object}/gram*.json"))
+@command(
+    "spectra",
+    "one table of the kernels' bandwidths, ranks and removed negative mass",
+    arg("output", type=Path, help="kernels.csv"),
+    arg("grams", type=Path, nargs="+", help="results/{object}/gram*.json"),
+)
 def _spectra(args) -> None:
     from .io import write_csv
     from .summary import kernel_table

@@ -17,8 +17,10 @@ from .objects import check_spec
 from .simulation import check_params
 
 # keys that were renamed: the old name stops the run with the new one
-RENAMED = {("study", "chunk"): "study.realizations_per_job (realizations per curve job; "
-                               "labels.chunks stays the number of labeling jobs)"}
+RENAMED = {
+    ("study", "chunk"): "study.realizations_per_job (realizations per curve job; "
+    "labels.chunks stays the number of labeling jobs)"
+}
 # the offline study's preferred object, and the on-policy evaluation's (Sec. V-B, V-C)
 PAPER_OBJECTS = ("table_tennis_paddle", "watering_can")
 
@@ -31,15 +33,20 @@ def schema_errors(config: dict, schema_path) -> list[str]:
     """One line per problem, naming the key: unknown keys, wrong types, bad values."""
     schema = yaml.safe_load(Path(schema_path).read_text())
     validator = jsonschema.Draft202012Validator(schema)
-    lines = [f"{section}.{key}: renamed to {new}" for (section, key), new in RENAMED.items()
-             if isinstance(config.get(section), dict) and key in config[section]]
+    lines = [
+        f"{section}.{key}: renamed to {new}"
+        for (section, key), new in RENAMED.items()
+        if isinstance(config.get(section), dict) and key in config[section]
+    ]
     for error in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path))):
         where = _where(error.absolute_path)
         if error.validator == "additionalProperties":
             known = sorted(error.schema.get("properties", {}))
             extra = sorted(set(error.instance) - set(known))
-            lines.append(f"{_where([*error.absolute_path, extra[0]])}: unknown key; known: "
-                         f"{', '.join(known)}")
+            lines.append(
+                f"{_where([*error.absolute_path, extra[0]])}: unknown key; known: "
+                f"{', '.join(known)}"
+            )
         elif error.validator == "type":
             lines.append(f"{where}: expected {error.validator_value}, got {error.instance!r}")
         else:
@@ -94,35 +101,46 @@ def check_config(config: dict, schema_path) -> None:
 def _check_study(config: dict) -> None:
     """The protocol must fit the data: folds divide each class, the pool is big enough."""
     study, dataset = config["study"], config["dataset"]
-    for key, names in (("study.offline", study["offline"]),
-                       ("onpolicy.objects", config["onpolicy"]["objects"])):
+    for key, names in (
+        ("study.offline", study["offline"]),
+        ("onpolicy.objects", config["onpolicy"]["objects"]),
+    ):
         for name in names:
             if name not in config["objects"]:
-                raise ValueError(f"{key}: {name!r} is not one of the objects "
-                                 f"({', '.join(config['objects'])})")
+                raise ValueError(
+                    f"{key}: {name!r} is not one of the objects ({', '.join(config['objects'])})"
+                )
     models = study["models"]
     for model in study["kernel_comparison"]:
         if model not in models:
-            raise ValueError(f"study.kernel_comparison: {model!r} is not one of study.models "
-                             f"({', '.join(models)})")
+            raise ValueError(
+                f"study.kernel_comparison: {model!r} is not one of study.models "
+                f"({', '.join(models)})"
+            )
     sizes = study["unlabeled_sizes"]
     if sizes and "ssklr" not in models:
         raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
     for size in sizes:
         if size >= dataset["unlabeled"]:
-            raise ValueError(f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
-                             f"({dataset['unlabeled']}), the size of the main curves")
+            raise ValueError(
+                f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
+                f"({dataset['unlabeled']}), the size of the main curves"
+            )
     if not study["offline"]:
         return  # no offline study: its protocol does not constrain the data
     per_class, folds = dataset["per_class"], study["folds"]
     if per_class % folds:
-        raise ValueError(f"study.folds: {folds} folds do not divide the {per_class} grasps "
-                         "per class of dataset.per_class")
+        raise ValueError(
+            f"study.folds: {folds} folds do not divide the {per_class} grasps "
+            "per class of dataset.per_class"
+        )
     initial, added = study["initial"], study["added"]
     pool = 2 * (per_class - per_class // folds) - initial
     if initial % 2 or pool < added:
-        raise ValueError(f"study.added: {added} samples to add, but each realization's pool "
-                         f"holds {pool} (study.initial {initial} must be even and leave room)")
+        raise ValueError(
+            f"study.added: {added} samples to add, but each realization's pool "
+            f"holds {pool} (study.initial {initial} must be even and leave room)"
+        )
 
 
 def checked_config_or_stop(config: dict, schema_path) -> dict:

@@ -21,11 +21,11 @@ from .params import with_defaults
 
 DESCRIPTOR_COLUMNS = ("id", "px", "py", "pz", "dx", "dy", "dz", "source", "camera")
 DEFAULTS = {
-    "segment_length": 0.007,      # m, about an ECV segment
-    "feature_angle_deg": 30.0,    # dihedral angle above which an edge is sharp
-    "position_noise": 0.0015,     # m, standard deviation per axis
-    "direction_noise_deg": 3.0,   # standard deviation of the direction's tilt
-    "camera_distance": 0.6,       # m from the object's centre
+    "segment_length": 0.007,  # m, about an ECV segment
+    "feature_angle_deg": 30.0,  # dihedral angle above which an edge is sharp
+    "position_noise": 0.0015,  # m, standard deviation per axis
+    "direction_noise_deg": 3.0,  # standard deviation of the direction's tilt
+    "camera_distance": 0.6,  # m from the object's centre
     # (azimuth, elevation) in degrees: a rig on one side of the object, looking down at it
     "viewpoints": ((0.0, 35.0), (-40.0, 35.0), (40.0, 35.0)),
     "occlusion_tolerance": 0.002,  # m: a hit closer than this to the segment does not occlude
@@ -36,8 +36,13 @@ def camera_positions(center, viewpoints, distance) -> np.ndarray:
     """Camera centres on a sphere around ``center`` at (azimuth, elevation) degrees."""
     angles = np.radians(np.asarray(viewpoints, dtype=float).reshape(-1, 2))
     azimuth, elevation = angles[:, 0], angles[:, 1]
-    directions = np.column_stack([np.cos(elevation) * np.cos(azimuth),
-                                  np.cos(elevation) * np.sin(azimuth), np.sin(elevation)])
+    directions = np.column_stack(
+        [
+            np.cos(elevation) * np.cos(azimuth),
+            np.cos(elevation) * np.sin(azimuth),
+            np.sin(elevation),
+        ]
+    )
     return np.asarray(center) + distance * directions
 
 
@@ -75,8 +80,9 @@ def visible_from(mesh, camera, points, tolerance) -> np.ndarray:
     offsets = points - camera
     distance = np.linalg.norm(offsets, axis=1)
     directions = offsets / distance[:, None]
-    hits, rays, _ = mesh.ray.intersects_location(np.tile(camera, (len(points), 1)), directions,
-                                                 multiple_hits=False)
+    hits, rays, _ = mesh.ray.intersects_location(
+        np.tile(camera, (len(points), 1)), directions, multiple_hits=False
+    )
     first = np.full(len(points), np.inf)
     np.minimum.at(first, rays, np.linalg.norm(hits - camera, axis=1))
     return first >= distance - tolerance
@@ -128,11 +134,17 @@ def extract_descriptors(obj, seed=0, **params) -> pd.DataFrame:
         raise ValueError(f"object {obj.name!r}: no contour is visible from the cameras")
     positions = positions + rng.normal(0.0, p["position_noise"], positions.shape)
     directions = _perturb(directions, np.radians(p["direction_noise_deg"]), rng)
-    table = pd.DataFrame({
-        "id": np.arange(len(positions)),
-        "px": positions[:, 0], "py": positions[:, 1], "pz": positions[:, 2],
-        "dx": directions[:, 0], "dy": directions[:, 1], "dz": directions[:, 2],
-        "source": np.concatenate([[b[2]] * len(b[0]) for b in blocks]),
-        "camera": np.concatenate([[b[3]] * len(b[0]) for b in blocks]).astype(int),
-    })
+    table = pd.DataFrame(
+        {
+            "id": np.arange(len(positions)),
+            "px": positions[:, 0],
+            "py": positions[:, 1],
+            "pz": positions[:, 2],
+            "dx": directions[:, 0],
+            "dy": directions[:, 1],
+            "dz": directions[:, 2],
+            "source": np.concatenate([[b[2]] * len(b[0]) for b in blocks]),
+            "camera": np.concatenate([[b[3]] * len(b[0]) for b in blocks]).astype(int),
+        }
+    )
     return table

@@ -15,8 +15,12 @@ from .grasps import ARROW_LENGTH, approach_arrows  # noqa: E402
 from .io import atomic_output  # noqa: E402
 from .kernels import MAIN_KERNEL  # noqa: E402
 
-COLORS = {"success": "#2ca02c", "failure": "#d62728", "hypothesis": "#1f77b4",
-          "descriptor": "#ff7f0e"}
+COLORS = {
+    "success": "#2ca02c",
+    "failure": "#d62728",
+    "hypothesis": "#1f77b4",
+    "descriptor": "#ff7f0e",
+}
 
 
 def save_figure(fig, path, formats=None) -> list[Path]:
@@ -26,8 +30,9 @@ def save_figure(fig, path, formats=None) -> list[Path]:
     for suffix in formats or (path.suffix,):
         target = path.with_suffix(suffix)
         with atomic_output(target) as tmp:
-            fig.savefig(tmp, format=suffix[1:], dpi=150, bbox_inches="tight",
-                        metadata=_metadata(suffix))
+            fig.savefig(
+                tmp, format=suffix[1:], dpi=150, bbox_inches="tight", metadata=_metadata(suffix)
+            )
         written.append(target)
     plt.close(fig)
     return written
@@ -43,8 +48,9 @@ def _metadata(suffix):
 
 
 def draw_object(ax, mesh, alpha=0.25):
-    ax.add_collection3d(Poly3DCollection(mesh.triangles, facecolor="0.7", edgecolor="none",
-                                         alpha=alpha))
+    ax.add_collection3d(
+        Poly3DCollection(mesh.triangles, facecolor="0.7", edgecolor="none", alpha=alpha)
+    )
     low, high = mesh.bounds
     margin = ARROW_LENGTH
     centre, half = (low + high) / 2, (high - low).max() / 2 + margin
@@ -60,8 +66,9 @@ def draw_object(ax, mesh, alpha=0.25):
 
 def draw_grasps(ax, rows, color, label=None, linewidth=0.6):
     tails, vectors = approach_arrows(rows)
-    ax.quiver(*tails.T, *vectors.T, color=color, linewidth=linewidth, arrow_length_ratio=0.25,
-              label=label)
+    ax.quiver(
+        *tails.T, *vectors.T, color=color, linewidth=linewidth, arrow_length_ratio=0.25, label=label
+    )
 
 
 def plot_hypotheses(obj, descriptors, hypotheses, path, max_arrows=400, seed=0):
@@ -78,13 +85,18 @@ def plot_hypotheses(obj, descriptors, hypotheses, path, max_arrows=400, seed=0):
     for k, (elevation, azimuth) in enumerate(((35, -60), (10, 30))):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
         draw_object(ax, obj.mesh)
-        ax.add_collection3d(Line3DCollection(segments, colors=COLORS["descriptor"],
-                                             linewidths=1.5, label="descriptors"))
+        ax.add_collection3d(
+            Line3DCollection(
+                segments, colors=COLORS["descriptor"], linewidths=1.5, label="descriptors"
+            )
+        )
         draw_grasps(ax, shown, COLORS["hypothesis"], label="hypotheses (approach)")
         ax.view_init(elev=elevation, azim=azimuth)
     fig.axes[0].legend(loc="upper left", fontsize=8)
-    fig.suptitle(f"{obj.name}: {len(descriptors)} edge descriptors, {len(rows)} grasp "
-                 f"hypotheses ({len(shown)} shown)")
+    fig.suptitle(
+        f"{obj.name}: {len(descriptors)} edge descriptors, {len(rows)} grasp "
+        f"hypotheses ({len(shown)} shown)"
+    )
     return save_figure(fig, path)
 
 
@@ -94,8 +106,9 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
     success = labels["success"].to_numpy(dtype=bool)
     rng = np.random.default_rng(seed)
     fig = plt.figure(figsize=(11, 5.2))
-    for k, (mask, name, color) in enumerate(((success, "successful", COLORS["success"]),
-                                             (~success, "unsuccessful", COLORS["failure"]))):
+    for k, (mask, name, color) in enumerate(
+        ((success, "successful", COLORS["success"]), (~success, "unsuccessful", COLORS["failure"]))
+    ):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
         draw_object(ax, obj.mesh)
         chosen = np.flatnonzero(mask)
@@ -105,23 +118,34 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
             draw_grasps(ax, rows[chosen], color)
         ax.set_title(f"{name}: {int(mask.sum())} of {len(rows)}")
     counts = labels["outcome"].value_counts()
-    fig.suptitle(f"{obj.name}: simulated outcomes (" + ", ".join(
-        f"{k} {v}" for k, v in counts.items()) + ")", fontsize=10)
+    fig.suptitle(
+        f"{obj.name}: simulated outcomes ("
+        + ", ".join(f"{k} {v}" for k, v in counts.items())
+        + ")",
+        fontsize=10,
+    )
     return save_figure(fig, path)
 
 
 MODEL_NAMES = {"klr": "KLR", "ssklr": "SSKLR", "selftraining": "self-training KLR"}
-STYLES = {("klr", "random"): ("#1f77b4", "-"), ("ssklr", "random"): ("#d62728", "-"),
-          ("klr", "uncertainty"): ("#1f77b4", "--"), ("ssklr", "uncertainty"): ("#d62728", "--"),
-          ("selftraining", "random"): ("#2ca02c", "-"),
-          ("selftraining", "uncertainty"): ("#2ca02c", "--")}
+STYLES = {
+    ("klr", "random"): ("#1f77b4", "-"),
+    ("ssklr", "random"): ("#d62728", "-"),
+    ("klr", "uncertainty"): ("#1f77b4", "--"),
+    ("ssklr", "uncertainty"): ("#d62728", "--"),
+    ("selftraining", "random"): ("#2ca02c", "-"),
+    ("selftraining", "uncertainty"): ("#2ca02c", "--"),
+}
 PAPER_FIGURES = {
     # name: (metric, strategies, title)
     "fig3_error_random": ("error", ("random",), "Error, random sampling (Fig. 3)"),
     "fig4_error_active": ("error", ("uncertainty",), "Error, uncertainty sampling (Fig. 4)"),
     "fig5_perplexity_random": ("perplexity", ("random",), "Perplexity, random sampling (Fig. 5)"),
-    "fig6_perplexity_active": ("perplexity", ("uncertainty",),
-                               "Perplexity, uncertainty sampling (Fig. 6)"),
+    "fig6_perplexity_active": (
+        "perplexity",
+        ("uncertainty",),
+        "Perplexity, uncertainty sampling (Fig. 6)",
+    ),
     "fig7_error_all": ("error", ("random", "uncertainty"), "Error, all four (Fig. 7)"),
 }
 
@@ -135,19 +159,29 @@ def plot_curves(stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL)
             continue
         color, line = STYLES.get((model, strategy), ("0.3", "-"))
         mean, std = group[f"{metric}_mean"].to_numpy(), group[f"{metric}_std"].to_numpy()
-        label = MODEL_NAMES.get(model, model) if len(strategies) == 1 else (
-            f"{'active ' if strategy == 'uncertainty' else ''}{MODEL_NAMES.get(model, model)}")
+        label = (
+            MODEL_NAMES.get(model, model)
+            if len(strategies) == 1
+            else (
+                f"{'active ' if strategy == 'uncertainty' else ''}{MODEL_NAMES.get(model, model)}"
+            )
+        )
         ax.plot(group["step"], mean, line, color=color, label=label, linewidth=1.8)
         if len(strategies) == 1:
-            ax.fill_between(group["step"], mean - std, mean + std, color=color, alpha=0.15,
-                            linewidth=0)
+            ax.fill_between(
+                group["step"], mean - std, mean + std, color=color, alpha=0.15, linewidth=0
+            )
     n = int(rows["realizations"].max()) if len(rows) else 0
     initial = int(rows.loc[rows["step"] == 0, "n_labeled_mean"].max()) if len(rows) else 0
     ax.set_xlabel(f"labeled samples added to the initial {initial}")
-    ax.set_ylabel({"error": "validation error", "perplexity": "perplexity (bits)"}.get(
-        metric, metric))
-    ax.set_title(f"{obj}: {title}\nmean over {n} realizations" +
-                 (" ± 1 std" if len(strategies) == 1 else ""), fontsize=10)
+    ax.set_ylabel(
+        {"error": "validation error", "perplexity": "perplexity (bits)"}.get(metric, metric)
+    )
+    ax.set_title(
+        f"{obj}: {title}\nmean over {n} realizations"
+        + (" ± 1 std" if len(strategies) == 1 else ""),
+        fontsize=10,
+    )
     ax.grid(alpha=0.3)
     ax.legend()
     return save_figure(fig, path, formats=(".png", ".pdf"))
@@ -159,18 +193,31 @@ def plot_objects(stats, path, metric="error"):
     objects = sorted(rows["object"].unique())
     columns = min(3, len(objects))
     lines = -(-len(objects) // columns)
-    fig, axes = plt.subplots(lines, columns, figsize=(4.2 * columns, 3.3 * lines),
-                             sharex=True, sharey=True, squeeze=False)
+    fig, axes = plt.subplots(
+        lines,
+        columns,
+        figsize=(4.2 * columns, 3.3 * lines),
+        sharex=True,
+        sharey=True,
+        squeeze=False,
+    )
     for ax, obj in zip(axes.flat, objects):
         for (model, strategy), group in rows[rows["object"] == obj].groupby(
-                ["model", "strategy"], sort=True):
+            ["model", "strategy"], sort=True
+        ):
             color, line = STYLES.get((model, strategy), ("0.3", "-"))
-            ax.plot(group["step"], group[f"{metric}_mean"], line, color=color, linewidth=1.5,
-                    label=f"{'active ' if strategy == 'uncertainty' else ''}"
-                          f"{MODEL_NAMES.get(model, model)}")
+            ax.plot(
+                group["step"],
+                group[f"{metric}_mean"],
+                line,
+                color=color,
+                linewidth=1.5,
+                label=f"{'active ' if strategy == 'uncertainty' else ''}"
+                f"{MODEL_NAMES.get(model, model)}",
+            )
         ax.set_title(obj, fontsize=9)
         ax.grid(alpha=0.3)
-    for ax in axes.flat[len(objects):]:
+    for ax in axes.flat[len(objects) :]:
         ax.set_visible(False)
     for ax in axes[-1]:
         ax.set_xlabel("labeled samples added")
@@ -188,29 +235,44 @@ def plot_kernel_comparison(stats, obj, path, metric="error"):
     kernels = sorted(rows["kernel"].unique(), key=lambda k: k != MAIN_KERNEL)
     compared = rows[rows["kernel"] != MAIN_KERNEL][["model", "strategy"]].drop_duplicates()
     strategies = sorted(compared["strategy"].unique())
-    fig, axes = plt.subplots(1, len(strategies), figsize=(5.2 * len(strategies), 4.2),
-                             sharey=True, squeeze=False)
+    fig, axes = plt.subplots(
+        1, len(strategies), figsize=(5.2 * len(strategies), 4.2), sharey=True, squeeze=False
+    )
     for ax, strategy in zip(axes[0], strategies):
         for model in sorted(compared.loc[compared["strategy"] == strategy, "model"]):
             color = STYLES.get((model, "random"), ("0.3", "-"))[0]
             for kernel, line in zip(kernels, ("-", ":", "-.")):
-                group = rows[(rows["kernel"] == kernel) & (rows["model"] == model)
-                             & (rows["strategy"] == strategy)]
+                group = rows[
+                    (rows["kernel"] == kernel)
+                    & (rows["model"] == model)
+                    & (rows["strategy"] == strategy)
+                ]
                 mean = group[f"{metric}_mean"].to_numpy()
                 std = group[f"{metric}_std"].to_numpy()
-                ax.plot(group["step"], mean, line, color=color, linewidth=1.8,
-                        label=f"{MODEL_NAMES.get(model, model)}, {kernel}")
-                ax.fill_between(group["step"], mean - std, mean + std, color=color,
-                                alpha=0.08, linewidth=0)
-        ax.set_title(f"{'uncertainty' if strategy == 'uncertainty' else 'random'} sampling",
-                     fontsize=10)
+                ax.plot(
+                    group["step"],
+                    mean,
+                    line,
+                    color=color,
+                    linewidth=1.8,
+                    label=f"{MODEL_NAMES.get(model, model)}, {kernel}",
+                )
+                ax.fill_between(
+                    group["step"], mean - std, mean + std, color=color, alpha=0.08, linewidth=0
+                )
+        ax.set_title(
+            f"{'uncertainty' if strategy == 'uncertainty' else 'random'} sampling", fontsize=10
+        )
         ax.set_xlabel("labeled samples added")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("validation error" if metric == "error" else metric)
     n = int(rows["realizations"].max()) if len(rows) else 0
-    fig.suptitle(f"{obj}: kernels compared (same n_neighbors and epsilon), mean ± 1 std "
-                 f"over {n} realizations", fontsize=10)
+    fig.suptitle(
+        f"{obj}: kernels compared (same n_neighbors and epsilon), mean ± 1 std "
+        f"over {n} realizations",
+        fontsize=10,
+    )
     return save_figure(fig, path, formats=(".png", ".pdf"))
 
 
@@ -223,16 +285,25 @@ def plot_unlabeled_size(table, obj, path):
     for (strategy, step), group in rows.groupby(["strategy", "step"], sort=True):
         color = shades.get(step, "0.3")
         line = "--" if strategy == "uncertainty" else "-"
-        ax.errorbar(group["unlabeled"], group["error_mean"], yerr=group["error_std"],
-                    fmt=line + "o", color=color, capsize=2, markersize=3, linewidth=1.4,
-                    label=f"{'active' if strategy == 'uncertainty' else 'random'}, "
-                          f"{step} added")
+        ax.errorbar(
+            group["unlabeled"],
+            group["error_mean"],
+            yerr=group["error_std"],
+            fmt=line + "o",
+            color=color,
+            capsize=2,
+            markersize=3,
+            linewidth=1.4,
+            label=f"{'active' if strategy == 'uncertainty' else 'random'}, {step} added",
+        )
     ax.set_xscale("log")
     ax.set_xlabel("unlabeled grasps u (log scale)")
     ax.set_ylabel("validation error")
     n = int(rows["realizations"].max()) if len(rows) else 0
-    ax.set_title(f"{obj}: SSKLR against the size of the unlabeled set\nmean ± 1 std over "
-                 f"{n} realizations", fontsize=10)
+    ax.set_title(
+        f"{obj}: SSKLR against the size of the unlabeled set\nmean ± 1 std over {n} realizations",
+        fontsize=10,
+    )
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     return save_figure(fig, path, formats=(".png", ".pdf"))
@@ -248,12 +319,16 @@ def plot_affordance(obj, hypotheses, probability, path, max_arrows=600, seed=0):
     ax = fig.add_subplot(projection="3d")
     draw_object(ax, obj.mesh)
     tails, vectors = approach_arrows(rows[shown])
-    ax.quiver(*tails.T, *vectors.T, colors=cmap(probability[shown]), linewidth=0.7,
-              arrow_length_ratio=0.25)
+    ax.quiver(
+        *tails.T,
+        *vectors.T,
+        colors=cmap(probability[shown]),
+        linewidth=0.7,
+        arrow_length_ratio=0.25,
+    )
     mappable = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, 1))
     fig.colorbar(mappable, ax=ax, shrink=0.6, label="p(success)")
-    ax.set_title(f"{obj.name}: learned grasp affordance (SSKLR on the labeled set)",
-                 fontsize=10)
+    ax.set_title(f"{obj.name}: learned grasp affordance (SSKLR on the labeled set)", fontsize=10)
     return save_figure(fig, path)
 
 

@@ -60,8 +60,16 @@ def grasp_centre_depth() -> float:
 def _inertial(link, mass=0.01, inertia=1e-5):
     inertial = ET.SubElement(link, "inertial")
     ET.SubElement(inertial, "mass", value=str(mass))
-    ET.SubElement(inertial, "inertia", ixx=str(inertia), iyy=str(inertia), izz=str(inertia),
-                  ixy="0", ixz="0", iyz="0")
+    ET.SubElement(
+        inertial,
+        "inertia",
+        ixx=str(inertia),
+        iyy=str(inertia),
+        izz=str(inertia),
+        ixy="0",
+        ixz="0",
+        iyz="0",
+    )
 
 
 def simulation_urdf(path, depth=None) -> Path:
@@ -88,14 +96,14 @@ def simulation_urdf(path, depth=None) -> Path:
         link = ET.Element("link", name=child)
         _inertial(link)
         links.append(link)
-        joint = ET.Element("joint", name=name,
-                           type="prismatic" if name in WRIST_JOINTS[:3] else "revolute")
+        joint = ET.Element(
+            "joint", name=name, type="prismatic" if name in WRIST_JOINTS[:3] else "revolute"
+        )
         ET.SubElement(joint, "parent", link=parent)
         ET.SubElement(joint, "child", link=child)
         ET.SubElement(joint, "axis", xyz=axis)
         limit = "1.0" if joint.get("type") == "prismatic" else "3.1416"
-        ET.SubElement(joint, "limit", lower=f"-{limit}", upper=limit, effort="1000",
-                      velocity="10")
+        ET.SubElement(joint, "limit", lower=f"-{limit}", upper=limit, effort="1000", velocity="10")
         joints.append(joint)
         parent = child
     mount = ET.Element("joint", name="wrist_mount", type="fixed")

@@ -17,7 +17,7 @@ from .params import with_defaults
 
 DEFAULTS = {
     "coplanarity_tolerance_deg": 10.0,  # largest angle between the second segment and the plane
-    "min_distance": 0.01,               # m between the two descriptors
+    "min_distance": 0.01,  # m between the two descriptors
     "max_distance": 0.12,
     "min_spread_deg": 20.0,  # the pair's offset must leave the first edge's line by this much
 }
@@ -28,11 +28,14 @@ MAX_BATCHES = 500
 def _check(params) -> dict:
     p = with_defaults(params, DEFAULTS, "hypothesis")
     if not 0 < p["min_distance"] < p["max_distance"]:
-        raise ValueError("hypothesis parameters need 0 < min_distance < max_distance, got "
-                         f"{p['min_distance']} and {p['max_distance']}")
+        raise ValueError(
+            "hypothesis parameters need 0 < min_distance < max_distance, got "
+            f"{p['min_distance']} and {p['max_distance']}"
+        )
     if not 0 < p["coplanarity_tolerance_deg"] < 90:
-        raise ValueError("coplanarity_tolerance_deg must be in (0, 90), got "
-                         f"{p['coplanarity_tolerance_deg']}")
+        raise ValueError(
+            f"coplanarity_tolerance_deg must be in (0, 90), got {p['coplanarity_tolerance_deg']}"
+        )
     return p
 
 
@@ -51,8 +54,12 @@ def coplanar_pairs(positions, directions, rng, count, params):
         distance = np.linalg.norm(offset, axis=1)
         normal = np.cross(directions[i], offset)
         spread = np.linalg.norm(normal, axis=1)
-        ok = ((i != j) & (distance >= params["min_distance"])
-              & (distance <= params["max_distance"]) & (spread >= min_spread * distance))
+        ok = (
+            (i != j)
+            & (distance >= params["min_distance"])
+            & (distance <= params["max_distance"])
+            & (spread >= min_spread * distance)
+        )
         normal[ok] /= spread[ok, None]
         sine = np.abs((normal * directions[j]).sum(axis=1))
         ok &= sine <= tolerance
@@ -63,8 +70,10 @@ def coplanar_pairs(positions, directions, rng, count, params):
                 if len(found) == count:
                     pairs = np.array([(f[0], f[1]) for f in found])
                     return pairs, np.array([f[2] for f in found]), np.array([f[3] for f in found])
-    raise ValueError(f"only {len(found)} co-planar descriptor pairs found of the {count} "
-                     "needed; loosen the tolerance or the distance range")
+    raise ValueError(
+        f"only {len(found)} co-planar descriptor pairs found of the {count} "
+        "needed; loosen the tolerance or the distance range"
+    )
 
 
 def grasp_frames(positions, edge_directions, approach) -> np.ndarray:
@@ -96,8 +105,9 @@ def generate_hypotheses(obj, descriptors: pd.DataFrame, n=6000, seed=0, **params
     # each pair gives two hypotheses, one per side of the plane, next to each other
     a = np.repeat(pairs[:, 0], 2)[:n]
     side = np.tile([1, -1], len(pairs))[:n]
-    rows = grasp_frames(positions[a], directions[a], np.repeat(normals, 2, axis=0)[:n]
-                        * side[:, None])
+    rows = grasp_frames(
+        positions[a], directions[a], np.repeat(normals, 2, axis=0)[:n] * side[:, None]
+    )
     table = pd.DataFrame(rows, columns=list(GRASP_COLUMNS))
     table.insert(0, "id", np.arange(n))
     ids = descriptors["id"].to_numpy()

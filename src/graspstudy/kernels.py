@@ -99,10 +99,10 @@ class _GrowingBlock:
     def __init__(self, matrix, rows, cols, dtype):
         self.rows, self.cols, self.dtype = rows, cols, dtype
         self.buffer = np.empty((len(rows) + SPARE, len(cols) + SPARE), dtype=dtype)
-        self.buffer[:len(rows), :len(cols)] = matrix[np.ix_(rows, cols)]
+        self.buffer[: len(rows), : len(cols)] = matrix[np.ix_(rows, cols)]
 
     def view(self):
-        view = self.buffer[:len(self.rows), :len(self.cols)]
+        view = self.buffer[: len(self.rows), : len(self.cols)]
         view.flags.writeable = False
         return view
 
@@ -114,17 +114,16 @@ class _GrowingBlock:
         if len(rows) > self.buffer.shape[0] or len(cols) > self.buffer.shape[1]:
             return None
         if len(rows) > len(self.rows):
-            self.buffer[len(rows) - 1, :len(cols)] = matrix[rows[-1], cols]
+            self.buffer[len(rows) - 1, : len(cols)] = matrix[rows[-1], cols]
         if len(cols) > len(self.cols):
-            self.buffer[:len(rows), len(cols) - 1] = matrix[rows, cols[-1]]
+            self.buffer[: len(rows), len(cols) - 1] = matrix[rows, cols[-1]]
         self.rows, self.cols = rows, cols
         return self.view()
 
 
 def _appends(old, new) -> bool:
     """Whether ``new`` is ``old`` or ``old`` with one more entry at the end."""
-    return (len(new) - len(old) in (0, 1) and len(new) > 1
-            and np.array_equal(new[:len(old)], old))
+    return len(new) - len(old) in (0, 1) and len(new) > 1 and np.array_equal(new[: len(old)], old)
 
 
 @dataclass
@@ -150,8 +149,14 @@ class ProjectedGram:
     _recent: list = field(default_factory=list, init=False, repr=False, compare=False)
 
     @classmethod
-    def compute(cls, points, sigma_s: float, sigma_r: float, rotation: str = "geodesic",
-                head_size: int | None = 1500):
+    def compute(
+        cls,
+        points,
+        sigma_s: float,
+        sigma_r: float,
+        rotation: str = "geodesic",
+        head_size: int | None = 1500,
+    ):
         """Kernel matrix of ``points``, its eigendecomposition and projection.
 
         ``head_size`` eigenpairs are kept (``None``: all that count as nonzero).
@@ -190,10 +195,15 @@ class ProjectedGram:
 
     def summary(self) -> dict:
         """Size, kernel, bandwidths, rank and the negative spectral mass removed."""
-        return {"points": len(self.points), "rotation": self.rotation,
-                "sigma_s": self.sigma_s, "sigma_r": self.sigma_r, "rank": self.rank,
-                "negative_mass": self.negative_mass,
-                "negative_mass_fraction": self.negative_mass_fraction}
+        return {
+            "points": len(self.points),
+            "rotation": self.rotation,
+            "sigma_s": self.sigma_s,
+            "sigma_r": self.sigma_r,
+            "rank": self.rank,
+            "negative_mass": self.negative_mass,
+            "negative_mass_fraction": self.negative_mass_fraction,
+        }
 
     @property
     def holds_range_basis(self) -> bool:
@@ -216,7 +226,7 @@ class ProjectedGram:
                 self._recent.insert(0, self._recent.pop(k))
                 return view
         entry = _GrowingBlock(self.matrix, rows, cols, dtype)
-        self._recent = [entry] + self._recent[:RECENT_BLOCKS - 1]
+        self._recent = [entry] + self._recent[: RECENT_BLOCKS - 1]
         return entry.view()
 
     def save(self, path) -> None:

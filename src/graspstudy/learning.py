@@ -91,8 +91,9 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         No eigendecomposition per fit; ``warm_start``: a model fit on the same Gram."""
         labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
         self._fit_on_indices = True
-        return self._fit_gram(gram, labeled, y, unlabeled if self.uses_unlabeled
-                              else unlabeled[:0], warm_start)
+        return self._fit_gram(
+            gram, labeled, y, unlabeled if self.uses_unlabeled else unlabeled[:0], warm_start
+        )
 
     def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
         raise NotImplementedError
@@ -123,14 +124,17 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
     def _check_gram(self, gram, labeled, y, unlabeled):
         self._check_params()
         if getattr(self, "rank", None) is not None and not isinstance(gram, LowRankGram):
-            raise ValueError("rank= applies to fit on grasp rows; to fit on indices at low "
-                             "rank, pass a LowRankGram")
+            raise ValueError(
+                "rank= applies to fit on grasp rows; to fit on indices at low "
+                "rank, pass a LowRankGram"
+            )
         for name, value in (("sigma_s", self.sigma_s), ("sigma_r", self.sigma_r)):
             if value is not None and not np.isclose(value, getattr(gram, name), rtol=1e-9):
                 raise ValueError(f"{name}={value} differs from the Gram's {getattr(gram, name)}")
         if gram.rotation != self.rotation:
-            raise ValueError(f"rotation={self.rotation!r} differs from the Gram's "
-                             f"{gram.rotation!r}")
+            raise ValueError(
+                f"rotation={self.rotation!r} differs from the Gram's {gram.rotation!r}"
+            )
         labeled = _as_indices(labeled, len(gram.points), "labeled")
         unlabeled = _as_indices(unlabeled, len(gram.points), "unlabeled")
         if len(np.intersect1d(labeled, unlabeled)):
@@ -148,9 +152,11 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             # the preconditioner uses only the eigenpairs above 2 epsilon n (at least one)
             above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
             above = above if len(above) else np.arange(1)
-            options = {"tol": self.tol, "max_iter": self.max_iter,
-                       "head": (gram.head_values[above],
-                                gram.head_vectors[np.ix_(train, above)])}
+            options = {
+                "tol": self.tol,
+                "max_iter": self.max_iter,
+                "head": (gram.head_values[above], gram.head_vectors[np.ix_(train, above)]),
+            }
             if len(train) > DIRECT_SIZE:
                 options["K_single"] = gram.block(train, dtype=np.float32)
             if warm_start is not None:
@@ -185,8 +191,7 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             if getattr(warm_start, "gram_", None) is not gram:
                 raise ValueError("warm_start must be a model fit on the same Gram")
             v0 = warm_start.weights_
-        solution = solve_low_rank(gram.rows(train), c, self.epsilon, v0, self.tol,
-                                  self.max_iter)
+        solution = solve_low_rank(gram.rows(train), c, self.epsilon, v0, self.tol, self.max_iter)
         self.weights_ = solution.alpha  # the feature-space weights v, s(x) = phi(x) . v
         self.alpha_ = None
         return self._fitted(gram, train, c, solution)
@@ -244,8 +249,17 @@ class KLR(_KernelLogisticRegression):
     given to ``fit`` or ``fit_indices`` are ignored.
     """
 
-    def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
-                 solver="newton", tol=1e-13, max_iter=100, rank=None):
+    def __init__(
+        self,
+        epsilon=1e-3,
+        sigma_s=None,
+        sigma_r=None,
+        rotation="geodesic",
+        solver="newton",
+        tol=1e-13,
+        max_iter=100,
+        rank=None,
+    ):
         self.epsilon = epsilon
         self.sigma_s = sigma_s
         self.sigma_r = sigma_r
@@ -269,8 +283,18 @@ class SSKLR(_KernelLogisticRegression):
 
     uses_unlabeled = True
 
-    def __init__(self, epsilon=1e-3, n_neighbors=30, sigma_s=None, sigma_r=None,
-                 rotation="geodesic", solver="newton", tol=1e-13, max_iter=100, rank=None):
+    def __init__(
+        self,
+        epsilon=1e-3,
+        n_neighbors=30,
+        sigma_s=None,
+        sigma_r=None,
+        rotation="geodesic",
+        solver="newton",
+        tol=1e-13,
+        max_iter=100,
+        rank=None,
+    ):
         self.epsilon = epsilon
         self.n_neighbors = n_neighbors
         self.sigma_s = sigma_s
@@ -284,25 +308,35 @@ class SSKLR(_KernelLogisticRegression):
     def _check_params(self):
         super()._check_params()
         if not (isinstance(self.n_neighbors, (int, np.integer)) and self.n_neighbors >= 0):
-            raise ValueError("n_neighbors must be a non-negative integer, "
-                             f"got {self.n_neighbors!r}")
+            raise ValueError(
+                f"n_neighbors must be a non-negative integer, got {self.n_neighbors!r}"
+            )
 
     def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
         """Neighbourhoods use the raw kernel between the rows. Unlabeled first: the labeled
         set grows at the end, so that the Gram block of the next active-learning step
         extends this one."""
         if self.n_neighbors > len(unlabeled):
-            warnings.warn(f"SSKLR: n_neighbors={self.n_neighbors} exceeds the "
-                          f"{len(unlabeled)} unlabeled grasps; each labeled grasp gives soft "
-                          f"labels to all {len(unlabeled)}", UserWarning, stacklevel=3)
+            warnings.warn(
+                f"SSKLR: n_neighbors={self.n_neighbors} exceeds the "
+                f"{len(unlabeled)} unlabeled grasps; each labeled grasp gives soft "
+                f"labels to all {len(unlabeled)}",
+                UserWarning,
+                stacklevel=3,
+            )
         points = gram.points
-        K_ul = joint_kernel(points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r,
-                            gram.rotation)
+        K_ul = joint_kernel(
+            points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r, gram.rotation
+        )
         joint = soft_labels(K_ul, y, self.n_neighbors)
         self.soft_joint_ = joint
         c = joint[:, 1] - joint[:, 0]
-        return self._fit(gram, np.concatenate([unlabeled, labeled]),
-                         np.concatenate([c[len(labeled):], c[:len(labeled)]]), warm_start)
+        return self._fit(
+            gram,
+            np.concatenate([unlabeled, labeled]),
+            np.concatenate([c[len(labeled) :], c[: len(labeled)]]),
+            warm_start,
+        )
 
 
 class SelfTrainingKLR(_KernelLogisticRegression):
@@ -313,8 +347,18 @@ class SelfTrainingKLR(_KernelLogisticRegression):
 
     uses_unlabeled = True
 
-    def __init__(self, epsilon=1e-3, sigma_s=None, sigma_r=None, rotation="geodesic",
-                 solver="newton", tol=1e-13, max_iter=100, rounds=5, per_round=10):
+    def __init__(
+        self,
+        epsilon=1e-3,
+        sigma_s=None,
+        sigma_r=None,
+        rotation="geodesic",
+        solver="newton",
+        tol=1e-13,
+        max_iter=100,
+        rounds=5,
+        per_round=10,
+    ):
         self.epsilon = epsilon
         self.sigma_s = sigma_s
         self.sigma_r = sigma_r
@@ -377,8 +421,10 @@ def _as_indices(index, size, name) -> np.ndarray:
     if index.size == 0:
         return np.zeros(0, dtype=int)
     if index.ndim != 1 or not np.issubdtype(index.dtype, np.integer):
-        raise ValueError(f"{name}: expected a 1-D array of integer indices, got {index.dtype} "
-                         f"of shape {index.shape}")
+        raise ValueError(
+            f"{name}: expected a 1-D array of integer indices, got {index.dtype} "
+            f"of shape {index.shape}"
+        )
     bad = (index < 0) | (index >= size)
     if bad.any():
         row = int(np.flatnonzero(bad)[0])

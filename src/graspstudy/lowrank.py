@@ -41,7 +41,7 @@ def pivoted_landmarks(points, candidates, rank, sigma_s, sigma_r, rotation) -> n
         p = int(np.argmax(residual))
         if residual[p] <= 1e-10:
             break
-        column = joint_kernel(X, X[p:p + 1], sigma_s, sigma_r, rotation)[:, 0]
+        column = joint_kernel(X, X[p : p + 1], sigma_s, sigma_r, rotation)[:, 0]
         factor[:, k] = (column - factor[:, :k] @ factor[p, :k]) / np.sqrt(residual[p])
         residual = np.maximum(residual - factor[:, k] ** 2, 0.0)
         residual[p] = 0.0
@@ -64,22 +64,27 @@ class LowRankGram:
     trace_error: float  # sum over points of k(x, x) - |phi(x)|^2
 
     @classmethod
-    def compute(cls, points, sigma_s, sigma_r, rotation="geodesic", rank=200,
-                candidates=None):
+    def compute(cls, points, sigma_s, sigma_r, rotation="geodesic", rank=200, candidates=None):
         """Landmarks among ``candidates`` (indices, default all points), then the factor of
         every point."""
         points = as_grasp_rows(points, "points")
         if not (isinstance(rank, (int, np.integer)) and rank >= 1):
             raise ValueError(f"rank must be a positive integer, got {rank!r}")
         candidates = np.arange(len(points)) if candidates is None else np.asarray(candidates)
-        landmarks = pivoted_landmarks(points, candidates, int(rank), sigma_s, sigma_r,
-                                      rotation)
+        landmarks = pivoted_landmarks(points, candidates, int(rank), sigma_s, sigma_r, rotation)
         L = points[landmarks]
-        w, U = scipy.linalg.eigh(joint_kernel(L, L, sigma_s, sigma_r, rotation),
-                                 check_finite=False)
+        w, U = scipy.linalg.eigh(joint_kernel(L, L, sigma_s, sigma_r, rotation), check_finite=False)
         kept = w > PROJECTION_RTOL * w[-1]
-        gram = cls(points, float(sigma_s), float(sigma_r), rotation, landmarks,
-                   U[:, kept] / np.sqrt(w[kept]), np.empty((0, 0)), 0.0)
+        gram = cls(
+            points,
+            float(sigma_s),
+            float(sigma_r),
+            rotation,
+            landmarks,
+            U[:, kept] / np.sqrt(w[kept]),
+            np.empty((0, 0)),
+            0.0,
+        )
         gram.features = gram.features_of(points)
         gram.trace_error = float(np.maximum(1.0 - (gram.features**2).sum(axis=1), 0.0).sum())
         return gram
@@ -90,9 +95,10 @@ class LowRankGram:
         L = self.points[self.landmarks]
         out = np.empty((len(X), self.projection.shape[1]))
         for start in range(0, len(X), CHUNK):
-            out[start:start + CHUNK] = joint_kernel(
-                X[start:start + CHUNK], L, self.sigma_s, self.sigma_r,
-                self.rotation) @ self.projection
+            out[start : start + CHUNK] = (
+                joint_kernel(X[start : start + CHUNK], L, self.sigma_s, self.sigma_r, self.rotation)
+                @ self.projection
+            )
         return out
 
     @property
@@ -142,6 +148,8 @@ def solve_low_rank(Phi, c, epsilon, v0=None, tol=1e-13, max_iter=100) -> Solutio
         v = v_t
         s = Phi @ v  # recomputed, not carried, so rounding cannot drift
         R = objective(c, s, v @ v, epsilon)
-    warnings.warn(f"low-rank Newton stopped after {max_iter} iterations with duality gap "
-                  f"{gap:.3g}", stacklevel=3)
+    warnings.warn(
+        f"low-rank Newton stopped after {max_iter} iterations with duality gap {gap:.3g}",
+        stacklevel=3,
+    )
     return Solution(v, s, R, max_iter, gap)

@@ -45,10 +45,16 @@ class GraspObject:
             mass, first_moment, inertia = 0.0, np.zeros(3), np.zeros((3, 3))
             covered = None
             for part, density in zip(self.parts, self.densities):
-                piece = part if covered is None else trimesh.boolean.difference(
-                    [part, covered], engine="manifold")
-                covered = part if covered is None else trimesh.boolean.union(
-                    [covered, part], engine="manifold")
+                piece = (
+                    part
+                    if covered is None
+                    else trimesh.boolean.difference([part, covered], engine="manifold")
+                )
+                covered = (
+                    part
+                    if covered is None
+                    else trimesh.boolean.union([covered, part], engine="manifold")
+                )
                 if piece.volume <= 0:
                     continue
                 piece.density = density
@@ -79,10 +85,15 @@ class GraspObject:
         return self.mesh.extents
 
     def summary(self) -> dict:
-        return {"name": self.name, "mass": self.mass, "friction": self.friction,
-                "extents": self.extents.tolist(), "densities": self.densities,
-                "parts": [f"parts/part_{i:03d}.obj" for i in range(len(self.parts))],
-                "params": self.params}
+        return {
+            "name": self.name,
+            "mass": self.mass,
+            "friction": self.friction,
+            "extents": self.extents.tolist(),
+            "densities": self.densities,
+            "parts": [f"parts/part_{i:03d}.obj" for i in range(len(self.parts))],
+            "params": self.params,
+        }
 
     def save(self, directory) -> None:
         """``object.glb`` (visual mesh), ``parts/part_NNN.obj`` (convex collision parts) and,
@@ -138,8 +149,12 @@ def _cylinder(radius, height, at=(0, 0, 0), rotation=None, sections=SECTIONS):
 def _frustum(r_bottom, r_top, z_bottom, z_top, sections=SECTIONS):
     angles = np.linspace(0, 2 * np.pi, sections, endpoint=False)
     ring = np.column_stack([np.cos(angles), np.sin(angles)])
-    points = np.vstack([np.column_stack([r_bottom * ring, np.full(sections, z_bottom)]),
-                        np.column_stack([r_top * ring, np.full(sections, z_top)])])
+    points = np.vstack(
+        [
+            np.column_stack([r_bottom * ring, np.full(sections, z_bottom)]),
+            np.column_stack([r_top * ring, np.full(sections, z_top)]),
+        ]
+    )
     return trimesh.convex.convex_hull(points)
 
 
@@ -151,78 +166,139 @@ def _about(axis, angle):
 # Each builder returns (parts, densities, friction); dimensions in metres.
 
 
-def table_tennis_paddle(blade_diameter=0.15, blade_thickness=0.01, handle_length=0.10,
-                        handle_width=0.025, handle_thickness=0.022, density=650.0,
-                        friction=0.8):
+def table_tennis_paddle(
+    blade_diameter=0.15,
+    blade_thickness=0.01,
+    handle_length=0.10,
+    handle_width=0.025,
+    handle_thickness=0.022,
+    density=650.0,
+    friction=0.8,
+):
     """ITTF-style paddle: a 15 cm round blade, 1 cm thick with its rubbers, and a 10 cm
     handle along -x. Plywood and rubber, about 650 kg/m^3: about 150 g in all."""
     radius = blade_diameter / 2
     blade = _cylinder(radius, blade_thickness)
-    handle = _box((handle_length + 0.01, handle_width, handle_thickness),
-                  at=(-(radius + handle_length / 2 - 0.005), 0, 0))
+    handle = _box(
+        (handle_length + 0.01, handle_width, handle_thickness),
+        at=(-(radius + handle_length / 2 - 0.005), 0, 0),
+    )
     return [blade, handle], [density] * 2, friction
 
 
-def watering_can(body_radius=0.08, body_height=0.2, spout_length=0.25, spout_radius=0.012,
-                 handle_height=0.08, handle_thickness=0.02, density=120.0, friction=0.6):
+def watering_can(
+    body_radius=0.08,
+    body_height=0.2,
+    spout_length=0.25,
+    spout_radius=0.012,
+    handle_height=0.08,
+    handle_thickness=0.02,
+    density=120.0,
+    friction=0.6,
+):
     """A garden watering can (about 5 l): upright cylindrical body with the object frame at
     its centre, a spout rising at 45 degrees from the lower side (+x), and a top handle arch
     from the spout side to the back. Hollow plastic, so about 120 kg/m^3 effective (0.6 kg)."""
     half = body_height / 2
     body = _cylinder(body_radius, body_height)
     tilt = _about((0, 1, 0), np.pi / 4)
-    spout_centre = np.array([body_radius + spout_length * np.sin(np.pi / 4) / 2 - 0.03, 0,
-                             -half + 0.05 + spout_length * np.cos(np.pi / 4) / 2])
+    spout_centre = np.array(
+        [
+            body_radius + spout_length * np.sin(np.pi / 4) / 2 - 0.03,
+            0,
+            -half + 0.05 + spout_length * np.cos(np.pi / 4) / 2,
+        ]
+    )
     spout = _cylinder(spout_radius, spout_length, at=spout_centre, rotation=tilt, sections=24)
     post_x = 0.6 * body_radius
     top = half + handle_height
-    posts = [_box((handle_thickness, handle_thickness, handle_height + 0.02),
-                  at=(x, 0, half + handle_height / 2 - 0.01)) for x in (post_x, -post_x)]
-    bar = _box((2 * post_x + handle_thickness, handle_thickness, handle_thickness),
-               at=(0, 0, top - handle_thickness / 2))
+    posts = [
+        _box(
+            (handle_thickness, handle_thickness, handle_height + 0.02),
+            at=(x, 0, half + handle_height / 2 - 0.01),
+        )
+        for x in (post_x, -post_x)
+    ]
+    bar = _box(
+        (2 * post_x + handle_thickness, handle_thickness, handle_thickness),
+        at=(0, 0, top - handle_thickness / 2),
+    )
     parts = [body, spout, *posts, bar]
     return parts, [density] * len(parts), friction
 
 
-def mug(radius=0.04, height=0.095, handle_width=0.035, handle_height=0.07,
-        handle_thickness=0.012, density=730.0, friction=0.5):
+def mug(
+    radius=0.04,
+    height=0.095,
+    handle_width=0.035,
+    handle_height=0.07,
+    handle_thickness=0.012,
+    density=730.0,
+    friction=0.5,
+):
     """A coffee mug, 8 cm across and 9.5 cm tall, with a C-shaped handle on +x leaving a
     finger hole. Solid stand-in for 350 g of ceramic: 730 kg/m^3 effective."""
     body = _cylinder(radius, height)
     outer = radius + handle_width
     t = handle_thickness
-    arms = [_box((handle_width + 0.005, t, t), at=(radius + handle_width / 2 - 0.0025, 0, z))
-            for z in (handle_height / 2 - t / 2, -handle_height / 2 + t / 2)]
+    arms = [
+        _box((handle_width + 0.005, t, t), at=(radius + handle_width / 2 - 0.0025, 0, z))
+        for z in (handle_height / 2 - t / 2, -handle_height / 2 + t / 2)
+    ]
     upright = _box((t, t, handle_height), at=(outer - t / 2, 0, 0))
     parts = [body, *arms, upright]
     return parts, [density] * len(parts), friction
 
 
-def bottle(radius=0.035, body_height=0.18, shoulder_height=0.04, neck_radius=0.013,
-           neck_height=0.05, density=900.0, friction=0.4):
+def bottle(
+    radius=0.035,
+    body_height=0.18,
+    shoulder_height=0.04,
+    neck_radius=0.013,
+    neck_height=0.05,
+    density=900.0,
+    friction=0.4,
+):
     """A 0.7 l drinks bottle: cylindrical body, conical shoulder, neck; filled, 900 kg/m^3."""
     half = body_height / 2
     body = _cylinder(radius, body_height)
     shoulder = _frustum(radius, neck_radius, half, half + shoulder_height)
-    neck = _cylinder(neck_radius, neck_height, at=(0, 0, half + shoulder_height + neck_height / 2
-                                                  - 0.002))
+    neck = _cylinder(
+        neck_radius, neck_height, at=(0, 0, half + shoulder_height + neck_height / 2 - 0.002)
+    )
     return [body, shoulder, neck], [density] * 3, friction
 
 
-def hammer(handle_length=0.3, handle_radius=0.014, head_length=0.11, head_width=0.026,
-           wood_density=700.0, steel_density=7850.0, friction=0.6):
+def hammer(
+    handle_length=0.3,
+    handle_radius=0.014,
+    head_length=0.11,
+    head_width=0.026,
+    wood_density=700.0,
+    steel_density=7850.0,
+    friction=0.6,
+):
     """A claw-hammer stand-in: 30 cm wooden handle along x, 11 cm steel head at its +x end
     (along y): 0.13 kg of wood and 0.6 kg of steel, so the centre of mass sits near the head."""
-    handle = _cylinder(handle_radius, handle_length, rotation=_about((0, 1, 0), np.pi / 2),
-                       sections=24)
-    head = _box((head_width, head_length, head_width),
-                at=(handle_length / 2 - head_width / 2, 0, 0))
+    handle = _cylinder(
+        handle_radius, handle_length, rotation=_about((0, 1, 0), np.pi / 2), sections=24
+    )
+    head = _box(
+        (head_width, head_length, head_width), at=(handle_length / 2 - head_width / 2, 0, 0)
+    )
     # the head first: where the two overlap, the material is steel
     return [head, handle], [steel_density, wood_density], friction
 
 
-def bowl(radius=0.08, height=0.06, wall_thickness=0.008, base_radius=0.045, segments=16,
-         density=2300.0, friction=0.5):
+def bowl(
+    radius=0.08,
+    height=0.06,
+    wall_thickness=0.008,
+    base_radius=0.045,
+    segments=16,
+    density=2300.0,
+    friction=0.5,
+):
     """A 16 cm ceramic bowl: a base disc and a flared wall of 16 slanted slabs (hollow, so the
     real ceramic density applies)."""
     base = _cylinder(base_radius, wall_thickness, at=(0, 0, -height / 2 + wall_thickness / 2))
@@ -234,8 +310,13 @@ def bowl(radius=0.08, height=0.06, wall_thickness=0.008, base_radius=0.045, segm
         phi = 2 * np.pi * k / segments
         r_mid = (radius + base_radius) / 2
         rotation = _about((0, 0, 1), phi) @ _about((0, 1, 0), -slant)
-        parts.append(_box((wall_thickness, width, length), rotation=rotation,
-                          at=(r_mid * np.cos(phi), r_mid * np.sin(phi), 0)))
+        parts.append(
+            _box(
+                (wall_thickness, width, length),
+                rotation=rotation,
+                at=(r_mid * np.cos(phi), r_mid * np.sin(phi), 0),
+            )
+        )
     return parts, [density] * len(parts), friction
 
 
@@ -259,8 +340,21 @@ def sphere(radius=0.03, density=500.0, friction=0.5):
     return [trimesh.creation.icosphere(subdivisions=3, radius=radius)], [density], friction
 
 
-LIBRARY = {f.__name__: f for f in (table_tennis_paddle, watering_can, mug, bottle, hammer, bowl,
-                                   book, box, cylinder, sphere)}
+LIBRARY = {
+    f.__name__: f
+    for f in (
+        table_tennis_paddle,
+        watering_can,
+        mug,
+        bottle,
+        hammer,
+        bowl,
+        book,
+        box,
+        cylinder,
+        sphere,
+    )
+}
 
 
 def object_names() -> list[str]:
@@ -270,21 +364,27 @@ def object_names() -> list[str]:
 
 # Relations between a builder's parameters that its geometry needs, with the reason.
 RELATIONS = {
-    "table_tennis_paddle": [("handle_width", "<", "blade_diameter", "the handle must be "
-                             "narrower than the blade")],
-    "watering_can": [("spout_radius", "<", "body_radius", "the spout must be narrower than "
-                      "the body"), ("handle_thickness", "<", "body_radius", "the handle "
-                      "posts must stand on the body")],
-    "mug": [("handle_height", "<=", "height", "the handle must fit on the body"),
-            ("handle_thickness", "<", "handle_height", "the handle must have a finger hole")],
+    "table_tennis_paddle": [
+        ("handle_width", "<", "blade_diameter", "the handle must be narrower than the blade")
+    ],
+    "watering_can": [
+        ("spout_radius", "<", "body_radius", "the spout must be narrower than the body"),
+        ("handle_thickness", "<", "body_radius", "the handle posts must stand on the body"),
+    ],
+    "mug": [
+        ("handle_height", "<=", "height", "the handle must fit on the body"),
+        ("handle_thickness", "<", "handle_height", "the handle must have a finger hole"),
+    ],
     "bottle": [("neck_radius", "<", "radius", "the neck must be narrower than the body")],
-    "hammer": [("head_width", "<", "handle_length", "the head must sit on the handle"),
-               ("handle_radius", "<", "head_length", "the handle must be thinner than the "
-                "head is long")],
-    "bowl": [("base_radius", "<", "radius", "the wall must flare outwards"),
-             ("wall_thickness", "<", "height", "the wall must be thinner than the bowl is "
-              "tall"), ("wall_thickness", "<", "base_radius", "the base must be wider than "
-              "the wall is thick")],
+    "hammer": [
+        ("head_width", "<", "handle_length", "the head must sit on the handle"),
+        ("handle_radius", "<", "head_length", "the handle must be thinner than the head is long"),
+    ],
+    "bowl": [
+        ("base_radius", "<", "radius", "the wall must flare outwards"),
+        ("wall_thickness", "<", "height", "the wall must be thinner than the bowl is tall"),
+        ("wall_thickness", "<", "base_radius", "the base must be wider than the wall is thick"),
+    ],
 }
 
 
@@ -298,28 +398,40 @@ def check_params(name: str, params: dict, prefix: str | None = None) -> None:
     allowed = set(signature) | {"density", "friction"}
     for key, value in params.items():
         if key not in allowed:
-            raise ValueError(f"{prefix}{key}: not a parameter of {name}; known: "
-                             f"{', '.join(sorted(allowed))}")
+            raise ValueError(
+                f"{prefix}{key}: not a parameter of {name}; known: {', '.join(sorted(allowed))}"
+            )
         if key == "extents":
             values = np.asarray(value, dtype=float) if _numeric(value) else None
-            if values is None or values.shape != (3,) or not (np.isfinite(values).all()
-                                                               and (values > 0).all()):
-                raise ValueError(f"{prefix}extents: must be three positive lengths (m), "
-                                 f"got {value!r}")
+            if (
+                values is None
+                or values.shape != (3,)
+                or not (np.isfinite(values).all() and (values > 0).all())
+            ):
+                raise ValueError(
+                    f"{prefix}extents: must be three positive lengths (m), got {value!r}"
+                )
         elif key == "segments":
-            if not (isinstance(value, (int, np.integer)) and not isinstance(value, bool)
-                    and value >= 3):
-                raise ValueError(f"{prefix}segments: must be an integer of at least 3, "
-                                 f"got {value!r}")
-        elif not (isinstance(value, (int, float, np.number)) and not isinstance(value, bool)
-                  and np.isfinite(value) and value > 0):
+            if not (
+                isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value >= 3
+            ):
+                raise ValueError(
+                    f"{prefix}segments: must be an integer of at least 3, got {value!r}"
+                )
+        elif not (
+            isinstance(value, (int, float, np.number))
+            and not isinstance(value, bool)
+            and np.isfinite(value)
+            and value > 0
+        ):
             raise ValueError(f"{prefix}{key}: must be a positive number, got {value!r}")
     values = {k: v.default for k, v in signature.items()} | dict(params)
     for low, relation, high, reason in RELATIONS.get(name, []):
         ok = values[low] < values[high] if relation == "<" else values[low] <= values[high]
         if not ok:
-            raise ValueError(f"{prefix}{low}: {values[low]} must be {relation} {high} "
-                             f"({values[high]}): {reason}")
+            raise ValueError(
+                f"{prefix}{low}: {values[low]} must be {relation} {high} ({values[high]}): {reason}"
+            )
 
 
 def _numeric(value) -> bool:
@@ -346,8 +458,9 @@ def make_object(name: str, **params) -> GraspObject:
     if uniform_density is not None:
         densities = [uniform_density] * len(parts)
     mesh = _union(parts, name)
-    return GraspObject(name, mesh, parts, [float(d) for d in densities], float(friction),
-                       dict(params))
+    return GraspObject(
+        name, mesh, parts, [float(d) for d in densities], float(friction), dict(params)
+    )
 
 
 def object_from_spec(name: str, spec: dict) -> GraspObject:
@@ -370,20 +483,26 @@ def check_spec(name: str, spec: dict) -> None:
     if "mesh" in spec:
         path = Path(spec.pop("mesh"))
         if path.suffix.lower() not in MESH_SUFFIXES:
-            raise ValueError(f"objects.{name}.mesh: {path}: unsupported mesh format; use one "
-                             f"of {', '.join(MESH_SUFFIXES)}")
+            raise ValueError(
+                f"objects.{name}.mesh: {path}: unsupported mesh format; use one "
+                f"of {', '.join(MESH_SUFFIXES)}"
+            )
         if not path.is_file():
             raise ValueError(f"objects.{name}.mesh: no such mesh file: {path}")
         allowed = set(inspect.signature(load_object).parameters) - {"path", "name"}
         for key in spec:
             if key not in allowed:
-                raise ValueError(f"objects.{name}.{key}: not a parameter of mesh; known: "
-                                 f"{', '.join(sorted(allowed))}")
+                raise ValueError(
+                    f"objects.{name}.{key}: not a parameter of mesh; known: "
+                    f"{', '.join(sorted(allowed))}"
+                )
         return
     kind = spec.pop("type", name)
     if kind not in LIBRARY:
-        raise ValueError(f"objects.{name}: unknown object type {kind!r}; known: "
-                         f"{', '.join(LIBRARY)} (or give a mesh: path)")
+        raise ValueError(
+            f"objects.{name}: unknown object type {kind!r}; known: "
+            f"{', '.join(LIBRARY)} (or give a mesh: path)"
+        )
     check_params(kind, spec, f"objects.{name}.")
 
 
@@ -395,8 +514,7 @@ def _union(parts, name) -> trimesh.Trimesh:
     return mesh
 
 
-def load_object(path, name=None, density=1000.0, friction=0.5, parts=None,
-                seed=0) -> GraspObject:
+def load_object(path, name=None, density=1000.0, friction=0.5, parts=None, seed=0) -> GraspObject:
     """A user mesh (OBJ, STL, PLY or GLB, metres) as an object.
 
     Its convex pieces are ``parts`` (mesh files) if given, the mesh itself if it is convex,
@@ -421,8 +539,9 @@ def load_object(path, name=None, density=1000.0, friction=0.5, parts=None,
     if not float(density) > 0 or not float(friction) > 0:
         raise ValueError(f"{path}: density and friction must be positive")
     params = {"mesh": str(path), "density": density, "friction": friction}
-    return GraspObject(name or path.stem, mesh, pieces, [float(density)] * len(pieces),
-                       float(friction), params)
+    return GraspObject(
+        name or path.stem, mesh, pieces, [float(density)] * len(pieces), float(friction), params
+    )
 
 
 def _check_mesh(mesh, path) -> None:
@@ -431,11 +550,16 @@ def _check_mesh(mesh, path) -> None:
     if not mesh.is_watertight:
         raise ValueError(f"{path}: the mesh is not watertight (it has holes or open edges)")
     if not mesh.volume > 1e-9 or mesh.extents.min() < 1e-4:
-        raise ValueError(f"{path}: the mesh is degenerate (volume {mesh.volume:.3g} m^3, "
-                         f"extents {np.round(mesh.extents, 5).tolist()} m)")
+        raise ValueError(
+            f"{path}: the mesh is degenerate (volume {mesh.volume:.3g} m^3, "
+            f"extents {np.round(mesh.extents, 5).tolist()} m)"
+        )
     if mesh.extents.max() > LARGE_MESH:
-        warnings.warn(f"{path}: the mesh is {mesh.extents.max():.1f} m across; is it in "
-                      "millimetres? Meshes are read in metres.", stacklevel=3)
+        warnings.warn(
+            f"{path}: the mesh is {mesh.extents.max():.1f} m across; is it in "
+            "millimetres? Meshes are read in metres.",
+            stacklevel=3,
+        )
 
 
 def convex_decomposition(mesh, seed=0) -> list[trimesh.Trimesh]:

@@ -18,8 +18,14 @@ from .learning import SSKLR
 from .params import with_defaults
 from .simulation import simulate_grasps
 
-DEFAULTS = {"initial_per_class": 10, "queries": 15, "disagreements": 10, "seeds": 10,
-            "n_neighbors": 30, "epsilon": 1e-3}
+DEFAULTS = {
+    "initial_per_class": 10,
+    "queries": 15,
+    "disagreements": 10,
+    "seeds": 10,
+    "n_neighbors": 30,
+    "epsilon": 1e-3,
+}
 
 
 class Oracle:
@@ -32,8 +38,14 @@ class Oracle:
 
     def __call__(self, ids, purpose):
         ids = np.atleast_1d(ids)
-        result = simulate_grasps(self.obj, self.rows[ids], seed=self.seed, ids=ids,
-                                 record_dir=self.record_dir, **self.sim_params)
+        result = simulate_grasps(
+            self.obj,
+            self.rows[ids],
+            seed=self.seed,
+            ids=ids,
+            record_dir=self.record_dir,
+            **self.sim_params,
+        )
         result.insert(0, "id", ids)
         result.insert(1, "purpose", purpose)
         self.executed.append(result)
@@ -53,20 +65,32 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
     queries, tests, first = [], [], None
     for k in range(p["seeds"]):
         folder = Path(record_dir) / f"repetition_{k}" if record_dir is not None else None
-        q, t, initial, initial_y = run_seed(obj, hypotheses, labels, gram, unlabeled,
-                                            derive_seed(seed, "onpolicy", k), p, sim_params,
-                                            folder)
+        q, t, initial, initial_y = run_seed(
+            obj,
+            hypotheses,
+            labels,
+            gram,
+            unlabeled,
+            derive_seed(seed, "onpolicy", k),
+            p,
+            sim_params,
+            folder,
+        )
         queries.append(q.assign(repetition=k))
         tests.append(t.assign(repetition=k))
         first = first or (initial, initial_y)
     tests = pd.concat(tests, ignore_index=True)
-    table = pd.concat([pd.concat(queries, ignore_index=True).assign(kind="query"),
-                       tests.assign(kind="disagreement")], ignore_index=True)
+    table = pd.concat(
+        [
+            pd.concat(queries, ignore_index=True).assign(kind="query"),
+            tests.assign(kind="disagreement"),
+        ],
+        ignore_index=True,
+    )
     return table, {**summarize(tests), "params": p}, first
 
 
-def run_seed(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params,
-             record_dir=None):
+def run_seed(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, record_dir=None):
     """One repetition: returns (per-query table, per-test table, the initial set's Gram
     indices, their labels) for this seed."""
     p = {**DEFAULTS, **params}
@@ -74,8 +98,12 @@ def run_seed(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params,
     success = labels.set_index("id").loc[hypotheses["id"], "success"].to_numpy(dtype=bool)
     outside = np.setdiff1d(np.arange(len(hypotheses)), unlabeled)
     k = p["initial_per_class"]
-    initial = np.concatenate([rng.choice(outside[success[outside]], k, replace=False),
-                              rng.choice(outside[~success[outside]], k, replace=False)])
+    initial = np.concatenate(
+        [
+            rng.choice(outside[success[outside]], k, replace=False),
+            rng.choice(outside[~success[outside]], k, replace=False),
+        ]
+    )
     initial_y = np.where(success[initial], 1, -1)
     oracle = Oracle(obj, hypotheses, sim_params, seed, record_dir)
     models, queries = {}, []
@@ -86,16 +114,25 @@ def run_seed(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params,
         model.fit_indices(gram, np.array(train), np.array(y), np.array(pool))
         for step in range(1, p["queries"] + 1):
             candidates = np.array(pool)
-            position = (uncertainty_sampling(model, candidates) if strategy == "uncertainty"
-                        else random_sampling(pick_rng, candidates))
+            position = (
+                uncertainty_sampling(model, candidates)
+                if strategy == "uncertainty"
+                else random_sampling(pick_rng, candidates)
+            )
             chosen = pool.pop(position)
             label = int(oracle(chosen, f"query_{strategy}")[0])  # executed now, in SAPIEN
             train.append(chosen)
             y.append(label)
-            model.fit_indices(gram, np.array(train), np.array(y), np.array(pool),
-                              warm_start=model)
-            queries.append({"seed": seed, "strategy": strategy, "step": step, "id": chosen,
-                            "success": label == 1})
+            model.fit_indices(gram, np.array(train), np.array(y), np.array(pool), warm_start=model)
+            queries.append(
+                {
+                    "seed": seed,
+                    "strategy": strategy,
+                    "step": step,
+                    "id": chosen,
+                    "success": label == 1,
+                }
+            )
         models[strategy] = model
     seen = np.union1d(initial, [q["id"] for q in queries])
     candidates = np.setdiff1d(np.arange(len(hypotheses)), seen)
@@ -104,8 +141,15 @@ def run_seed(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params,
     order = np.argsort(-np.abs(p_as - p_rs), kind="stable")[: p["disagreements"]]
     tested = candidates[order]
     truth = oracle(tested, "disagreement")
-    test = pd.DataFrame({"seed": seed, "id": tested, "p_random": p_rs[order],
-                         "p_active": p_as[order], "success": truth == 1})
+    test = pd.DataFrame(
+        {
+            "seed": seed,
+            "id": tested,
+            "p_random": p_rs[order],
+            "p_active": p_as[order],
+            "success": truth == 1,
+        }
+    )
     test["active_right"] = np.where(test["p_active"] > 0.5, 1, -1) == truth
     test["random_right"] = np.where(test["p_random"] > 0.5, 1, -1) == truth
     return pd.DataFrame(queries), test, initial, initial_y
@@ -117,7 +161,11 @@ def summarize(tests: pd.DataFrame) -> dict:
     n = len(tests)
     k = int(tests["active_right"].sum())
     interval = binomtest(k, n).proportion_ci(0.95, method="exact") if n else None
-    return {"tests": n, "seeds": int(tests["seed"].nunique()) if n else 0,
-            "active_right": k, "random_right": int(tests["random_right"].sum()),
-            "active_share": k / n if n else float("nan"),
-            "active_share_ci95": [interval.low, interval.high] if n else None}
+    return {
+        "tests": n,
+        "seeds": int(tests["seed"].nunique()) if n else 0,
+        "active_right": k,
+        "random_right": int(tests["random_right"].sum()),
+        "active_share": k / n if n else float("nan"),
+        "active_share_ci95": [interval.low, interval.high] if n else None,
+    }

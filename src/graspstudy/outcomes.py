@@ -12,8 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 OUTCOMES = ("held", "slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable")
-RESULT_COLUMNS = ("success", "outcome", "displacement", "rotation", "contact_links",
-                  "time_held")
+RESULT_COLUMNS = ("success", "outcome", "displacement", "rotation", "contact_links", "time_held")
 HAND_PARTS = ("f1", "f2", "f3", "palm")
 
 
@@ -75,6 +74,11 @@ def classify_outcome(trace: TrialTrace, max_displacement: float, max_rotation: f
 
 
 def _row(outcome, displacement=np.nan, rotation=np.nan, links=0, held=0.0) -> dict:
-    return {"success": outcome == "held", "outcome": outcome,
-            "displacement": float(displacement), "rotation": float(rotation),
-            "contact_links": int(links), "time_held": float(held)}
+    return {
+        "success": outcome == "held",
+        "outcome": outcome,
+        "displacement": float(displacement),
+        "rotation": float(rotation),
+        "contact_links": int(links),
+        "time_held": float(held),
+    }

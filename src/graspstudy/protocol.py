@@ -34,8 +34,7 @@ class Realization:
     pool: np.ndarray
 
 
-def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0,
-                   record="labeled") -> dict:
+def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0, record="labeled") -> dict:
     """The study's data per object (Sec. V-A): a balanced labeled set (``per_class``
     successes and as many failures, drawn with ``seed``), an unlabeled set of
     ``n_unlabeled`` other hypotheses, the rest as a test set, and the ids to record
@@ -46,21 +45,33 @@ def choose_dataset(ids, success, per_class=100, n_unlabeled=4000, seed=0,
     success = np.asarray(success, dtype=bool)
     positives, negatives = ids[success], ids[~success]
     if min(len(positives), len(negatives)) < per_class:
-        raise ValueError(f"a balanced labeled set needs {per_class} successes and {per_class} "
-                         f"failures; the labels have {len(positives)} and {len(negatives)}")
+        raise ValueError(
+            f"a balanced labeled set needs {per_class} successes and {per_class} "
+            f"failures; the labels have {len(positives)} and {len(negatives)}"
+        )
     rng = np.random.default_rng(seed)
-    labeled = np.sort(np.concatenate([rng.choice(positives, per_class, replace=False),
-                                      rng.choice(negatives, per_class, replace=False)]))
+    labeled = np.sort(
+        np.concatenate(
+            [
+                rng.choice(positives, per_class, replace=False),
+                rng.choice(negatives, per_class, replace=False),
+            ]
+        )
+    )
     others = np.setdiff1d(ids, labeled)
     if len(others) < n_unlabeled:
-        raise ValueError(f"{n_unlabeled} unlabeled hypotheses asked for, only {len(others)} "
-                         "remain beside the labeled set")
+        raise ValueError(
+            f"{n_unlabeled} unlabeled hypotheses asked for, only {len(others)} "
+            "remain beside the labeled set"
+        )
     unlabeled = np.sort(rng.choice(others, n_unlabeled, replace=False))
-    return {"labeled": labeled.tolist(),
-            "labels": np.where(np.isin(labeled, positives), 1, -1).tolist(),
-            "unlabeled": unlabeled.tolist(),
-            "test": np.setdiff1d(others, unlabeled).tolist(),
-            "recorded": {"all": ids.tolist(), "labeled": labeled.tolist(), "none": []}[record]}
+    return {
+        "labeled": labeled.tolist(),
+        "labels": np.where(np.isin(labeled, positives), 1, -1).tolist(),
+        "unlabeled": unlabeled.tolist(),
+        "test": np.setdiff1d(others, unlabeled).tolist(),
+        "recorded": {"all": ids.tolist(), "labeled": labeled.tolist(), "none": []}[record],
+    }
 
 
 def realization_jobs(total: int, per_job: int) -> int:
@@ -77,8 +88,9 @@ def realization_numbers(total: int, part: int | None = None, per_job: int | None
         raise ValueError(f"per_job must be a positive integer, got {per_job!r}")
     jobs = realization_jobs(total, per_job)
     if not 0 <= part < jobs:
-        raise ValueError(f"part {part} is outside 0..{jobs - 1} ({total} realizations, "
-                         f"{per_job} per job)")
+        raise ValueError(
+            f"part {part} is outside 0..{jobs - 1} ({total} realizations, {per_job} per job)"
+        )
     return range(part * per_job, min((part + 1) * per_job, total))
 
 
@@ -90,21 +102,28 @@ def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> lis
     """
     y = as_labels(y, len(np.asarray(y)), "y")
     positives, negatives = np.flatnonzero(y == 1), np.flatnonzero(y == -1)
-    for name, value in (("n_folds", n_folds), ("n_train_sets", n_train_sets),
-                        ("n_initial", n_initial)):
+    for name, value in (
+        ("n_folds", n_folds),
+        ("n_train_sets", n_train_sets),
+        ("n_initial", n_initial),
+    ):
         if not (isinstance(value, (int, np.integer)) and value >= 1):
             raise ValueError(f"{name} must be a positive integer, got {value!r}")
     if n_folds < 2:
         raise ValueError(f"n_folds must be at least 2, got {n_folds}")
     if len(positives) != len(negatives):
-        raise ValueError(f"the labeled set must be balanced: {len(positives)} successes, "
-                         f"{len(negatives)} failures")
+        raise ValueError(
+            f"the labeled set must be balanced: {len(positives)} successes, "
+            f"{len(negatives)} failures"
+        )
     if len(positives) % n_folds:
         raise ValueError(f"n_folds={n_folds} does not divide the {len(positives)} grasps per class")
     per_class_train = len(positives) - len(positives) // n_folds
     if n_initial % 2 or n_initial // 2 >= per_class_train:
-        raise ValueError(f"n_initial={n_initial} must be even and leave a pool "
-                         f"(at most {2 * per_class_train - 2})")
+        raise ValueError(
+            f"n_initial={n_initial} must be even and leave a pool "
+            f"(at most {2 * per_class_train - 2})"
+        )
     rng = np.random.default_rng(seed)
     folds_pos = np.array_split(rng.permutation(positives), n_folds)
     folds_neg = np.array_split(rng.permutation(negatives), n_folds)
@@ -114,8 +133,14 @@ def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> lis
         rest_pos = np.sort(np.concatenate([p for f, p in enumerate(folds_pos) if f != fold]))
         rest_neg = np.sort(np.concatenate([p for f, p in enumerate(folds_neg) if f != fold]))
         for _ in range(n_train_sets):
-            initial = np.sort(np.concatenate([rng.choice(rest_pos, n_initial // 2, replace=False),
-                                              rng.choice(rest_neg, n_initial // 2, replace=False)]))
+            initial = np.sort(
+                np.concatenate(
+                    [
+                        rng.choice(rest_pos, n_initial // 2, replace=False),
+                        rng.choice(rest_neg, n_initial // 2, replace=False),
+                    ]
+                )
+            )
             pool = np.setdiff1d(np.concatenate([rest_pos, rest_neg]), initial)
             realizations.append(Realization(len(realizations), fold, validation, initial, pool))
     return realizations
@@ -123,13 +148,27 @@ def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> lis
 
 def _scores(prefix, model, indices, y) -> dict:
     proba = model.predict_proba(indices)
-    return {f"{prefix}error": error_rate(y, proba), f"{prefix}perplexity": perplexity(proba),
-            f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba)}
+    return {
+        f"{prefix}error": error_rate(y, proba),
+        f"{prefix}perplexity": perplexity(proba),
+        f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba),
+    }
 
 
-def learning_curve(model, gram, labeled, y, realization: Realization, strategy="uncertainty",
-                   n_added=50, unlabeled=(), seed=0, test=None, warm_start=True,
-                   on_step=None) -> pd.DataFrame:
+def learning_curve(
+    model,
+    gram,
+    labeled,
+    y,
+    realization: Realization,
+    strategy="uncertainty",
+    n_added=50,
+    unlabeled=(),
+    seed=0,
+    test=None,
+    warm_start=True,
+    on_step=None,
+) -> pd.DataFrame:
     """Grow the training set one query at a time from the realization's pool, refitting each time.
 
     ``model``: an unfitted model (refit in place); ``unlabeled``: Gram indices of the
@@ -153,16 +192,25 @@ def learning_curve(model, gram, labeled, y, realization: Realization, strategy="
     for step in range(n_added + 1):
         if step:
             X_pool = labeled[pool]
-            position = (uncertainty_sampling(model, X_pool) if strategy == "uncertainty"
-                        else random_sampling(rng, X_pool))
+            position = (
+                uncertainty_sampling(model, X_pool)
+                if strategy == "uncertainty"
+                else random_sampling(rng, X_pool)
+            )
             chosen = pool.pop(position)
             train.append(chosen)
             queried = int(labeled[chosen])
-        model.fit_indices(gram, labeled[train], y[train], unlabeled,
-                          warm_start=previous if warm_start else None)
+        model.fit_indices(
+            gram, labeled[train], y[train], unlabeled, warm_start=previous if warm_start else None
+        )
         previous = model
-        row = {"realization": realization.number, "fold": realization.fold, "step": step,
-               "n_labeled": len(train), "queried": queried}
+        row = {
+            "realization": realization.number,
+            "fold": realization.fold,
+            "step": step,
+            "n_labeled": len(train),
+            "queried": queried,
+        }
         row.update(_scores("", model, *validation))
         if test is not None:
             row.update(_scores("test_", model, *test))
@@ -176,8 +224,10 @@ def paper_grid(semi_supervised: bool) -> list[dict]:
     """The grid of Sec. V-A: n_neighbors in {10, 20, 30, 50} x epsilon in {1e-2, 1e-3, 1e-4}."""
     if not semi_supervised:
         return [{"epsilon": e} for e in PAPER_EPSILONS]
-    return [{"n_neighbors": k, "epsilon": e}
-            for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)]
+    return [
+        {"n_neighbors": k, "epsilon": e}
+        for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)
+    ]
 
 
 def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=()):
@@ -197,20 +247,36 @@ def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=())
         for i, params in enumerate(grid):
             soft = {k: v for k, v in params.items() if k != "epsilon"}
             model = make_model(**params).fit_indices(
-                gram, labeled[realization.initial], y[realization.initial], unlabeled,
-                warm_start=previous if soft == previous_labels else None)
+                gram,
+                labeled[realization.initial],
+                y[realization.initial],
+                unlabeled,
+                warm_start=previous if soft == previous_labels else None,
+            )
             previous, previous_labels = model, soft
             val = realization.validation
             errors[i, j] = error_rate(y[val], model.predict_proba(labeled[val]))
-    rows = [{**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
-            for i, params in enumerate(grid)]
+    rows = [
+        {**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
+        for i, params in enumerate(grid)
+    ]
     table = pd.DataFrame(rows)
     best = grid[int(np.argmin(table["mean_error"].to_numpy()))]
     return dict(best), table
 
 
-def select_model_nested(make_model, grid, gram, labeled, y, n_folds=4, n_train_sets=5,
-                        n_initial=10, seed=0, unlabeled=()) -> dict[int, dict]:
+def select_model_nested(
+    make_model,
+    grid,
+    gram,
+    labeled,
+    y,
+    n_folds=4,
+    n_train_sets=5,
+    n_initial=10,
+    seed=0,
+    unlabeled=(),
+) -> dict[int, dict]:
     """The honest selection: for each outer fold, choose by the same protocol run inside the
     other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen.
 
@@ -224,6 +290,7 @@ def select_model_nested(make_model, grid, gram, labeled, y, n_folds=4, n_train_s
         validation = next(r.validation for r in outer if r.fold == fold)
         side = np.setdiff1d(np.arange(len(y)), validation)
         inner = make_realizations(y[side], n_folds - 1, n_train_sets, n_initial, [seed, fold])
-        chosen[fold], _ = select_model(make_model, grid, gram, labeled[side], y[side], inner,
-                                       unlabeled)
+        chosen[fold], _ = select_model(
+            make_model, grid, gram, labeled[side], y[side], inner, unlabeled
+        )
     return chosen

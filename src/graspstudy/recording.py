@@ -15,13 +15,20 @@ from .grasps import GRASP_COLUMNS, approach_arrows
 from .io import atomic_output
 
 APP_ID = "graspstudy"
-RGB = {"object": (180, 180, 180), "descriptor": (255, 127, 14), "hypothesis": (31, 119, 180),
-       "success": (44, 160, 44), "failure": (214, 39, 40)}
+RGB = {
+    "object": (180, 180, 180),
+    "descriptor": (255, 127, 14),
+    "hypothesis": (31, 119, 180),
+    "success": (44, 160, 44),
+    "failure": (214, 39, 40),
+}
 CONTACT_RADIUS = 0.002  # m: contact points big enough to see at the default zoom
 # how a result row's values read in a recording's outcome panel: each to its unit's precision
-RESULT_FORMATS = {"displacement": lambda v: f"{1000 * v:.1f} mm",
-                  "rotation": lambda v: f"{v:.3f} rad ({np.degrees(v):.1f} deg)",
-                  "time_held": lambda v: f"{v:.2f} s"}
+RESULT_FORMATS = {
+    "displacement": lambda v: f"{1000 * v:.1f} mm",
+    "rotation": lambda v: f"{v:.3f} rad ({np.degrees(v):.1f} deg)",
+    "time_held": lambda v: f"{v:.2f} s",
+}
 
 
 def recording_id(name: str, path) -> str:
@@ -33,6 +40,7 @@ def recording_id(name: str, path) -> str:
 
 def outcome_markdown(result: dict) -> str:
     """The outcome panel of a grasp recording: the outcome and each value in its unit."""
+
     def value(key, v):
         if isinstance(v, float) and np.isnan(v):
             return "n/a"
@@ -47,8 +55,9 @@ def recording(path, name):
     """A rerun recording stream of object ``name`` that saves to ``path`` atomically when
     the block ends."""
     with atomic_output(path) as tmp:
-        rec = rr.RecordingStream(APP_ID, recording_id=recording_id(name, path),
-                                 send_properties=False)
+        rec = rr.RecordingStream(
+            APP_ID, recording_id=recording_id(name, path), send_properties=False
+        )
         rec.save(tmp)
         try:
             yield rec
@@ -58,16 +67,33 @@ def recording(path, name):
 
 
 def log_mesh(rec, entity, mesh, color=RGB["object"]):
-    rec.log(entity, rr.Mesh3D(vertex_positions=mesh.vertices, triangle_indices=mesh.faces,
-                              vertex_normals=mesh.vertex_normals, albedo_factor=color),
-            static=True)
+    rec.log(
+        entity,
+        rr.Mesh3D(
+            vertex_positions=mesh.vertices,
+            triangle_indices=mesh.faces,
+            vertex_normals=mesh.vertex_normals,
+            albedo_factor=color,
+        ),
+        static=True,
+    )
 
 
 def log_grasps(rec, entity, rows, colors, labels=None):
     """Grasp rows as approach arrows; ``labels`` show when an arrow is hovered."""
     tails, vectors = approach_arrows(rows)
-    rec.log(entity, rr.Arrows3D(origins=tails, vectors=vectors, colors=colors, radii=0.0006,
-                                labels=labels, show_labels=False), static=True)
+    rec.log(
+        entity,
+        rr.Arrows3D(
+            origins=tails,
+            vectors=vectors,
+            colors=colors,
+            radii=0.0006,
+            labels=labels,
+            show_labels=False,
+        ),
+        static=True,
+    )
 
 
 def overview_blueprint(obj, title, legend):
@@ -78,11 +104,20 @@ def overview_blueprint(obj, title, legend):
     low, high = obj.mesh.bounds
     centre, size = (low + high) / 2, float(np.linalg.norm(high - low))
     eye = centre + 1.6 * size * np.array([0.55, -0.65, 0.55])
-    return rrb.Blueprint(rrb.Horizontal(
-        rrb.Spatial3DView(name=title, origin="/", eye_controls=rrb.EyeControls3D(
-            position=eye, look_target=centre, eye_up=(0.0, 0.0, 1.0))),
-        rrb.TextDocumentView(name="legend", origin="/legend"), column_shares=[3, 1]),
-        collapse_panels=False), legend
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(
+                name=title,
+                origin="/",
+                eye_controls=rrb.EyeControls3D(
+                    position=eye, look_target=centre, eye_up=(0.0, 0.0, 1.0)
+                ),
+            ),
+            rrb.TextDocumentView(name="legend", origin="/legend"),
+            column_shares=[3, 1],
+        ),
+        collapse_panels=False,
+    ), legend
 
 
 def _start_overview(rec, obj, title, legend):
@@ -110,33 +145,44 @@ def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None
     segments = np.stack([positions - 0.0035 * directions, positions + 0.0035 * directions], 1)
     arrows = "an approach arrow per grasp hypothesis, ending at the grasp position"
     if outcomes is None:
-        legend = (f"# {obj.name}: hypotheses\n\n- grey: the object\n- orange "
-                  f"({_swatch('descriptor')}): edge descriptors\n- blue "
-                  f"({_swatch('hypothesis')}): {arrows}\n\nHover an arrow for its id.")
+        legend = (
+            f"# {obj.name}: hypotheses\n\n- grey: the object\n- orange "
+            f"({_swatch('descriptor')}): edge descriptors\n- blue "
+            f"({_swatch('hypothesis')}): {arrows}\n\nHover an arrow for its id."
+        )
     else:
         outcomes = np.asarray(outcomes, dtype=str)
         unknown = sorted(set(outcomes) - set(OUTCOMES))
         if unknown:
             raise ValueError(f"outcomes: {unknown[0]!r} is not one of {OUTCOMES}")
         counts = {o: int((outcomes == o).sum()) for o in OUTCOMES}
-        legend = (f"# {obj.name}: simulated outcomes\n\n{arrows}:\n\n- green "
-                  f"({_swatch('success')}): held ({counts['held']})\n- red "
-                  f"({_swatch('failure')}): failed ("
-                  + ", ".join(f"{o} {n}" for o, n in counts.items() if o != "held" and n)
-                  + ")\n\nHover an arrow for its id and outcome.")
+        legend = (
+            f"# {obj.name}: simulated outcomes\n\n{arrows}:\n\n- green "
+            f"({_swatch('success')}): held ({counts['held']})\n- red "
+            f"({_swatch('failure')}): failed ("
+            + ", ".join(f"{o} {n}" for o, n in counts.items() if o != "held" and n)
+            + ")\n\nHover an arrow for its id and outcome."
+        )
     title = "hypotheses" if outcomes is None else "outcomes"
     with recording(path, obj.name) as rec:
         _start_overview(rec, obj, title, legend)
-        rec.log("object/descriptors", rr.LineStrips3D(segments, colors=RGB["descriptor"],
-                                                       radii=0.0008), static=True)
+        rec.log(
+            "object/descriptors",
+            rr.LineStrips3D(segments, colors=RGB["descriptor"], radii=0.0008),
+            static=True,
+        )
         if outcomes is None:
-            log_grasps(rec, "hypotheses", rows, RGB["hypothesis"],
-                       labels=[f"id {i}" for i in ids])
+            log_grasps(rec, "hypotheses", rows, RGB["hypothesis"], labels=[f"id {i}" for i in ids])
         else:
             held = outcomes == "held"
             for name, mask in (("success", held), ("failure", ~held)):
-                log_grasps(rec, f"hypotheses/{name}", rows[mask], RGB[name],
-                           labels=[f"id {i}: {o}" for i, o in zip(ids[mask], outcomes[mask])])
+                log_grasps(
+                    rec,
+                    f"hypotheses/{name}",
+                    rows[mask],
+                    RGB[name],
+                    labels=[f"id {i}: {o}" for i, o in zip(ids[mask], outcomes[mask])],
+                )
 
 
 @lru_cache(maxsize=1)
@@ -147,8 +193,10 @@ def grasp_blueprint():
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(name="grasp", origin="/"),
-            rrb.Vertical(rrb.TextDocumentView(name="outcome", origin="/outcome"),
-                         rrb.TextLogView(name="phases", origin="/phase")),
+            rrb.Vertical(
+                rrb.TextDocumentView(name="outcome", origin="/outcome"),
+                rrb.TextLogView(name="phases", origin="/phase"),
+            ),
             column_shares=[3, 1],
         ),
     )
@@ -170,17 +218,26 @@ class _BlueprintSource:
             grasp_blueprint().save(APP_ID, path)
             reader = RrdReader(path)
             self.chunks = reader.stream(store=reader.blueprints()[0]).to_chunks()
-        self.stream = rr.RecordingStream._from_native(rerun_bindings.new_blueprint(
-            application_id=APP_ID, make_default=False, make_thread_default=False,
-            default_enabled=True))
+        self.stream = rr.RecordingStream._from_native(
+            rerun_bindings.new_blueprint(
+                application_id=APP_ID,
+                make_default=False,
+                make_thread_default=False,
+                default_enabled=True,
+            )
+        )
 
     def send_to(self, recording):
         import rerun_bindings
 
         memory = self.stream.memory_recording()  # a fresh sink: the last one was handed on
         rr.send_chunks(self.chunks, recording=self.stream)
-        rerun_bindings.send_blueprint(memory.storage, False, True,  # not active, default
-                                      recording=recording.to_native())
+        rerun_bindings.send_blueprint(
+            memory.storage,
+            False,
+            True,  # not active, default
+            recording=recording.to_native(),
+        )
 
 
 @lru_cache(maxsize=1)
@@ -223,19 +280,31 @@ def _merge_static(chunks):
             if field.metadata.get(b"rerun:kind") != b"data":
                 continue  # the row ids: fresh ones are made
             metadata = {**field.metadata, b"rerun:entity_path": chunk.entity_path.encode()}
-            fields.append(field.with_name(f"{chunk.entity_path}:{field.name}")
-                          .with_metadata(metadata))
+            fields.append(
+                field.with_name(f"{chunk.entity_path}:{field.name}").with_metadata(metadata)
+            )
             columns.append(column)
-    merged = Chunk.from_record_batch(pa.RecordBatch.from_arrays(columns, schema=pa.schema(fields)),
-                                     index=None) if single else []
+    merged = (
+        Chunk.from_record_batch(
+            pa.RecordBatch.from_arrays(columns, schema=pa.schema(fields)), index=None
+        )
+        if single
+        else []
+    )
     return merged + others
 
 
 def _static_chunk(entity, archetype):
     from rerun.chunk import Chunk
 
-    return Chunk.from_columns(entity, [], [batch.partition([len(batch.as_arrow_array())])
-                                           for batch in archetype.as_component_batches()])
+    return Chunk.from_columns(
+        entity,
+        [],
+        [
+            batch.partition([len(batch.as_arrow_array())])
+            for batch in archetype.as_component_batches()
+        ],
+    )
 
 
 def _translation_xyzw(rows):
@@ -251,15 +320,22 @@ def _transform_columns(translations, xyzw, parent_frames=None, child_frames=None
     import pyarrow as pa
 
     components, archetype = rr.components, rr.Transform3D
-    columns = [rr.ComponentColumn(archetype.descriptor_translation(),
-                                  components.Translation3DBatch(translations)),
-               rr.ComponentColumn(archetype.descriptor_quaternion(),
-                                  components.RotationQuatBatch(xyzw))]
-    for descriptor, frames in ((archetype.descriptor_parent_frame(), parent_frames),
-                               (archetype.descriptor_child_frame(), child_frames)):
+    columns = [
+        rr.ComponentColumn(
+            archetype.descriptor_translation(), components.Translation3DBatch(translations)
+        ),
+        rr.ComponentColumn(archetype.descriptor_quaternion(), components.RotationQuatBatch(xyzw)),
+    ]
+    for descriptor, frames in (
+        (archetype.descriptor_parent_frame(), parent_frames),
+        (archetype.descriptor_child_frame(), child_frames),
+    ):
         if frames is not None:
-            columns.append(rr.ComponentColumn(
-                descriptor, components.TransformFrameIdBatch(pa.array(frames, pa.utf8()))))
+            columns.append(
+                rr.ComponentColumn(
+                    descriptor, components.TransformFrameIdBatch(pa.array(frames, pa.utf8()))
+                )
+            )
     return columns
 
 
@@ -273,9 +349,16 @@ class GraspRecorder:
         mesh = obj.mesh
         self.static = _hand_chunks() + [
             _static_chunk("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP),
-            _static_chunk("object/mesh", rr.Mesh3D(
-                vertex_positions=mesh.vertices, triangle_indices=mesh.faces,
-                vertex_normals=mesh.vertex_normals, albedo_factor=RGB["object"]))]
+            _static_chunk(
+                "object/mesh",
+                rr.Mesh3D(
+                    vertex_positions=mesh.vertices,
+                    triangle_indices=mesh.faces,
+                    vertex_normals=mesh.vertex_normals,
+                    albedo_factor=RGB["object"],
+                ),
+            ),
+        ]
 
     def write(self, trace, result, path, recording_id):
         """Write the recording of one trial's ``trace`` (a ``TrialTrace``) and its result
@@ -302,33 +385,52 @@ def _trial_chunks(trace, result):
     phases and the outcome."""
     from rerun.chunk import Chunk
 
-    chunks = [_static_chunk("outcome", rr.TextDocument(outcome_markdown(result),
-                                                       media_type=rr.MediaType.MARKDOWN))]
+    chunks = [
+        _static_chunk(
+            "outcome", rr.TextDocument(outcome_markdown(result), media_type=rr.MediaType.MARKDOWN)
+        )
+    ]
     if trace.phases:
         phase_times, phases = zip(*trace.phases)
-        chunks.append(Chunk.from_columns(
-            "phase", [rr.TimeColumn("sim_time", duration=np.asarray(phase_times))],
-            rr.TextLog.columns(text=list(phases))))
+        chunks.append(
+            Chunk.from_columns(
+                "phase",
+                [rr.TimeColumn("sim_time", duration=np.asarray(phase_times))],
+                rr.TextLog.columns(text=list(phases)),
+            )
+        )
     if not trace.times:
         return chunks
     times = np.asarray(trace.times)
-    chunks.append(Chunk.from_columns("object", [rr.TimeColumn("sim_time", duration=times)],
-                                     _transform_columns(*_translation_xyzw(trace.object))))
+    chunks.append(
+        Chunk.from_columns(
+            "object",
+            [rr.TimeColumn("sim_time", duration=times)],
+            _transform_columns(*_translation_xyzw(trace.object)),
+        )
+    )
     # every frame of the hand on one entity, as rerun's URDF example logs them: per recorded
     # frame one row for the palm in the world and one per finger joint
-    per_frame, columns = _hand_transform_columns(trace.finger_joint_names, trace.palm,
-                                                 trace.joints)
-    chunks.append(Chunk.from_columns(
-        "hand/transforms", [rr.TimeColumn("sim_time", duration=np.repeat(times, per_frame))],
-        columns))
+    per_frame, columns = _hand_transform_columns(trace.finger_joint_names, trace.palm, trace.joints)
+    chunks.append(
+        Chunk.from_columns(
+            "hand/transforms",
+            [rr.TimeColumn("sim_time", duration=np.repeat(times, per_frame))],
+            columns,
+        )
+    )
     lengths = [len(c) for c in trace.contacts]
     if sum(lengths):
         positions = np.concatenate([c for c in trace.contacts if len(c)])
-        chunks.append(Chunk.from_columns(
-            "contacts", [rr.TimeColumn("sim_time", duration=times)],
-            rr.Points3D.columns(positions=positions,
-                                radii=np.full(len(positions), CONTACT_RADIUS, np.float32)
-                                ).partition(lengths)))
+        chunks.append(
+            Chunk.from_columns(
+                "contacts",
+                [rr.TimeColumn("sim_time", duration=times)],
+                rr.Points3D.columns(
+                    positions=positions, radii=np.full(len(positions), CONTACT_RADIUS, np.float32)
+                ).partition(lengths),
+            )
+        )
     return chunks
 
 
@@ -341,19 +443,24 @@ def _hand_transform_columns(joint_names, palm, joint_values):
     values = np.asarray(joint_values, dtype=float)
     frames, joints = values.shape
     offsets = np.arange(0, frames * joints + 1, joints, dtype=np.int32)
-    flat = _hand_tree().compute_joint_transform_batches(
-        pa.ListArray.from_arrays(offsets, pa.array(list(joint_names) * frames)),
-        pa.ListArray.from_arrays(offsets, pa.array(values.ravel()))).flatten()
+    flat = (
+        _hand_tree()
+        .compute_joint_transform_batches(
+            pa.ListArray.from_arrays(offsets, pa.array(list(joint_names) * frames)),
+            pa.ListArray.from_arrays(offsets, pa.array(values.ravel())),
+        )
+        .flatten()
+    )
     translations = np.empty((frames, joints + 1, 3), dtype=np.float32)
     xyzw = np.empty((frames, joints + 1, 4), dtype=np.float32)
     translations[:, 0], xyzw[:, 0] = _translation_xyzw(palm)
-    translations[:, 1:] = flat.field("translation").flatten().to_numpy().reshape(
-        frames, joints, 3)
+    translations[:, 1:] = flat.field("translation").flatten().to_numpy().reshape(frames, joints, 3)
     xyzw[:, 1:] = flat.field("quaternion").flatten().to_numpy().reshape(frames, joints, 4)
     parents = ["tf#/"] + flat.field("parent_frame")[:joints].to_pylist()
     children = ["palm"] + flat.field("child_frame")[:joints].to_pylist()
-    return joints + 1, _transform_columns(translations.reshape(-1, 3), xyzw.reshape(-1, 4),
-                                          parents * frames, children * frames)
+    return joints + 1, _transform_columns(
+        translations.reshape(-1, 3), xyzw.reshape(-1, 4), parents * frames, children * frames
+    )
 
 
 def write_affordance_recording(obj, hypotheses, probability, path):
@@ -362,13 +469,18 @@ def write_affordance_recording(obj, hypotheses, probability, path):
     import matplotlib
 
     rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
-    colors = (matplotlib.colormaps["RdYlGn"](np.asarray(probability))[:, :3] * 255).astype(
-        np.uint8)
-    legend = (f"# {obj.name}: learned affordance\n\nAn approach arrow per grasp hypothesis, "
-              "coloured by SSKLR's p(success): red 0, yellow 0.5, green 1.\n\nHover an "
-              "arrow for its id and p(success).")
+    colors = (matplotlib.colormaps["RdYlGn"](np.asarray(probability))[:, :3] * 255).astype(np.uint8)
+    legend = (
+        f"# {obj.name}: learned affordance\n\nAn approach arrow per grasp hypothesis, "
+        "coloured by SSKLR's p(success): red 0, yellow 0.5, green 1.\n\nHover an "
+        "arrow for its id and p(success)."
+    )
     with recording(path, obj.name) as rec:
         _start_overview(rec, obj, "affordance", legend)
-        log_grasps(rec, "affordance", rows, colors,
-                   labels=[f"id {i}: p(success) = {p:.2f}"
-                           for i, p in zip(hypotheses["id"], probability)])
+        log_grasps(
+            rec,
+            "affordance",
+            rows,
+            colors,
+            labels=[f"id {i}: p(success) = {p:.2f}" for i, p in zip(hypotheses["id"], probability)],
+        )

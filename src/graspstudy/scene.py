@@ -67,10 +67,13 @@ def configure_physx(p):
     from sapien import physx
 
     # gravity is applied to the object by hand (it turns with the hand in the hold test)
-    physx.set_scene_config(gravity=np.zeros(3, dtype=np.float32),
-                           enable_enhanced_determinism=True, cpu_workers=0)
-    physx.set_body_config(solver_position_iterations=int(p["solver_position_iterations"]),
-                          solver_velocity_iterations=int(p["solver_velocity_iterations"]))
+    physx.set_scene_config(
+        gravity=np.zeros(3, dtype=np.float32), enable_enhanced_determinism=True, cpu_workers=0
+    )
+    physx.set_body_config(
+        solver_position_iterations=int(p["solver_position_iterations"]),
+        solver_velocity_iterations=int(p["solver_velocity_iterations"]),
+    )
     physx.set_shape_config(contact_offset=p["contact_offset"], rest_offset=0.0)
 
 
@@ -109,8 +112,8 @@ class GraspScene:
         material = physx.PhysxMaterial(obj.friction, obj.friction, 0.0)
         for part in obj.parts:
             shape = physx.PhysxCollisionShapeConvexMesh(
-                np.asarray(part.vertices, dtype=np.float32), np.ones(3, dtype=np.float32),
-                material)
+                np.asarray(part.vertices, dtype=np.float32), np.ones(3, dtype=np.float32), material
+            )
             body.attach(shape)
         mass, com, axes, moments = obj.principal_inertia()
         body.set_mass(mass)
@@ -151,8 +154,9 @@ class GraspScene:
         for name in SPREAD_JOINTS:
             self.joints[name].set_drive_property(*FINGER_GAINS["spread"])
         for name in PROXIMAL_JOINTS:
-            self.joints[name].set_drive_property(*FINGER_GAINS["proximal"],
-                                                 self.p["proximal_effort"])
+            self.joints[name].set_drive_property(
+                *FINGER_GAINS["proximal"], self.p["proximal_effort"]
+            )
         for name in DISTAL_JOINTS:
             self.joints[name].set_drive_property(*FINGER_GAINS["distal"], self.p["distal_effort"])
         qpos = np.zeros(hand.dof)
@@ -229,7 +233,9 @@ class GraspScene:
 
     def frame(self):
         """(palm pose row, finger joint values, object pose row, contact points) now."""
-        return (pose_row(self.links["palm"].entity_pose),
-                self._finger_values(self.hand.qpos.tolist()),
-                pose_row(self.body.entity_pose),
-                np.array(self.contacts()[1], dtype=np.float32).reshape(-1, 3))
+        return (
+            pose_row(self.links["palm"].entity_pose),
+            self._finger_values(self.hand.qpos.tolist()),
+            pose_row(self.body.entity_pose),
+            np.array(self.contacts()[1], dtype=np.float32).reshape(-1, 3),
+        )

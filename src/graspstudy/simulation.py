@@ -48,44 +48,50 @@ from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
 from .params import with_defaults
 from .scene import GraspScene, Unstable, configure_physx
 
-__all__ = ["DEFAULTS", "OUTCOMES", "RESULT_COLUMNS", "GraspTrial", "check_params",
-           "simulate_grasps"]
+__all__ = [
+    "DEFAULTS",
+    "OUTCOMES",
+    "RESULT_COLUMNS",
+    "GraspTrial",
+    "check_params",
+    "simulate_grasps",
+]
 
 # Every physics and trial parameter, with units; config.yaml's `simulation:` overrides them.
 DEFAULTS = {
-    "timestep": 1 / 240,              # s
+    "timestep": 1 / 240,  # s
     "solver_position_iterations": 8,  # PhysX TGS iterations, hand and object
     "solver_velocity_iterations": 1,
-    "contact_offset": 0.005,          # m, PhysX contact generation distance
-    "gravity": 9.81,                  # m/s^2
-    "finger_friction": 1.0,           # rubber pads; PhysX averages it with the object's
-    "spread": 0.0,                    # rad, the preshape of fingers 1 and 2 (0 .. pi)
+    "contact_offset": 0.005,  # m, PhysX contact generation distance
+    "gravity": 9.81,  # m/s^2
+    "finger_friction": 1.0,  # rubber pads; PhysX averages it with the object's
+    "spread": 0.0,  # rad, the preshape of fingers 1 and 2 (0 .. pi)
     # m in front of the palm where the grasp pose puts the hand's tool frame: deep enough
     # that the fingers envelop the edge rather than pinch it with their tips (where the
     # fingertips of the closing hand meet is 0.135 m; see hand.grasp_centre_depth)
     "grasp_depth": 0.09,
-    "pregrasp_distance": 0.10,        # m behind the grasp pose, along -z
-    "approach_speed": 0.3,            # m/s
-    "close_speed": 3.0,               # rad/s of the proximal command
-    "proximal_effort": 1.5,           # N m, limited effort of the flexion motors
-    "distal_effort": 0.5,             # N m
-    "close_time": 0.8,                # s at most to close
-    "stall_velocity": 0.05,           # rad/s: below this for stall_time the fingers stalled
-    "stall_time": 0.05,               # s
-    "lift_height": 0.10,              # m, straight up in the world
-    "lift_time": 0.35,                # s
-    "shake_time": 1.0,                # s
-    "shake_amplitude": 0.015,         # m of oscillating translation
-    "shake_angle": 0.2,               # rad of oscillating rotation
-    "shake_frequency": 2.0,           # Hz
-    "hold_time": 0.15,                # s with gravity along each of the six hand axes
+    "pregrasp_distance": 0.10,  # m behind the grasp pose, along -z
+    "approach_speed": 0.3,  # m/s
+    "close_speed": 3.0,  # rad/s of the proximal command
+    "proximal_effort": 1.5,  # N m, limited effort of the flexion motors
+    "distal_effort": 0.5,  # N m
+    "close_time": 0.8,  # s at most to close
+    "stall_velocity": 0.05,  # rad/s: below this for stall_time the fingers stalled
+    "stall_time": 0.05,  # s
+    "lift_height": 0.10,  # m, straight up in the world
+    "lift_time": 0.35,  # s
+    "shake_time": 1.0,  # s
+    "shake_amplitude": 0.015,  # m of oscillating translation
+    "shake_angle": 0.2,  # rad of oscillating rotation
+    "shake_frequency": 2.0,  # Hz
+    "hold_time": 0.15,  # s with gravity along each of the six hand axes
     # after lift and shake, relative to the hand: how far the object point at the grasp
     # centre moved, and how far the object turned, for a grasp that still holds
-    "max_displacement": 0.03,         # m
-    "max_rotation": 0.5,              # rad
-    "lost_time": 0.1,                 # s without any contact: dropped
-    "max_speed": 20.0,                # m/s: faster means the simulation exploded
-    "record_every": 8,                # steps per recorded frame (30 frames/s at 1/240 s)
+    "max_displacement": 0.03,  # m
+    "max_rotation": 0.5,  # rad
+    "lost_time": 0.1,  # s without any contact: dropped
+    "max_speed": 20.0,  # m/s: faster means the simulation exploded
+    "record_every": 8,  # steps per recorded frame (30 frames/s at 1/240 s)
 }
 
 BACKLASH = 0.01  # rad a stalled finger can still be pushed back
@@ -186,8 +192,11 @@ class GraspTrial:
             # TorqueSwitch: a finger whose proximal joint stalls with its proximal link on the
             # object is blocked; from then on its distal link closes on alone. The contacts
             # (costly to read) are read every other step, and only for stalled fingers.
-            stalled = [k for k in range(3) if not broken_away[k]
-                       and abs(qvel[prox[k]]) < stall_velocity] if step % 2 == 0 else []
+            stalled = (
+                [k for k in range(3) if not broken_away[k] and abs(qvel[prox[k]]) < stall_velocity]
+                if step % 2 == 0
+                else []
+            )
             if stalled:
                 touching = {link for link, _ in scene.object_contacts()}
                 for k in stalled:
@@ -275,17 +284,21 @@ class GraspTrial:
         self._phase("lift")
         lift = np.array([0.0, 0.0, p["lift_height"]])
         ramp = lambda s: (1 - np.cos(np.pi * s)) / 2  # noqa: E731
-        ok = self._move_wrist(lambda s: lift * ramp(s), lambda s: np.zeros(3),
-                              p["lift_time"], monitor=dropped)
+        ok = self._move_wrist(
+            lambda s: lift * ramp(s), lambda s: np.zeros(3), p["lift_time"], monitor=dropped
+        )
         if ok:
             self._phase("shake")
             cycles = p["shake_frequency"] * p["shake_time"]
             phase = self.rng.uniform(0, 2 * np.pi, 3)
             amplitude, angle = p["shake_amplitude"], p["shake_angle"]
             wave = lambda s: np.sin(2 * np.pi * cycles * s + phase)  # noqa: E731
-            ok = self._move_wrist(lambda s: lift + amplitude * wave(s),
-                                  lambda s: angle * wave(s) * np.array([1.0, 1.0, 0.5]),
-                                  p["shake_time"], monitor=dropped)
+            ok = self._move_wrist(
+                lambda s: lift + amplitude * wave(s),
+                lambda s: angle * wave(s) * np.array([1.0, 1.0, 0.5]),
+                p["shake_time"],
+                monitor=dropped,
+            )
         moved = reference.inv() * scene.relative_object_pose()  # after lift and shake
         if ok:
             self._phase("hold")
@@ -306,15 +319,20 @@ class GraspTrial:
         for axis in range(3):
             for sign in (1.0, -1.0):
                 force = sign * weight * frame[:, axis]
-                if not self._move_wrist(lambda s: lift, lambda s: np.zeros(3),
-                                        self.p["hold_time"], gravity_of=force,
-                                        monitor=dropped):
+                if not self._move_wrist(
+                    lambda s: lift,
+                    lambda s: np.zeros(3),
+                    self.p["hold_time"],
+                    gravity_of=force,
+                    monitor=dropped,
+                ):
                     return False
         return True
 
 
-def simulate_grasps(obj, poses, seed=0, record_dir=None, ids=None, progress=False,
-                    **params) -> pd.DataFrame:
+def simulate_grasps(
+    obj, poses, seed=0, record_dir=None, ids=None, progress=False, **params
+) -> pd.DataFrame:
     """Execute each grasp row of ``poses`` (object frame) in SAPIEN; one result row each, in
     order: ``success``, ``outcome``, ``displacement`` and ``rotation`` of the object relative
     to the hand since release (m, rad), ``contact_links`` (hand parts touching it at the

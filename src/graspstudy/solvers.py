@@ -113,8 +113,9 @@ class _NewtonSystem:
         return w, count[0]
 
 
-def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100,
-                 K_single=None) -> Solution:
+def solve_newton(
+    K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100, K_single=None
+) -> Solution:
     """Damped Newton on R, stopping when the duality gap is below ``tol * max(1, |R|)``.
 
     The default is tight because at small epsilon R is flat along some directions: a gap of
@@ -174,8 +175,9 @@ def solve_newton(K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100,
             t /= 2
         alpha = alpha + t * step
         s, R, exact = s_t, R_t, False  # s + t K step: one product with K per step
-    warnings.warn(f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}",
-                  stacklevel=3)
+    warnings.warn(
+        f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}", stacklevel=3
+    )
     return Solution(alpha, s, R, max_iter, gap)
 
 
@@ -215,8 +217,10 @@ class ClarabelProblem:
         self.z = cp.Variable(len(self.root_w))
         # log(e^s + e^-s) = logistic(2 s) - s
         fit = self.c @ self.s - cp.sum(cp.logistic(2 * self.s) - self.s) / n
-        self.problem = cp.Problem(cp.Maximize(fit - self.epsilon * cp.sum_squares(self.z)),
-                                  [self.s == (self.V * self.root_w) @ self.z])
+        self.problem = cp.Problem(
+            cp.Maximize(fit - self.epsilon * cp.sum_squares(self.z)),
+            [self.s == (self.V * self.root_w) @ self.z],
+        )
 
     @classmethod
     def for_matrix(cls, K) -> ClarabelProblem:
@@ -230,15 +234,24 @@ class ClarabelProblem:
         self.c.value, self.epsilon.value = c, epsilon
         # faer's supernodal LDL: the KKT system holds the dense factor L, where it is
         # several times faster than the default QDLDL (measured: 4.5 s vs 26 s at n = 1000).
-        self.problem.solve(solver="CLARABEL", tol_gap_abs=1e-9, tol_gap_rel=1e-9,
-                           tol_feas=1e-9, max_iter=self.max_iter, direct_solve_method="faer",
-                           max_threads=self.threads, verbose=self.verbose)
+        self.problem.solve(
+            solver="CLARABEL",
+            tol_gap_abs=1e-9,
+            tol_gap_rel=1e-9,
+            tol_feas=1e-9,
+            max_iter=self.max_iter,
+            direct_solve_method="faer",
+            max_threads=self.threads,
+            verbose=self.verbose,
+        )
         status = self.problem.status
         if status not in ("optimal", "optimal_inaccurate", "user_limit") or self.s.value is None:
             raise RuntimeError(f"Clarabel did not solve the (SS)KLR problem: status {status}")
         if status != "optimal":
-            warnings.warn(f"Clarabel stopped with status {status}: the solution may be "
-                          "inaccurate", stacklevel=3)
+            warnings.warn(
+                f"Clarabel stopped with status {status}: the solution may be inaccurate",
+                stacklevel=3,
+            )
         return self.s.value, self.z.value, self.problem.solver_stats.num_iters
 
 

@@ -42,13 +42,18 @@ class StudyData:
         data = json.loads(Path(dataset_path).read_text())
         table = pd.read_parquet(labels_path).set_index("id")
         if len(table) != len(gram.points):
-            raise ValueError(f"{labels_path}: {len(table)} labels for a Gram of "
-                             f"{len(gram.points)} hypotheses")
+            raise ValueError(
+                f"{labels_path}: {len(table)} labels for a Gram of {len(gram.points)} hypotheses"
+            )
         test = np.asarray(data["test"], dtype=int)
-        return cls(gram, np.asarray(data["labeled"], dtype=int),
-                   np.asarray(data["labels"], dtype=int),
-                   np.asarray(data["unlabeled"], dtype=int), test,
-                   np.where(table.loc[test, "success"].to_numpy(dtype=bool), 1, -1))
+        return cls(
+            gram,
+            np.asarray(data["labeled"], dtype=int),
+            np.asarray(data["labels"], dtype=int),
+            np.asarray(data["unlabeled"], dtype=int),
+            test,
+            np.where(table.loc[test, "success"].to_numpy(dtype=bool), 1, -1),
+        )
 
     def with_unlabeled(self, size: int, seed: int) -> StudyData:
         """The same data with the first ``size`` unlabeled grasps of a fixed-seed shuffle:
@@ -66,40 +71,66 @@ def model_factory(name: str, gram: ProjectedGram, solver="newton"):
         raise ValueError(f"model must be one of {tuple(MODELS)}, got {name!r}")
     model = MODELS[name]
     grid = paper_grid("n_neighbors" in model().get_params())
-    return (lambda **p: model(rotation=gram.rotation, solver=solver, **p), grid,
-            model.uses_unlabeled)
+    return (
+        lambda **p: model(rotation=gram.rotation, solver=solver, **p),
+        grid,
+        model.uses_unlabeled,
+    )
 
 
 def realizations(data: StudyData, protocol: dict, seed: int):
-    return make_realizations(data.labels, protocol["folds"], protocol["train_sets"],
-                             protocol["initial"], seed)
+    return make_realizations(
+        data.labels, protocol["folds"], protocol["train_sets"], protocol["initial"], seed
+    )
 
 
-def run_selection(data: StudyData, model: str, protocol: dict, seed: int,
-                  nested: bool = False) -> dict:
+def run_selection(
+    data: StudyData, model: str, protocol: dict, seed: int, nested: bool = False
+) -> dict:
     """The paper's selection (validation error at the initial step, averaged over the
     realizations), or with ``nested`` the honest one per fold, which never sees the
     fold it is judged on (it needs at least 3 folds)."""
     make, grid, _ = model_factory(model, data.gram)
     unlabeled = data.unlabeled
     if not nested:
-        best, table = select_model(make, grid, data.gram, data.labeled, data.labels,
-                                   realizations(data, protocol, seed), unlabeled)
+        best, table = select_model(
+            make,
+            grid,
+            data.gram,
+            data.labeled,
+            data.labels,
+            realizations(data, protocol, seed),
+            unlabeled,
+        )
         return {"model": model, "paper": best, "grid": table.to_dict(orient="records")}
     if protocol["folds"] < 3:
         raise ValueError(f"nested selection needs at least 3 folds, got {protocol['folds']}")
-    chosen = select_model_nested(make, grid, data.gram, data.labeled, data.labels,
-                                 protocol["folds"], protocol["train_sets"],
-                                 protocol["initial"], seed, unlabeled)
+    chosen = select_model_nested(
+        make,
+        grid,
+        data.gram,
+        data.labeled,
+        data.labels,
+        protocol["folds"],
+        protocol["train_sets"],
+        protocol["initial"],
+        seed,
+        unlabeled,
+    )
     # the honest estimate: each outer fold judged with the choice made without it
     errors = []
     for r in realizations(data, protocol, seed):
         fitted = make(**chosen[r.fold]).fit_indices(
-            data.gram, data.labeled[r.initial], data.labels[r.initial], unlabeled)
+            data.gram, data.labeled[r.initial], data.labels[r.initial], unlabeled
+        )
         validation = data.labeled[r.validation]
         errors.append(error_rate(data.labels[r.validation], fitted.predict_proba(validation)))
-    return {"model": model, "nested": {str(fold): params for fold, params in chosen.items()},
-            "mean_error": float(np.mean(errors)), "std_error": float(np.std(errors))}
+    return {
+        "model": model,
+        "nested": {str(fold): params for fold, params in chosen.items()},
+        "mean_error": float(np.mean(errors)),
+        "std_error": float(np.std(errors)),
+    }
 
 
 # Clarabel's time for one SSKLR solve, measured on one core (benchmarks/bench_solvers.py):
@@ -119,24 +150,48 @@ def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) ->
     n = protocol["initial"] + protocol["added"] + (len(data.unlabeled) if semi else 0)
     fits = curves * (protocol["added"] + 1)
     seconds = clarabel_estimate(n, fits)
-    estimate = (f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.0f} min"
-                if seconds < 7200 else f"{seconds / 3600:.1f} h")
-    return (f"solving every step with cvxpy/Clarabel: {fits} fits of up to {n} points, about "
-            f"{estimate} on one core (the default solver, newton, gives the same certified "
-            "answers in seconds)")
+    estimate = (
+        f"{seconds:.0f} s"
+        if seconds < 120
+        else f"{seconds / 60:.0f} min"
+        if seconds < 7200
+        else f"{seconds / 3600:.1f} h"
+    )
+    return (
+        f"solving every step with cvxpy/Clarabel: {fits} fits of up to {n} points, about "
+        f"{estimate} on one core (the default solver, newton, gives the same certified "
+        "answers in seconds)"
+    )
 
 
-def run_curves(data: StudyData, model: str, strategy: str, params: dict, protocol: dict,
-               seed: int, numbers, progress=None, solver="newton") -> pd.DataFrame:
+def run_curves(
+    data: StudyData,
+    model: str,
+    strategy: str,
+    params: dict,
+    protocol: dict,
+    seed: int,
+    numbers,
+    progress=None,
+    solver="newton",
+) -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers."""
     make, _, semi = model_factory(model, data.gram, solver)
     every = realizations(data, protocol, seed)
     frames = []
     for number in numbers:
-        curve = learning_curve(make(**params), data.gram, data.labeled, data.labels,
-                               every[number], strategy, protocol["added"],
-                               data.unlabeled, seed,
-                               test=(data.test, data.test_labels) if len(data.test) else None)
+        curve = learning_curve(
+            make(**params),
+            data.gram,
+            data.labeled,
+            data.labels,
+            every[number],
+            strategy,
+            protocol["added"],
+            data.unlabeled,
+            seed,
+            test=(data.test, data.test_labels) if len(data.test) else None,
+        )
         frames.append(curve)
         if progress is not None:
             progress(number)
@@ -159,8 +214,14 @@ OBJECTIVE_TOLERANCE = 1e-6  # relative to max(1, |R|)
 PROBABILITY_TOLERANCE = 1e-4
 
 
-def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
-                 unlabeled: int, realizations_checked=None) -> pd.DataFrame:
+def solver_check(
+    data: StudyData,
+    selections: dict,
+    protocol: dict,
+    seed: int,
+    unlabeled: int,
+    realizations_checked=None,
+) -> pd.DataFrame:
     """Solve each realization's initial KLR and SSKLR with both solvers and compare:
     |dR| and the largest difference of p(success) over all hypotheses. SSKLR uses a
     fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
@@ -168,8 +229,7 @@ def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
     every = realizations(data, protocol, seed)
     numbers = range(len(every)) if realizations_checked is None else realizations_checked
     rng = np.random.default_rng(seed)
-    subset = np.sort(rng.choice(data.unlabeled, min(unlabeled, len(data.unlabeled)),
-                                replace=False))
+    subset = np.sort(rng.choice(data.unlabeled, min(unlabeled, len(data.unlabeled)), replace=False))
     everything = np.arange(len(data.gram.points))
     rows = []
     for number in numbers:
@@ -179,20 +239,29 @@ def solver_check(data: StudyData, selections: dict, protocol: dict, seed: int,
             for solver in ("newton", "clarabel"):
                 make, _, _ = model_factory(model, data.gram, solver)
                 fits[solver] = make(**selections[model]).fit_indices(
-                    data.gram, data.labeled[r.initial], data.labels[r.initial], subset)
+                    data.gram, data.labeled[r.initial], data.labels[r.initial], subset
+                )
             R = fits["newton"].objective_
-            rows.append({
-                "realization": number, "model": model, "unlabeled": len(subset) if
-                model == "ssklr" else 0, "objective": R,
-                "objective_difference": abs(R - fits["clarabel"].objective_),
-                "max_probability_difference": float(np.abs(
-                    fits["newton"].predict_proba(everything)[:, 1]
-                    - fits["clarabel"].predict_proba(everything)[:, 1]).max()),
-            })
+            rows.append(
+                {
+                    "realization": number,
+                    "model": model,
+                    "unlabeled": len(subset) if model == "ssklr" else 0,
+                    "objective": R,
+                    "objective_difference": abs(R - fits["clarabel"].objective_),
+                    "max_probability_difference": float(
+                        np.abs(
+                            fits["newton"].predict_proba(everything)[:, 1]
+                            - fits["clarabel"].predict_proba(everything)[:, 1]
+                        ).max()
+                    ),
+                }
+            )
     table = pd.DataFrame(rows)
-    table["agree"] = ((table["objective_difference"]
-                       <= OBJECTIVE_TOLERANCE * np.maximum(1, table["objective"].abs()))
-                      & (table["max_probability_difference"] <= PROBABILITY_TOLERANCE))
+    table["agree"] = (
+        table["objective_difference"]
+        <= OBJECTIVE_TOLERANCE * np.maximum(1, table["objective"].abs())
+    ) & (table["max_probability_difference"] <= PROBABILITY_TOLERANCE)
     return table
 
 
@@ -201,6 +270,8 @@ def require_agreement(table: pd.DataFrame) -> None:
     worst = table.loc[~table["agree"]]
     if len(worst):
         first = worst.iloc[0]
-        raise ValueError(f"newton and clarabel disagree on realization {first.realization} "
-                         f"({first.model}): |dR| = {first.objective_difference:.2e}, "
-                         f"max |dp| = {first.max_probability_difference:.2e}")
+        raise ValueError(
+            f"newton and clarabel disagree on realization {first.realization} "
+            f"({first.model}): |dR| = {first.objective_difference:.2e}, "
+            f"max |dp| = {first.max_probability_difference:.2e}"
+        )

@@ -9,8 +9,15 @@ import numpy as np
 import pandas as pd
 from scipy.stats import wilcoxon
 
-METRICS = ("n_labeled", "error", "perplexity", "cross_entropy_perplexity", "test_error",
-           "test_perplexity", "test_cross_entropy_perplexity")
+METRICS = (
+    "n_labeled",
+    "error",
+    "perplexity",
+    "cross_entropy_perplexity",
+    "test_error",
+    "test_perplexity",
+    "test_cross_entropy_perplexity",
+)
 CHECKPOINTS = (0, 10, 25, 50)  # samples added
 KEYS = ["object", "kernel", "model", "strategy"]  # one curve (over realizations) per key
 
@@ -29,6 +36,7 @@ def curve_statistics(curves: pd.DataFrame) -> pd.DataFrame:
 def samples_to_reach(stats: pd.DataFrame, threshold: float) -> pd.Series:
     """Added samples until the mean validation error first reaches ``threshold`` (NaN if
     never), per curve (the paper: 17 active vs 40 random for KLR)."""
+
     def first(group):
         hit = group.loc[group["error_mean"] <= threshold, "step"]
         return float(hit.iloc[0]) if len(hit) else np.nan
@@ -48,8 +56,11 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
     """Per curve, the Wilcoxon signed-rank p-value of its validation error against the
     baseline model's (same strategy) and against the baseline strategy's (same model), at
     each checkpoint, paired by realization: every curve starts from the same realizations."""
-    errors = curves.pivot_table(index=["object", "kernel", "step", "realization"],
-                                columns=["model", "strategy"], values="error")
+    errors = curves.pivot_table(
+        index=["object", "kernel", "step", "realization"],
+        columns=["model", "strategy"],
+        values="error",
+    )
     rows = []
     for (obj, kernel), table in errors.groupby(level=["object", "kernel"]):
         for model, strategy in table.columns:
@@ -58,18 +69,22 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
                 if added not in table.index.get_level_values("step"):
                     continue
                 at = table.xs(added, level="step")
-                for name, other in (("klr", (baseline_model, strategy)),
-                                    ("random", (model, baseline_strategy))):
+                for name, other in (
+                    ("klr", (baseline_model, strategy)),
+                    ("random", (model, baseline_strategy)),
+                ):
                     if other != (model, strategy) and other in at.columns:
                         pair = at[[(model, strategy), other]].dropna()
-                        row[f"p_vs_{name}@{added}"] = paired_p_value(pair.iloc[:, 0],
-                                                                     pair.iloc[:, 1])
+                        row[f"p_vs_{name}@{added}"] = paired_p_value(
+                            pair.iloc[:, 0], pair.iloc[:, 1]
+                        )
             rows.append(row)
     return pd.DataFrame(rows)
 
 
-def summary_table(stats: pd.DataFrame, curves: pd.DataFrame | None = None,
-                  threshold: float = 0.10) -> pd.DataFrame:
+def summary_table(
+    stats: pd.DataFrame, curves: pd.DataFrame | None = None, threshold: float = 0.10
+) -> pd.DataFrame:
     """One row per curve: metrics after 0, 10, 25 and 50 added samples, the samples needed
     to reach ``threshold`` validation error and, given the ``curves``, the paired tests."""
     rows = []
@@ -79,8 +94,7 @@ def summary_table(stats: pd.DataFrame, curves: pd.DataFrame | None = None,
         indexed = group.set_index("step")
         for added in CHECKPOINTS:
             if added in indexed.index:
-                for column in ("error_mean", "error_std", "perplexity_mean",
-                               "test_error_mean"):
+                for column in ("error_mean", "error_std", "perplexity_mean", "test_error_mean"):
                     if column in indexed.columns:
                         row[f"{column}@{added}"] = round(float(indexed.loc[added, column]), 6)
         row[f"samples_to_{threshold:.0%}_error"] = reach[key]
@@ -96,22 +110,26 @@ def unlabeled_size_table(curves: pd.DataFrame) -> pd.DataFrame:
     checkpoint but the initial step (or the last step, if none is reached), per object,
     model, strategy and unlabeled-set size."""
     reached = [k for k in CHECKPOINTS if k and k in set(curves["step"])] or [
-        int(curves["step"].max())]
+        int(curves["step"].max())
+    ]
     at = curves[curves["step"].isin(reached)]
     table = at.groupby(["object", "model", "strategy", "unlabeled", "step"], sort=True)[
-        "error"].agg(["mean", "std", "size"])
-    return table.rename(columns={"mean": "error_mean", "std": "error_std",
-                                 "size": "realizations"}).reset_index()
+        "error"
+    ].agg(["mean", "std", "size"])
+    return table.rename(
+        columns={"mean": "error_mean", "std": "error_std", "size": "realizations"}
+    ).reset_index()
 
 
 def read_curves(paths) -> pd.DataFrame:
     """Curve tables of ``results/{object}/curves/*.parquet``, with their object's name."""
-    return pd.concat([pd.read_parquet(path).assign(object=Path(path).parent.parent.name)
-                      for path in paths], ignore_index=True)
+    return pd.concat(
+        [pd.read_parquet(path).assign(object=Path(path).parent.parent.name) for path in paths],
+        ignore_index=True,
+    )
 
 
-SELECTION_COLUMNS = ("selected", "selection_error", "nested_selected",
-                     "nested_selection_error")
+SELECTION_COLUMNS = ("selected", "selection_error", "nested_selected", "nested_selection_error")
 
 
 def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
@@ -130,8 +148,10 @@ def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
             entry["nested_selection_error"] = data["mean_error"]
     summary = summary.copy()
     for column in SELECTION_COLUMNS:
-        summary[column] = [selection.get((o, m), {}).get(column) for o, m in
-                           zip(summary["object"], summary["model"])]
+        summary[column] = [
+            selection.get((o, m), {}).get(column)
+            for o, m in zip(summary["object"], summary["model"])
+        ]
     return summary
 
 
@@ -141,6 +161,11 @@ def kernel_table(paths) -> pd.DataFrame:
     rows = []
     for path in paths:
         summary = json.loads(Path(path).read_text())
-        rows.append({"object": Path(path).parent.name, "kernel": summary["rotation"],
-                     **{k: v for k, v in summary.items() if k != "rotation"}})
+        rows.append(
+            {
+                "object": Path(path).parent.name,
+                "kernel": summary["rotation"],
+                **{k: v for k, v in summary.items() if k != "rotation"},
+            }
+        )
     return pd.DataFrame(rows).sort_values(["object", "kernel"])
