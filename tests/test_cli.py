@@ -66,3 +66,50 @@ def test_outputs_are_written_atomically(tmp_path):
         pass
     assert target.read_text() == "the previous, complete result"
     assert list(tmp_path.iterdir()) == [target]  # no temporary left behind
+
+
+def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
+    import pytest
+
+    from graspstudy.cli import build_parser
+    from graspstudy.learning import MODELS
+    from graspstudy.protocol import STRATEGIES
+
+    curves = build_parser()._subparsers._group_actions[0].choices["curves"]
+    options = {a.dest: a for a in curves._actions}
+    assert tuple(options["model"].choices) == tuple(MODELS)
+    assert tuple(options["strategy"].choices) == STRATEGIES
+    with pytest.raises(SystemExit) as stop:
+        main(["figures", "stats.parquet", "out", "--kernels", "--objects"])
+    assert stop.value.code == 2
+    assert "not allowed with argument" in capsys.readouterr().err
+    args = [
+        "curves",
+        "g.npz",
+        "d.json",
+        "l.parquet",
+        "s.json",
+        "out.parquet",
+        "--model",
+        "klr",
+        "--strategy",
+        "random",
+        "--part",
+        "1",
+    ]
+    assert main(args) == 2
+    assert "--part and --per-job go together" in capsys.readouterr().err
+
+
+def test_realization_ranges_of_jobs_cover_every_realization_once():
+    import pytest
+
+    from graspstudy.protocol import realization_jobs, realization_numbers
+
+    jobs = realization_jobs(20, 6)
+    assert jobs == 4
+    parts = [list(realization_numbers(20, k, 6)) for k in range(jobs)]
+    assert sum(parts, []) == list(range(20)) and parts[-1] == [18, 19]
+    assert list(realization_numbers(20)) == list(range(20))
+    with pytest.raises(ValueError, match="part 4 is outside 0..3"):
+        realization_numbers(20, 4, 6)

@@ -3,12 +3,16 @@
 from pathlib import Path
 
 
-def test_readme_example_runs():
+def test_readme_examples_run():
+    """Every Python block of the README, in order, in one namespace (as a reader pastes them)."""
     text = (Path(__file__).parents[1] / "README.md").read_text()
-    code = text.split("```python\n", 1)[1].split("```", 1)[0]
+    blocks = [block.split("```", 1)[0] for block in text.split("```python\n")[1:]]
+    assert len(blocks) >= 2
     namespace = {}
-    exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102
+    for code in blocks:
+        exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102
     assert namespace["model"].predict_proba(namespace["X_u"]).shape == (500, 2)
+    assert namespace["search"].best_params_["epsilon"] in (1e-2, 1e-3, 1e-4)
 
 
 def test_the_functions_the_readme_presents_are_importable_from_graspstudy():

@@ -46,7 +46,8 @@ def finger_tip(proximal: float, distal: float) -> np.ndarray:
 @lru_cache(maxsize=1)
 def grasp_centre_depth() -> float:
     """Depth in front of the palm of the grasp centre: where the coupled fingertips of
-    opposing fingers meet (y = 0) when the hand closes on nothing (DESIGN.md, grasp frame)."""
+    opposing fingers meet (y = 0) when the hand closes on nothing (docs/contracts.md,
+    "Grasp frame")."""
     low, high = 0.0, PROXIMAL_LIMIT / 2
     for _ in range(60):  # bisection on the monotone fingertip y
         mid = (low + high) / 2

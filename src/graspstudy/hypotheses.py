@@ -1,9 +1,9 @@
 """Grasp hypotheses from pairs of co-planar descriptors (Sec. II, after Detry et al.).
 
 Two descriptors whose segments lie in a common plane suggest an edge the hand can hold.
-The grasp sits at the first descriptor; its frame (DESIGN.md, "Grasp frame") has the approach
-``z`` along either normal of that plane (both sides are hypotheses), ``x`` along the first
-descriptor's edge so the fingers close across it, and ``y = z x x``.
+The grasp sits at the first descriptor; its frame (docs/contracts.md, "Grasp frame") has
+the approach ``z`` along either normal of that plane (both sides are hypotheses), ``x``
+along the first descriptor's edge so the fingers close across it, and ``y = z x x``.
 """
 
 from __future__ import annotations
