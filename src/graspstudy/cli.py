@@ -549,7 +549,7 @@ def _onpolicy(args) -> None:
     from .params import with_defaults
     from .simulation import check_params
 
-    with_defaults(args.params, DEFAULTS, "on-policy")
+    with_defaults(args.params, DEFAULTS, "on-policy")  # bad parameters: before any work
     check_params(args.sim_params)
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
@@ -624,14 +624,18 @@ def _figures(args) -> None:
     from .figures import PAPER_FIGURES, plot_curves, plot_kernel_comparison, plot_objects
 
     stats = pd.read_parquet(args.statistics)
+    objects = sorted(stats["object"].unique())
     if args.objects:
         plot_objects(stats, args.output / "objects.png")
-    for obj in sorted(stats["object"].unique()) if not args.objects else []:
-        if args.kernels:
+    elif args.kernels:
+        for obj in objects:
             plot_kernel_comparison(stats, obj, args.output / f"{obj}_kernels.png")
-            continue
-        for name, (metric, strategies, title) in PAPER_FIGURES.items():
-            plot_curves(stats, obj, metric, strategies, title, args.output / f"{obj}_{name}.png")
+    else:
+        for obj in objects:
+            for name, (metric, strategies, title) in PAPER_FIGURES.items():
+                plot_curves(
+                    stats, obj, metric, strategies, title, args.output / f"{obj}_{name}.png"
+                )
     print(f"figures in {args.output}")
 
 
