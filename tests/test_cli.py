@@ -77,7 +77,7 @@ def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
 
     curves = build_parser()._subparsers._group_actions[0].choices["curves"]
     options = {a.dest: a for a in curves._actions}
-    assert tuple(options["model"].choices) == tuple(MODELS)
+    assert tuple(options["model"].choices) == tuple(MODELS)  # the classes' names
     assert tuple(options["strategy"].choices) == STRATEGIES
     with pytest.raises(SystemExit) as stop:
         main(["figures", "stats.parquet", "out", "--kernels", "--objects"])

@@ -1,55 +1,45 @@
-"""graspstudy: learning grasp affordances under limited supervision (Erkan et al., IROS 2010)."""
+"""graspstudy: learning grasp affordances under limited supervision (Erkan et al., IROS 2010).
 
-from .active import random_sampling, uncertainty_sampling
-from .descriptors import extract_descriptors
-from .grasps import GRASP_COLUMNS, as_grasp_rows, standardize_positions
-from .hypotheses import generate_hypotheses
-from .kernels import ProjectedGram, bandwidths, joint_kernel, rotation_distance
-from .learning import KLR, SSKLR, SelfTrainingKLR, soft_labels
-from .lowrank import LowRankGram
-from .metrics import binary_entropy, cross_entropy_perplexity, error_rate, perplexity
-from .objects import GraspObject, load_object, make_object, object_names
-from .protocol import (
-    Realization,
-    learning_curve,
-    make_realizations,
-    paper_grid,
-    select_model,
-    select_model_nested,
-)
-from .simulation import simulate_grasps
+The public API is importable from here; each name's module is imported when the name is
+first used, so that a workflow job (or ``graspstudy label``) does not pay for libraries it
+does not need (scikit-learn, cvxpy, SAPIEN).
+"""
 
-__all__ = [
-    "GRASP_COLUMNS",
-    "GraspObject",
-    "KLR",
-    "LowRankGram",
-    "ProjectedGram",
-    "Realization",
-    "SSKLR",
-    "SelfTrainingKLR",
-    "as_grasp_rows",
-    "bandwidths",
-    "binary_entropy",
-    "cross_entropy_perplexity",
-    "error_rate",
-    "extract_descriptors",
-    "generate_hypotheses",
-    "joint_kernel",
-    "learning_curve",
-    "load_object",
-    "make_object",
-    "make_realizations",
-    "object_names",
-    "paper_grid",
-    "perplexity",
-    "random_sampling",
-    "rotation_distance",
-    "select_model",
-    "select_model_nested",
-    "simulate_grasps",
-    "soft_labels",
-    "standardize_positions",
-    "uncertainty_sampling",
-]
+from importlib import import_module
+
 __version__ = "0.1.0"
+
+_EXPORTS = {
+    "active": ("random_sampling", "uncertainty_sampling"),
+    "descriptors": ("extract_descriptors",),
+    "grasps": ("GRASP_COLUMNS", "as_grasp_rows", "standardize_positions"),
+    "hypotheses": ("generate_hypotheses",),
+    "kernels": ("ProjectedGram", "bandwidths", "joint_kernel", "rotation_distance"),
+    "learning": ("KLR", "SSKLR", "SelfTrainingKLR", "soft_labels"),
+    "lowrank": ("LowRankGram",),
+    "metrics": ("binary_entropy", "cross_entropy_perplexity", "error_rate", "perplexity"),
+    "objects": ("GraspObject", "load_object", "make_object", "object_names"),
+    "protocol": (
+        "Realization",
+        "learning_curve",
+        "make_realizations",
+        "paper_grid",
+        "select_model",
+        "select_model_nested",
+    ),
+    "simulation": ("simulate_grasps",),
+}
+_MODULE_OF = {name: module for module, names in _EXPORTS.items() for name in names}
+__all__ = sorted(_MODULE_OF)
+
+
+def __getattr__(name):
+    if name not in _MODULE_OF:
+        raise AttributeError(f"module 'graspstudy' has no attribute {name!r}")
+    value = getattr(import_module(f".{_MODULE_OF[name]}", __name__), name)
+    globals()[name] = value  # later lookups skip this function
+    return value
+
+
+def __dir__():
+    return sorted([*globals(), *__all__])

@@ -17,8 +17,7 @@ import numpy as np
 
 from . import __version__
 from .kernels import ROTATIONS
-from .learning import MODELS
-from .protocol import RECORDINGS, STRATEGIES
+from .protocol import MODEL_NAMES, RECORDINGS, STRATEGIES
 from .solvers import SOLVERS
 
 COMMANDS = []  # (name, help, arguments, handler), in the order of --help
@@ -68,7 +67,7 @@ PROTOCOL = (
     arg("--train-sets", type=int, default=5),
     arg("--initial", type=int, default=10),
 )
-MODEL = arg("--model", choices=tuple(MODELS), required=True)
+MODEL = arg("--model", choices=MODEL_NAMES, required=True)
 
 
 def _protocol(args) -> dict:

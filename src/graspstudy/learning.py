@@ -13,6 +13,7 @@ from sklearn.utils.validation import check_is_fitted
 from .grasps import as_grasp_rows, as_labels
 from .kernels import ROTATIONS, ProjectedGram, bandwidths, joint_kernel
 from .lowrank import LowRankGram, solve_low_rank
+from .protocol import MODEL_NAMES
 from .solvers import DIRECT_SIZE, SOLVERS, solve
 
 CLASSES = np.array([-1, 1])
@@ -399,7 +400,7 @@ class SelfTrainingKLR(_KernelLogisticRegression):
         return self
 
 
-MODELS = {"klr": KLR, "ssklr": SSKLR, "selftraining": SelfTrainingKLR}
+MODELS = dict(zip(MODEL_NAMES, (KLR, SSKLR, SelfTrainingKLR)))  # the study's models
 
 
 def _split_labeled(X, y, X_unlabeled):

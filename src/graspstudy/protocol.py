@@ -17,6 +17,7 @@ from .active import random_sampling, uncertainty_sampling
 from .grasps import as_labels
 from .metrics import cross_entropy_perplexity, error_rate, perplexity
 
+MODEL_NAMES = ("klr", "ssklr", "selftraining")  # the study's models (learning.MODELS)
 STRATEGIES = ("random", "uncertainty")
 RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
 PAPER_NEIGHBORS = (10, 20, 30, 50)
