@@ -108,6 +108,18 @@ def test_every_recording_of_the_study_has_its_own_id(study):
     assert len(set(ids)) == len(ids), [i for i in ids if ids.count(i) > 1][:4]
 
 
+def test_the_outcomes_overview_has_a_legend_and_labeled_arrows(study):
+    from rerun.chunk import RrdReader
+
+    path = study / "results" / "table_tennis_paddle" / "outcomes.rrd"
+    chunks = {c.entity_path: c for c in RrdReader(path).stream().to_chunks()}
+    legend = chunks["/legend"].to_record_batch().column("TextDocument:text").to_pylist()
+    assert "held (" in legend[0][0]
+    labels = chunks["/hypotheses/failure"].to_record_batch().column("Arrows3D:labels")
+    assert all(label.startswith("id ") and ": " in label for label in labels.to_pylist()[0])
+    assert RrdReader(path).blueprints()  # the oblique view beside the legend
+
+
 def test_a_second_run_gives_identical_curves_and_summary(study, tmp_path):
     again = snakemake(tmp_path, "--configfile", SMOKE)
     assert again.returncode == 0, again.stderr[-4000:]
