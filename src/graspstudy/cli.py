@@ -484,10 +484,8 @@ def _solver_check(args) -> None:
     from .io import write_csv
     from .study import require_agreement, solver_check
 
-    selections = {
-        json.loads(p.read_text())["model"]: json.loads(p.read_text())["paper"]
-        for p in args.selections
-    }
+    documents = [json.loads(p.read_text()) for p in args.selections]
+    selections = {document["model"]: document["paper"] for document in documents}
     numbers = None if args.realizations < 0 else range(args.realizations)
     table = solver_check(
         _study_data(args), selections, _protocol(args), args.seed, args.unlabeled, numbers

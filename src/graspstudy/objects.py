@@ -481,14 +481,9 @@ def check_spec(name: str, spec: dict) -> None:
     that is not there, before any work, naming it."""
     spec = dict(spec or {})
     if "mesh" in spec:
-        path = Path(spec.pop("mesh"))
-        if path.suffix.lower() not in MESH_SUFFIXES:
-            raise ValueError(
-                f"objects.{name}.mesh: {path}: unsupported mesh format; use one "
-                f"of {', '.join(MESH_SUFFIXES)}"
-            )
-        if not path.is_file():
-            raise ValueError(f"objects.{name}.mesh: no such mesh file: {path}")
+        problem = _mesh_file_problem(spec.pop("mesh"))
+        if problem:
+            raise ValueError(f"objects.{name}.mesh: {problem}")
         allowed = set(inspect.signature(load_object).parameters) - {"path", "name"}
         for key in spec:
             if key not in allowed:
@@ -506,6 +501,16 @@ def check_spec(name: str, spec: dict) -> None:
     check_params(kind, spec, f"objects.{name}.")
 
 
+def _mesh_file_problem(path) -> str | None:
+    """What keeps ``path`` from being read as a mesh (its format, or no such file), if any."""
+    path = Path(path)
+    if path.suffix.lower() not in MESH_SUFFIXES:
+        return f"{path}: unsupported mesh format; use one of {', '.join(MESH_SUFFIXES)}"
+    if not path.is_file():
+        return f"no such mesh file: {path}"
+    return None
+
+
 def _union(parts, name) -> trimesh.Trimesh:
     mesh = parts[0].copy() if len(parts) == 1 else trimesh.boolean.union(parts, engine="manifold")
     mesh = _single_mesh(mesh)
@@ -521,10 +526,9 @@ def load_object(path, name=None, density=1000.0, friction=0.5, parts=None, seed=
     else a CoACD convex decomposition (deterministic for ``seed``).
     """
     path = Path(path)
-    if path.suffix.lower() not in MESH_SUFFIXES:
-        raise ValueError(f"{path}: unsupported mesh format; use one of {', '.join(MESH_SUFFIXES)}")
-    if not path.is_file():
-        raise ValueError(f"{path}: no such mesh file")
+    problem = _mesh_file_problem(path)
+    if problem:
+        raise ValueError(problem)
     mesh = _single_mesh(trimesh.load(path, force="mesh"))
     _check_mesh(mesh, path)
     if parts:

@@ -146,7 +146,7 @@ def clarabel_estimate(n: int, fits: int) -> float:
 
 def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) -> str:
     """What solving ``curves`` learning curves with cvxpy/Clarabel will cost, in words."""
-    _, _, semi = model_factory(model, data.gram)
+    semi = MODELS[model].uses_unlabeled
     n = protocol["initial"] + protocol["added"] + (len(data.unlabeled) if semi else 0)
     fits = curves * (protocol["added"] + 1)
     seconds = clarabel_estimate(n, fits)
