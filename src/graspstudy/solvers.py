@@ -64,14 +64,18 @@ def gradient_residual(c, s, alpha, epsilon):
 
 
 class _NewtonSystem:
-    """Solves (a I + S K S) w = b, a = 2 epsilon n, S = diag(sech s): the Newton step's core."""
+    """Solves (a I + S K S) w = b, a = 2 epsilon n, S = diag(sech s): the Newton step's core.
 
-    def __init__(self, K, s, a, head, K_single=None):
-        self.K, self.a = K, a
-        self.K_single = K_single
+    Directly (Cholesky of the dense block ``K``) for small systems, else by preconditioned
+    conjugate gradients whose products with K are requested from the caller (see
+    :func:`newton_steps`): ``("single", v)`` asks for K v in single precision.
+    """
+
+    def __init__(self, K, s, a, head):
+        self.a = a
         self.S = 1.0 / np.cosh(np.clip(s, -350, 350))
         n = len(s)
-        if n <= DIRECT_SIZE or head is None:
+        if K is not None:
             M = (self.S[:, None] * K) * self.S[None, :]
             M[np.diag_indices(n)] += a
             self.factor = scipy.linalg.cho_factor(M, lower=True, check_finite=False)
@@ -92,25 +96,104 @@ class _NewtonSystem:
         # search and the stopping gap use K itself), and on large K they are memory-bound
         v = (self.S * x).astype(np.float32)
         v[np.abs(v) < 1e-30] = 0  # no subnormals: they make single precision crawl
-        return self.a * x + self.S * (self.K_single @ v)
+        Kv = yield "single", v
+        return self.a * x + self.S * Kv
 
     def _precondition(self, x):
         # Woodbury: (a I + Y Y')^-1 with Y = S V_head W_head^(1/2) folded into `inner`.
         return (x - self.Y @ scipy.linalg.cho_solve(self.inner, self.Y.T @ x)) / self.a
 
-    def solve(self, b, rtol):
+    def solve(self, b, rtol, maxiter=200):
+        """w with (a I + S K S) w = b (a generator: ``yield from``); conjugate gradients stop
+        when |residual| < rtol |b|, as scipy.sparse.linalg.cg does."""
         if self.factor is not None:
-            return scipy.linalg.cho_solve(self.factor, b, check_finite=False), 1
-        n = len(b)
-        A = scipy.sparse.linalg.LinearOperator((n, n), matvec=self._matvec, dtype=float)
-        M = scipy.sparse.linalg.LinearOperator((n, n), matvec=self._precondition, dtype=float)
-        count = [0]
+            return scipy.linalg.cho_solve(self.factor, b, check_finite=False)
+        b_norm = np.linalg.norm(b)
+        if b_norm == 0:
+            return b
+        atol = rtol * b_norm
+        x = np.zeros(len(b))
+        r = b.copy()
+        rho_prev, p = None, None
+        for iteration in range(maxiter):
+            if np.linalg.norm(r) < atol:
+                break
+            z = self._precondition(r)
+            rho = np.dot(r, z)
+            if iteration:
+                p *= rho / rho_prev
+                p += z
+            else:
+                p = z.copy()
+            q = yield from self._matvec(p)
+            step = rho / np.dot(p, q)
+            x += step * p
+            r -= step * q
+            rho_prev = rho
+        return x
 
-        def callback(_):
-            count[0] += 1
 
-        w, _info = scipy.sparse.linalg.cg(A, b, rtol=rtol, M=M, maxiter=200, callback=callback)
-        return w, count[0]
+def newton_steps(c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter=100):
+    """Damped Newton on R as a generator: it yields ``(precision, x)`` for each product
+    K x it needs (``"double"``, or ``"single"`` inside conjugate gradients) and is sent the
+    product back; it returns the :class:`Solution`. Drive one with :func:`solve_newton`, or
+    many in lockstep with :func:`solve_newton_many`, so that their products share one pass
+    over a common block of K.
+
+    ``K``: the dense matrix, needed only for direct Newton systems (n <= ``DIRECT_SIZE`` or
+    no ``head``); otherwise the systems are solved by conjugate gradients.
+    """
+    n = len(c)
+    a = 2 * epsilon * n
+    direct = n <= DIRECT_SIZE or head is None
+    alpha = np.zeros(n)
+    s = np.zeros(n)
+    R = objective(c, s, 0.0, epsilon)
+    if alpha0 is not None:  # keep the warm start only where it beats the origin
+        s0 = yield "double", alpha0
+        R0 = objective(c, s0, alpha0 @ s0, epsilon)
+        if R0 > R:
+            alpha, s, R = np.array(alpha0, dtype=float), s0, R0
+    gap = np.inf
+    exact = True  # whether s and R were computed from alpha (not updated along the steps)
+    for iteration in range(1, max_iter + 1):
+        r = gradient_residual(c, s, alpha, epsilon)
+        Kr = yield "double", r
+        gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
+        if gap <= tol * max(1.0, abs(R)):
+            if exact:
+                return Solution(alpha, s, R, iteration - 1, gap)
+            # certify on s = K alpha itself, so that rounding along the steps cannot count
+            s = yield "double", alpha
+            R = objective(c, s, alpha @ s, epsilon)
+            exact = True
+            r = gradient_residual(c, s, alpha, epsilon)
+            Kr = yield "double", r
+            gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
+            if gap <= tol * max(1.0, abs(R)):
+                return Solution(alpha, s, R, iteration - 1, gap)
+        system = _NewtonSystem(K if direct else None, s, a, head)
+        w = yield from system.solve(system.S * Kr, rtol=min(1e-3, max(1e-10, gap)))
+        step = (r - system.S * w) / (2 * epsilon)
+        q = yield "double", step
+        slope = r @ q
+        if slope <= 0:  # inexact direction not ascending: fall back to the preconditioned gradient
+            step, q = r / (2 * epsilon), Kr / (2 * epsilon)
+            slope = r @ q
+        t = 1.0
+        while True:
+            s_t = s + t * q
+            penalty = alpha @ s + 2 * t * (step @ s) + t * t * (step @ q)
+            R_t = objective(c, s_t, penalty, epsilon)
+            if R_t >= R + 1e-4 * t * slope or t < 1e-10:
+                break
+            t /= 2
+        alpha = alpha + t * step
+        s, R, exact = s_t, R_t, False  # s + t K step: one product with K per step
+    warnings.warn(
+        f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}", stacklevel=4
+    )
+    return Solution(alpha, s, R, max_iter, gap)
 
 
 def solve_newton(
@@ -127,58 +210,41 @@ def solve_newton(
     preconditions the linear algebra, the answer is exact either way. ``alpha0`` warm-starts.
     ``K_single``: K in single precision, if the caller has it (used inside CG only).
     """
-    n = len(c)
-    a = 2 * epsilon * n
-    if K_single is None and n > DIRECT_SIZE and head is not None:
+    if K_single is None and len(c) > DIRECT_SIZE and head is not None:
         K_single = K.astype(np.float32)
-    alpha = np.zeros(n)
-    s = np.zeros(n)
-    R = objective(c, s, 0.0, epsilon)
-    if alpha0 is not None:  # keep the warm start only where it beats the origin
-        s0 = K @ alpha0
-        R0 = objective(c, s0, alpha0 @ s0, epsilon)
-        if R0 > R:
-            alpha, s, R = np.array(alpha0, dtype=float), s0, R0
-    gap = np.inf
-    exact = True  # whether s and R were computed from alpha (not updated along the steps)
-    for iteration in range(1, max_iter + 1):
-        r = gradient_residual(c, s, alpha, epsilon)
-        Kr = K @ r
-        gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
-        if gap <= tol * max(1.0, abs(R)):
-            if exact:
-                return Solution(alpha, s, R, iteration - 1, gap)
-            # certify on s = K alpha itself, so that rounding along the steps cannot count
-            s = K @ alpha
-            R = objective(c, s, alpha @ s, epsilon)
-            exact = True
-            r = gradient_residual(c, s, alpha, epsilon)
-            Kr = K @ r
-            gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
-            if gap <= tol * max(1.0, abs(R)):
-                return Solution(alpha, s, R, iteration - 1, gap)
-        system = _NewtonSystem(K, s, a, head, K_single)
-        w, _ = system.solve(system.S * Kr, rtol=min(1e-3, max(1e-10, gap)))
-        step = (r - system.S * w) / (2 * epsilon)
-        q = K @ step
-        slope = r @ q
-        if slope <= 0:  # inexact direction not ascending: fall back to the preconditioned gradient
-            step, q = r / (2 * epsilon), Kr / (2 * epsilon)
-            slope = r @ q
-        t = 1.0
-        while True:
-            s_t = s + t * q
-            penalty = alpha @ s + 2 * t * (step @ s) + t * t * (step @ q)
-            R_t = objective(c, s_t, penalty, epsilon)
-            if R_t >= R + 1e-4 * t * slope or t < 1e-10:
-                break
-            t /= 2
-        alpha = alpha + t * step
-        s, R, exact = s_t, R_t, False  # s + t K step: one product with K per step
-    warnings.warn(
-        f"Newton stopped after {max_iter} iterations with duality gap {gap:.3g}", stacklevel=3
-    )
-    return Solution(alpha, s, R, max_iter, gap)
+    products = {"double": K, "single": K_single}
+    steps = newton_steps(c, epsilon, K, head, alpha0, tol, max_iter)
+    request = next(steps)
+    while True:
+        precision, x = request
+        try:
+            request = steps.send(products[precision] @ x)
+        except StopIteration as done:
+            return done.value
+
+
+def solve_newton_many(problems, products) -> list[Solution]:
+    """Run several :func:`newton_steps` generators in lockstep: each round, the pending
+    requests of one precision go to ``products(precision, [(problem, x), ...])`` together,
+    which returns their products in order (for example one matrix-matrix product over the
+    block of K the problems share). Returns the solutions in the order of ``problems``."""
+    solutions = [None] * len(problems)
+    pending = {}
+    for i, steps in enumerate(problems):
+        pending[i] = next(steps)
+    while pending:
+        for precision in ("double", "single"):
+            batch = [(i, x) for i, (kind, x) in pending.items() if kind == precision]
+            if not batch:
+                continue
+            results = products(precision, batch)
+            for (i, _), product in zip(batch, results):
+                try:
+                    pending[i] = problems[i].send(product)
+                except StopIteration as done:
+                    solutions[i] = done.value
+                    del pending[i]
+    return solutions
 
 
 def psd_factor(K):
