@@ -14,7 +14,12 @@ def uncertainty_sampling(model, X_pool) -> int:
     """
     if len(X_pool) == 0:
         raise ValueError("X_pool is empty: nothing left to query")
-    return int(np.argmax(binary_entropy(model.predict_proba(X_pool))))
+    return most_uncertain(model.predict_proba(X_pool))
+
+
+def most_uncertain(proba) -> int:
+    """The row of ``proba`` (columns for -1, +1) with the largest entropy; ties by lower row."""
+    return int(np.argmax(binary_entropy(proba)))
 
 
 def random_sampling(rng: np.random.Generator, X_pool) -> int:

@@ -19,13 +19,15 @@ from .solvers import DIRECT_SIZE, SOLVERS, solve
 CLASSES = np.array([-1, 1])
 
 
-def soft_labels(K_ul, y, n_neighbors: int) -> np.ndarray:
+def soft_labels(K_ul, y, n_neighbors: int, neighbours=None) -> np.ndarray:
     """The soft empirical joint p_j of eq. (2), shape (l + u, 2), columns for y = -1, +1.
 
     ``K_ul`` (u x l) holds the kernel values k(x_i, x_k) between unlabeled i and labeled k.
     Each labeled point k puts mass 1 on its own label; each of its ``n_neighbors`` unlabeled
     points with the largest kernel value (ties by lower index) gets mass s_ik = k(x_i, x_k)
     on y_k. Rows are labeled points first, then unlabeled; the whole table sums to one.
+    ``neighbours``: those unlabeled points already ranked (at least ``n_neighbors`` rows of
+    :func:`nearest_unlabeled` of ``K_ul``), to skip the sort.
     """
     K_ul = np.asarray(K_ul, dtype=float)
     u, l = K_ul.shape
@@ -34,11 +36,16 @@ def soft_labels(K_ul, y, n_neighbors: int) -> np.ndarray:
     joint[np.arange(l), (y == 1).astype(int)] = 1.0
     k = min(int(n_neighbors), u)
     if k > 0:
-        # stable sort of -k: equal kernel values keep the lower unlabeled index first
-        neighbours = np.argsort(-K_ul, axis=0, kind="stable")[:k]  # (k, l)
+        neighbours = nearest_unlabeled(K_ul, k) if neighbours is None else neighbours[:k]
         columns = np.broadcast_to((y == 1).astype(int), neighbours.shape)
         np.add.at(joint, (l + neighbours, columns), np.take_along_axis(K_ul, neighbours, 0))
     return joint / joint.sum()
+
+
+def nearest_unlabeled(K_ul, k: int) -> np.ndarray:
+    """(k, l): for each labeled column of ``K_ul``, its ``k`` unlabeled rows with the largest
+    kernel value, in decreasing order; equal values keep the lower row first."""
+    return np.argsort(-np.asarray(K_ul), axis=0, kind="stable")[:k]
 
 
 class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
@@ -150,19 +157,27 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         K = gram.block(train)
         options = {}
         if self.solver == "newton":
-            # the preconditioner uses only the eigenpairs above 2 epsilon n (at least one)
-            above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
-            above = above if len(above) else np.arange(1)
-            options = {
-                "tol": self.tol,
-                "max_iter": self.max_iter,
-                "head": (gram.head_values[above], gram.head_vectors[np.ix_(train, above)]),
-            }
+            options = self._newton_options(gram, train, warm_start)
             if len(train) > DIRECT_SIZE:
                 options["K_single"] = gram.block(train, dtype=np.float32)
-            if warm_start is not None:
-                options["alpha0"] = warm_start._alpha_on(gram, train)
         solution = solve(K, c, self.epsilon, self.solver, **options)
+        return self._solved(gram, train, c, solution)
+
+    def _newton_options(self, gram, train, warm_start):
+        """The Newton solver's options on ``gram``'s rows ``train``: its stopping rule, the
+        preconditioner (only the eigenpairs above 2 epsilon n, at least one), a warm start."""
+        above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
+        above = above if len(above) else np.arange(1)
+        options = {
+            "tol": self.tol,
+            "max_iter": self.max_iter,
+            "head": (gram.head_values[above], gram.head_vectors[np.ix_(train, above)]),
+        }
+        if warm_start is not None:
+            options["alpha0"] = warm_start._alpha_on(gram, train)
+        return options
+
+    def _solved(self, gram, train, c, solution):
         alpha = solution.alpha
         if gram.holds_range_basis and len(train) == len(gram.points):
             # the canonical representer: alpha in the span of the kept eigenvectors
@@ -314,30 +329,32 @@ class SSKLR(_KernelLogisticRegression):
             )
 
     def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
-        """Neighbourhoods use the raw kernel between the rows. Unlabeled first: the labeled
-        set grows at the end, so that the Gram block of the next active-learning step
-        extends this one."""
+        train, c = self._targets(gram, labeled, y, unlabeled)
+        return self._fit(gram, train, c, warm_start)
+
+    def _targets(self, gram, labeled, y, unlabeled, K_ul=None, neighbours=None):
+        """(training rows, c) of eq. (3): the soft labels of eq. (2) from the raw kernel
+        ``K_ul`` between unlabeled and labeled rows (computed unless given, with its
+        ``neighbours`` ranked or not). Unlabeled first: the labeled set grows at the end,
+        so that the Gram block of the next active-learning step extends this one."""
         if self.n_neighbors > len(unlabeled):
             warnings.warn(
                 f"SSKLR: n_neighbors={self.n_neighbors} exceeds the "
                 f"{len(unlabeled)} unlabeled grasps; each labeled grasp gives soft "
                 f"labels to all {len(unlabeled)}",
                 UserWarning,
-                stacklevel=3,
+                stacklevel=4,
             )
-        points = gram.points
-        K_ul = joint_kernel(
-            points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r, gram.rotation
-        )
-        joint = soft_labels(K_ul, y, self.n_neighbors)
+        if K_ul is None:
+            points = gram.points
+            K_ul = joint_kernel(
+                points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r, gram.rotation
+            )
+        joint = soft_labels(K_ul, y, self.n_neighbors, neighbours)
         self.soft_joint_ = joint
         c = joint[:, 1] - joint[:, 0]
-        return self._fit(
-            gram,
-            np.concatenate([unlabeled, labeled]),
-            np.concatenate([c[len(labeled) :], c[: len(labeled)]]),
-            warm_start,
-        )
+        train = np.concatenate([unlabeled, labeled])
+        return train, np.concatenate([c[len(labeled) :], c[: len(labeled)]])
 
 
 class SelfTrainingKLR(_KernelLogisticRegression):

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .active import random_sampling, uncertainty_sampling
+from .active import most_uncertain, random_sampling
 from .grasps import as_labels
 from .metrics import cross_entropy_perplexity, error_rate, perplexity
 
@@ -147,13 +147,70 @@ def make_realizations(y, n_folds=4, n_train_sets=5, n_initial=10, seed=0) -> lis
     return realizations
 
 
-def _scores(prefix, model, indices, y) -> dict:
-    proba = model.predict_proba(indices)
+def _scores(prefix, proba, y) -> dict:
     return {
         f"{prefix}error": error_rate(y, proba),
         f"{prefix}perplexity": perplexity(proba),
         f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba),
     }
+
+
+class Curve:
+    """One learning curve in progress: its training set, pool, random stream and rows.
+
+    ``proba(indices)`` (the current model's ``predict_proba`` on Gram indices) is passed to
+    :meth:`query` and :meth:`record`, so that the model may be fit alone or with others.
+    """
+
+    def __init__(self, labeled, y, realization, strategy, n_added, seed, test=None):
+        if strategy not in STRATEGIES:
+            raise ValueError(f"strategy must be one of {STRATEGIES}, got {strategy!r}")
+        self.labeled = np.asarray(labeled)
+        self.y = as_labels(y, len(self.labeled), "y")
+        if n_added > len(realization.pool):
+            raise ValueError(f"n_added={n_added} exceeds the pool of {len(realization.pool)}")
+        self.realization, self.strategy, self.test = realization, strategy, test
+        self.rng = np.random.default_rng([seed, realization.number])
+        self.train = list(realization.initial)
+        self.pool = list(realization.pool)
+        self.queried = -1
+        self.rows = []
+
+    @property
+    def training_set(self):
+        """(Gram indices, labels) of the current training set."""
+        return self.labeled[self.train], self.y[self.train]
+
+    def query(self, proba) -> None:
+        """Move the strategy's pick from the pool to the training set."""
+        X_pool = self.labeled[self.pool]
+        position = (
+            most_uncertain(proba(X_pool))
+            if self.strategy == "uncertainty"
+            else random_sampling(self.rng, X_pool)
+        )
+        chosen = self.pool.pop(position)
+        self.train.append(chosen)
+        self.queried = int(self.labeled[chosen])
+
+    def record(self, step, proba) -> None:
+        """The row of ``step``: validation (and test) error and perplexities."""
+        realization = self.realization
+        row = {
+            "realization": realization.number,
+            "fold": realization.fold,
+            "step": step,
+            "n_labeled": len(self.train),
+            "queried": self.queried,
+        }
+        validation = realization.validation
+        row.update(_scores("", proba(self.labeled[validation]), self.y[validation]))
+        if self.test is not None:
+            row.update(_scores("test_", proba(self.test[0]), self.test[1]))
+        self.rows.append(row)
+
+    def table(self) -> pd.DataFrame:
+        return pd.DataFrame(self.rows)
 
 
 def learning_curve(
@@ -179,46 +236,19 @@ def learning_curve(
     cross-entropy perplexity; ``test=(indices, labels)`` adds the same on a test set.
     ``on_step(step, model)`` is called after each fit (for progress or recording).
     """
-    if strategy not in STRATEGIES:
-        raise ValueError(f"strategy must be one of {STRATEGIES}, got {strategy!r}")
-    labeled = np.asarray(labeled)
-    y = as_labels(y, len(labeled), "y")
-    if n_added > len(realization.pool):
-        raise ValueError(f"n_added={n_added} exceeds the pool of {len(realization.pool)}")
-    rng = np.random.default_rng([seed, realization.number])
-    train = list(realization.initial)
-    pool = list(realization.pool)
-    validation = labeled[realization.validation], y[realization.validation]
-    rows, previous, queried = [], None, -1
+    curve = Curve(labeled, y, realization, strategy, n_added, seed, test)
+    previous = None
     for step in range(n_added + 1):
         if step:
-            X_pool = labeled[pool]
-            position = (
-                uncertainty_sampling(model, X_pool)
-                if strategy == "uncertainty"
-                else random_sampling(rng, X_pool)
-            )
-            chosen = pool.pop(position)
-            train.append(chosen)
-            queried = int(labeled[chosen])
+            curve.query(model.predict_proba)
         model.fit_indices(
-            gram, labeled[train], y[train], unlabeled, warm_start=previous if warm_start else None
+            gram, *curve.training_set, unlabeled, warm_start=previous if warm_start else None
         )
         previous = model
-        row = {
-            "realization": realization.number,
-            "fold": realization.fold,
-            "step": step,
-            "n_labeled": len(train),
-            "queried": queried,
-        }
-        row.update(_scores("", model, *validation))
-        if test is not None:
-            row.update(_scores("test_", model, *test))
-        rows.append(row)
+        curve.record(step, model.predict_proba)
         if on_step is not None:
             on_step(step, model)
-    return pd.DataFrame(rows)
+    return curve.table()
 
 
 def paper_grid(semi_supervised: bool) -> list[dict]:
@@ -231,32 +261,51 @@ def paper_grid(semi_supervised: bool) -> list[dict]:
     ]
 
 
-def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=()):
+def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
     """The paper's selection: fit each grid point on every realization's initial set and
     pick the lowest validation error averaged over realizations (ties: first in the grid).
 
-    ``make_model(**params)`` builds an unfitted model. Returns (best params, table).
+    ``make_model(**params)`` builds an unfitted model. ``shared``: the
+    :class:`graspstudy.batch.SharedUnlabeled` of ``gram`` and ``unlabeled``, to fit the
+    realizations of a grid point in lockstep. Returns (best params, table).
     """
+    errors = grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled, shared)
+    return _best(grid, errors)
+
+
+def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
+    """(grid points x realizations): the validation error of each grid point fit on each
+    realization's initial set (see :func:`select_model`)."""
     labeled = np.asarray(labeled)
     y = as_labels(y, len(labeled), "y")
     errors = np.zeros((len(grid), len(realizations)))
-    # realization by realization, so that the grid shares its Gram blocks; each fit warm-
-    # starts from the previous one with the same soft labels (the grid orders epsilon from
-    # large to small within them): the same certified optimum, found in fewer iterations
-    for j, realization in enumerate(realizations):
-        previous, previous_labels = None, None
-        for i, params in enumerate(grid):
-            soft = {k: v for k, v in params.items() if k != "epsilon"}
-            model = make_model(**params).fit_indices(
-                gram,
-                labeled[realization.initial],
-                y[realization.initial],
-                unlabeled,
-                warm_start=previous if soft == previous_labels else None,
-            )
-            previous, previous_labels = model, soft
-            val = realization.validation
-            errors[i, j] = error_rate(y[val], model.predict_proba(labeled[val]))
+    # each fit warm-starts from the previous one of its realization with the same soft
+    # labels (the grid orders epsilon from large to small within them): the same certified
+    # optimum, found in fewer iterations
+    previous, previous_labels = [None] * len(realizations), None
+    for i, params in enumerate(grid):
+        soft = {k: v for k, v in params.items() if k != "epsilon"}
+        warm = previous if soft == previous_labels else [None] * len(realizations)
+        models = [make_model(**params) for _ in realizations]
+        sets = [(labeled[r.initial], y[r.initial]) for r in realizations]
+        if shared is not None and _in_lockstep(models[0], unlabeled):
+            from .batch import fit_many
+
+            fit_many(models, shared, [s[0] for s in sets], [s[1] for s in sets], warm)
+            probabilities = shared.proba(models, labeled)
+            for j, (r, p) in enumerate(zip(realizations, probabilities)):
+                errors[i, j] = error_rate(y[r.validation], np.column_stack([1 - p, p])[r.validation])
+        else:
+            for j, (model, (train, labels), r) in enumerate(zip(models, sets, realizations)):
+                model.fit_indices(gram, train, labels, unlabeled, warm_start=warm[j])
+                val = r.validation
+                errors[i, j] = error_rate(y[val], model.predict_proba(labeled[val]))
+        previous, previous_labels = models, soft
+    return errors
+
+
+def _best(grid, errors):
+    """(the grid point with the lowest mean error, first on ties; the table)."""
     rows = [
         {**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
         for i, params in enumerate(grid)
@@ -264,6 +313,12 @@ def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=())
     table = pd.DataFrame(rows)
     best = grid[int(np.argmin(table["mean_error"].to_numpy()))]
     return dict(best), table
+
+
+def _in_lockstep(model, unlabeled) -> bool:
+    from .batch import batchable
+
+    return batchable(model, unlabeled)
 
 
 def select_model_nested(
@@ -277,6 +332,7 @@ def select_model_nested(
     n_initial=10,
     seed=0,
     unlabeled=(),
+    shared=None,
 ) -> dict[int, dict]:
     """The honest selection: for each outer fold, choose by the same protocol run inside the
     other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen.
@@ -286,12 +342,17 @@ def select_model_nested(
     labeled = np.asarray(labeled)
     y = as_labels(y, len(labeled), "y")
     outer = make_realizations(y, n_folds, n_train_sets, n_initial, seed)
-    chosen = {}
+    # every fold's inner realizations, as positions into the whole labeled set: one grid
+    # run fits them all (in lockstep where it can)
+    inner, folds = [], []
     for fold in range(n_folds):
         validation = next(r.validation for r in outer if r.fold == fold)
         side = np.setdiff1d(np.arange(len(y)), validation)
-        inner = make_realizations(y[side], n_folds - 1, n_train_sets, n_initial, [seed, fold])
-        chosen[fold], _ = select_model(
-            make_model, grid, gram, labeled[side], y[side], inner, unlabeled
-        )
-    return chosen
+        for r in make_realizations(y[side], n_folds - 1, n_train_sets, n_initial, [seed, fold]):
+            inner.append(
+                Realization(r.number, r.fold, side[r.validation], side[r.initial], side[r.pool])
+            )
+            folds.append(fold)
+    errors = grid_errors(make_model, grid, gram, labeled, y, inner, unlabeled, shared)
+    folds = np.array(folds)
+    return {fold: _best(grid, errors[:, folds == fold])[0] for fold in range(n_folds)}

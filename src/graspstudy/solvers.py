@@ -229,21 +229,19 @@ def solve_newton_many(problems, products) -> list[Solution]:
     which returns their products in order (for example one matrix-matrix product over the
     block of K the problems share). Returns the solutions in the order of ``problems``."""
     solutions = [None] * len(problems)
-    pending = {}
-    for i, steps in enumerate(problems):
-        pending[i] = next(steps)
+    pending = {i: next(steps) for i, steps in enumerate(problems)}
     while pending:
-        for precision in ("double", "single"):
-            batch = [(i, x) for i, (kind, x) in pending.items() if kind == precision]
-            if not batch:
-                continue
-            results = products(precision, batch)
-            for (i, _), product in zip(batch, results):
-                try:
-                    pending[i] = problems[i].send(product)
-                except StopIteration as done:
-                    solutions[i] = done.value
-                    del pending[i]
+        # the cheap single-precision products first: problems waiting for a double one
+        # wait until every problem does, so that one pass over K serves them all
+        waiting = {kind for kind, _ in pending.values()}
+        precision = "single" if "single" in waiting else "double"
+        batch = [(i, x) for i, (kind, x) in pending.items() if kind == precision]
+        for (i, _), product in zip(batch, products(precision, batch)):
+            try:
+                pending[i] = problems[i].send(product)
+            except StopIteration as done:
+                solutions[i] = done.value
+                del pending[i]
     return solutions
 
 

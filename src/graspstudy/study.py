@@ -7,12 +7,14 @@ Everything works on the object's projected Gram (all its hypotheses, computed on
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from . import batch
+from .batch import batchable
 from .kernels import ProjectedGram
 from .learning import MODELS
 from .metrics import error_rate
@@ -35,6 +37,7 @@ class StudyData:
     unlabeled: np.ndarray
     test: np.ndarray
     test_labels: np.ndarray
+    _shared: batch.SharedUnlabeled | None = field(default=None, repr=False, compare=False)
 
     @classmethod
     def load(cls, gram_path, dataset_path, labels_path):
@@ -55,13 +58,20 @@ class StudyData:
             np.where(table.loc[test, "success"].to_numpy(dtype=bool), 1, -1),
         )
 
+    def shared(self) -> batch.SharedUnlabeled:
+        """The Gram blocks that fits on the unlabeled set plus labeled grasps share
+        (computed once per data set)."""
+        if self._shared is None:
+            self._shared = batch.SharedUnlabeled(self.gram, self.unlabeled, self.labeled, self.test)
+        return self._shared
+
     def with_unlabeled(self, size: int, seed: int) -> StudyData:
         """The same data with the first ``size`` unlabeled grasps of a fixed-seed shuffle:
         the sets of different sizes are nested, and nothing else changes."""
         if not 0 < size <= len(self.unlabeled):
             raise ValueError(f"unlabeled size {size} is outside 1..{len(self.unlabeled)}")
         order = np.random.default_rng(seed).permutation(self.unlabeled)
-        return replace(self, unlabeled=np.sort(order[:size]))
+        return replace(self, unlabeled=np.sort(order[:size]), _shared=None)
 
 
 def model_factory(name: str, gram: ProjectedGram, solver="newton"):
@@ -92,6 +102,7 @@ def run_selection(
     fold it is judged on (it needs at least 3 folds)."""
     make, grid, _ = model_factory(model, data.gram)
     unlabeled = data.unlabeled
+    shared = data.shared() if batchable(make(**grid[0]), unlabeled) else None
     if not nested:
         best, table = select_model(
             make,
@@ -101,6 +112,7 @@ def run_selection(
             data.labels,
             realizations(data, protocol, seed),
             unlabeled,
+            shared,
         )
         return {"model": model, "paper": best, "grid": table.to_dict(orient="records")}
     if protocol["folds"] < 3:
@@ -116,15 +128,29 @@ def run_selection(
         protocol["initial"],
         seed,
         unlabeled,
+        shared,
     )
     # the honest estimate: each outer fold judged with the choice made without it
-    errors = []
-    for r in realizations(data, protocol, seed):
-        fitted = make(**chosen[r.fold]).fit_indices(
-            data.gram, data.labeled[r.initial], data.labels[r.initial], unlabeled
-        )
-        validation = data.labeled[r.validation]
-        errors.append(error_rate(data.labels[r.validation], fitted.predict_proba(validation)))
+    outer = realizations(data, protocol, seed)
+    models = [make(**chosen[r.fold]) for r in outer]
+    sets = [(data.labeled[r.initial], data.labels[r.initial]) for r in outer]
+    if shared is not None:
+        batch.fit_many(models, shared, [s[0] for s in sets], [s[1] for s in sets])
+        probabilities = shared.proba(models, data.labeled)
+        errors = [
+            error_rate(data.labels[r.validation], np.column_stack([1 - p, p])[r.validation])
+            for r, p in zip(outer, probabilities)
+        ]
+    else:
+        errors = [
+            error_rate(
+                data.labels[r.validation],
+                model.fit_indices(data.gram, *fit_set, unlabeled).predict_proba(
+                    data.labeled[r.validation]
+                ),
+            )
+            for model, fit_set, r in zip(models, sets, outer)
+        ]
     return {
         "model": model,
         "nested": {str(fold): params for fold, params in chosen.items()},
@@ -178,23 +204,40 @@ def run_curves(
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers."""
     make, _, semi = model_factory(model, data.gram, solver)
     every = realizations(data, protocol, seed)
-    frames = []
-    for number in numbers:
-        curve = learning_curve(
-            make(**params),
-            data.gram,
+    test = (data.test, data.test_labels) if len(data.test) else None
+    shared = data.shared() if batchable(make(**params), data.unlabeled) else None
+    if shared is not None:  # all curves in lockstep, sharing the unlabeled block
+        frames = batch.learning_curves(
+            lambda: make(**params),
+            shared,
             data.labeled,
             data.labels,
-            every[number],
-            strategy,
+            [(every[number], strategy) for number in numbers],
             protocol["added"],
-            data.unlabeled,
             seed,
-            test=(data.test, data.test_labels) if len(data.test) else None,
+            test,
         )
-        frames.append(curve)
         if progress is not None:
-            progress(number)
+            for number in numbers:
+                progress(number)
+    else:
+        frames = []
+        for number in numbers:
+            curve = learning_curve(
+                make(**params),
+                data.gram,
+                data.labeled,
+                data.labels,
+                every[number],
+                strategy,
+                protocol["added"],
+                data.unlabeled,
+                seed,
+                test=test,
+            )
+            frames.append(curve)
+            if progress is not None:
+                progress(number)
     table = pd.concat(frames, ignore_index=True)
     table.insert(0, "unlabeled", len(data.unlabeled) if semi else 0)
     table.insert(0, "strategy", strategy)
