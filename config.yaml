@@ -50,7 +50,8 @@ study:
   train_sets: 5
   initial: 10
   added: 50
-  realizations_per_job: 5      # realizations per curve job
+  realizations_per_job: 20     # realizations per curve job: fits of one job share the
+                               # unlabeled block (solved in lockstep), so one job for all 20
   solver: newton               # or clarabel: every step by cvxpy/Clarabel (hours at this scale)
   # beyond the paper: SSKLR's curves again with smaller unlabeled sets (nested subsets of the
   # 4000), for the error-against-u figure (about 4 more minutes on 2 cores)

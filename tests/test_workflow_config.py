@@ -87,7 +87,7 @@ def test_the_study_objects_follow_the_configured_ones():
     both = checked_config({"objects": {"watering_can": {}, "table_tennis_paddle": {}}}, SCHEMA)
     assert both["study"]["offline"] == ["table_tennis_paddle"]
     assert both["onpolicy"]["objects"] == ["watering_can"]
-    assert both["study"]["realizations_per_job"] == 5  # the schema's defaults, filled in
+    assert both["study"]["realizations_per_job"] == 20  # the schema's defaults, filled in
     assert both["onpolicy"]["params"]["seeds"] == 10
 
 

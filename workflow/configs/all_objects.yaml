@@ -38,7 +38,7 @@ study:
   strategies: [random, uncertainty]
   kernel_comparison: [klr, ssklr]
   unlabeled_sizes: [250, 500, 1000, 2000]
-  realizations_per_job: 5
+  realizations_per_job: 20
 
 onpolicy:
   objects: [watering_can, hammer]

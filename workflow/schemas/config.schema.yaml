@@ -89,7 +89,7 @@ properties:
       train_sets: {type: integer, minimum: 1, default: 5, description: initial training sets per fold}
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
       added: {type: integer, minimum: 0, default: 50, description: samples added per curve}
-      realizations_per_job: {type: integer, minimum: 1, default: 5, description: realizations per curve job}
+      realizations_per_job: {type: integer, minimum: 1, default: 20, description: "realizations per curve job (their SSKLR fits are solved in lockstep: more per job is faster per realization)"}
       solver:
         enum: [newton, clarabel]
         default: newton
