@@ -1,11 +1,15 @@
-"""Solver benchmark (learning core): Newton vs cvxpy/Clarabel on one SSKLR problem, and one
-51-step active-learning curve, all on one core.
+"""Solver benchmark (learning core), all on one core: Newton vs cvxpy/Clarabel on one SSKLR
+problem, the estimators fit on raw rows (refits reuse the projected Gram) and a 20-query
+scikit-activeml loop, the off-the-shelf alternatives (scikit-learn's Nystroem features with
+LogisticRegression, LabelSpreading with the same joint kernel), and one 51-step curve.
 
     python benchmarks/bench_solvers.py [--hypotheses 6000] [--unlabeled 4000] [--labeled 60]
 
-Problem: l labeled + u unlabeled paddle-like hypotheses, n_neighbors = 30, epsilon = 1e-3.
-Targets: newton >= 100x faster than clarabel with |dR| <= 1e-6; the 51-step SSKLR curve at
-u = 4000 within 30 s once the object's projected Gram is cached.
+Problem: l labeled + u unlabeled paddle-like hypotheses, n_neighbors = 30, epsilon = 1e-3;
+validation on 1000 other hypotheses.
+Targets: newton >= 100x faster than clarabel with |dR| <= 1e-6; SSKLR.fit on rows at
+l = 60, u = 4000 within 2 s when its rows come back (an active-learning loop's refits); the
+51-step SSKLR curve at u = 4000 within 30 s once the object's projected Gram is cached.
 """
 
 import os
@@ -23,7 +27,14 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, str(Path(__file__).parent))
 from synthetic import paddle_like_hypotheses  # noqa: E402
 
-from graspstudy import SSKLR, ProjectedGram, bandwidths, standardize_positions  # noqa: E402
+from graspstudy import (  # noqa: E402
+    KLR,
+    SSKLR,
+    ProjectedGram,
+    bandwidths,
+    joint_kernel,
+    standardize_positions,
+)
 from graspstudy.io import write_json  # noqa: E402
 from graspstudy.protocol import learning_curve, make_realizations  # noqa: E402
 from graspstudy.solvers import ClarabelProblem  # noqa: E402
@@ -37,6 +48,7 @@ def main():
     parser.add_argument("--unlabeled", type=int, default=4000)
     parser.add_argument("--labeled", type=int, default=60)
     parser.add_argument("--skip-clarabel", action="store_true")
+    parser.add_argument("--queries", type=int, default=20, help="of the scikit-activeml loop")
     parser.add_argument("--verbose", action="store_true", help="Clarabel's iteration log")
     parser.add_argument(
         "--clarabel-iterations",
@@ -105,6 +117,11 @@ def main():
             f"{results['max_probability_difference']:.2e}"
         )
 
+    others = np.setdiff1d(np.arange(len(X)), np.r_[labeled, unlabeled])
+    validation = rng.choice(others, min(1000, len(others)), replace=False)
+    results.update(row_fits(X, y, labeled, unlabeled, validation, fits["newton"], args.queries))
+    results.update(anchors(X, y, labeled, unlabeled, validation, fits["newton"]))
+
     # One 51-step curve (10 initial + 50 queries) from a balanced labeled set of 200.
     pool = np.setdiff1d(np.arange(len(X)), unlabeled)
     labeled_set = np.sort(
@@ -133,6 +150,123 @@ def main():
         f"{curve['error'].iloc[-1]:.2f}"
     )
     write_json(results, args.out)
+
+
+def _error(y, p):
+    return float(np.mean(np.where(p > 0.5, 1, -1) != y))
+
+
+def row_fits(X, y, labeled, unlabeled, validation, on_gram, queries):
+    """SSKLR.fit on raw rows, as a user or scikit-activeml calls it: the first fit, a refit
+    on the same rows, and a query loop through scikit-activeml's UncertaintySampling."""
+    from skactiveml.classifier import SklearnClassifier
+    from skactiveml.pool import UncertaintySampling
+
+    X_l, y_l, X_u = X[labeled], y[labeled], X[unlabeled]
+    out = {}
+    for name in ("first", "refit"):
+        t0 = time.perf_counter()
+        model = SSKLR(1e-3, 30).fit(X_l, y_l, X_u)
+        out[f"row_fit_{name}_seconds"] = time.perf_counter() - t0
+    p_rows = model.predict_proba(X[validation])[:, 1]
+    out["row_fit_validation_error"] = _error(y[validation], p_rows)
+    on_gram_error = _error(y[validation], on_gram.predict_proba(validation)[:, 1])
+    print(
+        f"SSKLR.fit on rows (l = {len(X_l)}, u = {len(X_u)}): first "
+        f"{out['row_fit_first_seconds']:.2f} s (projected Gram), refit on the same rows "
+        f"{out['row_fit_refit_seconds']:.2f} s; validation error "
+        f"{out['row_fit_validation_error']:.3f} (on the object's Gram: {on_gram_error:.3f})"
+    )
+    # the loop: one pool of rows, NaN for the unlabeled, one query and one label at a time
+    rows = np.vstack([X_l, X_u])
+    partial = np.r_[y_l, np.full(len(X_u), np.nan)].astype(float)
+    truth = np.r_[y_l, y[unlabeled]]
+    clf = SklearnClassifier(SSKLR(1e-3, 30), classes=[-1, 1], include_unlabeled_samples=True)
+    strategy = UncertaintySampling(method="entropy", random_state=0)
+    t0 = time.perf_counter()
+    for _ in range(queries):
+        (query,) = strategy.query(rows, partial, clf)
+        partial[query] = truth[query]
+    loop = time.perf_counter() - t0
+    clf.fit(rows, partial)
+    out.update(
+        skactiveml_queries=queries,
+        skactiveml_seconds_per_query=loop / queries,
+        skactiveml_validation_error=_error(y[validation], clf.predict_proba(X[validation])[:, 1]),
+    )
+    print(
+        f"scikit-activeml UncertaintySampling, {queries} queries at u = {len(X_u)}: "
+        f"{loop / queries:.2f} s per query (fit and predict); validation error after them "
+        f"{out['skactiveml_validation_error']:.3f}"
+    )
+    return out
+
+
+def anchors(X, y, labeled, unlabeled, validation, ssklr):
+    """What a user would otherwise pick, on the same rows: scikit-learn's Nystroem features
+    with LogisticRegression for KLR, LabelSpreading with the joint kernel for SSKLR."""
+    from sklearn.kernel_approximation import Nystroem
+    from sklearn.linear_model import LogisticRegression
+    from sklearn.semi_supervised import LabelSpreading
+
+    epsilon = 1e-3
+    X_l, y_l, X_u, X_v = X[labeled], y[labeled], X[unlabeled], X[validation]
+    sigma_s, sigma_r = bandwidths(np.vstack([X_l, X_u]), "chordal")
+    out = {}
+
+    # the chordal kernel is an RBF of (position / sigma_s, vec(q q') / (sqrt 2 sigma_r)):
+    # |q q' - r r'|_F^2 = 2 (1 - (q . r)^2), so Nystroem's rbf is exactly our chordal kernel
+    def embed(rows):
+        q = rows[:, 3:]
+        outer = (q[:, :, None] * q[:, None, :]).reshape(len(rows), 16)
+        return np.hstack([rows[:, :3] / sigma_s, outer / (np.sqrt(2) * sigma_r)])
+
+    t0 = time.perf_counter()
+    ours = KLR(epsilon, sigma_s, sigma_r, rotation="chordal").fit(X_l, y_l)
+    out["klr_seconds"] = time.perf_counter() - t0
+    p_ours = ours.predict_proba(X_v)[:, 1]
+    # our R is log-likelihood / n - epsilon |v|^2 with p = sigmoid(2 s): LogisticRegression's
+    # C = 2 / (epsilon n), no intercept, is the same problem
+    C = 2 / (epsilon * len(X_l))
+    for name, features in (("exact", len(X_l)), ("default", 100)):
+        t0 = time.perf_counter()
+        nystroem = Nystroem(kernel="rbf", gamma=0.5, n_components=features, random_state=0)
+        basis = X_l if name == "exact" else np.vstack([X_l, X_u])
+        Phi = nystroem.fit(embed(basis)).transform(embed(X_l))
+        logistic = LogisticRegression(C=C, fit_intercept=False, tol=1e-10, max_iter=10000)
+        logistic.fit(Phi, y_l)
+        p = logistic.predict_proba(nystroem.transform(embed(X_v)))[:, 1]
+        out[f"nystroem_{name}_seconds"] = time.perf_counter() - t0
+        out[f"nystroem_{name}_max_probability_difference"] = float(np.abs(p - p_ours).max())
+        out[f"nystroem_{name}_validation_error"] = _error(y[validation], p)
+    out["klr_validation_error"] = _error(y[validation], p_ours)
+    print(
+        f"KLR (chordal kernel, l = {len(X_l)}): ours {out['klr_seconds']:.3f} s, validation "
+        f"error {out['klr_validation_error']:.3f}; Nystroem + LogisticRegression with "
+        f"{len(X_l)} exact components {out['nystroem_exact_seconds']:.3f} s, max |dp| to ours "
+        f"{out['nystroem_exact_max_probability_difference']:.1e}; with 100 components on all "
+        f"rows {out['nystroem_default_seconds']:.2f} s, error "
+        f"{out['nystroem_default_validation_error']:.3f}"
+    )
+
+    sigma_s, sigma_r = ssklr.sigma_s_, ssklr.sigma_r_
+    rows = np.vstack([X_l, X_u])
+    spread_labels = np.r_[np.where(y_l == 1, 1, 0), np.full(len(X_u), -1)]
+    t0 = time.perf_counter()
+    spreading = LabelSpreading(
+        kernel=lambda A, B: joint_kernel(A, B, sigma_s, sigma_r), max_iter=1000
+    ).fit(rows, spread_labels)
+    out["label_spreading_seconds"] = time.perf_counter() - t0
+    p = spreading.predict_proba(X_v)[:, 1]
+    out["label_spreading_validation_error"] = _error(y[validation], p)
+    out["ssklr_validation_error"] = _error(y[validation], ssklr.predict_proba(validation)[:, 1])
+    print(
+        f"LabelSpreading (joint kernel, l = {len(X_l)}, u = {len(X_u)}): "
+        f"{out['label_spreading_seconds']:.2f} s, validation error "
+        f"{out['label_spreading_validation_error']:.3f}; SSKLR (Newton) "
+        f"{out['ssklr_validation_error']:.3f}"
+    )
+    return out
 
 
 if __name__ == "__main__":

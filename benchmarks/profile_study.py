@@ -79,8 +79,12 @@ def main():
     else:
         before = stages(args.before)
         table = pd.concat(
-            {"before s": before["seconds"], "after s": after["seconds"],
-             "before MB": before["peak_mb"], "after MB": after["peak_mb"]},
+            {
+                "before s": before["seconds"],
+                "after s": after["seconds"],
+                "before MB": before["peak_mb"],
+                "after MB": after["peak_mb"],
+            },
             axis=1,
         ).sort_values("before s", ascending=False)
     total = table.sum(numeric_only=True)

@@ -8,9 +8,11 @@ the fits ask for in one round become one matrix-matrix product over K_UU (read f
 once for all of them, not once each), and the kernel rows of U that every fit needs
 (soft-label neighbourhoods, predictions) are gathered once.
 
-The answers are the same certified optima as one fit at a time; only the rounding of the
-products differs (sums in another order), which moves p by about as much as solving the
-same problem from another starting point does.
+The answers are the same certified optima as one fit at a time, after the same Newton
+iterations; only the rounding of the products differs (sums in another order), which moves
+p by less than 1e-9 at the study's epsilons (tests/test_batch.py, benchmarks/bench_batch.py).
+Each fit's answer is the same whichever other fits share its rounds: how realizations are
+cut into jobs does not change any result.
 """
 
 from __future__ import annotations
@@ -18,89 +20,99 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import expit
 
+from . import solvers
 from .kernels import ProjectedGram, joint_kernel
 from .learning import SSKLR, nearest_unlabeled
-from .solvers import DIRECT_SIZE, newton_steps, solve_newton_many
+from .solvers import newton_steps, solve_newton_many
 
 
 class SharedUnlabeled:
-    """The blocks of ``gram`` that fits on U + (subsets of A) share, gathered once.
+    """The block of ``gram`` that fits on the unlabeled set U plus a few labeled grasps
+    share, gathered once: over N = U followed by the ``anchors`` A (every other grasp a fit
+    may train on), plus the rows of the ``scored`` grasps whose predictions are asked for.
 
-    ``unlabeled``: U; ``anchors``: A, every labeled grasp a fit may use; ``scored``: further
-    rows whose predictions are asked for (a test set). The training rows of a fit are U
-    followed by its labeled rows (the order of ``SSKLR``).
+    A fit's training rows are any of N in any order (``SSKLR``'s: its unlabeled grasps,
+    then its labeled ones); its unlabeled grasps must lie in U.
     """
 
     def __init__(self, gram: ProjectedGram, unlabeled, anchors, scored=()):
         self.gram = gram
         self.unlabeled = np.asarray(unlabeled, dtype=int)
-        self.anchors = np.unique(np.asarray(anchors, dtype=int))
-        self._position = {int(a): i for i, a in enumerate(self.anchors)}
-        U, A = self.unlabeled, self.anchors
-        if len(np.intersect1d(U, A)):
-            raise ValueError("the unlabeled set and the labeled anchors overlap")
-        matrix = gram.matrix
-        self.K_UU = matrix[np.ix_(U, U)]
-        self.K_UA = matrix[np.ix_(U, A)]
-        self.K_AA = matrix[np.ix_(A, A)]
-        self.single = tuple(K.astype(np.float32) for K in (self.K_UU, self.K_UA, self.K_AA))
-        # the raw (unprojected) kernel for the soft labels, and its neighbours ranked once
-        points = gram.points
-        self.raw_UA = joint_kernel(points[U], points[A], gram.sigma_s, gram.sigma_r, gram.rotation)
-        self.ranked = None
-        # rows whose predictions are asked for: the anchors, then the scored rows
-        self.rows = np.concatenate([A, np.setdiff1d(np.asarray(scored, dtype=int), A)])
-        self._row = {int(r): i for i, r in enumerate(self.rows)}
-        self.K_RU = matrix[np.ix_(self.rows, U)]
-        self.K_RA = matrix[np.ix_(self.rows, A)]
-
-    def positions(self, labeled) -> np.ndarray:
-        """Positions of labeled grasps in the anchors."""
-        try:
-            return np.array([self._position[int(i)] for i in labeled], dtype=int)
-        except KeyError as missing:
-            raise ValueError(f"labeled grasp {missing} is not among the anchors") from None
-
-    def neighbours(self, labeled, k: int) -> np.ndarray:
-        """:func:`nearest_unlabeled` of the labeled grasps, from one ranking of all anchors."""
-        if self.ranked is None or len(self.ranked) < k:
-            self.ranked = nearest_unlabeled(self.raw_UA, max(k, 50))
-        return self.ranked[:k, self.positions(labeled)]
-
-    def products(self, precision, batch, labeled_positions):
-        """K x for each (problem, x) of ``batch``: one product over K_UU for all of them.
-
-        As rows (x' K, K symmetric): OpenBLAS streams the large matrix once for a few
-        right-hand rows, where K X with a few columns costs as much as one product each.
-        """
-        K_UU, K_UA, K_AA = (
-            self.single if precision == "single" else (self.K_UU, self.K_UA, self.K_AA)
+        U = self.unlabeled
+        A = np.setdiff1d(np.asarray(anchors, dtype=int), U)
+        self.columns = np.concatenate([U, A])
+        rows = np.concatenate(
+            [self.columns, np.setdiff1d(np.asarray(scored, dtype=int), self.columns)]
         )
-        u = len(self.unlabeled)
-        X_U = np.stack([x[:u] for _, x in batch])
-        X_A = np.zeros((len(batch), len(self.anchors)), dtype=X_U.dtype)
-        for j, (problem, x) in enumerate(batch):
-            X_A[j, labeled_positions[problem]] = x[u:]
-        top = X_U @ K_UU + X_A @ K_UA.T
-        bottom = X_U @ K_UA + X_A @ K_AA
-        return [
-            np.concatenate([top[j], bottom[j, labeled_positions[problem]]])
-            for j, (problem, _) in enumerate(batch)
-        ]
+        self._at = np.full(len(gram.points), -1)
+        self._at[rows] = np.arange(len(rows))
+        self.rows = rows
+        self.K_RN = gram.matrix[np.ix_(rows, self.columns)]
+        self.K = self.K_RN[: len(self.columns)]  # K_NN, a view
+        self.K_single = self.K.astype(np.float32)
+        # the raw (unprojected) kernel between U and N, for the soft labels
+        points = gram.points
+        self.raw = joint_kernel(
+            points[U], points[self.columns], gram.sigma_s, gram.sigma_r, gram.rotation
+        )
+        self._ranked = {}  # column -> its unlabeled rows ranked (for fits on all of U)
 
-    def proba(self, models, rows) -> list[np.ndarray]:
-        """p(+1 | x) of each model fit by :func:`fit_many` at ``rows`` (Gram indices among
-        the anchors and scored rows), in one product for all models."""
-        at = np.array([self._row[int(r)] for r in rows], dtype=int)
-        if len(at) == len(self.rows) and np.array_equal(at, np.arange(len(at))):
-            at = slice(None)
-        u = len(self.unlabeled)
-        alpha_U = np.column_stack([m.alpha_[:u] for m in models])
-        alpha_A = np.zeros((len(self.anchors), len(models)))
+    def positions(self, indices, within=None) -> np.ndarray:
+        """Positions of Gram indices among the columns N (``within="U"``: among U)."""
+        indices = np.asarray(indices, dtype=int)
+        at = self._at[indices]
+        limit = len(self.unlabeled) if within == "U" else len(self.columns)
+        outside = (at < 0) | (at >= limit)
+        if outside.any():
+            where = "the unlabeled set" if within == "U" else "the shared rows"
+            raise ValueError(f"grasp {indices[outside][0]} is not in {where}")
+        return at
+
+    def soft_kernel(self, unlabeled, labeled, k):
+        """(the raw kernel between ``unlabeled`` and ``labeled``, their ``k`` nearest
+        unlabeled rows ranked, or None where ``unlabeled`` is not all of U)."""
+        columns = self.positions(labeled)
+        if not np.array_equal(unlabeled, self.unlabeled):
+            return self.raw[np.ix_(self.positions(unlabeled, "U"), columns)], None
+        missing = [c for c in columns.tolist() if c not in self._ranked]
+        if missing:
+            ranked = nearest_unlabeled(self.raw[:, missing], max(k, 50))
+            self._ranked.update(zip(missing, ranked.T))
+        if any(len(self._ranked[c]) < k for c in columns.tolist()):
+            self._ranked.clear()
+            return self.soft_kernel(unlabeled, labeled, k)
+        neighbours = np.column_stack([self._ranked[c][:k] for c in columns.tolist()])
+        return self.raw[:, columns], neighbours
+
+    def products(self, precision, batch, train_positions):
+        """K x for each (problem, x) of ``batch``: one product over the shared block for all
+        of them. As rows (x' K, K symmetric): OpenBLAS streams the large matrix once for a
+        few right-hand rows, where K X with a few columns costs as much as one product each.
+        """
+        K = self.K_single if precision == "single" else self.K
+        # at least two rows: then each row's product is the same whatever the other rows
+        # are (one row would go to a matrix-vector product, which rounds differently), so
+        # a fit's answer does not depend on which fits share its rounds
+        X = np.zeros((max(2, len(batch)), K.shape[0]), dtype=batch[0][1].dtype)
+        for j, (problem, x) in enumerate(batch):
+            X[j, train_positions[problem]] = x
+        KX = X @ K
+        return [KX[j, train_positions[problem]] for j, (problem, _) in enumerate(batch)]
+
+    def rows_at(self, indices) -> np.ndarray:
+        """Positions of Gram indices in ``self.rows`` (the shared and scored rows)."""
+        at = self._at[np.asarray(indices, dtype=int)]
+        if (at < 0).any():
+            raise ValueError("a row to predict is not among the shared or scored rows")
+        return at
+
+    def proba(self, models) -> list[np.ndarray]:
+        """p(+1 | x) of each model fit by :func:`fit_many` at every row of ``self.rows``
+        (index them with :meth:`rows_at`), in one product for all models."""
+        alpha = np.zeros((len(self.columns), max(2, len(models))))  # two: see products
         for j, m in enumerate(models):
-            alpha_A[self.positions(m.train_indices_[u:]), j] = m.alpha_[u:]
-        scores = self.K_RU[at] @ alpha_U + self.K_RA[at] @ alpha_A
-        return list(expit(2 * scores).T)
+            alpha[self.positions(m.train_indices_), j] = m.alpha_
+        return list(expit(2 * (self.K_RN @ alpha)).T[: len(models)])
 
 
 def batchable(model, unlabeled) -> bool:
@@ -111,34 +123,33 @@ def batchable(model, unlabeled) -> bool:
         type(model) is SSKLR
         and model.solver == "newton"
         and model.rank is None
-        and len(unlabeled) + 1 > DIRECT_SIZE
+        and len(unlabeled) + 1 > solvers.DIRECT_SIZE
     )
 
 
-def fit_many(models, shared: SharedUnlabeled, labeled_sets, label_sets, warm_starts=None):
-    """Fit each SSKLR of ``models`` on the shared unlabeled set plus its labeled grasps,
-    all in lockstep; ``warm_starts``: a model fit on the same Gram per model, or None."""
+def fit_many(
+    models, shared: SharedUnlabeled, labeled_sets, label_sets, warm_starts=None, unlabeled=None
+):
+    """Fit each SSKLR of ``models`` on its labeled grasps and the shared unlabeled set (or
+    its own subset of it: ``unlabeled``, one per model), all in lockstep;
+    ``warm_starts``: a model fit on the same Gram per model, or None."""
     gram = shared.gram
     warm_starts = warm_starts or [None] * len(models)
+    pools = unlabeled if unlabeled is not None else [shared.unlabeled] * len(models)
     problems, prepared = [], []
-    for model, labeled, y, warm in zip(models, labeled_sets, label_sets, warm_starts):
-        labeled, y, unlabeled = model._check_gram(gram, labeled, y, shared.unlabeled)
-        train, c = model._targets(
-            gram,
-            labeled,
-            y,
-            unlabeled,
-            K_ul=shared.raw_UA[:, shared.positions(labeled)],
-            neighbours=shared.neighbours(labeled, min(model.n_neighbors, len(unlabeled))),
-        )
+    for model, labeled, y, pool, warm in zip(models, labeled_sets, label_sets, pools, warm_starts):
+        labeled, y, unlabeled = model._check_gram(gram, labeled, y, pool)
+        k = min(model.n_neighbors, len(unlabeled))
+        K_ul, neighbours = shared.soft_kernel(unlabeled, labeled, k)
+        train, c = model._targets(gram, labeled, y, unlabeled, K_ul, neighbours)
         options = model._newton_options(gram, train, warm)
         problems.append(newton_steps(c, model.epsilon, **options))
-        prepared.append((train, c, shared.positions(labeled)))
-    positions = [p for _, _, p in prepared]
+        prepared.append((train, c))
+    positions = [shared.positions(train) for train, _ in prepared]
     solutions = solve_newton_many(
         problems, lambda precision, batch: shared.products(precision, batch, positions)
     )
-    for model, (train, c, _), solution in zip(models, prepared, solutions):
+    for model, (train, c), solution in zip(models, prepared, solutions):
         model._fit_on_indices = True
         model._solved(gram, train, c, solution)
     return models
@@ -156,7 +167,7 @@ def learning_curves(
     models = [make_model() for _ in curves]
     for step in range(n_added + 1):
         if step:
-            for curve, proba in zip(curves, _proba_functions(shared, models)):
+            for curve, proba in zip(curves, proba_functions(shared, models)):
                 curve.query(proba)
         sets = [curve.training_set for curve in curves]
         fit_many(
@@ -166,21 +177,20 @@ def learning_curves(
             [s[1] for s in sets],
             warm_starts=models if step else None,
         )
-        for curve, proba in zip(curves, _proba_functions(shared, models)):
+        for curve, proba in zip(curves, proba_functions(shared, models)):
             curve.record(step, proba)
     return [curve.table() for curve in curves]
 
 
-def _proba_functions(shared, models):
-    """predict_proba on Gram indices for each model, from one product over all rows."""
-    p_all = shared.proba(models, shared.rows)
-    at = shared._row
+def proba_functions(shared, models):
+    """predict_proba on Gram indices for each model fit by :func:`fit_many`, from one
+    product over all of the shared and scored rows."""
 
     def function(p):
         def proba(indices):
-            q = p[[at[int(i)] for i in indices]]
+            q = p[shared.rows_at(indices)]
             return np.column_stack([1 - q, q])
 
         return proba
 
-    return [function(p) for p in p_all]
+    return [function(p) for p in shared.proba(models)]

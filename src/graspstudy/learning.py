@@ -3,6 +3,7 @@ as scikit-learn estimators."""
 
 from __future__ import annotations
 
+import hashlib
 import warnings
 
 import numpy as np
@@ -84,11 +85,19 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         if not self.uses_unlabeled:
             X_u = X_u[:0]
         rows = np.vstack([X_l, X_u])
-        labeled, unlabeled = np.arange(len(X_l)), np.arange(len(X_l), len(rows))
         rank = getattr(self, "rank", None)
-        # low rank: landmarks among the unlabeled rows when there are enough of them
-        candidates = unlabeled if rank and len(unlabeled) >= rank else None
-        gram = self._own_gram(rows, candidates)
+        if rank is None:
+            # the projected Gram of the rows in a canonical order, cached: refits on the same
+            # rows (a query loop, a grid search) skip the eigendecomposition
+            gram, position = _ROW_GRAMS.get(rows, self.sigma_s, self.sigma_r, self.rotation)
+            labeled, unlabeled = position[: len(X_l)], position[len(X_l) :]
+        else:
+            labeled, unlabeled = np.arange(len(X_l)), np.arange(len(X_l), len(rows))
+            # low rank: landmarks among the unlabeled rows when there are enough of them
+            candidates = unlabeled if len(unlabeled) >= rank else None
+            gram = LowRankGram.compute(
+                rows, *self._bandwidths(rows), self.rotation, rank, candidates
+            )
         self._fit_on_indices = False
         self._fit_gram(gram, labeled, y_l, unlabeled, None)
         return self._keep_for_prediction(gram)
@@ -117,17 +126,11 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
 
     # --- shared machinery ----------------------------------------------------------------
 
-    def _own_gram(self, X, candidates=None):
-        """The kernel over the training rows themselves: their projected Gram, or with
-        ``rank`` a Nyström factor with landmarks among ``candidates`` (default all)."""
-        sigma_s, sigma_r = self.sigma_s, self.sigma_r
-        if sigma_s is None or sigma_r is None:
-            sigma_s, sigma_r = bandwidths(X, self.rotation)
-        rank = getattr(self, "rank", None)
-        if rank is not None:
-            return LowRankGram.compute(X, sigma_s, sigma_r, self.rotation, rank, candidates)
-        K = joint_kernel(X, X, sigma_s, sigma_r, self.rotation)
-        return ProjectedGram.from_matrix(X, K, sigma_s, sigma_r, self.rotation, None)
+    def _bandwidths(self, X):
+        """The model's bandwidths, by default those of the rows ``X`` (Sec. III-A)."""
+        if self.sigma_s is None or self.sigma_r is None:
+            return bandwidths(X, self.rotation)
+        return self.sigma_s, self.sigma_r
 
     def _check_gram(self, gram, labeled, y, unlabeled):
         self._check_params()
@@ -418,6 +421,40 @@ class SelfTrainingKLR(_KernelLogisticRegression):
 
 
 MODELS = dict(zip(MODEL_NAMES, (KLR, SSKLR, SelfTrainingKLR)))  # the study's models
+
+
+class _RowGrams:
+    """The projected Gram of the last row set a model was fit on, for the next fit.
+
+    The rows are put in a canonical (lexicographic) order first, and the default bandwidths
+    are those of that order: a fit depends on the set of rows and which of them are
+    labeled, not on the order they come in, and a refit on the same rows in any order (an
+    active-learning loop passes the same pool every query, with one more label) reuses the
+    eigendecomposition instead of repeating it (seconds at a few thousand rows).
+    """
+
+    def __init__(self):
+        self.key, self.gram = None, None
+
+    def get(self, rows, sigma_s, sigma_r, rotation):
+        """(the Gram of ``rows`` in canonical order, each row's position in it)."""
+        order = np.lexsort(rows.T[::-1])
+        canonical = np.ascontiguousarray(rows[order])
+        position = np.empty(len(rows), dtype=int)
+        position[order] = np.arange(len(rows))
+        if sigma_s is None or sigma_r is None:
+            sigma_s, sigma_r = bandwidths(canonical, rotation)
+        digest = hashlib.sha256(canonical.tobytes()).hexdigest()
+        key = (digest, float(sigma_s), float(sigma_r), rotation)
+        if key != self.key:
+            self.key, self.gram = None, None  # one Gram at a time: it is n x n
+            K = joint_kernel(canonical, canonical, sigma_s, sigma_r, rotation)
+            self.gram = ProjectedGram.from_matrix(canonical, K, sigma_s, sigma_r, rotation, None)
+            self.key = key
+        return self.gram, position
+
+
+_ROW_GRAMS = _RowGrams()
 
 
 def _split_labeled(X, y, X_unlabeled):

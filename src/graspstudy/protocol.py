@@ -292,9 +292,10 @@ def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), 
             from .batch import fit_many
 
             fit_many(models, shared, [s[0] for s in sets], [s[1] for s in sets], warm)
-            probabilities = shared.proba(models, labeled)
-            for j, (r, p) in enumerate(zip(realizations, probabilities)):
-                errors[i, j] = error_rate(y[r.validation], np.column_stack([1 - p, p])[r.validation])
+            at = shared.rows_at(labeled)
+            for j, (r, p) in enumerate(zip(realizations, shared.proba(models))):
+                proba = np.column_stack([1 - p[at], p[at]])
+                errors[i, j] = error_rate(y[r.validation], proba[r.validation])
         else:
             for j, (model, (train, labels), r) in enumerate(zip(models, sets, realizations)):
                 model.fit_indices(gram, train, labels, unlabeled, warm_start=warm[j])

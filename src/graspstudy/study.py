@@ -136,10 +136,10 @@ def run_selection(
     sets = [(data.labeled[r.initial], data.labels[r.initial]) for r in outer]
     if shared is not None:
         batch.fit_many(models, shared, [s[0] for s in sets], [s[1] for s in sets])
-        probabilities = shared.proba(models, data.labeled)
+        at = shared.rows_at(data.labeled)
         errors = [
-            error_rate(data.labels[r.validation], np.column_stack([1 - p, p])[r.validation])
-            for r, p in zip(outer, probabilities)
+            error_rate(data.labels[r.validation], np.column_stack([1 - p[at], p[at]])[r.validation])
+            for r, p in zip(outer, shared.proba(models))
         ]
     else:
         errors = [
