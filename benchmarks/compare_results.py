@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-SKIP = ("logs", "benchmarks")
+SKIP = ("logs", "benchmarks", "parts")  # parts: how curves were cut into jobs
 
 
 def outputs(root: Path) -> list[Path]:

@@ -11,16 +11,16 @@ from graspstudy.protocol import learning_curve, make_realizations, select_model
 
 @pytest.fixture
 def problem(monkeypatch):
-    """150 unlabeled grasps, a labeled set of 40, a test set of 60; conjugate gradients
-    from 100 points on, so that these small fits take the path of the study's large ones."""
+    """200 unlabeled grasps, a labeled set of 40, a test set of 60; conjugate gradients
+    from 100 points on also for fits one at a time, so that they take the same path."""
     monkeypatch.setattr(solvers, "DIRECT_SIZE", 100)
-    X = random_grasps(250, seed=3)
+    X = random_grasps(300, seed=3)
     y = smooth_labels(X)
     gram = ProjectedGram.compute(X, *bandwidths(X))
     positives, negatives = np.flatnonzero(y == 1), np.flatnonzero(y == -1)
     labeled = np.sort(np.r_[positives[:20], negatives[:20]])
-    rest = np.setdiff1d(np.arange(250), labeled)
-    unlabeled, test = rest[:150], rest[150:]
+    rest = np.setdiff1d(np.arange(300), labeled)
+    unlabeled, test = rest[:200], rest[200:]
     return gram, y, labeled, unlabeled, test
 
 

@@ -20,10 +20,14 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import expit
 
-from . import solvers
 from .kernels import ProjectedGram, joint_kernel
 from .learning import SSKLR, nearest_unlabeled
 from .solvers import newton_steps, solve_newton_many
+
+# Unlabeled grasps from which fits go in lockstep (by conjugate gradients, preconditioned
+# by the Gram's head eigenpairs): at 1000 a 20-realization curve job takes 7 s this way and
+# 64 s by direct Newton steps, with the same queries; at 100 the direct steps are as fast.
+LOCKSTEP_SIZE = 200
 
 
 class SharedUnlabeled:
@@ -117,13 +121,13 @@ class SharedUnlabeled:
 
 def batchable(model, unlabeled) -> bool:
     """Whether :func:`fit_many` solves this model in lockstep with others on ``unlabeled``:
-    an SSKLR by Newton whose training sets are too large for direct Newton systems (below
-    that size a fit is cheap, and is left to the model itself)."""
+    an SSKLR by Newton on at least ``LOCKSTEP_SIZE`` unlabeled grasps (below that a fit is
+    cheap, and is left to the model itself)."""
     return (
         type(model) is SSKLR
         and model.solver == "newton"
         and model.rank is None
-        and len(unlabeled) + 1 > solvers.DIRECT_SIZE
+        and len(unlabeled) >= LOCKSTEP_SIZE
     )
 
 
