@@ -8,7 +8,7 @@ CONFIG ?= config.yaml
 # the rules call the `graspstudy` command installed in .venv
 export PATH := $(abspath $(BIN)):$(PATH)
 
-.PHONY: study test test-fast smoke lint format unlock bench clean
+.PHONY: study test test-fast smoke lint format unlock bench profile clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -48,6 +48,10 @@ unlock: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_solvers.py
+
+# job-seconds and peak memory per stage of the last run (BEFORE=other/results/benchmarks beside it)
+profile: $(STAMP)
+	$(BIN)/python benchmarks/profile_study.py results/benchmarks $(if $(BEFORE),--before $(BEFORE))
 
 clean:
 	rm -rf results .snakemake

@@ -36,6 +36,16 @@ def label_chunks(wildcards):
                   chunk=range(config["labels"]["chunks"]))
 
 
+def gram_memory(copies):
+    """mem_mb of a job holding ``copies`` of an object's H x H Gram (8 H^2 bytes each, H the
+    hypotheses' count) and, for the learning jobs, the block shared by the fits in lockstep
+    (about 12 (U + 200)^2 bytes, a few times that with their solvers' state): at least the
+    4 GB that the default sizes need (measured peaks in the README)."""
+    H = config["hypotheses"]["count"]
+    U = config["dataset"]["unlabeled"] + 2 * config["dataset"]["per_class"]
+    return max(4000, int(1000 + copies * 8 * H**2 / 1e6 + 60 * U**2 / 1e6))
+
+
 STUDY = config["study"]
 ONPOLICY = config["onpolicy"]
 OFFLINE = STUDY["offline"]

@@ -15,7 +15,7 @@ rule gram:
         "results/benchmarks/gram/{object}.tsv"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=gram_memory(4),
         runtime=30,
     conda:
         "../envs/graspstudy.yaml"
@@ -55,7 +55,7 @@ rule select:
         "results/benchmarks/select/{object}_{model}.tsv"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=gram_memory(2),
         runtime=60,
     conda:
         "../envs/graspstudy.yaml"
@@ -80,7 +80,7 @@ rule select_nested:
         "results/benchmarks/select_nested/{object}_{model}.tsv"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=gram_memory(2),
         runtime=120,
     conda:
         "../envs/graspstudy.yaml"
@@ -110,7 +110,7 @@ rule curves_part:
         "results/benchmarks/curves/{object}_{model}_{strategy}_{part}.tsv"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=gram_memory(2),
         runtime=60,
     conda:
         "../envs/graspstudy.yaml"
@@ -342,7 +342,7 @@ rule affordance:
         "results/benchmarks/affordance/{object}.tsv"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=gram_memory(2),
         runtime=10,
     conda:
         "../envs/graspstudy.yaml"
@@ -376,7 +376,7 @@ rule onpolicy:
         "results/benchmarks/onpolicy/{object}.tsv"
     threads: 1
     resources:
-        mem_mb=4000,
+        mem_mb=gram_memory(2),
         runtime=60,
     conda:
         "../envs/graspstudy.yaml"
