@@ -54,7 +54,7 @@ def main():
             for s, y in zip(sets, labels)
         ]
         t1 = time.perf_counter()
-        together = fit_many([SSKLR(epsilon, 30) for _ in sets], shared, sets, labels)
+        together = fit_many([SSKLR(epsilon, 30) for _ in sets], shared, list(zip(sets, labels)))
         t2 = time.perf_counter()
         at = shared.rows_at(everything)
         difference = max(

@@ -5,7 +5,7 @@ objects:
   table_tennis_paddle: {}
   watering_can: {}
 hypotheses:
-  count: 1200
+  count: 600
 labels:
   chunks: 2
 dataset:

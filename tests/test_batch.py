@@ -50,7 +50,7 @@ def test_fits_in_lockstep_equal_fits_one_at_a_time(problem):
         dict(epsilon=1e-4, n_neighbors=50),
     ]
     alone = [SSKLR(**p).fit_indices(gram, s, y[s], unlabeled) for p, s in zip(params, sets)]
-    together = fit_many([SSKLR(**p) for p in params], shared, sets, [y[s] for s in sets])
+    together = fit_many([SSKLR(**p) for p in params], shared, [(s, y[s]) for s in sets])
     everything = np.r_[labeled, unlabeled, test]
     at = shared.rows_at(everything)
     for a, b, p in zip(alone, together, shared.proba(together)):
@@ -71,7 +71,7 @@ def test_fits_on_their_own_pools_equal_fits_one_at_a_time(problem):
     pools = [np.setdiff1d(unlabeled, t) for t in trains]
     alone = [SSKLR(1e-3, 20).fit_indices(gram, t, y[t], u) for t, u in zip(trains, pools)]
     together = fit_many(
-        [SSKLR(1e-3, 20), SSKLR(1e-3, 20)], shared, trains, [y[t] for t in trains], unlabeled=pools
+        [SSKLR(1e-3, 20), SSKLR(1e-3, 20)], shared, [(t, y[t]) for t in trains], unlabeled=pools
     )
     for a, b in zip(alone, together):
         np.testing.assert_array_equal(b.train_indices_, a.train_indices_)
@@ -128,8 +128,7 @@ def test_a_fit_does_not_depend_on_the_fits_beside_it(problem):
         return fit_many(
             [SSKLR(1e-3, 20) for _ in which],
             shared,
-            [sets[i] for i in which],
-            [y[sets[i]] for i in which],
+            [(sets[i], y[sets[i]]) for i in which],
         )
 
     alone, pair, triple = fit(0)[0], fit(0, 1)[0], fit(2, 1, 0)[2]

@@ -131,17 +131,15 @@ def batchable(model, unlabeled) -> bool:
     )
 
 
-def fit_many(
-    models, shared: SharedUnlabeled, labeled_sets, label_sets, warm_starts=None, unlabeled=None
-):
-    """Fit each SSKLR of ``models`` on its labeled grasps and the shared unlabeled set (or
-    its own subset of it: ``unlabeled``, one per model), all in lockstep;
-    ``warm_starts``: a model fit on the same Gram per model, or None."""
+def fit_many(models, shared: SharedUnlabeled, training_sets, warm_starts=None, unlabeled=None):
+    """Fit each SSKLR of ``models`` on its training set (labeled grasps, their labels) and
+    the shared unlabeled set (or its own subset of it: ``unlabeled``, one per model), all in
+    lockstep; ``warm_starts``: a model fit on the same Gram per model, or None."""
     gram = shared.gram
     warm_starts = warm_starts or [None] * len(models)
     pools = unlabeled if unlabeled is not None else [shared.unlabeled] * len(models)
     problems, prepared = [], []
-    for model, labeled, y, pool, warm in zip(models, labeled_sets, label_sets, pools, warm_starts):
+    for model, (labeled, y), pool, warm in zip(models, training_sets, pools, warm_starts):
         labeled, y, unlabeled = model._check_gram(gram, labeled, y, pool)
         k = min(model.n_neighbors, len(unlabeled))
         K_ul, neighbours = shared.soft_kernel(unlabeled, labeled, k)
@@ -174,13 +172,7 @@ def learning_curves(
             for curve, proba in zip(curves, proba_functions(shared, models)):
                 curve.query(proba)
         sets = [curve.training_set for curve in curves]
-        fit_many(
-            models,
-            shared,
-            [s[0] for s in sets],
-            [s[1] for s in sets],
-            warm_starts=models if step else None,
-        )
+        fit_many(models, shared, sets, warm_starts=models if step else None)
         for curve, proba in zip(curves, proba_functions(shared, models)):
             curve.record(step, proba)
     return [curve.table() for curve in curves]

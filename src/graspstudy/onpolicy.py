@@ -201,14 +201,7 @@ def _fit(learners, gram, shared, warm):
     sets = [(np.array(learner.train), np.array(learner.y)) for learner in learners]
     pools = [np.array(learner.pool) for learner in learners]
     if shared is not None:
-        fit_many(
-            models,
-            shared,
-            [s[0] for s in sets],
-            [s[1] for s in sets],
-            warm_starts=models if warm else None,
-            unlabeled=pools,
-        )
+        fit_many(models, shared, sets, models if warm else None, pools)
         return
     for model, (train, y), pool in zip(models, sets, pools):
         model.fit_indices(gram, train, y, pool, warm_start=model if warm else None)

@@ -291,7 +291,7 @@ def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), 
         if shared is not None and _in_lockstep(models[0], unlabeled):
             from .batch import fit_many
 
-            fit_many(models, shared, [s[0] for s in sets], [s[1] for s in sets], warm)
+            fit_many(models, shared, sets, warm)
             at = shared.rows_at(labeled)
             for j, (r, p) in enumerate(zip(realizations, shared.proba(models))):
                 proba = np.column_stack([1 - p[at], p[at]])

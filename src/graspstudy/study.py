@@ -135,7 +135,7 @@ def run_selection(
     models = [make(**chosen[r.fold]) for r in outer]
     sets = [(data.labeled[r.initial], data.labels[r.initial]) for r in outer]
     if shared is not None:
-        batch.fit_many(models, shared, [s[0] for s in sets], [s[1] for s in sets])
+        batch.fit_many(models, shared, sets)
         at = shared.rows_at(data.labeled)
         errors = [
             error_rate(data.labels[r.validation], np.column_stack([1 - p[at], p[at]])[r.validation])
