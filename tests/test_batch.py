@@ -117,20 +117,3 @@ def test_selection_in_lockstep_chooses_as_one_at_a_time(problem):
     )
     assert best_shared == best
     np.testing.assert_array_equal(table_shared["mean_error"], table["mean_error"])
-
-
-def test_a_fit_does_not_depend_on_the_fits_beside_it(problem):
-    gram, y, labeled, unlabeled, test = problem
-    shared = SharedUnlabeled(gram, unlabeled, labeled, test)
-    sets = [labeled[:8], labeled[10:30], labeled[5:25]]
-
-    def fit(*which):
-        return fit_many(
-            [SSKLR(1e-3, 20) for _ in which],
-            shared,
-            [(sets[i], y[sets[i]]) for i in which],
-        )
-
-    alone, pair, triple = fit(0)[0], fit(0, 1)[0], fit(2, 1, 0)[2]
-    np.testing.assert_array_equal(pair.alpha_, alone.alpha_)
-    np.testing.assert_array_equal(triple.alpha_, alone.alpha_)

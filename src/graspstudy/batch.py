@@ -11,8 +11,9 @@ once for all of them, not once each), and the kernel rows of U that every fit ne
 The answers are the same certified optima as one fit at a time, after the same Newton
 iterations; only the rounding of the products differs (sums in another order), which moves
 p by less than 1e-9 at the study's epsilons (tests/test_batch.py, benchmarks/bench_batch.py).
-Each fit's answer is the same whichever other fits share its rounds: how realizations are
-cut into jobs does not change any result.
+Which fits share the rounds moves that rounding (the matrix product may take another path
+for another number of rows), so a run is reproducible for a given cut of realizations into
+jobs (``study.realizations_per_job``).
 """
 
 from __future__ import annotations
@@ -94,9 +95,7 @@ class SharedUnlabeled:
         few right-hand rows, where K X with a few columns costs as much as one product each.
         """
         K = self.K_single if precision == "single" else self.K
-        # at least two rows: then each row's product is the same whatever the other rows
-        # are (one row would go to a matrix-vector product, which rounds differently), so
-        # a fit's answer does not depend on which fits share its rounds
+        # at least two rows: one alone would go to a matrix-vector product
         X = np.zeros((max(2, len(batch)), K.shape[0]), dtype=batch[0][1].dtype)
         for j, (problem, x) in enumerate(batch):
             X[j, train_positions[problem]] = x
@@ -113,7 +112,7 @@ class SharedUnlabeled:
     def proba(self, models) -> list[np.ndarray]:
         """p(+1 | x) of each model fit by :func:`fit_many` at every row of ``self.rows``
         (index them with :meth:`rows_at`), in one product for all models."""
-        alpha = np.zeros((len(self.columns), max(2, len(models))))  # two: see products
+        alpha = np.zeros((len(self.columns), max(2, len(models))))  # two, as in products
         for j, m in enumerate(models):
             alpha[self.positions(m.train_indices_), j] = m.alpha_
         return list(expit(2 * (self.K_RN @ alpha)).T[: len(models)])
