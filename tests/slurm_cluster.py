@@ -70,8 +70,15 @@ def _memory_mb() -> int:
     raise RuntimeError("no MemTotal in /proc/meminfo")
 
 
+# Job slots per core of the test node: the smoke study's jobs are short (seconds), and the
+# executor polls their status less often while none finishes, so more jobs at once keep it
+# polling every second. Their memory stays bounded by the node's.
+SLOTS_PER_CORE = 4
+
+
 def write_config(config: Path, folder: Path, host: str) -> Path:
-    """slurm.conf for one node: this machine's cores and (most of) its memory."""
+    """slurm.conf for one node: SLOTS_PER_CORE job slots per core of this machine (slurmd
+    takes the configured count over the detected one) and (most of) its memory."""
     for sub in ("state", "spool", "log", "munge"):
         (folder / sub).mkdir(parents=True, exist_ok=True)
     memory = int(_memory_mb() * 0.9)  # below the detected size, or slurmd drains the node
@@ -102,7 +109,8 @@ SelectTypeParameters=CR_Core_Memory
 MpiDefault=none
 ReturnToService=2
 MinJobAge=600
-NodeName={host} CPUs={os.cpu_count()} RealMemory={memory} State=UNKNOWN
+SlurmdParameters=config_overrides
+NodeName={host} CPUs={SLOTS_PER_CORE * os.cpu_count()} RealMemory={memory} State=UNKNOWN
 PartitionName=test Nodes={host} Default=YES MaxTime=INFINITE State=UP
 """)
     return config
