@@ -11,6 +11,7 @@ __version__ = "0.1.0"
 
 _EXPORTS = {
     "active": ("random_sampling", "uncertainty_sampling"),
+    "batch": ("SharedUnlabeled", "fit_many"),
     "descriptors": ("extract_descriptors",),
     "grasps": ("GRASP_COLUMNS", "as_grasp_rows", "standardize_positions"),
     "hypotheses": ("generate_hypotheses",),
