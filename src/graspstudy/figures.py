@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import NullLocator  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
 
 from .grasps import ARROW_LENGTH, approach_arrows  # noqa: E402
@@ -297,6 +298,9 @@ def plot_unlabeled_size(table, obj, path):
             label=f"{'active' if strategy == 'uncertainty' else 'random'}, {step} added",
         )
     ax.set_xscale("log")
+    sizes = sorted(rows["unlabeled"].unique())
+    ax.set_xticks(sizes, [str(int(u)) for u in sizes])  # the sizes run, not log-scale labels
+    ax.xaxis.set_minor_locator(NullLocator())
     ax.set_xlabel("unlabeled grasps u (log scale)")
     ax.set_ylabel("validation error")
     n = int(rows["realizations"].max()) if len(rows) else 0
