@@ -12,6 +12,23 @@ from slurm_cluster import SlurmUnavailable, one_node_cluster
 pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
+# Each SLURM job starts Snakemake again on the node (seconds each): the short stages of the
+# smoke study's preparation go in one group job per object, while the Gram, selection,
+# curve, on-policy, solver-check and summary jobs go one by one, each with its rule's
+# resources. Grouping, like any cut of the work into jobs, changes no result.
+GROUPS = {
+    "prepare": (
+        "object",
+        "descriptors",
+        "hypotheses",
+        "hypotheses_overview",
+        "label_chunk",
+        "labels",
+        "outcomes",
+        "recordings",
+        "dataset",
+    ),
+}
 COMPARED = (
     "summary.csv",
     "curve_statistics.parquet",
@@ -51,6 +68,8 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
         "squeue",
         "--slurm-init-seconds-before-status-checks",
         "1",
+        "--groups",
+        *(f"{rule}={group}" for group, rules in GROUPS.items() for rule in rules),
         env=cluster,
         timeout=1500,
     )
