@@ -18,7 +18,7 @@ study:
   train_sets: 2
   initial: 4
   added: 4
-  realizations_per_job: 3        # two curve jobs per curve (the SLURM test cuts them in one)
+  realizations_per_job: 6        # one curve job per curve
   unlabeled_sizes: [100]        # beside the 300 of the main curves
 onpolicy:
   objects: [watering_can]
