@@ -2,15 +2,18 @@
 
 The study fits SSKLR on training sets that all hold the same unlabeled grasps U (4000 in
 the paper's setup) plus a few labeled ones from one labeled set A (200): every realization,
-both strategies, every step, every grid point of the selection. Their Gram blocks share
-K_UU, and a fit's cost is almost all products with it. Run in lockstep, the products that
-the fits ask for in one round become one matrix-matrix product over K_UU (read from memory
-once for all of them, not once each), and the kernel rows of U that every fit needs
-(soft-label neighbourhoods, predictions) are gathered once.
+both strategies, every step, every grid point of the selection, every on-policy refit.
+Their Gram blocks are blocks of one matrix over U and A, and a fit's cost is almost all
+products with it. Run in lockstep, the products that the fits ask for in one round become
+one matrix-matrix product (the matrix read from memory once for all of them, not once
+each), and the kernel rows that every fit needs (soft-label neighbourhoods, predictions)
+are gathered once.
 
-The answers are the same certified optima as one fit at a time, after the same Newton
-iterations; only the rounding of the products differs (sums in another order), which moves
-p by less than 1e-9 at the study's epsilons (tests/test_batch.py, benchmarks/bench_batch.py).
+The answers are the same certified optima as one fit at a time; only the rounding of the
+products differs (sums in another order). With the same Newton iterations p moves by about
+1e-11 at the selected epsilon (5e-8 at 1e-4; tests/test_batch.py, benchmarks/bench_batch.py);
+where the rounding moves a duality gap across the stopping threshold, one Newton step more
+or less moves p by up to about 1e-7, the precision to which the optimum fixes p.
 Which fits share the rounds moves that rounding (the matrix product may take another path
 for another number of rows), so a run is reproducible for a given cut of realizations into
 jobs (``study.realizations_per_job``).
@@ -61,6 +64,7 @@ class SharedUnlabeled:
             points[U], points[self.columns], gram.sigma_s, gram.sigma_r, gram.rotation
         )
         self._ranked = {}  # column -> its unlabeled rows ranked (for fits on all of U)
+        self._depth = 50  # how many of them
 
     def positions(self, indices, within=None) -> np.ndarray:
         """Positions of Gram indices among the columns N (``within="U"``: among U)."""
@@ -79,13 +83,12 @@ class SharedUnlabeled:
         columns = self.positions(labeled)
         if not np.array_equal(unlabeled, self.unlabeled):
             return self.raw[np.ix_(self.positions(unlabeled, "U"), columns)], None
+        if k > self._depth:  # rank deeper than before: rank every column again
+            self._ranked, self._depth = {}, max(k, 50)
         missing = [c for c in columns.tolist() if c not in self._ranked]
         if missing:
-            ranked = nearest_unlabeled(self.raw[:, missing], max(k, 50))
+            ranked = nearest_unlabeled(self.raw[:, missing], self._depth)
             self._ranked.update(zip(missing, ranked.T))
-        if any(len(self._ranked[c]) < k for c in columns.tolist()):
-            self._ranked.clear()
-            return self.soft_kernel(unlabeled, labeled, k)
         neighbours = np.column_stack([self._ranked[c][:k] for c in columns.tolist()])
         return self.raw[:, columns], neighbours
 

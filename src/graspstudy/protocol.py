@@ -292,10 +292,10 @@ def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), 
             from .batch import fit_many
 
             fit_many(models, shared, sets, warm)
-            at = shared.rows_at(labeled)
-            for j, (r, p) in enumerate(zip(realizations, shared.proba(models))):
-                proba = np.column_stack([1 - p[at], p[at]])
-                errors[i, j] = error_rate(y[r.validation], proba[r.validation])
+            from .batch import proba_functions
+
+            for j, (r, proba) in enumerate(zip(realizations, proba_functions(shared, models))):
+                errors[i, j] = error_rate(y[r.validation], proba(labeled[r.validation]))
         else:
             for j, (model, (train, labels), r) in enumerate(zip(models, sets, realizations)):
                 model.fit_indices(gram, train, labels, unlabeled, warm_start=warm[j])

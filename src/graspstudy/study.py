@@ -136,10 +136,9 @@ def run_selection(
     sets = [(data.labeled[r.initial], data.labels[r.initial]) for r in outer]
     if shared is not None:
         batch.fit_many(models, shared, sets)
-        at = shared.rows_at(data.labeled)
         errors = [
-            error_rate(data.labels[r.validation], np.column_stack([1 - p[at], p[at]])[r.validation])
-            for r, p in zip(outer, shared.proba(models))
+            error_rate(data.labels[r.validation], proba(data.labeled[r.validation]))
+            for r, proba in zip(outer, batch.proba_functions(shared, models))
         ]
     else:
         errors = [
