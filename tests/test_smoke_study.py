@@ -121,7 +121,8 @@ def test_the_outcomes_overview_has_a_legend_and_labeled_arrows(study):
 
 
 def test_a_second_run_gives_identical_curves_and_summary(study, tmp_path):
-    again = snakemake(tmp_path, "--configfile", SMOKE)
+    # only what the summary needs (labels, Grams, selections, curves): not the figures
+    again = snakemake(tmp_path, "--configfile", SMOKE, "results/summary.csv")
     assert again.returncode == 0, again.stderr[-4000:]
     for relative in (
         "summary.csv",

@@ -145,9 +145,10 @@ def fit_many(models, shared: SharedUnlabeled, training_sets, warm_starts=None, u
         labeled, y, unlabeled = model._check_gram(gram, labeled, y, pool)
         k = min(model.n_neighbors, len(unlabeled))
         K_ul, neighbours = shared.soft_kernel(unlabeled, labeled, k)
-        train, c = model._targets(gram, labeled, y, unlabeled, K_ul, neighbours)
-        options = model._newton_options(gram, train, warm)
-        problems.append(newton_steps(c, model.epsilon, **options))
+        train, c, weights = model._targets(gram, labeled, y, unlabeled, K_ul, neighbours)
+        epsilon = model._solver_epsilon(len(labeled))
+        options = model._newton_options(gram, train, warm, epsilon)
+        problems.append(newton_steps(c, epsilon, weights=weights, **options))
         prepared.append((train, c))
     positions = [shared.positions(train) for train, _ in prepared]
     solutions = solve_newton_many(

@@ -18,6 +18,8 @@ from .protocol import MODEL_NAMES
 from .solvers import DIRECT_SIZE, SOLVERS, solve
 
 CLASSES = np.array([-1, 1])
+MARGINALS = ("paper", "consistent")  # SSKLR's readings of p_m in eq. (3)
+LIKELIHOODS = ("mean", "sum")  # the labeled log-likelihood: averaged (MaxEnt) or eq. (1)'s sum
 
 
 def soft_labels(K_ul, y, n_neighbors: int, neighbours=None) -> np.ndarray:
@@ -67,6 +69,9 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             raise ValueError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
         if self.rotation not in ROTATIONS:
             raise ValueError(f"rotation must be one of {ROTATIONS}, got {self.rotation!r}")
+        likelihood = getattr(self, "likelihood", "mean")
+        if likelihood not in LIKELIHOODS:
+            raise ValueError(f"likelihood must be one of {LIKELIHOODS}, got {likelihood!r}")
         rank = getattr(self, "rank", None)
         if rank is not None:
             if not (isinstance(rank, (int, np.integer)) and rank >= 1):
@@ -154,22 +159,33 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             raise ValueError("indices must not repeat")
         return labeled, as_labels(y, len(labeled)), unlabeled
 
-    def _fit(self, gram, train, c, warm_start=None):
+    def _solver_epsilon(self, n_labeled):
+        """The epsilon of eq. (3) as solved: ``epsilon`` for the mean log-likelihood, and
+        ``epsilon / l`` for the summed one (``likelihood="sum"``: maximizing
+        sum_k log p(y_k | x_k) - epsilon |w|^2 is maximizing l times the mean form with
+        epsilon / l)."""
+        if getattr(self, "likelihood", "mean") == "sum":
+            return self.epsilon / max(n_labeled, 1)
+        return self.epsilon
+
+    def _fit(self, gram, train, c, warm_start=None, weights=None, n_labeled=None):
+        epsilon = self._solver_epsilon(len(train) if n_labeled is None else n_labeled)
         if isinstance(gram, LowRankGram):
-            return self._fit_low_rank(gram, train, c, warm_start)
+            return self._fit_low_rank(gram, train, c, warm_start, weights, epsilon)
         K = gram.block(train)
         options = {}
         if self.solver == "newton":
-            options = self._newton_options(gram, train, warm_start)
+            options = self._newton_options(gram, train, warm_start, epsilon)
             if len(train) > DIRECT_SIZE:
                 options["K_single"] = gram.block(train, dtype=np.float32)
-        solution = solve(K, c, self.epsilon, self.solver, **options)
+        solution = solve(K, c, epsilon, self.solver, weights, **options)
         return self._solved(gram, train, c, solution)
 
-    def _newton_options(self, gram, train, warm_start):
+    def _newton_options(self, gram, train, warm_start, epsilon=None):
         """The Newton solver's options on ``gram``'s rows ``train``: its stopping rule, the
         preconditioner (only the eigenpairs above 2 epsilon n, at least one), a warm start."""
-        above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
+        epsilon = self.epsilon if epsilon is None else epsilon
+        above = np.flatnonzero(gram.head_values > 2 * epsilon * len(train))
         above = above if len(above) else np.arange(1)
         options = {
             "tol": self.tol,
@@ -202,7 +218,7 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         self.duality_gap_ = solution.gap
         return self
 
-    def _fit_low_rank(self, gram, train, c, warm_start):
+    def _fit_low_rank(self, gram, train, c, warm_start, weights, epsilon):
         if self.solver != "newton":
             raise ValueError("a LowRankGram is solved by solver='newton'")
         v0 = None
@@ -210,7 +226,9 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             if getattr(warm_start, "gram_", None) is not gram:
                 raise ValueError("warm_start must be a model fit on the same Gram")
             v0 = warm_start.weights_
-        solution = solve_low_rank(gram.rows(train), c, self.epsilon, v0, self.tol, self.max_iter)
+        solution = solve_low_rank(
+            gram.rows(train), c, epsilon, v0, self.tol, self.max_iter, weights
+        )
         self.weights_ = solution.alpha  # the feature-space weights v, s(x) = phi(x) . v
         self.alpha_ = None
         return self._fitted(gram, train, c, solution)
@@ -262,6 +280,10 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
 class KLR(_KernelLogisticRegression):
     """Kernel logistic regression (eq. 1) with the joint kernel: eq. (3) with no unlabeled data.
 
+    ``likelihood``: ``"mean"`` maximizes (1/l) sum_k log p(y_k | x_k) - epsilon |w|^2, what
+    the MaxEnt derivation of Sec. III-B gives (p_m = p_j = 1/l); ``"sum"`` maximizes
+    sum_k log p(y_k | x_k) - epsilon |w|^2, eq. (1) as printed. Same optimum as the mean
+    form at epsilon / l: with epsilon fixed while l grows, the sum form regularizes less.
     ``sigma_s``/``sigma_r`` default to the bandwidths of the training rows (Sec. III-A).
     ``rank``: fit on rows with a Nyström factor of that rank instead of the exact kernel
     (``graspstudy.lowrank``; its ``trace_error`` tells what it leaves out). Unlabeled rows
@@ -278,6 +300,7 @@ class KLR(_KernelLogisticRegression):
         tol=1e-13,
         max_iter=100,
         rank=None,
+        likelihood="mean",
     ):
         self.epsilon = epsilon
         self.sigma_s = sigma_s
@@ -287,6 +310,7 @@ class KLR(_KernelLogisticRegression):
         self.tol = tol
         self.max_iter = max_iter
         self.rank = rank
+        self.likelihood = likelihood
 
     def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
         return self._fit(gram, labeled, y / len(y), warm_start)
@@ -297,6 +321,21 @@ class SSKLR(_KernelLogisticRegression):
 
     ``n_neighbors`` (K): the unlabeled grasps each labeled grasp gives soft labels to. A K
     larger than the unlabeled set is clipped to its size, with a warning.
+
+    ``marginal``: the empirical marginal p_m of eq. (3), with p_j the soft joint of eq. (2)
+    over the n = l + u grasps and s_i = <w, f(x_i)>:
+
+    - ``"paper"``: p_m(x_i) = 1/n, as printed, so the maximized objective is
+      R = sum_i [p_j(x_i, +1) - p_j(x_i, -1)] s_i - (1/n) sum_i log(e^s_i + e^-s_i)
+      - epsilon |w|^2. The marginal is not that of p_j: a grasp with no soft label still
+      pulls its p towards 1/2, and one with much soft mass is pushed past its label.
+    - ``"consistent"``: p_m(x_i) = m_i = p_j(x_i, +1) + p_j(x_i, -1), the marginal of p_j,
+      so that R = sum_i m_i [t_i s_i - log(e^s_i + e^-s_i)] - epsilon |w|^2 with the soft
+      target t_i = (p_j(x_i, +1) - p_j(x_i, -1)) / m_i: a soft-label log-likelihood
+      weighted by each grasp's mass (grasps without a soft label drop out).
+
+    ``likelihood``: as for KLR; ``"sum"`` scales the whole data term by l (the labeled
+    term becomes eq. (1)'s sum, and the soft labels keep their weight relative to it).
     ``rank``: as for KLR; the landmarks are then drawn from the unlabeled rows.
     """
 
@@ -313,6 +352,8 @@ class SSKLR(_KernelLogisticRegression):
         tol=1e-13,
         max_iter=100,
         rank=None,
+        marginal="paper",
+        likelihood="mean",
     ):
         self.epsilon = epsilon
         self.n_neighbors = n_neighbors
@@ -323,6 +364,8 @@ class SSKLR(_KernelLogisticRegression):
         self.tol = tol
         self.max_iter = max_iter
         self.rank = rank
+        self.marginal = marginal
+        self.likelihood = likelihood
 
     def _check_params(self):
         super()._check_params()
@@ -330,13 +373,16 @@ class SSKLR(_KernelLogisticRegression):
             raise ValueError(
                 f"n_neighbors must be a non-negative integer, got {self.n_neighbors!r}"
             )
+        if self.marginal not in MARGINALS:
+            raise ValueError(f"marginal must be one of {MARGINALS}, got {self.marginal!r}")
 
     def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
-        train, c = self._targets(gram, labeled, y, unlabeled)
-        return self._fit(gram, train, c, warm_start)
+        train, c, weights = self._targets(gram, labeled, y, unlabeled)
+        return self._fit(gram, train, c, warm_start, weights, len(labeled))
 
     def _targets(self, gram, labeled, y, unlabeled, K_ul=None, neighbours=None):
-        """(training rows, c) of eq. (3): the soft labels of eq. (2) from the raw kernel
+        """(training rows, c, marginal weights or None for 1/n) of eq. (3): the soft labels
+        of eq. (2) from the raw kernel
         ``K_ul`` between unlabeled and labeled rows (computed unless given, with its
         ``neighbours`` ranked or not). Unlabeled first: the labeled set grows at the end,
         so that the Gram block of the next active-learning step extends this one."""
@@ -355,9 +401,14 @@ class SSKLR(_KernelLogisticRegression):
             )
         joint = soft_labels(K_ul, y, self.n_neighbors, neighbours)
         self.soft_joint_ = joint
+        l = len(labeled)
         c = joint[:, 1] - joint[:, 0]
         train = np.concatenate([unlabeled, labeled])
-        return train, np.concatenate([c[len(labeled) :], c[: len(labeled)]])
+        weights = None
+        if self.marginal == "consistent":
+            mass = joint.sum(axis=1)
+            weights = np.concatenate([mass[l:], mass[:l]])
+        return train, np.concatenate([c[l:], c[:l]]), weights
 
 
 class SelfTrainingKLR(_KernelLogisticRegression):

@@ -10,7 +10,7 @@ cone, as the full Gram is). Phi Phi' is the Nyström approximation C W+^-1 C', p
 semidefinite by construction. Its error is reported: ``trace_error``, the mass sum_i
 (k(x_i, x_i) - |phi_i|^2) it leaves out over the points.
 
-With s = Phi v the problem is  max_v  c's - (1/n) sum log(e^s + e^-s) - epsilon |v|^2,  the
+With s = Phi v the problem is  max_v  c's - sum m_i log(e^s + e^-s) - epsilon |v|^2,  the
 representer problem with K replaced by Phi Phi' (v = Phi' alpha); Newton on v costs n r^2
 per iteration, and the MaxEnt duality gap certifies the optimum of the approximate problem.
 """
@@ -109,29 +109,31 @@ class LowRankGram:
         return self.features[np.asarray(index)]
 
 
-def solve_low_rank(Phi, c, epsilon, v0=None, tol=1e-13, max_iter=100) -> Solution:
+def solve_low_rank(Phi, c, epsilon, v0=None, tol=1e-13, max_iter=100, weights=None) -> Solution:
     """Damped Newton on v for s = Phi v, stopping on the duality gap (relative to
-    max(1, |R|)) of the problem with K = Phi Phi'. ``Solution.alpha`` holds v."""
+    max(1, |R|)) of the problem with K = Phi Phi'. ``Solution.alpha`` holds v.
+    ``weights``: the marginal m of eq. (3) (None: 1/n each)."""
     n, r = Phi.shape
+    w = weights
     v = np.zeros(r)
     s = np.zeros(n)
-    R = objective(c, s, 0.0, epsilon)
+    R = objective(c, s, 0.0, epsilon, w)
     if v0 is not None and len(v0) == r:
         s0 = Phi @ v0
-        R0 = objective(c, s0, v0 @ v0, epsilon)
+        R0 = objective(c, s0, v0 @ v0, epsilon, w)
         if R0 > R:
             v, s, R = np.array(v0, dtype=float), s0, R0
     gap = np.inf
     for iteration in range(1, max_iter + 1):
-        residual = c - np.tanh(s) / n
+        residual = c - (np.tanh(s) / n if w is None else w * np.tanh(s))
         Pr = Phi.T @ residual
-        # grad R = Phi' (c - tanh(s)/n) - 2 epsilon v;  the dual needs K v_d = Phi Phi' v_d
-        gap = dual_objective(c, s, Phi @ Pr, epsilon) - R
+        # grad R = Phi' (c - m tanh(s)) - 2 epsilon v;  the dual needs K v_d = Phi Phi' v_d
+        gap = dual_objective(c, s, Phi @ Pr, epsilon, w) - R
         if gap <= tol * max(1.0, abs(R)):
             return Solution(v, s, R, iteration - 1, gap)
         gradient = Pr - 2 * epsilon * v
-        weights = 1.0 / np.cosh(np.clip(s, -350, 350))
-        scaled = Phi * (weights / np.sqrt(n))[:, None]
+        sech = 1.0 / np.cosh(np.clip(s, -350, 350))
+        scaled = Phi * (sech / np.sqrt(n) if w is None else sech * np.sqrt(w))[:, None]
         hessian = scaled.T @ scaled
         hessian[np.diag_indices(r)] += 2 * epsilon
         step = scipy.linalg.solve(hessian, gradient, assume_a="pos", check_finite=False)
@@ -141,13 +143,13 @@ def solve_low_rank(Phi, c, epsilon, v0=None, tol=1e-13, max_iter=100) -> Solutio
         while True:
             s_t = s + t * q
             v_t = v + t * step
-            R_t = objective(c, s_t, v_t @ v_t, epsilon)
+            R_t = objective(c, s_t, v_t @ v_t, epsilon, w)
             if R_t >= R + 1e-4 * t * slope or t < 1e-10:
                 break
             t /= 2
         v = v_t
         s = Phi @ v  # recomputed, not carried, so rounding cannot drift
-        R = objective(c, s, v @ v, epsilon)
+        R = objective(c, s, v @ v, epsilon, w)
     warnings.warn(
         f"low-rank Newton stopped after {max_iter} iterations with duality gap {gap:.3g}",
         stacklevel=3,

@@ -2,10 +2,11 @@
 
 Maximize over alpha::
 
-    R(alpha) = c's - (1/n) sum_i log(exp(s_i) + exp(-s_i)) - epsilon alpha' K alpha,  s = K alpha
+    R(alpha) = c's - sum_i m_i log(exp(s_i) + exp(-s_i)) - epsilon alpha' K alpha,  s = K alpha
 
-with K positive semidefinite (n x n) and c_i = p_j(x_i, +1) - p_j(x_i, -1). R is concave and
-its maximizer is the fixed point alpha = (c - tanh(s)/n) / (2 epsilon).
+with K positive semidefinite (n x n), c_i = p_j(x_i, +1) - p_j(x_i, -1) and m_i = p_m(x_i)
+the empirical marginal: m_i = 1/n unless ``weights`` gives another (non-negative) m. R is
+concave and its maximizer is the fixed point alpha = (c - m tanh(s)) / (2 epsilon).
 
 Both solvers return a :class:`Solution`; ``newton`` also certifies its answer with the
 duality gap of the MaxEnt dual (Sec. III-B), ``D(mu) - R(alpha) >= R* - R(alpha)``.
@@ -41,39 +42,52 @@ def log2cosh(s):
     return np.logaddexp(s, -s)
 
 
-def objective(c, s, alpha_K_alpha, epsilon) -> float:
+def _marginal_sum(values, weights):
+    """sum_i m_i values_i: the mean for the uniform marginal (``weights`` None)."""
+    return values.mean() if weights is None else weights @ values
+
+
+def _marginal_times(values, weights):
+    """m_i values_i for each i."""
+    return values / len(values) if weights is None else weights * values
+
+
+def objective(c, s, alpha_K_alpha, epsilon, weights=None) -> float:
     """R of eq. (3) from the scores s = K alpha and the penalty alpha' K alpha."""
-    return float(c @ s - log2cosh(s).mean() - epsilon * alpha_K_alpha)
+    return float(c @ s - _marginal_sum(log2cosh(s), weights) - epsilon * alpha_K_alpha)
 
 
-def dual_objective(c, s, Kv, epsilon) -> float:
+def dual_objective(c, s, Kv, epsilon, weights=None) -> float:
     """The MaxEnt dual at mu = tanh(s): an upper bound on max R.
 
-    ``Kv`` is K (c - mu/n). The dual is (1/n) sum g*(mu_i) + v'Kv / (4 epsilon) with
+    ``Kv`` is K (c - m mu). The dual is sum m_i g*(mu_i) + v'Kv / (4 epsilon) with
     g*(mu) = p log p + (1 - p) log(1 - p), p = (1 + mu)/2, the negative binary entropy.
     """
-    n = len(c)
     p, q = expit(2 * s), expit(-2 * s)
-    v = c - (p - q) / n
-    return float((xlogy(p, p) + xlogy(q, q)).mean() + v @ Kv / (4 * epsilon))
+    v = c - _marginal_times(p - q, weights)
+    entropy = _marginal_sum(xlogy(p, p) + xlogy(q, q), weights)
+    return float(entropy + v @ Kv / (4 * epsilon))
 
 
-def gradient_residual(c, s, alpha, epsilon):
+def gradient_residual(c, s, alpha, epsilon, weights=None):
     """r with grad R = K r: zero exactly at the fixed point."""
-    return c - np.tanh(s) / len(c) - 2 * epsilon * alpha
+    return c - _marginal_times(np.tanh(s), weights) - 2 * epsilon * alpha
 
 
 class _NewtonSystem:
-    """Solves (a I + S K S) w = b, a = 2 epsilon n, S = diag(sech s): the Newton step's core.
+    """Solves (a I + S K S) w = b, a = 2 epsilon n, S = diag(sqrt(n m) sech s): the Newton
+    step's core (S = diag(sech s) for the uniform marginal m = 1/n, ``weights`` None).
 
     Directly (Cholesky of the dense block ``K``) for small systems, else by preconditioned
     conjugate gradients whose products with K are requested from the caller (see
     :func:`newton_steps`): ``("single", v)`` asks for K v in single precision.
     """
 
-    def __init__(self, K, s, a, head):
+    def __init__(self, K, s, a, head, weights=None):
         self.a = a
         self.S = 1.0 / np.cosh(np.clip(s, -350, 350))
+        if weights is not None:
+            self.S *= np.sqrt(len(s) * weights)
         n = len(s)
         if K is not None:
             M = (self.S[:, None] * K) * self.S[None, :]
@@ -133,7 +147,9 @@ class _NewtonSystem:
         return x
 
 
-def newton_steps(c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter=100):
+def newton_steps(
+    c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter=100, weights=None
+):
     """Damped Newton on R as a generator: it yields ``(precision, x)`` for each product
     K x it needs (``"double"``, or ``"single"`` inside conjugate gradients) and is sent the
     product back; it returns the :class:`Solution`. Drive one with :func:`solve_newton`, or
@@ -141,38 +157,40 @@ def newton_steps(c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter
     over a common block of K.
 
     ``K``: the dense matrix, needed only for direct Newton systems (n <= ``DIRECT_SIZE`` or
-    no ``head``); otherwise the systems are solved by conjugate gradients.
+    no ``head``); otherwise the systems are solved by conjugate gradients. ``weights``: the
+    marginal m (None: 1/n each).
     """
+    m = weights
     n = len(c)
     a = 2 * epsilon * n
     direct = n <= DIRECT_SIZE or head is None
     alpha = np.zeros(n)
     s = np.zeros(n)
-    R = objective(c, s, 0.0, epsilon)
+    R = objective(c, s, 0.0, epsilon, m)
     if alpha0 is not None:  # keep the warm start only where it beats the origin
         s0 = yield "double", alpha0
-        R0 = objective(c, s0, alpha0 @ s0, epsilon)
+        R0 = objective(c, s0, alpha0 @ s0, epsilon, m)
         if R0 > R:
             alpha, s, R = np.array(alpha0, dtype=float), s0, R0
     gap = np.inf
     exact = True  # whether s and R were computed from alpha (not updated along the steps)
     for iteration in range(1, max_iter + 1):
-        r = gradient_residual(c, s, alpha, epsilon)
+        r = gradient_residual(c, s, alpha, epsilon, m)
         Kr = yield "double", r
-        gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
+        gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon, m) - R
         if gap <= tol * max(1.0, abs(R)):
             if exact:
                 return Solution(alpha, s, R, iteration - 1, gap)
             # certify on s = K alpha itself, so that rounding along the steps cannot count
             s = yield "double", alpha
-            R = objective(c, s, alpha @ s, epsilon)
+            R = objective(c, s, alpha @ s, epsilon, m)
             exact = True
-            r = gradient_residual(c, s, alpha, epsilon)
+            r = gradient_residual(c, s, alpha, epsilon, m)
             Kr = yield "double", r
-            gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon) - R
+            gap = dual_objective(c, s, Kr + 2 * epsilon * s, epsilon, m) - R
             if gap <= tol * max(1.0, abs(R)):
                 return Solution(alpha, s, R, iteration - 1, gap)
-        system = _NewtonSystem(K if direct else None, s, a, head)
+        system = _NewtonSystem(K if direct else None, s, a, head, m)
         w = yield from system.solve(system.S * Kr, rtol=min(1e-3, max(1e-10, gap)))
         step = (r - system.S * w) / (2 * epsilon)
         q = yield "double", step
@@ -184,7 +202,7 @@ def newton_steps(c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter
         while True:
             s_t = s + t * q
             penalty = alpha @ s + 2 * t * (step @ s) + t * t * (step @ q)
-            R_t = objective(c, s_t, penalty, epsilon)
+            R_t = objective(c, s_t, penalty, epsilon, m)
             if R_t >= R + 1e-4 * t * slope or t < 1e-10:
                 break
             t /= 2
@@ -197,7 +215,7 @@ def newton_steps(c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter
 
 
 def solve_newton(
-    K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100, K_single=None
+    K, c, epsilon, alpha0=None, head=None, tol=1e-13, max_iter=100, K_single=None, weights=None
 ) -> Solution:
     """Damped Newton on R, stopping when the duality gap is below ``tol * max(1, |R|)``.
 
@@ -209,11 +227,12 @@ def solve_newton(
     block K is (for example the object's projected Gram restricted to these rows); it only
     preconditions the linear algebra, the answer is exact either way. ``alpha0`` warm-starts.
     ``K_single``: K in single precision, if the caller has it (used inside CG only).
+    ``weights``: the marginal m of eq. (3) (None: 1/n each).
     """
     if K_single is None and len(c) > DIRECT_SIZE and head is not None:
         K_single = K.astype(np.float32)
     products = {"double": K, "single": K_single}
-    steps = newton_steps(c, epsilon, K, head, alpha0, tol, max_iter)
+    steps = newton_steps(c, epsilon, K, head, alpha0, tol, max_iter, weights)
     request = next(steps)
     while True:
         precision, x = request
@@ -270,32 +289,39 @@ class ClarabelProblem:
     # judged by its agreement with the certified Newton solution.
     max_iter = 60
 
-    def __init__(self, K):
+    def __init__(self, K, weighted=False):
         import cvxpy as cp
 
         n = len(K)
         self.V, self.root_w = psd_factor(K)
         self.c = cp.Parameter(n)
         self.epsilon = cp.Parameter(nonneg=True)
+        self.weights = cp.Parameter(n, nonneg=True) if weighted else None
         self.s = cp.Variable(n)
         self.z = cp.Variable(len(self.root_w))
         # log(e^s + e^-s) = logistic(2 s) - s
-        fit = self.c @ self.s - cp.sum(cp.logistic(2 * self.s) - self.s) / n
+        log_partition = cp.logistic(2 * self.s) - self.s
+        if weighted:
+            fit = self.c @ self.s - self.weights @ log_partition
+        else:
+            fit = self.c @ self.s - cp.sum(log_partition) / n
         self.problem = cp.Problem(
             cp.Maximize(fit - self.epsilon * cp.sum_squares(self.z)),
             [self.s == (self.V * self.root_w) @ self.z],
         )
 
     @classmethod
-    def for_matrix(cls, K) -> ClarabelProblem:
-        key = (K.shape, hashlib.sha1(np.ascontiguousarray(K).data).hexdigest())
+    def for_matrix(cls, K, weighted=False) -> ClarabelProblem:
+        key = (K.shape, hashlib.sha1(np.ascontiguousarray(K).data).hexdigest(), weighted)
         if key not in cls._cache:
             cls._cache.clear()  # one block at a time: each holds a dense factor of K
-            cls._cache[key] = cls(K)
+            cls._cache[key] = cls(K, weighted)
         return cls._cache[key]
 
-    def solve(self, c, epsilon):
+    def solve(self, c, epsilon, weights=None):
         self.c.value, self.epsilon.value = c, epsilon
+        if self.weights is not None:
+            self.weights.value = weights
         # faer's supernodal LDL: the KKT system holds the dense factor L, where it is
         # several times faster than the default QDLDL (measured: 4.5 s vs 26 s at n = 1000).
         self.problem.solve(
@@ -319,17 +345,18 @@ class ClarabelProblem:
         return self.s.value, self.z.value, self.problem.solver_stats.num_iters
 
 
-def solve_clarabel(K, c, epsilon) -> Solution:
-    problem = ClarabelProblem.for_matrix(K)
-    s, z, iterations = problem.solve(c, epsilon)
+def solve_clarabel(K, c, epsilon, weights=None) -> Solution:
+    problem = ClarabelProblem.for_matrix(K, weighted=weights is not None)
+    s, z, iterations = problem.solve(c, epsilon, weights)
     # alpha = V W^(-1/2) z reproduces the solver's s = K alpha and penalty |z|^2 exactly.
     alpha = problem.V @ (z / problem.root_w)
-    return Solution(alpha, K @ alpha, objective(c, s, z @ z, epsilon), iterations)
+    return Solution(alpha, K @ alpha, objective(c, s, z @ z, epsilon, weights), iterations)
 
 
-def solve(K, c, epsilon, solver="newton", **options) -> Solution:
+def solve(K, c, epsilon, solver="newton", weights=None, **options) -> Solution:
+    """Maximize R of eq. (3) by ``solver``; ``weights``: the marginal m (None: 1/n each)."""
     if solver == "newton":
-        return solve_newton(K, c, epsilon, **options)
+        return solve_newton(K, c, epsilon, weights=weights, **options)
     if solver == "clarabel":
-        return solve_clarabel(K, c, epsilon)
+        return solve_clarabel(K, c, epsilon, weights)
     raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")

@@ -1,6 +1,20 @@
 # The offline study (Sec. V-B): the Gram, model selection, learning curves, figures, summary.
 
 
+# Merges, the summary and its figures take a second or two each: on a cluster they run in
+# the Snakemake process itself, not as jobs of their own (a SLURM job costs more to start).
+localrules:
+    curves,
+    curves_unlabeled,
+    curves_chordal,
+    unlabeled_size,
+    aggregate,
+    paper_figures,
+    kernel_figure,
+    objects_figure,
+    spectra,
+
+
 rule gram:
     input:
         rules.hypotheses.output,
