@@ -167,3 +167,83 @@ def test_self_training_adds_confident_pseudo_labels_and_still_learns():
     assert len(model.train_indices_) == 50
     truth = smooth_labels(U)
     assert np.mean(model.predict(unlabeled) == truth) > 0.6
+
+
+def _consistent_R(K, joint_rows, alpha, epsilon):
+    """Eq. (3) with the marginal of p_j, written out: sum_i m_i [t_i s_i - log 2cosh s_i]
+    - epsilon alpha' K alpha, t_i = (p_j(+1) - p_j(-1)) / m_i."""
+    s = K @ alpha
+    mass = joint_rows.sum(axis=1)
+    held = mass > 0
+    target = (joint_rows[held, 1] - joint_rows[held, 0]) / mass[held]
+    fit = mass[held] @ (target * s[held] - np.logaddexp(s[held], -s[held]))
+    return fit - epsilon * alpha @ s
+
+
+def test_consistent_marginal_optimizes_the_weighted_soft_label_likelihood():
+    X, y, U = _problem(12, 60, seed=5)
+    rows = np.vstack([X, U])
+    sigma_s, sigma_r = bandwidths(rows)
+    gram = ProjectedGram.compute(rows, sigma_s, sigma_r)
+    labeled, unlabeled = np.arange(12), np.arange(12, 72)
+    models = {
+        solver: SSKLR(1e-2, 5, marginal="consistent", solver=solver).fit_indices(
+            gram, labeled, y, unlabeled
+        )
+        for solver in ("newton", "clarabel")
+    }
+    model = models["newton"]
+    K = gram.block(model.train_indices_)
+    joint = model.soft_joint_  # labeled rows first; the training rows are unlabeled first
+    joint_rows = np.vstack([joint[12:], joint[:12]])
+    R = _consistent_R(K, joint_rows, model.alpha_, 1e-2)
+    assert model.objective_ == pytest.approx(R, rel=1e-12)
+    # grasps without a soft label carry no mass: their alpha is zero at the optimum
+    np.testing.assert_allclose(model.alpha_[joint_rows.sum(axis=1) == 0], 0, atol=1e-12)
+    # the certified optimum: Clarabel on the same problem, no direction ascends
+    assert models["clarabel"].objective_ == pytest.approx(R, rel=1e-6)
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        d = rng.normal(size=len(model.alpha_))
+        assert _consistent_R(K, joint_rows, model.alpha_ + 1e-4 * d, 1e-2) < R
+    # and it differs from the paper's reading, which puts 1/n on every grasp
+    paper = SSKLR(1e-2, 5).fit_indices(gram, labeled, y, unlabeled)
+    assert np.abs(paper.predict_proba(unlabeled) - model.predict_proba(unlabeled)).max() > 1e-3
+
+
+def test_consistent_marginal_in_lockstep_and_at_low_rank_solves_the_same_problem():
+    from graspstudy.batch import SharedUnlabeled, fit_many
+
+    X, y, U = _problem(10, 400, seed=6)
+    rows = np.vstack([X, U])
+    sigma_s, sigma_r = bandwidths(rows)
+    gram = ProjectedGram.compute(rows, sigma_s, sigma_r)
+    labeled, unlabeled = np.arange(10), np.arange(10, 410)
+    alone = SSKLR(1e-3, 30, marginal="consistent").fit_indices(gram, labeled, y, unlabeled)
+    shared = SharedUnlabeled(gram, unlabeled, labeled)
+    (together,) = fit_many([SSKLR(1e-3, 30, marginal="consistent")], shared, [(labeled, y)])
+    assert together.objective_ == pytest.approx(alone.objective_, rel=1e-10)
+    low = SSKLR(1e-3, 30, sigma_s, sigma_r, marginal="consistent", rank=410).fit(X, y, U)
+    assert low.objective_ == pytest.approx(alone.objective_, rel=1e-6)
+
+
+def test_summed_likelihood_is_the_mean_form_at_epsilon_over_l():
+    X, y, U = _problem(20, 100, seed=7)
+    test = random_grasps(50, 8)
+    summed = KLR(1e-2, likelihood="sum").fit(X, y)
+    mean = KLR(1e-2 / 20).fit(X, y)
+    np.testing.assert_allclose(summed.predict_proba(test), mean.predict_proba(test), atol=1e-10)
+    semi = SSKLR(1e-2, 10, likelihood="sum").fit(X, y, U)
+    semi_mean = SSKLR(1e-2 / 20, 10).fit(X, y, U)
+    np.testing.assert_allclose(semi.predict_proba(test), semi_mean.predict_proba(test), atol=1e-10)
+    # eq. (1) as printed regularizes less than the mean form at the same epsilon
+    assert np.abs(summed.decision_function(test)).mean() > np.abs(
+        KLR(1e-2).fit(X, y).decision_function(test)
+    ).mean()
+
+
+@pytest.mark.parametrize("option, value", [("marginal", "uniform"), ("likelihood", "total")])
+def test_an_unknown_reading_is_named(option, value):
+    X, y, U = _problem(10, 20)
+    with pytest.raises(ValueError, match=f"{option} must be one of"):
+        SSKLR(**{option: value}).fit(X, y, U)

@@ -471,7 +471,18 @@ class SelfTrainingKLR(_KernelLogisticRegression):
         return self
 
 
-MODELS = dict(zip(MODEL_NAMES, (KLR, SSKLR, SelfTrainingKLR)))  # the study's models
+# The study's models: name -> (estimator, the options that make it that model). The
+# variants are the readings of the paper's equations that it leaves open.
+STUDY_MODELS = {
+    "klr": (KLR, {}),
+    "ssklr": (SSKLR, {}),  # eq. (3) as printed: p_m = 1/n
+    "selftraining": (SelfTrainingKLR, {}),
+    "ssklr_consistent": (SSKLR, {"marginal": "consistent"}),  # p_m the marginal of p_j
+    "klr_sum": (KLR, {"likelihood": "sum"}),  # eq. (1) as printed: the summed likelihood
+    "ssklr_sum": (SSKLR, {"likelihood": "sum"}),
+}
+assert tuple(STUDY_MODELS) == MODEL_NAMES
+MODELS = {name: estimator for name, (estimator, _) in STUDY_MODELS.items()}
 
 
 class _RowGrams:

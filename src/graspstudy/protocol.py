@@ -17,7 +17,11 @@ from .active import most_uncertain, random_sampling
 from .grasps import as_labels
 from .metrics import cross_entropy_perplexity, error_rate, perplexity
 
-MODEL_NAMES = ("klr", "ssklr", "selftraining")  # the study's models (learning.MODELS)
+# the study's models (learning.STUDY_MODELS)
+MODEL_NAMES = ("klr", "ssklr", "selftraining", "ssklr_consistent", "klr_sum", "ssklr_sum")
+# the models of eq. (3), in every reading, that the solver check solves by both solvers
+# (self-training is a sequence of KLR fits)
+SOLVER_CHECKED = ("klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum")
 STRATEGIES = ("random", "uncertainty")
 RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
 PAPER_NEIGHBORS = (10, 20, 30, 50)

@@ -16,9 +16,10 @@ import pandas as pd
 from . import batch
 from .batch import batchable
 from .kernels import ProjectedGram
-from .learning import MODELS
+from .learning import MODELS, STUDY_MODELS
 from .metrics import error_rate
 from .protocol import (
+    SOLVER_CHECKED,
     learning_curve,
     make_realizations,
     paper_grid,
@@ -79,10 +80,10 @@ def model_factory(name: str, gram: ProjectedGram, solver="newton"):
     paper's grid for it, whether it uses unlabeled data)."""
     if name not in MODELS:
         raise ValueError(f"model must be one of {tuple(MODELS)}, got {name!r}")
-    model = MODELS[name]
+    model, options = STUDY_MODELS[name]
     grid = paper_grid("n_neighbors" in model().get_params())
     return (
-        lambda **p: model(rotation=gram.rotation, solver=solver, **p),
+        lambda **p: model(rotation=gram.rotation, solver=solver, **options, **p),
         grid,
         model.uses_unlabeled,
     )
@@ -264,7 +265,8 @@ def solver_check(
     unlabeled: int,
     realizations_checked=None,
 ) -> pd.DataFrame:
-    """Solve each realization's initial KLR and SSKLR with both solvers and compare:
+    """Solve each realization's initial models of eq. (3) (``SOLVER_CHECKED``, every reading)
+    with both solvers and compare:
     |dR| and the largest difference of p(success) over all hypotheses. SSKLR uses a
     fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
     grows steeply with n: about 45 min per solve at u = 4000 on one core)."""
@@ -276,7 +278,7 @@ def solver_check(
     rows = []
     for number in numbers:
         r = every[number]
-        for model in [m for m in ("klr", "ssklr") if m in selections]:
+        for model in [m for m in SOLVER_CHECKED if m in selections]:
             fits = {}
             for solver in ("newton", "clarabel"):
                 make, _, _ = model_factory(model, data.gram, solver)
@@ -288,7 +290,7 @@ def solver_check(
                 {
                     "realization": number,
                     "model": model,
-                    "unlabeled": len(subset) if model == "ssklr" else 0,
+                    "unlabeled": len(subset) if MODELS[model].uses_unlabeled else 0,
                     "objective": R,
                     "objective_difference": abs(R - fits["clarabel"].objective_),
                     "max_probability_difference": float(

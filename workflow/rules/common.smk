@@ -3,14 +3,14 @@
 import json
 
 from graspstudy.figures import PAPER_FIGURES
-from graspstudy.protocol import realization_jobs
+from graspstudy.protocol import MODEL_NAMES, SOLVER_CHECKED, realization_jobs
 from graspstudy.seeds import derive_seed
 
 OBJECTS = list(config["objects"])
 
 wildcard_constraints:
     object="|".join(OBJECTS),
-    model="klr|ssklr|selftraining",
+    model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
     strategy="random|uncertainty",
     chunk=r"\d+",
     part=r"\d+",

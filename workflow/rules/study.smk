@@ -407,7 +407,7 @@ rule solver_check:
         dataset=rules.dataset.output,
         labels=rules.labels.output,
         selections=expand("results/{{object}}/selection/{model}.json",
-                          model=[m for m in STUDY["models"] if m in ("klr", "ssklr")]),
+                          model=[m for m in STUDY["models"] if m in SOLVER_CHECKED]),
     output:
         report("results/{object}/solver_check.csv", caption="../report/solver_check.rst",
                category="Solver check"),

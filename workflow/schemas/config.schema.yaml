@@ -77,7 +77,7 @@ properties:
           paddle if it is configured, else the first configured object
       models:
         type: array
-        items: {enum: [klr, ssklr, selftraining]}
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
         minItems: 1
         default: [klr, ssklr, selftraining]
       strategies:
@@ -105,7 +105,7 @@ properties:
           are run again, for the error-against-u figure; needs ssklr under study.models
       kernel_comparison:
         type: array
-        items: {enum: [klr, ssklr, selftraining]}
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
         default: [klr, ssklr]
         description: >
           models whose curves are run again with the PSD chordal kernel in place of the
