@@ -237,9 +237,10 @@ def test_summed_likelihood_is_the_mean_form_at_epsilon_over_l():
     semi_mean = SSKLR(1e-2 / 20, 10).fit(X, y, U)
     np.testing.assert_allclose(semi.predict_proba(test), semi_mean.predict_proba(test), atol=1e-10)
     # eq. (1) as printed regularizes less than the mean form at the same epsilon
-    assert np.abs(summed.decision_function(test)).mean() > np.abs(
-        KLR(1e-2).fit(X, y).decision_function(test)
-    ).mean()
+    assert (
+        np.abs(summed.decision_function(test)).mean()
+        > np.abs(KLR(1e-2).fit(X, y).decision_function(test)).mean()
+    )
 
 
 @pytest.mark.parametrize("option, value", [("marginal", "uniform"), ("likelihood", "total")])

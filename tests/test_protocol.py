@@ -4,7 +4,14 @@ from conftest import random_grasps, smooth_labels
 
 from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths
 from graspstudy.active import random_sampling, uncertainty_sampling
-from graspstudy.metrics import binary_entropy, cross_entropy_perplexity, error_rate, perplexity
+from graspstudy.metrics import (
+    balanced_error,
+    binary_entropy,
+    brier_score,
+    cross_entropy_perplexity,
+    error_rate,
+    perplexity,
+)
 from graspstudy.protocol import (
     learning_curve,
     make_realizations,
@@ -88,6 +95,12 @@ def test_metrics():
     expected = 2 ** -np.mean(np.log2([0.9, 0.8, 0.5, 0.3]))
     assert cross_entropy_perplexity(y, proba) == pytest.approx(expected)
     assert cross_entropy_perplexity([1], [[1.0, 0.0]]) == np.inf  # confidently wrong
+    # predictions -1, +1, -1 (tie), +1: successes 1 of 2 right, failures 1 of 2 right
+    assert balanced_error(y, proba) == pytest.approx(0.5)
+    rare = np.array([-1, -1, -1, 1])  # always "failure": error 1/4, balanced error 1/2
+    assert error_rate(rare, [[0.9, 0.1]] * 4) == pytest.approx(0.25)
+    assert balanced_error(rare, [[0.9, 0.1]] * 4) == pytest.approx(0.5)
+    assert brier_score(y, proba) == pytest.approx(np.mean([0.01, 0.04, 0.25, 0.49]))
 
 
 @pytest.fixture(scope="module")

@@ -44,7 +44,11 @@ def test_every_output_exists_and_is_well_formed(study):
         "error",
         "perplexity",
         "cross_entropy_perplexity",
+        "balanced_error",
+        "brier",
         "test_error",
+        "test_balanced_error",
+        "test_brier",
     }
     assert expected <= set(curves.columns) and set(curves["kernel"]) == {"geodesic"}
     assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
@@ -122,7 +126,7 @@ def test_the_outcomes_overview_has_a_legend_and_labeled_arrows(study):
 
 def test_a_second_run_gives_identical_curves_and_summary(study, tmp_path):
     # only what the summary needs (labels, Grams, selections, curves): not the figures
-    again = snakemake(tmp_path, "--configfile", SMOKE, "results/summary.csv")
+    again = snakemake(tmp_path, "results/summary.csv", "--configfile", SMOKE)
     assert again.returncode == 0, again.stderr[-4000:]
     for relative in (
         "summary.csv",

@@ -18,7 +18,14 @@ _EXPORTS = {
     "kernels": ("ProjectedGram", "bandwidths", "joint_kernel", "rotation_distance"),
     "learning": ("KLR", "SSKLR", "SelfTrainingKLR", "soft_labels"),
     "lowrank": ("LowRankGram",),
-    "metrics": ("binary_entropy", "cross_entropy_perplexity", "error_rate", "perplexity"),
+    "metrics": (
+        "balanced_error",
+        "binary_entropy",
+        "brier_score",
+        "cross_entropy_perplexity",
+        "error_rate",
+        "perplexity",
+    ),
     "objects": ("GraspObject", "load_object", "make_object", "object_names"),
     "protocol": (
         "Realization",

@@ -15,7 +15,13 @@ import pandas as pd
 
 from .active import most_uncertain, random_sampling
 from .grasps import as_labels
-from .metrics import cross_entropy_perplexity, error_rate, perplexity
+from .metrics import (
+    balanced_error,
+    brier_score,
+    cross_entropy_perplexity,
+    error_rate,
+    perplexity,
+)
 
 # the study's models (learning.STUDY_MODELS)
 MODEL_NAMES = ("klr", "ssklr", "selftraining", "ssklr_consistent", "klr_sum", "ssklr_sum")
@@ -156,6 +162,8 @@ def _scores(prefix, proba, y) -> dict:
         f"{prefix}error": error_rate(y, proba),
         f"{prefix}perplexity": perplexity(proba),
         f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba),
+        f"{prefix}balanced_error": balanced_error(y, proba),
+        f"{prefix}brier": brier_score(y, proba),
     }
 
 
@@ -236,8 +244,9 @@ def learning_curve(
     ``model``: an unfitted model (refit in place); ``unlabeled``: Gram indices of the
     unlabeled set (models without unlabeled data ignore it).
     One row per step 0..n_added: realization, fold, step, n_labeled, queried (the Gram index
-    of the grasp added at that step, -1 at step 0), and validation error, perplexity and
-    cross-entropy perplexity; ``test=(indices, labels)`` adds the same on a test set.
+    of the grasp added at that step, -1 at step 0), and the validation error, perplexity,
+    cross-entropy perplexity, balanced error and Brier score; ``test=(indices, labels)``
+    adds the same on a test set (``test_`` columns).
     ``on_step(step, model)`` is called after each fit (for progress or recording).
     """
     curve = Curve(labeled, y, realization, strategy, n_added, seed, test)

@@ -147,9 +147,7 @@ class _NewtonSystem:
         return x
 
 
-def newton_steps(
-    c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter=100, weights=None
-):
+def newton_steps(c, epsilon, K=None, head=None, alpha0=None, tol=1e-13, max_iter=100, weights=None):
     """Damped Newton on R as a generator: it yields ``(precision, x)`` for each product
     K x it needs (``"double"``, or ``"single"`` inside conjugate gradients) and is sent the
     product back; it returns the :class:`Solution`. Drive one with :func:`solve_newton`, or

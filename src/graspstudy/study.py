@@ -38,6 +38,7 @@ class StudyData:
     unlabeled: np.ndarray
     test: np.ndarray
     test_labels: np.ndarray
+    truth: np.ndarray | None = None  # the simulated label (-1/+1) of every hypothesis
     _shared: batch.SharedUnlabeled | None = field(default=None, repr=False, compare=False)
 
     @classmethod
@@ -50,13 +51,16 @@ class StudyData:
                 f"{labels_path}: {len(table)} labels for a Gram of {len(gram.points)} hypotheses"
             )
         test = np.asarray(data["test"], dtype=int)
+        success = table.loc[np.arange(len(gram.points)), "success"].to_numpy(dtype=bool)
+        truth = np.where(success, 1, -1)
         return cls(
             gram,
             np.asarray(data["labeled"], dtype=int),
             np.asarray(data["labels"], dtype=int),
             np.asarray(data["unlabeled"], dtype=int),
             test,
-            np.where(table.loc[test, "success"].to_numpy(dtype=bool), 1, -1),
+            truth[test],
+            truth,
         )
 
     def shared(self) -> batch.SharedUnlabeled:

@@ -14,9 +14,13 @@ METRICS = (
     "error",
     "perplexity",
     "cross_entropy_perplexity",
+    "balanced_error",
+    "brier",
     "test_error",
     "test_perplexity",
     "test_cross_entropy_perplexity",
+    "test_balanced_error",
+    "test_brier",
 )
 CHECKPOINTS = (0, 10, 25, 50)  # samples added
 KEYS = ["object", "kernel", "model", "strategy"]  # one curve (over realizations) per key

@@ -1,0 +1,72 @@
+import numpy as np
+import pytest
+from conftest import random_grasps, smooth_labels
+
+from graspstudy import SSKLR, ProjectedGram, bandwidths
+from graspstudy.softlabels import OracleSoftLabelSSKLR, flips, soft_label_quality
+
+
+def test_soft_label_quality_counts_pairs_grasps_and_mass():
+    # two labeled grasps (success, failure), three unlabeled: truths +1, -1, -1
+    K_ul = np.array([[0.9, 0.1], [0.8, 0.7], [0.1, 0.6]])
+    row = soft_label_quality(K_ul, np.array([1, -1]), np.array([1, -1, -1]), n_neighbors=2)
+    # pairs: success -> rows 0 (right), 1 (wrong); failure -> rows 1 (right), 2 (right)
+    assert row["pair_accuracy"] == pytest.approx(3 / 4)
+    assert row["pair_accuracy_success"] == pytest.approx(1 / 2)
+    assert row["pair_accuracy_failure"] == pytest.approx(1.0)
+    assert row["mass_accuracy"] == pytest.approx((0.9 + 0.7 + 0.6) / (0.9 + 0.8 + 0.7 + 0.6))
+    # net labels: row 0 +0.9 (right), row 1 +0.8 - 0.7 (wrong), row 2 -0.6 (right)
+    assert row["accuracy"] == pytest.approx(2 / 3)
+    assert row["mass_ratio"] == pytest.approx(3.0 / 2)
+    assert row["soft_labeled"] == 3 and row["success_share_unlabeled"] == pytest.approx(1 / 3)
+
+
+@pytest.fixture(scope="module")
+def problem():
+    X = random_grasps(260, 3)
+    truth = smooth_labels(X)
+    labeled = np.r_[np.flatnonzero(truth == 1)[:6], np.flatnonzero(truth == -1)[:6]]
+    unlabeled = np.setdiff1d(np.arange(len(X)), labeled)
+    gram = ProjectedGram.compute(X, *bandwidths(X))
+    return gram, labeled, truth, unlabeled
+
+
+def test_oracle_soft_labels_put_each_grasps_mass_on_its_true_label(problem):
+    gram, labeled, truth, unlabeled = problem
+    plain = SSKLR(1e-2, 10).fit_indices(gram, labeled, truth[labeled], unlabeled)
+    oracle = OracleSoftLabelSSKLR(1e-2, 10, truth=truth).fit_indices(
+        gram, labeled, truth[labeled], unlabeled
+    )
+    l = len(labeled)
+    mass = plain.soft_joint_[l:].sum(axis=1)
+    np.testing.assert_allclose(oracle.soft_joint_[l:].sum(axis=1), mass)  # same masses
+    held = mass > 0
+    side = np.where(oracle.soft_joint_[l:][held, 1] > 0, 1, -1)
+    np.testing.assert_array_equal(side, truth[unlabeled][held])
+    np.testing.assert_array_equal(oracle.soft_joint_[:l], plain.soft_joint_[:l])
+
+
+def test_noise_flips_the_chosen_share_and_zero_noise_is_the_oracle(problem):
+    gram, labeled, truth, unlabeled = problem
+    draws = flips(len(truth), seed=1)
+    y = truth[labeled]
+    oracle = OracleSoftLabelSSKLR(1e-2, 10, truth=truth).fit_indices(gram, labeled, y, unlabeled)
+    zero = OracleSoftLabelSSKLR(1e-2, 10, truth=truth, noise=0.0, flip_draws=draws)
+    zero.fit_indices(gram, labeled, y, unlabeled)
+    np.testing.assert_array_equal(zero.alpha_, oracle.alpha_)
+    noisy = OracleSoftLabelSSKLR(1e-2, 10, truth=truth, noise=0.3, flip_draws=draws)
+    noisy.fit_indices(gram, labeled, y, unlabeled)
+    l = len(labeled)
+    held = oracle.soft_joint_[l:].sum(axis=1) > 0
+    flipped = (noisy.soft_joint_[l:, 1] > 0) != (oracle.soft_joint_[l:, 1] > 0)
+    np.testing.assert_array_equal(flipped[held], draws[unlabeled][held] < 0.3)
+
+
+def test_oracle_model_needs_its_truth(problem):
+    gram, labeled, truth, unlabeled = problem
+    with pytest.raises(ValueError, match="needs truth"):
+        OracleSoftLabelSSKLR().fit_indices(gram, labeled, truth[labeled], unlabeled)
+    with pytest.raises(ValueError, match="flip_draws"):
+        OracleSoftLabelSSKLR(truth=truth, noise=0.1).fit_indices(
+            gram, labeled, truth[labeled], unlabeled
+        )
