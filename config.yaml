@@ -44,7 +44,9 @@ dataset:
 # at a time, the paper's grid for n_neighbors and epsilon chosen at the initial step.
 study:
   offline: [table_tennis_paddle]
-  models: [klr, ssklr, selftraining]   # selftraining: the baseline of the paper's ref. [20]
+  # selftraining: the baseline of the paper's ref. [20]; ssklr_consistent, klr_sum,
+  # ssklr_sum: the other readings of eq. (3) and (1) (see the readings figure)
+  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]
   strategies: [random, uncertainty]
   folds: 4
   train_sets: 5
@@ -56,6 +58,9 @@ study:
   # beyond the paper: SSKLR's curves again with smaller unlabeled sets (nested subsets of the
   # 4000), for the error-against-u figure (about 4 more minutes on 2 cores)
   unlabeled_sizes: [250, 500, 1000, 2000]
+  # beyond the paper: the soft-label ablation, SSKLR's random-sampling curves again with
+  # soft labels that are the simulated labels, this percentage of them flipped
+  soft_label_noise: [0, 10, 20, 30, 40]
   # beyond the paper: these models' curves again with the chordal kernel (positive
   # semidefinite) in place of the geodesic one, with the same hyperparameters
   kernel_comparison: [klr, ssklr]

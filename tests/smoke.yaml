@@ -13,13 +13,14 @@ dataset:
   unlabeled: 300
 study:
   offline: [table_tennis_paddle]
-  models: [klr, ssklr, selftraining]
+  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]
   folds: 3
   train_sets: 2
   initial: 4
   added: 4
   realizations_per_job: 6        # one curve job per curve
   unlabeled_sizes: [100]        # beside the 300 of the main curves
+  soft_label_noise: [0, 30]
 onpolicy:
   objects: [watering_can]
   params: {initial_per_class: 3, queries: 3, disagreements: 4, seeds: 2}

@@ -1,6 +1,6 @@
 """Scale-out: the smoke study through snakemake-executor-plugin-slurm on a real one-node
-SLURM cluster (started here, see slurm_cluster.py) gives the same curves and summary as a
-local run."""
+SLURM cluster (started here, see slurm_cluster.py) gives the same labels, selections, curves
+and on-policy test as a local run."""
 
 from pathlib import Path
 
@@ -29,12 +29,15 @@ GROUPS = {
         "dataset",
     ),
 }
+# The smoke study with the paper's two models only (each SLURM job costs seconds to start):
+# their outputs do not depend on which other models run beside them.
+MODELS = ["klr", "ssklr"]
 COMPARED = (
-    "summary.csv",
-    "curve_statistics.parquet",
-    "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
-    "table_tennis_paddle/curves/klr_random_chordal.parquet",
     "table_tennis_paddle/labels.parquet",
+    "table_tennis_paddle/selection/ssklr.json",
+    "table_tennis_paddle/selection/klr_nested.json",
+    "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
+    "table_tennis_paddle/curves/klr_random.parquet",
     "watering_can/onpolicy.json",
 )
 
@@ -54,6 +57,12 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     # of one job are solved in lockstep, and which fits share a job moves the rounding)
     config = yaml.safe_load(Path(SMOKE).read_text())
     config["labels"]["chunks"] = 1
+    config["study"] |= {
+        "models": MODELS,
+        "kernel_comparison": [],
+        "unlabeled_sizes": [],
+        "soft_label_noise": [],
+    }
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))
     run = snakemake(

@@ -2,10 +2,12 @@
 the report, recordings that verify; then determinism, resume and an interrupted job."""
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from runner import ROOT, snakemake
@@ -57,7 +59,9 @@ def test_every_output_exists_and_is_well_formed(study):
     )
     assert set(chordal["kernel"]) == {"chordal"} and len(chordal) == len(curves)
     summary = pd.read_csv(results / "summary.csv")
-    assert len(summary) == 6 + 4 and summary["error_mean@0"].between(0, 1).all()
+    # 6 models x 2 strategies, 2 x 2 chordal, the ablation at 0 and 30 % (random)
+    assert len(summary) == 12 + 4 + 2 and summary["error_mean@0"].between(0, 1).all()
+    assert {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"} <= set(summary["model"])
     assert set(summary["kernel"]) == {"geodesic", "chordal"}
     # paired tests at the checkpoints reached (4 added: only the initial step)
     tests = summary.filter(like="p_vs_")
@@ -83,15 +87,53 @@ def test_every_output_exists_and_is_well_formed(study):
     sizes = pd.read_csv(results / "unlabeled_size.csv")
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
-    assert len(figures) == 7 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # Fig. 3-7, kernels, unlabeled size, readings, soft labels
+    assert len(figures) == 9 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
-    assert check["agree"].all() and set(check["model"]) == {"klr", "ssklr"}
+    readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
+    assert check["agree"].all() and set(check["model"]) == readings
     onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
     assert onpolicy["tests"] == 8 and 0 <= onpolicy["active_share"] <= 1
     assert (results / "table_tennis_paddle" / "affordance.png").read_bytes()[:8] == PNG
     html = (results / "report.html").read_text(errors="ignore")
     assert "summary.csv" in html and "fig3_error_random" in html
+
+
+def test_soft_labels_are_scored_and_the_ablation_runs_on_the_same_realizations(study):
+    results = study / "results"
+    quality = pd.read_csv(results / "soft_labels.csv")
+    columns = {
+        "object",
+        "strategy",
+        "realization",
+        "step",
+        "n_labeled",
+        "n_unlabeled",
+        "n_neighbors",
+        "accuracy",
+        "pair_accuracy_success",
+        "pair_accuracy_failure",
+        "mass_accuracy",
+        "mass_ratio",
+        "success_share_unlabeled",
+    }
+    assert columns <= set(quality.columns)
+    assert set(quality["n_neighbors"]) == {10, 20, 30, 50}
+    assert set(quality["n_unlabeled"]) == {100, 300} and set(quality["step"]) == {0}
+    assert quality[["accuracy", "pair_accuracy"]].stack().between(0, 1).all()
+    curves = results / "table_tennis_paddle" / "curves"
+    plain = pd.read_parquet(curves / "ssklr_random.parquet")
+    for noise in (0, 30):
+        ablation = pd.read_parquet(curves / f"ssklr_noise{noise}_random.parquet")
+        assert set(ablation["model"]) == {f"ssklr_noise{noise}"}
+        for column in ("realization", "fold", "step", "n_labeled", "queried"):
+            assert ablation[column].tolist() == plain[column].tolist(), column
+    # simulated soft labels change the fits, and flipping 30 % of them changes them again
+    exact = pd.read_parquet(curves / "ssklr_noise0_random.parquet")
+    noisy = pd.read_parquet(curves / "ssklr_noise30_random.parquet")
+    assert not np.allclose(exact["brier"], plain["brier"])
+    assert not np.allclose(exact["brier"], noisy["brier"])
 
 
 def test_recordings_verify(study):
@@ -124,19 +166,36 @@ def test_the_outcomes_overview_has_a_legend_and_labeled_arrows(study):
     assert RrdReader(path).blueprints()  # the oblique view beside the legend
 
 
-def test_a_second_run_gives_identical_curves_and_summary(study, tmp_path):
-    # only what the summary needs (labels, Grams, selections, curves): not the figures
-    again = snakemake(tmp_path, "results/summary.csv", "--configfile", SMOKE)
-    assert again.returncode == 0, again.stderr[-4000:]
-    for relative in (
-        "summary.csv",
+def test_a_second_run_gives_identical_labels_selections_and_curves(study, tmp_path):
+    # only what two curves need (labels, dataset, Gram, selections): not every model's
+    compared = (
+        "table_tennis_paddle/labels.parquet",
+        "table_tennis_paddle/selection/ssklr.json",
         "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
         "table_tennis_paddle/curves/klr_random.parquet",
-        "table_tennis_paddle/labels.parquet",
-    ):
+    )
+    targets = [f"results/{relative}" for relative in compared]
+    again = snakemake(tmp_path, *targets, "--configfile", SMOKE)
+    assert again.returncode == 0, again.stderr[-4000:]
+    for relative in compared:
         assert (tmp_path / "results" / relative).read_bytes() == (
             study / "results" / relative
         ).read_bytes(), relative
+
+
+def test_the_summary_is_a_function_of_its_curves(study, tmp_path):
+    from graspstudy.cli import main
+
+    results = study / "results"
+    # the curves of the summary: all but the unlabeled-size ones (``_u{size}``)
+    curves = sorted(
+        str(p) for p in results.glob("*/curves/*.parquet") if not re.search(r"_u\d+$", p.stem)
+    )
+    selections = sorted(str(p) for p in results.glob("*/selection/*.json"))
+    out = tmp_path / "summary.csv"
+    argv = ["aggregate", str(tmp_path / "stats.parquet"), str(out), *curves]
+    assert main([*argv, "--selections", *selections]) == 0
+    assert out.read_bytes() == (results / "summary.csv").read_bytes()
 
 
 def _planned_rules(workdir):

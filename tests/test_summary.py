@@ -50,6 +50,36 @@ def test_paired_tests_pair_by_realization():
     expected = wilcoxon(active["error"], base[:, 10]).pvalue
     assert np.isclose(tests.loc[("ssklr", "uncertainty"), "p_vs_klr@10"], expected)
     assert np.isnan(tests.loc[("klr", "random"), "p_vs_klr@10"])  # no test against itself
+    # the effect and its interval: a constant shift of -0.01 is its own interval
+    row = tests.loc[("ssklr", "random")]
+    assert row["diff_vs_klr@10"] == row["ci_low_vs_klr@10"] == row["ci_high_vs_klr@10"] == -0.01
+    noisy = tests.loc[("ssklr", "uncertainty")]
+    assert noisy["ci_low_vs_klr@10"] < noisy["diff_vs_klr@10"] < noisy["ci_high_vs_klr@10"]
+    expected_mean = (active["error"].to_numpy() - base[:, 10]).mean()
+    assert np.isclose(noisy["diff_vs_klr@10"], expected_mean, atol=1e-6)  # rounded to 1e-6
+
+
+def test_holm_corrects_across_every_test_of_the_summary():
+    from statsmodels.stats.multitest import multipletests
+
+    rng = np.random.default_rng(2)
+    base = rng.uniform(0.2, 0.5, (12, 11))
+    curves = _curves(
+        {
+            ("klr", "random"): base,
+            ("ssklr", "random"): base - 0.01 + rng.normal(0, 0.01, base.shape),
+            ("klr", "uncertainty"): base + rng.normal(0, 0.02, base.shape),
+            ("ssklr", "uncertainty"): base + rng.normal(0, 0.01, base.shape),
+        }
+    )
+    tests = paired_tests(curves)
+    raw = tests.filter(regex=r"^p_vs_").to_numpy().ravel()
+    held = ~np.isnan(raw)
+    holm = tests.filter(regex=r"^p_holm_vs_").to_numpy().ravel()
+    np.testing.assert_allclose(holm[held], multipletests(raw[held], method="holm")[1])
+    assert (holm[held] >= raw[held]).all() and np.isnan(holm[~held]).all()
+    # by hand for the smallest p-value: times the number of tests
+    assert holm[held].min() == min(1.0, raw[held].min() * held.sum())
 
 
 def test_summary_rows_per_curve_with_checkpoints_and_tests():

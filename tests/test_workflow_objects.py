@@ -18,7 +18,9 @@ def test_stages_write_their_outputs(tmp_path):
         "study: {offline: []}\nonpolicy: {objects: []}\ndataset: {per_class: 5, "
         "unlabeled: 50}\n"
     )
-    run = snakemake(tmp_path, "--configfile", str(config))
+    # the stages up to the hypotheses' overview, not the labeling after them
+    targets = [f"results/{name}/hypotheses.png" for name in ("small_box", "table_tennis_paddle")]
+    run = snakemake(tmp_path, *targets, "--configfile", str(config))
     assert run.returncode == 0, run.stderr[-3000:]
     for name in ("small_box", "table_tennis_paddle"):
         folder = tmp_path / "results" / name

@@ -123,10 +123,11 @@ class SharedUnlabeled:
 
 def batchable(model, unlabeled) -> bool:
     """Whether :func:`fit_many` solves this model in lockstep with others on ``unlabeled``:
-    an SSKLR by Newton on at least ``LOCKSTEP_SIZE`` unlabeled grasps (below that a fit is
-    cheap, and is left to the model itself)."""
+    an SSKLR (any reading, or the soft-label ablation's) by Newton on at least
+    ``LOCKSTEP_SIZE`` unlabeled grasps (below that a fit is cheap, and is left to the model
+    itself)."""
     return (
-        type(model) is SSKLR
+        isinstance(model, SSKLR)
         and model.solver == "newton"
         and model.rank is None
         and len(unlabeled) >= LOCKSTEP_SIZE

@@ -426,6 +426,11 @@ def _select(args) -> None:
         type=int,
         help="use this many of the unlabeled grasps (a nested fixed-seed subset)",
     ),
+    arg(
+        "--soft-label-noise",
+        type=int,
+        help="the ablation (--model ssklr): simulated soft labels, this percentage flipped",
+    ),
     SEED,
     PROGRESS,
     *PROTOCOL,
@@ -460,13 +465,70 @@ def _curves(args) -> None:
         numbers,
         progress=(lambda _: bar.update()) if bar else None,
         solver=args.solver,
+        soft_label_noise=args.soft_label_noise,
     )
     write_parquet(table, args.output)
     last = table[table["step"] == table["step"].max()]
     print(
-        f"{args.model} {args.strategy}: {len(numbers)} curves, final validation error "
+        f"{table['model'].iloc[0]} {args.strategy}: {len(numbers)} curves, final validation error "
         f"{last['error'].mean():.3f}"
     )
+
+
+@command(
+    "soft-labels",
+    "score eq. (2)'s soft labels against the simulated labels along SSKLR's curves",
+    *STUDY_INPUTS,
+    arg("output", type=Path, help="soft_labels.parquet"),
+    arg("curves", type=Path, nargs="+", help="SSKLR curve tables (their training sets)"),
+    arg("--neighbours", type=int, nargs="+", default=[10, 20, 30, 50], help="the K to score"),
+    arg("--sizes", type=int, nargs="*", default=[], help="smaller unlabeled sets (nested)"),
+    SEED,
+    *PROTOCOL,
+)
+def _soft_labels(args) -> None:
+    import pandas as pd
+
+    from .io import write_parquet
+    from .study import soft_label_rows
+
+    curves = pd.concat([pd.read_parquet(p) for p in args.curves], ignore_index=True)
+    table = soft_label_rows(
+        _study_data(args), curves, _protocol(args), args.seed, args.neighbours, args.sizes
+    )
+    write_parquet(table, args.output)
+    full = table[table["n_unlabeled"] == table["n_unlabeled"].max()]
+    print(
+        f"{len(table)} soft labelings: {full['accuracy'].mean():.3f} of soft-labeled grasps "
+        f"right at u = {full['n_unlabeled'].max()}, from successes "
+        f"{full['pair_accuracy_success'].mean():.3f}, from failures "
+        f"{full['pair_accuracy_failure'].mean():.3f}"
+    )
+
+
+@command(
+    "soft-label-figures",
+    "one soft-label table of every object, and its figure with the ablation curves",
+    arg("output", type=Path, help="soft_labels.csv"),
+    arg("statistics", type=Path, help="curve_statistics.parquet (the ablation curves)"),
+    arg("figures", type=Path, help="folder for {object}_soft_labels.png/pdf"),
+    arg("tables", type=Path, nargs="+", help="results/{object}/soft_labels.parquet"),
+)
+def _soft_label_figures(args) -> None:
+    import pandas as pd
+
+    from .figures import plot_soft_labels
+    from .io import write_csv
+
+    table = pd.concat(
+        [pd.read_parquet(p).assign(object=p.parent.name) for p in args.tables], ignore_index=True
+    )
+    table.insert(0, "object", table.pop("object"))
+    write_csv(table, args.output)
+    stats = pd.read_parquet(args.statistics)
+    for obj in sorted(table["object"].unique()):
+        plot_soft_labels(table, stats, obj, args.figures / f"{obj}_soft_labels.png")
+    print(f"{len(table)} rows; figures in {args.figures}")
 
 
 @command(
@@ -613,17 +675,31 @@ def _aggregate(args) -> None:
         action="store_true",
         help="the objects side by side (objects.png) instead of Fig. 3-7",
     ),
-    exclusive=[("--kernels", "--objects")],
+    arg(
+        "--readings",
+        action="store_true",
+        help="the readings of eq. (1) and (3) ({object}_readings) instead of Fig. 3-7",
+    ),
+    exclusive=[("--kernels", "--objects", "--readings")],
 )
 def _figures(args) -> None:
     import pandas as pd
 
-    from .figures import PAPER_FIGURES, plot_curves, plot_kernel_comparison, plot_objects
+    from .figures import (
+        PAPER_FIGURES,
+        plot_curves,
+        plot_kernel_comparison,
+        plot_objects,
+        plot_readings,
+    )
 
     stats = pd.read_parquet(args.statistics)
     objects = sorted(stats["object"].unique())
     if args.objects:
         plot_objects(stats, args.output / "objects.png")
+    elif args.readings:
+        for obj in objects:
+            plot_readings(stats, obj, args.output / f"{obj}_readings.png")
     elif args.kernels:
         for obj in objects:
             plot_kernel_comparison(stats, obj, args.output / f"{obj}_kernels.png")

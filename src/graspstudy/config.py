@@ -120,6 +120,8 @@ def _check_study(config: dict) -> None:
     sizes = study["unlabeled_sizes"]
     if sizes and "ssklr" not in models:
         raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
+    if study["soft_label_noise"] and "ssklr" not in models:
+        raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:
         if size >= dataset["unlabeled"]:
             raise ValueError(

@@ -128,8 +128,23 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
     return save_figure(fig, path)
 
 
-MODEL_NAMES = {"klr": "KLR", "ssklr": "SSKLR", "selftraining": "self-training KLR"}
+MODEL_NAMES = {
+    "klr": "KLR",
+    "ssklr": "SSKLR",
+    "selftraining": "self-training KLR",
+    "ssklr_consistent": "SSKLR, consistent p_m",
+    "klr_sum": "KLR, summed eq. (1)",
+    "ssklr_sum": "SSKLR, summed likelihood",
+}
+PAPER_MODELS = ("klr", "ssklr", "selftraining")  # Fig. 3-7 (the readings have their own)
+READINGS = ("klr", "klr_sum", "ssklr", "ssklr_consistent", "ssklr_sum")
 STYLES = {
+    ("klr_sum", "random"): ("#17becf", "-"),
+    ("klr_sum", "uncertainty"): ("#17becf", "--"),
+    ("ssklr_consistent", "random"): ("#9467bd", "-"),
+    ("ssklr_consistent", "uncertainty"): ("#9467bd", "--"),
+    ("ssklr_sum", "random"): ("#e377c2", "-"),
+    ("ssklr_sum", "uncertainty"): ("#e377c2", "--"),
     ("klr", "random"): ("#1f77b4", "-"),
     ("ssklr", "random"): ("#d62728", "-"),
     ("klr", "uncertainty"): ("#1f77b4", "--"),
@@ -151,21 +166,30 @@ PAPER_FIGURES = {
 }
 
 
-def plot_curves(stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL):
+def model_label(model: str) -> str:
+    if model.startswith("ssklr_noise"):
+        noise = int(model.removeprefix("ssklr_noise"))
+        return "SSKLR, simulated soft labels" + (f", {noise}% flipped" if noise else "")
+    return MODEL_NAMES.get(model, model)
+
+
+def plot_curves(
+    stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL, models=PAPER_MODELS
+):
     """Mean over realizations with a one-standard-deviation band, against added samples."""
     fig, ax = plt.subplots(figsize=(6, 4.2))
-    rows = stats[(stats["object"] == obj) & (stats["kernel"] == kernel)]
+    rows = stats[
+        (stats["object"] == obj) & (stats["kernel"] == kernel) & stats["model"].isin(models)
+    ]
     for (model, strategy), group in rows.groupby(["model", "strategy"], sort=True):
         if strategy not in strategies:
             continue
         color, line = STYLES.get((model, strategy), ("0.3", "-"))
         mean, std = group[f"{metric}_mean"].to_numpy(), group[f"{metric}_std"].to_numpy()
         label = (
-            MODEL_NAMES.get(model, model)
+            model_label(model)
             if len(strategies) == 1
-            else (
-                f"{'active ' if strategy == 'uncertainty' else ''}{MODEL_NAMES.get(model, model)}"
-            )
+            else f"{'active ' if strategy == 'uncertainty' else ''}{model_label(model)}"
         )
         ax.plot(group["step"], mean, line, color=color, label=label, linewidth=1.8)
         if len(strategies) == 1:
@@ -175,9 +199,7 @@ def plot_curves(stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL)
     n = int(rows["realizations"].max()) if len(rows) else 0
     initial = int(rows.loc[rows["step"] == 0, "n_labeled_mean"].max()) if len(rows) else 0
     ax.set_xlabel(f"labeled samples added to the initial {initial}")
-    ax.set_ylabel(
-        {"error": "validation error", "perplexity": "perplexity (bits)"}.get(metric, metric)
-    )
+    ax.set_ylabel(METRIC_LABELS.get(metric, metric))
     ax.set_title(
         f"{obj}: {title}\nmean over {n} realizations"
         + (" ± 1 std" if len(strategies) == 1 else ""),
@@ -188,9 +210,138 @@ def plot_curves(stats, obj, metric, strategies, title, path, kernel=MAIN_KERNEL)
     return save_figure(fig, path, formats=(".png", ".pdf"))
 
 
+METRIC_LABELS = {
+    "error": "validation error",
+    "perplexity": "perplexity (bits)",
+    "test_error": "test error (natural class balance)",
+    "test_balanced_error": "balanced test error",
+    "test_brier": "Brier score (test set)",
+    "test_cross_entropy_perplexity": "cross-entropy perplexity (test set)",
+    "test_perplexity": "perplexity (test set)",
+}
+
+
+def plot_readings(stats, obj, path, kernel=MAIN_KERNEL):
+    """The readings of eq. (1) and (3) side by side: validation and test error, random and
+    uncertainty sampling, and the two perplexities (the paper's ignores the labels)."""
+    rows = stats[
+        (stats["object"] == obj) & (stats["kernel"] == kernel) & stats["model"].isin(READINGS)
+    ]
+    panels = [
+        ("error", "random"),
+        ("error", "uncertainty"),
+        ("test_error", "random"),
+        ("test_balanced_error", "random"),
+        ("test_brier", "random"),
+        ("test_perplexity", "random"),
+        ("test_cross_entropy_perplexity", "random"),
+    ]
+    panels = [(m, st) for m, st in panels if f"{m}_mean" in rows.columns]
+    columns = 4
+    fig, axes = plt.subplots(
+        -(-len(panels) // columns), columns, figsize=(4.0 * columns, 3.2 * -(-len(panels) // 4))
+    )
+    axes = np.atleast_1d(axes).ravel()
+    for ax, (metric, strategy) in zip(axes, panels):
+        for model, group in rows[rows["strategy"] == strategy].groupby("model", sort=False):
+            color, line = STYLES.get((model, "random"), ("0.3", "-"))
+            ax.plot(
+                group["step"],
+                group[f"{metric}_mean"],
+                line,
+                color=color,
+                linewidth=1.5,
+                label=model_label(model),
+            )
+        ax.set_title(
+            f"{METRIC_LABELS.get(metric, metric)}\n"
+            f"{'uncertainty' if strategy == 'uncertainty' else 'random'} sampling",
+            fontsize=9,
+        )
+        ax.set_xlabel("labeled samples added")
+        ax.grid(alpha=0.3)
+    for ax in axes[len(panels) :]:
+        ax.axis("off")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower right", fontsize=8, frameon=False)
+    n = int(rows["realizations"].max()) if len(rows) else 0
+    fig.suptitle(f"{obj}: readings of eq. (1) and (3), mean over {n} realizations", fontsize=10)
+    fig.tight_layout()
+    return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
+def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERNEL):
+    """Why SSKLR does not beat KLR: (a) how right eq. (2)'s soft labels are against the
+    number of labeled grasps, by the class of the labeled grasp they come from, beside the
+    success rate of the unlabeled set; (b) against K and u; (c, d) the ablation: SSKLR with
+    simulated soft labels, a share of them flipped, against KLR and SSKLR."""
+    q = quality[(quality["object"] == obj) & (quality["strategy"] == "random")]
+    full = q[q["n_unlabeled"] == q["n_unlabeled"].max()]
+    fig, axes = plt.subplots(1, 4, figsize=(17, 3.8))
+    ax = axes[0]
+    at_k = full[full["n_neighbors"] == n_neighbors].groupby("n_labeled").mean(numeric_only=True)
+    for column, label, color in (
+        ("accuracy", "net soft label of a grasp", "0.2"),
+        ("pair_accuracy_success", "from a successful grasp", COLORS["success"]),
+        ("pair_accuracy_failure", "from a failed grasp", COLORS["failure"]),
+    ):
+        ax.plot(at_k.index, at_k[column], "o-", color=color, label=label, markersize=3)
+    ax.plot(
+        at_k.index,
+        at_k["success_share_unlabeled"],
+        ":",
+        color=COLORS["success"],
+        label="success rate of the unlabeled set",
+    )
+    ax.set_xlabel("labeled grasps l")
+    ax.set_ylabel("share of soft labels that are right")
+    ax.set_title(f"(a) soft labels at K = {n_neighbors}, random sampling", fontsize=9)
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    first = q[q["step"] == 0]
+    for u, group in first.groupby("n_unlabeled"):
+        by_k = group.groupby("n_neighbors").mean(numeric_only=True)
+        ax.plot(by_k.index, by_k["accuracy"], "o-", markersize=3, label=f"u = {u}")
+    ax.set_xlabel("K (soft labels per labeled grasp)")
+    ax.set_ylabel("share of soft-labeled grasps right")
+    ax.set_title(f"(b) at the initial {int(first['n_labeled'].min())} labeled", fontsize=9)
+    ax.legend(fontsize=7)
+    curves = stats[(stats["object"] == obj) & (stats["kernel"] == kernel)]
+    curves = curves[curves["strategy"] == "random"]
+    ablation = sorted(
+        (m for m in curves["model"].unique() if m.startswith("ssklr_noise")),
+        key=lambda m: int(m.removeprefix("ssklr_noise")),
+    )
+    greys = dict(zip(ablation, np.linspace(0.1, 0.75, max(len(ablation), 1))))
+    for ax, metric in zip(axes[2:], ("error", "test_error")):
+        for model in ["klr", "ssklr", *ablation]:
+            group = curves[curves["model"] == model]
+            if not len(group) or f"{metric}_mean" not in group.columns:
+                continue
+            color, line = STYLES.get((model, "random"), (str(greys.get(model, 0.3)), "-."))
+            ax.plot(
+                group["step"],
+                group[f"{metric}_mean"],
+                line,
+                color=color,
+                linewidth=1.4,
+                label=model_label(model),
+            )
+        ax.set_xlabel("labeled samples added (random)")
+        ax.set_ylabel(METRIC_LABELS.get(metric, metric))
+        ax.grid(alpha=0.3)
+    axes[2].set_title("(c) the ablation: validation error", fontsize=9)
+    axes[3].set_title("(d) the ablation: test error", fontsize=9)
+    axes[3].legend(fontsize=7)
+    fig.suptitle(f"{obj}: SSKLR's soft labels", fontsize=10)
+    fig.tight_layout()
+    return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
 def plot_objects(stats, path, metric="error"):
     """The objects side by side: the main kernel's four error curves (Fig. 7) per object."""
-    rows = stats[stats["kernel"] == MAIN_KERNEL]
+    rows = stats[(stats["kernel"] == MAIN_KERNEL) & stats["model"].isin(PAPER_MODELS)]
     objects = sorted(rows["object"].unique())
     columns = min(3, len(objects))
     lines = -(-len(objects) // columns)
@@ -213,8 +364,7 @@ def plot_objects(stats, path, metric="error"):
                 line,
                 color=color,
                 linewidth=1.5,
-                label=f"{'active ' if strategy == 'uncertainty' else ''}"
-                f"{MODEL_NAMES.get(model, model)}",
+                label=f"{'active ' if strategy == 'uncertainty' else ''}{model_label(model)}",
             )
         ax.set_title(obj, fontsize=9)
         ax.grid(alpha=0.3)
@@ -256,7 +406,7 @@ def plot_kernel_comparison(stats, obj, path, metric="error"):
                     line,
                     color=color,
                     linewidth=1.8,
-                    label=f"{MODEL_NAMES.get(model, model)}, {kernel}",
+                    label=f"{model_label(model)}, {kernel}",
                 )
                 ax.fill_between(
                     group["step"], mean - std, mean + std, color=color, alpha=0.08, linewidth=0

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.stats import binomtest
+from scipy.stats import bootstrap
 
 from .active import most_uncertain, random_sampling
 from .batch import SharedUnlabeled, batchable, fit_many, proba_functions
 from .grasps import GRASP_COLUMNS
+from .kernels import joint_kernel
 from .learning import SSKLR
 from .params import with_defaults
 from .simulation import simulate_grasps
@@ -81,7 +82,7 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
         )
         for k in range(p["seeds"])
     ]
-    learners = [_Learner(r, strategy, p, gram.rotation) for r in repetitions for strategy in ORDER]
+    learners = [_Learner(r, strategy, p, gram) for r in repetitions for strategy in ORDER]
     shared = None
     if batchable(learners[0].model, unlabeled):
         initial = np.concatenate([r.initial for r in repetitions])
@@ -92,24 +93,24 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
             learner.query(step, proba)  # executed now, in SAPIEN
         _fit(learners, gram, shared, warm=True)
     finals = _proba_functions(learners, shared)
-    queries, tests = [], []
+    queries, tests, scores = [], [], []
     for k, repetition in enumerate(repetitions):
         mine = [i for i, learner in enumerate(learners) if learner.repetition is repetition]
-        test = repetition.test(*(finals[i] for i in mine))
+        test, score = repetition.test(*(finals[i] for i in mine))
         queries.append(
             pd.DataFrame([q for i in mine for q in learners[i].queries]).assign(repetition=k)
         )
         tests.append(test.assign(repetition=k))
+        scores.append(score)
     tests = pd.concat(tests, ignore_index=True)
+    queries = pd.concat(queries, ignore_index=True)
     table = pd.concat(
-        [
-            pd.concat(queries, ignore_index=True).assign(kind="query"),
-            tests.assign(kind="disagreement"),
-        ],
+        [queries.assign(kind="query"), tests.rename(columns={"test": "kind"})],
         ignore_index=True,
     )
     first = (repetitions[0].initial, repetitions[0].initial_y)
-    return table, {**summarize(tests), "params": p}, first
+    summary = summarize(tests, pd.DataFrame(scores), queries)
+    return table, {**summary, "params": p}, first
 
 
 ORDER = ("random", "uncertainty")  # RS and AS, in the order of the output
@@ -123,6 +124,7 @@ class _Repetition:
         self.seed, self.p, self.unlabeled = seed, p, np.asarray(unlabeled)
         rng = np.random.default_rng(seed)
         success = labels.set_index("id").loc[hypotheses["id"], "success"].to_numpy(dtype=bool)
+        self.truth = np.where(success, 1, -1)  # the stored simulated label of every hypothesis
         outside = np.setdiff1d(np.arange(len(hypotheses)), unlabeled)
         k = p["initial_per_class"]
         self.initial = np.concatenate(
@@ -136,36 +138,70 @@ class _Repetition:
         self.oracle = Oracle(obj, hypotheses, sim_params, seed, record_dir)
         self.queried = []
 
-    def test(self, proba_random, proba_active) -> pd.DataFrame:
+    def test(self, proba_random, proba_active) -> tuple[pd.DataFrame, dict]:
         """Execute the hypotheses the two final models disagree on most (never seen by
-        either) and check each model's call."""
+        either; the paper's test) and a balanced set of disagreements (half where AS says
+        success, half where RS does), and check each model's call. Returns (the executed
+        tests, this repetition's scores over every unseen hypothesis from the stored labels)."""
         seen = np.union1d(self.initial, self.queried)
         candidates = np.setdiff1d(np.arange(self.n_hypotheses), seen)
         p_rs = proba_random(candidates)[:, 1]
         p_as = proba_active(candidates)[:, 1]
-        order = np.argsort(-np.abs(p_as - p_rs), kind="stable")[: self.p["disagreements"]]
-        tested = candidates[order]
-        truth = self.oracle(tested, "disagreement")
-        test = pd.DataFrame(
-            {
-                "seed": self.seed,
-                "id": tested,
-                "p_random": p_rs[order],
-                "p_active": p_as[order],
-                "success": truth == 1,
-            }
-        )
-        test["active_right"] = np.where(test["p_active"] > 0.5, 1, -1) == truth
-        test["random_right"] = np.where(test["p_random"] > 0.5, 1, -1) == truth
-        return test
+        k = self.p["disagreements"]
+        gap = np.abs(p_as - p_rs)
+        top = np.argsort(-gap, kind="stable")[:k]
+        says_as, says_rs = (p_as > 0.5) & (p_rs <= 0.5), (p_rs > 0.5) & (p_as <= 0.5)
+        half = []
+        for says in (says_as, says_rs):
+            mine = np.flatnonzero(says)
+            half.append(mine[np.argsort(-gap[mine], kind="stable")][: k // 2])
+        tests = []
+        for kind, order in (("disagreement", top), ("balanced_disagreement", np.concatenate(half))):
+            tested = candidates[order]
+            truth = self.oracle(tested, kind) if len(tested) else np.zeros(0, dtype=int)
+            test = pd.DataFrame(
+                {
+                    "seed": self.seed,
+                    "test": kind,
+                    "id": tested,
+                    "p_random": p_rs[order],
+                    "p_active": p_as[order],
+                    "success": truth == 1,
+                }
+            )
+            test["active_right"] = np.where(test["p_active"] > 0.5, 1, -1) == truth
+            test["random_right"] = np.where(test["p_random"] > 0.5, 1, -1) == truth
+            test["active_says_success"] = test["p_active"] > 0.5
+            tests.append(test)
+        return pd.concat(tests, ignore_index=True), self._scores(candidates, p_rs, p_as)
+
+    def _scores(self, candidates, p_rs, p_as) -> dict:
+        """Accuracy and balanced accuracy of RS and AS over every unseen hypothesis and over
+        every sign disagreement, from the stored simulated labels."""
+        truth = self.truth[candidates]
+        disagree = (p_as > 0.5) != (p_rs > 0.5)
+        scores = {"seed": self.seed, "unseen": len(candidates), "sign_disagreements": 0}
+        scores["sign_disagreements"] = int(disagree.sum())
+        for where, mask in (("unseen", np.ones(len(truth), dtype=bool)), ("disagree", disagree)):
+            for name, p in (("random", p_rs), ("active", p_as)):
+                call = np.where(p[mask] > 0.5, 1, -1)
+                right = call == truth[mask]
+                scores[f"{name}_accuracy_{where}"] = float(right.mean()) if mask.any() else np.nan
+                recalls = [
+                    right[truth[mask] == c].mean() for c in (1, -1) if (truth[mask] == c).any()
+                ]
+                scores[f"{name}_balanced_accuracy_{where}"] = (
+                    float(np.mean(recalls)) if recalls else np.nan
+                )
+        return scores
 
 
 class _Learner:
     """One strategy of one repetition: its SSKLR, training set and pool of queries."""
 
-    def __init__(self, repetition, strategy, p, rotation):
-        self.repetition, self.strategy = repetition, strategy
-        self.model = SSKLR(p["epsilon"], p["n_neighbors"], rotation=rotation)
+    def __init__(self, repetition, strategy, p, gram):
+        self.repetition, self.strategy, self.gram = repetition, strategy, gram
+        self.model = SSKLR(p["epsilon"], p["n_neighbors"], rotation=gram.rotation)
         self.train, self.y = list(repetition.initial), list(repetition.initial_y)
         self.pool = list(repetition.unlabeled)
         self.pick_rng = np.random.default_rng([repetition.seed, 1])
@@ -180,6 +216,7 @@ class _Learner:
             if self.strategy == "uncertainty"
             else random_sampling(self.pick_rng, candidates)
         )
+        nearness = self._nearness(candidates)  # before the pick: the training set it saw
         chosen = self.pool.pop(position)
         label = int(self.repetition.oracle(chosen, f"query_{self.strategy}")[0])
         self.train.append(chosen)
@@ -192,8 +229,19 @@ class _Learner:
                 "step": step,
                 "id": chosen,
                 "success": label == 1,
+                # the largest (raw) kernel value to the labeled grasps: near 0, nothing
+                # known is like it; beside the pool's median of the same
+                "max_kernel_to_labeled": float(nearness[position]),
+                "pool_median_max_kernel": float(np.median(nearness)),
             }
         )
+
+    def _nearness(self, candidates) -> np.ndarray:
+        gram, points = self.gram, self.gram.points
+        K = joint_kernel(
+            points[candidates], points[self.train], gram.sigma_s, gram.sigma_r, gram.rotation
+        )
+        return K.max(axis=1)
 
 
 def _fit(learners, gram, shared, warm):
@@ -214,17 +262,95 @@ def _proba_functions(learners, shared):
     return proba_functions(shared, [learner.model for learner in learners])
 
 
-def summarize(tests: pd.DataFrame) -> dict:
-    """AS's share of correct calls on the disagreement tests, with a 95% (Clopper-Pearson)
-    binomial confidence interval; the paper: AS right on 10 of 10."""
-    n = len(tests)
-    k = int(tests["active_right"].sum())
-    interval = binomtest(k, n).proportion_ci(0.95, method="exact") if n else None
+def _bootstrap_over_seeds(values) -> list | None:
+    """95 % percentile-bootstrap interval of the mean over seeds (the independent units)."""
+    values = np.asarray(values, dtype=float)
+    values = values[~np.isnan(values)]
+    if len(values) < 2:
+        return None
+    if np.ptp(values) == 0:
+        return [float(values[0])] * 2
+    result = bootstrap(
+        (values,), np.mean, n_resamples=9999, method="percentile", rng=np.random.default_rng(0)
+    )
+    return [float(result.confidence_interval.low), float(result.confidence_interval.high)]
+
+
+def _share(tests, column) -> dict:
+    """Totals of a test, and the share right as a mean over seeds with its interval."""
+    per_seed = tests.groupby("seed")[column].mean()
     return {
-        "tests": n,
-        "seeds": int(tests["seed"].nunique()) if n else 0,
-        "active_right": k,
-        "random_right": int(tests["random_right"].sum()),
-        "active_share": k / n if n else float("nan"),
-        "active_share_ci95": [interval.low, interval.high] if n else None,
+        "tests": len(tests),
+        "right": int(tests[column].sum()),
+        "share_mean_over_seeds": float(per_seed.mean()) if len(per_seed) else float("nan"),
+        "share_ci95": _bootstrap_over_seeds(per_seed),
     }
+
+
+def summarize(tests: pd.DataFrame, scores=None, queries=None) -> dict:
+    """The paper's count (AS right on the top disagreements; the paper: 10 of 10) with the
+    reader's checks beside it. Seeds are the independent units: every share comes as its
+    mean over seeds with a 95 % bootstrap interval over seeds (the tests of one seed share
+    one model pair, so they are not independent trials).
+
+    - ``paper``: the top-k test, also split by which model says success;
+    - ``balanced``: the headline, half the tests where AS says success, half where RS does;
+    - ``scores``: accuracy and balanced accuracy of RS and AS over all unseen hypotheses
+      and over all sign disagreements, from the stored simulated labels;
+    - ``queries``: the success rate of each strategy's queries and their largest kernel
+      value to the labeled grasps, beside the pool's median of it."""
+    top = tests[tests["test"] == "disagreement"] if "test" in tests else tests
+    n, k = len(top), int(top["active_right"].sum())
+    summary = {
+        "tests": n,
+        "seeds": int(top["seed"].nunique()) if n else 0,
+        "active_right": k,
+        "random_right": int(top["random_right"].sum()),
+        "active_share": k / n if n else float("nan"),
+    }
+    if n:
+        summary["active_share_ci95_over_seeds"] = _bootstrap_over_seeds(
+            top.groupby("seed")["active_right"].mean()
+        )
+        summary["paper"] = {
+            "active": _share(top, "active_right"),
+            "random": _share(top, "random_right"),
+            "active_says_success": _share(top[top["active_says_success"]], "active_right"),
+            "random_says_success": _share(top[~top["active_says_success"]], "active_right"),
+        }
+    if "test" in tests:
+        balanced = tests[tests["test"] == "balanced_disagreement"]
+        summary["balanced"] = {
+            "active": _share(balanced, "active_right"),
+            "random": _share(balanced, "random_right"),
+            "active_says_success": int(balanced["active_says_success"].sum()),
+            "random_says_success": int((~balanced["active_says_success"]).sum()),
+        }
+    if scores is not None and len(scores):
+        summary["scores"] = {
+            column: {
+                "mean_over_seeds": float(scores[column].mean()),
+                "ci95": _bootstrap_over_seeds(scores[column]),
+            }
+            for column in scores.columns
+            if column != "seed"
+        }
+        difference = (
+            scores["active_balanced_accuracy_unseen"] - scores["random_balanced_accuracy_unseen"]
+        )
+        summary["scores"]["active_minus_random_balanced_accuracy_unseen"] = {
+            "mean_over_seeds": float(difference.mean()),
+            "ci95": _bootstrap_over_seeds(difference),
+            "seeds_active_higher": int((difference > 0).sum()),
+        }
+    if queries is not None and len(queries):
+        summary["queries"] = {
+            strategy: {
+                "queries": len(group),
+                "success_rate": float(group["success"].mean()),
+                "median_max_kernel_to_labeled": float(group["max_kernel_to_labeled"].median()),
+                "median_pool_max_kernel": float(group["pool_median_max_kernel"].median()),
+            }
+            for strategy, group in queries.groupby("strategy", sort=True)
+        }
+    return summary

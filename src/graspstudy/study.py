@@ -15,7 +15,7 @@ import pandas as pd
 
 from . import batch
 from .batch import batchable
-from .kernels import ProjectedGram
+from .kernels import ProjectedGram, joint_kernel
 from .learning import MODELS, STUDY_MODELS
 from .metrics import error_rate
 from .protocol import (
@@ -26,6 +26,7 @@ from .protocol import (
     select_model,
     select_model_nested,
 )
+from .softlabels import OracleSoftLabelSSKLR, flips, soft_label_quality
 
 
 @dataclass
@@ -194,6 +195,30 @@ def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) ->
     )
 
 
+def ablation_name(noise_percent: int) -> str:
+    """The curves' model name of SSKLR with simulated soft labels, that share flipped."""
+    return f"ssklr_noise{int(noise_percent)}"
+
+
+def oracle_factory(data: StudyData, noise_percent: int, seed: int, solver="newton"):
+    """``make(**params)`` for SSKLR whose soft labels are the simulated labels with
+    ``noise_percent`` % of them flipped (the same grasps at every step and strategy, and
+    nested across rates: see :func:`softlabels.flips`)."""
+    if data.truth is None:
+        raise ValueError("the soft-label ablation needs the simulated label of every grasp")
+    if not 0 <= noise_percent <= 100:
+        raise ValueError(f"soft-label noise must be a percentage, got {noise_percent}")
+    draws = flips(len(data.gram.points), seed)
+    return lambda **p: OracleSoftLabelSSKLR(
+        rotation=data.gram.rotation,
+        solver=solver,
+        truth=data.truth,
+        noise=noise_percent / 100,
+        flip_draws=draws,
+        **p,
+    )
+
+
 def run_curves(
     data: StudyData,
     model: str,
@@ -204,9 +229,17 @@ def run_curves(
     numbers,
     progress=None,
     solver="newton",
+    soft_label_noise=None,
 ) -> pd.DataFrame:
-    """Learning curves of ``model`` with ``strategy`` for the given realization numbers."""
+    """Learning curves of ``model`` with ``strategy`` for the given realization numbers;
+    ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
+    soft labels (model name ``ssklr_noise{percent}`` in the table)."""
     make, _, semi = model_factory(model, data.gram, solver)
+    if soft_label_noise is not None:
+        if model != "ssklr":
+            raise ValueError(f"the soft-label ablation is of ssklr, not {model}")
+        make = oracle_factory(data, soft_label_noise, seed, solver)
+        model = ablation_name(soft_label_noise)
     every = realizations(data, protocol, seed)
     test = (data.test, data.test_labels) if len(data.test) else None
     shared = data.shared() if batchable(make(**params), data.unlabeled) else None
@@ -248,6 +281,49 @@ def run_curves(
     table.insert(0, "model", model)
     table.insert(0, "kernel", data.gram.rotation)
     return table
+
+
+def soft_label_rows(
+    data: StudyData,
+    curves: pd.DataFrame,
+    protocol: dict,
+    seed: int,
+    neighbours=(10, 20, 30, 50),
+    sizes=(),
+    steps=(0, 10, 25, 50),
+) -> pd.DataFrame:
+    """Eq. (2)'s soft labels scored against the simulated labels (``soft_label_quality``)
+    for the training set of every realization of ``curves`` (an SSKLR curve table, per
+    strategy) at each of ``steps`` reached, for each K of ``neighbours`` and each unlabeled
+    set: the study's and its nested subsets of ``sizes``. Soft labels depend only on the
+    labeled set, K and the unlabeled set, so no model is fit."""
+    if data.truth is None:
+        raise ValueError("scoring soft labels needs the simulated label of every grasp")
+    every = realizations(data, protocol, seed)
+    points, gram = data.gram.points, data.gram
+    U = data.unlabeled
+    K_UA = joint_kernel(points[U], points[data.labeled], gram.sigma_s, gram.sigma_r, gram.rotation)
+    column = {int(g): j for j, g in enumerate(data.labeled)}
+    pools = [(len(U), np.arange(len(U)))]
+    for size in sorted(set(sizes) - {len(U)}):
+        subset = data.with_unlabeled(size, seed).unlabeled
+        pools.append((size, np.searchsorted(U, subset)))
+    rows = []
+    for (strategy, number), curve in curves.groupby(["strategy", "realization"], sort=True):
+        queried = curve.sort_values("step")["queried"].to_numpy()
+        initial = data.labeled[every[number].initial]
+        for step in [t for t in steps if t < len(queried)]:
+            train = np.concatenate([initial, queried[1 : step + 1]]).astype(int)
+            columns = [column[g] for g in train.tolist()]
+            for _, rows_of_pool in pools:
+                K_ul = K_UA[np.ix_(rows_of_pool, columns)]
+                truth = data.truth[U[rows_of_pool]]
+                for k in neighbours:
+                    quality = soft_label_quality(K_ul, data.truth[train], truth, k)
+                    rows.append(
+                        {"strategy": strategy, "realization": number, "step": step} | quality
+                    )
+    return pd.DataFrame(rows)
 
 
 def affordance(data: StudyData, params: dict) -> np.ndarray:

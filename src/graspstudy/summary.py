@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from scipy.stats import wilcoxon
+from scipy.stats import bootstrap, wilcoxon
+from statsmodels.stats.multitest import multipletests
 
 METRICS = (
     "n_labeled",
@@ -23,6 +24,15 @@ METRICS = (
     "test_brier",
 )
 CHECKPOINTS = (0, 10, 25, 50)  # samples added
+SUMMARY_COLUMNS = (  # at each checkpoint
+    "error_mean",
+    "error_std",
+    "perplexity_mean",
+    "test_error_mean",
+    "test_balanced_error_mean",
+    "test_brier_mean",
+    "test_cross_entropy_perplexity_mean",
+)
 KEYS = ["object", "kernel", "model", "strategy"]  # one curve (over realizations) per key
 
 
@@ -56,10 +66,37 @@ def paired_p_value(a, b) -> float:
     return float(wilcoxon(a, b).pvalue)
 
 
+BOOTSTRAP_RESAMPLES = 9999
+BOOTSTRAP_SEED = 0  # the intervals are part of the results: the same every run
+
+
+def mean_difference_interval(a, b, confidence=0.95) -> tuple[float, float, float]:
+    """(mean of a - b, and its percentile-bootstrap interval over the pairs)."""
+    difference = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    mean = float(difference.mean())
+    if np.ptp(difference) == 0:
+        return mean, mean, mean
+    result = bootstrap(
+        (difference,),
+        np.mean,
+        n_resamples=BOOTSTRAP_RESAMPLES,
+        confidence_level=confidence,
+        method="percentile",
+        rng=np.random.default_rng(BOOTSTRAP_SEED),
+    )
+    return mean, float(result.confidence_interval.low), float(result.confidence_interval.high)
+
+
 def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="random"):
-    """Per curve, the Wilcoxon signed-rank p-value of its validation error against the
-    baseline model's (same strategy) and against the baseline strategy's (same model), at
-    each checkpoint, paired by realization: every curve starts from the same realizations."""
+    """Per curve and checkpoint, its validation error against the baseline model's (same
+    strategy) and against the baseline strategy's (same model), paired by realization
+    (every curve starts from the same realizations): the Wilcoxon signed-rank p-value
+    (``p_vs_*``), the mean difference (this curve minus the other, ``diff_vs_*``) and its
+    95 % bootstrap interval (``ci_low_vs_*``, ``ci_high_vs_*``), and the p-value after
+    Holm's correction across every test of the table (``p_holm_vs_*``).
+
+    The realizations share one labeled set of 200 and its folds: these tests say how
+    sure the comparison is on this dataset, not across datasets."""
     errors = curves.pivot_table(
         index=["object", "kernel", "step", "realization"],
         columns=["model", "strategy"],
@@ -67,6 +104,7 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
     )
     rows = []
     for (obj, kernel), table in errors.groupby(level=["object", "kernel"]):
+        table = table.dropna(axis=1, how="all")  # the curves of this object and kernel
         for model, strategy in table.columns:
             row = {"object": obj, "kernel": kernel, "model": model, "strategy": strategy}
             for added in CHECKPOINTS:
@@ -79,11 +117,32 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
                 ):
                     if other != (model, strategy) and other in at.columns:
                         pair = at[[(model, strategy), other]].dropna()
-                        row[f"p_vs_{name}@{added}"] = paired_p_value(
-                            pair.iloc[:, 0], pair.iloc[:, 1]
-                        )
+                        if not len(pair):
+                            continue
+                        a, b = pair.iloc[:, 0], pair.iloc[:, 1]
+                        suffix = f"vs_{name}@{added}"
+                        row[f"p_{suffix}"] = paired_p_value(a, b)
+                        mean, low, high = mean_difference_interval(a, b)
+                        row[f"diff_{suffix}"] = round(mean, 6)
+                        row[f"ci_low_{suffix}"] = round(low, 6)
+                        row[f"ci_high_{suffix}"] = round(high, 6)
             rows.append(row)
-    return pd.DataFrame(rows)
+    return with_holm(pd.DataFrame(rows))
+
+
+def with_holm(table: pd.DataFrame) -> pd.DataFrame:
+    """``p_holm_*`` beside each ``p_*`` column: Holm's step-down correction over all the
+    p-values of the table, one family."""
+    columns = [c for c in table.columns if c.startswith("p_vs_")]
+    values = table[columns].to_numpy(dtype=float)
+    present = ~np.isnan(values)
+    corrected = np.full(values.shape, np.nan)
+    if present.any():
+        corrected[present] = multipletests(values[present], method="holm")[1]
+    table = table.copy()
+    for j, column in enumerate(columns):
+        table[column.replace("p_vs_", "p_holm_vs_")] = corrected[:, j]
+    return table
 
 
 def summary_table(
@@ -98,7 +157,7 @@ def summary_table(
         indexed = group.set_index("step")
         for added in CHECKPOINTS:
             if added in indexed.index:
-                for column in ("error_mean", "error_std", "perplexity_mean", "test_error_mean"):
+                for column in SUMMARY_COLUMNS:
                     if column in indexed.columns:
                         row[f"{column}@{added}"] = round(float(indexed.loc[added, column]), 6)
         row[f"samples_to_{threshold:.0%}_error"] = reach[key]

@@ -15,6 +15,7 @@ wildcard_constraints:
     chunk=r"\d+",
     part=r"\d+",
     size=r"\d+",
+    noise=r"\d+",
 
 
 def object_spec(wildcards):
@@ -62,11 +63,14 @@ def n_realizations():
     return STUDY["folds"] * STUDY["train_sets"]
 
 
-def curve_parts(suffix=""):
-    """The realization chunks of one curve (``suffix``: "_chordal" for the kernel comparison)."""
+def curve_parts(suffix="", infix=False):
+    """The realization chunks of one curve (``suffix``: "_chordal" for the kernel comparison;
+    ``infix``: it goes between model and strategy, as "_noise10" of the ablation)."""
+    pattern = ("results/{object}/curves/parts/{model}{suffix}_{strategy}_{part}.parquet"
+               if infix else
+               "results/{object}/curves/parts/{model}_{strategy}{suffix}_{part}.parquet")
     def parts(wildcards):
-        return expand("results/{object}/curves/parts/{model}_{strategy}{suffix}_{part}.parquet",
-                      object=wildcards.object, model=wildcards.model,
+        return expand(pattern, object=wildcards.object, model=wildcards.model,
                       strategy=wildcards.strategy, suffix=suffix,
                       part=range(realization_jobs(n_realizations(),
                                                   STUDY["realizations_per_job"])))
@@ -77,11 +81,19 @@ def curve_parts(suffix=""):
 KERNEL_MODELS = STUDY.get("kernel_comparison", [])
 
 
+# the soft-label ablation's noise rates (percent); its curves use random sampling
+SOFT_LABEL_NOISE = STUDY.get("soft_label_noise", []) if "ssklr" in STUDY["models"] else []
+# models beyond KLR and SSKLR whose readings of eq. (1) and (3) get their own figure
+READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_sum", "ssklr_sum")]
+
+
 def study_curves():
     return expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
                   model=STUDY["models"], strategy=STUDY["strategies"]) + \
         expand("results/{object}/curves/{model}_{strategy}_chordal.parquet", object=OFFLINE,
-               model=KERNEL_MODELS, strategy=STUDY["strategies"])
+               model=KERNEL_MODELS, strategy=STUDY["strategies"]) + \
+        expand("results/{object}/curves/ssklr_noise{noise}_random.parquet", object=OFFLINE,
+               noise=SOFT_LABEL_NOISE)
 
 
 # smaller unlabeled sets for SSKLR (the study's full set is the main curves)
@@ -126,5 +138,9 @@ def all_targets():
         summary += rules.objects_figure.output
     if OFFLINE and UNLABELED_SIZES:
         summary += rules.unlabeled_size.output
+    if OFFLINE and "ssklr" in STUDY["models"]:
+        summary += rules.soft_label_figures.output
+    if OFFLINE and READING_MODELS:
+        summary += rules.readings_figure.output
     spectra = ["results/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra

@@ -7,11 +7,14 @@ localrules:
     curves,
     curves_unlabeled,
     curves_chordal,
+    curves_ablation,
     unlabeled_size,
     aggregate,
     paper_figures,
     kernel_figure,
+    readings_figure,
     objects_figure,
+    soft_label_figures,
     spectra,
 
 
@@ -168,6 +171,29 @@ use rule curves_part as curves_part_chordal with:
         "results/benchmarks/curves/{object}_{model}_{strategy}_chordal_{part}.tsv"
 
 
+# Beyond the paper: the soft-label ablation, SSKLR (with its selected hyperparameters) whose
+# soft labels are the simulated labels, a share of them flipped; random sampling.
+use rule curves_part as curves_part_ablation with:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+        selection="results/{object}/selection/ssklr.json",
+    output:
+        "results/{object}/curves/parts/{model}_noise{noise}_{strategy}_{part}.parquet",
+    params:
+        protocol=protocol_args(),
+        added=config["study"]["added"],
+        seed=stage_seed("protocol"),
+        per_job=STUDY["realizations_per_job"],
+        extra=lambda w: ["--soft-label-noise", w.noise],
+        solver=STUDY["solver"],
+    log:
+        "results/logs/curves/{object}_{model}_noise{noise}_{strategy}_{part}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_noise{noise}_{strategy}_{part}.tsv"
+
+
 rule curves:
     input:
         curve_parts(),
@@ -196,6 +222,71 @@ use rule curves as curves_unlabeled with:
         "results/logs/curves/{object}_{model}_{strategy}_u{size}.log",
     benchmark:
         "results/benchmarks/curves/{object}_{model}_{strategy}_u{size}.tsv"
+
+
+use rule curves as curves_ablation with:
+    input:
+        lambda w: curve_parts(f"_noise{w.noise}", infix=True)(w),
+    output:
+        "results/{object}/curves/{model}_noise{noise}_{strategy}.parquet",
+    log:
+        "results/logs/curves/{object}_{model}_noise{noise}_{strategy}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_noise{noise}_{strategy}.tsv"
+
+
+rule soft_label_quality:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset.output,
+        labels=rules.labels.output,
+        curves=expand("results/{{object}}/curves/ssklr_{strategy}.parquet",
+                      strategy=STUDY["strategies"]),
+    output:
+        "results/{object}/soft_labels.parquet",
+    params:
+        protocol=protocol_args(),
+        seed=stage_seed("protocol"),
+        sizes=UNLABELED_SIZES,
+    log:
+        "results/logs/soft_labels/{object}.log",
+    benchmark:
+        "results/benchmarks/soft_labels/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=gram_memory(1),
+        runtime=10,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy soft-labels {input.gram:q} {input.dataset:q} {input.labels:q} {output:q} "
+        "{input.curves:q} --sizes {params.sizes:q} --seed {params.seed:q} {params.protocol:q} "
+        "> {log:q} 2>&1"
+
+
+rule soft_label_figures:
+    input:
+        statistics="results/curve_statistics.parquet",
+        tables=expand("results/{object}/soft_labels.parquet", object=OFFLINE),
+    output:
+        table=report("results/soft_labels.csv", caption="../report/soft_labels.rst",
+                     category="Soft labels"),
+        figures=report(expand("results/figures/{object}_soft_labels.{ext}", object=OFFLINE,
+                              ext=("png", "pdf")),
+                       caption="../report/soft_labels.rst", category="Soft labels"),
+    log:
+        "results/logs/soft_label_figures.log",
+    benchmark:
+        "results/benchmarks/soft_label_figures.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy soft-label-figures {output.table:q} {input.statistics:q} results/figures "
+        "{input.tables:q} > {log:q} 2>&1"
 
 
 rule unlabeled_size:
@@ -297,6 +388,27 @@ rule kernel_figure:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy figures {input:q} results/figures --kernels > {log:q} 2>&1"
+
+
+rule readings_figure:
+    input:
+        rules.aggregate.output.statistics,
+    output:
+        report(expand("results/figures/{object}_readings.{ext}", object=OFFLINE,
+                      ext=("png", "pdf")),
+               caption="../report/readings.rst", category="Curves"),
+    log:
+        "results/logs/readings_figure.log",
+    benchmark:
+        "results/benchmarks/readings_figure.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy figures {input:q} results/figures --readings > {log:q} 2>&1"
 
 
 rule objects_figure:

@@ -103,6 +103,15 @@ properties:
         description: >
           smaller unlabeled sets (nested subsets of dataset.unlabeled) on which SSKLR's curves
           are run again, for the error-against-u figure; needs ssklr under study.models
+      soft_label_noise:
+        type: array
+        items: {type: integer, minimum: 0, maximum: 100}
+        uniqueItems: true
+        default: []
+        description: >
+          the soft-label ablation: SSKLR's curves (random sampling, its selected
+          hyperparameters) again with soft labels that are the simulated labels, this
+          percentage of them flipped (0: the true labels); needs ssklr under study.models
       kernel_comparison:
         type: array
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
