@@ -69,7 +69,7 @@ study:
 # uncertainty sampling (AS), each executed in SAPIEN when queried; then the 10 hypotheses the
 # two models disagree on most are executed; repeated over 10 seeds.
 onpolicy:
-  objects: [watering_can]
+  objects: [watering_can, table_tennis_paddle]
   params:
     initial_per_class: 10
     queries: 15

@@ -77,6 +77,9 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
         "squeue",
         "--slurm-init-seconds-before-status-checks",
         "1",
+        # a one-node test cluster answers squeue at once: poll often, not every 10 s or more
+        "--seconds-between-status-checks",
+        "2",
         "--groups",
         *(f"{rule}={group}" for group, rules in GROUPS.items() for rule in rules),
         env=cluster,
