@@ -13,7 +13,8 @@ dataset:
   unlabeled: 300
 study:
   offline: [table_tennis_paddle]
-  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]
+  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum, labelspreading,
+           labelspreading_knn]
   folds: 3
   train_sets: 2
   initial: 4

@@ -1,4 +1,5 @@
 import numpy as np
+import pandas as pd
 import pytest
 from conftest import random_grasps, smooth_labels
 
@@ -151,6 +152,23 @@ def test_learning_curve_steps(study_problem, strategy):
             before = {k: v for k, v in entropies[step - 1].items() if k in remaining}
             assert queried[step] == max(sorted(before), key=lambda k: before[k])
             remaining.discard(queried[step])
+
+
+def test_a_random_curve_recorded_at_some_steps_equals_those_rows_of_the_full_one(study_problem):
+    from graspstudy.spreading import JointLabelSpreading
+
+    gram, labeled, y, unlabeled = study_problem
+    realization = make_realizations(y, n_train_sets=1)[0]
+    args = (gram, labeled, y, realization, "random", 6, unlabeled)
+    full = learning_curve(JointLabelSpreading(), *args)
+    some = learning_curve(JointLabelSpreading(), *args, record_steps=[0, 4, 6])
+    pd.testing.assert_frame_equal(
+        some.reset_index(drop=True), full[full["step"].isin([0, 4, 6])].reset_index(drop=True)
+    )
+    with pytest.raises(ValueError, match="record_steps needs random sampling"):
+        learning_curve(
+            JointLabelSpreading(), *args[:4], "uncertainty", 6, unlabeled, record_steps=[0]
+        )
 
 
 def test_learning_curve_is_deterministic_and_warm_start_exact(study_problem):

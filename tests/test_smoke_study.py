@@ -59,9 +59,13 @@ def test_every_output_exists_and_is_well_formed(study):
     )
     assert set(chordal["kernel"]) == {"chordal"} and len(chordal) == len(curves)
     summary = pd.read_csv(results / "summary.csv")
-    # 6 models x 2 strategies, 2 x 2 chordal, the ablation at 0 and 30 % (random)
-    assert len(summary) == 12 + 4 + 2 and summary["error_mean@0"].between(0, 1).all()
-    assert {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"} <= set(summary["model"])
+    # 6 models x 2 strategies, LabelSpreading's 2 (random), 2 x 2 chordal, the ablation at
+    # 0 and 30 % (random)
+    assert len(summary) == 12 + 2 + 4 + 2 and summary["error_mean@0"].between(0, 1).all()
+    readings = {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"}
+    assert readings <= set(summary["model"])
+    spreading = summary[summary["model"].str.startswith("labelspreading")]
+    assert set(spreading["strategy"]) == {"random"} and spreading["nested_selected"].isna().all()
     assert set(summary["kernel"]) == {"geodesic", "chordal"}
     # paired tests at the checkpoints reached (4 added: only the initial step)
     tests = summary.filter(like="p_vs_")

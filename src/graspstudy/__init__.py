@@ -36,6 +36,8 @@ _EXPORTS = {
         "select_model_nested",
     ),
     "simulation": ("simulate_grasps",),
+    "softlabels": ("OracleSoftLabelSSKLR", "soft_label_quality"),
+    "spreading": ("JointLabelSpreading",),
 }
 _MODULE_OF = {name: module for module, names in _EXPORTS.items() for name in names}
 __all__ = sorted(_MODULE_OF)

@@ -135,10 +135,14 @@ MODEL_NAMES = {
     "ssklr_consistent": "SSKLR, consistent p_m",
     "klr_sum": "KLR, summed eq. (1)",
     "ssklr_sum": "SSKLR, summed likelihood",
+    "labelspreading": "LabelSpreading (joint kernel)",
+    "labelspreading_knn": "LabelSpreading (kNN of the joint kernel)",
 }
 PAPER_MODELS = ("klr", "ssklr", "selftraining")  # Fig. 3-7 (the readings have their own)
 READINGS = ("klr", "klr_sum", "ssklr", "ssklr_consistent", "ssklr_sum")
 STYLES = {
+    ("labelspreading", "random"): ("#8c564b", "o-"),
+    ("labelspreading_knn", "random"): ("#bcbd22", "s-"),
     ("klr_sum", "random"): ("#17becf", "-"),
     ("klr_sum", "uncertainty"): ("#17becf", "--"),
     ("ssklr_consistent", "random"): ("#9467bd", "-"),
@@ -315,7 +319,7 @@ def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERN
     )
     greys = dict(zip(ablation, np.linspace(0.1, 0.75, max(len(ablation), 1))))
     for ax, metric in zip(axes[2:], ("error", "test_error")):
-        for model in ["klr", "ssklr", *ablation]:
+        for model in ["klr", "ssklr", *ablation, "labelspreading", "labelspreading_knn"]:
             group = curves[curves["model"] == model]
             if not len(group) or f"{metric}_mean" not in group.columns:
                 continue

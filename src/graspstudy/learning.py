@@ -16,6 +16,7 @@ from .kernels import ROTATIONS, ProjectedGram, bandwidths, joint_kernel
 from .lowrank import LowRankGram, solve_low_rank
 from .protocol import MODEL_NAMES
 from .solvers import DIRECT_SIZE, SOLVERS, solve
+from .spreading import JointLabelSpreading
 
 CLASSES = np.array([-1, 1])
 MARGINALS = ("paper", "consistent")  # SSKLR's readings of p_m in eq. (3)
@@ -480,6 +481,8 @@ STUDY_MODELS = {
     "ssklr_consistent": (SSKLR, {"marginal": "consistent"}),  # p_m the marginal of p_j
     "klr_sum": (KLR, {"likelihood": "sum"}),  # eq. (1) as printed: the summed likelihood
     "ssklr_sum": (SSKLR, {"likelihood": "sum"}),
+    "labelspreading": (JointLabelSpreading, {}),  # the off-the-shelf baseline
+    "labelspreading_knn": (JointLabelSpreading, {"n_neighbors": 10}),  # k selected
 }
 assert tuple(STUDY_MODELS) == MODEL_NAMES
 MODELS = {name: estimator for name, (estimator, _) in STUDY_MODELS.items()}

@@ -24,7 +24,22 @@ from .metrics import (
 )
 
 # the study's models (learning.STUDY_MODELS)
-MODEL_NAMES = ("klr", "ssklr", "selftraining", "ssklr_consistent", "klr_sum", "ssklr_sum")
+MODEL_NAMES = (
+    "klr",
+    "ssklr",
+    "selftraining",
+    "ssklr_consistent",
+    "klr_sum",
+    "ssklr_sum",
+    "labelspreading",
+    "labelspreading_knn",
+)
+# scikit-learn's LabelSpreading on the joint kernel: its curves use random sampling and are
+# evaluated at the summary's checkpoints only (a fit takes about 0.5 s at u = 4000, and
+# random queries do not need the model in between); no nested selection
+GRAPH_MODELS = ("labelspreading", "labelspreading_knn")
+CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
+SPREADING_ALPHAS = (0.2, 0.5, 0.8)
 # the models of eq. (3), in every reading, that the solver check solves by both solvers
 # (self-training is a sequence of KLR fits)
 SOLVER_CHECKED = ("klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum")
@@ -238,6 +253,7 @@ def learning_curve(
     test=None,
     warm_start=True,
     on_step=None,
+    record_steps=None,
 ) -> pd.DataFrame:
     """Grow the training set one query at a time from the realization's pool, refitting each time.
 
@@ -248,12 +264,18 @@ def learning_curve(
     cross-entropy perplexity, balanced error and Brier score; ``test=(indices, labels)``
     adds the same on a test set (``test_`` columns).
     ``on_step(step, model)`` is called after each fit (for progress or recording).
+    ``record_steps``: fit and record at these steps only (random sampling, whose queries do
+    not ask the model); None: every step.
     """
+    if record_steps is not None and strategy != "random":
+        raise ValueError("record_steps needs random sampling: other queries ask the model")
     curve = Curve(labeled, y, realization, strategy, n_added, seed, test)
     previous = None
     for step in range(n_added + 1):
         if step:
             curve.query(model.predict_proba)
+        if record_steps is not None and step not in record_steps:
+            continue
         model.fit_indices(
             gram, *curve.training_set, unlabeled, warm_start=previous if warm_start else None
         )
@@ -262,6 +284,14 @@ def learning_curve(
         if on_step is not None:
             on_step(step, model)
     return curve.table()
+
+
+def spreading_grid(knn: bool) -> list[dict]:
+    """LabelSpreading's grid: alpha in {0.2, 0.5, 0.8} for the dense kernel graph; for the
+    kNN graph, its k in the paper's K grid at scikit-learn's default alpha 0.2."""
+    if knn:
+        return [{"alpha": 0.2, "n_neighbors": k} for k in PAPER_NEIGHBORS]
+    return [{"alpha": a} for a in SPREADING_ALPHAS]
 
 
 def paper_grid(semi_supervised: bool) -> list[dict]:

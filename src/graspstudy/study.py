@@ -19,12 +19,15 @@ from .kernels import ProjectedGram, joint_kernel
 from .learning import MODELS, STUDY_MODELS
 from .metrics import error_rate
 from .protocol import (
+    CHECKPOINTS,
+    GRAPH_MODELS,
     SOLVER_CHECKED,
     learning_curve,
     make_realizations,
     paper_grid,
     select_model,
     select_model_nested,
+    spreading_grid,
 )
 from .softlabels import OracleSoftLabelSSKLR, flips, soft_label_quality
 
@@ -86,9 +89,14 @@ def model_factory(name: str, gram: ProjectedGram, solver="newton"):
     if name not in MODELS:
         raise ValueError(f"model must be one of {tuple(MODELS)}, got {name!r}")
     model, options = STUDY_MODELS[name]
-    grid = paper_grid("n_neighbors" in model().get_params())
+    if name in GRAPH_MODELS:
+        grid = spreading_grid("n_neighbors" in options)
+        fixed = {"rotation": gram.rotation, **options}
+    else:
+        grid = paper_grid("n_neighbors" in model().get_params())
+        fixed = {"rotation": gram.rotation, "solver": solver, **options}
     return (
-        lambda **p: model(rotation=gram.rotation, solver=solver, **options, **p),
+        lambda **p: model(**{**fixed, **p}),
         grid,
         model.uses_unlabeled,
     )
@@ -259,6 +267,11 @@ def run_curves(
                 progress(number)
     else:
         frames = []
+        record_steps = None
+        if model in GRAPH_MODELS:
+            if strategy != "random":
+                raise ValueError(f"{model} runs with random sampling only")
+            record_steps = [step for step in CHECKPOINTS if step <= protocol["added"]]
         for number in numbers:
             curve = learning_curve(
                 make(**params),
@@ -271,6 +284,7 @@ def run_curves(
                 data.unlabeled,
                 seed,
                 test=test,
+                record_steps=record_steps,
             )
             frames.append(curve)
             if progress is not None:

@@ -10,6 +10,8 @@ import pandas as pd
 from scipy.stats import bootstrap, wilcoxon
 from statsmodels.stats.multitest import multipletests
 
+from .protocol import CHECKPOINTS
+
 METRICS = (
     "n_labeled",
     "error",
@@ -23,7 +25,6 @@ METRICS = (
     "test_balanced_error",
     "test_brier",
 )
-CHECKPOINTS = (0, 10, 25, 50)  # samples added
 SUMMARY_COLUMNS = (  # at each checkpoint
     "error_mean",
     "error_std",

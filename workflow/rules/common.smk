@@ -3,7 +3,7 @@
 import json
 
 from graspstudy.figures import PAPER_FIGURES
-from graspstudy.protocol import MODEL_NAMES, SOLVER_CHECKED, realization_jobs
+from graspstudy.protocol import GRAPH_MODELS, MODEL_NAMES, SOLVER_CHECKED, realization_jobs
 from graspstudy.seeds import derive_seed
 
 OBJECTS = list(config["objects"])
@@ -87,9 +87,19 @@ SOFT_LABEL_NOISE = STUDY.get("soft_label_noise", []) if "ssklr" in STUDY["models
 READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_sum", "ssklr_sum")]
 
 
+def model_strategies():
+    """(model, strategy) of the main curves: LabelSpreading's with random sampling only."""
+    return [(m, s) for m in STUDY["models"] for s in STUDY["strategies"]
+            if m not in GRAPH_MODELS or s == "random"]
+
+
+# models with the honest nested selection beside the paper's (LabelSpreading: the paper's only)
+NESTED_MODELS = [m for m in STUDY["models"] if m not in GRAPH_MODELS]
+
+
 def study_curves():
-    return expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
-                  model=STUDY["models"], strategy=STUDY["strategies"]) + \
+    return [f"results/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
+            for m, s in model_strategies()] + \
         expand("results/{object}/curves/{model}_{strategy}_chordal.parquet", object=OFFLINE,
                model=KERNEL_MODELS, strategy=STUDY["strategies"]) + \
         expand("results/{object}/curves/ssklr_noise{noise}_random.parquet", object=OFFLINE,
@@ -126,9 +136,10 @@ def all_targets():
     affordance = expand(["results/{object}/affordance.png"], object=OFFLINE) \
         if "ssklr" in STUDY["models"] else []
     offline = affordance + expand(["results/{object}/gram.npz",
-                                   "results/{object}/selection/{model}.json",
-                                   "results/{object}/selection/{model}_nested.json"],
-                                  object=OFFLINE, model=STUDY["models"])
+                                   "results/{object}/selection/{model}.json"],
+                                  object=OFFLINE, model=STUDY["models"]) + \
+        expand("results/{object}/selection/{model}_nested.json", object=OFFLINE,
+               model=NESTED_MODELS)
     onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
     onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
     summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []

@@ -326,9 +326,10 @@ use rule curves as curves_chordal with:
 rule aggregate:
     input:
         curves=study_curves(),
-        selections=expand(["results/{object}/selection/{model}.json",
-                           "results/{object}/selection/{model}_nested.json"],
-                          object=OFFLINE, model=STUDY["models"]),
+        selections=expand("results/{object}/selection/{model}.json", object=OFFLINE,
+                          model=STUDY["models"]) +
+                   expand("results/{object}/selection/{model}_nested.json", object=OFFLINE,
+                          model=NESTED_MODELS),
     output:
         statistics="results/curve_statistics.parquet",
         summary=report("results/summary.csv", caption="../report/summary.rst",

@@ -77,7 +77,9 @@ properties:
           paddle if it is configured, else the first configured object
       models:
         type: array
-        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
+        items:
+          enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum, labelspreading,
+                 labelspreading_knn]
         minItems: 1
         default: [klr, ssklr, selftraining]
       strategies:

@@ -1,0 +1,126 @@
+"""The off-the-shelf semi-supervised baseline: scikit-learn's LabelSpreading on the joint
+kernel of Sec. III-A, with the study's fit contract (rows or Gram indices)."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.semi_supervised import LabelSpreading
+from sklearn.utils.validation import check_is_fitted
+
+from .grasps import as_grasp_rows, as_labels
+from .kernels import ROTATIONS, bandwidths, joint_kernel
+
+CLASSES = np.array([-1, 1])
+
+
+class JointLabelSpreading(ClassifierMixin, BaseEstimator):
+    """LabelSpreading (Zhou et al. 2004, as scikit-learn implements it) whose affinity is
+    the raw joint kernel between grasps: the graph-based semi-supervised learner a reader
+    would try first, on the same similarity SSKLR's soft labels use.
+
+    ``n_neighbors``: None for the dense kernel graph, or k for its kNN variant (each grasp
+    keeps its k largest kernel values, the graph symmetrized by the larger of the two).
+    ``alpha``: LabelSpreading's clamping factor (the share of a label taken from the
+    neighbours). Bandwidths default to those of the training rows; on a Gram, to its own.
+    """
+
+    uses_unlabeled = True
+
+    def __init__(
+        self,
+        alpha=0.2,
+        n_neighbors=None,
+        sigma_s=None,
+        sigma_r=None,
+        rotation="geodesic",
+        max_iter=1000,
+        tol=1e-3,
+    ):
+        self.alpha = alpha
+        self.n_neighbors = n_neighbors
+        self.sigma_s = sigma_s
+        self.sigma_r = sigma_r
+        self.rotation = rotation
+        self.max_iter = max_iter
+        self.tol = tol
+
+    def _check_params(self):
+        if not 0 < self.alpha < 1:
+            raise ValueError(f"alpha must be in (0, 1), got {self.alpha!r}")
+        k = self.n_neighbors
+        if k is not None and not (isinstance(k, (int, np.integer)) and k >= 1):
+            raise ValueError(f"n_neighbors must be a positive integer or None, got {k!r}")
+        if self.rotation not in ROTATIONS:
+            raise ValueError(f"rotation must be one of {ROTATIONS}, got {self.rotation!r}")
+
+    def _affinity(self, A, B):
+        K = joint_kernel(A, B, self.sigma_s_, self.sigma_r_, self.rotation)
+        if self.n_neighbors is None or A.shape != B.shape or not np.array_equal(A, B):
+            return K  # predictions: the kernel to the training grasps, as scikit-learn's rbf
+        k = min(int(self.n_neighbors) + 1, len(K))  # +1: each grasp is its own neighbour
+        keep = np.argpartition(-K, k - 1, axis=1)[:, :k]
+        rows = np.repeat(np.arange(len(K)), k)
+        graph = scipy.sparse.csr_matrix(
+            (K[rows, keep.ravel()], (rows, keep.ravel())), shape=K.shape
+        )
+        return graph.maximum(graph.T).tocsr()
+
+    def _fit_rows(self, rows, y_l, n_labeled):
+        self._check_params()
+        targets = np.full(len(rows), -1)  # scikit-learn's mark of an unlabeled sample
+        targets[:n_labeled] = (as_labels(y_l, n_labeled) == 1).astype(int)
+        self.spreading_ = LabelSpreading(
+            kernel=self._affinity, alpha=self.alpha, max_iter=self.max_iter, tol=self.tol
+        ).fit(rows, targets)
+        self.classes_ = CLASSES.copy()
+        self.n_features_in_ = 7
+        return self
+
+    def fit(self, X, y, X_unlabeled=None):
+        """Fit on grasp rows ``X`` with labels ``y`` (-1/+1) and unlabeled rows."""
+        X_l = as_grasp_rows(X, "X")
+        X_u = np.zeros((0, 7)) if X_unlabeled is None else as_grasp_rows(X_unlabeled, "X_unlabeled")
+        rows = np.vstack([X_l, X_u])
+        if self.sigma_s is None or self.sigma_r is None:
+            self.sigma_s_, self.sigma_r_ = bandwidths(rows, self.rotation)
+        else:
+            self.sigma_s_, self.sigma_r_ = self.sigma_s, self.sigma_r
+        self.gram_ = None
+        return self._fit_rows(rows, y, len(X_l))
+
+    def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
+        """Fit on the grasps of a ``ProjectedGram`` (its points and bandwidths; the raw
+        kernel, not the projected one: spreading needs non-negative affinities)."""
+        labeled = np.asarray(labeled, dtype=int)
+        unlabeled = np.asarray(unlabeled, dtype=int)
+        if gram.rotation != self.rotation:
+            raise ValueError(
+                f"rotation={self.rotation!r} differs from the Gram's {gram.rotation!r}"
+            )
+        self.sigma_s_, self.sigma_r_ = gram.sigma_s, gram.sigma_r
+        self.gram_ = gram
+        rows = gram.points[np.concatenate([labeled, unlabeled])]
+        return self._fit_rows(rows, y, len(labeled))
+
+    def predict_proba(self, X) -> np.ndarray:
+        """p(y | x), columns for ``classes_ = [-1, +1]``; ``X``: grasp rows, or integer
+        indices into the Gram for a model fit with ``fit_indices``."""
+        check_is_fitted(self, "spreading_")
+        X = np.asarray(X)
+        if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
+            if self.gram_ is None:
+                raise ValueError("this model was fit on grasp rows: pass rows, not indices")
+            X = self.gram_.points[X]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            proba = self.spreading_.predict_proba(as_grasp_rows(X))
+        # classes 0 (failure) and 1 (success); a class spreading never reached stays 0
+        out = np.zeros((len(X), 2))
+        out[:, self.spreading_.classes_.astype(int)] = proba
+        # a grasp whose kernel to every training grasp underflows to 0 gets no label: 1/2
+        out[~np.isfinite(out).all(axis=1)] = 0.5
+        return out
+
+    def predict(self, X) -> np.ndarray:
+        return self.classes_[(self.predict_proba(X)[:, 1] > 0.5).astype(int)]
