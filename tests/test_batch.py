@@ -105,6 +105,33 @@ def test_curves_in_lockstep_query_the_same_grasps(problem):
         np.testing.assert_allclose(table["test_perplexity"], alone["test_perplexity"], atol=1e-9)
 
 
+def test_random_curves_recorded_at_checkpoints_are_those_rows_of_the_full_curves(problem):
+    gram, y, labeled, unlabeled, test = problem
+    shared = SharedUnlabeled(gram, unlabeled, labeled, test)
+    realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=2, n_initial=4, seed=1)
+    pairs = [(r, "random") for r in realizations]
+    args = (shared, labeled, y[labeled], pairs, 8, 5, (test, y[test]))
+    full = learning_curves(lambda: SSKLR(1e-3, 20), *args)
+    some = learning_curves(lambda: SSKLR(1e-3, 20), *args, record_steps=[0, 5, 8])
+    for a, b in zip(full, some):
+        a = a[a["step"].isin([0, 5, 8])].reset_index(drop=True)
+        np.testing.assert_array_equal(b["queried"], a["queried"])  # the same random grasps
+        np.testing.assert_array_equal(b["error"], a["error"])
+        # the same optimum, reached from another warm start
+        np.testing.assert_allclose(b["test_perplexity"], a["test_perplexity"], atol=1e-6)
+    with pytest.raises(ValueError, match="record_steps needs random sampling"):
+        learning_curves(
+            lambda: SSKLR(1e-3, 20),
+            shared,
+            labeled,
+            y[labeled],
+            [(realizations[0], "uncertainty")],
+            8,
+            5,
+            record_steps=[0],
+        )
+
+
 def test_selection_in_lockstep_chooses_as_one_at_a_time(problem):
     gram, y, labeled, unlabeled, test = problem
     shared = SharedUnlabeled(gram, unlabeled, labeled, test)

@@ -128,15 +128,16 @@ def test_soft_labels_are_scored_and_the_ablation_runs_on_the_same_realizations(s
     assert quality[["accuracy", "pair_accuracy"]].stack().between(0, 1).all()
     curves = results / "table_tennis_paddle" / "curves"
     plain = pd.read_parquet(curves / "ssklr_random.parquet")
+    at_checkpoints = plain[plain["step"] == 0].reset_index(drop=True)  # 4 added: step 0
     for noise in (0, 30):
         ablation = pd.read_parquet(curves / f"ssklr_noise{noise}_random.parquet")
         assert set(ablation["model"]) == {f"ssklr_noise{noise}"}
         for column in ("realization", "fold", "step", "n_labeled", "queried"):
-            assert ablation[column].tolist() == plain[column].tolist(), column
+            assert ablation[column].tolist() == at_checkpoints[column].tolist(), column
     # simulated soft labels change the fits, and flipping 30 % of them changes them again
     exact = pd.read_parquet(curves / "ssklr_noise0_random.parquet")
     noisy = pd.read_parquet(curves / "ssklr_noise30_random.parquet")
-    assert not np.allclose(exact["brier"], plain["brier"])
+    assert not np.allclose(exact["brier"], at_checkpoints["brier"])
     assert not np.allclose(exact["brier"], noisy["brier"])
 
 

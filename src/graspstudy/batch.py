@@ -162,21 +162,39 @@ def fit_many(models, shared: SharedUnlabeled, training_sets, warm_starts=None, u
 
 
 def learning_curves(
-    make_model, shared: SharedUnlabeled, labeled, y, curves_of, n_added, seed, test=None
+    make_model,
+    shared: SharedUnlabeled,
+    labeled,
+    y,
+    curves_of,
+    n_added,
+    seed,
+    test=None,
+    record_steps=None,
 ) -> list:
     """:func:`protocol.learning_curve` for many (realization, strategy) pairs at once:
     ``curves_of`` lists the pairs; each step fits all their models in lockstep. Returns one
-    table per pair, in order."""
+    table per pair, in order. ``record_steps`` (random sampling only): fit and record at
+    these steps only."""
     from .protocol import Curve  # protocol imports the models, which this module extends
 
+    if record_steps is not None and any(strategy != "random" for _, strategy in curves_of):
+        raise ValueError("record_steps needs random sampling: other queries ask the model")
     curves = [Curve(labeled, y, r, strategy, n_added, seed, test) for r, strategy in curves_of]
     models = [make_model() for _ in curves]
+    fitted = False
     for step in range(n_added + 1):
         if step:
-            for curve, proba in zip(curves, proba_functions(shared, models)):
+            probas = (
+                proba_functions(shared, models) if record_steps is None else [None] * len(curves)
+            )
+            for curve, proba in zip(curves, probas):
                 curve.query(proba)
+        if record_steps is not None and step not in record_steps:
+            continue
         sets = [curve.training_set for curve in curves]
-        fit_many(models, shared, sets, warm_starts=models if step else None)
+        fit_many(models, shared, sets, warm_starts=models if fitted else None)
+        fitted = True
         for curve, proba in zip(curves, proba_functions(shared, models)):
             curve.record(step, proba)
     return [curve.table() for curve in curves]

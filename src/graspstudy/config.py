@@ -54,6 +54,9 @@ def schema_errors(config: dict, schema_path) -> list[str]:
     return lines
 
 
+NESTED_BY_DEFAULT = ("klr", "ssklr", "selftraining")
+
+
 def default_objects(objects) -> tuple[list[str], list[str]]:
     """The defaults of ``study.offline`` and ``onpolicy.objects`` for these objects: the
     paper's objects where they are configured (the paddle offline, the watering can
@@ -74,6 +77,9 @@ def completed(config: dict, schema_path) -> dict:
     config.setdefault("study", {}).setdefault("offline", offline)
     config.setdefault("onpolicy", {}).setdefault("objects", onpolicy)
     validate(config, str(schema_path), set_default=True)
+    study = config["study"]
+    if study["nested_selection"] is None:  # the paper's models (and self-training)
+        study["nested_selection"] = [m for m in study["models"] if m in NESTED_BY_DEFAULT]
     return config
 
 
@@ -120,6 +126,12 @@ def _check_study(config: dict) -> None:
     sizes = study["unlabeled_sizes"]
     if sizes and "ssklr" not in models:
         raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
+    for model in study["nested_selection"]:
+        if model not in models:
+            raise ValueError(
+                f"study.nested_selection: {model!r} is not one of study.models "
+                f"({', '.join(models)})"
+            )
     if study["soft_label_noise"] and "ssklr" not in models:
         raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:

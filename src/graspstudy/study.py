@@ -243,6 +243,12 @@ def run_curves(
     ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
     soft labels (model name ``ssklr_noise{percent}`` in the table)."""
     make, _, semi = model_factory(model, data.gram, solver)
+    record_steps = None
+    if model in GRAPH_MODELS or soft_label_noise is not None:
+        # evaluated at the checkpoints only: random queries do not need the model between
+        if strategy != "random":
+            raise ValueError(f"{model} runs with random sampling only")
+        record_steps = [step for step in CHECKPOINTS if step <= protocol["added"]]
     if soft_label_noise is not None:
         if model != "ssklr":
             raise ValueError(f"the soft-label ablation is of ssklr, not {model}")
@@ -261,17 +267,13 @@ def run_curves(
             protocol["added"],
             seed,
             test,
+            record_steps,
         )
         if progress is not None:
             for number in numbers:
                 progress(number)
     else:
         frames = []
-        record_steps = None
-        if model in GRAPH_MODELS:
-            if strategy != "random":
-                raise ValueError(f"{model} runs with random sampling only")
-            record_steps = [step for step in CHECKPOINTS if step <= protocol["added"]]
         for number in numbers:
             curve = learning_curve(
                 make(**params),

@@ -93,8 +93,8 @@ def model_strategies():
             if m not in GRAPH_MODELS or s == "random"]
 
 
-# models with the honest nested selection beside the paper's (LabelSpreading: the paper's only)
-NESTED_MODELS = [m for m in STUDY["models"] if m not in GRAPH_MODELS]
+# models with the honest nested selection beside the paper's
+NESTED_MODELS = [m for m in STUDY["models"] if m in STUDY["nested_selection"]]
 
 
 def study_curves():

@@ -105,6 +105,14 @@ properties:
         description: >
           smaller unlabeled sets (nested subsets of dataset.unlabeled) on which SSKLR's curves
           are run again, for the error-against-u figure; needs ssklr under study.models
+      nested_selection:
+        type: [array, "null"]
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
+        default: null
+        description: >
+          models (of study.models) that also get the honest nested selection, which chooses
+          per fold without seeing it, beside the paper's (about three times its cost); null:
+          those of klr, ssklr and selftraining that are under study.models
       soft_label_noise:
         type: array
         items: {type: integer, minimum: 0, maximum: 100}
