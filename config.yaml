@@ -44,9 +44,12 @@ dataset:
 # at a time, the paper's grid for n_neighbors and epsilon chosen at the initial step.
 study:
   offline: [table_tennis_paddle]
-  # selftraining: the baseline of the paper's ref. [20]; ssklr_consistent, klr_sum,
-  # ssklr_sum: the other readings of eq. (3) and (1) (see the readings figure)
-  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]
+  # selftraining: the baseline of the paper's ref. [20]; ssklr_consistent, klr_sum: the other
+  # readings of eq. (3) and (1) (see the readings figure; ssklr_sum, SSKLR with eq. (1)'s
+  # sum, is left out: at its selected epsilon / l its curves take minutes each);
+  # labelspreading(_knn): scikit-learn's LabelSpreading on the joint kernel (random sampling)
+  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, labelspreading,
+           labelspreading_knn]
   strategies: [random, uncertainty]
   folds: 4
   train_sets: 5
@@ -59,7 +62,8 @@ study:
   # 4000), for the error-against-u figure (about 4 more minutes on 2 cores)
   unlabeled_sizes: [250, 500, 1000, 2000]
   # beyond the paper: the soft-label ablation, SSKLR's random-sampling curves again with
-  # soft labels that are the simulated labels, this percentage of them flipped
+  # soft labels that are the simulated labels, this percentage of them flipped (evaluated
+  # at 0, 10, 25 and 50 added)
   soft_label_noise: [0, 10, 20, 30, 40]
   # beyond the paper: these models' curves again with the chordal kernel (positive
   # semidefinite) in place of the geodesic one, with the same hyperparameters
