@@ -232,10 +232,12 @@ def test_summed_likelihood_is_the_mean_form_at_epsilon_over_l():
     test = random_grasps(50, 8)
     summed = KLR(1e-2, likelihood="sum").fit(X, y)
     mean = KLR(1e-2 / 20).fit(X, y)
-    np.testing.assert_allclose(summed.predict_proba(test), mean.predict_proba(test), atol=1e-10)
+    np.testing.assert_allclose(summed.predict_proba(test), mean.predict_proba(test), atol=1e-8)
+    # objective_ is eq. (1)'s own value: l times the mean form's at epsilon / l
+    assert summed.objective_ == pytest.approx(20 * mean.objective_, rel=1e-9)
     semi = SSKLR(1e-2, 10, likelihood="sum").fit(X, y, U)
     semi_mean = SSKLR(1e-2 / 20, 10).fit(X, y, U)
-    np.testing.assert_allclose(semi.predict_proba(test), semi_mean.predict_proba(test), atol=1e-10)
+    np.testing.assert_allclose(semi.predict_proba(test), semi_mean.predict_proba(test), atol=1e-8)
     # eq. (1) as printed regularizes less than the mean form at the same epsilon
     assert (
         np.abs(summed.decision_function(test)).mean()

@@ -32,8 +32,9 @@ def test_fit_on_rows_equals_fit_on_the_gram_and_learns(problem, k):
 def test_the_knn_graph_keeps_each_grasps_nearest_by_the_joint_kernel(problem):
     X, y, labeled, unlabeled, gram = problem
     model = JointLabelSpreading(n_neighbors=5).fit_indices(gram, labeled, y[labeled], unlabeled)
-    rows = gram.points[np.concatenate([labeled, unlabeled])]
-    graph = model._affinity(rows, rows)
+    order = np.concatenate([labeled, unlabeled])
+    rows = gram.points[order]
+    graph = model._affinity(order.astype(float)[:, None], order.astype(float)[:, None])
     assert scipy.sparse.issparse(graph) and (graph != graph.T).nnz == 0
     K = joint_kernel(rows, rows, gram.sigma_s, gram.sigma_r)
     nearest = np.argsort(-K[0])[:6]  # itself and its 5 nearest

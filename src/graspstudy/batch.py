@@ -147,9 +147,9 @@ def fit_many(models, shared: SharedUnlabeled, training_sets, warm_starts=None, u
         k = min(model.n_neighbors, len(unlabeled))
         K_ul, neighbours = shared.soft_kernel(unlabeled, labeled, k)
         train, c, weights = model._targets(gram, labeled, y, unlabeled, K_ul, neighbours)
-        epsilon = model._solver_epsilon(len(labeled))
-        options = model._newton_options(gram, train, warm, epsilon)
-        problems.append(newton_steps(c, epsilon, weights=weights, **options))
+        c, weights = model._in_scale(c, weights, len(labeled))
+        options = model._newton_options(gram, train, warm)
+        problems.append(newton_steps(c, model.epsilon, weights=weights, **options))
         prepared.append((train, c))
     positions = [shared.positions(train) for train, _ in prepared]
     solutions = solve_newton_many(

@@ -160,33 +160,34 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             raise ValueError("indices must not repeat")
         return labeled, as_labels(y, len(labeled)), unlabeled
 
-    def _solver_epsilon(self, n_labeled):
-        """The epsilon of eq. (3) as solved: ``epsilon`` for the mean log-likelihood, and
-        ``epsilon / l`` for the summed one (``likelihood="sum"``: maximizing
-        sum_k log p(y_k | x_k) - epsilon |w|^2 is maximizing l times the mean form with
-        epsilon / l)."""
-        if getattr(self, "likelihood", "mean") == "sum":
-            return self.epsilon / max(n_labeled, 1)
-        return self.epsilon
+    def _in_scale(self, c, weights, n_labeled):
+        """(c, marginal weights) of the problem as solved: as given for the mean
+        log-likelihood; times l for the summed one (``likelihood="sum"``: maximizing
+        sum_k log p(y_k | x_k) - epsilon |w|^2, l times the data term of the mean form), so
+        that the solvers' tolerances apply to the printed objective itself."""
+        if getattr(self, "likelihood", "mean") != "sum":
+            return c, weights
+        marginal = np.full(len(c), 1.0 / len(c)) if weights is None else weights
+        return c * n_labeled, marginal * n_labeled
 
     def _fit(self, gram, train, c, warm_start=None, weights=None, n_labeled=None):
-        epsilon = self._solver_epsilon(len(train) if n_labeled is None else n_labeled)
+        epsilon = self.epsilon
+        c, weights = self._in_scale(c, weights, len(train) if n_labeled is None else n_labeled)
         if isinstance(gram, LowRankGram):
             return self._fit_low_rank(gram, train, c, warm_start, weights, epsilon)
         K = gram.block(train)
         options = {}
         if self.solver == "newton":
-            options = self._newton_options(gram, train, warm_start, epsilon)
+            options = self._newton_options(gram, train, warm_start)
             if len(train) > DIRECT_SIZE:
                 options["K_single"] = gram.block(train, dtype=np.float32)
         solution = solve(K, c, epsilon, self.solver, weights, **options)
         return self._solved(gram, train, c, solution)
 
-    def _newton_options(self, gram, train, warm_start, epsilon=None):
+    def _newton_options(self, gram, train, warm_start):
         """The Newton solver's options on ``gram``'s rows ``train``: its stopping rule, the
         preconditioner (only the eigenpairs above 2 epsilon n, at least one), a warm start."""
-        epsilon = self.epsilon if epsilon is None else epsilon
-        above = np.flatnonzero(gram.head_values > 2 * epsilon * len(train))
+        above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
         above = above if len(above) else np.arange(1)
         options = {
             "tol": self.tol,
@@ -283,8 +284,9 @@ class KLR(_KernelLogisticRegression):
 
     ``likelihood``: ``"mean"`` maximizes (1/l) sum_k log p(y_k | x_k) - epsilon |w|^2, what
     the MaxEnt derivation of Sec. III-B gives (p_m = p_j = 1/l); ``"sum"`` maximizes
-    sum_k log p(y_k | x_k) - epsilon |w|^2, eq. (1) as printed. Same optimum as the mean
-    form at epsilon / l: with epsilon fixed while l grows, the sum form regularizes less.
+    sum_k log p(y_k | x_k) - epsilon |w|^2, eq. (1) as printed (``objective_`` is then its
+    value). Same optimum as the mean form at epsilon / l: with epsilon fixed while l grows,
+    the sum form regularizes less.
     ``sigma_s``/``sigma_r`` default to the bandwidths of the training rows (Sec. III-A).
     ``rank``: fit on rows with a Nyström factor of that rank instead of the exact kernel
     (``graspstudy.lowrank``; its ``trace_error`` tells what it leaves out). Unlabeled rows

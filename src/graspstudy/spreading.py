@@ -56,7 +56,10 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
             raise ValueError(f"rotation must be one of {ROTATIONS}, got {self.rotation!r}")
 
     def _affinity(self, A, B):
-        K = joint_kernel(A, B, self.sigma_s_, self.sigma_r_, self.rotation)
+        if self.gram_ is not None:  # A, B: columns of Gram indices (see fit_indices)
+            K = _RAW.block(self.gram_, A[:, 0].astype(int), B[:, 0].astype(int))
+        else:
+            K = joint_kernel(A, B, self.sigma_s_, self.sigma_r_, self.rotation)
         if self.n_neighbors is None or A.shape != B.shape or not np.array_equal(A, B):
             return K  # predictions: the kernel to the training grasps, as scikit-learn's rbf
         k = min(int(self.n_neighbors) + 1, len(K))  # +1: each grasp is its own neighbour
@@ -67,13 +70,13 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
         )
         return graph.maximum(graph.T).tocsr()
 
-    def _fit_rows(self, rows, y_l, n_labeled):
+    def _fit_rows(self, samples, y_l, n_labeled):
         self._check_params()
-        targets = np.full(len(rows), -1)  # scikit-learn's mark of an unlabeled sample
+        targets = np.full(len(samples), -1)  # scikit-learn's mark of an unlabeled sample
         targets[:n_labeled] = (as_labels(y_l, n_labeled) == 1).astype(int)
         self.spreading_ = LabelSpreading(
             kernel=self._affinity, alpha=self.alpha, max_iter=self.max_iter, tol=self.tol
-        ).fit(rows, targets)
+        ).fit(samples, targets)
         self.classes_ = CLASSES.copy()
         self.n_features_in_ = 7
         return self
@@ -101,8 +104,10 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
             )
         self.sigma_s_, self.sigma_r_ = gram.sigma_s, gram.sigma_r
         self.gram_ = gram
-        rows = gram.points[np.concatenate([labeled, unlabeled])]
-        return self._fit_rows(rows, y, len(labeled))
+        # the samples LabelSpreading sees are the grasps' Gram indices: the affinity looks
+        # them up in the object's raw kernel, computed once for all fits (_RawKernel)
+        index = np.concatenate([labeled, unlabeled]).astype(float)[:, None]
+        return self._fit_rows(index, y, len(labeled))
 
     def predict_proba(self, X) -> np.ndarray:
         """p(y | x), columns for ``classes_ = [-1, +1]``; ``X``: grasp rows, or integer
@@ -112,9 +117,13 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
         if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
             if self.gram_ is None:
                 raise ValueError("this model was fit on grasp rows: pass rows, not indices")
-            X = self.gram_.points[X]
+            samples = X.astype(float)[:, None]
+        elif self.gram_ is not None:
+            raise ValueError("this model was fit on a Gram: pass integer indices into it")
+        else:
+            samples = as_grasp_rows(X)
         with np.errstate(invalid="ignore", divide="ignore"):
-            proba = self.spreading_.predict_proba(as_grasp_rows(X))
+            proba = self.spreading_.predict_proba(samples)
         # classes 0 (failure) and 1 (success); a class spreading never reached stays 0
         out = np.zeros((len(X), 2))
         out[:, self.spreading_.classes_.astype(int)] = proba
@@ -124,3 +133,31 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
 
     def predict(self, X) -> np.ndarray:
         return self.classes_[(self.predict_proba(X)[:, 1] > 0.5).astype(int)]
+
+
+class _RawKernel:
+    """The raw joint kernel among the grasps of one Gram that fits have asked for, kept and
+    grown as new grasps come: LabelSpreading's fits on one object (every step, realization
+    and grid point) share the unlabeled set, and its kernel takes longer than the spreading."""
+
+    def __init__(self):
+        self.gram = None
+
+    def block(self, gram, rows, columns) -> np.ndarray:
+        if gram is not self.gram:  # one object at a time
+            self.gram, self.members = gram, np.zeros(0, dtype=int)
+            self.at, self.matrix = np.full(len(gram.points), -1), np.zeros((0, 0))
+        new = np.setdiff1d(np.union1d(rows, columns), self.members)
+        if len(new):
+            P, old = gram.points, self.members
+            kernel = lambda a, b: joint_kernel(  # noqa: E731
+                P[a], P[b], gram.sigma_s, gram.sigma_r, gram.rotation
+            )
+            across = kernel(new, old)
+            self.matrix = np.block([[self.matrix, across.T], [across, kernel(new, new)]])
+            self.at[new] = np.arange(len(old), len(old) + len(new))
+            self.members = np.concatenate([old, new])
+        return self.matrix[np.ix_(self.at[rows], self.at[columns])]
+
+
+_RAW = _RawKernel()
