@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.special import xlogy
-from sklearn.metrics import balanced_accuracy_score, brier_score_loss
 
 from .grasps import as_labels
 
@@ -50,6 +49,8 @@ def balanced_error(y_true, proba) -> float:
     """The mean of the error on the successes and the error on the failures: what the
     error is on a set of natural class balance (successes are rare) once each class
     counts equally; 1 - scikit-learn's balanced accuracy."""
+    from sklearn.metrics import balanced_accuracy_score  # here: it takes a second to import
+
     proba = _check_proba(proba)
     y = as_labels(y_true, len(proba), "y_true", both_classes=False)
     predicted = np.where(proba[:, 1] > proba[:, 0], 1, -1)
@@ -59,6 +60,8 @@ def balanced_error(y_true, proba) -> float:
 def brier_score(y_true, proba) -> float:
     """mean (p(success | x) - [y = +1])^2: a proper score, unlike the paper's perplexity
     (which rewards confidence whether it is right or wrong)."""
+    from sklearn.metrics import brier_score_loss
+
     proba = _check_proba(proba)
     y = as_labels(y_true, len(proba), "y_true", both_classes=False)
     return float(brier_score_loss(y == 1, proba[:, 1]))
