@@ -1,4 +1,4 @@
-# A small configuration that runs every stage of the workflow in about a minute on 2 cores:
+# A small configuration that runs every stage of the workflow in under two minutes on 2 cores:
 #   snakemake --cores 2 --configfile tests/smoke.yaml
 seed: 0
 objects:

@@ -134,7 +134,8 @@ properties:
     additionalProperties: false
     default: {}
     description: >
-      each realization's initial KLR and SSKLR solved by both solvers; a disagreement beyond
+      each realization's initial models of eq. (3) (KLR, SSKLR and their readings) solved by
+      both solvers; a disagreement beyond
       |dR| <= 1e-6 max(1, |R|) or |dp| <= 1e-4 fails the run
     properties:
       unlabeled: {type: integer, minimum: 0, default: 500, description: unlabeled points in the SSKLR check}
