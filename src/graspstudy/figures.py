@@ -225,6 +225,19 @@ METRIC_LABELS = {
 }
 
 
+def _mean_line(ax, group, metric, model, style, width):
+    """One model's mean curve of ``metric`` against the added samples."""
+    color, line = style
+    ax.plot(
+        group["step"],
+        group[f"{metric}_mean"],
+        line,
+        color=color,
+        linewidth=width,
+        label=model_label(model),
+    )
+
+
 def plot_readings(stats, obj, path, kernel=MAIN_KERNEL):
     """The readings of eq. (1) and (3) side by side: validation and test error, random and
     uncertainty sampling, and the two perplexities (the paper's ignores the labels)."""
@@ -242,21 +255,12 @@ def plot_readings(stats, obj, path, kernel=MAIN_KERNEL):
     ]
     panels = [(m, st) for m, st in panels if f"{m}_mean" in rows.columns]
     columns = 4
-    fig, axes = plt.subplots(
-        -(-len(panels) // columns), columns, figsize=(4.0 * columns, 3.2 * -(-len(panels) // 4))
-    )
+    lines = -(-len(panels) // columns)
+    fig, axes = plt.subplots(lines, columns, figsize=(4.0 * columns, 3.2 * lines))
     axes = np.atleast_1d(axes).ravel()
     for ax, (metric, strategy) in zip(axes, panels):
         for model, group in rows[rows["strategy"] == strategy].groupby("model", sort=False):
-            color, line = STYLES.get((model, "random"), ("0.3", "-"))
-            ax.plot(
-                group["step"],
-                group[f"{metric}_mean"],
-                line,
-                color=color,
-                linewidth=1.5,
-                label=model_label(model),
-            )
+            _mean_line(ax, group, metric, model, STYLES.get((model, "random"), ("0.3", "-")), 1.5)
         ax.set_title(
             f"{METRIC_LABELS.get(metric, metric)}\n"
             f"{'uncertainty' if strategy == 'uncertainty' else 'random'} sampling",
@@ -323,15 +327,8 @@ def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERN
             group = curves[curves["model"] == model]
             if not len(group) or f"{metric}_mean" not in group.columns:
                 continue
-            color, line = STYLES.get((model, "random"), (str(greys.get(model, 0.3)), "-."))
-            ax.plot(
-                group["step"],
-                group[f"{metric}_mean"],
-                line,
-                color=color,
-                linewidth=1.4,
-                label=model_label(model),
-            )
+            style = STYLES.get((model, "random"), (str(greys.get(model, 0.3)), "-."))
+            _mean_line(ax, group, metric, model, style, 1.4)
         ax.set_xlabel("labeled samples added (random)")
         ax.set_ylabel(METRIC_LABELS.get(metric, metric))
         ax.grid(alpha=0.3)

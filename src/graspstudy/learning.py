@@ -171,17 +171,16 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         return c * n_labeled, marginal * n_labeled
 
     def _fit(self, gram, train, c, warm_start=None, weights=None, n_labeled=None):
-        epsilon = self.epsilon
         c, weights = self._in_scale(c, weights, len(train) if n_labeled is None else n_labeled)
         if isinstance(gram, LowRankGram):
-            return self._fit_low_rank(gram, train, c, warm_start, weights, epsilon)
+            return self._fit_low_rank(gram, train, c, warm_start, weights)
         K = gram.block(train)
         options = {}
         if self.solver == "newton":
             options = self._newton_options(gram, train, warm_start)
             if len(train) > DIRECT_SIZE:
                 options["K_single"] = gram.block(train, dtype=np.float32)
-        solution = solve(K, c, epsilon, self.solver, weights, **options)
+        solution = solve(K, c, self.epsilon, self.solver, weights, **options)
         return self._solved(gram, train, c, solution)
 
     def _newton_options(self, gram, train, warm_start):
@@ -220,7 +219,7 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         self.duality_gap_ = solution.gap
         return self
 
-    def _fit_low_rank(self, gram, train, c, warm_start, weights, epsilon):
+    def _fit_low_rank(self, gram, train, c, warm_start, weights):
         if self.solver != "newton":
             raise ValueError("a LowRankGram is solved by solver='newton'")
         v0 = None
@@ -229,7 +228,7 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
                 raise ValueError("warm_start must be a model fit on the same Gram")
             v0 = warm_start.weights_
         solution = solve_low_rank(
-            gram.rows(train), c, epsilon, v0, self.tol, self.max_iter, weights
+            gram.rows(train), c, self.epsilon, v0, self.tol, self.max_iter, weights
         )
         self.weights_ = solution.alpha  # the feature-space weights v, s(x) = phi(x) . v
         self.alpha_ = None

@@ -25,7 +25,7 @@ import scipy.linalg
 
 from .grasps import as_grasp_rows
 from .kernels import PROJECTION_RTOL, joint_kernel
-from .solvers import Solution, dual_objective, objective
+from .solvers import Solution, dual_objective, gradient_residual, objective
 
 CHUNK = 4096  # kernel rows computed at a time, to bound memory
 
@@ -125,7 +125,7 @@ def solve_low_rank(Phi, c, epsilon, v0=None, tol=1e-13, max_iter=100, weights=No
             v, s, R = np.array(v0, dtype=float), s0, R0
     gap = np.inf
     for iteration in range(1, max_iter + 1):
-        residual = c - (np.tanh(s) / n if w is None else w * np.tanh(s))
+        residual = gradient_residual(c, s, 0.0, epsilon, w)  # c - m tanh(s)
         Pr = Phi.T @ residual
         # grad R = Phi' (c - m tanh(s)) - 2 epsilon v;  the dual needs K v_d = Phi Phi' v_d
         gap = dual_objective(c, s, Phi @ Pr, epsilon, w) - R

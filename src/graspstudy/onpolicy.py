@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
-from scipy.stats import bootstrap
 
 from .active import most_uncertain, random_sampling
 from .batch import SharedUnlabeled, batchable, fit_many, proba_functions
@@ -19,6 +18,7 @@ from .kernels import joint_kernel
 from .learning import SSKLR
 from .params import with_defaults
 from .simulation import simulate_grasps
+from .summary import mean_interval
 
 DEFAULTS = {
     "initial_per_class": 10,
@@ -270,10 +270,8 @@ def _bootstrap_over_seeds(values) -> list | None:
         return None
     if np.ptp(values) == 0:
         return [float(values[0])] * 2
-    result = bootstrap(
-        (values,), np.mean, n_resamples=9999, method="percentile", rng=np.random.default_rng(0)
-    )
-    return [float(result.confidence_interval.low), float(result.confidence_interval.high)]
+    _, low, high = mean_interval(values)
+    return [low, high]
 
 
 def _share(tests, column) -> dict:
@@ -287,7 +285,7 @@ def _share(tests, column) -> dict:
     }
 
 
-def summarize(tests: pd.DataFrame, scores=None, queries=None) -> dict:
+def summarize(tests: pd.DataFrame, scores: pd.DataFrame, queries: pd.DataFrame) -> dict:
     """The paper's count (AS right on the top disagreements; the paper: 10 of 10) with the
     reader's checks beside it. Seeds are the independent units: every share comes as its
     mean over seeds with a 95 % bootstrap interval over seeds (the tests of one seed share
@@ -299,7 +297,7 @@ def summarize(tests: pd.DataFrame, scores=None, queries=None) -> dict:
       and over all sign disagreements, from the stored simulated labels;
     - ``queries``: the success rate of each strategy's queries and their largest kernel
       value to the labeled grasps, beside the pool's median of it."""
-    top = tests[tests["test"] == "disagreement"] if "test" in tests else tests
+    top = tests[tests["test"] == "disagreement"]
     n, k = len(top), int(top["active_right"].sum())
     summary = {
         "tests": n,
@@ -309,24 +307,22 @@ def summarize(tests: pd.DataFrame, scores=None, queries=None) -> dict:
         "active_share": k / n if n else float("nan"),
     }
     if n:
-        summary["active_share_ci95_over_seeds"] = _bootstrap_over_seeds(
-            top.groupby("seed")["active_right"].mean()
-        )
+        active = _share(top, "active_right")
+        summary["active_share_ci95_over_seeds"] = active["share_ci95"]
         summary["paper"] = {
-            "active": _share(top, "active_right"),
+            "active": active,
             "random": _share(top, "random_right"),
             "active_says_success": _share(top[top["active_says_success"]], "active_right"),
             "random_says_success": _share(top[~top["active_says_success"]], "active_right"),
         }
-    if "test" in tests:
-        balanced = tests[tests["test"] == "balanced_disagreement"]
-        summary["balanced"] = {
-            "active": _share(balanced, "active_right"),
-            "random": _share(balanced, "random_right"),
-            "active_says_success": int(balanced["active_says_success"].sum()),
-            "random_says_success": int((~balanced["active_says_success"]).sum()),
-        }
-    if scores is not None and len(scores):
+    balanced = tests[tests["test"] == "balanced_disagreement"]
+    summary["balanced"] = {
+        "active": _share(balanced, "active_right"),
+        "random": _share(balanced, "random_right"),
+        "active_says_success": int(balanced["active_says_success"].sum()),
+        "random_says_success": int((~balanced["active_says_success"]).sum()),
+    }
+    if len(scores):
         summary["scores"] = {
             column: {
                 "mean_over_seeds": float(scores[column].mean()),
@@ -343,7 +339,7 @@ def summarize(tests: pd.DataFrame, scores=None, queries=None) -> dict:
             "ci95": _bootstrap_over_seeds(difference),
             "seeds_active_higher": int((difference > 0).sum()),
         }
-    if queries is not None and len(queries):
+    if len(queries):
         summary["queries"] = {
             strategy: {
                 "queries": len(group),

@@ -73,12 +73,17 @@ BOOTSTRAP_SEED = 0  # the intervals are part of the results: the same every run
 
 def mean_difference_interval(a, b, confidence=0.95) -> tuple[float, float, float]:
     """(mean of a - b, and its percentile-bootstrap interval over the pairs)."""
-    difference = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
-    mean = float(difference.mean())
-    if np.ptp(difference) == 0:
+    return mean_interval(np.asarray(a, dtype=float) - np.asarray(b, dtype=float), confidence)
+
+
+def mean_interval(values, confidence=0.95) -> tuple[float, float, float]:
+    """(the mean of ``values``, and its percentile-bootstrap interval over them)."""
+    values = np.asarray(values, dtype=float)
+    mean = float(values.mean())
+    if np.ptp(values) == 0:
         return mean, mean, mean
     result = bootstrap(
-        (difference,),
+        (values,),
         np.mean,
         n_resamples=BOOTSTRAP_RESAMPLES,
         confidence_level=confidence,
