@@ -21,6 +21,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/objects.smk"
 include: "workflow/rules/labels.smk"
 include: "workflow/rules/study.smk"
+include: "workflow/rules/replicates.smk"
 
 
 rule all:

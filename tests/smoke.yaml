@@ -22,6 +22,7 @@ study:
   realizations_per_job: 6        # one curve job per curve
   unlabeled_sizes: [100]        # beside the 300 of the main curves
   soft_label_noise: [0, 30]
+  replicates: 3                  # the main study and two more (klr and ssklr)
 onpolicy:
   objects: [watering_can]
   params: {initial_per_class: 3, queries: 3, disagreements: 4, seeds: 2}

@@ -91,8 +91,8 @@ def test_every_output_exists_and_is_well_formed(study):
     sizes = pd.read_csv(results / "unlabeled_size.csv")
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
-    # Fig. 3-7, kernels, unlabeled size, readings, soft labels
-    assert len(figures) == 9 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates
+    assert len(figures) == 10 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
@@ -139,6 +139,34 @@ def test_soft_labels_are_scored_and_the_ablation_runs_on_the_same_realizations(s
     noisy = pd.read_parquet(curves / "ssklr_noise30_random.parquet")
     assert not np.allclose(exact["brier"], at_checkpoints["brier"])
     assert not np.allclose(exact["brier"], noisy["brier"])
+
+
+def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(study):
+    results = study / "results"
+    paddle = results / "table_tennis_paddle"
+    main = json.loads((paddle / "dataset.json").read_text())
+    labeled = [set(main["labeled"])]
+    for replicate in (1, 2):
+        data = json.loads((paddle / "replicates" / str(replicate) / "dataset.json").read_text())
+        assert sorted(data["labels"]) == [-1] * 12 + [1] * 12  # balanced, 12 per class
+        assert not set(data["labeled"]) & set(data["unlabeled"])
+        assert not set(data["test"]) & (set(data["labeled"]) | set(data["unlabeled"]))
+        labeled.append(set(data["labeled"]))
+        curves = pd.read_parquet(paddle / "replicates" / str(replicate) / "curves" /
+                                 "ssklr_random.parquet")
+        assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
+    assert labeled[0] != labeled[1] != labeled[2] != labeled[0]
+    table = pd.read_csv(results / "replicates.csv")
+    columns = {"object", "metric", "model", "strategy", "baseline_model", "baseline_strategy",
+               "added", "replicates", "diff", "ci_low", "ci_high", "boot_low", "boot_high",
+               "p_vs_baseline", "p_holm_vs_baseline", "lower_in", "method"}
+    assert columns <= set(table.columns)
+    # ssklr - klr (2 strategies), uncertainty - random (2 models); 2 metrics; step 0
+    assert len(table) == 8 and (table["replicates"] == 3).all()
+    assert (table["ci_low"] <= table["diff"]).all() and (table["diff"] <= table["ci_high"]).all()
+    assert table["p_holm_vs_baseline"].between(0, 1).all()
+    html = (results / "report.html").read_text(errors="ignore")
+    assert "replicates.csv" in html
 
 
 def test_recordings_verify(study):

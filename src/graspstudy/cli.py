@@ -732,6 +732,39 @@ def _unlabeled_size(args) -> None:
 
 
 @command(
+    "replicates",
+    "the headline comparisons paired over independent replicates: table and figures",
+    arg("output", type=Path, help="replicates.csv"),
+    arg("figures", type=Path, help="folder for {object}_replicates.png/pdf"),
+    arg(
+        "curves",
+        type=Path,
+        nargs="+",
+        help="results/{object}/curves/*.parquet (replicate 0) and "
+        "results/{object}/replicates/{k}/curves/*.parquet",
+    ),
+)
+def _replicates(args) -> None:
+    from .figures import plot_replicates
+    from .io import write_csv
+    from .replication import (
+        read_replicate_curves,
+        replicate_bands,
+        replicate_means,
+        replicate_tests,
+    )
+
+    means = replicate_means(read_replicate_curves(args.curves))
+    table = replicate_tests(means)
+    bands = replicate_bands(means)
+    write_csv(table, args.output)
+    for obj in sorted(means["object"].unique()):
+        plot_replicates(means, bands, obj, args.figures / f"{obj}_replicates.png")
+    shown = table[table["metric"] == "test_error"]
+    print(shown.drop(columns="method").to_string(index=False))
+
+
+@command(
     "spectra",
     "one table of the kernels' bandwidths, ranks and removed negative mass",
     arg("output", type=Path, help="kernels.csv"),

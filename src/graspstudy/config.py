@@ -117,21 +117,16 @@ def _check_study(config: dict) -> None:
                     f"{key}: {name!r} is not one of the objects ({', '.join(config['objects'])})"
                 )
     models = study["models"]
-    for model in study["kernel_comparison"]:
-        if model not in models:
-            raise ValueError(
-                f"study.kernel_comparison: {model!r} is not one of study.models "
-                f"({', '.join(models)})"
-            )
+    # replicate 0 of the replicates is the main study: its curves are the main curves
+    for key in ("kernel_comparison", "nested_selection", "replicate_models"):
+        for model in study[key]:
+            if model not in models:
+                raise ValueError(
+                    f"study.{key}: {model!r} is not one of study.models ({', '.join(models)})"
+                )
     sizes = study["unlabeled_sizes"]
     if sizes and "ssklr" not in models:
         raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
-    for model in study["nested_selection"]:
-        if model not in models:
-            raise ValueError(
-                f"study.nested_selection: {model!r} is not one of study.models "
-                f"({', '.join(models)})"
-            )
     if study["soft_label_noise"] and "ssklr" not in models:
         raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:

@@ -153,5 +153,7 @@ def all_targets():
         summary += rules.soft_label_figures.output
     if OFFLINE and READING_MODELS:
         summary += rules.readings_figure.output
+    if OFFLINE and STUDY["replicates"] > 1:
+        summary += rules.replicates.output
     spectra = ["results/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra

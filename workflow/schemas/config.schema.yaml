@@ -122,6 +122,24 @@ properties:
           the soft-label ablation: SSKLR's curves (random sampling, its selected
           hyperparameters) again with soft labels that are the simulated labels, this
           percentage of them flipped (0: the true labels); needs ssklr under study.models
+      replicates:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          independent replicates of the offline study: each (after the first, the main study)
+          draws its own labeled, unlabeled and test sets, folds and initial sets, selects its
+          own hyperparameters and runs the curves of study.replicate_models; from 2 on, the
+          headline comparisons are tested paired over replicates (results/replicates.csv)
+      replicate_models:
+        type: array
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
+        minItems: 1
+        uniqueItems: true
+        default: [klr, ssklr]
+        description: >
+          the models of every replicate (each must be under study.models), with every
+          strategy of study.strategies
       kernel_comparison:
         type: array
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}

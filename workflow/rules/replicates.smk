@@ -1,0 +1,123 @@
+# Beyond the paper: independent replicates of the offline study. Replicate 0 is the main
+# study; replicate k >= 1 draws its own labeled, unlabeled and test sets (the dataset rule
+# with its own seed), folds and initial sets (the protocol seed), selects its own
+# hyperparameters and runs the curves of study.replicate_models. The headline comparisons
+# are then paired over replicates, the independent unit.
+
+REPLICATES = STUDY["replicates"]
+REPLICATE_MODELS = STUDY["replicate_models"]
+
+localrules:
+    curves_replicate,
+    replicates,
+
+wildcard_constraints:
+    replicate=r"[1-9]\d*",
+
+
+def replicate_seed(stage):
+    """The stage's seed in replicate k (replicate 0, the main study, uses stage_seed)."""
+    return lambda w: derive_seed(config["seed"], w.object, stage, "replicate", int(w.replicate))
+
+
+use rule dataset as dataset_replicate with:
+    output:
+        "results/{object}/replicates/{replicate}/dataset.json",
+    params:
+        per_class=config["dataset"]["per_class"],
+        unlabeled=config["dataset"]["unlabeled"],
+        record="none",  # the main study's labeled grasps are the recorded ones
+        seed=replicate_seed("dataset"),
+    log:
+        "results/logs/dataset/{object}_replicate{replicate}.log",
+    benchmark:
+        "results/benchmarks/dataset/{object}_replicate{replicate}.tsv"
+
+
+use rule select as select_replicate with:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset_replicate.output,
+        labels=rules.labels.output,
+    output:
+        "results/{object}/replicates/{replicate}/selection/{model}.json",
+    params:
+        protocol=protocol_args(),
+        seed=replicate_seed("protocol"),
+    log:
+        "results/logs/select/{object}_{model}_replicate{replicate}.log",
+    benchmark:
+        "results/benchmarks/select/{object}_{model}_replicate{replicate}.tsv"
+
+
+use rule curves_part as curves_part_replicate with:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset_replicate.output,
+        labels=rules.labels.output,
+        selection=rules.select_replicate.output,
+    output:
+        "results/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+    params:
+        protocol=protocol_args(),
+        added=config["study"]["added"],
+        seed=replicate_seed("protocol"),
+        per_job=STUDY["realizations_per_job"],
+        extra=[],
+        solver=STUDY["solver"],
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv"
+
+
+def replicate_curve_parts(wildcards):
+    return expand(
+        "results/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+        object=wildcards.object, replicate=wildcards.replicate, model=wildcards.model,
+        strategy=wildcards.strategy,
+        part=range(realization_jobs(n_realizations(), STUDY["realizations_per_job"])))
+
+
+use rule curves as curves_replicate with:
+    input:
+        replicate_curve_parts,
+    output:
+        "results/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+    log:
+        "results/logs/curves/{object}_{model}_{strategy}_replicate{replicate}.log",
+    benchmark:
+        "results/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}.tsv"
+
+
+def replicate_curves():
+    """Every replicate's curves of the replicate models, replicate 0 being the main ones."""
+    main = expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
+                  model=REPLICATE_MODELS, strategy=STUDY["strategies"])
+    return main + expand(
+        "results/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+        object=OFFLINE, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
+        strategy=STUDY["strategies"])
+
+
+rule replicates:
+    input:
+        replicate_curves(),
+    output:
+        table=report("results/replicates.csv", caption="../report/replicates.rst",
+                     category="Replicates"),
+        figures=report(expand("results/figures/{object}_replicates.{ext}", object=OFFLINE,
+                              ext=("png", "pdf")),
+                       caption="../report/replicates.rst", category="Replicates"),
+    log:
+        "results/logs/replicates.log",
+    benchmark:
+        "results/benchmarks/replicates.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy replicates {output.table:q} results/figures {input:q} > {log:q} 2>&1"
