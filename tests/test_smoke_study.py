@@ -152,14 +152,31 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
         assert not set(data["labeled"]) & set(data["unlabeled"])
         assert not set(data["test"]) & (set(data["labeled"]) | set(data["unlabeled"]))
         labeled.append(set(data["labeled"]))
-        curves = pd.read_parquet(paddle / "replicates" / str(replicate) / "curves" /
-                                 "ssklr_random.parquet")
+        curves = pd.read_parquet(
+            paddle / "replicates" / str(replicate) / "curves" / "ssklr_random.parquet"
+        )
         assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
     assert labeled[0] != labeled[1] != labeled[2] != labeled[0]
     table = pd.read_csv(results / "replicates.csv")
-    columns = {"object", "metric", "model", "strategy", "baseline_model", "baseline_strategy",
-               "added", "replicates", "diff", "ci_low", "ci_high", "boot_low", "boot_high",
-               "p_vs_baseline", "p_holm_vs_baseline", "lower_in", "method"}
+    columns = {
+        "object",
+        "metric",
+        "model",
+        "strategy",
+        "baseline_model",
+        "baseline_strategy",
+        "added",
+        "replicates",
+        "diff",
+        "ci_low",
+        "ci_high",
+        "boot_low",
+        "boot_high",
+        "p_vs_baseline",
+        "p_holm_vs_baseline",
+        "lower_in",
+        "method",
+    }
     assert columns <= set(table.columns)
     # ssklr - klr (2 strategies), uncertainty - random (2 models); 2 metrics; step 0
     assert len(table) == 8 and (table["replicates"] == 3).all()

@@ -475,15 +475,33 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
     for ax, strategy in zip(axes, strategies):
         for model, group in curves[curves["strategy"] == strategy].groupby("model", sort=True):
             color, line = STYLES.get((model, strategy), ("0.3", "-"))
-            for _, replicate in rows[(rows["model"] == model) & (rows["strategy"] == strategy)
-                                     ].groupby("replicate"):
-                ax.plot(replicate["step"], replicate[metric], line, color=color, alpha=0.25,
-                        linewidth=0.7)
-            ax.plot(group["step"], group["mean"], line, color=color, linewidth=1.8,
-                    label=model_label(model))
-            ax.fill_between(group["step"], group["mean"] - group["half_width"],
-                            group["mean"] + group["half_width"], color=color, alpha=0.2,
-                            linewidth=0)
+            for _, replicate in rows[
+                (rows["model"] == model) & (rows["strategy"] == strategy)
+            ].groupby("replicate"):
+                ax.plot(
+                    replicate["step"],
+                    replicate[metric],
+                    line,
+                    color=color,
+                    alpha=0.25,
+                    linewidth=0.7,
+                )
+            ax.plot(
+                group["step"],
+                group["mean"],
+                line,
+                color=color,
+                linewidth=1.8,
+                label=model_label(model),
+            )
+            ax.fill_between(
+                group["step"],
+                group["mean"] - group["half_width"],
+                group["mean"] + group["half_width"],
+                color=color,
+                alpha=0.2,
+                linewidth=0,
+            )
         ax.set_title(f"{METRIC_LABELS.get(metric, metric)}\n{strategy} sampling", fontsize=9)
         ax.set_xlabel("labeled samples added")
         ax.grid(alpha=0.3)
@@ -492,21 +510,35 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
     keys = ["model", "strategy", "baseline_model", "baseline_strategy"]
     for number, (key, group) in enumerate(differences.groupby(keys, sort=True)):
         model, strategy, base_model, base_strategy = key
-        label = (f"{model_label(model)} - {model_label(base_model)}, {strategy}"
-                 if model != base_model else f"{model_label(model)}: {strategy} - {base_strategy}")
+        label = (
+            f"{model_label(model)} - {model_label(base_model)}, {strategy}"
+            if model != base_model
+            else f"{model_label(model)}: {strategy} - {base_strategy}"
+        )
         color = f"C{number}"
         ax.plot(group["step"], group["mean"], color=color, linewidth=1.6, label=label)
-        ax.fill_between(group["step"], group["mean"] - group["half_width"],
-                        group["mean"] + group["half_width"], color=color, alpha=0.2, linewidth=0)
+        ax.fill_between(
+            group["step"],
+            group["mean"] - group["half_width"],
+            group["mean"] + group["half_width"],
+            color=color,
+            alpha=0.2,
+            linewidth=0,
+        )
     ax.axhline(0.0, color="0.2", linewidth=0.8)
-    ax.set_title(f"difference of the {METRIC_LABELS.get(metric, metric)}\n"
-                 "(below 0: the first is better)", fontsize=9)
+    ax.set_title(
+        f"difference of the {METRIC_LABELS.get(metric, metric)}\n(below 0: the first is better)",
+        fontsize=9,
+    )
     ax.set_xlabel("labeled samples added")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     n = rows["replicate"].nunique()
-    fig.suptitle(f"{obj}: {n} independent replicates (new labeled, unlabeled and test sets, "
-                 "folds and selection each), mean ± 95 % t interval", fontsize=10)
+    fig.suptitle(
+        f"{obj}: {n} independent replicates (new labeled, unlabeled and test sets, "
+        "folds and selection each), mean ± 95 % t interval",
+        fontsize=10,
+    )
     fig.tight_layout()
     return save_figure(fig, path, formats=(".png", ".pdf"))
 

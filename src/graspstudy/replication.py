@@ -99,8 +99,8 @@ def paired_over_replicates(a, b) -> dict:
 
 def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS) -> pd.DataFrame:
     """The headline comparisons at ``steps`` added samples, per object and metric, paired
-    over the replicates that have both curves; ``p_holm_vs_baseline`` is Holm's correction over every
-    test of the table (one family)."""
+    over the replicates that have both curves; ``p_holm_vs_baseline`` is Holm's correction
+    over every test of the table (one family)."""
     metrics = [m for m in METRICS if m in means.columns]
     rows = []
     for obj, table in means.groupby("object", sort=True):
@@ -162,13 +162,31 @@ def replicate_bands(means: pd.DataFrame, metric: str = "test_error") -> pd.DataF
         strategies = sorted({s for _, s in curves})
         for this in curves:
             mean, half = _t_band(wide[this].dropna())
-            rows.append({"object": obj, "step": step, "model": this[0], "strategy": this[1],
-                         "baseline_model": None, "baseline_strategy": None,
-                         "mean": mean, "half_width": half})
+            rows.append(
+                {
+                    "object": obj,
+                    "step": step,
+                    "model": this[0],
+                    "strategy": this[1],
+                    "baseline_model": None,
+                    "baseline_strategy": None,
+                    "mean": mean,
+                    "half_width": half,
+                }
+            )
         for this, other in comparisons(models, strategies):
             pair = wide[[this, other]].dropna()
             mean, half = _t_band(pair[this] - pair[other])
-            rows.append({"object": obj, "step": step, "model": this[0], "strategy": this[1],
-                         "baseline_model": other[0], "baseline_strategy": other[1],
-                         "mean": mean, "half_width": half})
+            rows.append(
+                {
+                    "object": obj,
+                    "step": step,
+                    "model": this[0],
+                    "strategy": this[1],
+                    "baseline_model": other[0],
+                    "baseline_strategy": other[1],
+                    "mean": mean,
+                    "half_width": half,
+                }
+            )
     return pd.DataFrame(rows)
