@@ -62,6 +62,7 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
         "kernel_comparison": [],
         "unlabeled_sizes": [],
         "soft_label_noise": [],
+        "replicates": 1,
     }
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))

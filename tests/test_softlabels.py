@@ -19,6 +19,11 @@ def test_soft_label_quality_counts_pairs_grasps_and_mass():
     assert row["accuracy"] == pytest.approx(2 / 3)
     assert row["mass_ratio"] == pytest.approx(3.0 / 2)
     assert row["soft_labeled"] == 3 and row["success_share_unlabeled"] == pytest.approx(1 / 3)
+    # prior correction: successes are 1/3 of the unlabeled, 1/2 of the labeled grasps, so
+    # success mass x 2/3 and failure mass x 4/3: row 1 becomes 0.53 - 0.93 (right)
+    assert row["accuracy_prior_corrected"] == pytest.approx(1.0)
+    right = 0.9 * 2 / 3 + (0.7 + 0.6) * 4 / 3
+    assert row["mass_accuracy_prior_corrected"] == pytest.approx(right / (right + 0.8 * 2 / 3))
 
 
 @pytest.fixture(scope="module")

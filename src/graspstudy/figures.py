@@ -280,9 +280,10 @@ def plot_readings(stats, obj, path, kernel=MAIN_KERNEL):
 
 def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERNEL):
     """Why SSKLR does not beat KLR: (a) how right eq. (2)'s soft labels are against the
-    number of labeled grasps, by the class of the labeled grasp they come from, beside the
-    success rate of the unlabeled set; (b) against K and u; (c, d) the ablation: SSKLR with
-    simulated soft labels, a share of them flipped, against KLR and SSKLR."""
+    number of labeled grasps, by the class of the labeled grasp they come from, corrected
+    for the class prior, beside the success rate of the unlabeled set; (b) against K and u;
+    (c, d) the ablation: SSKLR with simulated soft labels, a share of them flipped, against
+    KLR and SSKLR."""
     q = quality[(quality["object"] == obj) & (quality["strategy"] == "random")]
     full = q[q["n_unlabeled"] == q["n_unlabeled"].max()]
     fig, axes = plt.subplots(1, 4, figsize=(17, 3.8))
@@ -294,6 +295,15 @@ def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERN
         ("pair_accuracy_failure", "from a failed grasp", COLORS["failure"]),
     ):
         ax.plot(at_k.index, at_k[column], "o-", color=color, label=label, markersize=3)
+    if "accuracy_prior_corrected" in at_k.columns:
+        ax.plot(
+            at_k.index,
+            at_k["accuracy_prior_corrected"],
+            "s--",
+            color="0.5",
+            markersize=3,
+            label="net soft label, class prior corrected",
+        )
     ax.plot(
         at_k.index,
         at_k["success_share_unlabeled"],

@@ -24,6 +24,11 @@ def soft_label_quality(K_ul, y, truth, n_neighbors: int) -> dict:
     same weighted by s_ik. ``accuracy``: the share of soft-labeled grasps whose net soft
     label (the sign of p_j(+1) - p_j(-1)) is their true label (exact ties count half).
     ``mass_ratio``: soft-label mass over labeled mass (sum s_ik / l).
+
+    ``*_prior_corrected``: the same with each class's soft-label mass scaled by the ratio of
+    its share among the unlabeled grasps (the true one, known here from the simulation: an
+    upper bound on what an estimated prior gives) to its share among the labeled ones, the
+    correction of a classifier trained on a balanced set for a shifted class prior.
     """
     K_ul, y, truth = np.asarray(K_ul, dtype=float), np.asarray(y), np.asarray(truth)
     u, l = K_ul.shape
@@ -37,6 +42,14 @@ def soft_label_quality(K_ul, y, truth, n_neighbors: int) -> dict:
     held = np.zeros(u, dtype=bool)
     held[neighbours] = True
     sign = np.sign(net[held])
+    prior = np.mean(truth == 1)
+    labeled_prior = np.mean(y == 1)  # a class absent from y anchors no pair
+    weight = np.where(
+        anchor == 1, prior / max(labeled_prior, 1e-12), (1 - prior) / max(1 - labeled_prior, 1e-12)
+    )
+    corrected = np.zeros(u)
+    np.add.at(corrected, neighbours, weight * mass * anchor)
+    corrected_sign = np.sign(corrected[held])
     row = {
         "n_labeled": l,
         "n_unlabeled": u,
@@ -47,6 +60,12 @@ def soft_label_quality(K_ul, y, truth, n_neighbors: int) -> dict:
         "pair_accuracy": float(right.mean()),
         "mass_accuracy": float((mass * right).sum() / mass.sum()),
         "mass_ratio": float(mass.sum() / l),
+        "accuracy_prior_corrected": float(
+            np.mean(np.where(corrected_sign == 0, 0.5, corrected_sign == truth[held]))
+        ),
+        "mass_accuracy_prior_corrected": float(
+            (weight * mass * right).sum() / (weight * mass).sum()
+        ),
     }
     for name, label in (("success", 1), ("failure", -1)):
         pairs = anchor == label
