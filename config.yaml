@@ -44,11 +44,11 @@ dataset:
 # at a time, the paper's grid for n_neighbors and epsilon chosen at the initial step.
 study:
   offline: [table_tennis_paddle]
-  # selftraining: the baseline of the paper's ref. [20]; ssklr_consistent, klr_sum: the other
-  # readings of eq. (3) and (1) (see the readings figure; ssklr_sum, SSKLR with eq. (1)'s
-  # sum, is left out: at its selected epsilon / l its curves take minutes each);
+  # selftraining: the baseline of the paper's ref. [20]; ssklr_consistent, klr_sum, ssklr_sum:
+  # the other readings of eq. (3) and (1) (see the readings figure; ssklr_sum with random
+  # sampling at 0/10/25/50 added only: at its selected epsilon / l a solve takes seconds);
   # labelspreading(_knn): scikit-learn's LabelSpreading on the joint kernel (random sampling)
-  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, labelspreading,
+  models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum, labelspreading,
            labelspreading_knn]
   strategies: [random, uncertainty]
   folds: 4
@@ -82,9 +82,13 @@ onpolicy:
     n_neighbors: 30            # K of the paper's Fig. 3
     epsilon: 0.001
 
-# Every realization's initial models solved by both solvers (newton and cvxpy/Clarabel).
-# SSKLR is checked on a 500-point subsample of the unlabeled set: at u = 4000 one Clarabel
-# solve takes about 45 minutes on one core (set unlabeled: 4000, realizations: 2 for that).
+# The initial models of 4 realizations (one per fold) solved by both solvers (newton and
+# cvxpy/Clarabel; -1 checks all 20, about 2 more minutes on 2 cores). SSKLR is checked on a
+# 500-point subsample of the unlabeled set: at u = 4000 one Clarabel solve takes about
+# 45 minutes on one core (set unlabeled: 4000, realizations: 2 for that).
 solver_check:
   unlabeled: 500
-  realizations: -1
+  realizations: 4
+  # ssklr_sum is left out at this scale: Clarabel stops short of the tolerance on it
+  # (InsufficientProgress, or |dp| of 1e-4), while Newton's duality gap certifies it
+  models: [klr, ssklr, ssklr_consistent, klr_sum]

@@ -250,3 +250,34 @@ def test_an_unknown_reading_is_named(option, value):
     X, y, U = _problem(10, 20)
     with pytest.raises(ValueError, match=f"{option} must be one of"):
         SSKLR(**{option: value}).fit(X, y, U)
+
+
+def test_clarabel_retries_a_stalled_solve_at_a_smaller_scale(monkeypatch):
+    import warnings
+
+    from cvxpy.error import SolverError
+
+    from graspstudy import solvers
+
+    rng = np.random.default_rng(3)
+    X = rng.normal(size=(30, 2))
+    K = np.exp(-((X[:, None] - X[None]) ** 2).sum(-1))
+    c = rng.choice([-1.0, 1.0], 30) / 30
+    reference = solvers.solve_clarabel(K, c, 1e-2)
+    solve, scales = solvers.ClarabelProblem.solve, []
+
+    def stalls_at_full_scale(self, c_scaled, epsilon, weights=None):
+        scales.append(1e-2 / epsilon)
+        if len(scales) == 1:
+            raise SolverError("InsufficientProgress")
+        return solve(self, c_scaled, epsilon, weights)
+
+    monkeypatch.setattr(solvers.ClarabelProblem, "solve", stalls_at_full_scale)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        retried = solvers.solve_clarabel(K, c, 1e-2)
+    assert scales == pytest.approx([1.0, 10.0])
+    assert any("trying R / 10" in str(w.message) for w in caught)
+    # R / 10 has the same maximizer; the objective reported is R's
+    assert retried.objective == pytest.approx(reference.objective, rel=1e-6)
+    assert np.abs(retried.s - reference.s).max() < 1e-4  # within the solver check's |dp|

@@ -98,14 +98,16 @@ def test_replicate_means_average_the_realizations():
 
 def test_replicate_tests_find_the_effect_paired_over_replicates():
     table = replicate_tests(replicate_means(_curves()), steps=(0, 10))
-    # ssklr - klr per strategy, uncertainty - random per model; 2 metrics, 2 steps
-    assert len(table) == 4 * 2 * 2
+    # ssklr - klr per strategy (2 steps), uncertainty - random per model (step 10 only:
+    # the strategies share the initial step); 2 metrics
+    assert len(table) == (2 * 2 + 2) * 2
+    assert set(table.loc[table["strategy"] != table["baseline_strategy"], "added"]) == {10}
     assert (table["replicates"] == 5).all()  # not 5 x 4 realizations
     ssklr = table[(table["model"] == "ssklr") & (table["baseline_model"] == "klr")]
     assert ssklr["diff"].to_numpy() == pytest.approx(0.05, abs=0.01)
     assert (ssklr["lower_in"] == 0).all()
     active = table[table["strategy"] != table["baseline_strategy"]]
-    assert len(active) == 8
+    assert len(active) == 4
     assert (active["diff"] < 0).all() and (active["lower_in"] == 5).all()
     # the replicates' spread cancels in the pairs: the effect is clear after Holm
     assert (table["p_holm_vs_baseline"] >= table["p_vs_baseline"]).all()

@@ -59,22 +59,21 @@ def test_every_output_exists_and_is_well_formed(study):
     )
     assert set(chordal["kernel"]) == {"chordal"} and len(chordal) == len(curves)
     summary = pd.read_csv(results / "summary.csv")
-    # 6 models x 2 strategies, LabelSpreading's 2 (random), 2 x 2 chordal, the ablation at
-    # 0 and 30 % (random)
-    assert len(summary) == 12 + 2 + 4 + 2 and summary["error_mean@0"].between(0, 1).all()
+    # 5 models x 2 strategies, the summed SSKLR's and LabelSpreading's 3 (random), 2 x 2
+    # chordal, the ablation at 0 and 30 % (random)
+    assert len(summary) == 10 + 3 + 4 + 2 and summary["error_mean@0"].between(0, 1).all()
     readings = {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"}
     assert readings <= set(summary["model"])
     spreading = summary[summary["model"].str.startswith("labelspreading")]
     assert set(spreading["strategy"]) == {"random"} and spreading["nested_selected"].isna().all()
     assert set(summary["kernel"]) == {"geodesic", "chordal"}
-    # paired tests at the checkpoints reached (4 added: only the initial step)
+    # paired tests at the checkpoints reached (4 added: only the initial step, which the
+    # strategies share: models are compared, strategies not)
     tests = summary.filter(like="p_vs_")
-    assert set(tests.columns) == {"p_vs_klr@0", "p_vs_random@0"}
+    assert set(tests.columns) == {"p_vs_klr@0"}
     assert tests.stack().dropna().between(0, 1).all()
     ssklr = summary[summary["model"] == "ssklr"]
-    active = summary["strategy"] == "uncertainty"
     assert ssklr["p_vs_klr@0"].notna().all()
-    assert summary.loc[active, "p_vs_random@0"].notna().all()
     assert summary.loc[summary["model"] == "klr", "p_vs_klr@0"].isna().all()
     spectra = pd.read_csv(results / "kernels.csv")
     assert {"object", "kernel", "rank", "negative_mass"} <= set(spectra.columns)
@@ -178,8 +177,9 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
         "method",
     }
     assert columns <= set(table.columns)
-    # ssklr - klr (2 strategies), uncertainty - random (2 models); 2 metrics; step 0
-    assert len(table) == 8 and (table["replicates"] == 3).all()
+    # ssklr - klr (2 strategies) at step 0 (the only checkpoint reached, where the
+    # strategies are not compared); 2 metrics
+    assert len(table) == 4 and (table["replicates"] == 3).all()
     assert (table["ci_low"] <= table["diff"]).all() and (table["diff"] <= table["ci_high"]).all()
     assert table["p_holm_vs_baseline"].between(0, 1).all()
     html = (results / "report.html").read_text(errors="ignore")

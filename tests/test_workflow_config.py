@@ -63,6 +63,22 @@ def test_workflow_stops_before_any_job(tmp_path):
             {"study": {"models": ["klr"], "kernel_comparison": [], "unlabeled_sizes": [100]}},
             "study.unlabeled_sizes: needs ssklr",
         ),
+        (
+            {"study": {"models": ["klr"], "kernel_comparison": [], "replicate_models": ["ssklr"]}},
+            "study.replicate_models: 'ssklr' is not one of study.models",
+        ),
+        ({"study": {"replicates": 0}}, "study.replicates"),
+        (
+            {
+                "study": {"models": ["klr"], "kernel_comparison": []},
+                "solver_check": {"models": ["ssklr"]},
+            },
+            "solver_check.models: 'ssklr' is not one of study.models",
+        ),
+        (
+            {"study": {"replicates": 3, "replicate_models": ["ssklr"], "strategies": ["random"]}},
+            "study.replicates: the replicates compare",
+        ),
     ],
 )
 def test_bad_protocol_in_config_is_named(change, message):

@@ -431,6 +431,11 @@ def _select(args) -> None:
         type=int,
         help="the ablation (--model ssklr): simulated soft labels, this percentage flipped",
     ),
+    arg(
+        "--checkpoints-only",
+        action="store_true",
+        help="evaluate at 0, 10, 25 and 50 added only (random sampling)",
+    ),
     SEED,
     PROGRESS,
     *PROTOCOL,
@@ -466,6 +471,7 @@ def _curves(args) -> None:
         progress=(lambda _: bar.update()) if bar else None,
         solver=args.solver,
         soft_label_noise=args.soft_label_noise,
+        checkpoints_only=args.checkpoints_only,
     )
     write_parquet(table, args.output)
     last = table[table["step"] == table["step"].max()]
@@ -538,7 +544,12 @@ def _soft_label_figures(args) -> None:
     arg("output", type=Path, help="solver_check.csv"),
     arg("selections", type=Path, nargs="+", help="selection JSON files"),
     arg("--unlabeled", type=int, default=500, help="unlabeled points in the SSKLR check"),
-    arg("--realizations", type=int, default=-1, help="how many realizations to check (-1: all)"),
+    arg(
+        "--realizations",
+        type=int,
+        default=-1,
+        help="how many realizations to check, spread over the folds (-1: all)",
+    ),
     SEED,
     *PROTOCOL,
 )
@@ -548,7 +559,7 @@ def _solver_check(args) -> None:
 
     documents = [json.loads(p.read_text()) for p in args.selections]
     selections = {document["model"]: document["paper"] for document in documents}
-    numbers = None if args.realizations < 0 else range(args.realizations)
+    numbers = None if args.realizations < 0 else args.realizations
     table = solver_check(
         _study_data(args), selections, _protocol(args), args.seed, args.unlabeled, numbers
     )

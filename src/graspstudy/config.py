@@ -14,6 +14,7 @@ import jsonschema
 import yaml
 
 from .objects import check_spec
+from .protocol import SOLVER_CHECKED
 from .simulation import check_params
 
 # keys that were renamed: the old name stops the run with the new one
@@ -80,6 +81,11 @@ def completed(config: dict, schema_path) -> dict:
     study = config["study"]
     if study["nested_selection"] is None:  # the paper's models (and self-training)
         study["nested_selection"] = [m for m in study["models"] if m in NESTED_BY_DEFAULT]
+    check = config.setdefault("solver_check", {})
+    if check.get("models") is None:  # every model of eq. (3) in the study
+        check["models"] = [m for m in study["models"] if m in SOLVER_CHECKED]
+    if study["replicate_models"] is None:  # the paper's two models
+        study["replicate_models"] = [m for m in study["models"] if m in ("klr", "ssklr")]
     return config
 
 
@@ -118,15 +124,29 @@ def _check_study(config: dict) -> None:
                 )
     models = study["models"]
     # replicate 0 of the replicates is the main study: its curves are the main curves
-    for key in ("kernel_comparison", "nested_selection", "replicate_models"):
-        for model in study[key]:
+    for key, names in (
+        ("study.kernel_comparison", study["kernel_comparison"]),
+        ("study.nested_selection", study["nested_selection"]),
+        ("study.replicate_models", study["replicate_models"]),
+    ):
+        for model in names:
             if model not in models:
                 raise ValueError(
-                    f"study.{key}: {model!r} is not one of study.models ({', '.join(models)})"
+                    f"{key}: {model!r} is not one of study.models ({', '.join(models)})"
                 )
     sizes = study["unlabeled_sizes"]
     if sizes and "ssklr" not in models:
         raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
+    replicate_models = study["replicate_models"]
+    if (
+        study["replicates"] > 1
+        and "klr" not in replicate_models
+        and (len(study["strategies"]) < 2 or not replicate_models)
+    ):
+        raise ValueError(
+            "study.replicates: the replicates compare models against klr or strategies "
+            "against random; study.replicate_models and study.strategies give neither"
+        )
     if study["soft_label_noise"] and "ssklr" not in models:
         raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:
@@ -150,6 +170,11 @@ def _check_study(config: dict) -> None:
             f"study.added: {added} samples to add, but each realization's pool "
             f"holds {pool} (study.initial {initial} must be even and leave room)"
         )
+    for model in config["solver_check"]["models"]:
+        if model not in models:
+            raise ValueError(
+                f"solver_check.models: {model!r} is not one of study.models ({', '.join(models)})"
+            )
 
 
 def checked_config_or_stop(config: dict, schema_path) -> dict:

@@ -9,7 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.ticker import NullLocator  # noqa: E402
+from matplotlib.ticker import MaxNLocator, NullLocator  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noqa: E402
 
 from .grasps import ARROW_LENGTH, approach_arrows  # noqa: E402
@@ -147,7 +147,7 @@ STYLES = {
     ("klr_sum", "uncertainty"): ("#17becf", "--"),
     ("ssklr_consistent", "random"): ("#9467bd", "-"),
     ("ssklr_consistent", "uncertainty"): ("#9467bd", "--"),
-    ("ssklr_sum", "random"): ("#e377c2", "-"),
+    ("ssklr_sum", "random"): ("#e377c2", "o-"),  # checkpoints only
     ("ssklr_sum", "uncertainty"): ("#e377c2", "--"),
     ("klr", "random"): ("#1f77b4", "-"),
     ("ssklr", "random"): ("#d62728", "-"),
@@ -411,10 +411,11 @@ def plot_kernel_comparison(stats, obj, path, metric="error"):
                 ]
                 mean = group[f"{metric}_mean"].to_numpy()
                 std = group[f"{metric}_std"].to_numpy()
+                sparse = len(group) and len(group) <= group["step"].max()  # checkpoints only
                 ax.plot(
                     group["step"],
                     mean,
-                    line,
+                    line + ("o" if sparse else ""),
                     color=color,
                     linewidth=1.8,
                     label=f"{model_label(model)}, {kernel}",
@@ -513,6 +514,7 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
                 linewidth=0,
             )
         ax.set_title(f"{METRIC_LABELS.get(metric, metric)}\n{strategy} sampling", fontsize=9)
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_xlabel("labeled samples added")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
@@ -536,6 +538,7 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
             linewidth=0,
         )
     ax.axhline(0.0, color="0.2", linewidth=0.8)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_title(
         f"difference of the {METRIC_LABELS.get(metric, metric)}\n(below 0: the first is better)",
         fontsize=9,

@@ -117,6 +117,8 @@ def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS) -> pd.DataFrame:
                 for step in steps:
                     if step not in wide.index.get_level_values("step"):
                         continue
+                    if step == 0 and this[1] != other[1]:
+                        continue  # the strategies share the initial step: nothing to test
                     pair = wide.xs(step, level="step")[[this, other]].dropna()
                     if len(pair) < 2:
                         continue

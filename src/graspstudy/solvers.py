@@ -343,9 +343,32 @@ class ClarabelProblem:
         return self.s.value, self.z.value, self.problem.solver_stats.num_iters
 
 
-def solve_clarabel(K, c, epsilon, weights=None) -> Solution:
-    problem = ClarabelProblem.for_matrix(K, weighted=weights is not None)
-    s, z, iterations = problem.solve(c, epsilon, weights)
+CLARABEL_RESCALES = 3  # scales tried: scale, 10 scale, 100 scale
+
+
+def solve_clarabel(K, c, epsilon, weights=None, scale=1.0) -> Solution:
+    """Eq. (3) by cvxpy/Clarabel. ``scale``: the interior-point method solves R / scale,
+    which has the same maximizer; the objective returned is R itself. Where Clarabel stops
+    short (InsufficientProgress: met on eq. (1)'s summed form, whose data term is l times
+    the mean form's, at l = 10, u = 500, epsilon = 1e-4), R / (10 scale) and R / (100 scale)
+    are tried before giving up; the solver check judges the answer against Newton's."""
+    from cvxpy.error import SolverError
+
+    for attempt in range(CLARABEL_RESCALES):
+        t = scale * 10.0**attempt
+        try:
+            if t == 1.0:
+                problem = ClarabelProblem.for_matrix(K, weighted=weights is not None)
+                s, z, iterations = problem.solve(c, epsilon, weights)
+            else:  # every term of R / t: the marginal too (1/n each when not given)
+                marginal = np.full(len(c), 1.0 / len(c)) if weights is None else weights
+                problem = ClarabelProblem.for_matrix(K, weighted=True)
+                s, z, iterations = problem.solve(c / t, epsilon / t, marginal / t)
+            break
+        except (SolverError, RuntimeError):
+            if attempt == CLARABEL_RESCALES - 1:
+                raise
+            warnings.warn(f"Clarabel did not solve R / {t:g}; trying R / {10 * t:g}", stacklevel=2)
     # alpha = V W^(-1/2) z reproduces the solver's s = K alpha and penalty |z|^2 exactly.
     alpha = problem.V @ (z / problem.root_w)
     return Solution(alpha, K @ alpha, objective(c, s, z @ z, epsilon, weights), iterations)
@@ -356,5 +379,5 @@ def solve(K, c, epsilon, solver="newton", weights=None, **options) -> Solution:
     if solver == "newton":
         return solve_newton(K, c, epsilon, weights=weights, **options)
     if solver == "clarabel":
-        return solve_clarabel(K, c, epsilon, weights)
+        return solve_clarabel(K, c, epsilon, weights, **options)
     raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")

@@ -19,6 +19,7 @@ from .kernels import ProjectedGram, joint_kernel
 from .learning import MODELS, STUDY_MODELS
 from .metrics import error_rate
 from .protocol import (
+    CHECKPOINT_MODELS,
     CHECKPOINTS,
     GRAPH_MODELS,
     SOLVER_CHECKED,
@@ -238,13 +239,16 @@ def run_curves(
     progress=None,
     solver="newton",
     soft_label_noise=None,
+    checkpoints_only=False,
 ) -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers;
     ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
-    soft labels (model name ``ssklr_noise{percent}`` in the table)."""
+    soft labels (model name ``ssklr_noise{percent}`` in the table); ``checkpoints_only``
+    (random sampling): evaluate at ``CHECKPOINTS`` only, as ``CHECKPOINT_MODELS`` always are
+    (the same queries and, at those steps, the same rows as the full curve)."""
     make, _, semi = model_factory(model, data.gram, solver)
     record_steps = None
-    if model in GRAPH_MODELS or soft_label_noise is not None:
+    if checkpoints_only or model in CHECKPOINT_MODELS or soft_label_noise is not None:
         # evaluated at the checkpoints only: random queries do not need the model between
         if strategy != "random":
             raise ValueError(f"{model} runs with random sampling only")
@@ -353,6 +357,14 @@ OBJECTIVE_TOLERANCE = 1e-6  # relative to max(1, |R|)
 PROBABILITY_TOLERANCE = 1e-4
 
 
+def spread(total: int, count: int | None) -> list[int]:
+    """``count`` of the realization numbers 0..total-1, evenly spread (so that every fold
+    is checked when ``count`` is at least the number of folds); all of them for None."""
+    if count is None or count >= total:
+        return list(range(total))
+    return sorted({int(round(x)) for x in np.linspace(0, total - 1, count)})
+
+
 def solver_check(
     data: StudyData,
     selections: dict,
@@ -363,11 +375,12 @@ def solver_check(
 ) -> pd.DataFrame:
     """Solve each realization's initial models of eq. (3) (``SOLVER_CHECKED``, every reading)
     with both solvers and compare:
-    |dR| and the largest difference of p(success) over all hypotheses. SSKLR uses a
+    |dR| and the largest difference of p(success) over all hypotheses, on
+    ``realizations_checked`` realizations spread over the folds (None: all). SSKLR uses a
     fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
     grows steeply with n: about 45 min per solve at u = 4000 on one core)."""
     every = realizations(data, protocol, seed)
-    numbers = range(len(every)) if realizations_checked is None else realizations_checked
+    numbers = spread(len(every), realizations_checked)
     rng = np.random.default_rng(seed)
     subset = np.sort(rng.choice(data.unlabeled, min(unlabeled, len(data.unlabeled)), replace=False))
     everything = np.arange(len(data.gram.points))

@@ -50,9 +50,12 @@ def curve_statistics(curves: pd.DataFrame) -> pd.DataFrame:
 
 def samples_to_reach(stats: pd.DataFrame, threshold: float) -> pd.Series:
     """Added samples until the mean validation error first reaches ``threshold`` (NaN if
-    never), per curve (the paper: 17 active vs 40 random for KLR)."""
+    never, or if the curve is evaluated at the checkpoints only), per curve (the paper:
+    17 active vs 40 random for KLR)."""
 
     def first(group):
+        if len(group) != group["step"].max() + 1:  # checkpoints only: the step is unknown
+            return np.nan
         hit = group.loc[group["error_mean"] <= threshold, "step"]
         return float(hit.iloc[0]) if len(hit) else np.nan
 
@@ -96,7 +99,8 @@ def mean_interval(values, confidence=0.95) -> tuple[float, float, float]:
 def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="random"):
     """Per curve and checkpoint, its validation error against the baseline model's (same
     strategy) and against the baseline strategy's (same model), paired by realization
-    (every curve starts from the same realizations): the Wilcoxon signed-rank p-value
+    (every curve starts from the same realizations; strategies are not compared at the
+    initial step, which they share): the Wilcoxon signed-rank p-value
     (``p_vs_*``), the mean difference (this curve minus the other, ``diff_vs_*``) and its
     95 % bootstrap interval (``ci_low_vs_*``, ``ci_high_vs_*``), and the p-value after
     Holm's correction across every test of the table (``p_holm_vs_*``).
@@ -121,6 +125,8 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
                     ("klr", (baseline_model, strategy)),
                     ("random", (model, baseline_strategy)),
                 ):
+                    if added == 0 and other[1] != strategy:
+                        continue  # the strategies share the initial step: nothing to test
                     if other != (model, strategy) and other in at.columns:
                         pair = at[[(model, strategy), other]].dropna()
                         if not len(pair):

@@ -3,7 +3,7 @@
 import json
 
 from graspstudy.figures import PAPER_FIGURES
-from graspstudy.protocol import GRAPH_MODELS, MODEL_NAMES, SOLVER_CHECKED, realization_jobs
+from graspstudy.protocol import CHECKPOINT_MODELS, MODEL_NAMES, realization_jobs
 from graspstudy.seeds import derive_seed
 
 OBJECTS = list(config["objects"])
@@ -77,6 +77,12 @@ def curve_parts(suffix="", infix=False):
     return parts
 
 
+def checkpoints_only(wildcards):
+    """--checkpoints-only for random sampling: its queries do not need the model between
+    the checkpoints (0, 10, 25, 50 added), so the secondary curves evaluate only those."""
+    return ["--checkpoints-only"] if wildcards.strategy == "random" else []
+
+
 # models whose curves are also run with the chordal kernel (the kernel comparison)
 KERNEL_MODELS = STUDY.get("kernel_comparison", [])
 
@@ -88,9 +94,10 @@ READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_s
 
 
 def model_strategies():
-    """(model, strategy) of the main curves: LabelSpreading's with random sampling only."""
+    """(model, strategy) of the main curves: LabelSpreading's and the summed SSKLR's with
+    random sampling only (graspstudy.protocol.CHECKPOINT_MODELS)."""
     return [(m, s) for m in STUDY["models"] for s in STUDY["strategies"]
-            if m not in GRAPH_MODELS or s == "random"]
+            if m not in CHECKPOINT_MODELS or s == "random"]
 
 
 # models with the honest nested selection beside the paper's
@@ -141,7 +148,8 @@ def all_targets():
         expand("results/{object}/selection/{model}_nested.json", object=OFFLINE,
                model=NESTED_MODELS)
     onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
-    onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
+    if config["solver_check"]["models"]:
+        onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
     summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
     if OFFLINE and KERNEL_MODELS:
         summary += rules.kernel_figure.output

@@ -149,7 +149,9 @@ use rule curves_part as curves_part_unlabeled with:
         added=config["study"]["added"],
         seed=stage_seed("protocol"),
         per_job=STUDY["realizations_per_job"],
-        extra=lambda w: ["--unlabeled-size", w.size],
+        # random queries do not need the model between checkpoints, and the figure of
+        # error against u reads the checkpoints only
+        extra=lambda w: ["--unlabeled-size", w.size] + checkpoints_only(w),
         solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_u{size}_{part}.log",
@@ -165,6 +167,13 @@ use rule curves_part as curves_part_chordal with:
         selection=rules.select.output,
     output:
         "results/{object}/curves/parts/{model}_{strategy}_chordal_{part}.parquet",
+    params:
+        protocol=protocol_args(),
+        added=config["study"]["added"],
+        seed=stage_seed("protocol"),
+        per_job=STUDY["realizations_per_job"],
+        extra=lambda w: checkpoints_only(w),  # random sampling: compared at the checkpoints
+        solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_chordal_{part}.log",
     benchmark:
@@ -520,7 +529,7 @@ rule solver_check:
         dataset=rules.dataset.output,
         labels=rules.labels.output,
         selections=expand("results/{{object}}/selection/{model}.json",
-                          model=[m for m in STUDY["models"] if m in SOLVER_CHECKED]),
+                          model=config["solver_check"]["models"]),
     output:
         report("results/{object}/solver_check.csv", caption="../report/solver_check.rst",
                category="Solver check"),

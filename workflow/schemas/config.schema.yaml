@@ -132,14 +132,14 @@ properties:
           own hyperparameters and runs the curves of study.replicate_models; from 2 on, the
           headline comparisons are tested paired over replicates (results/replicates.csv)
       replicate_models:
-        type: array
+        type: [array, "null"]
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
         minItems: 1
         uniqueItems: true
-        default: [klr, ssklr]
+        default: null
         description: >
           the models of every replicate (each must be under study.models), with every
-          strategy of study.strategies
+          strategy of study.strategies; null: those of klr and ssklr under study.models
       kernel_comparison:
         type: array
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
@@ -157,7 +157,14 @@ properties:
       |dR| <= 1e-6 max(1, |R|) or |dp| <= 1e-4 fails the run
     properties:
       unlabeled: {type: integer, minimum: 0, default: 500, description: unlabeled points in the SSKLR check}
-      realizations: {type: integer, minimum: -1, default: -1, description: how many (-1 all)}
+      realizations: {type: integer, minimum: -1, default: -1, description: "how many, spread over the folds (-1 all)"}
+      models:
+        type: [array, "null"]
+        items: {enum: [klr, ssklr, ssklr_consistent, klr_sum, ssklr_sum]}
+        default: null
+        description: >
+          the models checked (each must be under study.models); null: every model of eq. (3)
+          under study.models
   onpolicy:
     type: object
     additionalProperties: false
