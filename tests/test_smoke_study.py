@@ -120,6 +120,8 @@ def test_soft_labels_are_scored_and_the_ablation_runs_on_the_same_realizations(s
         "mass_accuracy",
         "mass_ratio",
         "success_share_unlabeled",
+        "accuracy_prior_corrected",
+        "mass_accuracy_prior_corrected",
     }
     assert columns <= set(quality.columns)
     assert set(quality["n_neighbors"]) == {10, 20, 30, 50}
