@@ -50,6 +50,9 @@ study:
   # labelspreading(_knn): scikit-learn's LabelSpreading on the joint kernel (random sampling)
   models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum, labelspreading,
            labelspreading_knn]
+  # ssklr_consistent's random-sampling curve at 0/10/25/50 added only (the same queries;
+  # about 50 s less), its uncertainty-sampling curve at every step
+  random_at_checkpoints: [ssklr_consistent]
   strategies: [random, uncertainty]
   folds: 4
   train_sets: 5
@@ -59,14 +62,15 @@ study:
                                # unlabeled block (solved in lockstep), so one job for all 20
   solver: newton               # or clarabel: every step by cvxpy/Clarabel (hours at this scale)
   # beyond the paper: SSKLR's curves again with smaller unlabeled sets (nested subsets of the
-  # 4000), for the error-against-u figure (about 4 more minutes on 2 cores)
-  unlabeled_sizes: [250, 500, 1000, 2000]
+  # 4000), for the error-against-u figure (about 30 s more on 2 cores)
+  unlabeled_sizes: [250, 1000]
   # beyond the paper: the soft-label ablation, SSKLR's random-sampling curves again with
   # soft labels that are the simulated labels, this percentage of them flipped (evaluated
   # at 0, 10, 25 and 50 added)
   soft_label_noise: [0, 10, 20, 30, 40]
   # beyond the paper: these models' curves again with the chordal kernel (positive
-  # semidefinite) in place of the geodesic one, with the same hyperparameters
+  # semidefinite) in place of the geodesic one, with the same hyperparameters (random
+  # sampling, at 0/10/25/50 added: the same queries, so the kernel is the only difference)
   kernel_comparison: [klr, ssklr]
 
 # The on-policy evaluation (Sec. V-C): from 20 labeled grasps, 15 more by random (RS) and by

@@ -20,6 +20,7 @@ study:
   initial: 4
   added: 4
   realizations_per_job: 6        # one curve job per curve
+  random_at_checkpoints: [ssklr_consistent]
   unlabeled_sizes: [100]        # beside the 300 of the main curves
   soft_label_noise: [0, 30]
   replicates: 3                  # the main study and two more (klr and ssklr)

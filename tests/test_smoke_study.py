@@ -54,14 +54,20 @@ def test_every_output_exists_and_is_well_formed(study):
     }
     assert expected <= set(curves.columns) and set(curves["kernel"]) == {"geodesic"}
     assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
+    # the kernel comparison: random sampling, at the checkpoints (4 added: step 0 only)
     chordal = pd.read_parquet(
-        results / "table_tennis_paddle" / "curves" / "ssklr_uncertainty_chordal.parquet"
+        results / "table_tennis_paddle" / "curves" / "ssklr_random_chordal.parquet"
     )
-    assert set(chordal["kernel"]) == {"chordal"} and len(chordal) == len(curves)
+    assert set(chordal["kernel"]) == {"chordal"} and set(chordal["step"]) == {0}
+    assert len(chordal) == curves["realization"].nunique()
+    consistent = pd.read_parquet(
+        results / "table_tennis_paddle" / "curves" / "ssklr_consistent_random.parquet"
+    )
+    assert set(consistent["step"]) == {0}  # study.random_at_checkpoints
     summary = pd.read_csv(results / "summary.csv")
-    # 5 models x 2 strategies, the summed SSKLR's and LabelSpreading's 3 (random), 2 x 2
-    # chordal, the ablation at 0 and 30 % (random)
-    assert len(summary) == 10 + 3 + 4 + 2 and summary["error_mean@0"].between(0, 1).all()
+    # 5 models x 2 strategies, the summed SSKLR's and LabelSpreading's 3 (random), 2
+    # chordal (random), the ablation at 0 and 30 % (random)
+    assert len(summary) == 10 + 3 + 2 + 2 and summary["error_mean@0"].between(0, 1).all()
     readings = {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"}
     assert readings <= set(summary["model"])
     spreading = summary[summary["model"].str.startswith("labelspreading")]

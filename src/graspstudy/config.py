@@ -128,6 +128,7 @@ def _check_study(config: dict) -> None:
         ("study.kernel_comparison", study["kernel_comparison"]),
         ("study.nested_selection", study["nested_selection"]),
         ("study.replicate_models", study["replicate_models"]),
+        ("study.random_at_checkpoints", study["random_at_checkpoints"]),
     ):
         for model in names:
             if model not in models:

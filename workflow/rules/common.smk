@@ -83,7 +83,17 @@ def checkpoints_only(wildcards):
     return ["--checkpoints-only"] if wildcards.strategy == "random" else []
 
 
-# models whose curves are also run with the chordal kernel (the kernel comparison)
+def main_curve_options(wildcards):
+    """The main curves' options: study.random_at_checkpoints evaluates those models'
+    random-sampling curves at the checkpoints only."""
+    if wildcards.model in STUDY["random_at_checkpoints"]:
+        return checkpoints_only(wildcards)
+    return []
+
+
+# models whose curves are also run with the chordal kernel (the kernel comparison), with
+# random sampling: its queries do not depend on the kernel, so the kernel is the only
+# difference (uncertainty sampling would query other grasps with the other kernel)
 KERNEL_MODELS = STUDY.get("kernel_comparison", [])
 
 
@@ -107,8 +117,8 @@ NESTED_MODELS = [m for m in STUDY["models"] if m in STUDY["nested_selection"]]
 def study_curves():
     return [f"results/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
             for m, s in model_strategies()] + \
-        expand("results/{object}/curves/{model}_{strategy}_chordal.parquet", object=OFFLINE,
-               model=KERNEL_MODELS, strategy=STUDY["strategies"]) + \
+        expand("results/{object}/curves/{model}_random_chordal.parquet", object=OFFLINE,
+               model=KERNEL_MODELS) + \
         expand("results/{object}/curves/ssklr_noise{noise}_random.parquet", object=OFFLINE,
                noise=SOFT_LABEL_NOISE)
 

@@ -63,7 +63,7 @@ use rule curves_part as curves_part_replicate with:
         added=config["study"]["added"],
         seed=replicate_seed("protocol"),
         per_job=STUDY["realizations_per_job"],
-        extra=[],
+        extra=main_curve_options,
         solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.log",

@@ -119,7 +119,7 @@ rule curves_part:
         added=config["study"]["added"],
         seed=stage_seed("protocol"),
         per_job=STUDY["realizations_per_job"],
-        extra=[],
+        extra=main_curve_options,
         solver=STUDY["solver"],
     log:
         "results/logs/curves/{object}_{model}_{strategy}_{part}.log",

@@ -140,13 +140,23 @@ properties:
         description: >
           the models of every replicate (each must be under study.models), with every
           strategy of study.strategies; null: those of klr and ssklr under study.models
+      random_at_checkpoints:
+        type: array
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum]}
+        uniqueItems: true
+        default: []
+        description: >
+          models (of study.models) whose random-sampling curves are evaluated at 0, 10, 25
+          and 50 added only (the same queries: random sampling does not use the model in
+          between), to save time; uncertainty sampling always runs every step
       kernel_comparison:
         type: array
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
         default: [klr, ssklr]
         description: >
           models whose curves are run again with the PSD chordal kernel in place of the
-          paper's geodesic one (each must be under study.models); [] skips the comparison
+          paper's geodesic one, with random sampling at the checkpoints (each must be under
+          study.models); [] skips the comparison
   solver_check:
     type: object
     additionalProperties: false
