@@ -20,3 +20,6 @@ study:
 
 onpolicy:
   objects: []
+
+solver_check:
+  realizations: 4
