@@ -93,6 +93,19 @@ def test_summary_rows_per_curve_with_checkpoints_and_tests():
     assert row["samples_to_10%_error"] == 30
     assert np.isclose(row["error_mean@25"], base[:, 25].mean())
     assert {f"p_vs_klr@{k}" for k in (0, 10, 25, 50)} <= set(summary.columns)
+    assert set(summary["tests_paired_over"]) == {"realizations of one dataset"}
+
+
+def test_checkpoint_curves_have_no_samples_to_reach():
+    # a curve evaluated at 0/10/25/50 added only: the first step under 10 % is unknown
+    rng = np.random.default_rng(2)
+    full = rng.uniform(0.2, 0.5, (4, 51))
+    full[:, 30:] = 0.05
+    curves = _curves({("klr", "random"): full})
+    sparse = curves[curves["step"].isin([0, 10, 25, 50])].assign(model="ssklr")
+    stats = curve_statistics(pd.concat([curves, sparse]))
+    reach = summary_table(stats).set_index("model")["samples_to_10%_error"]
+    assert reach["klr"] == 30 and np.isnan(reach["ssklr"])
 
 
 def test_the_objects_figure_puts_each_object_in_a_panel(tmp_path):

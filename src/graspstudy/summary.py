@@ -177,6 +177,8 @@ def summary_table(
     table = pd.DataFrame(rows)
     if curves is not None:
         table = table.merge(paired_tests(curves), on=KEYS, how="left")
+        # the realizations share one labeled set: results/replicates.csv pairs datasets
+        table["tests_paired_over"] = "realizations of one dataset"
     return table
 
 
