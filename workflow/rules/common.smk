@@ -20,7 +20,7 @@ wildcard_constraints:
 
 def object_spec(wildcards):
     """The object's config entry as JSON for `graspstudy object --spec`."""
-    return json.dumps(config["objects"][wildcards.object] or {})
+    return json.dumps(config["objects"][wildcards.object] or {}, sort_keys=True)
 
 
 def stage_seed(stage):
@@ -28,8 +28,10 @@ def stage_seed(stage):
 
 
 def stage_params(section, exclude=()):
-    """A config section as JSON for a stage's --params, without the keys given elsewhere."""
-    return json.dumps({k: v for k, v in config.get(section, {}).items() if k not in exclude})
+    """A config section as JSON for a stage's --params, without the keys given elsewhere;
+    keys sorted, so that the order a config file lists them in does not rerun the stage."""
+    return json.dumps({k: v for k, v in config.get(section, {}).items() if k not in exclude},
+                      sort_keys=True)
 
 
 def label_chunks(wildcards):

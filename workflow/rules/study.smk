@@ -503,7 +503,7 @@ rule onpolicy:
                       subcategory="{object}"),
         recordings=directory("results/{object}/onpolicy_recordings"),
     params:
-        config=lambda w: json.dumps(ONPOLICY["params"]),
+        config=lambda w: json.dumps(ONPOLICY["params"], sort_keys=True),
         sim=stage_params("simulation"),
         seed=stage_seed("onpolicy"),
     log:
