@@ -226,8 +226,11 @@ METRIC_LABELS = {
 
 
 def _mean_line(ax, group, metric, model, style, width):
-    """One model's mean curve of ``metric`` against the added samples."""
+    """One model's mean curve of ``metric`` against the added samples (dots where it is
+    evaluated at the checkpoints only)."""
     color, line = style
+    if len(group) <= group["step"].max() and "o" not in line and "s" not in line:
+        line += "o"
     ax.plot(
         group["step"],
         group[f"{metric}_mean"],
