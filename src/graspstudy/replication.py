@@ -29,7 +29,7 @@ def replicate_of(path) -> tuple[str, int]:
     replicate 0 (the main study), ``results/{object}/replicates/{k}/curves/*.parquet``
     replicate k."""
     parts = Path(path).parts
-    if len(parts) >= 5 and parts[-5] != "results" and parts[-4] == "replicates":
+    if len(parts) >= 5 and parts[-4] == "replicates":
         return parts[-5], int(parts[-3])
     if len(parts) >= 3 and parts[-2] == "curves":
         return parts[-3], 0
