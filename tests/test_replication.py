@@ -98,9 +98,10 @@ def test_replicate_means_average_the_realizations():
 
 def test_replicate_tests_find_the_effect_paired_over_replicates():
     table = replicate_tests(replicate_means(_curves()), steps=(0, 10))
-    # ssklr - klr per strategy (2 steps), uncertainty - random per model (step 10 only:
-    # the strategies share the initial step); 2 metrics
-    assert len(table) == (2 * 2 + 2) * 2
+    # ssklr - klr per strategy at step 10 and once (random) at the initial step, which the
+    # strategies share; uncertainty - random per model at step 10 only; 2 metrics
+    assert len(table) == (2 + 1 + 2) * 2
+    assert set(table.loc[table["added"] == 0, "strategy"]) == {"random"}
     assert set(table.loc[table["strategy"] != table["baseline_strategy"], "added"]) == {10}
     assert (table["replicates"] == 5).all()  # not 5 x 4 realizations
     ssklr = table[(table["model"] == "ssklr") & (table["baseline_model"] == "klr")]

@@ -78,8 +78,11 @@ def test_every_output_exists_and_is_well_formed(study):
     tests = summary.filter(like="p_vs_")
     assert set(tests.columns) == {"p_vs_klr@0"}
     assert tests.stack().dropna().between(0, 1).all()
-    ssklr = summary[summary["model"] == "ssklr"]
-    assert ssklr["p_vs_klr@0"].notna().all()
+    ssklr = summary[summary["model"] == "ssklr"].set_index("strategy")
+    # tested once, with random sampling: the initial models do not depend on the strategy
+    assert ssklr["p_vs_klr@0"].notna().tolist() == [
+        strategy == "random" for strategy in ssklr.index
+    ]
     assert summary.loc[summary["model"] == "klr", "p_vs_klr@0"].isna().all()
     spectra = pd.read_csv(results / "kernels.csv")
     assert {"object", "kernel", "rank", "negative_mass"} <= set(spectra.columns)
@@ -185,9 +188,9 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
         "method",
     }
     assert columns <= set(table.columns)
-    # ssklr - klr (2 strategies) at step 0 (the only checkpoint reached, where the
-    # strategies are not compared); 2 metrics
-    assert len(table) == 4 and (table["replicates"] == 3).all()
+    # ssklr - klr at step 0 (the only checkpoint reached), once: the strategies share it;
+    # 2 metrics
+    assert len(table) == 2 and (table["replicates"] == 3).all()
     assert (table["ci_low"] <= table["diff"]).all() and (table["diff"] <= table["ci_high"]).all()
     assert table["p_holm_vs_baseline"].between(0, 1).all()
     html = (results / "report.html").read_text(errors="ignore")

@@ -17,7 +17,7 @@ import pandas as pd
 from scipy.stats import ttest_rel
 
 from .protocol import CHECKPOINTS
-from .summary import mean_difference_interval, with_holm
+from .summary import mean_difference_interval, tested_at_initial_step, with_holm
 
 METRICS = ("test_error", "test_balanced_error")  # on each replicate's natural test set
 METHOD = "paired t-test over replicates (two-sided), t interval; Holm over the table"
@@ -66,6 +66,10 @@ def comparisons(models, strategies, baseline_model="klr", baseline_strategy="ran
             if strategy != baseline_strategy and baseline_strategy in strategies:
                 pairs.append(((model, strategy), (model, baseline_strategy)))
     return pairs
+
+
+def _at_initial_step(this, other, strategies) -> bool:
+    return tested_at_initial_step(this[1], other[1], strategies)
 
 
 def paired_over_replicates(a, b) -> dict:
@@ -117,8 +121,8 @@ def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS) -> pd.DataFrame:
                 for step in steps:
                     if step not in wide.index.get_level_values("step"):
                         continue
-                    if step == 0 and this[1] != other[1]:
-                        continue  # the strategies share the initial step: nothing to test
+                    if step == 0 and not _at_initial_step(this, other, strategies):
+                        continue
                     pair = wide.xs(step, level="step")[[this, other]].dropna()
                     if len(pair) < 2:
                         continue

@@ -96,11 +96,19 @@ def mean_interval(values, confidence=0.95) -> tuple[float, float, float]:
     return mean, float(result.confidence_interval.low), float(result.confidence_interval.high)
 
 
+def tested_at_initial_step(strategy, baseline_strategy, strategies) -> bool:
+    """Whether a comparison is tested at the initial step, which every strategy shares:
+    strategies against each other never (nothing differs), models once (with random
+    sampling, or the first strategy without it), not again for each strategy."""
+    first = "random" if "random" in strategies else sorted(strategies)[0]
+    return strategy == baseline_strategy == first
+
+
 def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="random"):
     """Per curve and checkpoint, its validation error against the baseline model's (same
     strategy) and against the baseline strategy's (same model), paired by realization
-    (every curve starts from the same realizations; strategies are not compared at the
-    initial step, which they share): the Wilcoxon signed-rank p-value
+    (every curve starts from the same realizations; at the initial step, which every
+    strategy shares, only the random-sampling rows are tested): the Wilcoxon signed-rank p-value
     (``p_vs_*``), the mean difference (this curve minus the other, ``diff_vs_*``) and its
     95 % bootstrap interval (``ci_low_vs_*``, ``ci_high_vs_*``), and the p-value after
     Holm's correction across every test of the table (``p_holm_vs_*``).
@@ -115,6 +123,7 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
     rows = []
     for (obj, kernel), table in errors.groupby(level=["object", "kernel"]):
         table = table.dropna(axis=1, how="all")  # the curves of this object and kernel
+        strategies = {s for _, s in table.columns}
         for model, strategy in table.columns:
             row = {"object": obj, "kernel": kernel, "model": model, "strategy": strategy}
             for added in CHECKPOINTS:
@@ -125,8 +134,8 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
                     ("klr", (baseline_model, strategy)),
                     ("random", (model, baseline_strategy)),
                 ):
-                    if added == 0 and other[1] != strategy:
-                        continue  # the strategies share the initial step: nothing to test
+                    if added == 0 and not tested_at_initial_step(strategy, other[1], strategies):
+                        continue  # the strategies share the initial step
                     if other != (model, strategy) and other in at.columns:
                         pair = at[[(model, strategy), other]].dropna()
                         if not len(pair):
