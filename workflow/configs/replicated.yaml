@@ -4,7 +4,7 @@
 # its own folds and initial sets, and selects its own hyperparameters (the paper's protocol).
 #   snakemake --cores 2 --configfile workflow/configs/replicated.yaml
 # Results: results/replicates.csv and results/figures/table_tennis_paddle_replicates.png
-# (about 25 minutes on 2 cores; the replicates run in parallel with more cores).
+# (22 minutes on 2 cores, labeling included; the replicates run in parallel with more cores).
 seed: 0
 
 objects:
