@@ -63,6 +63,7 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
         "unlabeled_sizes": [],
         "soft_label_noise": [],
         "replicates": 1,
+        "random_at_checkpoints": [],
     }
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))

@@ -88,12 +88,14 @@ def test_every_output_exists_and_is_well_formed(study):
     assert {"object", "kernel", "rank", "negative_mass"} <= set(spectra.columns)
     assert len(spectra) == 3  # paddle and can geodesic, paddle chordal
     # the unlabeled-set size changes the unlabeled set only: same realizations, same
-    # randomly queried grasps, other errors
+    # randomly queried grasps, other errors (random sampling: at the checkpoints)
     small = pd.read_parquet(
         results / "table_tennis_paddle" / "curves" / "ssklr_random_u100.parquet"
     )
     full = pd.read_parquet(results / "table_tennis_paddle" / "curves" / "ssklr_random.parquet")
     assert set(small["unlabeled"]) == {100} and set(full["unlabeled"]) == {300}
+    assert set(small["step"]) == {0}  # 4 added: the initial step is the only checkpoint
+    full = full[full["step"].isin(small["step"])].reset_index(drop=True)
     for column in ("realization", "fold", "step", "n_labeled", "queried"):
         assert small[column].tolist() == full[column].tolist(), column
     sizes = pd.read_csv(results / "unlabeled_size.csv")
