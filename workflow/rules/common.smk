@@ -10,6 +10,7 @@ OBJECTS = list(config["objects"])
 
 wildcard_constraints:
     object="|".join(OBJECTS),
+    replicate=r"[1-9]\d*",
     model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
     strategy="random|uncertainty",
     chunk=r"\d+",
@@ -177,3 +178,31 @@ def all_targets():
         summary += rules.replicates.output
     spectra = ["results/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra
+
+
+# Beyond the paper: independent replicates of the offline study (workflow/rules/replicates.smk)
+REPLICATES = STUDY["replicates"]
+REPLICATE_MODELS = STUDY["replicate_models"]
+
+
+def replicate_seed(stage):
+    """The stage's seed in replicate k (replicate 0, the main study, uses stage_seed)."""
+    return lambda w: derive_seed(config["seed"], w.object, stage, "replicate", int(w.replicate))
+
+
+def replicate_curve_parts(wildcards):
+    return expand(
+        "results/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+        object=wildcards.object, replicate=wildcards.replicate, model=wildcards.model,
+        strategy=wildcards.strategy,
+        part=range(realization_jobs(n_realizations(), STUDY["realizations_per_job"])))
+
+
+def replicate_curves():
+    """Every replicate's curves of the replicate models, replicate 0 being the main ones."""
+    main = expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
+                  model=REPLICATE_MODELS, strategy=STUDY["strategies"])
+    return main + expand(
+        "results/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+        object=OFFLINE, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
+        strategy=STUDY["strategies"])

@@ -4,21 +4,9 @@
 # hyperparameters and runs the curves of study.replicate_models. The headline comparisons
 # are then paired over replicates, the independent unit.
 
-REPLICATES = STUDY["replicates"]
-REPLICATE_MODELS = STUDY["replicate_models"]
-
 localrules:
     curves_replicate,
     replicates,
-
-wildcard_constraints:
-    replicate=r"[1-9]\d*",
-
-
-def replicate_seed(stage):
-    """The stage's seed in replicate k (replicate 0, the main study, uses stage_seed)."""
-    return lambda w: derive_seed(config["seed"], w.object, stage, "replicate", int(w.replicate))
-
 
 use rule dataset as dataset_replicate with:
     output:
@@ -71,14 +59,6 @@ use rule curves_part as curves_part_replicate with:
         "results/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv"
 
 
-def replicate_curve_parts(wildcards):
-    return expand(
-        "results/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
-        object=wildcards.object, replicate=wildcards.replicate, model=wildcards.model,
-        strategy=wildcards.strategy,
-        part=range(realization_jobs(n_realizations(), STUDY["realizations_per_job"])))
-
-
 use rule curves as curves_replicate with:
     input:
         replicate_curve_parts,
@@ -88,16 +68,6 @@ use rule curves as curves_replicate with:
         "results/logs/curves/{object}_{model}_{strategy}_replicate{replicate}.log",
     benchmark:
         "results/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}.tsv"
-
-
-def replicate_curves():
-    """Every replicate's curves of the replicate models, replicate 0 being the main ones."""
-    main = expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
-                  model=REPLICATE_MODELS, strategy=STUDY["strategies"])
-    return main + expand(
-        "results/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
-        object=OFFLINE, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
-        strategy=STUDY["strategies"])
 
 
 rule replicates:
