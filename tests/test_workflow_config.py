@@ -69,6 +69,10 @@ def test_workflow_stops_before_any_job(tmp_path):
         ),
         ({"study": {"replicates": 0}}, "study.replicates"),
         (
+            {"simulation": {"noise": {"position_sigma": -0.001}}},
+            "simulation.noise.position_sigma must be a number >= 0",
+        ),
+        (
             {
                 "study": {"models": ["klr"], "kernel_comparison": []},
                 "solver_check": {"models": ["ssklr"]},

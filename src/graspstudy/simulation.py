@@ -44,6 +44,7 @@ from .hand import (
     PROXIMAL_LIMIT,
     WRIST_JOINTS,
 )
+from .noise import NOISE_DEFAULTS, check_noise, noisy_execution
 from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
 from .params import with_defaults
 from .scene import GraspScene, Unstable, configure_physx
@@ -92,6 +93,9 @@ DEFAULTS = {
     "lost_time": 0.1,  # s without any contact: dropped
     "max_speed": 20.0,  # m/s: faster means the simulation exploded
     "record_every": 8,  # steps per recorded frame (30 frames/s at 1/240 s)
+    # the noisy executions' model (graspstudy.noise): wrist position (m) and rotation (rad)
+    # standard deviations, the log-sd of the finger friction; the nominal label is exact
+    "noise": dict(NOISE_DEFAULTS),
 }
 
 BACKLASH = 0.01  # rad a stalled finger can still be pushed back
@@ -101,7 +105,9 @@ MONITOR_PERIOD = 4  # steps between checks of the object's contact while the wri
 def check_params(params) -> dict:
     p = with_defaults(params, DEFAULTS, "simulation")
     for key, value in p.items():
-        if key == "spread":
+        if key == "noise":
+            p["noise"] = check_noise(value)
+        elif key == "spread":
             if not 0 <= value <= np.pi:
                 raise ValueError(f"simulation parameter spread must be in [0, pi], got {value}")
         elif not (isinstance(value, (int, float)) and value > 0):
@@ -331,7 +337,7 @@ class GraspTrial:
 
 
 def simulate_grasps(
-    obj, poses, seed=0, record_dir=None, ids=None, progress=False, **params
+    obj, poses, seed=0, record_dir=None, ids=None, progress=False, execution=0, **params
 ) -> pd.DataFrame:
     """Execute each grasp row of ``poses`` (object frame) in SAPIEN; one result row each, in
     order: ``success``, ``outcome``, ``displacement`` and ``rotation`` of the object relative
@@ -340,6 +346,9 @@ def simulate_grasps(
 
     ``record_dir``: write ``{id}.rrd`` there for each grasp (``ids`` name them; default the
     row numbers). ``seed`` varies the shaking phases; the same inputs give the same labels.
+    ``execution``: 0 executes each pose as planned (the nominal label); k >= 1 is the k-th
+    noisy execution under ``noise`` (its draws from ``seed``, the grasp's id and k), the
+    same shaking phases as the nominal one.
     """
     poses = as_grasp_rows(poses, "poses")
     p = check_params(params)
@@ -361,9 +370,20 @@ def simulate_grasps(
         from .recording import GraspRecorder, recording_id
 
         recorder = GraspRecorder(obj)
+    if not (isinstance(execution, (int, np.integer)) and execution >= 0):
+        raise ValueError(f"execution must be a non-negative integer, got {execution!r}")
     for i in iterator:
         rng = np.random.default_rng([seed, int(ids[i])])
-        trial = GraspTrial(obj, poses[i], p, rng, record=recorder is not None)
+        pose, trial_params = poses[i], p
+        if execution:
+            pose, friction = noisy_execution(
+                pose,
+                p["finger_friction"],
+                p["noise"],
+                np.random.default_rng([seed, int(ids[i]), int(execution)]),
+            )
+            trial_params = {**p, "finger_friction": friction}
+        trial = GraspTrial(obj, pose, trial_params, rng, record=recorder is not None)
         result = trial.run()
         rows.append(result)
         if recorder is not None:

@@ -1,0 +1,74 @@
+"""Execution noise: the executed wrist pose and friction, and noisy executions in SAPIEN."""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from graspstudy import make_object, simulate_grasps
+from graspstudy.noise import NOISE_DEFAULTS, check_noise, noisy_execution
+from graspstudy.simulation import check_params
+
+POSE = np.array(
+    [0.01, -0.02, 0.03, *Rotation.from_euler("xyz", [0.3, -1.0, 2.0]).as_quat(scalar_first=True)]
+)
+
+
+def test_no_noise_executes_the_plan_bit_for_bit():
+    pose, friction = noisy_execution(POSE, 0.8, dict(NOISE_DEFAULTS), np.random.default_rng(0))
+    assert pose.tobytes() == POSE.tobytes() and friction == 0.8
+
+
+def test_the_executed_pose_scatters_with_the_given_sigmas():
+    noise = check_noise({"position_sigma": 0.004, "rotation_sigma": 0.05, "friction_sigma": 0.2})
+    rng = np.random.default_rng(1)
+    draws = [noisy_execution(POSE, 1.0, noise, rng) for _ in range(4000)]
+    poses = np.array([d[0] for d in draws])
+    offsets = poses[:, :3] - POSE[:3]
+    assert offsets.std(axis=0) == pytest.approx([0.004] * 3, rel=0.05)
+    assert np.abs(offsets.mean(axis=0)).max() < 0.0003
+    # the turn about the tool frame's own axes: planned^-1 * executed
+    planned = Rotation.from_quat(POSE[3:], scalar_first=True)
+    turns = (planned.inv() * Rotation.from_quat(poses[:, 3:], scalar_first=True)).as_rotvec()
+    assert turns.std(axis=0) == pytest.approx([0.05] * 3, rel=0.05)
+    assert (poses[:, 3:] @ POSE[3:] > 0).all()  # the planned quaternion's hemisphere
+    assert np.allclose(np.linalg.norm(poses[:, 3:], axis=1), 1.0)
+    log_friction = np.log([d[1] for d in draws])
+    assert log_friction.std() == pytest.approx(0.2, rel=0.05)
+    assert np.median(log_friction) == pytest.approx(0.0, abs=0.02)
+
+
+@pytest.mark.parametrize(
+    "noise, message",
+    [
+        ({"position_sigma": -0.001}, "simulation.noise.position_sigma must be a number >= 0"),
+        ({"rotation_sigma": 4.0}, "simulation.noise.rotation_sigma must be at most pi"),
+        ({"friction_sigma": float("inf")}, "simulation.noise.friction_sigma must be finite"),
+        ({"position_sgima": 0.1}, "unknown simulation.noise parameter 'position_sgima'"),
+    ],
+)
+def test_bad_noise_is_refused_naming_the_key(noise, message):
+    with pytest.raises(ValueError, match=message):
+        check_params({"noise": noise})
+
+
+@pytest.fixture(scope="module")
+def box():
+    return make_object("box", extents=(0.05, 0.05, 0.05))
+
+
+def test_a_noisy_execution_without_noise_is_the_nominal_label(box):
+    poses = np.array([[0.0, 0, 0, 1, 0, 0, 0], [0.02, 0.01, 0, 1, 0, 0, 0]])
+    nominal = simulate_grasps(box, poses, seed=2)
+    assert simulate_grasps(box, poses, seed=2, execution=3).equals(nominal)
+
+
+def test_noisy_executions_differ_and_repeat(box):
+    poses = np.array([[0.0, 0, 0, 1, 0, 0, 0]])
+    noise = {"position_sigma": 0.01, "rotation_sigma": 0.1, "friction_sigma": 0.3}
+    first = simulate_grasps(box, poses, seed=2, execution=1, noise=noise)
+    again = simulate_grasps(box, poses, seed=2, execution=1, noise=noise)
+    other = simulate_grasps(box, poses, seed=2, execution=2, noise=noise)
+    nominal = simulate_grasps(box, poses, seed=2, noise=noise)  # execution 0: as planned
+    assert first.equals(again)
+    assert not first.equals(other) and not first.equals(nominal)
+    assert nominal.equals(simulate_grasps(box, poses, seed=2))
