@@ -6,7 +6,7 @@ from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
 from graspstudy.noise import NOISE_DEFAULTS, check_noise, noisy_execution
-from graspstudy.simulation import check_params
+from graspstudy.simulation import ROBUST_COLUMNS, check_params, robust_success
 
 POSE = np.array(
     [0.01, -0.02, 0.03, *Rotation.from_euler("xyz", [0.3, -1.0, 2.0]).as_quat(scalar_first=True)]
@@ -72,3 +72,33 @@ def test_noisy_executions_differ_and_repeat(box):
     assert first.equals(again)
     assert not first.equals(other) and not first.equals(nominal)
     assert nominal.equals(simulate_grasps(box, poses, seed=2))
+
+
+NOISE = {"position_sigma": 0.005, "rotation_sigma": 0.05, "friction_sigma": 0.1}
+
+
+def test_robust_success_of_a_far_grasp_is_zero_and_of_a_firm_one_near_one(box):
+    from_above = Rotation.from_euler("x", np.pi).as_quat(scalar_first=True)
+    poses = np.array([[0.3, 0, 0, 1, 0, 0, 0], [0, 0, 0, *from_above]])
+    table = robust_success(box, poses, trials=10, seed=1, noise=NOISE)
+    assert list(table.columns) == list(ROBUST_COLUMNS)
+    assert (table["trials"] == 10).all()
+    far, firm = table.iloc[0], table.iloc[1]
+    assert far["p_success"] == 0 and far["p_success_se"] == 0
+    assert firm["p_success"] >= 0.9
+    share = firm["p_success"]
+    assert firm["p_success_se"] == pytest.approx(np.sqrt(share * (1 - share) / 10))
+
+
+def test_robust_success_without_noise_is_the_nominal_label(box):
+    poses = np.array([[0.0, 0, 0, 1, 0, 0, 0], [0.3, 0, 0, 1, 0, 0, 0]])
+    nominal = simulate_grasps(box, poses, seed=4)["success"].to_numpy(dtype=float)
+    table = robust_success(box, poses, trials=3, seed=4)
+    assert table["p_success"].tolist() == nominal.tolist()
+    assert (table["p_success_se"] == 0).all()
+
+
+@pytest.mark.parametrize("trials", [0, -2, 1.5, True])
+def test_robust_success_needs_a_positive_number_of_trials(box, trials):
+    with pytest.raises(ValueError, match="trials must be a positive integer"):
+        robust_success(box, np.array([[0.0, 0, 0, 1, 0, 0, 0]]), trials=trials)

@@ -35,7 +35,7 @@ _EXPORTS = {
         "select_model",
         "select_model_nested",
     ),
-    "simulation": ("simulate_grasps",),
+    "simulation": ("simulate_grasps", "robust_success"),
     "softlabels": ("OracleSoftLabelSSKLR", "soft_label_quality"),
     "spreading": ("JointLabelSpreading",),
 }

@@ -55,6 +55,7 @@ __all__ = [
     "RESULT_COLUMNS",
     "GraspTrial",
     "check_params",
+    "robust_success",
     "simulate_grasps",
 ]
 
@@ -391,3 +392,33 @@ def simulate_grasps(
             recorder.write(trial.trace, result, path, recording_id(obj.name, path))
     table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     return table
+
+
+ROBUST_COLUMNS = ("trials", "successes", "p_success", "p_success_se")
+
+
+def robust_success(obj, poses, trials: int, seed=0, ids=None, progress=False, **params):
+    """Each grasp row of ``poses`` executed ``trials`` times under ``noise`` (noisy
+    executions 1..trials, as in Dex-Net's robust grasp quality), one row each: ``trials``,
+    ``successes``, ``p_success`` (their share) and ``p_success_se`` (its binomial standard
+    error, sqrt(p (1 - p) / trials)). With zero noise every execution is the nominal one,
+    so ``p_success`` is the nominal label (0 or 1)."""
+    if not (isinstance(trials, (int, np.integer)) and not isinstance(trials, bool) and trials >= 1):
+        raise ValueError(f"trials must be a positive integer, got {trials!r}")
+    poses = as_grasp_rows(poses, "poses")
+    successes = np.zeros(len(poses), dtype=int)
+    for execution in range(1, trials + 1):
+        table = simulate_grasps(
+            obj, poses, seed=seed, ids=ids, progress=progress, execution=execution, **params
+        )
+        successes += table["success"].to_numpy(dtype=int)
+    share = successes / trials
+    return pd.DataFrame(
+        {
+            "trials": np.full(len(poses), trials),
+            "successes": successes,
+            "p_success": share,
+            "p_success_se": np.sqrt(share * (1 - share) / trials),
+        },
+        columns=list(ROBUST_COLUMNS),
+    )
