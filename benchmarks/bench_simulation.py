@@ -2,11 +2,12 @@
 
     taskset -c 0 python benchmarks/bench_simulation.py [--grasps 200] [--rounds 3]
 
-For the paddle and the watering can: trials/s without and with a rerun recording, the time
-spent inside PhysX's step (the bare stepping time of the same trials), the time building the
-trials' fresh scenes (object and hand), and the ratio of the whole trial to the bare stepping
-(our overhead, scene building included). Targets: >= 25 trials/s, within 1.3x of bare stepping;
-recording at most 25% more.
+For the paddle and the watering can: trials/s without and with a rerun recording, and of
+noisy executions (``execution=1`` under NOISE, no recording), the time spent inside PhysX's
+step (the bare stepping time of the same trials), the time building the trials' fresh scenes
+(object and hand), and the ratio of the whole trial to the bare stepping (our overhead, scene
+building included). Targets: >= 25 trials/s, within 1.3x of bare stepping; recording at most
+25% more; noise on as fast as off.
 """
 
 import os
@@ -60,12 +61,16 @@ class StepTimer:
         GraspScene.__init__ = self.original
 
 
-def timed_run(obj, poses, record):
+NOISE = {"position_sigma": 0.005, "rotation_sigma": 0.05, "friction_sigma": 0.1}
+
+
+def timed_run(obj, poses, record, noisy=False):
     """(seconds, PhysX seconds, steps, scene build seconds, KB per recording)."""
     folder = Path(tempfile.mkdtemp()) if record else None
+    noise = {"execution": 1, "noise": NOISE} if noisy else {}
     with StepTimer() as timer:
         start = time.perf_counter()
-        simulate_grasps(obj, poses, record_dir=folder)
+        simulate_grasps(obj, poses, record_dir=folder, **noise)
         total = time.perf_counter() - start
     size = sum(p.stat().st_size for p in folder.iterdir()) / len(poses) / 1024 if record else 0.0
     return total, timer.seconds, timer.steps, timer.build_seconds, size
@@ -87,8 +92,8 @@ def main():
         record_dir=tempfile.mkdtemp(),
     )  # and the recorder's one-off set-up
     print(
-        f"{'object':>20} {'record':>6} {'trials/s':>9} {'steps':>7} {'physx s':>8} "
-        f"{'build s':>8} {'total s':>8} {'ratio':>6} {'KB/grasp':>9} {'+recording':>10}"
+        f"{'object':>20} {'run':>9} {'trials/s':>9} {'steps':>7} {'physx s':>8} "
+        f"{'build s':>8} {'total s':>8} {'ratio':>6} {'KB/grasp':>9} {'vs plain':>10}"
     )
     for name in ("table_tennis_paddle", "watering_can"):
         obj = make_object(name)
@@ -96,16 +101,17 @@ def main():
             obj, extract_descriptors(obj, seed=0), n=args.grasps, seed=0
         )
         poses = hypotheses[list(GRASP_COLUMNS)].to_numpy()
-        # without and with recording in turn, so that drifts of the machine hit both alike
-        runs = {False: [], True: []}
+        # the three kinds in turn, so that drifts of the machine hit them alike
+        kinds = {"plain": (False, False), "recorded": (True, False), "noisy": (False, True)}
+        runs = {kind: [] for kind in kinds}
         for _ in range(args.rounds):
-            for record in (False, True):
-                runs[record].append(timed_run(obj, poses, record))
-        medians = {record: np.median(np.array(rows), axis=0) for record, rows in runs.items()}
-        for record, (total, physx, steps, build, size) in medians.items():
-            extra = f"{medians[True][0] / medians[False][0] - 1:+.0%}" if record else ""
+            for kind, (record, noisy) in kinds.items():
+                runs[kind].append(timed_run(obj, poses, record, noisy))
+        medians = {kind: np.median(np.array(rows), axis=0) for kind, rows in runs.items()}
+        for kind, (total, physx, steps, build, size) in medians.items():
+            extra = f"{total / medians['plain'][0] - 1:+.0%}" if kind != "plain" else ""
             print(
-                f"{name:>20} {str(record):>6} {len(poses) / total:>9.1f} {steps:>7.0f} "
+                f"{name:>20} {kind:>9} {len(poses) / total:>9.1f} {steps:>7.0f} "
                 f"{physx:>8.2f} {build:>8.2f} {total:>8.2f} {total / physx:>6.2f} "
                 f"{size:>9.0f} {extra:>10}"
             )
