@@ -41,9 +41,10 @@ def _hand_urdf(depth) -> str:
 
 
 @lru_cache(maxsize=4)
-def _hand_builder(depth, finger_friction):
+def _hand_builder(depth):
     """The hand's articulation builder, parsed and configured once per process (that costs
-    more than a short trial) and built into each trial's fresh scene."""
+    more than a short trial) and built into each trial's fresh scene, with the finger pads'
+    material (its friction is set per trial: noisy executions vary it)."""
     import sapien
     from sapien import physx
 
@@ -51,13 +52,13 @@ def _hand_builder(depth, finger_friction):
     loader = scene.create_urdf_loader()
     loader.fix_root_link = True
     builder = loader.load_file_as_articulation_builder(_hand_urdf(depth))
-    pad = physx.PhysxMaterial(finger_friction, finger_friction, 0.0)
+    pad = physx.PhysxMaterial(1.0, 1.0, 0.0)
     for link in builder.link_builders:
         link.collision_groups[2] = 1  # the hand's links never collide with each other
         if link.name.startswith("f"):
             for record in link.collision_records:
                 record.material = pad
-    return builder, scene
+    return builder, scene, pad
 
 
 def configure_physx(p):
@@ -129,7 +130,9 @@ class GraspScene:
         return body
 
     def _add_hand(self):
-        builder, _ = _hand_builder(self.p["grasp_depth"], self.p["finger_friction"])
+        builder, _, pad = _hand_builder(self.p["grasp_depth"])
+        # one trial runs at a time: the shared material holds this trial's friction
+        pad.static_friction = pad.dynamic_friction = self.p["finger_friction"]
         builder.set_scene(self.scene)
         hand = builder.build(fix_root_link=True)
         hand.set_root_pose(self.grasp)
