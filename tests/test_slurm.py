@@ -56,7 +56,7 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     # cut into jobs must not change any label (the curve jobs stay as they are: the fits
     # of one job are solved in lockstep, and which fits share a job moves the rounding)
     config = yaml.safe_load(Path(SMOKE).read_text())
-    config["labels"]["chunks"] = 1
+    config["labels"] |= {"chunks": 1, "robust": None}
     config["study"] |= {
         "models": MODELS,
         "kernel_comparison": [],

@@ -199,6 +199,18 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
     assert "replicates.csv" in html
 
 
+def test_robust_labels_repeat_noisy_executions_of_labeled_and_test_grasps(study):
+    folder = study / "results" / "table_tennis_paddle"
+    data = json.loads((folder / "dataset.json").read_text())
+    table = pd.read_parquet(folder / "robust_labels.parquet")
+    columns = ["id", "role", "trials", "successes", "p_success", "p_success_se"]
+    assert list(table.columns) == columns
+    assert table.loc[table["role"] == "labeled", "id"].tolist() == data["labeled"]
+    test = table[table["role"] == "test"]
+    assert len(test) == 10 and set(test["id"]) <= set(data["test"])
+    assert (table["trials"] == 2).all() and table["p_success"].isin([0.0, 0.5, 1.0]).all()
+
+
 def test_recordings_verify(study):
     recordings = sorted((study / "results" / "table_tennis_paddle" / "recordings").glob("*.rrd"))
     assert len(recordings) == 24  # the labeled set: 12 successes, 12 failures

@@ -68,6 +68,11 @@ def test_workflow_stops_before_any_job(tmp_path):
             "study.replicate_models: 'ssklr' is not one of study.models",
         ),
         ({"study": {"replicates": 0}}, "study.replicates"),
+        ({"labels": {"robust": {"trials": 0, "test_subset": 5}}}, "labels.robust.trials"),
+        (
+            {"labels": {"robust": {"trials": 2, "test_subset": 5000}}},
+            "labels.robust.test_subset: 5000 test hypotheses asked for, the test set holds 1800",
+        ),
         (
             {"simulation": {"noise": {"position_sigma": -0.001}}},
             "simulation.noise.position_sigma must be a number >= 0",

@@ -224,6 +224,57 @@ def _label(args) -> None:
 
 
 @command(
+    "robust-labels",
+    "execute the labeled and a sample of the test hypotheses many times under execution noise",
+    OBJECT,
+    HYPOTHESES,
+    arg("dataset", type=Path, help="dataset.json (its labeled and test sets)"),
+    arg("output", type=Path, help="robust labels (parquet)"),
+    arg("--trials", type=int, required=True, help="noisy executions per grasp"),
+    arg("--test-subset", type=int, default=0, help="test hypotheses to execute (fixed seed)"),
+    SEED,
+    SIM_PARAMS,
+    PROGRESS,
+)
+def _robust_labels(args) -> None:
+    from .grasps import GRASP_COLUMNS
+    from .io import read_table, write_parquet
+    from .objects import GraspObject
+    from .seeds import derive_seed
+    from .simulation import check_params, robust_success
+
+    params = check_params(args.params)
+    data = json.loads(args.dataset.read_text())
+    test = np.asarray(data["test"], dtype=int)
+    if not 0 <= args.test_subset <= len(test):
+        raise ValueError(
+            f"--test-subset {args.test_subset} is outside 0..{len(test)} (the test set)"
+        )
+    # --seed is the label stage's: zero noise then repeats the nominal labels exactly
+    rng = np.random.default_rng(derive_seed(args.seed, "test_subset"))
+    sample = np.sort(rng.choice(test, args.test_subset, replace=False))
+    ids = np.concatenate([np.asarray(data["labeled"], dtype=int), sample])
+    hypotheses = read_table(args.hypotheses, GRASP_COLUMNS).set_index("id")
+    obj = GraspObject.load(args.object)
+    table = robust_success(
+        obj,
+        hypotheses.loc[ids, list(GRASP_COLUMNS)].to_numpy(),
+        args.trials,
+        seed=args.seed,
+        ids=ids,
+        progress=args.progress,
+        **args.params,
+    )
+    table.insert(0, "role", ["labeled"] * (len(ids) - len(sample)) + ["test"] * len(sample))
+    table.insert(0, "id", ids)
+    write_parquet(table, args.output)
+    print(
+        f"{obj.name}: {len(ids)} grasps x {args.trials} noisy executions "
+        f"({json.dumps(params['noise'])}), mean p_success {table['p_success'].mean():.3f}"
+    )
+
+
+@command(
     "merge",
     "merge chunk tables into one, ordered by id",
     arg("output", type=Path),

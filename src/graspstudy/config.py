@@ -156,6 +156,15 @@ def _check_study(config: dict) -> None:
                 f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
                 f"({dataset['unlabeled']}), the size of the main curves"
             )
+    robust = config["labels"]["robust"]
+    if robust is not None:
+        test = config["hypotheses"]["count"] - 2 * dataset["per_class"] - dataset["unlabeled"]
+        if robust["test_subset"] > test:
+            raise ValueError(
+                f"labels.robust.test_subset: {robust['test_subset']} test hypotheses asked for, "
+                f"the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
+                "dataset.unlabeled)"
+            )
     if not study["offline"]:
         return  # no offline study: its protocol does not constrain the data
     per_class, folds = dataset["per_class"], study["folds"]

@@ -160,6 +160,8 @@ def all_targets():
                                   object=OFFLINE, model=STUDY["models"]) + \
         expand("results/{object}/selection/{model}_nested.json", object=OFFLINE,
                model=NESTED_MODELS)
+    if config["labels"]["robust"] is not None:
+        offline += expand("results/{object}/robust_labels.parquet", object=OFFLINE)
     onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
     if config["solver_check"]["models"]:
         onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)

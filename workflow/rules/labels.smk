@@ -121,3 +121,35 @@ rule recordings:
     shell:
         "graspstudy record results/{wildcards.object:q} {input.hypotheses:q} {output:q} "
         "--ids {input.dataset:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
+
+
+# Beyond the paper: robust labels (labels.robust), the labeled grasps and a fixed sample of
+# the test hypotheses each executed many times under simulation.noise, with the label
+# stage's seed (so that zero noise repeats the nominal labels).
+rule robust_labels:
+    input:
+        object=rules.object.output.json,
+        hypotheses=rules.hypotheses.output,
+        dataset=rules.dataset.output,
+    output:
+        "results/{object}/robust_labels.parquet",
+    params:
+        trials=lambda w: config["labels"]["robust"]["trials"],
+        test_subset=lambda w: config["labels"]["robust"]["test_subset"],
+        seed=stage_seed("labels"),
+        config=stage_params("simulation"),
+    log:
+        "results/logs/robust_labels/{object}.log",
+    benchmark:
+        "results/benchmarks/robust_labels/{object}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=120,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy robust-labels results/{wildcards.object:q} {input.hypotheses:q} "
+        "{input.dataset:q} {output:q} --trials {params.trials:q} "
+        "--test-subset {params.test_subset:q} --seed {params.seed:q} "
+        "--params {params.config:q} > {log:q} 2>&1"

@@ -53,6 +53,18 @@ properties:
     default: {}
     properties:
       chunks: {type: integer, minimum: 1, default: 8, description: parallel labeling jobs per object}
+      robust:
+        type: [object, "null"]
+        default: null
+        additionalProperties: false
+        required: [trials, test_subset]
+        description: >
+          robust labels of each offline object: its labeled grasps and test_subset of its test
+          hypotheses each executed trials times under simulation.noise (p_success and its
+          standard error, results/{object}/robust_labels.parquet); null: none
+        properties:
+          trials: {type: integer, minimum: 1, description: noisy executions per grasp}
+          test_subset: {type: integer, minimum: 0, description: test hypotheses (a fixed-seed sample)}
   recordings:
     enum: [all, labeled, none]
     default: labeled
