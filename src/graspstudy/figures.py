@@ -478,6 +478,12 @@ def plot_unlabeled_size(table, obj, path):
     return save_figure(fig, path, formats=(".png", ".pdf"))
 
 
+def _fill_t_band(ax, group, color):
+    """The 95 % t band (``mean`` +- ``half_width``) of a replicates-figure curve."""
+    low, high = group["mean"] - group["half_width"], group["mean"] + group["half_width"]
+    ax.fill_between(group["step"], low, high, color=color, alpha=0.2, linewidth=0)
+
+
 def plot_replicates(means, bands, obj, path, metric="test_error"):
     """The independent replicates: each curve's ``metric`` per replicate (thin) and its
     mean over replicates with a 95 % t band, random and uncertainty sampling; and the
@@ -508,14 +514,7 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
                 linewidth=1.8,
                 label=model_label(model),
             )
-            ax.fill_between(
-                group["step"],
-                group["mean"] - group["half_width"],
-                group["mean"] + group["half_width"],
-                color=color,
-                alpha=0.2,
-                linewidth=0,
-            )
+            _fill_t_band(ax, group, color)
         ax.set_title(f"{METRIC_LABELS.get(metric, metric)}\n{strategy} sampling", fontsize=9)
         ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_xlabel("labeled samples added")
@@ -532,14 +531,7 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
         )
         color = f"C{number}"
         ax.plot(group["step"], group["mean"], color=color, linewidth=1.6, label=label)
-        ax.fill_between(
-            group["step"],
-            group["mean"] - group["half_width"],
-            group["mean"] + group["half_width"],
-            color=color,
-            alpha=0.2,
-            linewidth=0,
-        )
+        _fill_t_band(ax, group, color)
     ax.axhline(0.0, color="0.2", linewidth=0.8)
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_title(

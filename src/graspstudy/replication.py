@@ -68,10 +68,6 @@ def comparisons(models, strategies, baseline_model="klr", baseline_strategy="ran
     return pairs
 
 
-def _at_initial_step(this, other, strategies) -> bool:
-    return tested_at_initial_step(this[1], other[1], strategies)
-
-
 def paired_over_replicates(a, b) -> dict:
     """The paired t-test of ``a`` against ``b`` (one value per replicate): the mean
     difference a - b with its 95 % t interval and its percentile-bootstrap interval, the
@@ -121,7 +117,7 @@ def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS) -> pd.DataFrame:
                 for step in steps:
                     if step not in wide.index.get_level_values("step"):
                         continue
-                    if step == 0 and not _at_initial_step(this, other, strategies):
+                    if step == 0 and not tested_at_initial_step(this[1], other[1], strategies):
                         continue
                     pair = wide.xs(step, level="step")[[this, other]].dropna()
                     if len(pair) < 2:
@@ -166,23 +162,12 @@ def replicate_bands(means: pd.DataFrame, metric: str = "test_error") -> pd.DataF
         curves = list(wide.columns)
         models = sorted({m for m, _ in curves})
         strategies = sorted({s for _, s in curves})
-        for this in curves:
-            mean, half = _t_band(wide[this].dropna())
-            rows.append(
-                {
-                    "object": obj,
-                    "step": step,
-                    "model": this[0],
-                    "strategy": this[1],
-                    "baseline_model": None,
-                    "baseline_strategy": None,
-                    "mean": mean,
-                    "half_width": half,
-                }
-            )
+        bands = [(this, (None, None), wide[this].dropna()) for this in curves]
         for this, other in comparisons(models, strategies):
             pair = wide[[this, other]].dropna()
-            mean, half = _t_band(pair[this] - pair[other])
+            bands.append((this, other, pair[this] - pair[other]))
+        for this, other, values in bands:
+            mean, half = _t_band(values)
             rows.append(
                 {
                     "object": obj,
