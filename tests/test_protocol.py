@@ -322,3 +322,68 @@ def test_a_density_curve_queries_the_information_density_pick(study_problem):
     assert flat["queried"].tolist() == plain["queried"].tolist()
     with pytest.raises(ValueError, match="one density per labeled grasp"):
         learning_curve(KLR(1e-3), gram, labeled, y, realization, "density", **run)
+
+
+def test_batch_curves_query_b_distinct_grasps_and_reduce_to_single_queries(study_problem):
+    gram, labeled, y, unlabeled = study_problem
+    realization = make_realizations(y, n_train_sets=1)[0]
+    run = dict(n_added=10, unlabeled=unlabeled, kernel=gram.matrix)
+    single = {
+        s: learning_curve(KLR(1e-3), gram, labeled, y, realization, s, **run)
+        for s in ("random", "uncertainty")
+    }
+    trained = {}
+
+    def keep(step, model):
+        trained[step] = np.sort(model.train_indices_)
+
+    for strategy in ("random", "uncertainty", "diverse"):
+        trained.clear()
+        batch = learning_curve(
+            KLR(1e-3), gram, labeled, y, realization, strategy, **run, batch_size=5, on_step=keep
+        )
+        assert batch["step"].tolist() == [0, 5, 10] and batch["round"].tolist() == [0, 1, 2]
+        assert batch["n_labeled"].tolist() == [10, 15, 20]
+        # each round adds 5 new, distinct grasps of the pool
+        assert len(trained[10]) == len(set(trained[10].tolist())) == 20
+        assert set(trained[5]) < set(trained[10])
+        assert set(trained[10]) - set(trained[0]) <= set(labeled[realization.pool].tolist())
+    # random batches are random single queries refit every 5: the same rows at those steps
+    random5 = learning_curve(
+        KLR(1e-3), gram, labeled, y, realization, "random", **run, batch_size=5
+    )
+    at = single["random"].set_index("step").loc[[0, 5, 10]]
+    np.testing.assert_allclose(random5["error"], at["error"])
+    # (the same optimum from other warm starts: equal to the solver's tolerance)
+    np.testing.assert_allclose(random5["perplexity"], at["perplexity"], rtol=1e-6)
+    # size 1: the diverse batch is uncertainty sampling, query for query
+    diverse1 = learning_curve(KLR(1e-3), gram, labeled, y, realization, "diverse", **run)
+    assert diverse1["queried"].tolist() == single["uncertainty"]["queried"].tolist()
+    with pytest.raises(ValueError, match="whole number of batches"):
+        learning_curve(KLR(1e-3), gram, labeled, y, realization, "random", **run, batch_size=3)
+
+
+def test_curves_record_the_queried_kernel_and_the_stop_sets_agreement(study_problem):
+    gram, labeled, y, unlabeled = study_problem
+    realization = make_realizations(y, n_train_sets=1)[0]
+    curve = learning_curve(
+        KLR(1e-3),
+        gram,
+        labeled,
+        y,
+        realization,
+        "uncertainty",
+        n_added=4,
+        unlabeled=unlabeled,
+        kernel=gram.matrix,
+        stop=unlabeled,
+    )
+    # the largest kernel value of each queried grasp to the training set before it
+    train = list(labeled[realization.initial])
+    for step in range(1, 5):
+        queried = int(curve.loc[step, "queried"])
+        assert curve.loc[step, "queried_kernel"] == pytest.approx(gram.matrix[queried, train].max())
+        train.append(queried)
+    assert np.isnan(curve.loc[0, "stop_kappa"]) and np.isnan(curve.loc[0, "queried_kernel"])
+    kappas = curve["stop_kappa"].to_numpy()[1:]
+    assert ((-1 <= kappas) & (kappas <= 1)).all()

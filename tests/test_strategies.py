@@ -111,3 +111,15 @@ def test_stabilizing_predictions_stop_where_they_must():
     same = StabilizingPredictions(window=1)
     same.update(np.ones(5))
     assert same.update(np.ones(5)) and same.kappas == [1.0]
+
+
+def test_the_stop_round_of_a_kappa_sequence_is_the_rules():
+    from graspstudy.stopping import stop_round
+
+    # a NaN (the first row) or a dip restarts the count
+    kappas = [np.nan, 0.995, 0.999, 0.9, 1.0, 0.99, 1.0, 0.5]
+    assert stop_round(kappas, 0.99, 3) == 7  # kappas 5, 6, 7 (1-based rounds)
+    assert stop_round(kappas, 0.99, 4) is None
+    assert stop_round(kappas, 0.85, 3) == 4
+    with pytest.raises(ValueError, match="window"):
+        stop_round(kappas, 0.99, 0)

@@ -39,10 +39,25 @@ def information_density(proba, density, beta=1.0) -> int:
     """Settles and Craven's (2008) information density: the row with the largest entropy
     times its density to the power ``beta`` (0: uncertainty sampling); ties by lower row.
     Densities are clipped at 0 (a projected kernel can dip just below)."""
+    return int(np.argmax(density_weighted_entropy(proba, density, beta)))
+
+
+def density_weighted_entropy(proba, density, beta=1.0) -> np.ndarray:
+    """Each row's entropy times its density to the power ``beta`` (information density's
+    utility)."""
     if beta < 0:
         raise ValueError(f"beta must be >= 0, got {beta}")
     weight = np.maximum(np.asarray(density, dtype=float), 0.0) ** beta
-    return int(np.argmax(binary_entropy(proba) * weight))
+    return binary_entropy(proba) * weight
+
+
+def top_batch(utility, size) -> np.ndarray:
+    """The ``size`` rows of largest ``utility``, largest first; ties by lower row (size 1:
+    the argmax)."""
+    utility = np.asarray(utility, dtype=float)
+    if not (isinstance(size, (int, np.integer)) and 1 <= size <= len(utility)):
+        raise ValueError(f"size must be an integer in 1..{len(utility)}, got {size!r}")
+    return np.argsort(-utility, kind="stable")[:size]
 
 
 def diverse_batch(proba, K_candidates, size, top=None) -> np.ndarray:
@@ -56,8 +71,7 @@ def diverse_batch(proba, K_candidates, size, top=None) -> np.ndarray:
     if not (isinstance(size, (int, np.integer)) and 1 <= size <= n):
         raise ValueError(f"size must be an integer in 1..{n}, got {size!r}")
     top = min(n, 10 * size if top is None else top)
-    entropy = binary_entropy(proba)
-    order = np.argsort(-entropy, kind="stable")[:top]  # most uncertain first, ties by row
+    order = top_batch(binary_entropy(proba), top)  # most uncertain first, ties by row
     K = np.asarray(K_candidates, dtype=float)[np.ix_(order, order)]
     diagonal = np.diag(K)
     chosen = [0]

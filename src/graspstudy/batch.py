@@ -172,19 +172,23 @@ def learning_curves(
     test=None,
     record_steps=None,
     predictions=None,
+    **options,
 ) -> list:
     """:func:`protocol.learning_curve` for many (realization, strategy) pairs at once:
     ``curves_of`` lists the pairs; each step fits all their models in lockstep. Returns one
     table per pair, in order. ``record_steps`` (random sampling only): fit and record at
-    these steps only; ``predictions``: a list that receives each curve's test predictions."""
+    these steps only; ``predictions``: a list that receives each curve's test predictions;
+    ``options``: the :class:`protocol.Curve`'s (density, beta, batch_size, kernel, stop)."""
     from .protocol import Curve  # protocol imports the models, which this module extends
 
     if record_steps is not None and any(strategy != "random" for _, strategy in curves_of):
         raise ValueError("record_steps needs random sampling: other queries ask the model")
-    curves = [Curve(labeled, y, r, strategy, n_added, seed, test) for r, strategy in curves_of]
+    curves = [
+        Curve(labeled, y, r, strategy, n_added, seed, test, **options) for r, strategy in curves_of
+    ]
     models = [make_model() for _ in curves]
     fitted = False
-    for step in range(n_added + 1):
+    for step in range(0, n_added + 1, options.get("batch_size", 1)):
         if step:
             probas = (
                 proba_functions(shared, models) if record_steps is None else [None] * len(curves)

@@ -17,7 +17,7 @@ import numpy as np
 
 from . import __version__
 from .kernels import ROTATIONS
-from .protocol import MODEL_NAMES, RECORDINGS, STRATEGIES
+from .protocol import MODEL_NAMES, RECORDINGS
 from .solvers import SOLVERS
 
 COMMANDS = []  # (name, help, arguments, handler), in the order of --help
@@ -360,6 +360,73 @@ def _calibration(args) -> None:
 
 
 @command(
+    "query-strategies",
+    "labels and rounds each query strategy needs to reach random sampling's final error",
+    arg("output", type=Path, help="strategies.csv (one row per object, model and strategy)"),
+    arg("curves", type=Path, nargs="+", help="main curve tables (results/{object}/curves)"),
+    arg("--figures", type=Path, help="folder for {object}_strategies.png and .pdf"),
+)
+def _query_strategies(args) -> None:
+    from .io import write_csv
+    from .querying import strategy_table
+    from .summary import read_curves
+
+    curves = read_curves(args.curves)
+    table = strategy_table(curves)
+    if table.empty:
+        raise ValueError("no model has a random-sampling curve to set the target error")
+    write_csv(table, args.output)
+    if args.figures:
+        from .strategy_figures import plot_strategies
+
+        for obj in sorted(curves["object"].unique()):
+            plot_strategies(curves, obj, args.figures / f"{obj}_strategies.png")
+    print(table[["model", "strategy", "labels_mean", "rounds_mean", "reached"]].to_string())
+
+
+@command(
+    "stopping",
+    "the stabilizing-predictions stopping rule applied to learning curves",
+    arg("output", type=Path, help="stopping.csv (per object, model and strategy)"),
+    arg("realizations", type=Path, help="stopping_realizations.csv (one row per curve)"),
+    arg("curves", type=Path, nargs="+", help="curve tables evaluated at every round"),
+    arg(
+        "--thresholds",
+        type=float,
+        nargs="+",
+        default=[0.99],
+        help="kappa to stay at or above (the first is the figure's; the others a sweep)",
+    ),
+    arg("--window", type=int, default=3, help="rounds in a row"),
+    arg("--figures", type=Path, help="folder for {object}_stopping.png and .pdf"),
+)
+def _stopping(args) -> None:
+    import pandas as pd
+
+    from .io import write_csv
+    from .stopping import stopping_rows, stopping_summary
+    from .summary import read_curves
+
+    curves = read_curves(args.curves)
+    if "stop_kappa" not in curves.columns:
+        raise ValueError(f"{args.curves[0]}: the curves carry no stop_kappa column")
+    rows = pd.concat(
+        [stopping_rows(curves, t, args.window) for t in args.thresholds], ignore_index=True
+    )
+    summary = stopping_summary(rows)
+    write_csv(rows, args.realizations)
+    write_csv(summary, args.output)
+    if args.figures:
+        from .strategy_figures import plot_stopping
+
+        for obj in sorted(curves["object"].unique()):
+            first = summary[summary["threshold"] == args.thresholds[0]]
+            plot_stopping(curves, first, obj, args.figures / f"{obj}_stopping.png")
+    columns = ["model", "strategy", "threshold", "stop_added_mean", "excess_over_best_mean"]
+    print(summary[columns].to_string())
+
+
+@command(
     "epsilon",
     "how well the Ferrari-Canny epsilon predicts the simulated outcomes, per object",
     arg("output", type=Path, help="epsilon.csv (one row per object)"),
@@ -586,6 +653,17 @@ def _select(args) -> None:
     print(f"{args.model}: {result.get('paper') or result.get('nested')}")
 
 
+def _strategy(name: str) -> str:
+    """A curve's strategy name, checked (argparse shows the message)."""
+    from .protocol import batch_strategy
+
+    try:
+        batch_strategy(name)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+    return name
+
+
 @command(
     "curves",
     "learning curves for the realizations of one job (default: all)",
@@ -593,7 +671,19 @@ def _select(args) -> None:
     arg("selection", type=Path),
     arg("output", type=Path, help="curves (parquet)"),
     MODEL,
-    arg("--strategy", choices=STRATEGIES, required=True),
+    arg(
+        "--strategy",
+        type=_strategy,
+        required=True,
+        help="random, uncertainty, density, or a batch of b a round: random_b5, "
+        "uncertainty_b5 (top-b), diverse_b5 (kernel k-center among the uncertain)",
+    ),
+    arg(
+        "--beta",
+        type=float,
+        default=1.0,
+        help="the density strategy's power of representativeness (0: uncertainty sampling)",
+    ),
     arg("--part", type=int, help="which job (0-based) of --per-job realizations each"),
     arg("--per-job", type=int, help="realizations per job"),
     arg("--added", type=int, default=50, help="samples added per curve"),
@@ -664,6 +754,7 @@ def _curves(args) -> None:
         soft_label_noise=args.soft_label_noise,
         checkpoints_only=args.checkpoints_only,
         predictions=predictions,
+        beta=args.beta,
     )
     if args.predictions:
         kept = pd.concat(predictions, ignore_index=True)

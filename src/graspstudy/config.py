@@ -148,6 +148,11 @@ def _check_study(config: dict) -> None:
             "study.replicates: the replicates compare models against klr or strategies "
             "against random; study.replicate_models and study.strategies give neither"
         )
+    if study["batch_size"] > 1 and study["added"] % study["batch_size"]:
+        raise ValueError(
+            f"study.batch_size: {study['added']} added (study.added) is not a whole number of "
+            f"batches of {study['batch_size']}"
+        )
     if study["soft_label_noise"] and "ssklr" not in models:
         raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:

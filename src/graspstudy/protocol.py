@@ -13,15 +13,22 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .active import information_density, most_uncertain, random_sampling
+from .active import (
+    density_weighted_entropy,
+    diverse_batch,
+    random_sampling,
+    top_batch,
+)
 from .grasps import as_labels
 from .metrics import (
     balanced_error,
+    binary_entropy,
     brier_score,
     cross_entropy_perplexity,
     error_rate,
     perplexity,
 )
+from .stopping import agreement
 
 # the study's models (learning.STUDY_MODELS)
 MODEL_NAMES = (
@@ -48,11 +55,27 @@ SPREADING_ALPHAS = (0.2, 0.5, 0.8)
 # (self-training is a sequence of KLR fits)
 SOLVER_CHECKED = ("klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum")
 STRATEGIES = ("random", "uncertainty")
-# beyond the paper, in the library so far: information density (Settles and Craven 2008)
-QUERY_STRATEGIES = (*STRATEGIES, "density")
+# beyond the paper: information density (Settles and Craven 2008) and a diverse batch
+QUERY_STRATEGIES = (*STRATEGIES, "density", "diverse")
+STUDY_STRATEGIES = (*STRATEGIES, "density")  # one grasp a round
+BATCH_STRATEGIES = ("random", "uncertainty", "diverse")  # the batch family's (b > 1)
 RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
 PAPER_NEIGHBORS = (10, 20, 30, 50)
 PAPER_EPSILONS = (1e-2, 1e-3, 1e-4)
+
+
+def batch_strategy(strategy: str) -> tuple[str, int]:
+    """(query strategy, batch size) of a curve's strategy name: "uncertainty" is (the
+    paper's) one grasp a round, "diverse_b5" a batch of 5 a round."""
+    name, _, size = strategy.rpartition("_b")
+    if name and size.isdigit() and int(size) > 1 and name in BATCH_STRATEGIES:
+        return name, int(size)
+    if strategy not in QUERY_STRATEGIES or strategy == "diverse":
+        raise ValueError(
+            f"strategy must be one of {STUDY_STRATEGIES} or a batch strategy "
+            f"({'|'.join(BATCH_STRATEGIES)})_b<size>, got {strategy!r}"
+        )
+    return strategy, 1
 
 
 @dataclass(frozen=True)
@@ -193,16 +216,44 @@ class Curve:
 
     ``proba(indices)`` (the current model's ``predict_proba`` on Gram indices) is passed to
     :meth:`query` and :meth:`record`, so that the model may be fit alone or with others.
+    Each query adds ``batch_size`` grasps (one round, one robot session): ``random``,
+    ``uncertainty`` (the most uncertain: top-b), ``density`` (information density with one
+    ``density`` per labeled grasp to the power ``beta``, top-b) or ``diverse`` (a kernel
+    k-center batch among the most uncertain, :func:`active.diverse_batch`, on ``kernel``).
+    ``kernel`` (a Gram matrix on Gram indices) also gives each row ``queried_kernel``: the
+    largest kernel value of a queried grasp to the training set it was picked against (mean
+    over the batch), and ``pool_kernel``: the median of the same over the pool then.
+    ``stop`` (Gram indices of a fixed stop set of unlabeled grasps) gives each row ``stop_kappa``: Cohen's kappa between this model's labels of the stop set and
+    the previous row's (:mod:`graspstudy.stopping`).
     """
 
     def __init__(
-        self, labeled, y, realization, strategy, n_added, seed, test=None, density=None, beta=1.0
+        self,
+        labeled,
+        y,
+        realization,
+        strategy,
+        n_added,
+        seed,
+        test=None,
+        density=None,
+        beta=1.0,
+        batch_size=1,
+        kernel=None,
+        stop=None,
     ):
         if strategy not in QUERY_STRATEGIES:
             raise ValueError(f"strategy must be one of {QUERY_STRATEGIES}, got {strategy!r}")
         if strategy == "density" and (density is None or len(density) != len(labeled)):
             raise ValueError("the density strategy needs one density per labeled grasp")
-        self.density, self.beta = density, beta
+        if strategy == "diverse" and kernel is None:
+            raise ValueError("the diverse strategy needs the kernel matrix")
+        if not (isinstance(batch_size, (int, np.integer)) and batch_size >= 1):
+            raise ValueError(f"batch_size must be a positive integer, got {batch_size!r}")
+        if n_added % batch_size:
+            raise ValueError(f"n_added={n_added} is not a whole number of batches of {batch_size}")
+        self.density, self.beta, self.batch_size = density, beta, batch_size
+        self.kernel, self.stop = kernel, None if stop is None else np.asarray(stop)
         self.labeled = np.asarray(labeled)
         self.y = as_labels(y, len(self.labeled), "y")
         if n_added > len(realization.pool):
@@ -211,10 +262,11 @@ class Curve:
         self.rng = np.random.default_rng([seed, realization.number])
         self.train = list(realization.initial)
         self.pool = list(realization.pool)
-        self.queried = -1
+        self.queried, self.queried_kernel, self.pool_kernel = -1, np.nan, np.nan
         self.rows = []
         self.test_proba = {}  # step -> success probabilities on the test set, at CHECKPOINTS
         self.train_share = {}  # step -> the training set's share of successes there
+        self._stop_labels = None
 
     @property
     def training_set(self):
@@ -222,19 +274,34 @@ class Curve:
         return self.labeled[self.train], self.y[self.train]
 
     def query(self, proba) -> None:
-        """Move the strategy's pick from the pool to the training set."""
+        """Move the strategy's picks (one batch) from the pool to the training set."""
         X_pool = self.labeled[self.pool]
-        if self.strategy == "uncertainty":
-            position = most_uncertain(proba(X_pool))
+        b = self.batch_size
+        if self.strategy == "random":  # one draw after another: b draws are b single queries
+            remaining, chosen = list(self.pool), []
+            for _ in range(b):
+                chosen.append(remaining.pop(random_sampling(self.rng, remaining)))
+            positions = None
+        elif self.strategy == "diverse":
+            positions = diverse_batch(proba(X_pool), self.kernel[np.ix_(X_pool, X_pool)], b)
         elif self.strategy == "density":
-            position = information_density(
+            utility = density_weighted_entropy(
                 proba(X_pool), np.asarray(self.density)[self.pool], self.beta
             )
+            positions = top_batch(utility, b)
         else:
-            position = random_sampling(self.rng, X_pool)
-        chosen = self.pool.pop(position)
-        self.train.append(chosen)
-        self.queried = int(self.labeled[chosen])
+            positions = top_batch(binary_entropy(proba(X_pool)), b)
+        if positions is not None:
+            chosen = [self.pool[int(i)] for i in positions]
+        if self.kernel is not None:
+            nearest = self.kernel[np.ix_(self.labeled[self.pool], self.labeled[self.train])]
+            nearest = dict(zip(self.pool, nearest.max(axis=1)))
+            self.queried_kernel = float(np.mean([nearest[g] for g in chosen]))
+            self.pool_kernel = float(np.median(list(nearest.values())))
+        taken = set(chosen)
+        self.pool = [g for g in self.pool if g not in taken]
+        self.train.extend(chosen)
+        self.queried = int(self.labeled[chosen[0]])
 
     def record(self, step, proba) -> None:
         """The row of ``step``: validation (and test) error and perplexities."""
@@ -243,9 +310,13 @@ class Curve:
             "realization": realization.number,
             "fold": realization.fold,
             "step": step,
+            "round": step // self.batch_size,
             "n_labeled": len(self.train),
             "queried": self.queried,
         }
+        if self.kernel is not None:
+            row["queried_kernel"] = self.queried_kernel
+            row["pool_kernel"] = self.pool_kernel
         validation = realization.validation
         row.update(_scores("", proba(self.labeled[validation]), self.y[validation]))
         if self.test is not None:
@@ -254,6 +325,12 @@ class Curve:
             if step in CHECKPOINTS:
                 self.test_proba[step] = np.asarray(p_test)[:, 1]
                 self.train_share[step] = float(np.mean(self.y[self.train] == 1))
+        if self.stop is not None:
+            labels = np.where(proba(self.stop)[:, 1] > 0.5, 1, -1)
+            row["stop_kappa"] = (
+                np.nan if self._stop_labels is None else agreement(self._stop_labels, labels)
+            )
+            self._stop_labels = labels
         self.rows.append(row)
 
     def table(self) -> pd.DataFrame:
@@ -295,8 +372,12 @@ def learning_curve(
     predictions=None,
     density=None,
     beta=1.0,
+    batch_size=1,
+    kernel=None,
+    stop=None,
 ) -> pd.DataFrame:
-    """Grow the training set one query at a time from the realization's pool, refitting each time.
+    """Grow the training set one query (of ``batch_size`` grasps) at a time from the
+    realization's pool, refitting after each.
 
     ``model``: an unfitted model (refit in place); ``unlabeled``: Gram indices of the
     unlabeled set (models without unlabeled data ignore it).
@@ -309,13 +390,28 @@ def learning_curve(
     not ask the model); None: every step. ``predictions``: a list that receives the test
     predictions at the checkpoints (:meth:`Curve.predictions`). ``strategy="density"``:
     information density with ``density`` (one per labeled grasp, e.g.
-    ``active.representativeness`` of its kernel to the unlabeled set) to the power ``beta``.
+    ``active.representativeness`` of its kernel to the unlabeled set) to the power ``beta``;
+    ``kernel``, ``stop``: see :class:`Curve` (rows at every ``batch_size`` added, with their
+    ``round``).
     """
     if record_steps is not None and strategy != "random":
         raise ValueError("record_steps needs random sampling: other queries ask the model")
-    curve = Curve(labeled, y, realization, strategy, n_added, seed, test, density, beta)
+    curve = Curve(
+        labeled,
+        y,
+        realization,
+        strategy,
+        n_added,
+        seed,
+        test,
+        density,
+        beta,
+        batch_size,
+        kernel,
+        stop,
+    )
     previous = None
-    for step in range(n_added + 1):
+    for step in range(0, n_added + 1, batch_size):
         if step:
             curve.query(model.predict_proba)
         if record_steps is not None and step not in record_steps:

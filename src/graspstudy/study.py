@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from . import batch
+from .active import representativeness
 from .batch import batchable
 from .kernels import ProjectedGram, joint_kernel
 from .learning import MODELS, STUDY_MODELS
@@ -23,6 +24,7 @@ from .protocol import (
     CHECKPOINTS,
     GRAPH_MODELS,
     SOLVER_CHECKED,
+    batch_strategy,
     learning_curve,
     make_realizations,
     paper_grid,
@@ -241,8 +243,10 @@ def run_curves(
     soft_label_noise=None,
     checkpoints_only=False,
     predictions=None,
+    beta=1.0,
 ) -> pd.DataFrame:
-    """Learning curves of ``model`` with ``strategy`` for the given realization numbers;
+    """Learning curves of ``model`` with ``strategy`` for the given realization numbers
+    (a name of :func:`protocol.batch_strategy`: "density" with ``beta``, "diverse_b5", ...);
     ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
     soft labels (model name ``ssklr_noise{percent}`` in the table); ``checkpoints_only``
     (random sampling): evaluate at ``CHECKPOINTS`` only, as ``CHECKPOINT_MODELS`` always are
@@ -260,8 +264,14 @@ def run_curves(
             raise ValueError(f"the soft-label ablation is of ssklr, not {model}")
         make = oracle_factory(data, soft_label_noise, seed, solver)
         model = ablation_name(soft_label_noise)
+    query, size = batch_strategy(strategy)
     every = realizations(data, protocol, seed)
     test = (data.test, data.test_labels) if len(data.test) else None
+    options = {"batch_size": size, "kernel": data.gram.matrix, "beta": beta}
+    if query == "density":
+        options["density"] = representativeness(data.gram.block(data.labeled, data.unlabeled))
+    if record_steps is None:  # the stopping rule's stop set: the unlabeled grasps
+        options["stop"] = data.unlabeled
     shared = data.shared() if batchable(make(**params), data.unlabeled) else None
     if shared is not None:  # all curves in lockstep, sharing the unlabeled block
         frames = batch.learning_curves(
@@ -269,12 +279,13 @@ def run_curves(
             shared,
             data.labeled,
             data.labels,
-            [(every[number], strategy) for number in numbers],
+            [(every[number], query) for number in numbers],
             protocol["added"],
             seed,
             test,
             record_steps,
             predictions,
+            **options,
         )
         if progress is not None:
             for number in numbers:
@@ -288,13 +299,14 @@ def run_curves(
                 data.labeled,
                 data.labels,
                 every[number],
-                strategy,
+                query,
                 protocol["added"],
                 data.unlabeled,
                 seed,
                 test=test,
                 record_steps=record_steps,
                 predictions=predictions,
+                **options,
             )
             frames.append(curve)
             if progress is not None:

@@ -12,7 +12,7 @@ wildcard_constraints:
     object="|".join(OBJECTS),
     replicate=r"[1-9]\d*",
     model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
-    strategy="random|uncertainty",
+    strategy=r"random|uncertainty|density|(random|uncertainty|diverse)_b\d+",
     chunk=r"\d+",
     part=r"\d+",
     size=r"\d+",
@@ -88,7 +88,9 @@ def checkpoints_only(wildcards):
 
 def main_curve_options(wildcards):
     """The main curves' options: study.random_at_checkpoints evaluates those models'
-    random-sampling curves at the checkpoints only."""
+    random-sampling curves at the checkpoints only; the density strategy's beta."""
+    if wildcards.strategy == "density":
+        return ["--beta", STUDY["density_beta"]]
     if wildcards.model in STUDY["random_at_checkpoints"]:
         return checkpoints_only(wildcards)
     return []
@@ -106,11 +108,27 @@ SOFT_LABEL_NOISE = STUDY.get("soft_label_noise", []) if "ssklr" in STUDY["models
 READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_sum", "ssklr_sum")]
 
 
+# beyond the paper: density and the batch family (study.batch_size), for the models that
+# query by their model
+BATCH_SIZE = STUDY["batch_size"]
+NEW_STRATEGIES = STUDY["query_strategies"] + (
+    [f"{s}_b{BATCH_SIZE}" for s in STUDY["batch_strategies"]] if BATCH_SIZE > 1 else [])
+
+
 def model_strategies():
     """(model, strategy) of the main curves: LabelSpreading's and the summed SSKLR's with
-    random sampling only (graspstudy.protocol.CHECKPOINT_MODELS)."""
-    return [(m, s) for m in STUDY["models"] for s in STUDY["strategies"]
+    random sampling only (graspstudy.protocol.CHECKPOINT_MODELS); the new strategies for
+    the others."""
+    return [(m, s) for m in STUDY["models"] for s in STUDY["strategies"] + NEW_STRATEGIES
             if m not in CHECKPOINT_MODELS or s == "random"]
+
+
+def stopping_curves():
+    """The main curves evaluated at every round (the stopping rule's)."""
+    return [f"results/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
+            for m, s in model_strategies()
+            if not (s == "random" and (m in CHECKPOINT_MODELS
+                                       or m in STUDY["random_at_checkpoints"]))]
 
 
 # robust labels (labels.robust): the offline objects' labeled and test grasps at the noise

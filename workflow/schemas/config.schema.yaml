@@ -106,6 +106,49 @@ properties:
         items: {enum: [random, uncertainty]}
         minItems: 1
         default: [random, uncertainty]
+        description: the paper's strategies, run for every model and every analysis
+      query_strategies:
+        type: array
+        items: {enum: [density]}
+        uniqueItems: true
+        default: []
+        description: >
+          beyond the paper, main curves only, for every model that queries by its model (not
+          ssklr_sum and LabelSpreading): density, uncertainty times representativeness (the
+          mean kernel to the unlabeled set) to the power study.density_beta
+      density_beta: {type: number, minimum: 0, default: 1.0, description: "information density's power of representativeness (0: uncertainty sampling)"}
+      batch_size:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          beyond the paper: from 2, a family of main curves that add this many grasps a
+          round (one robot session), one per strategy of study.batch_strategies, for the
+          same models as study.query_strategies; study.added must be a multiple of it
+      batch_strategies:
+        type: array
+        items: {enum: [random, uncertainty, diverse]}
+        uniqueItems: true
+        default: [random, uncertainty, diverse]
+        description: >
+          the batch family: random batches, the b most uncertain (top-b), and diverse (a
+          kernel k-center batch among the 10 b most uncertain)
+      stopping:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the stabilizing-predictions stopping rule, applied to every curve evaluated at
+          every round: stop once Cohen's kappa between successive models' labels of the
+          unlabeled set stays at least the threshold for window rounds; the first threshold
+          is the rule's (the figure's), the others a sweep
+        properties:
+          thresholds:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 1}
+            minItems: 1
+            default: [0.99, 0.95, 0.9]
+          window: {type: integer, minimum: 1, default: 3}
       folds: {type: integer, minimum: 2, default: 4, description: validation folds}
       train_sets: {type: integer, minimum: 1, default: 5, description: initial training sets per fold}
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
