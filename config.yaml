@@ -65,6 +65,17 @@ study:
   # 50 s less each), their uncertainty-sampling curves at every step
   random_at_checkpoints: [ssklr_consistent, selftraining]
   strategies: [random, uncertainty]
+  # beyond the paper, for every model that queries by its model (the main curves only):
+  # information density, uncertainty x (mean kernel to the unlabeled set)^beta (beta from
+  # a sweep, README "Query strategies"), and a family of 5 grasps a round (one robot
+  # session): random batches, the 5 most uncertain, a diverse (kernel k-center) batch
+  query_strategies: [density]
+  density_beta: 1.0
+  batch_size: 5
+  batch_strategies: [random, uncertainty, diverse]
+  # the stabilizing-predictions stopping rule on every curve (kappa of successive models
+  # on the unlabeled set at least the first threshold for 3 rounds; the others a sweep)
+  stopping: {thresholds: [0.99, 0.95, 0.9], window: 3}
   folds: 4
   train_sets: 5
   initial: 10

@@ -24,6 +24,9 @@ study:
   added: 4
   realizations_per_job: 6        # one curve job per curve
   random_at_checkpoints: [ssklr_consistent]
+  query_strategies: [density]
+  batch_size: 2                  # two rounds of two
+  stopping: {thresholds: [0.9], window: 1}
   unlabeled_sizes: [100]        # beside the 300 of the main curves
   soft_label_noise: [0, 30]
   replicates: 3                  # the main study and two more (klr and ssklr)

@@ -223,8 +223,9 @@ class Curve:
     ``kernel`` (a Gram matrix on Gram indices) also gives each row ``queried_kernel``: the
     largest kernel value of a queried grasp to the training set it was picked against (mean
     over the batch), and ``pool_kernel``: the median of the same over the pool then.
-    ``stop`` (Gram indices of a fixed stop set of unlabeled grasps) gives each row ``stop_kappa``: Cohen's kappa between this model's labels of the stop set and
-    the previous row's (:mod:`graspstudy.stopping`).
+    ``stop`` (Gram indices of a fixed stop set of unlabeled grasps) gives each row
+    ``stop_kappa``: Cohen's kappa between this model's labels of the stop set and the
+    previous row's (:mod:`graspstudy.stopping`).
     """
 
     def __init__(

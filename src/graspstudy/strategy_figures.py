@@ -39,7 +39,8 @@ def plot_strategies(curves, obj, path, metric="test_error", models=FIGURE_MODELS
     (robot sessions) for every strategy, and, for one grasp a round, the median largest
     kernel value of the queried grasp to the training set, beside the pool's."""
     models = [m for m in models if m in set(curves["model"])]
-    fig, axes = plt.subplots(3, len(models), figsize=(5.2 * len(models), 10.5), squeeze=False, constrained_layout=True
+    fig, axes = plt.subplots(
+        3, len(models), figsize=(5.2 * len(models), 10.5), squeeze=False, constrained_layout=True
     )
     for column, model in enumerate(models):
         top, middle, bottom = axes[:, column]

@@ -208,6 +208,8 @@ def all_targets():
     if config["solver_check"]["models"]:
         onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
     summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
+    if OFFLINE:
+        summary += [*rules.query_strategies.output, *rules.stopping.output]
     if OFFLINE and KERNEL_MODELS:
         summary += rules.kernel_figure.output
     if len(OFFLINE) > 1:

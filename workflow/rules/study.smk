@@ -583,3 +583,61 @@ rule calibration:
     shell:
         "graspstudy calibration {input.robust:q} {output.table:q} {output.reliability:q} "
         "{input.predictions:q} --figure {output.figure:q} > {log:q} 2>&1"
+
+
+# Beyond the paper: which query strategy reaches random sampling's final error with the
+# fewest labels and rounds, and where its queries land (study.query_strategies,
+# study.batch_size)
+rule query_strategies:
+    input:
+        [f"results/{o}/curves/{m}_{s}.parquet" for o in OFFLINE for m, s in model_strategies()],
+    output:
+        table=report("results/strategies.csv", caption="../report/strategies.rst",
+                     category="Query strategies"),
+        figures=report(expand("results/figures/{object}_strategies.{ext}", object=OFFLINE,
+                              ext=("png", "pdf")),
+                       caption="../report/strategies.rst", category="Query strategies"),
+    log:
+        "results/logs/query_strategies.log",
+    benchmark:
+        "results/benchmarks/query_strategies.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy query-strategies {output.table:q} {input:q} --figures results/figures "
+        "> {log:q} 2>&1"
+
+
+# Beyond the paper: the stabilizing-predictions stopping rule on every curve evaluated at
+# every round (study.stopping)
+rule stopping:
+    input:
+        stopping_curves(),
+    output:
+        table=report("results/stopping.csv", caption="../report/stopping.rst",
+                     category="Query strategies"),
+        realizations="results/stopping_realizations.csv",
+        figures=report(expand("results/figures/{object}_stopping.{ext}", object=OFFLINE,
+                              ext=("png", "pdf")),
+                       caption="../report/stopping.rst", category="Query strategies"),
+    params:
+        thresholds=STUDY["stopping"]["thresholds"],
+        window=STUDY["stopping"]["window"],
+    log:
+        "results/logs/stopping.log",
+    benchmark:
+        "results/benchmarks/stopping.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy stopping {output.table:q} {output.realizations:q} {input:q} "
+        "--thresholds {params.thresholds:q} --window {params.window:q} --figures results/figures "
+        "> {log:q} 2>&1"
