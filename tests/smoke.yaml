@@ -32,7 +32,7 @@ study:
   replicates: 3                  # the main study and two more (klr and ssklr)
 onpolicy:
   objects: [watering_can]
-  params: {initial_per_class: 3, queries: 3, disagreements: 4, seeds: 2}
+  params: {initial_per_class: 3, queries: 4, disagreements: 4, seeds: 2, challenger: diverse_b2}
 solver_check:
   unlabeled: 100
   realizations: -1

@@ -102,8 +102,8 @@ def test_every_output_exists_and_is_well_formed(study):
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
-    # epsilon
-    assert len(figures) == 12 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # epsilon, strategies, stopping
+    assert len(figures) == 14 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
@@ -114,6 +114,31 @@ def test_every_output_exists_and_is_well_formed(study):
     html = (results / "report.html").read_text(errors="ignore")
     assert "summary.csv" in html and "fig3_error_random" in html
     assert "label_stability.csv" in html and "table_tennis_paddle_calibration" in html
+    assert "strategies.csv" in html and "table_tennis_paddle_stopping" in html
+
+
+def test_new_strategies_run_for_every_model_that_queries_and_are_summarized(study):
+    results = study / "results"
+    summary = pd.read_csv(results / "summary.csv")
+    querying = {"klr", "ssklr", "selftraining", "ssklr_consistent", "klr_sum"}
+    new = {"density", "random_b2", "uncertainty_b2", "diverse_b2"}
+    pairs = set(zip(summary["model"], summary["strategy"]))
+    assert {(m, s) for m in querying for s in new} <= pairs
+    batch = pd.read_parquet(results / "table_tennis_paddle" / "curves" / "ssklr_diverse_b2.parquet")
+    assert batch["step"].tolist()[:3] == [0, 2, 4] and batch["round"].tolist()[:3] == [0, 1, 2]
+    strategies = pd.read_csv(results / "strategies.csv")
+    ssklr = strategies[strategies["model"] == "ssklr"].set_index("strategy")
+    assert {"uncertainty", "density", "diverse_b2"} <= set(ssklr.index)
+    assert (ssklr["rounds_mean"] <= ssklr["labels_mean"]).all()
+    assert ssklr.loc["density", "queried_kernel_median"] > 0
+    assert "p_holm_vs_labels_vs_random" in strategies.columns
+    stopping = pd.read_csv(results / "stopping.csv")
+    assert set(stopping["threshold"]) == {0.9} and stopping["stop_added_mean"].between(0, 4).all()
+    assert (stopping["oracle_added_mean"] <= stopping["stop_added_mean"] + 1e-9).all()
+    onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
+    challenger = onpolicy["challengers"]["diverse_b2"]
+    assert challenger["tests"] == 8 and 0 <= challenger["active_share"] <= 1
+    assert onpolicy["queries"]["diverse_b2"]["queries"] == 2 * 4  # 2 seeds, 2 rounds of 2
 
 
 def test_soft_labels_are_scored_and_the_ablation_runs_on_the_same_realizations(study):

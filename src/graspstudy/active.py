@@ -84,3 +84,27 @@ def diverse_batch(proba, K_candidates, size, top=None) -> np.ndarray:
             distance, np.sqrt(np.maximum(diagonal + diagonal[pick] - 2 * K[pick], 0.0))
         )
     return order[chosen]
+
+
+def query_positions(strategy, size, n, proba=None, rng=None, density=None, beta=1.0, kernel=None):
+    """The positions among ``n`` candidates of one round's ``size`` queries.
+
+    ``strategy``: ``random`` (``size`` uniform draws without replacement with ``rng``, one
+    after another: a round of b is b single queries), ``uncertainty`` (the most uncertain,
+    top-b), ``density`` (information density with one ``density`` per candidate to the power
+    ``beta``, top-b) or ``diverse`` (:func:`diverse_batch`). ``proba()`` gives the model's
+    probabilities of every candidate (not asked for random queries); ``kernel(positions)``
+    the kernel among those candidates (for ``diverse``)."""
+    if strategy == "random":
+        remaining = list(range(n))
+        return [remaining.pop(random_sampling(rng, remaining)) for _ in range(size)]
+    p = proba()
+    if strategy == "uncertainty":
+        return top_batch(binary_entropy(p), size).tolist()
+    if strategy == "density":
+        return top_batch(density_weighted_entropy(p, density, beta), size).tolist()
+    if strategy == "diverse":
+        # the k-center search looks at the 10 b most uncertain only: their kernel is enough
+        top = top_batch(binary_entropy(p), min(n, 10 * size))
+        return top[diverse_batch(p[top], kernel(top), size, top=len(top))].tolist()
+    raise ValueError(f"unknown query strategy {strategy!r}")

@@ -904,11 +904,11 @@ def _onpolicy(args) -> None:
     from .io import read_table, write_csv, write_json
     from .kernels import ProjectedGram
     from .objects import GraspObject
-    from .onpolicy import DEFAULTS, run
+    from .onpolicy import DEFAULTS, run, strategy_order
     from .params import with_defaults
     from .simulation import check_params
 
-    with_defaults(args.params, DEFAULTS, "on-policy")  # bad parameters: before any work
+    strategy_order(with_defaults(args.params, DEFAULTS, "on-policy"))  # before any work
     check_params(args.sim_params)
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))

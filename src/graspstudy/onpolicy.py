@@ -4,6 +4,9 @@ From 20 labeled grasps (10 successes, 10 failures), SSKLR is trained incremental
 more, chosen by random selection (RS) or uncertainty sampling (AS) among the unlabeled
 hypotheses; each queried grasp is executed in SAPIEN when it is queried. Then the hypotheses
 on which the two final models disagree most are executed, and each model's call is checked.
+Beyond the paper, a ``challenger`` strategy (e.g. ``diverse_b5``: a diverse batch of 5 a
+round, each batch executed in SAPIEN when it is asked for) runs beside them from the same
+initial set, and the same test pits it against RS.
 """
 
 from __future__ import annotations
@@ -11,12 +14,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .active import most_uncertain, random_sampling
+from .active import query_positions, representativeness
 from .batch import SharedUnlabeled, batchable, fit_many, proba_functions
 from .grasps import GRASP_COLUMNS
 from .kernels import joint_kernel
 from .learning import SSKLR
 from .params import with_defaults
+from .protocol import batch_strategy
 from .simulation import simulate_grasps
 from .summary import mean_interval
 
@@ -27,6 +31,8 @@ DEFAULTS = {
     "seeds": 10,
     "n_neighbors": 30,
     "epsilon": 1e-3,
+    "challenger": None,  # a strategy name of protocol.batch_strategy, tested against RS
+    "beta": 1.0,  # the challenger's density power, if it is "density"
 }
 
 
@@ -69,6 +75,7 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
     from .seeds import derive_seed
 
     p = with_defaults(params, DEFAULTS, "on-policy")
+    order = strategy_order(p)
     repetitions = [
         _Repetition(
             obj,
@@ -82,7 +89,10 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
         )
         for k in range(p["seeds"])
     ]
-    learners = [_Learner(r, strategy, p, gram) for r in repetitions for strategy in ORDER]
+    density = None
+    if p["challenger"] is not None and batch_strategy(p["challenger"])[0] == "density":
+        density = representativeness(gram.matrix[np.ix_(unlabeled, unlabeled)])
+    learners = [_Learner(r, strategy, p, gram, density) for r in repetitions for strategy in order]
     shared = None
     if batchable(learners[0].model, unlabeled):
         initial = np.concatenate([r.initial for r in repetitions])
@@ -93,15 +103,26 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
             learner.query(step, proba)  # executed now, in SAPIEN
         _fit(learners, gram, shared, warm=True)
     finals = _proba_functions(learners, shared)
-    queries, tests, scores = [], [], []
+    queries, tests, scores = [], [], {}
     for k, repetition in enumerate(repetitions):
-        mine = [i for i, learner in enumerate(learners) if learner.repetition is repetition]
-        test, score = repetition.test(*(finals[i] for i in mine))
+        mine = {
+            learner.strategy: (learner, finals[i])
+            for i, learner in enumerate(learners)
+            if learner.repetition is repetition
+        }
         queries.append(
-            pd.DataFrame([q for i in mine for q in learners[i].queries]).assign(repetition=k)
+            pd.DataFrame([q for learner, _ in mine.values() for q in learner.queries]).assign(
+                repetition=k
+            )
         )
-        tests.append(test.assign(repetition=k))
-        scores.append(score)
+        # each challenger against RS, on the hypotheses neither of the two has seen
+        (random, p_random) = mine["random"]
+        for strategy in order[1:]:
+            challenger, p_challenger = mine[strategy]
+            seen = np.union1d(random.seen, challenger.seen)
+            test, score = repetition.test(p_random, p_challenger, seen)
+            tests.append(test.assign(repetition=k, strategy=strategy))
+            scores.setdefault(strategy, []).append(score)
     tests = pd.concat(tests, ignore_index=True)
     queries = pd.concat(queries, ignore_index=True)
     table = pd.concat(
@@ -109,11 +130,34 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
         ignore_index=True,
     )
     first = (repetitions[0].initial, repetitions[0].initial_y)
-    summary = summarize(tests, pd.DataFrame(scores), queries)
+    paper = tests["strategy"] == "uncertainty"
+    summary = summarize(tests[paper], pd.DataFrame(scores["uncertainty"]), queries)
+    for strategy in order[2:]:  # the same statistics, the challenger in AS's place
+        mine = (tests["strategy"] == strategy).to_numpy()
+        summary.setdefault("challengers", {})[strategy] = summarize(
+            tests[mine], pd.DataFrame(scores[strategy]), queries.iloc[:0]
+        )
     return table, {**summary, "params": p}, first
 
 
 ORDER = ("random", "uncertainty")  # RS and AS, in the order of the output
+
+
+def strategy_order(p) -> tuple:
+    """RS, AS and the challenger, if any (checked: a strategy name of batch_strategy that
+    fits the queries in whole rounds)."""
+    challenger = p["challenger"]
+    if challenger is None:
+        return ORDER
+    _, size = batch_strategy(challenger)
+    if p["queries"] % size:
+        raise ValueError(
+            f"on-policy challenger {challenger}: {p['queries']} queries are not whole rounds "
+            f"of {size}"
+        )
+    if challenger in ORDER:
+        raise ValueError(f"on-policy challenger {challenger} is already one of {ORDER}")
+    return (*ORDER, challenger)
 
 
 class _Repetition:
@@ -136,14 +180,13 @@ class _Repetition:
         self.initial_y = np.where(success[self.initial], 1, -1)
         self.n_hypotheses = len(hypotheses)
         self.oracle = Oracle(obj, hypotheses, sim_params, seed, record_dir)
-        self.queried = []
 
-    def test(self, proba_random, proba_active) -> tuple[pd.DataFrame, dict]:
-        """Execute the hypotheses the two final models disagree on most (never seen by
+    def test(self, proba_random, proba_active, seen) -> tuple[pd.DataFrame, dict]:
+        """Execute the hypotheses the two final models disagree on most (never ``seen`` by
         either; the paper's test) and a balanced set of disagreements (half where AS says
         success, half where RS does), and check each model's call. Returns (the executed
-        tests, this repetition's scores over every unseen hypothesis from the stored labels)."""
-        seen = np.union1d(self.initial, self.queried)
+        tests, this repetition's scores over every unseen hypothesis from the stored labels).
+        ``proba_active``: AS's model, or a challenger's in its place."""
         candidates = np.setdiff1d(np.arange(self.n_hypotheses), seen)
         p_rs = proba_random(candidates)[:, 1]
         p_as = proba_active(candidates)[:, 1]
@@ -199,42 +242,65 @@ class _Repetition:
 class _Learner:
     """One strategy of one repetition: its SSKLR, training set and pool of queries."""
 
-    def __init__(self, repetition, strategy, p, gram):
+    def __init__(self, repetition, strategy, p, gram, density=None):
         self.repetition, self.strategy, self.gram = repetition, strategy, gram
+        self.query_strategy, self.batch_size = batch_strategy(strategy)
         self.model = SSKLR(p["epsilon"], p["n_neighbors"], rotation=gram.rotation)
         self.train, self.y = list(repetition.initial), list(repetition.initial_y)
         self.pool = list(repetition.unlabeled)
         self.pick_rng = np.random.default_rng([repetition.seed, 1])
+        self.beta = p["beta"]
+        # representativeness of each unlabeled grasp (row of repetition.unlabeled)
+        self.density = density
         self.queries = []
 
+    @property
+    def seen(self) -> np.ndarray:
+        return np.asarray(self.train)
+
     def query(self, step, proba) -> None:
-        """Pick a grasp from the pool (``proba``: the current model's predict_proba on Gram
-        indices), execute it in SAPIEN and add it with its label."""
+        """At the first step of each round, pick a batch from the pool (``proba``: the
+        current model's predict_proba on Gram indices), execute it in SAPIEN and add it with
+        its labels; between rounds, nothing (the model keeps its training set)."""
+        if (step - 1) % self.batch_size:
+            return
         candidates = np.array(self.pool)
-        position = (
-            most_uncertain(proba(candidates))
-            if self.strategy == "uncertainty"
-            else random_sampling(self.pick_rng, candidates)
+        density = None
+        if self.density is not None:
+            at = np.searchsorted(self.repetition.unlabeled, candidates)
+            density = self.density[at]
+        gram = self.gram
+        positions = query_positions(
+            self.query_strategy,
+            self.batch_size,
+            len(candidates),
+            proba=lambda: proba(candidates),
+            rng=self.pick_rng,
+            density=density,
+            beta=self.beta,
+            kernel=lambda at: gram.matrix[np.ix_(candidates[at], candidates[at])],
         )
         nearness = self._nearness(candidates)  # before the pick: the training set it saw
-        chosen = self.pool.pop(position)
-        label = int(self.repetition.oracle(chosen, f"query_{self.strategy}")[0])
-        self.train.append(chosen)
-        self.y.append(label)
-        self.repetition.queried.append(chosen)
-        self.queries.append(
-            {
-                "seed": self.repetition.seed,
-                "strategy": self.strategy,
-                "step": step,
-                "id": chosen,
-                "success": label == 1,
-                # the largest (raw) kernel value to the labeled grasps: near 0, nothing
-                # known is like it; beside the pool's median of the same
-                "max_kernel_to_labeled": float(nearness[position]),
-                "pool_median_max_kernel": float(np.median(nearness)),
-            }
-        )
+        chosen = [self.pool[i] for i in positions]
+        labels = self.repetition.oracle(np.array(chosen), f"query_{self.strategy}")
+        taken = set(chosen)
+        self.pool = [g for g in self.pool if g not in taken]
+        for position, grasp, label in zip(positions, chosen, labels.tolist()):
+            self.train.append(grasp)
+            self.y.append(int(label))
+            self.queries.append(
+                {
+                    "seed": self.repetition.seed,
+                    "strategy": self.strategy,
+                    "step": step,
+                    "id": grasp,
+                    "success": label == 1,
+                    # the largest (raw) kernel value to the labeled grasps: near 0, nothing
+                    # known is like it; beside the pool's median of the same
+                    "max_kernel_to_labeled": float(nearness[position]),
+                    "pool_median_max_kernel": float(np.median(nearness)),
+                }
+            )
 
     def _nearness(self, candidates) -> np.ndarray:
         gram, points = self.gram, self.gram.points

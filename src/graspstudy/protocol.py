@@ -13,16 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .active import (
-    density_weighted_entropy,
-    diverse_batch,
-    random_sampling,
-    top_batch,
-)
+from .active import query_positions
 from .grasps import as_labels
 from .metrics import (
     balanced_error,
-    binary_entropy,
     brier_score,
     cross_entropy_perplexity,
     error_rate,
@@ -277,23 +271,17 @@ class Curve:
     def query(self, proba) -> None:
         """Move the strategy's picks (one batch) from the pool to the training set."""
         X_pool = self.labeled[self.pool]
-        b = self.batch_size
-        if self.strategy == "random":  # one draw after another: b draws are b single queries
-            remaining, chosen = list(self.pool), []
-            for _ in range(b):
-                chosen.append(remaining.pop(random_sampling(self.rng, remaining)))
-            positions = None
-        elif self.strategy == "diverse":
-            positions = diverse_batch(proba(X_pool), self.kernel[np.ix_(X_pool, X_pool)], b)
-        elif self.strategy == "density":
-            utility = density_weighted_entropy(
-                proba(X_pool), np.asarray(self.density)[self.pool], self.beta
-            )
-            positions = top_batch(utility, b)
-        else:
-            positions = top_batch(binary_entropy(proba(X_pool)), b)
-        if positions is not None:
-            chosen = [self.pool[int(i)] for i in positions]
+        positions = query_positions(
+            self.strategy,
+            self.batch_size,
+            len(X_pool),
+            proba=lambda: proba(X_pool),
+            rng=self.rng,
+            density=None if self.density is None else np.asarray(self.density)[self.pool],
+            beta=self.beta,
+            kernel=lambda at: self.kernel[np.ix_(X_pool[at], X_pool[at])],
+        )
+        chosen = [self.pool[i] for i in positions]
         if self.kernel is not None:
             nearest = self.kernel[np.ix_(self.labeled[self.pool], self.labeled[self.train])]
             nearest = dict(zip(self.pool, nearest.max(axis=1)))

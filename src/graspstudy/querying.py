@@ -23,8 +23,9 @@ CURVE_KEYS = ["object", "kernel", "model"]
 FAR_KERNEL = 0.15
 
 
-def _every_round(curve: pd.DataFrame) -> bool:
-    return len(curve) == curve["round"].max() + 1
+def _every_round(curve: pd.DataFrame, added: int) -> bool:
+    """Whether the curve is evaluated at every round up to ``added`` labels."""
+    return curve["step"].max() == added and len(curve) == curve["round"].max() + 1
 
 
 def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
@@ -35,15 +36,15 @@ def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
     rows = []
     for key, model_curves in curves.groupby(CURVE_KEYS, sort=True):
         random = model_curves[model_curves["strategy"] == "random"]
-        if not len(random):
-            continue
-        last = random["step"].max()
-        target = float(random.loc[random["step"] == last, metric].mean())
+        added = int(model_curves["step"].max())
+        if not len(random) or random["step"].max() != added or not added:
+            continue  # no random curve to the end: no target
+        target = float(random.loc[random["step"] == added, metric].mean())
         for (strategy, realization), curve in model_curves.groupby(
             ["strategy", "realization"], sort=True
         ):
             curve = curve.sort_values("step")
-            if not _every_round(curve):
+            if not _every_round(curve, added):
                 continue
             size = batch_strategy(strategy)[1]
             hit = curve.loc[curve[metric] <= target, "step"]

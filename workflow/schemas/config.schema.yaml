@@ -259,6 +259,16 @@ properties:
           seeds: {type: integer, minimum: 1, default: 10}
           n_neighbors: {type: integer, minimum: 0, default: 30}
           epsilon: {type: number, exclusiveMinimum: 0, default: 0.001}
+          challenger:
+            type: ["null", string]
+            pattern: "^(density|(random|uncertainty|diverse)_b[0-9]+)$"
+            default: null
+            description: >
+              beyond the paper: a strategy run beside RS and AS from the same initial sets
+              (density, or a batch of b a round: diverse_b5, uncertainty_b5, random_b5, each
+              batch executed in SAPIEN when asked for), tested against RS by the paper's test;
+              queries must be whole rounds
+          beta: {type: number, minimum: 0, default: 1.0, description: "the challenger's density power (challenger: density)"}
   hypotheses:
     type: object
     additionalProperties: false
