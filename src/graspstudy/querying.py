@@ -92,7 +92,9 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
             ):
                 if other == strategy or other not in by:
                     continue
-                pair = mine.join(by[other], rsuffix="_other", how="inner")
+                pair = pd.merge(
+                    mine, by[other], left_index=True, right_index=True, suffixes=("", "_other")
+                )
                 for column in columns:
                     name = f"{column}_vs_{other}"
                     a, b = pair[column], pair[f"{column}_other"]
