@@ -97,7 +97,8 @@ study:
 
 # The on-policy evaluation (Sec. V-C): from 20 labeled grasps, 15 more by random (RS) and by
 # uncertainty sampling (AS), each executed in SAPIEN when queried; then the 10 hypotheses the
-# two models disagree on most are executed; repeated over 10 seeds.
+# two models disagree on most are executed; repeated over 10 seeds. The challenger runs
+# beside them from the same initial sets and meets RS in the same test.
 onpolicy:
   objects: [watering_can, table_tennis_paddle]
   params:
@@ -107,6 +108,9 @@ onpolicy:
     seeds: 10
     n_neighbors: 30            # K of the paper's Fig. 3
     epsilon: 0.001
+    # beyond the paper: the new strategy that reaches random sampling's error in the fewest
+    # rounds offline (README "Query strategies"), 3 rounds of 5, tested against RS likewise
+    challenger: diverse_b5
 
 # The initial models of 4 realizations (one per fold) solved by both solvers (newton and
 # cvxpy/Clarabel; -1 checks all 20, about 2 more minutes on 2 cores). SSKLR is checked on a

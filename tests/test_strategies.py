@@ -123,3 +123,24 @@ def test_the_stop_round_of_a_kappa_sequence_is_the_rules():
     assert stop_round(kappas, 0.85, 3) == 4
     with pytest.raises(ValueError, match="window"):
         stop_round(kappas, 0.99, 0)
+
+
+def test_top_b_uncertainty_picks_what_scikit_activeml_batches():
+    from skactiveml.classifier import SklearnClassifier
+    from skactiveml.pool import UncertaintySampling
+    from sklearn.linear_model import LogisticRegression
+
+    from graspstudy.active import query_positions
+
+    rng = np.random.default_rng(3)
+    X = rng.normal(size=(90, 2))
+    y = np.full(90, np.nan)
+    y[:12] = (X[:12, 0] + X[:12, 1] > 0).astype(float)
+    clf = SklearnClassifier(LogisticRegression(), classes=[0, 1]).fit(X, y)
+    proba = clf.predict_proba(X[12:])
+    ours = query_positions("uncertainty", 5, 78, proba=lambda: proba)
+    theirs = UncertaintySampling(method="entropy").query(
+        X, y, clf, fit_clf=False, candidates=np.arange(12, 90), batch_size=5
+    )
+    assert [12 + i for i in ours] == theirs.tolist()
+    assert query_positions("uncertainty", 1, 78, proba=lambda: proba) == [most_uncertain(proba)]
