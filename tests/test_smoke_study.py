@@ -65,9 +65,9 @@ def test_every_output_exists_and_is_well_formed(study):
     )
     assert set(consistent["step"]) == {0}  # study.random_at_checkpoints
     summary = pd.read_csv(results / "summary.csv")
-    # 5 models x 2 strategies, the summed SSKLR's and LabelSpreading's 3 (random), 2
-    # chordal (random), the ablation at 0 and 30 % (random)
-    assert len(summary) == 10 + 3 + 2 + 2 and summary["error_mean@0"].between(0, 1).all()
+    # 5 models x 2 strategies and 4 new ones, the summed SSKLR's and LabelSpreading's 3
+    # (random), 2 chordal (random), the ablation at 0 and 30 % (random)
+    assert len(summary) == 5 * (2 + 4) + 3 + 2 + 2 and summary["error_mean@0"].between(0, 1).all()
     readings = {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"}
     assert readings <= set(summary["model"])
     spreading = summary[summary["model"].str.startswith("labelspreading")]
