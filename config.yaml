@@ -66,11 +66,13 @@ study:
   random_at_checkpoints: [ssklr_consistent, selftraining]
   strategies: [random, uncertainty]
   # beyond the paper, for every model that queries by its model (the main curves only):
-  # information density, uncertainty x (mean kernel to the unlabeled set)^beta (beta from
-  # a sweep, README "Query strategies"), and a family of 5 grasps a round (one robot
-  # session): random batches, the 5 most uncertain, a diverse (kernel k-center) batch
+  # information density, uncertainty x (mean kernel to the unlabeled set)^beta (beta 0.25:
+  # the lowest mean validation error of KLR's density curves in a sweep over 0, 0.25, 0.5,
+  # 1, 2, 4 on the smoke scale and over 0 to 2 on this one; README "Query strategies"), and
+  # a family of 5 grasps a round (one robot session): random batches, the 5 most uncertain,
+  # a diverse (kernel k-center) batch
   query_strategies: [density]
-  density_beta: 1.0
+  density_beta: 0.25
   batch_size: 5
   batch_strategies: [random, uncertainty, diverse]
   # the stabilizing-predictions stopping rule on every curve (kappa of successive models

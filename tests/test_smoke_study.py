@@ -258,7 +258,8 @@ def test_calibration_scores_every_main_curve_against_p_success(study):
     folder = study / "results" / "table_tennis_paddle"
     rows = pd.read_csv(folder / "calibration.csv")
     assert {"klr", "ssklr", "ssklr_consistent", "selftraining"} <= set(rows["model"])
-    assert set(rows["strategy"]) == {"random", "uncertainty"}
+    new = {"density", "random_b2", "uncertainty_b2", "diverse_b2"}
+    assert set(rows["strategy"]) == {"random", "uncertainty"} | new
     assert (rows["grasps"] == 10).all()  # the robust test grasps
     assert rows["ece"].between(0, 1).all() and rows["brier_to_p"].between(-0.5, 1).all()
     assert rows["ece_prior_shifted"].between(0, 1).all()
