@@ -76,3 +76,22 @@ def test_the_stopping_report_stops_where_the_rule_does():
     summary = stopping_summary(rows.reset_index()).iloc[0]
     assert summary["stopped_share"] == 0.5 and summary["stop_added_mean"] == 4.5
     assert summary["excess_over_best_mean"] == pytest.approx(0.05)
+
+
+def test_a_batch_strategy_meets_random_and_top_batches_of_its_size():
+    curves = pd.concat(
+        [
+            _curve("random", 0, [0.5, 0.4, 0.3, 0.3, 0.25]),
+            _curve("random_b2", 0, [0.5, 0.3, 0.25], size=2),
+            _curve("uncertainty_b2", 0, [0.5, 0.3, 0.25], size=2),
+            _curve("diverse_b2", 0, [0.5, 0.25, 0.2], size=2),
+            _curve("random", 1, [0.5, 0.4, 0.3, 0.3, 0.25]),
+            _curve("random_b2", 1, [0.5, 0.3, 0.25], size=2),
+            _curve("uncertainty_b2", 1, [0.5, 0.25, 0.25], size=2),
+            _curve("diverse_b2", 1, [0.5, 0.25, 0.2], size=2),
+        ]
+    )
+    diverse = strategy_table(curves).set_index("strategy").loc["diverse_b2"]
+    assert diverse["diff_labels_vs_random_batch"] == pytest.approx(-2.0)  # 2 against 4
+    assert diverse["diff_labels_vs_top_batch"] == pytest.approx(-1.0)  # 2 against 4, 2
+    assert diverse["diff_test_error_final_vs_top_batch"] == pytest.approx(-0.05)

@@ -69,7 +69,9 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
     """One row per model and strategy: the labels and rounds to the model's target (mean and
     interval), how many realizations reached it, the paired differences in labels against
     random and uncertainty sampling (one grasp a round) and in rounds against uncertainty,
-    the final error's difference against random, and where the queries land (the median
+    the final error's difference against random, for a batch strategy its labels and final
+    error against random and top-b batches of its size (``*_vs_random_batch``,
+    ``*_vs_top_batch``), and where the queries land (the median
     largest kernel value of a queried grasp to the training set, the pool's median of it,
     the share of far queries)."""
     needed = labels_needed(curves, metric)
@@ -86,17 +88,24 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
                     mean_interval(mine[column])
                 )
             row[f"{metric}_final_mean"] = float(mine[f"{metric}_final"].mean())
-            for other, columns in (
-                ("random", ("labels", f"{metric}_final")),
-                ("uncertainty", ("labels", "rounds")),
-            ):
+            size = row["batch_size"]
+            references = [  # (its name in the columns, the strategy, what is compared)
+                ("random", "random", ("labels", f"{metric}_final")),
+                ("uncertainty", "uncertainty", ("labels", "rounds")),
+            ]
+            if size > 1:  # batches of the same size: random and top-b
+                references += [
+                    ("random_batch", f"random_b{size}", ("labels", f"{metric}_final")),
+                    ("top_batch", f"uncertainty_b{size}", ("labels", f"{metric}_final")),
+                ]
+            for label, other, columns in references:
                 if other == strategy or other not in by:
                     continue
                 pair = pd.merge(
                     mine, by[other], left_index=True, right_index=True, suffixes=("", "_other")
                 )
                 for column in columns:
-                    name = f"{column}_vs_{other}"
+                    name = f"{column}_vs_{label}"
                     a, b = pair[column], pair[f"{column}_other"]
                     mean, low, high = mean_difference_interval(a, b)
                     row[f"diff_{name}"], row[f"ci_low_{name}"], row[f"ci_high_{name}"] = (
