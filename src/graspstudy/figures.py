@@ -355,7 +355,11 @@ def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERN
 
 def plot_objects(stats, path, metric="error"):
     """The objects side by side: the main kernel's four error curves (Fig. 7) per object."""
-    rows = stats[(stats["kernel"] == MAIN_KERNEL) & stats["model"].isin(PAPER_MODELS)]
+    rows = stats[
+        (stats["kernel"] == MAIN_KERNEL)
+        & stats["model"].isin(PAPER_MODELS)
+        & stats["strategy"].isin(("random", "uncertainty"))
+    ]
     objects = sorted(rows["object"].unique())
     columns = min(3, len(objects))
     lines = -(-len(objects) // columns)
