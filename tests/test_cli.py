@@ -69,6 +69,8 @@ def test_outputs_are_written_atomically(tmp_path):
 
 
 def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
+    import argparse
+
     import pytest
 
     from graspstudy.cli import build_parser
@@ -78,7 +80,12 @@ def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
     curves = build_parser()._subparsers._group_actions[0].choices["curves"]
     options = {a.dest: a for a in curves._actions}
     assert tuple(options["model"].choices) == tuple(MODELS)  # the classes' names
-    assert tuple(options["strategy"].choices) == STRATEGIES
+    # every strategy of the library, and batches of any size, by name; others refused
+    for name in (*STRATEGIES, "density", "diverse_b5", "uncertainty_b3", "random_b2"):
+        assert options["strategy"].type(name) == name
+    for bad in ("diverse", "density_b5", "uncertainty_b1", "top"):
+        with pytest.raises(argparse.ArgumentTypeError, match="strategy must be one of"):
+            options["strategy"].type(bad)
     with pytest.raises(SystemExit) as stop:
         main(["figures", "stats.parquet", "out", "--kernels", "--objects"])
     assert stop.value.code == 2

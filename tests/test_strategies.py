@@ -144,3 +144,16 @@ def test_top_b_uncertainty_picks_what_scikit_activeml_batches():
     )
     assert [12 + i for i in ours] == theirs.tolist()
     assert query_positions("uncertainty", 1, 78, proba=lambda: proba) == [most_uncertain(proba)]
+
+
+def test_the_on_policy_challenger_is_checked_before_any_work():
+    from graspstudy.onpolicy import DEFAULTS, strategy_order
+
+    assert strategy_order(DEFAULTS) == ("random", "uncertainty")
+    assert strategy_order({**DEFAULTS, "challenger": "diverse_b5"})[-1] == "diverse_b5"
+    with pytest.raises(ValueError, match="not whole rounds of 4"):
+        strategy_order({**DEFAULTS, "challenger": "diverse_b4"})  # 15 queries
+    with pytest.raises(ValueError, match="already one of"):
+        strategy_order({**DEFAULTS, "challenger": "uncertainty"})
+    with pytest.raises(ValueError, match="strategy must be one of"):
+        strategy_order({**DEFAULTS, "challenger": "farthest"})
