@@ -66,7 +66,8 @@ def plot_strategies(curves, obj, path, metric="test_error", models=FIGURE_MODELS
         top.set_title(f"{model_label(model)}: {obj}", fontsize=10)
         top.set_xlabel("labels added")
         middle.set_xlabel("rounds (robot sessions)")
-        middle.set_xlim(0, 20)
+        # the batches' rounds and as many of the single-grasp ones (their first 20 at most)
+        middle.set_xlim(0, max(1, min(20, int(curves["round"].max()))))
         for ax in (top, middle):
             ax.set_ylabel("test error (mean over realizations)")
             ax.grid(alpha=0.3)
