@@ -82,6 +82,25 @@ def test_holm_corrects_across_every_test_of_the_summary():
     assert holm[held].min() == min(1.0, raw[held].min() * held.sum())
 
 
+def test_the_new_strategies_are_their_own_holm_family():
+    rng = np.random.default_rng(3)
+    base = rng.uniform(0.2, 0.5, (12, 11))
+    paper = {
+        ("klr", "random"): base,
+        ("ssklr", "random"): base - 0.01 + rng.normal(0, 0.01, base.shape),
+        ("klr", "uncertainty"): base + rng.normal(0, 0.02, base.shape),
+    }
+    alone = paired_tests(_curves(paper))
+    new = {("klr", "density"): base - 0.02 + rng.normal(0, 0.01, base.shape)}
+    both = paired_tests(_curves({**paper, **new})).set_index(["model", "strategy"])
+    # the paper's tests keep their correction when the extension's curves join
+    alone = alone.set_index(["model", "strategy"])
+    columns = [c for c in alone.columns if c.startswith("p_holm_vs_")]
+    pd.testing.assert_frame_equal(alone[columns], both.loc[alone.index, columns])
+    assert both.loc[("klr", "density"), "holm_family"] == "strategies"
+    assert set(both.loc[alone.index, "holm_family"]) == {"paper"}
+
+
 def test_summary_rows_per_curve_with_checkpoints_and_tests():
     rng = np.random.default_rng(1)
     base = rng.uniform(0.2, 0.5, (6, 51))

@@ -10,7 +10,7 @@ import pandas as pd
 from scipy.stats import bootstrap, wilcoxon
 from statsmodels.stats.multitest import multipletests
 
-from .protocol import CHECKPOINTS
+from .protocol import CHECKPOINTS, STRATEGIES
 
 METRICS = (
     "n_labeled",
@@ -111,7 +111,8 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
     strategy shares, only the random-sampling rows are tested): the Wilcoxon signed-rank p-value
     (``p_vs_*``), the mean difference (this curve minus the other, ``diff_vs_*``) and its
     95 % bootstrap interval (``ci_low_vs_*``, ``ci_high_vs_*``), and the p-value after
-    Holm's correction across every test of the table (``p_holm_vs_*``).
+    Holm's correction across every test of its family (``p_holm_vs_*``, ``holm_family``:
+    the paper's strategies, or the strategies beyond it).
 
     The realizations share one labeled set of 200 and its folds: these tests say how
     sure the comparison is on this dataset, not across datasets."""
@@ -148,18 +149,31 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
                         row[f"ci_low_{suffix}"] = round(low, 6)
                         row[f"ci_high_{suffix}"] = round(high, 6)
             rows.append(row)
-    return with_holm(pd.DataFrame(rows))
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table
+    # the paper's strategies are one family of tests, the strategies beyond it another: the
+    # extension does not dilute the paper's comparisons
+    table["holm_family"] = np.where(table["strategy"].isin(STRATEGIES), "paper", "strategies")
+    return with_holm(table, table["holm_family"])
 
 
-def with_holm(table: pd.DataFrame) -> pd.DataFrame:
+def with_holm(table: pd.DataFrame, family=None) -> pd.DataFrame:
     """``p_holm_*`` beside each ``p_*`` column: Holm's step-down correction over all the
-    p-values of the table, one family."""
+    p-values of the table, one family, or of each group of rows with the same ``family``
+    (one label per row)."""
     columns = [c for c in table.columns if c.startswith("p_vs_")]
     values = table[columns].to_numpy(dtype=float)
-    present = ~np.isnan(values)
     corrected = np.full(values.shape, np.nan)
-    if present.any():
-        corrected[present] = multipletests(values[present], method="holm")[1]
+    labels = np.zeros(len(table)) if family is None else np.asarray(family)
+    for label in pd.unique(labels):
+        rows = labels == label
+        block = values[rows]
+        present = ~np.isnan(block)
+        if present.any():
+            out = np.full(block.shape, np.nan)
+            out[present] = multipletests(block[present], method="holm")[1]
+            corrected[rows] = out
     table = table.copy()
     for j, column in enumerate(columns):
         table[column.replace("p_vs_", "p_holm_vs_")] = corrected[:, j]
