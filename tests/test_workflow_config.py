@@ -92,6 +92,12 @@ def test_workflow_stops_before_any_job(tmp_path):
             {"study": {"replicates": 3, "replicate_models": ["ssklr"], "strategies": ["random"]}},
             "study.replicates: the replicates compare",
         ),
+        (
+            {"study": {"batch_size": 3}},
+            "study.batch_size: 50 added .* not a whole number of batches of 3",
+        ),
+        ({"study": {"batch_strategies": ["farthest"]}}, "study.batch_strategies"),
+        ({"onpolicy": {"params": {"challenger": "farthest"}}}, "onpolicy.params.challenger"),
     ],
 )
 def test_bad_protocol_in_config_is_named(change, message):
