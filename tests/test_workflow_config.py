@@ -98,6 +98,10 @@ def test_workflow_stops_before_any_job(tmp_path):
         ),
         ({"study": {"batch_strategies": ["farthest"]}}, "study.batch_strategies"),
         ({"onpolicy": {"params": {"challenger": "farthest"}}}, "onpolicy.params.challenger"),
+        (
+            {"onpolicy": {"params": {"challenger": "diverse_b4"}}},
+            "onpolicy.params.challenger: 15 queries .* not whole rounds of 4",
+        ),
     ],
 )
 def test_bad_protocol_in_config_is_named(change, message):

@@ -14,7 +14,7 @@ import jsonschema
 import yaml
 
 from .objects import check_spec
-from .protocol import SOLVER_CHECKED
+from .protocol import SOLVER_CHECKED, batch_strategy
 from .simulation import check_params
 
 # keys that were renamed: the old name stops the run with the new one
@@ -153,6 +153,14 @@ def _check_study(config: dict) -> None:
             f"study.batch_size: {study['added']} added (study.added) is not a whole number of "
             f"batches of {study['batch_size']}"
         )
+    onpolicy = config["onpolicy"]["params"]
+    if onpolicy["challenger"] is not None:
+        size = batch_strategy(onpolicy["challenger"])[1]
+        if onpolicy["queries"] % size:
+            raise ValueError(
+                f"onpolicy.params.challenger: {onpolicy['queries']} queries "
+                f"(onpolicy.params.queries) are not whole rounds of {size}"
+            )
     if study["soft_label_noise"] and "ssklr" not in models:
         raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:
