@@ -32,7 +32,7 @@ DEFAULTS = {
     "n_neighbors": 30,
     "epsilon": 1e-3,
     "challenger": None,  # a strategy name of protocol.batch_strategy, tested against RS
-    "beta": 1.0,  # the challenger's density power, if it is "density"
+    "beta": 0.25,  # the challenger's density power, if it is "density" (the study's beta)
 }
 
 

@@ -116,7 +116,7 @@ properties:
           beyond the paper, main curves only, for every model that queries by its model (not
           ssklr_sum and LabelSpreading): density, uncertainty times representativeness (the
           mean kernel to the unlabeled set) to the power study.density_beta
-      density_beta: {type: number, minimum: 0, default: 1.0, description: "information density's power of representativeness (0: uncertainty sampling)"}
+      density_beta: {type: number, minimum: 0, default: 0.25, description: "information density's power of representativeness (0: uncertainty sampling; 0.25 from the sweep in the README)"}
       batch_size:
         type: integer
         minimum: 1
@@ -268,7 +268,7 @@ properties:
               (density, or a batch of b a round: diverse_b5, uncertainty_b5, random_b5, each
               batch executed in SAPIEN when asked for), tested against RS by the paper's test;
               queries must be whole rounds
-          beta: {type: number, minimum: 0, default: 1.0, description: "the challenger's density power (challenger: density)"}
+          beta: {type: number, minimum: 0, default: 0.25, description: "the challenger's density power (challenger: density), as study.density_beta"}
   hypotheses:
     type: object
     additionalProperties: false
