@@ -4,8 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from graspstudy.querying import labels_needed, strategy_table
-from graspstudy.stopping import stopping_rows, stopping_summary
+from graspstudy.querying import labels_needed, stopping_rows, stopping_summary, strategy_table
 
 
 def _curve(strategy, realization, errors, size=1, kappas=None):

@@ -404,7 +404,7 @@ def _stopping(args) -> None:
     import pandas as pd
 
     from .io import write_csv
-    from .stopping import stopping_rows, stopping_summary
+    from .querying import stopping_rows, stopping_summary
     from .summary import read_curves
 
     curves = read_curves(args.curves)
@@ -419,8 +419,8 @@ def _stopping(args) -> None:
     if args.figures:
         from .strategy_figures import plot_stopping
 
+        first = summary[summary["threshold"] == args.thresholds[0]]
         for obj in sorted(curves["object"].unique()):
-            first = summary[summary["threshold"] == args.thresholds[0]]
             plot_stopping(curves, first, obj, args.figures / f"{obj}_stopping.png")
     columns = ["model", "strategy", "threshold", "stop_added_mean", "excess_over_best_mean"]
     print(summary[columns].to_string())

@@ -247,7 +247,8 @@ class Curve:
             raise ValueError(f"batch_size must be a positive integer, got {batch_size!r}")
         if n_added % batch_size:
             raise ValueError(f"n_added={n_added} is not a whole number of batches of {batch_size}")
-        self.density, self.beta, self.batch_size = density, beta, batch_size
+        self.density = None if density is None else np.asarray(density, dtype=float)
+        self.beta, self.batch_size = beta, batch_size
         self.kernel, self.stop = kernel, None if stop is None else np.asarray(stop)
         self.labeled = np.asarray(labeled)
         self.y = as_labels(y, len(self.labeled), "y")
@@ -277,13 +278,13 @@ class Curve:
             len(X_pool),
             proba=lambda: proba(X_pool),
             rng=self.rng,
-            density=None if self.density is None else np.asarray(self.density)[self.pool],
+            density=None if self.density is None else self.density[self.pool],
             beta=self.beta,
             kernel=lambda at: self.kernel[np.ix_(X_pool[at], X_pool[at])],
         )
         chosen = [self.pool[i] for i in positions]
         if self.kernel is not None:
-            nearest = self.kernel[np.ix_(self.labeled[self.pool], self.labeled[self.train])]
+            nearest = self.kernel[np.ix_(X_pool, self.labeled[self.train])]
             nearest = dict(zip(self.pool, nearest.max(axis=1)))
             self.queried_kernel = float(np.mean([nearest[g] for g in chosen]))
             self.pool_kernel = float(np.median(list(nearest.values())))

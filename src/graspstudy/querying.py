@@ -1,4 +1,5 @@
-"""Which query strategy pays: labels and rounds to reach an error, and where queries land.
+"""Which query strategy pays: labels and rounds to reach an error, where queries land, and
+where the stopping rule (:mod:`graspstudy.stopping`) stops.
 
 The target of a model is the error its random-sampling curve reaches after all the added
 samples (the mean over realizations). Each curve (one realization of one strategy, evaluated
@@ -12,12 +13,14 @@ over the table.
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
 from .protocol import batch_strategy
-from .summary import mean_difference_interval, mean_interval, paired_p_value, with_holm
+from .stopping import stop_round
+from .summary import KEYS, mean_difference_interval, mean_interval, paired_p_value, with_holm
 
-CURVE_KEYS = ["object", "kernel", "model"]
+CURVE_KEYS = KEYS[:3]  # object, kernel, model: the curves of one model
 # a query is "far" when its largest kernel value to every labeled grasp is below this (the
 # kernel is 1 at the same grasp; uncertainty sampling's far queries sit at 0.001 to 0.14)
 FAR_KERNEL = 0.15
@@ -75,6 +78,13 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
     largest kernel value of a queried grasp to the training set, the pool's median of it,
     the share of far queries)."""
     needed = labels_needed(curves, metric)
+    queried = None
+    if "queried_kernel" in curves:
+        queries = curves[(curves["step"] > 0) & curves["queried_kernel"].notna()]
+        far = (queries["queried_kernel"] < FAR_KERNEL).rename("far_query_share")
+        grouped = queries.assign(far_query_share=far).groupby(KEYS)
+        queried = grouped[["queried_kernel", "pool_kernel"]].median().add_suffix("_median")
+        queried["far_query_share"] = grouped["far_query_share"].mean()
     rows = []
     for key, model_rows in needed.groupby(CURVE_KEYS, sort=True):
         by = {s: g.set_index("realization") for s, g in model_rows.groupby("strategy")}
@@ -114,17 +124,77 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
                         high,
                     )
                     row[f"p_vs_{name}"] = paired_p_value(a, b)
-            queries = curves[
-                (curves["object"] == key[0])
-                & (curves["kernel"] == key[1])
-                & (curves["model"] == key[2])
-                & (curves["strategy"] == strategy)
-                & (curves["step"] > 0)
-            ]
-            if "queried_kernel" in queries and queries["queried_kernel"].notna().any():
-                row["queried_kernel_median"] = float(queries["queried_kernel"].median())
-                row["pool_kernel_median"] = float(queries["pool_kernel"].median())
-                row["far_query_share"] = float((queries["queried_kernel"] < FAR_KERNEL).mean())
+            if queried is not None and (*key, strategy) in queried.index:
+                row.update(queried.loc[(*key, strategy)].astype(float).to_dict())
             rows.append(row)
     table = pd.DataFrame(rows)
     return with_holm(table) if len(table) else table
+
+
+def stopping_rows(curves, threshold=0.99, window=3, metric="test_error"):
+    """The rule applied to each learning curve (one realization of one model and strategy,
+    evaluated at every round, with ``stop_kappa``): where it stops (``stop_added``,
+    ``stop_round``, the last round if it never does: ``stopped`` False), the ``metric``
+    there, the best reached within the curve and at its end, and ``oracle_added``: the
+    fewest added at which the curve first reached the stop's error (an oracle-informed stop
+    with the same error)."""
+    rows = []
+    keys = [k for k in KEYS if k in curves.columns]
+    for key, curve in curves.groupby([*keys, "realization"], sort=True):
+        curve = curve.sort_values("step")
+        kappas = curve["stop_kappa"].to_numpy(dtype=float)
+        at = stop_round(kappas[1:], threshold, window)  # kappas[i + 1]: row i + 1 against i
+        row = len(curve) - 1 if at is None else at
+        errors = curve[metric].to_numpy(dtype=float)
+        steps = curve["step"].to_numpy()
+        reached = np.flatnonzero(errors <= errors[row])
+        rows.append(
+            {
+                **dict(zip([*keys, "realization"], key)),
+                "threshold": threshold,
+                "window": window,
+                "stopped": at is not None,
+                "stop_round": int(curve["round"].iloc[row]),
+                "stop_added": int(steps[row]),
+                f"{metric}_at_stop": errors[row],
+                f"best_{metric}": errors.min(),
+                f"final_{metric}": errors[-1],
+                "oracle_added": int(steps[reached[0]]),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def stopping_summary(rows, metric="test_error"):
+    """Per model and strategy, over realizations (the independent units of one dataset):
+    the share that stopped, the mean added at the stop with its 95 % percentile-bootstrap
+    interval, the mean error at the stop, its excess over the best error within the curve
+    (with its interval) and over the error at the end, and the mean added an oracle-informed
+    stop needs for the same error."""
+    out = []
+    keys = [k for k in KEYS if k in rows.columns] + ["threshold", "window"]
+    for key, group in rows.groupby(keys, sort=True):
+        added = mean_interval(group["stop_added"])
+        excess = mean_interval(group[f"{metric}_at_stop"] - group[f"best_{metric}"])
+        out.append(
+            {
+                **dict(zip(keys, key)),
+                "realizations": len(group),
+                "stopped_share": float(group["stopped"].mean()),
+                "stop_added_mean": added[0],
+                "stop_added_ci_low": added[1],
+                "stop_added_ci_high": added[2],
+                "stop_round_mean": float(group["stop_round"].mean()),
+                f"{metric}_at_stop_mean": float(group[f"{metric}_at_stop"].mean()),
+                f"best_{metric}_mean": float(group[f"best_{metric}"].mean()),
+                f"final_{metric}_mean": float(group[f"final_{metric}"].mean()),
+                "excess_over_best_mean": excess[0],
+                "excess_over_best_ci_low": excess[1],
+                "excess_over_best_ci_high": excess[2],
+                "excess_over_final_mean": float(
+                    (group[f"{metric}_at_stop"] - group[f"final_{metric}"]).mean()
+                ),
+                "oracle_added_mean": float(group["oracle_added"].mean()),
+            }
+        )
+    return pd.DataFrame(out)

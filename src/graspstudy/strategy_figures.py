@@ -27,11 +27,11 @@ def strategy_style(strategy: str) -> dict:
     }
 
 
-def _mean_curves(curves, obj, model, metric):
+def _mean_curves(curves, obj, model, columns):
+    """(strategy, the mean of ``columns`` per step over realizations) for each strategy."""
     rows = curves[(curves["object"] == obj) & (curves["model"] == model)]
     for strategy, group in rows.groupby("strategy", sort=True):
-        mean = group.groupby("step", sort=True)[[metric, "round"]].mean()
-        yield strategy, mean
+        yield strategy, group.groupby("step", sort=True)[columns].mean()
 
 
 def plot_strategies(curves, obj, path, metric="test_error", models=FIGURE_MODELS):
@@ -44,7 +44,7 @@ def plot_strategies(curves, obj, path, metric="test_error", models=FIGURE_MODELS
     )
     for column, model in enumerate(models):
         top, middle, bottom = axes[:, column]
-        for strategy, mean in _mean_curves(curves, obj, model, metric):
+        for strategy, mean in _mean_curves(curves, obj, model, [metric, "round"]):
             style = strategy_style(strategy)
             marker = "." if len(mean) < 15 else None
             top.plot(mean.index, mean[metric], marker=marker, **style)
@@ -91,9 +91,8 @@ def plot_stopping(curves, summary, obj, path, metric="test_error", models=FIGURE
     for column, model in enumerate(models):
         top, bottom = axes[:, column]
         mine = summary[(summary["object"] == obj) & (summary["model"] == model)]
-        for strategy, mean in _mean_curves(
-            curves[curves["strategy"].isin(mine["strategy"])], obj, model, metric
-        ):
+        shown = curves[curves["strategy"].isin(mine["strategy"])]
+        for strategy, mean in _mean_curves(shown, obj, model, [metric, "stop_kappa"]):
             style = strategy_style(strategy)
             top.plot(mean.index, mean[metric], **style)
             stop = mine[mine["strategy"] == strategy].iloc[0]
@@ -107,16 +106,7 @@ def plot_stopping(curves, summary, obj, path, metric="test_error", models=FIGURE
                 mfc="none",
                 color=style["color"],
             )
-            kappa = (
-                curves[
-                    (curves["object"] == obj)
-                    & (curves["model"] == model)
-                    & (curves["strategy"] == strategy)
-                ]
-                .groupby("step")["stop_kappa"]
-                .mean()
-            )
-            bottom.plot(kappa.index, kappa.to_numpy(), **style)
+            bottom.plot(mean.index, mean["stop_kappa"].to_numpy(), **style)
         threshold = float(mine["threshold"].iloc[0]) if len(mine) else np.nan
         bottom.axhline(threshold, color="k", lw=0.8, ls=":", label=f"threshold {threshold:g}")
         top.set_title(
