@@ -1,7 +1,7 @@
 # graspstudy: the study as a Snakemake workflow. Stages live in workflow/rules/*.smk.
 from snakemake.utils import min_version
 
-from graspstudy.config import checked_config_or_stop
+from graspstudy.study.config import checked_config_or_stop
 
 min_version("9.0")
 

@@ -1,4 +1,4 @@
-"""Lockstep benchmark: SSKLR fits one at a time vs in lockstep (graspstudy.batch), side by
+"""Lockstep benchmark: SSKLR fits one at a time vs in lockstep (graspstudy.learn.lockstep), side by
 side on one core, on an object of a finished study: time, Newton iterations and the largest
 difference of p(success) over all its hypotheses.
 
@@ -20,10 +20,11 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from graspstudy import SSKLR  # noqa: E402
-from graspstudy.batch import fit_many  # noqa: E402
-from graspstudy.io import write_json  # noqa: E402
-from graspstudy.protocol import PAPER_EPSILONS, make_realizations  # noqa: E402
-from graspstudy.study import StudyData  # noqa: E402
+from graspstudy.base.io import write_json  # noqa: E402
+from graspstudy.learn.lockstep import fit_many  # noqa: E402
+from graspstudy.study.dataset import make_realizations
+from graspstudy.study.offline import StudyData  # noqa: E402
+from graspstudy.study.selection import PAPER_EPSILONS  # noqa: E402
 
 
 def main():

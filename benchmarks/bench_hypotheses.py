@@ -13,8 +13,8 @@ import argparse  # noqa: E402
 import time  # noqa: E402
 
 from graspstudy import make_object, object_names  # noqa: E402
-from graspstudy.descriptors import extract_descriptors  # noqa: E402
-from graspstudy.hypotheses import generate_hypotheses  # noqa: E402
+from graspstudy.geometry.descriptors import extract_descriptors  # noqa: E402
+from graspstudy.geometry.hypotheses import generate_hypotheses  # noqa: E402
 
 
 def main():

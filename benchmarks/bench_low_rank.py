@@ -34,7 +34,7 @@ from graspstudy import (  # noqa: E402
     make_realizations,
     standardize_positions,
 )
-from graspstudy.io import write_json  # noqa: E402
+from graspstudy.base.io import write_json  # noqa: E402
 
 EXACT_LIMIT = 4000  # above this the projected Gram (and its eigendecomposition) is too big
 

@@ -22,11 +22,11 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from graspstudy import make_object  # noqa: E402
-from graspstudy.descriptors import extract_descriptors  # noqa: E402
-from graspstudy.grasps import GRASP_COLUMNS  # noqa: E402
-from graspstudy.hypotheses import generate_hypotheses  # noqa: E402
-from graspstudy.scene import GraspScene  # noqa: E402
-from graspstudy.simulation import simulate_grasps  # noqa: E402
+from graspstudy.base.grasps import GRASP_COLUMNS  # noqa: E402
+from graspstudy.geometry.descriptors import extract_descriptors  # noqa: E402
+from graspstudy.geometry.hypotheses import generate_hypotheses  # noqa: E402
+from graspstudy.sim.scene import GraspScene  # noqa: E402
+from graspstudy.sim.trial import simulate_grasps  # noqa: E402
 
 
 class StepTimer:

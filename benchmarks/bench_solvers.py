@@ -35,9 +35,10 @@ from graspstudy import (  # noqa: E402
     joint_kernel,
     standardize_positions,
 )
-from graspstudy.io import write_json  # noqa: E402
-from graspstudy.protocol import learning_curve, make_realizations  # noqa: E402
-from graspstudy.solvers import ClarabelProblem  # noqa: E402
+from graspstudy.base.io import write_json  # noqa: E402
+from graspstudy.learn.solvers import ClarabelProblem  # noqa: E402
+from graspstudy.study.curves import learning_curve  # noqa: E402
+from graspstudy.study.dataset import make_realizations
 
 ClarabelProblem.threads = 1
 

@@ -8,7 +8,7 @@ Runs KLR's and SSKLR's density curves (their selected hyperparameters, the study
 realizations and seed) for each beta and prints, per model and beta, the mean validation
 error over the added steps (the area under the curve the protocol selects by: no test
 label), at the end, and the test error at the end, with the labels needed to reach random
-sampling's final test error (graspstudy.querying). beta 0 is uncertainty sampling.
+sampling's final test error (graspstudy.analysis.strategies). beta 0 is uncertainty sampling.
 """
 
 import argparse
@@ -17,9 +17,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from graspstudy.querying import labels_needed
-from graspstudy.seeds import derive_seed
-from graspstudy.study import StudyData, run_curves
+from graspstudy.analysis.strategies import labels_needed
+from graspstudy.base.seeds import derive_seed
+from graspstudy.study.offline import StudyData, run_curves
 
 
 def sweep(folder: Path, betas, protocol, seed, models=("klr", "ssklr")) -> pd.DataFrame:

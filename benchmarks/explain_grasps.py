@@ -16,12 +16,12 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from graspstudy.grasps import GRASP_COLUMNS
-from graspstudy.objects import GraspObject
-from graspstudy.quality import ferrari_canny
-from graspstudy.scene import configure_physx
-from graspstudy.seeds import derive_seed
-from graspstudy.simulation import GraspTrial, check_params
+from graspstudy.base.grasps import GRASP_COLUMNS
+from graspstudy.base.seeds import derive_seed
+from graspstudy.geometry.objects import GraspObject
+from graspstudy.sim.quality import ferrari_canny
+from graspstudy.sim.scene import configure_physx
+from graspstudy.sim.trial import GraspTrial, check_params
 
 
 class PartsTrial(GraspTrial):

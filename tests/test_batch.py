@@ -1,12 +1,15 @@
-"""Fits in lockstep (graspstudy.batch) give the answers of fits one at a time."""
+"""Fits in lockstep (graspstudy.learn.lockstep) give the answers of fits one at a time."""
 
 import numpy as np
 import pytest
 from conftest import random_grasps, smooth_labels
 
-from graspstudy import SSKLR, ProjectedGram, bandwidths, solvers
-from graspstudy.batch import SharedUnlabeled, batchable, fit_many, learning_curves
-from graspstudy.protocol import learning_curve, make_realizations, select_model
+from graspstudy import SSKLR, ProjectedGram, bandwidths
+from graspstudy.learn import solvers
+from graspstudy.learn.lockstep import SharedUnlabeled, batchable, fit_many
+from graspstudy.study.curves import learning_curve, learning_curves
+from graspstudy.study.dataset import make_realizations
+from graspstudy.study.selection import select_model
 
 
 @pytest.fixture
@@ -85,7 +88,16 @@ def test_curves_in_lockstep_query_the_same_grasps(problem):
     realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=2, n_initial=4, seed=1)
     pairs = [(r, s) for r in realizations for s in ("random", "uncertainty")]
     together = learning_curves(
-        lambda: SSKLR(1e-3, 20), shared, labeled, y[labeled], pairs, 8, seed=5, test=(test, y[test])
+        lambda: SSKLR(1e-3, 20),
+        gram,
+        labeled,
+        y[labeled],
+        pairs,
+        8,
+        5,
+        unlabeled,
+        test=(test, y[test]),
+        shared=shared,
     )
     for (r, strategy), table in zip(pairs, together):
         alone = learning_curve(
@@ -110,9 +122,9 @@ def test_random_curves_recorded_at_checkpoints_are_those_rows_of_the_full_curves
     shared = SharedUnlabeled(gram, unlabeled, labeled, test)
     realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=2, n_initial=4, seed=1)
     pairs = [(r, "random") for r in realizations]
-    args = (shared, labeled, y[labeled], pairs, 8, 5, (test, y[test]))
-    full = learning_curves(lambda: SSKLR(1e-3, 20), *args)
-    some = learning_curves(lambda: SSKLR(1e-3, 20), *args, record_steps=[0, 5, 8])
+    args = (gram, labeled, y[labeled], pairs, 8, 5, unlabeled, (test, y[test]))
+    full = learning_curves(lambda: SSKLR(1e-3, 20), *args, shared=shared)
+    some = learning_curves(lambda: SSKLR(1e-3, 20), *args, record_steps=[0, 5, 8], shared=shared)
     for a, b in zip(full, some):
         a = a[a["step"].isin([0, 5, 8])].reset_index(drop=True)
         np.testing.assert_array_equal(b["queried"], a["queried"])  # the same random grasps
@@ -122,13 +134,15 @@ def test_random_curves_recorded_at_checkpoints_are_those_rows_of_the_full_curves
     with pytest.raises(ValueError, match="record_steps needs random sampling"):
         learning_curves(
             lambda: SSKLR(1e-3, 20),
-            shared,
+            gram,
             labeled,
             y[labeled],
             [(realizations[0], "uncertainty")],
             8,
             5,
+            unlabeled,
             record_steps=[0],
+            shared=shared,
         )
 
 

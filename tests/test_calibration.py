@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from graspstudy.calibration import (
+from graspstudy.analysis.calibration import (
     brier_to_p,
     calibration_rows,
     expected_calibration_error,
@@ -76,7 +76,7 @@ def test_calibration_rows_score_only_the_robust_test_grasps():
 
 
 def test_a_prior_shift_by_hand():
-    from graspstudy.calibration import prior_shifted
+    from graspstudy.analysis.calibration import prior_shifted
 
     # 0.5 learnt on a balanced set, moved to a 20 % prior: odds 1 x (0.25 / 1) = 0.25 -> 0.2
     assert prior_shifted([0.5], 0.5, 0.2)[0] == pytest.approx(0.2)

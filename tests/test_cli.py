@@ -54,7 +54,7 @@ def test_gram_command_refuses_a_table_without_grasp_columns(tmp_path, capsys):
 
 
 def test_outputs_are_written_atomically(tmp_path):
-    from graspstudy.io import atomic_output
+    from graspstudy.base.io import atomic_output
 
     target = tmp_path / "table.parquet"
     target.write_text("the previous, complete result")
@@ -73,9 +73,9 @@ def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
 
     import pytest
 
+    from graspstudy.base.names import STRATEGIES
     from graspstudy.cli import build_parser
-    from graspstudy.learning import MODELS
-    from graspstudy.protocol import STRATEGIES
+    from graspstudy.learn.estimators import MODELS
 
     curves = build_parser()._subparsers._group_actions[0].choices["curves"]
     options = {a.dest: a for a in curves._actions}
@@ -111,7 +111,7 @@ def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
 def test_realization_ranges_of_jobs_cover_every_realization_once():
     import pytest
 
-    from graspstudy.protocol import realization_jobs, realization_numbers
+    from graspstudy.study.dataset import realization_jobs, realization_numbers
 
     jobs = realization_jobs(20, 6)
     assert jobs == 4

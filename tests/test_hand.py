@@ -3,7 +3,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from graspstudy.hand import (
+from graspstudy.sim.hand import (
     DISTAL_LIMIT,
     DISTAL_RATIO,
     PROXIMAL_LIMIT,

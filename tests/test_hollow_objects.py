@@ -7,7 +7,7 @@ import trimesh
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.objects import SHELL_SEGMENTS, GraspObject
+from graspstudy.geometry.objects import SHELL_SEGMENTS, GraspObject
 
 HOLLOW = ("mug", "bottle", "watering_can", "bowl", "cup", "plate", "pot", "bucket")
 

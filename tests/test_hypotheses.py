@@ -5,8 +5,8 @@ import trimesh
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object
-from graspstudy.descriptors import camera_positions, extract_descriptors, visible_from
-from graspstudy.hypotheses import generate_hypotheses
+from graspstudy.geometry.descriptors import camera_positions, extract_descriptors, visible_from
+from graspstudy.geometry.hypotheses import generate_hypotheses
 
 NOISELESS = {"position_noise": 0.0, "direction_noise_deg": 0.0}
 

@@ -3,7 +3,7 @@ import pytest
 from conftest import random_grasps
 
 from graspstudy import ProjectedGram, bandwidths, joint_kernel, rotation_distance
-from graspstudy.kernels import BANDWIDTH_SUBSAMPLE
+from graspstudy.learn.kernels import BANDWIDTH_SUBSAMPLE
 
 
 @pytest.mark.parametrize("rotation", ["geodesic", "chordal"])

@@ -2,7 +2,8 @@ import numpy as np
 import pytest
 from conftest import random_grasps, smooth_labels
 
-from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths, joint_kernel, soft_labels, solvers
+from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths, joint_kernel, soft_labels
+from graspstudy.learn import solvers
 
 
 def _problem(l, u, seed=0):
@@ -212,7 +213,7 @@ def test_consistent_marginal_optimizes_the_weighted_soft_label_likelihood():
 
 
 def test_consistent_marginal_in_lockstep_and_at_low_rank_solves_the_same_problem():
-    from graspstudy.batch import SharedUnlabeled, fit_many
+    from graspstudy.learn.lockstep import SharedUnlabeled, fit_many
 
     X, y, U = _problem(10, 400, seed=6)
     rows = np.vstack([X, U])
@@ -257,7 +258,7 @@ def test_clarabel_retries_a_stalled_solve_at_a_smaller_scale(monkeypatch):
 
     from cvxpy.error import SolverError
 
-    from graspstudy import solvers
+    from graspstudy.learn import solvers
 
     rng = np.random.default_rng(3)
     X = rng.normal(size=(30, 2))

@@ -7,8 +7,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.noise import NOISE_DEFAULTS, check_noise, noisy_execution
-from graspstudy.simulation import ROBUST_COLUMNS, check_params, robust_success
+from graspstudy.sim.noise import NOISE_DEFAULTS, check_noise, noisy_execution
+from graspstudy.sim.trial import ROBUST_COLUMNS, check_params, robust_success
 
 POSE = np.array(
     [0.01, -0.02, 0.03, *Rotation.from_euler("xyz", [0.3, -1.0, 2.0]).as_quat(scalar_first=True)]

@@ -3,7 +3,7 @@ import pytest
 import trimesh
 
 from graspstudy import load_object, make_object, object_names
-from graspstudy.objects import GraspObject, check_spec
+from graspstudy.geometry.objects import GraspObject, check_spec
 
 LIBRARY_OBJECTS = [n for n in object_names() if n not in ("box", "cylinder", "sphere")]
 

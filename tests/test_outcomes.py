@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from graspstudy.outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome, is_grasp
+from graspstudy.sim.outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome, is_grasp
 
 LIMITS = {"max_displacement": 0.03, "max_rotation": 0.5}
 

@@ -4,8 +4,7 @@ import pytest
 from conftest import random_grasps, smooth_labels
 
 from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths
-from graspstudy.active import random_sampling, uncertainty_sampling
-from graspstudy.metrics import (
+from graspstudy.learn.metrics import (
     balanced_error,
     binary_entropy,
     brier_score,
@@ -13,13 +12,10 @@ from graspstudy.metrics import (
     error_rate,
     perplexity,
 )
-from graspstudy.protocol import (
-    learning_curve,
-    make_realizations,
-    paper_grid,
-    select_model,
-    select_model_nested,
-)
+from graspstudy.learn.query import random_sampling, uncertainty_sampling
+from graspstudy.study.curves import learning_curve
+from graspstudy.study.dataset import make_realizations
+from graspstudy.study.selection import paper_grid, select_model, select_model_nested
 
 
 def _balanced_labels(n=200, seed=0):
@@ -155,7 +151,7 @@ def test_learning_curve_steps(study_problem, strategy):
 
 
 def test_a_random_curve_recorded_at_some_steps_equals_those_rows_of_the_full_one(study_problem):
-    from graspstudy.spreading import JointLabelSpreading
+    from graspstudy.learn.spreading import JointLabelSpreading
 
     gram, labeled, y, unlabeled = study_problem
     realization = make_realizations(y, n_train_sets=1)[0]
@@ -213,26 +209,29 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
     gram, labeled, y, unlabeled = study_problem
     outer = {r.fold: set(labeled[r.validation]) for r in make_realizations(y, n_train_sets=1)}
     seen = []
-    import graspstudy.protocol as protocol
+    import graspstudy.study.selection as selection
 
-    original = protocol.select_model
+    original = selection.grid_errors
 
-    def spy(make_model, grid, gram_, labeled_, y_, realizations, unlabeled_=None):
-        seen.append(set(labeled_.tolist()))
-        return original(make_model, grid, gram_, labeled_, y_, realizations, unlabeled_)
+    def spy(make_model, grid, gram_, labeled_, y_, realizations, *rest):
+        seen.extend(
+            set(labeled_[np.r_[r.validation, r.initial, r.pool]].tolist()) for r in realizations
+        )
+        return original(make_model, grid, gram_, labeled_, y_, realizations, *rest)
 
-    monkeypatch.setattr(protocol, "select_model", spy)
+    monkeypatch.setattr(selection, "grid_errors", spy)
     chosen = select_model_nested(
         lambda **p: KLR(**p), paper_grid(False), gram, labeled, y, n_train_sets=1
     )
     assert sorted(chosen) == [0, 1, 2, 3]
-    for fold, points in enumerate(seen):
-        assert not points & outer[fold]
-        assert len(points) == 45 * 2
+    assert len(seen) == 4 * 3  # each outer fold's three inner realizations, fold by fold
+    for k, points in enumerate(seen):
+        assert not points & outer[k // 3]
+        assert len(points) == 45 * 2  # all of the other three folds, nothing of this one
 
 
 def test_smaller_unlabeled_sets_are_nested_and_change_nothing_else():
-    from graspstudy.study import StudyData
+    from graspstudy.study.offline import StudyData
 
     data = StudyData(
         gram=None,
@@ -255,7 +254,7 @@ def test_curves_on_clarabel_match_the_fast_solver():
     from conftest import random_grasps, smooth_labels
 
     from graspstudy import ProjectedGram, bandwidths
-    from graspstudy.study import StudyData, clarabel_estimate, run_curves
+    from graspstudy.study.offline import StudyData, clarabel_estimate, run_curves
 
     X = random_grasps(70, seed=4, spread=0.6)
     y = smooth_labels(X)
@@ -281,7 +280,7 @@ def test_curves_on_clarabel_match_the_fast_solver():
 
 
 def test_a_density_curve_queries_the_information_density_pick(study_problem):
-    from graspstudy.active import representativeness
+    from graspstudy.learn.query import representativeness
 
     gram, labeled, y, unlabeled = study_problem
     realization = make_realizations(y, n_train_sets=1)[0]

@@ -6,7 +6,7 @@ from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.quality import epsilon_quality, ferrari_canny, primitive_wrenches
+from graspstudy.sim.quality import epsilon_quality, ferrari_canny, primitive_wrenches
 
 
 def test_epsilon_of_a_cross_polytope_and_a_cube():
@@ -88,7 +88,7 @@ def test_a_simulated_firm_grasp_has_a_positive_epsilon_and_a_miss_none():
 def test_epsilon_agreement_counts_the_disagreements():
     import pandas as pd
 
-    from graspstudy.quality import epsilon_agreement
+    from graspstudy.sim.quality import epsilon_agreement
 
     labels = pd.DataFrame(
         {

@@ -4,7 +4,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from graspstudy.querying import labels_needed, stopping_rows, stopping_summary, strategy_table
+from graspstudy.analysis.strategies import (
+    labels_needed,
+    stopping_rows,
+    stopping_summary,
+    strategy_table,
+)
 
 
 def _curve(strategy, realization, errors, size=1, kappas=None):

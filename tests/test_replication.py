@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 from scipy.stats import t, ttest_rel
 
-from graspstudy.replication import (
+from graspstudy.analysis.replicates import (
     comparisons,
     paired_over_replicates,
     replicate_bands,

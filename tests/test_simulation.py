@@ -10,7 +10,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS, check_params
+from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS, check_params
 
 FROM_BELOW = [1.0, 0.0, 0.0, 0.0]  # approach +z: the hand comes up from below
 
@@ -53,8 +53,8 @@ def test_a_heavy_slippery_object_slips_out():
 def test_an_object_resting_on_an_upturned_hand_is_dropped():
     # a 14 cm ball on the hand held up from below: the fingers touch it but cannot close
     # around it, so it falls off once gravity turns with the hand
-    from graspstudy.scene import configure_physx
-    from graspstudy.simulation import GraspTrial
+    from graspstudy.sim.scene import configure_physx
+    from graspstudy.sim.trial import GraspTrial
 
     ball = make_object("sphere", radius=0.07)
     params = check_params({})
@@ -84,7 +84,7 @@ def test_a_collision_at_pregrasp_recording_still_shows_the_object_and_the_hand(t
 
 
 def test_the_outcome_panel_rounds_to_each_unit():
-    from graspstudy.recording import outcome_markdown
+    from graspstudy.sim.recording import outcome_markdown
 
     text = outcome_markdown(
         {
@@ -163,9 +163,9 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
     transforms in the file are the link poses the simulation had."""
     from rerun.chunk import RrdReader
 
-    from graspstudy.recording import GraspRecorder, _hand_tree
-    from graspstudy.scene import configure_physx
-    from graspstudy.simulation import GraspTrial
+    from graspstudy.sim.recording import GraspRecorder, _hand_tree
+    from graspstudy.sim.scene import configure_physx
+    from graspstudy.sim.trial import GraspTrial
 
     params = check_params({})
     configure_physx(params)

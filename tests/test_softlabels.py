@@ -3,7 +3,8 @@ import pytest
 from conftest import random_grasps, smooth_labels
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths
-from graspstudy.softlabels import OracleSoftLabelSSKLR, flips, soft_label_quality
+from graspstudy.learn.ablation import OracleSoftLabelSSKLR, flips
+from graspstudy.learn.soft_labels import soft_label_quality
 
 
 def test_soft_label_quality_counts_pairs_grasps_and_mass():

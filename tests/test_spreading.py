@@ -5,7 +5,7 @@ from conftest import random_grasps, smooth_labels
 from sklearn.base import clone
 
 from graspstudy import ProjectedGram, bandwidths, joint_kernel
-from graspstudy.spreading import JointLabelSpreading
+from graspstudy.learn.spreading import JointLabelSpreading
 
 
 @pytest.fixture(scope="module")

@@ -4,14 +4,14 @@ scikit-activeml."""
 import numpy as np
 import pytest
 
-from graspstudy.active import (
+from graspstudy.learn.metrics import binary_entropy
+from graspstudy.learn.query import (
     diverse_batch,
     information_density,
     most_uncertain,
     representativeness,
 )
-from graspstudy.metrics import binary_entropy
-from graspstudy.stopping import StabilizingPredictions
+from graspstudy.learn.stopping import StabilizingPredictions
 
 
 def _proba(p):
@@ -114,7 +114,7 @@ def test_stabilizing_predictions_stop_where_they_must():
 
 
 def test_the_stop_round_of_a_kappa_sequence_is_the_rules():
-    from graspstudy.stopping import stop_round
+    from graspstudy.learn.stopping import stop_round
 
     # a NaN (the first row) or a dip restarts the count
     kappas = [np.nan, 0.995, 0.999, 0.9, 1.0, 0.99, 1.0, 0.5]
@@ -130,7 +130,7 @@ def test_top_b_uncertainty_picks_what_scikit_activeml_batches():
     from skactiveml.pool import UncertaintySampling
     from sklearn.linear_model import LogisticRegression
 
-    from graspstudy.active import query_positions
+    from graspstudy.learn.query import query_positions
 
     rng = np.random.default_rng(3)
     X = rng.normal(size=(90, 2))
@@ -147,7 +147,7 @@ def test_top_b_uncertainty_picks_what_scikit_activeml_batches():
 
 
 def test_the_on_policy_challenger_is_checked_before_any_work():
-    from graspstudy.onpolicy import DEFAULTS, strategy_order
+    from graspstudy.study.onpolicy import DEFAULTS, strategy_order
 
     assert strategy_order(DEFAULTS) == ("random", "uncertainty")
     assert strategy_order({**DEFAULTS, "challenger": "diverse_b5"})[-1] == "diverse_b5"

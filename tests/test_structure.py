@@ -1,43 +1,38 @@
-"""Which library modules may import which: the layers the README's layout describes."""
+"""The package's layers hold: import-linter's contract in pyproject.toml."""
 
-import ast
+import subprocess
+import sys
+import tomllib
 from pathlib import Path
 
-import pytest
-
-PACKAGE = Path(__file__).parents[1] / "src" / "graspstudy"
+ROOT = Path(__file__).parents[1]
 
 
-def _imports(module):
-    tree = ast.parse((PACKAGE / f"{module}.py").read_text())
-    found = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.ImportFrom) and node.level == 1:
-            found.add(node.module.split(".")[0] if node.module else "")
-    return found
+def test_the_import_contract_holds():
+    """lint-imports checks every contract of pyproject.toml (the layers, learn without the
+    simulation, nothing importing the CLI); a broken one names the offending import."""
+    linter = Path(sys.executable).parent / "lint-imports"
+    run = subprocess.run([str(linter)], cwd=ROOT, capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-2000:]
+    assert "0 broken" in run.stdout
 
 
-@pytest.mark.parametrize(
-    "module, forbidden",
-    [
-        ("recording", {"figures", "simulation", "scene"}),  # reads a TrialTrace, nothing else
-        ("figures", {"summary", "study"}),
-        ("outcomes", {"scene", "simulation", "recording"}),  # pure
-        ("learning", {"study", "cli"}),
-        ("config", {"cli", "study"}),
-    ],
-)
-def test_module_does_not_import(module, forbidden):
-    assert not _imports(module) & forbidden
+def test_the_contract_names_every_subpackage():
+    """Every subpackage of graspstudy is one of the contract's layers (a new folder joins
+    the architecture, not a gap in it)."""
+    contract = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["importlinter"]
+    layers = contract["contracts"][0]["layers"]
+    named = {name.strip() for layer in layers for name in layer.split("|")}
+    package = ROOT / "src" / "graspstudy"
+    subpackages = {f"graspstudy.{p.parent.name}" for p in package.glob("*/__init__.py")}
+    assert subpackages | {"graspstudy.cli"} == named
 
 
 def test_importing_the_package_or_the_config_loads_no_heavy_library():
-    import subprocess
-    import sys
-
     code = (
-        "import sys, graspstudy.config; "
-        "print(sorted(m for m in ('sklearn', 'cvxpy', 'sapien', 'rerun') if m in sys.modules))"
+        "import sys, graspstudy.study.config; "
+        "print(sorted(m for m in ('sklearn', 'cvxpy', 'sapien', 'rerun', 'matplotlib') "
+        "if m in sys.modules))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import wilcoxon
 
-from graspstudy.summary import curve_statistics, paired_tests, summary_table
+from graspstudy.analysis.summary import curve_statistics, paired_tests, summary_table
 
 
 def _curves(errors):
@@ -128,7 +128,7 @@ def test_checkpoint_curves_have_no_samples_to_reach():
 
 
 def test_the_objects_figure_puts_each_object_in_a_panel(tmp_path):
-    from graspstudy.figures import plot_objects
+    from graspstudy.plots.figures import plot_objects
 
     rng = np.random.default_rng(2)
     curves = pd.concat(

@@ -4,7 +4,7 @@ import pytest
 import yaml
 from runner import ROOT, snakemake
 
-from graspstudy.config import check_config, schema_errors
+from graspstudy.study.config import check_config, schema_errors
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -118,7 +118,7 @@ def test_a_renamed_key_names_its_new_name():
 
 
 def test_the_study_objects_follow_the_configured_ones():
-    from graspstudy.config import checked_config
+    from graspstudy.study.config import checked_config
 
     mesh_only = checked_config({"objects": {"hammer": {}}}, SCHEMA)
     assert mesh_only["study"]["offline"] == ["hammer"]
@@ -167,7 +167,7 @@ def test_a_mesh_path_with_a_space_and_an_apostrophe_works(tmp_path):
     config.write_text('objects:\n  mine: {mesh: "Bob\'s meshes/my mug.stl", density: 800}\n')
     run = snakemake(tmp_path, "results/mine/object.json", "--configfile", str(config))
     assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
-    from graspstudy.objects import GraspObject
+    from graspstudy.geometry.objects import GraspObject
 
     obj = GraspObject.load(tmp_path / "results" / "mine")
     assert obj.name == "mine" and obj.mesh.is_watertight

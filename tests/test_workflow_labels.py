@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 from runner import snakemake
 
-from graspstudy.simulation import OUTCOMES, RESULT_COLUMNS
+from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS
 
 pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 

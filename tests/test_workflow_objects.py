@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 from runner import snakemake
 
-from graspstudy.objects import GraspObject
+from graspstudy.geometry.objects import GraspObject
 
 pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 

@@ -16,9 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .kernels import ROTATIONS
-from .protocol import MODEL_NAMES, RECORDINGS
-from .solvers import SOLVERS
+from .base.names import MODEL_NAMES, RECORDINGS, ROTATIONS, SOLVERS
 
 COMMANDS = []  # (name, help, arguments, handler), in the order of --help
 
@@ -80,7 +78,7 @@ def _protocol(args) -> dict:
 
 
 def _study_data(args):
-    from .study import StudyData
+    from .study.offline import StudyData
 
     return StudyData.load(args.gram, args.dataset, args.labels)
 
@@ -102,7 +100,7 @@ def _study_data(args):
     ),
 )
 def _object(args) -> None:
-    from .objects import check_spec, object_from_spec
+    from .geometry.objects import check_spec, object_from_spec
 
     check_spec(args.name, args.spec)
     obj = object_from_spec(args.name, args.spec)
@@ -122,9 +120,9 @@ def _object(args) -> None:
     arg("--params", type=_json, default={}, help="descriptor parameters as JSON"),
 )
 def _descriptors(args) -> None:
-    from .descriptors import extract_descriptors
-    from .io import write_parquet
-    from .objects import GraspObject
+    from .base.io import write_parquet
+    from .geometry.descriptors import extract_descriptors
+    from .geometry.objects import GraspObject
 
     obj = GraspObject.load(args.object)
     table = extract_descriptors(obj, seed=args.seed, **args.params)
@@ -146,10 +144,10 @@ def _descriptors(args) -> None:
     arg("--params", type=_json, default={}, help="hypothesis parameters as JSON"),
 )
 def _hypotheses(args) -> None:
-    from .descriptors import DESCRIPTOR_COLUMNS
-    from .hypotheses import generate_hypotheses
-    from .io import read_table, write_parquet
-    from .objects import GraspObject
+    from .base.io import read_table, write_parquet
+    from .geometry.descriptors import DESCRIPTOR_COLUMNS
+    from .geometry.hypotheses import generate_hypotheses
+    from .geometry.objects import GraspObject
 
     obj = GraspObject.load(args.object)
     descriptors = read_table(args.descriptors, DESCRIPTOR_COLUMNS)
@@ -168,12 +166,12 @@ def _hypotheses(args) -> None:
     RECORDING,
 )
 def _overview(args) -> None:
-    from .descriptors import DESCRIPTOR_COLUMNS
-    from .figures import plot_hypotheses
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table
-    from .objects import GraspObject
-    from .recording import write_hypotheses_recording
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table
+    from .geometry.descriptors import DESCRIPTOR_COLUMNS
+    from .geometry.objects import GraspObject
+    from .plots.figures import plot_hypotheses
+    from .sim.recording import write_hypotheses_recording
 
     obj = GraspObject.load(args.object)
     descriptors = read_table(args.descriptors, DESCRIPTOR_COLUMNS)
@@ -198,10 +196,10 @@ def _overview(args) -> None:
     PROGRESS,
 )
 def _label(args) -> None:
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table, write_parquet
-    from .objects import GraspObject
-    from .simulation import check_params, simulate_grasps
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table, write_parquet
+    from .geometry.objects import GraspObject
+    from .sim.trial import check_params, simulate_grasps
 
     check_params(args.params)
     if not 0 <= args.chunk < args.chunks:
@@ -243,11 +241,11 @@ def _label(args) -> None:
     PROGRESS,
 )
 def _robust_labels(args) -> None:
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table, write_parquet
-    from .objects import GraspObject
-    from .seeds import derive_seed
-    from .simulation import check_params, robust_success
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table, write_parquet
+    from .base.seeds import derive_seed
+    from .geometry.objects import GraspObject
+    from .sim.trial import check_params, robust_success
 
     if not (np.isfinite(args.noise_scale) and args.noise_scale >= 0):
         raise ValueError(f"--noise-scale must be a non-negative number, got {args.noise_scale}")
@@ -298,8 +296,8 @@ def _robust_labels(args) -> None:
 def _label_stability(args) -> None:
     import pandas as pd
 
-    from .calibration import label_stability
-    from .io import read_table, write_csv
+    from .analysis.calibration import label_stability
+    from .base.io import read_table, write_csv
 
     nominal = {
         path.parent.name: read_table(path, ("id", "success", "outcome")) for path in args.labels
@@ -339,8 +337,8 @@ def _label_stability(args) -> None:
 def _calibration(args) -> None:
     import pandas as pd
 
-    from .calibration import calibration_rows, reliability_rows, scored_predictions
-    from .io import read_table, write_csv
+    from .analysis.calibration import calibration_rows, reliability_rows, scored_predictions
+    from .base.io import read_table, write_csv
 
     robust = read_table(args.robust, ("id", "role", "trials", "p_success"))
     columns = ("model", "strategy", "realization", "step", "id", "proba", "train_share")
@@ -352,7 +350,7 @@ def _calibration(args) -> None:
     write_csv(rows, args.output)
     write_csv(diagram, args.reliability)
     if args.figure:
-        from .figures import plot_calibration
+        from .plots.figures import plot_calibration
 
         plot_calibration(rows, diagram, args.figure, title=args.robust.parent.name)
     summary = rows.groupby(["model", "strategy", "step"])[["brier_to_p", "ece"]].mean()
@@ -367,9 +365,9 @@ def _calibration(args) -> None:
     arg("--figures", type=Path, help="folder for {object}_strategies.png and .pdf"),
 )
 def _query_strategies(args) -> None:
-    from .io import write_csv
-    from .querying import strategy_table
-    from .summary import read_curves
+    from .analysis.strategies import strategy_table
+    from .analysis.summary import read_curves
+    from .base.io import write_csv
 
     curves = read_curves(args.curves)
     table = strategy_table(curves)
@@ -377,7 +375,7 @@ def _query_strategies(args) -> None:
         raise ValueError("no model has a random-sampling curve to set the target error")
     write_csv(table, args.output)
     if args.figures:
-        from .strategy_figures import plot_strategies
+        from .plots.strategies import plot_strategies
 
         for obj in sorted(curves["object"].unique()):
             plot_strategies(curves, obj, args.figures / f"{obj}_strategies.png")
@@ -403,9 +401,9 @@ def _query_strategies(args) -> None:
 def _stopping(args) -> None:
     import pandas as pd
 
-    from .io import write_csv
-    from .querying import stopping_rows, stopping_summary
-    from .summary import read_curves
+    from .analysis.strategies import stopping_rows, stopping_summary
+    from .analysis.summary import read_curves
+    from .base.io import write_csv
 
     curves = read_curves(args.curves)
     if "stop_kappa" not in curves.columns:
@@ -417,7 +415,7 @@ def _stopping(args) -> None:
     write_csv(rows, args.realizations)
     write_csv(summary, args.output)
     if args.figures:
-        from .strategy_figures import plot_stopping
+        from .plots.strategies import plot_stopping
 
         first = summary[summary["threshold"] == args.thresholds[0]]
         for obj in sorted(curves["object"].unique()):
@@ -443,8 +441,8 @@ def _stopping(args) -> None:
 def _epsilon(args) -> None:
     import pandas as pd
 
-    from .io import read_table, write_csv
-    from .quality import epsilon_agreement, epsilon_disagreements
+    from .base.io import read_table, write_csv
+    from .sim.quality import epsilon_agreement, epsilon_disagreements
 
     if args.datasets and len(args.datasets) != len(args.labels):
         raise ValueError(f"{len(args.labels)} labels but {len(args.datasets)} datasets given")
@@ -460,7 +458,7 @@ def _epsilon(args) -> None:
     write_csv(table, args.output)
     write_csv(pd.concat(picks, ignore_index=True), args.disagreements)
     if args.figure:
-        from .figures import plot_epsilon
+        from .plots.figures import plot_epsilon
 
         plot_epsilon(tables, table, args.figure)
     print(
@@ -482,7 +480,7 @@ def _epsilon(args) -> None:
 def _merge(args) -> None:
     import pandas as pd
 
-    from .io import write_parquet
+    from .base.io import write_parquet
 
     keys = args.by.split(",")
     table = pd.concat([pd.read_parquet(p) for p in args.chunks], ignore_index=True)
@@ -509,10 +507,10 @@ def _merge(args) -> None:
     PROGRESS,
 )
 def _record(args) -> None:
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table
-    from .objects import GraspObject
-    from .simulation import check_params, simulate_grasps
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table
+    from .geometry.objects import GraspObject
+    from .sim.trial import check_params, simulate_grasps
 
     check_params(args.params)
     obj = GraspObject.load(args.object)
@@ -552,12 +550,12 @@ def _read_ids(path):
     RECORDING,
 )
 def _outcomes(args) -> None:
-    from .descriptors import DESCRIPTOR_COLUMNS
-    from .figures import plot_outcomes
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table
-    from .objects import GraspObject
-    from .recording import write_hypotheses_recording
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table
+    from .geometry.descriptors import DESCRIPTOR_COLUMNS
+    from .geometry.objects import GraspObject
+    from .plots.figures import plot_outcomes
+    from .sim.recording import write_hypotheses_recording
 
     obj = GraspObject.load(args.object)
     descriptors = read_table(args.descriptors, DESCRIPTOR_COLUMNS)
@@ -584,8 +582,8 @@ def _outcomes(args) -> None:
     ),
 )
 def _dataset(args) -> None:
-    from .io import read_table, write_json
-    from .protocol import choose_dataset
+    from .base.io import read_table, write_json
+    from .study.dataset import choose_dataset
 
     labels = read_table(args.labels, ("id", "success"))
     data = choose_dataset(
@@ -615,9 +613,9 @@ def _dataset(args) -> None:
     arg("--summary", type=Path, help="also write the summary JSON here"),
 )
 def _gram(args) -> None:
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table, write_json
-    from .kernels import ProjectedGram
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table, write_json
+    from .learn.kernels import ProjectedGram
 
     table = read_table(args.hypotheses, GRASP_COLUMNS)
     gram = ProjectedGram.of_hypotheses(
@@ -645,8 +643,8 @@ def _gram(args) -> None:
     *PROTOCOL,
 )
 def _select(args) -> None:
-    from .io import write_json
-    from .study import run_selection
+    from .base.io import write_json
+    from .study.offline import run_selection
 
     result = run_selection(_study_data(args), args.model, _protocol(args), args.seed, args.nested)
     write_json(result, args.output)
@@ -655,7 +653,7 @@ def _select(args) -> None:
 
 def _strategy(name: str) -> str:
     """A curve's strategy name, checked (argparse shows the message)."""
-    from .protocol import batch_strategy
+    from .base.names import batch_strategy
 
     try:
         batch_strategy(name)
@@ -721,9 +719,9 @@ def _strategy(name: str) -> str:
 def _curves(args) -> None:
     import pandas as pd
 
-    from .io import write_parquet
-    from .protocol import realization_numbers
-    from .study import clarabel_notice, run_curves
+    from .base.io import write_parquet
+    from .study.dataset import realization_numbers
+    from .study.offline import clarabel_notice, run_curves
 
     if (args.part is None) != (args.per_job is None):
         raise ValueError("--part and --per-job go together")
@@ -784,8 +782,8 @@ def _curves(args) -> None:
 def _soft_labels(args) -> None:
     import pandas as pd
 
-    from .io import write_parquet
-    from .study import soft_label_rows
+    from .base.io import write_parquet
+    from .study.offline import soft_label_rows
 
     curves = pd.concat([pd.read_parquet(p) for p in args.curves], ignore_index=True)
     table = soft_label_rows(
@@ -812,8 +810,8 @@ def _soft_labels(args) -> None:
 def _soft_label_figures(args) -> None:
     import pandas as pd
 
-    from .figures import plot_soft_labels
-    from .io import write_csv
+    from .base.io import write_csv
+    from .plots.figures import plot_soft_labels
 
     table = pd.concat(
         [pd.read_parquet(p).assign(object=p.parent.name) for p in args.tables], ignore_index=True
@@ -843,8 +841,8 @@ def _soft_label_figures(args) -> None:
     *PROTOCOL,
 )
 def _solver_check(args) -> None:
-    from .io import write_csv
-    from .study import require_agreement, solver_check
+    from .base.io import write_csv
+    from .study.offline import require_agreement, solver_check
 
     documents = [json.loads(p.read_text()) for p in args.selections]
     selections = {document["model"]: document["paper"] for document in documents}
@@ -868,12 +866,12 @@ def _solver_check(args) -> None:
     RECORDING,
 )
 def _affordance(args) -> None:
-    from .figures import plot_affordance
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table
-    from .objects import GraspObject
-    from .recording import write_affordance_recording
-    from .study import affordance
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table
+    from .geometry.objects import GraspObject
+    from .plots.figures import plot_affordance
+    from .sim.recording import write_affordance_recording
+    from .study.offline import affordance
 
     probability = affordance(_study_data(args), json.loads(args.selection.read_text())["paper"])
     obj = GraspObject.load(args.object)
@@ -899,14 +897,15 @@ def _affordance(args) -> None:
     SEED,
 )
 def _onpolicy(args) -> None:
-    from .figures import plot_initial_set
-    from .grasps import GRASP_COLUMNS
-    from .io import read_table, write_csv, write_json
-    from .kernels import ProjectedGram
-    from .objects import GraspObject
-    from .onpolicy import DEFAULTS, run, strategy_order
-    from .params import with_defaults
-    from .simulation import check_params
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_table, write_csv, write_json
+    from .base.params import with_defaults
+    from .geometry.objects import GraspObject
+    from .learn.kernels import ProjectedGram
+    from .plots.figures import plot_initial_set
+    from .sim.trial import check_params
+    from .analysis.onpolicy import summarize_run
+    from .study.onpolicy import DEFAULTS, run, strategy_order
 
     strategy_order(with_defaults(args.params, DEFAULTS, "on-policy"))  # before any work
     check_params(args.sim_params)
@@ -915,7 +914,7 @@ def _onpolicy(args) -> None:
     labels = read_table(args.labels, ("id", "success"))
     gram = ProjectedGram.load(args.gram)
     unlabeled = np.asarray(json.loads(args.dataset.read_text())["unlabeled"], dtype=int)
-    table, summary, (initial, initial_y) = run(
+    result = run(
         obj,
         hypotheses,
         labels,
@@ -926,8 +925,9 @@ def _onpolicy(args) -> None:
         args.sim_params,
         args.recordings,
     )
-    plot_initial_set(obj, hypotheses, initial, initial_y, args.figure)
-    write_csv(table, args.output)
+    summary = summarize_run(result)
+    plot_initial_set(obj, hypotheses, *result.initial, args.figure)
+    write_csv(result.table, args.output)
     write_json(summary, args.summary)
     print(json.dumps({k: v for k, v in summary.items() if k != "params"}))
 
@@ -950,8 +950,8 @@ def _onpolicy(args) -> None:
     ),
 )
 def _aggregate(args) -> None:
-    from .io import write_csv, write_parquet
-    from .summary import add_selections, curve_statistics, read_curves, summary_table
+    from .analysis.summary import add_selections, curve_statistics, read_curves, summary_table
+    from .base.io import write_csv, write_parquet
 
     curves = read_curves(args.curves)
     stats = curve_statistics(curves)
@@ -985,7 +985,7 @@ def _aggregate(args) -> None:
 def _figures(args) -> None:
     import pandas as pd
 
-    from .figures import (
+    from .plots.figures import (
         PAPER_FIGURES,
         plot_curves,
         plot_kernel_comparison,
@@ -1020,9 +1020,9 @@ def _figures(args) -> None:
     arg("curves", type=Path, nargs="+", help="SSKLR curves at several sizes"),
 )
 def _unlabeled_size(args) -> None:
-    from .figures import plot_unlabeled_size
-    from .io import write_csv
-    from .summary import read_curves, unlabeled_size_table
+    from .analysis.summary import read_curves, unlabeled_size_table
+    from .base.io import write_csv
+    from .plots.figures import plot_unlabeled_size
 
     table = unlabeled_size_table(read_curves(args.curves))
     write_csv(table, args.output)
@@ -1045,14 +1045,14 @@ def _unlabeled_size(args) -> None:
     ),
 )
 def _replicates(args) -> None:
-    from .figures import plot_replicates
-    from .io import write_csv
-    from .replication import (
+    from .analysis.replicates import (
         read_replicate_curves,
         replicate_bands,
         replicate_means,
         replicate_tests,
     )
+    from .base.io import write_csv
+    from .plots.figures import plot_replicates
 
     means = replicate_means(read_replicate_curves(args.curves))
     table = replicate_tests(means)
@@ -1071,8 +1071,8 @@ def _replicates(args) -> None:
     arg("grams", type=Path, nargs="+", help="results/{object}/gram*.json"),
 )
 def _spectra(args) -> None:
-    from .io import write_csv
-    from .summary import kernel_table
+    from .analysis.summary import kernel_table
+    from .base.io import write_csv
 
     table = kernel_table(args.grams)
     write_csv(table, args.output)

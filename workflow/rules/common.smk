@@ -2,9 +2,9 @@
 # (The config is checked and completed in the Snakefile, by graspstudy.config.)
 import json
 
-from graspstudy.figures import PAPER_FIGURES
-from graspstudy.protocol import CHECKPOINT_MODELS, MODEL_NAMES, realization_jobs
-from graspstudy.seeds import derive_seed
+from graspstudy.base.names import CHECKPOINT_MODELS, MODEL_NAMES, PAPER_FIGURES
+from graspstudy.base.seeds import derive_seed
+from graspstudy.study.dataset import realization_jobs
 
 OBJECTS = list(config["objects"])
 

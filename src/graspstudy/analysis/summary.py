@@ -1,0 +1,271 @@
+"""Aggregating learning curves over realizations, as the paper's figures and table do."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from scipy.stats import bootstrap, wilcoxon
+from statsmodels.stats.multitest import multipletests
+
+from ..base.names import CHECKPOINTS, STRATEGIES
+
+METRICS = (
+    "n_labeled",
+    "error",
+    "perplexity",
+    "cross_entropy_perplexity",
+    "balanced_error",
+    "brier",
+    "test_error",
+    "test_perplexity",
+    "test_cross_entropy_perplexity",
+    "test_balanced_error",
+    "test_brier",
+)
+SUMMARY_COLUMNS = (  # at each checkpoint
+    "error_mean",
+    "error_std",
+    "perplexity_mean",
+    "test_error_mean",
+    "test_balanced_error_mean",
+    "test_brier_mean",
+    "test_cross_entropy_perplexity_mean",
+)
+KEYS = ["object", "kernel", "model", "strategy"]  # one curve (over realizations) per key
+
+
+def curve_statistics(curves: pd.DataFrame) -> pd.DataFrame:
+    """Mean and standard deviation of each metric over realizations, per object, kernel,
+    model, strategy and step (the curves and one-standard-deviation bands of Fig. 3-7)."""
+    metrics = [m for m in METRICS if m in curves.columns]
+    grouped = curves.groupby([*KEYS, "step"], sort=True)[metrics]
+    stats = grouped.agg(["mean", "std"])
+    stats.columns = [f"{metric}_{stat}" for metric, stat in stats.columns]
+    stats["realizations"] = grouped.size()
+    return stats.reset_index()
+
+
+def samples_to_reach(stats: pd.DataFrame, threshold: float) -> pd.Series:
+    """Added samples until the mean validation error first reaches ``threshold`` (NaN if
+    never, or if the curve is evaluated at the checkpoints only), per curve (the paper:
+    17 active vs 40 random for KLR)."""
+
+    def first(group):
+        if len(group) != group["step"].max() + 1:  # checkpoints only: the step is unknown
+            return np.nan
+        hit = group.loc[group["error_mean"] <= threshold, "step"]
+        return float(hit.iloc[0]) if len(hit) else np.nan
+
+    return stats.groupby(KEYS).apply(first, include_groups=False)
+
+
+def paired_p_value(a, b) -> float:
+    """Two-sided Wilcoxon signed-rank test of paired samples; 1 when they never differ."""
+    difference = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    if not np.any(difference):
+        return 1.0
+    return float(wilcoxon(a, b).pvalue)
+
+
+BOOTSTRAP_RESAMPLES = 9999
+BOOTSTRAP_SEED = 0  # the intervals are part of the results: the same every run
+
+
+def mean_difference_interval(a, b, confidence=0.95) -> tuple[float, float, float]:
+    """(mean of a - b, and its percentile-bootstrap interval over the pairs)."""
+    return mean_interval(np.asarray(a, dtype=float) - np.asarray(b, dtype=float), confidence)
+
+
+def mean_interval(values, confidence=0.95) -> tuple[float, float, float]:
+    """(the mean of ``values``, and its percentile-bootstrap interval over them)."""
+    values = np.asarray(values, dtype=float)
+    mean = float(values.mean())
+    if np.ptp(values) == 0:
+        return mean, mean, mean
+    result = bootstrap(
+        (values,),
+        np.mean,
+        n_resamples=BOOTSTRAP_RESAMPLES,
+        confidence_level=confidence,
+        method="percentile",
+        rng=np.random.default_rng(BOOTSTRAP_SEED),
+    )
+    return mean, float(result.confidence_interval.low), float(result.confidence_interval.high)
+
+
+def tested_at_initial_step(strategy, baseline_strategy, strategies) -> bool:
+    """Whether a comparison is tested at the initial step, which every strategy shares:
+    strategies against each other never (nothing differs), models once (with random
+    sampling, or the first strategy without it), not again for each strategy."""
+    first = "random" if "random" in strategies else sorted(strategies)[0]
+    return strategy == baseline_strategy == first
+
+
+def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="random"):
+    """Per curve and checkpoint, its validation error against the baseline model's (same
+    strategy) and against the baseline strategy's (same model), paired by realization
+    (every curve starts from the same realizations; at the initial step, which every
+    strategy shares, only the random-sampling rows are tested): the Wilcoxon signed-rank p-value
+    (``p_vs_*``), the mean difference (this curve minus the other, ``diff_vs_*``) and its
+    95 % bootstrap interval (``ci_low_vs_*``, ``ci_high_vs_*``), and the p-value after
+    Holm's correction across every test of its family (``p_holm_vs_*``, ``holm_family``:
+    the paper's strategies, or the strategies beyond it).
+
+    The realizations share one labeled set of 200 and its folds: these tests say how
+    sure the comparison is on this dataset, not across datasets."""
+    errors = curves.pivot_table(
+        index=["object", "kernel", "step", "realization"],
+        columns=["model", "strategy"],
+        values="error",
+    )
+    rows = []
+    for (obj, kernel), table in errors.groupby(level=["object", "kernel"]):
+        table = table.dropna(axis=1, how="all")  # the curves of this object and kernel
+        strategies = {s for _, s in table.columns}
+        for model, strategy in table.columns:
+            row = {"object": obj, "kernel": kernel, "model": model, "strategy": strategy}
+            for added in CHECKPOINTS:
+                if added not in table.index.get_level_values("step"):
+                    continue
+                at = table.xs(added, level="step")
+                for name, other in (
+                    ("klr", (baseline_model, strategy)),
+                    ("random", (model, baseline_strategy)),
+                ):
+                    if added == 0 and not tested_at_initial_step(strategy, other[1], strategies):
+                        continue  # the strategies share the initial step
+                    if other != (model, strategy) and other in at.columns:
+                        pair = at[[(model, strategy), other]].dropna()
+                        if not len(pair):
+                            continue
+                        a, b = pair.iloc[:, 0], pair.iloc[:, 1]
+                        suffix = f"vs_{name}@{added}"
+                        row[f"p_{suffix}"] = paired_p_value(a, b)
+                        mean, low, high = mean_difference_interval(a, b)
+                        row[f"diff_{suffix}"] = round(mean, 6)
+                        row[f"ci_low_{suffix}"] = round(low, 6)
+                        row[f"ci_high_{suffix}"] = round(high, 6)
+            rows.append(row)
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table
+    # the paper's strategies are one family of tests, the strategies beyond it another: the
+    # extension does not dilute the paper's comparisons
+    table["holm_family"] = np.where(table["strategy"].isin(STRATEGIES), "paper", "strategies")
+    return with_holm(table, table["holm_family"])
+
+
+def with_holm(table: pd.DataFrame, family=None) -> pd.DataFrame:
+    """``p_holm_*`` beside each ``p_*`` column: Holm's step-down correction over all the
+    p-values of the table, one family, or of each group of rows with the same ``family``
+    (one label per row)."""
+    columns = [c for c in table.columns if c.startswith("p_vs_")]
+    values = table[columns].to_numpy(dtype=float)
+    corrected = np.full(values.shape, np.nan)
+    labels = np.zeros(len(table)) if family is None else np.asarray(family)
+    for label in pd.unique(labels):
+        rows = labels == label
+        block = values[rows]
+        present = ~np.isnan(block)
+        if present.any():
+            out = np.full(block.shape, np.nan)
+            out[present] = multipletests(block[present], method="holm")[1]
+            corrected[rows] = out
+    table = table.copy()
+    for j, column in enumerate(columns):
+        table[column.replace("p_vs_", "p_holm_vs_")] = corrected[:, j]
+    return table
+
+
+def summary_table(
+    stats: pd.DataFrame, curves: pd.DataFrame | None = None, threshold: float = 0.10
+) -> pd.DataFrame:
+    """One row per curve: metrics after 0, 10, 25 and 50 added samples, the samples needed
+    to reach ``threshold`` validation error and, given the ``curves``, the paired tests."""
+    rows = []
+    reach = samples_to_reach(stats, threshold)
+    for key, group in stats.groupby(KEYS, sort=True):
+        row = dict(zip(KEYS, key))
+        indexed = group.set_index("step")
+        for added in CHECKPOINTS:
+            if added in indexed.index:
+                for column in SUMMARY_COLUMNS:
+                    if column in indexed.columns:
+                        row[f"{column}@{added}"] = round(float(indexed.loc[added, column]), 6)
+        row[f"samples_to_{threshold:.0%}_error"] = reach[key]
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    if curves is not None:
+        table = table.merge(paired_tests(curves), on=KEYS, how="left")
+        # the realizations share one labeled set: results/replicates.csv pairs datasets
+        table["tests_paired_over"] = "realizations of one dataset"
+    return table
+
+
+def unlabeled_size_table(curves: pd.DataFrame) -> pd.DataFrame:
+    """Validation error (mean and standard deviation over realizations) after each reached
+    checkpoint but the initial step (or the last step, if none is reached), per object,
+    model, strategy and unlabeled-set size."""
+    reached = [k for k in CHECKPOINTS if k and k in set(curves["step"])] or [
+        int(curves["step"].max())
+    ]
+    at = curves[curves["step"].isin(reached)]
+    table = at.groupby(["object", "model", "strategy", "unlabeled", "step"], sort=True)[
+        "error"
+    ].agg(["mean", "std", "size"])
+    return table.rename(
+        columns={"mean": "error_mean", "std": "error_std", "size": "realizations"}
+    ).reset_index()
+
+
+def read_curves(paths) -> pd.DataFrame:
+    """Curve tables of ``results/{object}/curves/*.parquet``, with their object's name."""
+    return pd.concat(
+        [pd.read_parquet(path).assign(object=Path(path).parent.parent.name) for path in paths],
+        ignore_index=True,
+    )
+
+
+SELECTION_COLUMNS = ("selected", "selection_error", "nested_selected", "nested_selection_error")
+
+
+def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
+    """The summary with each model's selections (``results/{object}/selection/*.json``):
+    the paper's choice and its grid error, the nested choices and their honest error.
+    Every kernel's curves use the hyperparameters selected with the main kernel."""
+    selection = {}
+    for path in paths:
+        data = json.loads(Path(path).read_text())
+        entry = selection.setdefault((Path(path).parent.parent.name, data["model"]), {})
+        if "paper" in data:
+            entry["selected"] = json.dumps(data["paper"], sort_keys=True)
+            entry["selection_error"] = min(row["mean_error"] for row in data["grid"])
+        else:
+            entry["nested_selected"] = json.dumps(data["nested"], sort_keys=True)
+            entry["nested_selection_error"] = data["mean_error"]
+    summary = summary.copy()
+    for column in SELECTION_COLUMNS:
+        summary[column] = [
+            selection.get((o, m), {}).get(column)
+            for o, m in zip(summary["object"], summary["model"])
+        ]
+    return summary
+
+
+def kernel_table(paths) -> pd.DataFrame:
+    """One row per Gram summary (``results/{object}/gram*.json``): object, kernel,
+    bandwidths, rank and the negative spectral mass the projection removed."""
+    rows = []
+    for path in paths:
+        summary = json.loads(Path(path).read_text())
+        rows.append(
+            {
+                "object": Path(path).parent.name,
+                "kernel": summary["rotation"],
+                **{k: v for k, v in summary.items() if k != "rotation"},
+            }
+        )
+    return pd.DataFrame(rows).sort_values(["object", "kernel"])

@@ -1,0 +1,78 @@
+"""The registry of the study's names: models, strategies, solvers, kernels, recordings,
+figures. Every layer reads them from here, so that a name means one thing everywhere and a
+workflow can build its DAG without importing the code that uses them."""
+
+from __future__ import annotations
+
+# the study's models (graspstudy.learn.estimators.STUDY_MODELS builds them)
+MODEL_NAMES = (
+    "klr",
+    "ssklr",
+    "selftraining",
+    "ssklr_consistent",
+    "klr_sum",
+    "ssklr_sum",
+    "labelspreading",
+    "labelspreading_knn",
+)
+# scikit-learn's LabelSpreading on the joint kernel: its curves use random sampling and are
+# evaluated at the summary's checkpoints only (a fit takes about 0.5 s at u = 4000, and
+# random queries do not need the model in between); no nested selection
+GRAPH_MODELS = ("labelspreading", "labelspreading_knn")
+# models whose curves use random sampling, evaluated at the checkpoints only: LabelSpreading,
+# and SSKLR with eq. (1)'s sum, whose selected epsilon / l makes each Newton solve at
+# u = 4000 take seconds (every step of its 20 curves: about 20 minutes a strategy)
+CHECKPOINT_MODELS = (*GRAPH_MODELS, "ssklr_sum")
+CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
+# the models of eq. (3), in every reading, that the solver check solves by both solvers
+# (self-training is a sequence of KLR fits)
+SOLVER_CHECKED = ("klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum")
+STRATEGIES = ("random", "uncertainty")
+# beyond the paper: information density (Settles and Craven 2008) and a diverse batch
+QUERY_STRATEGIES = (*STRATEGIES, "density", "diverse")
+STUDY_STRATEGIES = (*STRATEGIES, "density")  # one grasp a round
+BATCH_STRATEGIES = ("random", "uncertainty", "diverse")  # the batch family's (b > 1)
+RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
+
+# how figures and tables name them
+MODEL_LABELS = {
+    "klr": "KLR",
+    "ssklr": "SSKLR",
+    "selftraining": "self-training KLR",
+    "ssklr_consistent": "SSKLR, consistent p_m",
+    "klr_sum": "KLR, summed eq. (1)",
+    "ssklr_sum": "SSKLR, summed likelihood",
+    "labelspreading": "LabelSpreading (joint kernel)",
+    "labelspreading_knn": "LabelSpreading (kNN of the joint kernel)",
+}
+
+SOLVERS = ("newton", "clarabel")  # the certified Newton solver and cvxpy/Clarabel
+ROTATIONS = ("geodesic", "chordal")  # the joint kernel's rotation distance
+MAIN_KERNEL = "geodesic"  # the paper's; the chordal one is the comparison
+
+PAPER_FIGURES = {
+    # name: (metric, strategies, title)
+    "fig3_error_random": ("error", ("random",), "Error, random sampling (Fig. 3)"),
+    "fig4_error_active": ("error", ("uncertainty",), "Error, uncertainty sampling (Fig. 4)"),
+    "fig5_perplexity_random": ("perplexity", ("random",), "Perplexity, random sampling (Fig. 5)"),
+    "fig6_perplexity_active": (
+        "perplexity",
+        ("uncertainty",),
+        "Perplexity, uncertainty sampling (Fig. 6)",
+    ),
+    "fig7_error_all": ("error", ("random", "uncertainty"), "Error, all four (Fig. 7)"),
+}
+
+
+def batch_strategy(strategy: str) -> tuple[str, int]:
+    """(query strategy, batch size) of a curve's strategy name: "uncertainty" is (the
+    paper's) one grasp a round, "diverse_b5" a batch of 5 a round."""
+    name, _, size = strategy.rpartition("_b")
+    if name and size.isdigit() and int(size) > 1 and name in BATCH_STRATEGIES:
+        return name, int(size)
+    if strategy not in QUERY_STRATEGIES or strategy == "diverse":
+        raise ValueError(
+            f"strategy must be one of {STUDY_STRATEGIES} or a batch strategy "
+            f"({'|'.join(BATCH_STRATEGIES)})_b<size>, got {strategy!r}"
+        )
+    return strategy, 1

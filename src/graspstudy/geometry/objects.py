@@ -1,0 +1,730 @@
+"""Procedural household objects and user meshes as graspable rigid bodies (metres, kg/m^3).
+
+Each object is a union of convex primitives: ``parts`` are those pieces exactly (what the
+physics simulates) and ``mesh`` is their watertight boolean union (what vision sees and what
+recordings show). Dimensions follow common real objects. Hollow objects (mug, bottle,
+watering can, bowl, cup, plate, pot, bucket) are thin-walled shells of their real material:
+each wall is a ring of convex sectors (``_wall``), so rims and openings exist for the hand.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import trimesh
+from trimesh.transformations import rotation_matrix
+
+from ..base.io import atomic_output, write_json
+
+SECTIONS = 48  # facets around a cylinder: about 1 cm per facet on a 15 cm disc
+MESH_SUFFIXES = (".obj", ".stl", ".ply", ".glb")
+LARGE_MESH = 2.0  # metres across: beyond this a mesh is probably in millimetres
+
+
+@dataclass
+class GraspObject:
+    name: str
+    mesh: trimesh.Trimesh
+    parts: list[trimesh.Trimesh]
+    densities: list[float]  # kg/m^3, one per part
+    friction: float
+    params: dict = field(default_factory=dict)
+
+    @property
+    def mass(self) -> float:
+        return self.mass_properties()[0]
+
+    def mass_properties(self):
+        """(mass, centre of mass, inertia about it), counting overlapping parts once: each
+        part contributes only what earlier parts do not already cover."""
+        if not hasattr(self, "_mass_properties"):
+            mass, first_moment, inertia = 0.0, np.zeros(3), np.zeros((3, 3))
+            covered = None
+            for part, density in zip(self.parts, self.densities):
+                piece = (
+                    part
+                    if covered is None
+                    else trimesh.boolean.difference([part, covered], engine="manifold")
+                )
+                covered = (
+                    part
+                    if covered is None
+                    else trimesh.boolean.union([covered, part], engine="manifold")
+                )
+                if piece.volume <= 0:
+                    continue
+                piece.density = density
+                mass += piece.mass
+                first_moment += piece.mass * piece.center_mass
+                inertia += piece.moment_inertia_frame(np.eye(4))  # about the object origin
+            com = first_moment / mass
+            inertia -= mass * (com @ com * np.eye(3) - np.outer(com, com))
+            self._mass_properties = (float(mass), com, inertia)
+        return self._mass_properties
+
+    def principal_inertia(self):
+        """(mass, centre of mass, principal axes as a wxyz quaternion, principal moments):
+        what a physics engine takes."""
+        if not hasattr(self, "_principal_inertia"):
+            from scipy.spatial.transform import Rotation
+
+            mass, com, inertia = self.mass_properties()
+            moments, axes = np.linalg.eigh(inertia)
+            if np.linalg.det(axes) < 0:
+                axes[:, 0] *= -1
+            quaternion = Rotation.from_matrix(axes).as_quat(scalar_first=True)
+            self._principal_inertia = (mass, com, quaternion, np.maximum(moments, 1e-9))
+        return self._principal_inertia
+
+    def size_about_centre(self) -> float:
+        """The largest distance of the mesh from the centre of mass (m): the length that
+        scales torques to forces in the Ferrari-Canny epsilon."""
+        if not hasattr(self, "_size_about_centre"):
+            centre = self.mass_properties()[1]
+            self._size_about_centre = float(
+                np.linalg.norm(self.mesh.vertices - centre, axis=1).max()
+            )
+        return self._size_about_centre
+
+    @property
+    def extents(self) -> np.ndarray:
+        return self.mesh.extents
+
+    def summary(self) -> dict:
+        return {
+            "name": self.name,
+            "mass": self.mass,
+            "friction": self.friction,
+            "extents": self.extents.tolist(),
+            "densities": self.densities,
+            "parts": [f"parts/part_{i:03d}.obj" for i in range(len(self.parts))],
+            "params": self.params,
+        }
+
+    def save(self, directory) -> None:
+        """``object.glb`` (visual mesh), ``parts/part_NNN.obj`` (convex collision parts) and,
+        last, ``object.json``; each file is written atomically."""
+        directory = Path(directory)
+        for stale in (directory / "parts").glob("part_*.obj"):
+            stale.unlink()
+        with atomic_output(directory / "object.glb") as tmp:
+            self.mesh.export(tmp, file_type="glb")
+        for i, part in enumerate(self.parts):
+            with atomic_output(directory / "parts" / f"part_{i:03d}.obj") as tmp:
+                part.export(tmp, file_type="obj", include_normals=False)
+        write_json(self.summary(), directory / "object.json")
+
+    @classmethod
+    def load(cls, directory) -> GraspObject:
+        """Read an object written by :meth:`save`."""
+        directory = Path(directory)
+        info = json.loads((directory / "object.json").read_text())
+        mesh = _single_mesh(trimesh.load(directory / "object.glb", force="mesh"))
+        parts = [_single_mesh(trimesh.load(directory / p, force="mesh")) for p in info["parts"]]
+        return cls(info["name"], mesh, parts, info["densities"], info["friction"], info["params"])
+
+
+def _single_mesh(mesh) -> trimesh.Trimesh:
+    """A plain Trimesh; duplicate vertices (as STL stores them) are merged only when the mesh
+    is not closed as it is, since merging can collapse the fine features of a union."""
+    plain = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+    if plain.is_watertight:
+        return plain
+    return trimesh.Trimesh(mesh.vertices, mesh.faces, process=True)
+
+
+# --- primitives -------------------------------------------------------------------------
+
+
+def _box(extents, at=(0, 0, 0), rotation=None):
+    box = trimesh.creation.box(extents=extents)
+    if rotation is not None:
+        box.apply_transform(rotation)
+    box.apply_translation(at)
+    return box
+
+
+def _cylinder(radius, height, at=(0, 0, 0), rotation=None, sections=SECTIONS):
+    cylinder = trimesh.creation.cylinder(radius=radius, height=height, sections=sections)
+    if rotation is not None:
+        cylinder.apply_transform(rotation)
+    cylinder.apply_translation(at)
+    return cylinder
+
+
+def _frustum(r_bottom, r_top, z_bottom, z_top, sections=SECTIONS):
+    angles = np.linspace(0, 2 * np.pi, sections, endpoint=False)
+    ring = np.column_stack([np.cos(angles), np.sin(angles)])
+    points = np.vstack(
+        [
+            np.column_stack([r_bottom * ring, np.full(sections, z_bottom)]),
+            np.column_stack([r_top * ring, np.full(sections, z_top)]),
+        ]
+    )
+    return trimesh.convex.convex_hull(points)
+
+
+def _about(axis, angle):
+    return rotation_matrix(angle, axis)
+
+
+SHELL_SEGMENTS = 32  # sectors of a wall: 11.25 degrees apart, below the 30-degree feature angle
+
+
+def _ring(radius, z, segments):
+    angles = 2 * np.pi * np.arange(segments) / segments
+    return np.column_stack([radius * np.cos(angles), radius * np.sin(angles), np.full(segments, z)])
+
+
+def _wall(r_bottom, r_top, z_bottom, z_top, thickness, segments=SHELL_SEGMENTS):
+    """A thin wall of revolution about z (a tube, or a cone's frustum) whose outer surface
+    runs from radius ``r_bottom`` at ``z_bottom`` to ``r_top`` at ``z_top``, ``thickness``
+    thick (normal to the wall), as ``segments`` convex ring sectors sharing their faces: the
+    pieces' union is the wall exactly, with flat rims at both ends."""
+    slant = np.arctan2(r_top - r_bottom, z_top - z_bottom)
+    inset = thickness / np.cos(slant)  # horizontal thickness of a slanted wall
+    rings = [
+        _ring(r_bottom, z_bottom, segments),
+        _ring(r_top, z_top, segments),
+        _ring(r_bottom - inset, z_bottom, segments),
+        _ring(r_top - inset, z_top, segments),
+    ]
+    sectors = []
+    for k in range(segments):
+        corners = np.vstack([ring[[k, (k + 1) % segments]] for ring in rings])
+        sectors.append(trimesh.convex.convex_hull(corners))
+    return sectors
+
+
+def _base(r_bottom, r_top, z_bottom, z_top, thickness, segments=SHELL_SEGMENTS):
+    """The closed bottom of a ``_wall`` of the same outline: a solid slab ``thickness`` high
+    whose sides lie on the wall's outer faces (so the union has no step there)."""
+    r_lid = r_bottom + (r_top - r_bottom) * thickness / (z_top - z_bottom)
+    points = np.vstack(
+        [_ring(r_bottom, z_bottom, segments), _ring(r_lid, z_bottom + thickness, segments)]
+    )
+    return trimesh.convex.convex_hull(points)
+
+
+def _vessel(r_bottom, r_top, height, wall, base, segments=SHELL_SEGMENTS, z_bottom=None):
+    """An open vessel centred on the origin (or standing on ``z_bottom``): a ``_wall`` and a
+    ``_base``, the pieces in that order."""
+    z0 = -height / 2 if z_bottom is None else z_bottom
+    z1 = z0 + height
+    return [
+        *_wall(r_bottom, r_top, z0, z1, wall, segments),
+        _base(r_bottom, r_top, z0, z1, base, segments),
+    ]
+
+
+# --- the library ------------------------------------------------------------------------
+# Each builder returns (parts, densities, friction); dimensions in metres.
+
+
+def table_tennis_paddle(
+    blade_diameter=0.15,
+    blade_thickness=0.01,
+    handle_length=0.10,
+    handle_width=0.025,
+    handle_thickness=0.022,
+    density=650.0,
+    friction=0.8,
+):
+    """ITTF-style paddle: a 15 cm round blade, 1 cm thick with its rubbers, and a 10 cm
+    handle along -x. Plywood and rubber, about 650 kg/m^3: about 150 g in all."""
+    radius = blade_diameter / 2
+    blade = _cylinder(radius, blade_thickness)
+    handle = _box(
+        (handle_length + 0.01, handle_width, handle_thickness),
+        at=(-(radius + handle_length / 2 - 0.005), 0, 0),
+    )
+    return [blade, handle], [density] * 2, friction
+
+
+def watering_can(
+    body_radius=0.08,
+    body_height=0.2,
+    spout_length=0.25,
+    spout_radius=0.012,
+    handle_height=0.08,
+    handle_thickness=0.02,
+    wall_thickness=0.003,
+    density=950.0,
+    handle_density=300.0,
+    friction=0.6,
+):
+    """A garden watering can (about 4 l, like a 16 cm x 20 cm moulded can): a cylindrical
+    body of 3 mm HDPE (950 kg/m^3), open at the top, with the object frame at its centre; a
+    spout rising at 45 degrees from the lower side (+x); a handle arch across the opening
+    from the spout side to the back, its posts on the rim. Spout and handle are hollow
+    mouldings, solid here at 300 kg/m^3 effective: about 0.4 kg in all."""
+    half, t = body_height / 2, wall_thickness
+    body = _vessel(body_radius, body_radius, body_height, t, t)
+    tilt = _about((0, 1, 0), np.pi / 4)
+    spout_centre = np.array(
+        [
+            body_radius + spout_length * np.sin(np.pi / 4) / 2 - 0.03,
+            0,
+            -half + 0.05 + spout_length * np.cos(np.pi / 4) / 2,
+        ]
+    )
+    spout = _cylinder(spout_radius, spout_length, at=spout_centre, rotation=tilt, sections=24)
+    post_x = body_radius - handle_thickness / 2  # flush with the wall, standing on the rim
+    top_z = half + handle_height
+    posts = [
+        _box(
+            (handle_thickness, handle_thickness, handle_height + 0.002),
+            at=(x, 0, half + handle_height / 2 - 0.001),
+        )
+        for x in (post_x, -post_x)
+    ]
+    bar = _box(
+        (2 * post_x + handle_thickness, handle_thickness, handle_thickness),
+        at=(0, 0, top_z - handle_thickness / 2),
+    )
+    moulded = [spout, *posts, bar]
+    return body + moulded, [density] * len(body) + [handle_density] * len(moulded), friction
+
+
+def mug(
+    radius=0.04,
+    height=0.095,
+    handle_width=0.035,
+    handle_height=0.07,
+    handle_thickness=0.012,
+    wall_thickness=0.005,
+    base_thickness=0.006,
+    density=2300.0,
+    friction=0.5,
+):
+    """A stoneware coffee mug (about 300 ml), 8 cm across and 9.5 cm tall: a 5 mm wall on a
+    6 mm base, open at the top, with a C-shaped handle on +x leaving a finger hole.
+    Ceramic, 2300 kg/m^3: about 0.35 kg."""
+    body = _vessel(radius, radius, height, wall_thickness, base_thickness)
+    outer = radius + handle_width
+    t = handle_thickness
+    reach = handle_width + wall_thickness / 2  # the arms end inside the wall
+    arms = [
+        _box((reach, t, t), at=(outer - reach / 2, 0, z))
+        for z in (handle_height / 2 - t / 2, -handle_height / 2 + t / 2)
+    ]
+    upright = _box((t, t, handle_height), at=(outer - t / 2, 0, 0))
+    parts = [*body, *arms, upright]
+    return parts, [density] * len(parts), friction
+
+
+def bottle(
+    radius=0.035,
+    body_height=0.18,
+    shoulder_height=0.04,
+    neck_radius=0.013,
+    neck_height=0.05,
+    wall_thickness=0.0035,
+    neck_thickness=0.004,
+    density=2500.0,
+    friction=0.4,
+):
+    """An empty 0.7 l glass bottle, 7 cm across and 27 cm tall: cylindrical body, conical
+    shoulder and a neck open at the top (1.8 cm bore), 3.5 mm soda-lime glass
+    (2500 kg/m^3) with a 4 mm neck: about 0.5 kg, like a wine bottle."""
+    half, t = body_height / 2, wall_thickness
+    body = _vessel(radius, radius, body_height, t, 2 * t)
+    shoulder = _wall(radius, neck_radius, half, half + shoulder_height, t)
+    neck_bottom = half + shoulder_height - 0.002
+    neck = _wall(neck_radius, neck_radius, neck_bottom, neck_bottom + neck_height, neck_thickness)
+    parts = [*body, *shoulder, *neck]
+    return parts, [density] * len(parts), friction
+
+
+def hammer(
+    handle_length=0.3,
+    handle_radius=0.014,
+    head_length=0.11,
+    head_width=0.026,
+    wood_density=700.0,
+    steel_density=7850.0,
+    friction=0.6,
+):
+    """A claw-hammer stand-in: 30 cm wooden handle along x, 11 cm steel head at its +x end
+    (along y): 0.13 kg of wood and 0.6 kg of steel, so the centre of mass sits near the head."""
+    handle = _cylinder(
+        handle_radius, handle_length, rotation=_about((0, 1, 0), np.pi / 2), sections=24
+    )
+    head = _box(
+        (head_width, head_length, head_width), at=(handle_length / 2 - head_width / 2, 0, 0)
+    )
+    # the head first: where the two overlap, the material is steel
+    return [head, handle], [steel_density, wood_density], friction
+
+
+def bowl(
+    radius=0.08,
+    height=0.06,
+    wall_thickness=0.004,
+    base_radius=0.045,
+    segments=SHELL_SEGMENTS,
+    density=2300.0,
+    friction=0.5,
+):
+    """A 16 cm porcelain cereal bowl, 6 cm deep: a wall flaring from a 9 cm base, 4 mm
+    porcelain (2300 kg/m^3), ``segments`` sectors around: about 0.28 kg."""
+    parts = _vessel(base_radius, radius, height, wall_thickness, wall_thickness, segments)
+    return parts, [density] * len(parts), friction
+
+
+def cup(
+    radius=0.04,
+    base_radius=0.033,
+    height=0.105,
+    wall_thickness=0.003,
+    base_thickness=0.01,
+    density=2500.0,
+    friction=0.4,
+):
+    """A drinking glass (a 30 cl tumbler), 8 cm across the rim, tapering to 6.6 cm at the
+    base, 10.5 cm tall: a 3 mm wall on a 1 cm base of soda-lime glass (2500 kg/m^3), about
+    0.24 kg."""
+    parts = _vessel(base_radius, radius, height, wall_thickness, base_thickness)
+    return parts, [density] * len(parts), friction
+
+
+def plate(
+    radius=0.135,
+    well_radius=0.095,
+    height=0.02,
+    thickness=0.005,
+    density=2300.0,
+    friction=0.5,
+):
+    """A 27 cm dinner plate: a flat 19 cm well and a rim rising 2 cm to the edge, 5 mm
+    porcelain (2300 kg/m^3), about 0.6 kg."""
+    z0 = -height / 2
+    rim = _wall(well_radius, radius, z0, z0 + height, thickness)
+    well = _base(well_radius, radius, z0, z0 + height, thickness)
+    parts = [*rim, well]
+    return parts, [density] * len(parts), friction
+
+
+def pot(
+    radius=0.08,
+    height=0.095,
+    wall_thickness=0.003,
+    base_thickness=0.005,
+    handle_length=0.17,
+    handle_width=0.025,
+    handle_thickness=0.012,
+    density=2700.0,
+    handle_density=1400.0,
+    friction=0.5,
+):
+    """A 16 cm saucepan (1.8 l), 9.5 cm deep: a 3 mm aluminium wall (2700 kg/m^3) on a 5 mm
+    base, and a 17 cm handle along -x just below the rim (phenolic over steel, 1400 kg/m^3
+    effective): about 0.7 kg."""
+    body = _vessel(radius, radius, height, wall_thickness, base_thickness)
+    handle = _box(
+        (handle_length + wall_thickness, handle_width, handle_thickness),
+        at=(-(radius + handle_length / 2 - wall_thickness / 2), 0, height / 2 - 0.015),
+    )
+    return [*body, handle], [density] * len(body) + [handle_density], friction
+
+
+def bucket(
+    radius=0.14,
+    base_radius=0.115,
+    height=0.26,
+    wall_thickness=0.003,
+    density=905.0,
+    friction=0.6,
+):
+    """A 10 l household bucket, 28 cm across the rim, 23 cm at the base, 26 cm tall: 3 mm
+    polypropylene (905 kg/m^3), no bail: about 0.7 kg."""
+    parts = _vessel(base_radius, radius, height, wall_thickness, wall_thickness)
+    return parts, [density] * len(parts), friction
+
+
+def book(width=0.17, length=0.24, thickness=0.03, density=750.0, friction=0.5):
+    """A hardback book lying flat, 24 x 17 x 3 cm, paper at 750 kg/m^3 (about 0.9 kg)."""
+    return [_box((length, width, thickness))], [density], friction
+
+
+def box(extents=(0.06, 0.06, 0.06), density=500.0, friction=0.5):
+    """A box centred on the origin."""
+    return [_box(tuple(float(e) for e in extents))], [density], friction
+
+
+def cylinder(radius=0.03, height=0.1, density=500.0, friction=0.5):
+    """A cylinder centred on the origin, axis along z."""
+    return [_cylinder(radius, height)], [density], friction
+
+
+def sphere(radius=0.03, density=500.0, friction=0.5):
+    """A sphere centred on the origin."""
+    return [trimesh.creation.icosphere(subdivisions=3, radius=radius)], [density], friction
+
+
+LIBRARY = {
+    f.__name__: f
+    for f in (
+        table_tennis_paddle,
+        watering_can,
+        mug,
+        bottle,
+        hammer,
+        bowl,
+        cup,
+        plate,
+        pot,
+        bucket,
+        book,
+        box,
+        cylinder,
+        sphere,
+    )
+}
+
+
+def object_names() -> list[str]:
+    """The names ``make_object`` knows."""
+    return list(LIBRARY)
+
+
+# Relations between a builder's parameters that its geometry needs, with the reason.
+RELATIONS = {
+    "table_tennis_paddle": [
+        ("handle_width", "<", "blade_diameter", "the handle must be narrower than the blade")
+    ],
+    "watering_can": [
+        ("spout_radius", "<", "body_radius", "the spout must be narrower than the body"),
+        ("handle_thickness", "<", "body_radius", "the handle posts must stand on the body"),
+        ("wall_thickness", "<", "body_radius", "the wall must be thinner than the can is wide"),
+    ],
+    "mug": [
+        ("handle_height", "<=", "height", "the handle must fit on the body"),
+        ("handle_thickness", "<", "handle_height", "the handle must have a finger hole"),
+        ("wall_thickness", "<", "radius", "the wall must be thinner than the mug is wide"),
+        ("base_thickness", "<", "height", "the base must be thinner than the mug is tall"),
+    ],
+    "bottle": [
+        ("neck_radius", "<", "radius", "the neck must be narrower than the body"),
+        ("wall_thickness", "<", "radius", "the wall must be thinner than the bottle is wide"),
+        ("neck_thickness", "<", "neck_radius", "the neck must stay open"),
+    ],
+    "cup": [
+        ("wall_thickness", "<", "base_radius", "the wall must be thinner than the cup is wide"),
+        ("base_thickness", "<", "height", "the base must be thinner than the cup is tall"),
+    ],
+    "plate": [
+        ("well_radius", "<", "radius", "the rim must flare outwards"),
+        ("thickness", "<", "height", "the plate must be thinner than its rim is high"),
+    ],
+    "pot": [
+        ("wall_thickness", "<", "radius", "the wall must be thinner than the pot is wide"),
+        ("base_thickness", "<", "height", "the base must be thinner than the pot is tall"),
+        ("handle_thickness", "<", "height", "the handle must fit below the rim"),
+    ],
+    "bucket": [
+        ("base_radius", "<=", "radius", "the wall must not narrow upwards"),
+        ("wall_thickness", "<", "base_radius", "the wall must be thinner than the base is wide"),
+    ],
+    "hammer": [
+        ("head_width", "<", "handle_length", "the head must sit on the handle"),
+        ("handle_radius", "<", "head_length", "the handle must be thinner than the head is long"),
+    ],
+    "bowl": [
+        ("base_radius", "<", "radius", "the wall must flare outwards"),
+        ("wall_thickness", "<", "height", "the wall must be thinner than the bowl is tall"),
+        ("wall_thickness", "<", "base_radius", "the base must be wider than the wall is thick"),
+    ],
+}
+
+
+def check_params(name: str, params: dict, prefix: str | None = None) -> None:
+    """Refuse a library parameter that is unknown, of the wrong type or out of range
+    (lengths, densities and frictions positive and finite, ``segments`` an integer of at
+    least 3, ``extents`` three of them), naming it, before anything is built."""
+    prefix = f"object {name!r}: " if prefix is None else prefix
+    builder = LIBRARY[name]
+    signature = inspect.signature(builder).parameters
+    allowed = set(signature) | {"density", "friction"}
+    for key, value in params.items():
+        if key not in allowed:
+            raise ValueError(
+                f"{prefix}{key}: not a parameter of {name}; known: {', '.join(sorted(allowed))}"
+            )
+        if key == "extents":
+            values = np.asarray(value, dtype=float) if _numeric(value) else None
+            if (
+                values is None
+                or values.shape != (3,)
+                or not (np.isfinite(values).all() and (values > 0).all())
+            ):
+                raise ValueError(
+                    f"{prefix}extents: must be three positive lengths (m), got {value!r}"
+                )
+        elif key == "segments":
+            if not (
+                isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value >= 3
+            ):
+                raise ValueError(
+                    f"{prefix}segments: must be an integer of at least 3, got {value!r}"
+                )
+        elif not (
+            isinstance(value, (int, float, np.number))
+            and not isinstance(value, bool)
+            and np.isfinite(value)
+            and value > 0
+        ):
+            raise ValueError(f"{prefix}{key}: must be a positive number, got {value!r}")
+    values = {k: v.default for k, v in signature.items()} | dict(params)
+    for low, relation, high, reason in RELATIONS.get(name, []):
+        ok = values[low] < values[high] if relation == "<" else values[low] <= values[high]
+        if not ok:
+            raise ValueError(
+                f"{prefix}{low}: {values[low]} must be {relation} {high} ({values[high]}): {reason}"
+            )
+
+
+def _numeric(value) -> bool:
+    try:
+        np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
+def make_object(name: str, **params) -> GraspObject:
+    """Build a library object; ``params`` override its dimensions, ``density`` and ``friction``
+    (each checked by ``check_params``)."""
+    if name not in LIBRARY:
+        raise ValueError(f"unknown object {name!r}; known: {', '.join(LIBRARY)}")
+    check_params(name, params)
+    builder = LIBRARY[name]
+    arguments = dict(params)
+    # objects of several materials (the hammer) take one density override for all parts
+    uniform_density = None
+    if "density" in arguments and "density" not in inspect.signature(builder).parameters:
+        uniform_density = float(arguments.pop("density"))
+    parts, densities, friction = builder(**arguments)
+    if uniform_density is not None:
+        densities = [uniform_density] * len(parts)
+    mesh = _union(parts, name)
+    return GraspObject(
+        name, mesh, parts, [float(d) for d in densities], float(friction), dict(params)
+    )
+
+
+def object_from_spec(name: str, spec: dict) -> GraspObject:
+    """An object from its config entry: ``{"mesh": path, ...}`` for a user mesh, otherwise a
+    library object (``type``, default the entry's name) with parameter overrides."""
+    spec = dict(spec or {})
+    if "mesh" in spec:
+        path = spec.pop("mesh")
+        return load_object(path, name=name, **spec)
+    kind = spec.pop("type", name)
+    obj = make_object(kind, **spec)
+    obj.name = name
+    return obj
+
+
+def check_spec(name: str, spec: dict) -> None:
+    """Refuse an unknown object type, an unknown or out-of-range parameter, or a mesh file
+    that is not there, before any work, naming it."""
+    spec = dict(spec or {})
+    if "mesh" in spec:
+        problem = _mesh_file_problem(spec.pop("mesh"))
+        if problem:
+            raise ValueError(f"objects.{name}.mesh: {problem}")
+        allowed = set(inspect.signature(load_object).parameters) - {"path", "name"}
+        for key in spec:
+            if key not in allowed:
+                raise ValueError(
+                    f"objects.{name}.{key}: not a parameter of mesh; known: "
+                    f"{', '.join(sorted(allowed))}"
+                )
+        return
+    kind = spec.pop("type", name)
+    if kind not in LIBRARY:
+        raise ValueError(
+            f"objects.{name}: unknown object type {kind!r}; known: "
+            f"{', '.join(LIBRARY)} (or give a mesh: path)"
+        )
+    check_params(kind, spec, f"objects.{name}.")
+
+
+def _mesh_file_problem(path) -> str | None:
+    """What keeps ``path`` from being read as a mesh (its format, or no such file), if any."""
+    path = Path(path)
+    if path.suffix.lower() not in MESH_SUFFIXES:
+        return f"{path}: unsupported mesh format; use one of {', '.join(MESH_SUFFIXES)}"
+    if not path.is_file():
+        return f"no such mesh file: {path}"
+    return None
+
+
+def _union(parts, name) -> trimesh.Trimesh:
+    mesh = parts[0].copy() if len(parts) == 1 else trimesh.boolean.union(parts, engine="manifold")
+    mesh = _single_mesh(mesh)
+    if not mesh.is_watertight:
+        raise ValueError(f"object {name!r}: the union of its parts is not watertight")
+    return mesh
+
+
+def load_object(path, name=None, density=1000.0, friction=0.5, parts=None, seed=0) -> GraspObject:
+    """A user mesh (OBJ, STL, PLY or GLB, metres) as an object.
+
+    Its convex pieces are ``parts`` (mesh files) if given, the mesh itself if it is convex,
+    else a CoACD convex decomposition (deterministic for ``seed``).
+    """
+    path = Path(path)
+    problem = _mesh_file_problem(path)
+    if problem:
+        raise ValueError(problem)
+    mesh = _single_mesh(trimesh.load(path, force="mesh"))
+    _check_mesh(mesh, path)
+    if parts:
+        pieces = [_single_mesh(trimesh.load(p, force="mesh")) for p in parts]
+        bad = [p for p, piece in zip(parts, pieces) if not piece.is_convex]
+        if bad:
+            raise ValueError(f"{bad[0]}: a part must be convex")
+    elif mesh.is_convex:
+        pieces = [mesh.copy()]
+    else:
+        pieces = convex_decomposition(mesh, seed)
+    if not float(density) > 0 or not float(friction) > 0:
+        raise ValueError(f"{path}: density and friction must be positive")
+    params = {"mesh": str(path), "density": density, "friction": friction}
+    return GraspObject(
+        name or path.stem, mesh, pieces, [float(density)] * len(pieces), float(friction), params
+    )
+
+
+def _check_mesh(mesh, path) -> None:
+    if len(mesh.faces) == 0:
+        raise ValueError(f"{path}: the mesh is empty (no faces)")
+    if not mesh.is_watertight:
+        raise ValueError(f"{path}: the mesh is not watertight (it has holes or open edges)")
+    if not mesh.volume > 1e-9 or mesh.extents.min() < 1e-4:
+        raise ValueError(
+            f"{path}: the mesh is degenerate (volume {mesh.volume:.3g} m^3, "
+            f"extents {np.round(mesh.extents, 5).tolist()} m)"
+        )
+    if mesh.extents.max() > LARGE_MESH:
+        warnings.warn(
+            f"{path}: the mesh is {mesh.extents.max():.1f} m across; is it in "
+            "millimetres? Meshes are read in metres.",
+            stacklevel=3,
+        )
+
+
+def convex_decomposition(mesh, seed=0) -> list[trimesh.Trimesh]:
+    """CoACD's approximate convex decomposition (collision-aware, deterministic for a seed)."""
+    import coacd
+
+    coacd.set_log_level("error")
+    result = coacd.run_coacd(coacd.Mesh(mesh.vertices, mesh.faces), threshold=0.05, seed=seed)
+    return [trimesh.Trimesh(vertices, faces) for vertices, faces in result]

@@ -1,0 +1,164 @@
+"""The off-the-shelf semi-supervised baseline: scikit-learn's LabelSpreading on the joint
+kernel of Sec. III-A, with the study's fit contract (rows or Gram indices)."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.semi_supervised import LabelSpreading
+from sklearn.utils.validation import check_is_fitted
+
+from ..base.grasps import as_grasp_rows, as_labels
+from ..base.names import ROTATIONS
+from .kernels import bandwidths, joint_kernel
+
+CLASSES = np.array([-1, 1])
+
+
+class JointLabelSpreading(ClassifierMixin, BaseEstimator):
+    """LabelSpreading (Zhou et al. 2004, as scikit-learn implements it) whose affinity is
+    the raw joint kernel between grasps: the graph-based semi-supervised learner a reader
+    would try first, on the same similarity SSKLR's soft labels use.
+
+    ``n_neighbors``: None for the dense kernel graph, or k for its kNN variant (each grasp
+    keeps its k largest kernel values, the graph symmetrized by the larger of the two).
+    ``alpha``: LabelSpreading's clamping factor (the share of a label taken from the
+    neighbours). Bandwidths default to those of the training rows; on a Gram, to its own.
+    """
+
+    uses_unlabeled = True
+
+    def __init__(
+        self,
+        alpha=0.2,
+        n_neighbors=None,
+        sigma_s=None,
+        sigma_r=None,
+        rotation="geodesic",
+        max_iter=1000,
+        tol=1e-3,
+    ):
+        self.alpha = alpha
+        self.n_neighbors = n_neighbors
+        self.sigma_s = sigma_s
+        self.sigma_r = sigma_r
+        self.rotation = rotation
+        self.max_iter = max_iter
+        self.tol = tol
+
+    def _check_params(self):
+        if not 0 < self.alpha < 1:
+            raise ValueError(f"alpha must be in (0, 1), got {self.alpha!r}")
+        k = self.n_neighbors
+        if k is not None and not (isinstance(k, (int, np.integer)) and k >= 1):
+            raise ValueError(f"n_neighbors must be a positive integer or None, got {k!r}")
+        if self.rotation not in ROTATIONS:
+            raise ValueError(f"rotation must be one of {ROTATIONS}, got {self.rotation!r}")
+
+    def _affinity(self, A, B):
+        if self.gram_ is not None:  # A, B: columns of Gram indices (see fit_indices)
+            K = _RAW.block(self.gram_, A[:, 0].astype(int), B[:, 0].astype(int))
+        else:
+            K = joint_kernel(A, B, self.sigma_s_, self.sigma_r_, self.rotation)
+        if self.n_neighbors is None or A.shape != B.shape or not np.array_equal(A, B):
+            return K  # predictions: the kernel to the training grasps, as scikit-learn's rbf
+        k = min(int(self.n_neighbors) + 1, len(K))  # +1: each grasp is its own neighbour
+        keep = np.argpartition(-K, k - 1, axis=1)[:, :k]
+        rows = np.repeat(np.arange(len(K)), k)
+        graph = scipy.sparse.csr_matrix(
+            (K[rows, keep.ravel()], (rows, keep.ravel())), shape=K.shape
+        )
+        return graph.maximum(graph.T).tocsr()
+
+    def _fit_rows(self, samples, y_l, n_labeled):
+        self._check_params()
+        targets = np.full(len(samples), -1)  # scikit-learn's mark of an unlabeled sample
+        targets[:n_labeled] = (as_labels(y_l, n_labeled) == 1).astype(int)
+        self.spreading_ = LabelSpreading(
+            kernel=self._affinity, alpha=self.alpha, max_iter=self.max_iter, tol=self.tol
+        ).fit(samples, targets)
+        self.classes_ = CLASSES.copy()
+        self.n_features_in_ = 7
+        return self
+
+    def fit(self, X, y, X_unlabeled=None):
+        """Fit on grasp rows ``X`` with labels ``y`` (-1/+1) and unlabeled rows."""
+        X_l = as_grasp_rows(X, "X")
+        X_u = np.zeros((0, 7)) if X_unlabeled is None else as_grasp_rows(X_unlabeled, "X_unlabeled")
+        rows = np.vstack([X_l, X_u])
+        if self.sigma_s is None or self.sigma_r is None:
+            self.sigma_s_, self.sigma_r_ = bandwidths(rows, self.rotation)
+        else:
+            self.sigma_s_, self.sigma_r_ = self.sigma_s, self.sigma_r
+        self.gram_ = None
+        return self._fit_rows(rows, y, len(X_l))
+
+    def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
+        """Fit on the grasps of a ``ProjectedGram`` (its points and bandwidths; the raw
+        kernel, not the projected one: spreading needs non-negative affinities)."""
+        labeled = np.asarray(labeled, dtype=int)
+        unlabeled = np.asarray(unlabeled, dtype=int)
+        if gram.rotation != self.rotation:
+            raise ValueError(
+                f"rotation={self.rotation!r} differs from the Gram's {gram.rotation!r}"
+            )
+        self.sigma_s_, self.sigma_r_ = gram.sigma_s, gram.sigma_r
+        self.gram_ = gram
+        # the samples LabelSpreading sees are the grasps' Gram indices: the affinity looks
+        # them up in the object's raw kernel, computed once for all fits (_RawKernel)
+        index = np.concatenate([labeled, unlabeled]).astype(float)[:, None]
+        return self._fit_rows(index, y, len(labeled))
+
+    def predict_proba(self, X) -> np.ndarray:
+        """p(y | x), columns for ``classes_ = [-1, +1]``; ``X``: grasp rows, or integer
+        indices into the Gram for a model fit with ``fit_indices``."""
+        check_is_fitted(self, "spreading_")
+        X = np.asarray(X)
+        if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
+            if self.gram_ is None:
+                raise ValueError("this model was fit on grasp rows: pass rows, not indices")
+            samples = X.astype(float)[:, None]
+        elif self.gram_ is not None:
+            raise ValueError("this model was fit on a Gram: pass integer indices into it")
+        else:
+            samples = as_grasp_rows(X)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            proba = self.spreading_.predict_proba(samples)
+        # classes 0 (failure) and 1 (success); a class spreading never reached stays 0
+        out = np.zeros((len(X), 2))
+        out[:, self.spreading_.classes_.astype(int)] = proba
+        # a grasp whose kernel to every training grasp underflows to 0 gets no label: 1/2
+        out[~np.isfinite(out).all(axis=1)] = 0.5
+        return out
+
+    def predict(self, X) -> np.ndarray:
+        return self.classes_[(self.predict_proba(X)[:, 1] > 0.5).astype(int)]
+
+
+class _RawKernel:
+    """The raw joint kernel among the grasps of one Gram that fits have asked for, kept and
+    grown as new grasps come: LabelSpreading's fits on one object (every step, realization
+    and grid point) share the unlabeled set, and its kernel takes longer than the spreading."""
+
+    def __init__(self):
+        self.gram = None
+
+    def block(self, gram, rows, columns) -> np.ndarray:
+        if gram is not self.gram:  # one object at a time
+            self.gram, self.members = gram, np.zeros(0, dtype=int)
+            self.at, self.matrix = np.full(len(gram.points), -1), np.zeros((0, 0))
+        new = np.setdiff1d(np.union1d(rows, columns), self.members)
+        if len(new):
+            P, old = gram.points, self.members
+            kernel = lambda a, b: joint_kernel(  # noqa: E731
+                P[a], P[b], gram.sigma_s, gram.sigma_r, gram.rotation
+            )
+            across = kernel(new, old)
+            self.matrix = np.block([[self.matrix, across.T], [across, kernel(new, new)]])
+            self.at[new] = np.arange(len(old), len(old) + len(new))
+            self.members = np.concatenate([old, new])
+        return self.matrix[np.ix_(self.at[rows], self.at[columns])]
+
+
+_RAW = _RawKernel()

@@ -1,0 +1,441 @@
+"""The labeling oracle: a SAPIEN (PhysX, CPU) simulation of the Barrett hand executing a grasp.
+
+The grasp pose places the hand's tool frame (``grasp_depth`` in front of the palm, +z the
+approach, +y the closing direction of finger 3) at the hypothesis.
+
+One trial, in a fresh scene so that every label depends on its pose alone (deterministic,
+whatever the chunking):
+
+1. The object sits in its own frame, which is the world frame, held still (kinematic).
+2. The hand starts at the pre-grasp pose, the grasp pose moved back ``pregrasp_distance``
+   along its -z; a hand already touching the object there is ``collision_at_pregrasp``.
+3. Guarded approach along +z to the grasp pose, stopping at the first contact.
+4. The fingers close with limited effort until they stall; a finger whose proximal link is
+   blocked by contact lets its distal link close on (TorqueSwitch breakaway).
+5. The object is released (dynamic, gravity on); the hand lifts ``lift_height`` and shakes
+   (oscillating translation and rotation, ACRONYM-style).
+6. The hold is tested under gravity along the six axis directions of the hand frame
+   (as DexGraspNet does), so an object resting on an upturned palm does not pass.
+
+Outcome: ``held`` (touching two fingers, or a finger and the palm, and moved little relative
+to the hand), ``slipped`` (still touching the hand but moved or not held between two
+links), ``dropped`` (lost), ``no_contact`` (the closed hand never touched it),
+``collision_at_pregrasp``, or ``sim_unstable`` (NaN or exploding state, caught).
+
+The parts: ``scene`` builds the scene, steps it and senses contacts; ``GraspTrial`` here
+runs the controller's phases and fills in a ``TrialTrace``; ``outcomes.classify_outcome``
+turns the trace into the label; ``recording`` writes a recorded trace.
+"""
+
+from __future__ import annotations
+
+from operator import itemgetter
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..base.grasps import as_grasp_rows
+from ..base.params import with_defaults
+from .hand import (
+    DISTAL_JOINTS,
+    DISTAL_LIMIT,
+    DISTAL_RATIO,
+    PROXIMAL_JOINTS,
+    PROXIMAL_LIMIT,
+    WRIST_JOINTS,
+)
+from .noise import NOISE_DEFAULTS, check_noise, noisy_execution
+from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
+from .quality import ferrari_canny
+from .scene import GraspScene, Unstable, configure_physx
+
+__all__ = [
+    "DEFAULTS",
+    "OUTCOMES",
+    "RESULT_COLUMNS",
+    "GraspTrial",
+    "check_params",
+    "robust_success",
+    "simulate_grasps",
+]
+
+# Every physics and trial parameter, with units; config.yaml's `simulation:` overrides them.
+DEFAULTS = {
+    "timestep": 1 / 240,  # s
+    "solver_position_iterations": 8,  # PhysX TGS iterations, hand and object
+    "solver_velocity_iterations": 1,
+    "contact_offset": 0.005,  # m, PhysX contact generation distance
+    "gravity": 9.81,  # m/s^2
+    "finger_friction": 1.0,  # rubber pads; PhysX averages it with the object's
+    "spread": 0.0,  # rad, the preshape of fingers 1 and 2 (0 .. pi)
+    # m in front of the palm where the grasp pose puts the hand's tool frame: deep enough
+    # that the fingers envelop the edge rather than pinch it with their tips (where the
+    # fingertips of the closing hand meet is 0.135 m; see hand.grasp_centre_depth)
+    "grasp_depth": 0.09,
+    "pregrasp_distance": 0.10,  # m behind the grasp pose, along -z
+    "approach_speed": 0.3,  # m/s
+    "close_speed": 3.0,  # rad/s of the proximal command
+    "proximal_effort": 1.5,  # N m, limited effort of the flexion motors
+    "distal_effort": 0.5,  # N m
+    "close_time": 0.8,  # s at most to close
+    "stall_velocity": 0.05,  # rad/s: below this for stall_time the fingers stalled
+    "stall_time": 0.05,  # s
+    "lift_height": 0.10,  # m, straight up in the world
+    "lift_time": 0.35,  # s
+    "shake_time": 1.0,  # s
+    "shake_amplitude": 0.015,  # m of oscillating translation
+    "shake_angle": 0.2,  # rad of oscillating rotation
+    "shake_frequency": 2.0,  # Hz
+    "hold_time": 0.15,  # s with gravity along each of the six hand axes
+    # after lift and shake, relative to the hand: how far the object point at the grasp
+    # centre moved, and how far the object turned, for a grasp that still holds
+    "max_displacement": 0.03,  # m
+    "max_rotation": 0.5,  # rad
+    "lost_time": 0.1,  # s without any contact: dropped
+    "max_speed": 20.0,  # m/s: faster means the simulation exploded
+    "record_every": 8,  # steps per recorded frame (30 frames/s at 1/240 s)
+    # the noisy executions' model (graspstudy.sim.noise): wrist position (m) and rotation (rad)
+    # standard deviations, the log-sd of the finger friction; the nominal label is exact
+    "noise": dict(NOISE_DEFAULTS),
+}
+
+BACKLASH = 0.01  # rad a stalled finger can still be pushed back
+MONITOR_PERIOD = 4  # steps between checks of the object's contact while the wrist moves
+
+
+def check_params(params) -> dict:
+    p = with_defaults(params, DEFAULTS, "simulation")
+    for key, value in p.items():
+        if key == "noise":
+            p["noise"] = check_noise(value)
+        elif key == "spread":
+            if not 0 <= value <= np.pi:
+                raise ValueError(f"simulation parameter spread must be in [0, pi], got {value}")
+        elif not (isinstance(value, (int, float)) and value > 0):
+            raise ValueError(f"simulation parameter {key} must be positive, got {value!r}")
+    return p
+
+
+class GraspTrial:
+    """One grasp of ``obj`` at ``pose`` (a grasp row in the object frame), in its own scene:
+    the controller's phases. ``run()`` returns the result row; ``trace`` holds what the
+    trial observed (with frames when ``record`` is set); ``quality``: compute the contacts'
+    epsilon after closing (noisy executions, which count successes only, skip it)."""
+
+    def __init__(self, obj, pose, params, rng, record=False, quality=True):
+        self.p = params
+        self.quality = quality
+        self.obj = obj
+        self.rng = rng
+        self.record = record
+        self.record_every = int(params["record_every"])
+        self.scene = GraspScene(obj, pose, params)
+        self.trace = TrialTrace(finger_joint_names=self.scene.finger_joint_names)
+        # for epsilon: the friction PhysX applies, the mean of the two materials'
+        self.mu = (params["finger_friction"] + obj.friction) / 2
+
+    def run(self) -> dict:
+        trace = self.trace
+        try:
+            self._run()
+        except Unstable:
+            trace.unstable = True
+        except RuntimeError as error:  # PhysX faults surface as runtime errors
+            if "nan" not in str(error).lower() and "physx" not in str(error).lower():
+                raise
+            trace.unstable = True
+        result = classify_outcome(trace, self.p["max_displacement"], self.p["max_rotation"])
+        self._phase(result["outcome"])
+        return result
+
+    # --- stepping and the trace ---------------------------------------------------------
+
+    def _step(self, gravity=None):
+        self.scene.step(gravity)
+        if self.record and self.scene.step_count % self.record_every == 0:
+            self.record_frame()
+
+    def record_frame(self):
+        """Add the scene as it is now to the trace's frames."""
+        palm, joints, obj, contacts = self.scene.frame()
+        t = self.trace
+        t.times.append(self.scene.time)
+        t.palm.append(palm)
+        t.joints.append(joints)
+        t.object.append(obj)
+        t.contacts.append(contacts)
+
+    def _phase(self, name):
+        if self.record:
+            self.trace.phases.append((self.scene.time, name))
+
+    # --- the phases -----------------------------------------------------------------------
+
+    def _approach(self):
+        scene = self.scene
+        self._phase("approach")
+        z = scene.index["wrist_z"]
+        speed = self.p["approach_speed"] * scene.dt
+        while scene.target[z] < 0:
+            scene.target[z] = min(0.0, scene.target[z] + speed)
+            scene.apply_targets(("wrist_z",))
+            self._step()
+            if scene.touching():
+                scene.target[z] = scene.hand.qpos[z]  # guarded: stop at first contact
+                scene.apply_targets(("wrist_z",))
+                return
+
+    def _close(self):
+        scene = self.scene
+        self._phase("close")
+        prox = np.array([scene.index[n] for n in PROXIMAL_JOINTS])
+        drives = [scene.joints[n] for n in PROXIMAL_JOINTS + DISTAL_JOINTS]
+        finger_joints = [scene.index[n] for n in PROXIMAL_JOINTS + DISTAL_JOINTS]
+        finger_velocities = itemgetter(*finger_joints)
+        proximal_links = [scene.links[f"{n[:2]}_proximal_link"] for n in PROXIMAL_JOINTS]
+        proximal = scene.target[prox].tolist()
+        step_angle = self.p["close_speed"] * scene.dt
+        stall_velocity = self.p["stall_velocity"]
+        broken_away = [False] * 3
+        still = 0
+        steps = int(self.p["close_time"] / scene.dt)
+        qvel = scene.hand.qvel.tolist()
+        for step in range(steps):
+            # TorqueSwitch: a finger whose proximal joint stalls with its proximal link on the
+            # object is blocked; from then on its distal link closes on alone. The contacts
+            # (costly to read) are read every other step, and only for stalled fingers.
+            stalled = (
+                [k for k in range(3) if not broken_away[k] and abs(qvel[prox[k]]) < stall_velocity]
+                if step % 2 == 0
+                else []
+            )
+            if stalled:
+                touching = {link for link, _ in scene.object_contacts()}
+                for k in stalled:
+                    broken_away[k] = proximal_links[k] in touching
+            coupled = (DISTAL_RATIO * scene.hand.qpos[prox]).tolist()  # float32, as PhysX's
+            distal = [0.0] * 3
+            for k in range(3):
+                proximal[k] = min(PROXIMAL_LIMIT, proximal[k] + step_angle)
+                distal[k] = DISTAL_LIMIT if broken_away[k] else min(DISTAL_LIMIT, coupled[k])
+            for joint, value in zip(drives, proximal + distal):
+                joint.set_drive_target(value)
+            self._step()
+            qvel = scene.hand.qvel.tolist()
+            moving = max(map(abs, finger_velocities(qvel)))
+            still = still + 1 if moving < stall_velocity else 0
+            if step * scene.dt > 0.1 and still * scene.dt >= self.p["stall_time"]:
+                break
+        scene.target[finger_joints] = proximal + distal
+        self._lock_fingers()
+
+    def _lock_fingers(self):
+        """The BH8's worm drives are not backdrivable: a stalled finger cannot be pushed
+        open, while its motor keeps its grip. Each finger joint's lower limit moves up to
+        where it stalled; the effort-limited drive keeps pressing."""
+        scene = self.scene
+        qpos = scene.hand.qpos
+        for name in PROXIMAL_JOINTS + DISTAL_JOINTS:
+            joint = scene.joints[name]
+            upper = PROXIMAL_LIMIT if name in PROXIMAL_JOINTS else DISTAL_LIMIT
+            joint.set_limits(np.array([[max(0.0, qpos[scene.index[name]] - BACKLASH), upper]]))
+
+    def _move_wrist(self, offset_world, angles, duration, gravity_of=None, monitor=None):
+        """Drive the wrist along a path: ``offset_world(s)`` (m, world) and ``angles(s)``
+        (roll, pitch, yaw) for an array s of path fractions in (0, 1], over ``duration``
+        seconds, under the object's weight (or the force ``gravity_of``)."""
+        scene = self.scene
+        rotation = scene.grasp.to_transformation_matrix()[:3, :3]
+        wrist = [scene.index[n] for n in WRIST_JOINTS]
+        steps = max(1, int(round(duration / scene.dt)))
+        s = (np.arange(1, steps + 1) / steps)[:, None]
+        # the whole path at once: world offsets into the wrist's (grasp) frame
+        path = np.empty((steps, 6))
+        offsets = np.broadcast_to(offset_world(s), (steps, 3))
+        path[:, :3] = scene.target[wrist[:3]] + offsets @ rotation
+        path[:, 3:] = scene.target[wrist[3:]] + np.broadcast_to(angles(s), (steps, 3))
+        gravity = (scene.gravity_force if gravity_of is None else gravity_of).astype(np.float32)
+        drives = [scene.joints[n] for n in WRIST_JOINTS]
+        previous = [None] * 6
+        for k, row in enumerate(path.tolist(), start=1):
+            for joint, value, last in zip(drives, row, previous):
+                if value != last:  # still wrist axes keep their targets
+                    joint.set_drive_target(value)
+            previous = row
+            self._step(gravity)
+            if monitor is not None and k % MONITOR_PERIOD == 0 and monitor():
+                scene.target[wrist] = row
+                return False
+        scene.target[wrist] = path[-1]
+        return True
+
+    def _run(self):
+        """The phases, filling in the trace; returns early where the outcome is decided."""
+        scene, trace, p = self.scene, self.trace, self.p
+        if self.record:
+            self.record_frame()  # the scene as set up: every recording shows object and hand
+        self._phase("pregrasp")
+        self._step()
+        if scene.touching():
+            trace.touching_at_pregrasp = True
+            return
+        self._approach()
+        self._close()
+        trace.after_close, _ = scene.contacts()
+        if not trace.after_close:
+            return
+        trace.epsilon = self._epsilon() if self.quality else np.nan
+        reference = scene.relative_object_pose()
+        scene.body.set_kinematic(False)
+        released = scene.time
+        lost = [0]
+
+        def dropped():  # called every MONITOR_PERIOD steps
+            lost[0] = 0 if scene.touching() else lost[0] + MONITOR_PERIOD
+            return lost[0] * scene.dt >= p["lost_time"]
+
+        self._phase("lift")
+        lift = np.array([0.0, 0.0, p["lift_height"]])
+        ramp = lambda s: (1 - np.cos(np.pi * s)) / 2  # noqa: E731
+        ok = self._move_wrist(
+            lambda s: lift * ramp(s), lambda s: np.zeros(3), p["lift_time"], monitor=dropped
+        )
+        if ok:
+            self._phase("shake")
+            cycles = p["shake_frequency"] * p["shake_time"]
+            phase = self.rng.uniform(0, 2 * np.pi, 3)
+            amplitude, angle = p["shake_amplitude"], p["shake_angle"]
+            wave = lambda s: np.sin(2 * np.pi * cycles * s + phase)  # noqa: E731
+            ok = self._move_wrist(
+                lambda s: lift + amplitude * wave(s),
+                lambda s: angle * wave(s) * np.array([1.0, 1.0, 0.5]),
+                p["shake_time"],
+                monitor=dropped,
+            )
+        moved = reference.inv() * scene.relative_object_pose()  # after lift and shake
+        if ok:
+            self._phase("hold")
+            ok = self._hold(lift, dropped)
+        trace.completed = ok
+        trace.time_held = scene.time - released
+        trace.at_end, _ = scene.contacts()
+        if ok:
+            # how far the object point that sat at the grasp centre moved, relative to the hand
+            trace.displacement = float(np.linalg.norm((reference * moved * reference.inv()).p))
+            trace.rotation = float(2 * np.arccos(min(1.0, abs(moved.q[0]))))
+
+    def _epsilon(self) -> float:
+        """epsilon of the contacts now; the object is still where it started, so world and
+        object frame agree (torques about its centre of mass over its size)."""
+        obj = self.obj
+        centre = obj.principal_inertia()[1]
+        return ferrari_canny(*self.scene.contact_forces(), self.mu, centre, obj.size_about_centre())
+
+    def _hold(self, lift, dropped) -> bool:
+        """Gravity along each of the six axis directions of the hand frame in turn, while
+        the hand stays still; False as soon as the object is lost."""
+        frame = self.scene.hand_frame().to_transformation_matrix()[:3, :3]
+        weight = np.linalg.norm(self.scene.gravity_force)
+        for axis in range(3):
+            for sign in (1.0, -1.0):
+                force = sign * weight * frame[:, axis]
+                if not self._move_wrist(
+                    lambda s: lift,
+                    lambda s: np.zeros(3),
+                    self.p["hold_time"],
+                    gravity_of=force,
+                    monitor=dropped,
+                ):
+                    return False
+        return True
+
+
+def simulate_grasps(
+    obj, poses, seed=0, record_dir=None, ids=None, progress=False, execution=0, **params
+) -> pd.DataFrame:
+    """Execute each grasp row of ``poses`` (object frame) in SAPIEN; one result row each, in
+    order: ``success``, ``outcome``, ``displacement`` and ``rotation`` of the object relative
+    to the hand since release (m, rad), ``contact_links`` (hand parts touching it at the
+    end), ``time_held`` (s from release until lost or the end), ``epsilon`` (the
+    Ferrari-Canny quality of the contacts at the end of closing, ``graspstudy.sim.quality``).
+
+    ``record_dir``: write ``{id}.rrd`` there for each grasp (``ids`` name them; default the
+    row numbers). ``seed`` varies the shaking phases; the same inputs give the same labels.
+    ``execution``: 0 executes each pose as planned (the nominal label); k >= 1 is the k-th
+    noisy execution under ``noise`` (its draws from ``seed``, the grasp's id and k), the
+    same shaking phases as the nominal one (its ``epsilon`` is not computed: NaN).
+    """
+    poses = as_grasp_rows(poses, "poses")
+    p = check_params(params)
+    ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
+    if len(ids) != len(poses):
+        raise ValueError(f"ids: {len(ids)} given for {len(poses)} poses")
+    configure_physx(p)
+    import sapien
+
+    sapien.set_log_level("error")
+    rows = []
+    iterator = range(len(poses))
+    if progress:
+        from tqdm import tqdm
+
+        iterator = tqdm(iterator, desc=f"grasping {obj.name}", unit="grasp")
+    recorder = None
+    if record_dir is not None:
+        from .recording import GraspRecorder, recording_id
+
+        recorder = GraspRecorder(obj)
+    if not (isinstance(execution, (int, np.integer)) and execution >= 0):
+        raise ValueError(f"execution must be a non-negative integer, got {execution!r}")
+    for i in iterator:
+        rng = np.random.default_rng([seed, int(ids[i])])
+        pose, trial_params = poses[i], p
+        if execution:
+            pose, friction = noisy_execution(
+                pose,
+                p["finger_friction"],
+                p["noise"],
+                np.random.default_rng([seed, int(ids[i]), int(execution)]),
+            )
+            trial_params = {**p, "finger_friction": friction}
+        trial = GraspTrial(
+            obj, pose, trial_params, rng, record=recorder is not None, quality=not execution
+        )
+        result = trial.run()
+        rows.append(result)
+        if recorder is not None:
+            path = Path(record_dir) / f"{ids[i]}.rrd"
+            recorder.write(trial.trace, result, path, recording_id(obj.name, path))
+    table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
+    return table
+
+
+ROBUST_COLUMNS = ("trials", "successes", "p_success", "p_success_se")
+
+
+def robust_success(obj, poses, trials: int, seed=0, ids=None, progress=False, **params):
+    """Each grasp row of ``poses`` executed ``trials`` times under ``noise`` (noisy
+    executions 1..trials, as in Dex-Net's robust grasp quality), one row each: ``trials``,
+    ``successes``, ``p_success`` (their share) and ``p_success_se`` (its binomial standard
+    error, sqrt(p (1 - p) / trials)). With zero noise every execution is the nominal one,
+    so ``p_success`` is the nominal label (0 or 1)."""
+    if not (isinstance(trials, (int, np.integer)) and not isinstance(trials, bool) and trials >= 1):
+        raise ValueError(f"trials must be a positive integer, got {trials!r}")
+    poses = as_grasp_rows(poses, "poses")
+    successes = np.zeros(len(poses), dtype=int)
+    for execution in range(1, trials + 1):
+        table = simulate_grasps(
+            obj, poses, seed=seed, ids=ids, progress=progress, execution=execution, **params
+        )
+        successes += table["success"].to_numpy(dtype=int)
+    share = successes / trials
+    return pd.DataFrame(
+        {
+            "trials": np.full(len(poses), trials),
+            "successes": successes,
+            "p_success": share,
+            "p_success_se": np.sqrt(share * (1 - share) / trials),
+        },
+        columns=list(ROBUST_COLUMNS),
+    )

@@ -1,0 +1,211 @@
+"""Checks of the study's configuration that stop a run before any job, in one line.
+
+The schema (``workflow/schemas/config.schema.yaml``) is the one place defaults live: a
+config is checked against it as given, then completed from it (Snakemake's ``validate``
+on a copy), and the checks that relate sections to each other read the completed copy.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from ..base.names import SOLVER_CHECKED, batch_strategy
+from ..geometry.objects import check_spec
+from ..sim.trial import check_params
+
+# keys that were renamed: the old name stops the run with the new one
+RENAMED = {
+    ("study", "chunk"): "study.realizations_per_job (realizations per curve job; "
+    "labels.chunks stays the number of labeling jobs)"
+}
+# the offline study's preferred object, and the on-policy evaluation's (Sec. V-B, V-C)
+PAPER_OBJECTS = ("table_tennis_paddle", "watering_can")
+
+
+def _where(path) -> str:
+    return ".".join(str(p) for p in path) or "(top level)"
+
+
+def schema_errors(config: dict, schema_path) -> list[str]:
+    """One line per problem, naming the key: unknown keys, wrong types, bad values."""
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    validator = jsonschema.Draft202012Validator(schema)
+    lines = [
+        f"{section}.{key}: renamed to {new}"
+        for (section, key), new in RENAMED.items()
+        if isinstance(config.get(section), dict) and key in config[section]
+    ]
+    for error in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path))):
+        where = _where(error.absolute_path)
+        if error.validator == "additionalProperties":
+            known = sorted(error.schema.get("properties", {}))
+            extra = sorted(set(error.instance) - set(known))
+            lines.append(
+                f"{_where([*error.absolute_path, extra[0]])}: unknown key; known: "
+                f"{', '.join(known)}"
+            )
+        elif error.validator == "type":
+            lines.append(f"{where}: expected {error.validator_value}, got {error.instance!r}")
+        else:
+            lines.append(f"{where}: {error.message}")
+    return lines
+
+
+NESTED_BY_DEFAULT = ("klr", "ssklr", "selftraining")
+
+
+def default_objects(objects) -> tuple[list[str], list[str]]:
+    """The defaults of ``study.offline`` and ``onpolicy.objects`` for these objects: the
+    paper's objects where they are configured (the paddle offline, the watering can
+    on-policy); otherwise the first configured object offline and none on-policy."""
+    names = list(objects)
+    offline = [PAPER_OBJECTS[0]] if PAPER_OBJECTS[0] in names else names[:1]
+    onpolicy = [PAPER_OBJECTS[1]] if PAPER_OBJECTS[1] in names else []
+    return offline, onpolicy
+
+
+def completed(config: dict, schema_path) -> dict:
+    """A copy of ``config`` with every default filled in: the schema's, and the study's
+    objects from the configured ones (``default_objects``)."""
+    from snakemake.utils import validate
+
+    config = copy.deepcopy(config)
+    offline, onpolicy = default_objects(config["objects"])
+    config.setdefault("study", {}).setdefault("offline", offline)
+    config.setdefault("onpolicy", {}).setdefault("objects", onpolicy)
+    validate(config, str(schema_path), set_default=True)
+    study = config["study"]
+    if study["nested_selection"] is None:  # the paper's models (and self-training)
+        study["nested_selection"] = [m for m in study["models"] if m in NESTED_BY_DEFAULT]
+    check = config.setdefault("solver_check", {})
+    if check.get("models") is None:  # every model of eq. (3) in the study
+        check["models"] = [m for m in study["models"] if m in SOLVER_CHECKED]
+    if study["replicate_models"] is None:  # the paper's two models
+        study["replicate_models"] = [m for m in study["models"] if m in ("klr", "ssklr")]
+    return config
+
+
+def checked_config(config: dict, schema_path) -> dict:
+    """``config`` completed with its defaults, or ``ValueError`` with its first problem."""
+    errors = schema_errors(config, schema_path)
+    if errors:
+        raise ValueError(errors[0])
+    for name, spec in config["objects"].items():
+        check_spec(name, spec or {})
+    try:
+        check_params(config.get("simulation") or {})
+    except ValueError as error:
+        raise ValueError(f"simulation: {error}") from None
+    config = completed(config, schema_path)
+    _check_study(config)
+    return config
+
+
+def check_config(config: dict, schema_path) -> None:
+    """Raise ``ValueError`` with the first problem of ``config``."""
+    checked_config(config, schema_path)
+
+
+def _check_study(config: dict) -> None:
+    """The protocol must fit the data: folds divide each class, the pool is big enough."""
+    study, dataset = config["study"], config["dataset"]
+    for key, names in (
+        ("study.offline", study["offline"]),
+        ("onpolicy.objects", config["onpolicy"]["objects"]),
+    ):
+        for name in names:
+            if name not in config["objects"]:
+                raise ValueError(
+                    f"{key}: {name!r} is not one of the objects ({', '.join(config['objects'])})"
+                )
+    models = study["models"]
+    # replicate 0 of the replicates is the main study: its curves are the main curves
+    for key, names in (
+        ("study.kernel_comparison", study["kernel_comparison"]),
+        ("study.nested_selection", study["nested_selection"]),
+        ("study.replicate_models", study["replicate_models"]),
+        ("study.random_at_checkpoints", study["random_at_checkpoints"]),
+    ):
+        for model in names:
+            if model not in models:
+                raise ValueError(
+                    f"{key}: {model!r} is not one of study.models ({', '.join(models)})"
+                )
+    sizes = study["unlabeled_sizes"]
+    if sizes and "ssklr" not in models:
+        raise ValueError("study.unlabeled_sizes: needs ssklr under study.models")
+    replicate_models = study["replicate_models"]
+    if (
+        study["replicates"] > 1
+        and "klr" not in replicate_models
+        and (len(study["strategies"]) < 2 or not replicate_models)
+    ):
+        raise ValueError(
+            "study.replicates: the replicates compare models against klr or strategies "
+            "against random; study.replicate_models and study.strategies give neither"
+        )
+    if study["batch_size"] > 1 and study["added"] % study["batch_size"]:
+        raise ValueError(
+            f"study.batch_size: {study['added']} added (study.added) is not a whole number of "
+            f"batches of {study['batch_size']}"
+        )
+    onpolicy = config["onpolicy"]["params"]
+    if onpolicy["challenger"] is not None:
+        size = batch_strategy(onpolicy["challenger"])[1]
+        if onpolicy["queries"] % size:
+            raise ValueError(
+                f"onpolicy.params.challenger: {onpolicy['queries']} queries "
+                f"(onpolicy.params.queries) are not whole rounds of {size}"
+            )
+    if study["soft_label_noise"] and "ssklr" not in models:
+        raise ValueError("study.soft_label_noise: needs ssklr under study.models")
+    for size in sizes:
+        if size >= dataset["unlabeled"]:
+            raise ValueError(
+                f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
+                f"({dataset['unlabeled']}), the size of the main curves"
+            )
+    robust = config["labels"]["robust"]
+    if robust is not None:
+        test = config["hypotheses"]["count"] - 2 * dataset["per_class"] - dataset["unlabeled"]
+        if robust["test_subset"] > test:
+            raise ValueError(
+                f"labels.robust.test_subset: {robust['test_subset']} test hypotheses asked for, "
+                f"the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
+                "dataset.unlabeled)"
+            )
+    if not study["offline"]:
+        return  # no offline study: its protocol does not constrain the data
+    per_class, folds = dataset["per_class"], study["folds"]
+    if per_class % folds:
+        raise ValueError(
+            f"study.folds: {folds} folds do not divide the {per_class} grasps "
+            "per class of dataset.per_class"
+        )
+    initial, added = study["initial"], study["added"]
+    pool = 2 * (per_class - per_class // folds) - initial
+    if initial % 2 or pool < added:
+        raise ValueError(
+            f"study.added: {added} samples to add, but each realization's pool "
+            f"holds {pool} (study.initial {initial} must be even and leave room)"
+        )
+    for model in config["solver_check"]["models"]:
+        if model not in models:
+            raise ValueError(
+                f"solver_check.models: {model!r} is not one of study.models ({', '.join(models)})"
+            )
+
+
+def checked_config_or_stop(config: dict, schema_path) -> dict:
+    """For the Snakefile: the completed config, or the run ends before any job with one
+    line naming the problem."""
+    from snakemake.exceptions import WorkflowError
+
+    try:
+        return checked_config(config, schema_path)
+    except ValueError as error:
+        raise WorkflowError(f"config: {error}") from None

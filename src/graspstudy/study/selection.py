@@ -1,0 +1,134 @@
+"""Model selection (Sec. V-A): the paper's grid chosen at the initial step, and the honest
+nested selection."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pandas as pd
+
+from ..base.grasps import as_labels
+from ..learn.lockstep import batchable, fit_all, predictors
+from ..learn.metrics import error_rate
+from .dataset import Realization, make_realizations
+
+PAPER_NEIGHBORS = (10, 20, 30, 50)
+PAPER_EPSILONS = (1e-2, 1e-3, 1e-4)
+SPREADING_ALPHAS = (0.2, 0.5, 0.8)
+
+
+def spreading_grid(knn: bool) -> list[dict]:
+    """LabelSpreading's grid: alpha in {0.2, 0.5, 0.8} for the dense kernel graph; for the
+    kNN graph, its k in the paper's K grid at scikit-learn's default alpha 0.2."""
+    if knn:
+        return [{"alpha": 0.2, "n_neighbors": k} for k in PAPER_NEIGHBORS]
+    return [{"alpha": a} for a in SPREADING_ALPHAS]
+
+
+def paper_grid(semi_supervised: bool) -> list[dict]:
+    """The grid of Sec. V-A: n_neighbors in {10, 20, 30, 50} x epsilon in {1e-2, 1e-3, 1e-4}."""
+    if not semi_supervised:
+        return [{"epsilon": e} for e in PAPER_EPSILONS]
+    return [
+        {"n_neighbors": k, "epsilon": e}
+        for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)
+    ]
+
+
+def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
+    """The paper's selection: fit each grid point on every realization's initial set and
+    pick the lowest validation error averaged over realizations (ties: first in the grid).
+
+    ``make_model(**params)`` builds an unfitted model. ``shared``: the
+    :class:`graspstudy.learn.lockstep.SharedUnlabeled` of ``gram`` and ``unlabeled``, to fit the
+    realizations of a grid point in lockstep. Returns (best params, table).
+    """
+    errors = grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled, shared)
+    return _best(grid, errors)
+
+
+def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
+    """(grid points x realizations): the validation error of each grid point fit on each
+    realization's initial set (see :func:`select_model`)."""
+    labeled = np.asarray(labeled)
+    y = as_labels(y, len(labeled), "y")
+    errors = np.zeros((len(grid), len(realizations)))
+    # each fit warm-starts from the previous one of its realization with the same soft
+    # labels (the grid orders epsilon from large to small within them): the same certified
+    # optimum, found in fewer iterations
+    previous, previous_labels = [None] * len(realizations), None
+    for i, params in enumerate(grid):
+        soft = {k: v for k, v in params.items() if k != "epsilon"}
+        warm = previous if soft == previous_labels else None
+        models = [make_model(**params) for _ in realizations]
+        errors[i] = fit_and_validate(
+            models, gram, labeled, y, realizations, unlabeled, shared, warm
+        )
+        previous, previous_labels = models, soft
+    return errors
+
+
+def _best(grid, errors):
+    """(the grid point with the lowest mean error, first on ties; the table)."""
+    rows = [
+        {**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
+        for i, params in enumerate(grid)
+    ]
+    table = pd.DataFrame(rows)
+    best = grid[int(np.argmin(table["mean_error"].to_numpy()))]
+    return dict(best), table
+
+
+def fit_and_validate(
+    models, gram, labeled, y, realizations, unlabeled=(), shared=None, warm_starts=None
+) -> np.ndarray:
+    """Fit model j on realization j's initial set (in lockstep over ``shared`` where the
+    models go in lockstep) and return each one's error on its realization's validation
+    fold."""
+    sets = [(labeled[r.initial], y[r.initial]) for r in realizations]
+    shared = shared if shared is not None and batchable(models[0], unlabeled) else None
+    fit_all(models, gram, sets, unlabeled, shared, warm_starts)
+    return np.array(
+        [
+            error_rate(y[r.validation], proba(labeled[r.validation]))
+            for r, proba in zip(realizations, predictors(models, shared))
+        ]
+    )
+
+
+def select_model_nested(
+    make_model,
+    grid,
+    gram,
+    labeled,
+    y,
+    n_folds=4,
+    n_train_sets=5,
+    n_initial=10,
+    seed=0,
+    unlabeled=(),
+    shared=None,
+) -> dict[int, dict]:
+    """The honest selection: for each outer fold, choose by the same protocol run inside the
+    other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen.
+
+    Returns {fold: params}.
+    """
+    labeled = np.asarray(labeled)
+    y = as_labels(y, len(labeled), "y")
+    outer = make_realizations(y, n_folds, n_train_sets, n_initial, seed)
+    # every fold's inner realizations, as positions into the whole labeled set: one grid
+    # run fits them all (in lockstep where it can)
+    inner, folds = [], []
+    for fold in range(n_folds):
+        validation = next(r.validation for r in outer if r.fold == fold)
+        side = np.setdiff1d(np.arange(len(y)), validation)
+        for r in make_realizations(y[side], n_folds - 1, n_train_sets, n_initial, [seed, fold]):
+            inner.append(
+                Realization(r.number, r.fold, side[r.validation], side[r.initial], side[r.pool])
+            )
+            folds.append(fold)
+    errors = grid_errors(make_model, grid, gram, labeled, y, inner, unlabeled, shared)
+    folds = np.array(folds)
+    return {fold: _best(grid, errors[:, folds == fold])[0] for fold in range(n_folds)}
