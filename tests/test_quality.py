@@ -88,7 +88,7 @@ def test_a_simulated_firm_grasp_has_a_positive_epsilon_and_a_miss_none():
 def test_epsilon_agreement_counts_the_disagreements():
     import pandas as pd
 
-    from graspstudy.sim.quality import epsilon_agreement
+    from graspstudy.analysis.epsilon import epsilon_agreement
 
     labels = pd.DataFrame(
         {

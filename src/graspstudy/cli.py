@@ -199,23 +199,16 @@ def _label(args) -> None:
     from .base.grasps import GRASP_COLUMNS
     from .base.io import read_table, write_parquet
     from .geometry.objects import GraspObject
-    from .sim.trial import check_params, simulate_grasps
+    from .sim.labeling import chunk_rows, label_chunk
 
-    check_params(args.params)
-    if not 0 <= args.chunk < args.chunks:
-        raise ValueError(f"--chunk {args.chunk} is outside 0..{args.chunks - 1}")
+    hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
+    if hypotheses.empty:
+        raise ValueError(f"{args.hypotheses}: no hypotheses to label")
+    chunk_rows(len(hypotheses), args.chunk, args.chunks)  # before any work
     obj = GraspObject.load(args.object)
-    hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
-    part = hypotheses.iloc[np.array_split(np.arange(len(hypotheses)), args.chunks)[args.chunk]]
-    labels = simulate_grasps(
-        obj,
-        part[list(GRASP_COLUMNS)].to_numpy(),
-        seed=args.seed,
-        ids=part["id"].to_numpy(),
-        progress=args.progress,
-        **args.params,
+    labels = label_chunk(
+        obj, hypotheses, args.chunk, args.chunks, args.seed, args.progress, **args.params
     )
-    labels.insert(0, "id", part["id"].to_numpy())
     write_parquet(labels, args.output)
     counts = labels["outcome"].value_counts()
     print(f"{obj.name}: {len(labels)} grasps, " + ", ".join(f"{k} {v}" for k, v in counts.items()))
@@ -242,47 +235,29 @@ def _label(args) -> None:
 )
 def _robust_labels(args) -> None:
     from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_table, write_parquet
-    from .base.seeds import derive_seed
+    from .base.io import read_json, read_table, write_parquet
     from .geometry.objects import GraspObject
-    from .sim.trial import check_params, robust_success
+    from .sim.labeling import robust_labels
 
-    if not (np.isfinite(args.noise_scale) and args.noise_scale >= 0):
-        raise ValueError(f"--noise-scale must be a non-negative number, got {args.noise_scale}")
-    params = check_params(args.params)
-    params["noise"] = {key: args.noise_scale * value for key, value in params["noise"].items()}
-    params = check_params(params)
-    data = json.loads(args.dataset.read_text())
-    test = np.asarray(data["test"], dtype=int)
-    if not 0 <= args.test_subset <= len(test):
-        raise ValueError(
-            f"--test-subset {args.test_subset} is outside 0..{len(test)} (the test set)"
-        )
-    # --seed is the label stage's: zero noise then repeats the nominal labels exactly
-    rng = np.random.default_rng(derive_seed(args.seed, "test_subset"))
-    sample = np.sort(rng.choice(test, args.test_subset, replace=False))
-    ids = np.concatenate([np.asarray(data["labeled"], dtype=int), sample])
-    hypotheses = read_table(args.hypotheses, GRASP_COLUMNS).set_index("id")
+    data = read_json(args.dataset, ("labeled", "test"))
+    hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
     obj = GraspObject.load(args.object)
-    table = robust_success(
+    table = robust_labels(
         obj,
-        hypotheses.loc[ids, list(GRASP_COLUMNS)].to_numpy(),
+        hypotheses,
+        data["labeled"],
+        data["test"],
         args.trials,
-        seed=args.seed,
-        ids=ids,
-        progress=args.progress,
-        **params,
+        args.test_subset,
+        args.noise_scale,
+        args.seed,
+        args.progress,
+        **args.params,
     )
-    table.insert(0, "role", ["labeled"] * (len(ids) - len(sample)) + ["test"] * len(sample))
-    table.insert(0, "id", ids)
-    # the noise it ran under, constant columns: the stability table reads them
-    table["noise_scale"] = args.noise_scale
-    for key, value in sorted(params["noise"].items()):
-        table[key] = value
     write_parquet(table, args.output)
     print(
-        f"{obj.name}: {len(ids)} grasps x {args.trials} noisy executions "
-        f"({json.dumps(params['noise'])}), mean p_success {table['p_success'].mean():.3f}"
+        f"{obj.name}: {len(table)} grasps x {args.trials} noisy executions, "
+        f"mean p_success {table['p_success'].mean():.3f}"
     )
 
 
@@ -294,31 +269,13 @@ def _robust_labels(args) -> None:
     arg("--robust", type=Path, nargs="+", required=True, help="robust label tables"),
 )
 def _label_stability(args) -> None:
-    import pandas as pd
-
-    from .analysis.calibration import label_stability
+    from .analysis.calibration import label_stability_table
     from .base.io import read_table, write_csv
 
-    nominal = {
-        path.parent.name: read_table(path, ("id", "success", "outcome")) for path in args.labels
-    }
-    rows = []
-    for path in args.robust:
-        name = path.parent.name
-        if name not in nominal:
-            raise ValueError(f"{path}: no labels given for object {name!r}")
-        robust = read_table(path, ("id", "role", "trials", "p_success", "noise_scale"))
-        labeled = robust[robust["role"] == "labeled"]  # every level runs on these
-        table = label_stability(nominal[name], labeled)
-        noise = robust.iloc[0]
-        for key in ("noise_scale", "position_sigma", "rotation_sigma", "friction_sigma"):
-            table.insert(0, key, noise[key])
-        table.insert(0, "trials", int(noise["trials"]))
-        table.insert(0, "object", name)
-        rows.append(table)
-    result = pd.concat(rows, ignore_index=True).sort_values(
-        ["object", "noise_scale", "outcome"], kind="stable"
-    )
+    nominal = {p.parent.name: read_table(p, ("id", "success", "outcome")) for p in args.labels}
+    columns = ("id", "role", "trials", "p_success", "noise_scale")
+    robust = [(p.parent.name, read_table(p, columns)) for p in args.robust]
+    result = label_stability_table(nominal, robust)
     write_csv(result, args.output)
     overall = result[result["outcome"] == "all"]
     for row in overall.itertuples():
@@ -439,35 +396,23 @@ def _stopping(args) -> None:
     arg("--figure", type=Path, help="ROC curves and epsilon by outcome (png)"),
 )
 def _epsilon(args) -> None:
-    import pandas as pd
-
-    from .base.io import read_table, write_csv
-    from .sim.quality import epsilon_agreement, epsilon_disagreements
+    from .analysis.epsilon import epsilon_tables
+    from .base.io import read_json, read_table, write_csv
 
     if args.datasets and len(args.datasets) != len(args.labels):
         raise ValueError(f"{len(args.labels)} labels but {len(args.datasets)} datasets given")
-    tables, rows, picks = {}, [], []
-    for k, path in enumerate(args.labels):
-        name = path.parent.name
-        labels = read_table(path, ("id", "success", "outcome", "epsilon", "contact_links"))
-        recorded = json.loads(args.datasets[k].read_text())["recorded"] if args.datasets else []
-        tables[name] = labels
-        rows.append(epsilon_agreement(labels, name))
-        picks.append(epsilon_disagreements(labels, recorded, name=name))
-    table = pd.DataFrame(rows)
+    columns = ("id", "success", "outcome", "epsilon", "contact_links")
+    labels = {p.parent.name: read_table(p, columns) for p in args.labels}
+    recorded = {p.parent.name: read_json(p, ("recorded",))["recorded"] for p in args.datasets or []}
+    table, picks = epsilon_tables(labels, recorded)
     write_csv(table, args.output)
-    write_csv(pd.concat(picks, ignore_index=True), args.disagreements)
+    write_csv(picks, args.disagreements)
     if args.figure:
         from .plots.figures import plot_epsilon
 
-        plot_epsilon(tables, table, args.figure)
-    print(
-        table[
-            ["object", "auc", "auc_touched", "held_without_closure", "dropped_with_large_epsilon"]
-        ]
-        .round(3)
-        .to_string(index=False)
-    )
+        plot_epsilon(labels, table, args.figure)
+    shown = ["object", "auc", "auc_touched", "held_without_closure", "dropped_with_large_epsilon"]
+    print(table[shown].round(3).to_string(index=False))
 
 
 @command(
@@ -478,15 +423,10 @@ def _epsilon(args) -> None:
     arg("--by", default="id", help="comma-separated columns to order by"),
 )
 def _merge(args) -> None:
-    import pandas as pd
-
-    from .base.io import write_parquet
+    from .base.io import merge_tables, read_table, write_parquet
 
     keys = args.by.split(",")
-    table = pd.concat([pd.read_parquet(p) for p in args.chunks], ignore_index=True)
-    table = table.sort_values(keys, kind="stable").reset_index(drop=True)
-    if table.duplicated(keys).any():
-        raise ValueError(f"chunks overlap: a row's {', '.join(keys)} appears twice")
+    table = merge_tables({p: read_table(p, keys) for p in args.chunks}, keys)
     write_parquet(table, args.output)
     print(f"{len(table)} rows from {len(args.chunks)} chunks")
 
@@ -534,8 +474,12 @@ def _record(args) -> None:
 
 
 def _read_ids(path):
-    data = json.loads(Path(path).read_text())
-    ids = data["recorded"] if isinstance(data, dict) else data
+    from .base.io import read_json
+
+    data = read_json(path)
+    ids = data.get("recorded") if isinstance(data, dict) else data
+    if not isinstance(ids, list):
+        raise ValueError(f"{path}: expected a list of ids or an object with 'recorded'")
     return np.asarray(ids, dtype=int)
 
 
@@ -717,37 +661,30 @@ def _strategy(name: str) -> str:
     *PROTOCOL,
 )
 def _curves(args) -> None:
-    import pandas as pd
-
-    from .base.io import write_parquet
+    from .base.io import read_json, write_parquet
     from .study.dataset import realization_numbers
-    from .study.offline import clarabel_notice, run_curves
+    from .study.offline import clarabel_notice, prediction_table, run_curves
 
     if (args.part is None) != (args.per_job is None):
         raise ValueError("--part and --per-job go together")
+    params = read_json(args.selection, ("paper",))["paper"]
+    numbers = realization_numbers(args.folds * args.train_sets, args.part, args.per_job)
     data = _study_data(args)
     if args.unlabeled_size is not None:
         data = data.with_unlabeled(args.unlabeled_size, args.seed)
-    selection = json.loads(args.selection.read_text())
-    numbers = realization_numbers(args.folds * args.train_sets, args.part, args.per_job)
     if args.solver == "clarabel":
         notice = clarabel_notice(data, args.model, _protocol(args), len(numbers))
         print(f"graspstudy curves: {notice}", file=sys.stderr, flush=True)
-    bar = None
-    if args.progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(numbers), desc=f"{args.model} {args.strategy}", unit="curve")
     predictions = [] if args.predictions else None
     table = run_curves(
         data,
         args.model,
         args.strategy,
-        selection["paper"],
+        params,
         _protocol(args),
         args.seed,
         numbers,
-        progress=(lambda _: bar.update()) if bar else None,
+        progress=args.progress,
         solver=args.solver,
         soft_label_noise=args.soft_label_noise,
         checkpoints_only=args.checkpoints_only,
@@ -755,16 +692,12 @@ def _curves(args) -> None:
         beta=args.beta,
     )
     if args.predictions:
-        kept = pd.concat(predictions, ignore_index=True)
-        kept.insert(2, "id", data.test[kept.pop("test").to_numpy()])
-        kept.insert(0, "strategy", args.strategy)
-        kept.insert(0, "model", table["model"].iloc[0])
-        write_parquet(kept, args.predictions)
+        write_parquet(prediction_table(data, predictions, table, args.strategy), args.predictions)
     write_parquet(table, args.output)
     last = table[table["step"] == table["step"].max()]
     print(
-        f"{table['model'].iloc[0]} {args.strategy}: {len(numbers)} curves, final validation error "
-        f"{last['error'].mean():.3f}"
+        f"{table['model'].iloc[0]} {args.strategy}: {len(numbers)} curves, final validation "
+        f"error {last['error'].mean():.3f}"
     )
 
 
@@ -782,10 +715,11 @@ def _curves(args) -> None:
 def _soft_labels(args) -> None:
     import pandas as pd
 
-    from .base.io import write_parquet
+    from .base.io import read_table, write_parquet
     from .study.offline import soft_label_rows
 
-    curves = pd.concat([pd.read_parquet(p) for p in args.curves], ignore_index=True)
+    columns = ("strategy", "realization", "step", "queried")
+    curves = pd.concat([read_table(p, columns) for p in args.curves], ignore_index=True)
     table = soft_label_rows(
         _study_data(args), curves, _protocol(args), args.seed, args.neighbours, args.sizes
     )
@@ -808,17 +742,13 @@ def _soft_labels(args) -> None:
     arg("tables", type=Path, nargs="+", help="results/{object}/soft_labels.parquet"),
 )
 def _soft_label_figures(args) -> None:
-    import pandas as pd
-
-    from .base.io import write_csv
+    from .analysis.summary import stack_objects
+    from .base.io import read_table, write_csv
     from .plots.figures import plot_soft_labels
 
-    table = pd.concat(
-        [pd.read_parquet(p).assign(object=p.parent.name) for p in args.tables], ignore_index=True
-    )
-    table.insert(0, "object", table.pop("object"))
+    table = stack_objects({p.parent.name: read_table(p, ("accuracy",)) for p in args.tables})
     write_csv(table, args.output)
-    stats = pd.read_parquet(args.statistics)
+    stats = read_table(args.statistics, ("object", "model", "strategy", "step"))
     for obj in sorted(table["object"].unique()):
         plot_soft_labels(table, stats, obj, args.figures / f"{obj}_soft_labels.png")
     print(f"{len(table)} rows; figures in {args.figures}")
@@ -841,10 +771,10 @@ def _soft_label_figures(args) -> None:
     *PROTOCOL,
 )
 def _solver_check(args) -> None:
-    from .base.io import write_csv
+    from .base.io import read_json, write_csv
     from .study.offline import require_agreement, solver_check
 
-    documents = [json.loads(p.read_text()) for p in args.selections]
+    documents = [read_json(p, ("model", "paper")) for p in args.selections]
     selections = {document["model"]: document["paper"] for document in documents}
     numbers = None if args.realizations < 0 else args.realizations
     table = solver_check(
@@ -867,13 +797,14 @@ def _solver_check(args) -> None:
 )
 def _affordance(args) -> None:
     from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_table
+    from .base.io import read_json, read_table
     from .geometry.objects import GraspObject
     from .plots.figures import plot_affordance
     from .sim.recording import write_affordance_recording
     from .study.offline import affordance
 
-    probability = affordance(_study_data(args), json.loads(args.selection.read_text())["paper"])
+    params = read_json(args.selection, ("paper",))["paper"]
+    probability = affordance(_study_data(args), params)
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
     plot_affordance(obj, hypotheses, probability, args.figure)
@@ -897,23 +828,22 @@ def _affordance(args) -> None:
     SEED,
 )
 def _onpolicy(args) -> None:
+    from .analysis.onpolicy import summarize_run
     from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_table, write_csv, write_json
-    from .base.params import with_defaults
+    from .base.io import read_json, read_table, write_csv, write_json
     from .geometry.objects import GraspObject
     from .learn.kernels import ProjectedGram
     from .plots.figures import plot_initial_set
     from .sim.trial import check_params
-    from .analysis.onpolicy import summarize_run
-    from .study.onpolicy import DEFAULTS, run, strategy_order
+    from .study.onpolicy import check_onpolicy_params, run
 
-    strategy_order(with_defaults(args.params, DEFAULTS, "on-policy"))  # before any work
+    check_onpolicy_params(args.params)  # before any work
     check_params(args.sim_params)
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
     labels = read_table(args.labels, ("id", "success"))
     gram = ProjectedGram.load(args.gram)
-    unlabeled = np.asarray(json.loads(args.dataset.read_text())["unlabeled"], dtype=int)
+    unlabeled = np.asarray(read_json(args.dataset, ("unlabeled",))["unlabeled"], dtype=int)
     result = run(
         obj,
         hypotheses,

@@ -146,3 +146,24 @@ def label_stability(nominal: pd.DataFrame, robust: pd.DataFrame) -> pd.DataFrame
             }
         )
     return pd.DataFrame(rows)
+
+
+def label_stability_table(nominal: dict, robust: list) -> pd.DataFrame:
+    """:func:`label_stability` of every robust table: ``nominal`` maps an object's name to
+    its labels table, ``robust`` lists (object name, robust table) pairs, one per noise
+    level. Rows carry the object, the trials and the noise they ran under."""
+    rows = []
+    for name, table in robust:
+        if name not in nominal:
+            raise ValueError(f"no labels given for object {name!r}")
+        labeled = table[table["role"] == "labeled"]  # every level runs on these
+        rows_of = label_stability(nominal[name], labeled)
+        noise = table.iloc[0]
+        for key in ("noise_scale", "position_sigma", "rotation_sigma", "friction_sigma"):
+            rows_of.insert(0, key, noise[key])
+        rows_of.insert(0, "trials", int(noise["trials"]))
+        rows_of.insert(0, "object", name)
+        rows.append(rows_of)
+    return pd.concat(rows, ignore_index=True).sort_values(
+        ["object", "noise_scale", "outcome"], kind="stable"
+    )

@@ -269,3 +269,12 @@ def kernel_table(paths) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows).sort_values(["object", "kernel"])
+
+
+def stack_objects(tables: dict) -> pd.DataFrame:
+    """One table of every object's (``tables``: object name -> table), ``object`` first."""
+    table = pd.concat(
+        [frame.assign(object=name) for name, frame in tables.items()], ignore_index=True
+    )
+    table.insert(0, "object", table.pop("object"))
+    return table

@@ -41,13 +41,68 @@ def write_csv(table, path, float_format="%.6g") -> None:
         table.to_csv(tmp, index=False, float_format=float_format)
 
 
-def read_table(path, columns):
-    """A Parquet table with at least ``columns``; a missing one raises ``ValueError`` naming
-    the file and the columns."""
+def _exists(path) -> Path:
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such file")
+    return path
+
+
+def read_table(path, columns=()):
+    """A Parquet table with at least ``columns``; a missing file, a file that is not
+    Parquet or a missing column raises ``ValueError`` naming the file (and the columns)."""
     import pandas as pd
 
-    table = pd.read_parquet(path)
+    path = _exists(path)
+    try:
+        table = pd.read_parquet(path)
+    except Exception as error:  # pyarrow's errors have no common base beyond this
+        raise ValueError(f"{path}: not a Parquet table ({_first_line(error)})") from None
     missing = [c for c in columns if c not in table.columns]
     if missing:
         raise ValueError(f"{path}: missing columns {', '.join(missing)}")
+    return table
+
+
+def read_json(path, keys=()) -> dict | list:
+    """A JSON document; with ``keys``, an object holding each of them. A missing file,
+    text that is not JSON or a missing key raises ``ValueError`` naming the file (and the
+    key)."""
+    path = _exists(path)
+    try:
+        data = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: not JSON ({error})") from None
+    if keys and not isinstance(data, dict):
+        raise ValueError(f"{path}: expected a JSON object with {', '.join(keys)}")
+    missing = [k for k in keys if k not in data]
+    if missing:
+        raise ValueError(f"{path}: missing key {missing[0]!r}")
+    return data
+
+
+def _first_line(error) -> str:
+    text = str(error).strip().splitlines()
+    return text[0][:200] if text else type(error).__name__
+
+
+def merge_tables(tables: dict, keys) -> pd.DataFrame:  # noqa: F821
+    """One table of the chunk tables ``tables`` (path -> table), ordered by ``keys``: every
+    chunk must have the first one's columns, and no row's keys may appear twice (each
+    failure raises ``ValueError`` naming the chunk, or the keys)."""
+    import pandas as pd
+
+    paths = list(tables)
+    columns = list(tables[paths[0]].columns)
+    for path in paths[1:]:
+        if list(tables[path].columns) != columns:
+            extra = sorted(set(tables[path].columns) ^ set(columns))
+            raise ValueError(
+                f"{path}: its columns differ from {paths[0]}'s"
+                + (f" ({', '.join(map(str, extra[:5]))})" if extra else " (their order)")
+            )
+    table = pd.concat(list(tables.values()), ignore_index=True)
+    table = table.sort_values(list(keys), kind="stable").reset_index(drop=True)
+    if table.duplicated(list(keys)).any():
+        raise ValueError(f"chunks overlap: a row's {', '.join(keys)} appears twice")
     return table

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg
@@ -17,6 +18,17 @@ BANDWIDTH_SUBSAMPLE = 2000
 BANDWIDTH_SEED = 0
 # Eigenvalues below this fraction of the largest count as zero in the projection.
 PROJECTION_RTOL = 1e-10
+# what a saved Gram holds (ProjectedGram.save)
+GRAM_KEYS = (
+    "points",
+    "bandwidths",
+    "rotation",
+    "matrix",
+    "head_values",
+    "head_vectors",
+    "negative_mass",
+    "rank",
+)
 
 
 def _check_rotation(rotation: str) -> None:
@@ -245,7 +257,19 @@ class ProjectedGram:
 
     @classmethod
     def load(cls, path):
-        with np.load(path, allow_pickle=False) as f:
+        """The Gram saved by :meth:`save`; a missing file, or one that is not such a Gram,
+        raises ``ValueError`` naming the file."""
+        path = Path(path)
+        if not path.is_file():
+            raise ValueError(f"{path}: no such file")
+        try:
+            f = np.load(path, allow_pickle=False)
+        except (OSError, ValueError):
+            raise ValueError(f"{path}: not a Gram (.npz) file") from None
+        with f:
+            missing = [k for k in GRAM_KEYS if k not in f.files]
+            if missing:
+                raise ValueError(f"{path}: not a Gram file, no {missing[0]!r}")
             return cls(
                 points=f["points"],
                 sigma_s=float(f["bandwidths"][0]),

@@ -155,7 +155,10 @@ def _check_study(config: dict) -> None:
         )
     onpolicy = config["onpolicy"]["params"]
     if onpolicy["challenger"] is not None:
-        size = batch_strategy(onpolicy["challenger"])[1]
+        try:
+            size = batch_strategy(onpolicy["challenger"])[1]
+        except ValueError as error:
+            raise ValueError(f"onpolicy.params.challenger: {error}") from None
         if onpolicy["queries"] % size:
             raise ValueError(
                 f"onpolicy.params.challenger: {onpolicy['queries']} queries "

@@ -20,7 +20,7 @@ from ..base.names import (
     SOLVER_CHECKED,
     batch_strategy,
 )
-from ..learn.ablation import OracleSoftLabelSSKLR
+from ..learn.ablation import OracleSoftLabelSSKLR, flips
 from ..learn.estimators import MODELS, STUDY_MODELS
 from ..learn.kernels import ProjectedGram, joint_kernel
 from ..learn.lockstep import SharedUnlabeled, batchable
@@ -226,7 +226,7 @@ def run_curves(
     protocol: dict,
     seed: int,
     numbers,
-    progress=None,
+    progress=False,
     solver="newton",
     soft_label_noise=None,
     checkpoints_only=False,
@@ -262,6 +262,13 @@ def run_curves(
         options["stop"] = data.unlabeled
     # all curves at once, in lockstep where they share the unlabeled block
     shared = data.shared() if batchable(make(**params), data.unlabeled) else None
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        rounds = len(range(0, protocol["added"] + 1, size))
+        fits = len(numbers) * (rounds if record_steps is None else len(record_steps))
+        bar = tqdm(total=fits, desc=f"{model} {strategy}", unit="fit")
     frames = learning_curves(
         lambda: make(**params),
         data.gram,
@@ -275,17 +282,27 @@ def run_curves(
         record_steps,
         predictions,
         shared,
+        on_step=None if bar is None else (lambda step, fitted: bar.update()),
         **options,
     )
-    if progress is not None:
-        for number in numbers:
-            progress(number)
+    if bar is not None:
+        bar.close()
     table = pd.concat(frames, ignore_index=True)
     table.insert(0, "unlabeled", len(data.unlabeled) if semi else 0)
     table.insert(0, "strategy", strategy)
     table.insert(0, "model", model)
     table.insert(0, "kernel", data.gram.rotation)
     return table
+
+
+def prediction_table(data: StudyData, predictions: list, curves: pd.DataFrame, strategy: str):
+    """The test predictions that :func:`run_curves` gathered in ``predictions`` as one
+    table: model, strategy, realization, step, id (the test grasp's), proba, train_share."""
+    kept = pd.concat(predictions, ignore_index=True)
+    kept.insert(2, "id", data.test[kept.pop("test").to_numpy()])
+    kept.insert(0, "strategy", strategy)
+    kept.insert(0, "model", curves["model"].iloc[0])
+    return kept
 
 
 def soft_label_rows(

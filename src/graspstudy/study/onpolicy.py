@@ -73,7 +73,7 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
 
     from ..base.seeds import derive_seed
 
-    p = with_defaults(params, DEFAULTS, "on-policy")
+    p = check_onpolicy_params(params)
     order = strategy_order(p)
     repetitions = [
         _Repetition(
@@ -160,7 +160,10 @@ def strategy_order(p) -> tuple:
     challenger = p["challenger"]
     if challenger is None:
         return ORDER
-    _, size = batch_strategy(challenger)
+    try:
+        _, size = batch_strategy(challenger)
+    except ValueError as error:
+        raise ValueError(f"challenger: {error}") from None
     if p["queries"] % size:
         raise ValueError(
             f"on-policy challenger {challenger}: {p['queries']} queries are not whole rounds "
@@ -169,6 +172,15 @@ def strategy_order(p) -> tuple:
     if challenger in ORDER:
         raise ValueError(f"on-policy challenger {challenger} is already one of {ORDER}")
     return (*ORDER, challenger)
+
+
+def check_onpolicy_params(params: dict) -> dict:
+    """The on-policy parameters completed from ``DEFAULTS``; an unknown key or a challenger
+    that is no strategy, or does not fit the queries in whole rounds, raises
+    ``ValueError`` naming it."""
+    p = with_defaults(params, DEFAULTS, "on-policy")
+    strategy_order(p)
+    return p
 
 
 class _Repetition:
