@@ -41,8 +41,7 @@ labels:
   chunks: 8                    # parallel labeling jobs per object
   # beyond the paper: the labeled 200 and 1000 test grasps of each offline object executed 5
   # times under simulation.noise (p_success, for the calibration), and the labeled ones
-  # again at zero, half and double the noise (the label-stability table); about 100 s on
-  # 2 cores
+  # again at zero, half and double the noise (the label-stability table)
   robust: {trials: 5, test_subset: 1000, noise_scales: [0, 0.5, 1, 2]}
 recordings: labeled            # which grasps get a rerun recording: all, labeled or none
 
@@ -57,12 +56,12 @@ study:
   offline: [table_tennis_paddle]
   # selftraining: the baseline of the paper's ref. [20]; ssklr_consistent, klr_sum, ssklr_sum:
   # the other readings of eq. (3) and (1) (see the readings figure; ssklr_sum with random
-  # sampling at 0/10/25/50 added only: at its selected epsilon / l a solve takes seconds);
+  # sampling at 0/10/25/50 added only: its selected epsilon / l makes every solve slow);
   # labelspreading(_knn): scikit-learn's LabelSpreading on the joint kernel (random sampling)
   models: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum, labelspreading,
            labelspreading_knn]
-  # these models' random-sampling curves at 0/10/25/50 added only (the same queries; about
-  # 50 s less each), their uncertainty-sampling curves at every step
+  # these models' random-sampling curves at 0/10/25/50 added only (the same queries, fewer
+  # fits), their uncertainty-sampling curves at every step
   random_at_checkpoints: [ssklr_consistent, selftraining]
   strategies: [random, uncertainty]
   # beyond the paper, for every model that queries by its model (the main curves only):
@@ -84,9 +83,9 @@ study:
   added: 50
   realizations_per_job: 20     # realizations per curve job: fits of one job share the
                                # unlabeled block (solved in lockstep), so one job for all 20
-  solver: newton               # or clarabel: every step by cvxpy/Clarabel (hours at this scale)
+  solver: newton               # or clarabel: every step by cvxpy/Clarabel (far slower here)
   # beyond the paper: SSKLR's curves again with smaller unlabeled sets (nested subsets of the
-  # 4000), for the error-against-u figure (about 30 s more on 2 cores)
+  # 4000), for the error-against-u figure
   unlabeled_sizes: [250, 1000]
   # beyond the paper: the soft-label ablation, SSKLR's random-sampling curves again with
   # soft labels that are the simulated labels, this percentage of them flipped (evaluated
@@ -115,9 +114,9 @@ onpolicy:
     challenger: diverse_b5
 
 # The initial models of 4 realizations (one per fold) solved by both solvers (newton and
-# cvxpy/Clarabel; -1 checks all 20, about 2 more minutes on 2 cores). SSKLR is checked on a
-# 500-point subsample of the unlabeled set: at u = 4000 one Clarabel solve takes about
-# 45 minutes on one core (set unlabeled: 4000, realizations: 2 for that).
+# cvxpy/Clarabel; -1 checks all 20). SSKLR is checked on a 500-point subsample of the
+# unlabeled set: Clarabel's cost grows steeply with it (docs/speed.md; set unlabeled: 4000,
+# realizations: 2 to check the full size).
 solver_check:
   unlabeled: 500
   realizations: 4

@@ -18,14 +18,10 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core, before numpy loa
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
-import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).parent))
-from synthetic import paddle_like_hypotheses  # noqa: E402
 
 from graspstudy import (  # noqa: E402
     KLR,
@@ -37,6 +33,7 @@ from graspstudy import (  # noqa: E402
 )
 from graspstudy.base.io import write_json  # noqa: E402
 from graspstudy.learn.solvers import ClarabelProblem  # noqa: E402
+from graspstudy.learn.synthetic import paddle_like_hypotheses  # noqa: E402
 from graspstudy.study.curves import learning_curve  # noqa: E402
 from graspstudy.study.dataset import make_realizations
 

@@ -21,7 +21,7 @@ from graspstudy.base.seeds import derive_seed
 from graspstudy.geometry.objects import GraspObject
 from graspstudy.sim.quality import ferrari_canny
 from graspstudy.sim.scene import configure_physx
-from graspstudy.sim.trial import GraspTrial, check_params
+from graspstudy.sim.trial import GraspTrial, check_sim_params
 
 
 class PartsTrial(GraspTrial):
@@ -48,7 +48,7 @@ def line_spread(points) -> float:
 
 def explain(results: Path, config: dict) -> pd.DataFrame:
     picks = pd.read_csv(results / "epsilon_disagreements.csv")
-    params = check_params(config.get("simulation") or {})
+    params = check_sim_params(config.get("simulation") or {})
     configure_physx(params)  # as simulate_grasps does: the same trials as the labels
     rows = []
     for obj_name, group in picks.groupby("object", sort=False):

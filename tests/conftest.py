@@ -1,11 +1,7 @@
-import sys
-
 import numpy as np
 import pytest
 from runner import ROOT, snakemake
 from scipy.spatial.transform import Rotation
-
-sys.path.insert(0, str(ROOT / "benchmarks"))  # synthetic.py: paddle-like hypotheses
 
 
 def random_grasps(n, seed=0, spread=1.0):

@@ -6,7 +6,7 @@ from conftest import random_grasps, smooth_labels
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths
 from graspstudy.learn import solvers
-from graspstudy.learn.lockstep import SharedUnlabeled, batchable, fit_many
+from graspstudy.learn.lockstep import SharedUnlabeled, fit_many, in_lockstep
 from graspstudy.study.curves import learning_curve, learning_curves
 from graspstudy.study.dataset import make_realizations
 from graspstudy.study.selection import select_model
@@ -45,7 +45,7 @@ def test_products_are_the_blocks_of_the_gram(problem):
 def test_fits_in_lockstep_equal_fits_one_at_a_time(problem):
     gram, y, labeled, unlabeled, test = problem
     shared = SharedUnlabeled(gram, unlabeled, labeled, test)
-    assert batchable(SSKLR(), unlabeled) and not batchable(SSKLR(solver="clarabel"), unlabeled)
+    assert in_lockstep(SSKLR(), unlabeled) and not in_lockstep(SSKLR(solver="clarabel"), unlabeled)
     sets = [labeled[:n] for n in (6, 12, 40)]
     params = [
         dict(epsilon=1e-2, n_neighbors=10),

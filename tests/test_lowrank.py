@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from synthetic import paddle_like_hypotheses
 
 from graspstudy import (
     KLR,
@@ -14,6 +13,7 @@ from graspstudy import (
     make_realizations,
     standardize_positions,
 )
+from graspstudy.learn.synthetic import paddle_like_hypotheses
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
 from graspstudy.sim.noise import NOISE_DEFAULTS, check_noise, noisy_execution
-from graspstudy.sim.trial import ROBUST_COLUMNS, check_params, robust_success
+from graspstudy.sim.trial import ROBUST_COLUMNS, check_sim_params, robust_success
 
 POSE = np.array(
     [0.01, -0.02, 0.03, *Rotation.from_euler("xyz", [0.3, -1.0, 2.0]).as_quat(scalar_first=True)]
@@ -50,7 +50,7 @@ def test_the_executed_pose_scatters_with_the_given_sigmas():
 )
 def test_bad_noise_is_refused_naming_the_key(noise, message):
     with pytest.raises(ValueError, match=message):
-        check_params({"noise": noise})
+        check_sim_params({"noise": noise})
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS, check_params
+from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS, check_sim_params
 
 FROM_BELOW = [1.0, 0.0, 0.0, 0.0]  # approach +z: the hand comes up from below
 
@@ -57,7 +57,7 @@ def test_an_object_resting_on_an_upturned_hand_is_dropped():
     from graspstudy.sim.trial import GraspTrial
 
     ball = make_object("sphere", radius=0.07)
-    params = check_params({})
+    params = check_sim_params({})
     configure_physx(params)
     trial = GraspTrial(ball, _grasp([0, 0, -0.05]), params, np.random.default_rng(0))
     result = trial.run()
@@ -112,11 +112,11 @@ def test_labels_are_deterministic_and_independent_of_batching(box):
 
 def test_bad_simulation_parameters_are_refused():
     with pytest.raises(ValueError, match="unknown simulation parameter 'spred'"):
-        check_params({"spred": 1.0})
+        check_sim_params({"spred": 1.0})
     with pytest.raises(ValueError, match="spread must be in"):
-        check_params({"spread": 4.0})
+        check_sim_params({"spread": 4.0})
     with pytest.raises(ValueError, match="timestep must be positive"):
-        check_params({"timestep": -1})
+        check_sim_params({"timestep": -1})
 
 
 def test_an_exploding_simulation_is_labeled_not_raised(box):
@@ -167,7 +167,7 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
     from graspstudy.sim.scene import configure_physx
     from graspstudy.sim.trial import GraspTrial
 
-    params = check_params({})
+    params = check_sim_params({})
     configure_physx(params)
     trial = GraspTrial(box, _grasp([0, 0, 0]), params, np.random.default_rng(0), record=True)
     trial._step()

@@ -450,9 +450,9 @@ def _record(args) -> None:
     from .base.grasps import GRASP_COLUMNS
     from .base.io import read_table
     from .geometry.objects import GraspObject
-    from .sim.trial import check_params, simulate_grasps
+    from .sim.trial import check_sim_params, simulate_grasps
 
-    check_params(args.params)
+    check_sim_params(args.params)
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, GRASP_COLUMNS).set_index("id", drop=False)
     ids = _read_ids(args.ids) if args.ids else hypotheses["id"].to_numpy()
@@ -834,11 +834,11 @@ def _onpolicy(args) -> None:
     from .geometry.objects import GraspObject
     from .learn.kernels import ProjectedGram
     from .plots.figures import plot_initial_set
-    from .sim.trial import check_params
+    from .sim.trial import check_sim_params
     from .study.onpolicy import check_onpolicy_params, run
 
     check_onpolicy_params(args.params)  # before any work
-    check_params(args.sim_params)
+    check_sim_params(args.sim_params)
     obj = GraspObject.load(args.object)
     hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
     labels = read_table(args.labels, ("id", "success"))

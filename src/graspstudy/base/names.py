@@ -16,12 +16,12 @@ MODEL_NAMES = (
     "labelspreading_knn",
 )
 # scikit-learn's LabelSpreading on the joint kernel: its curves use random sampling and are
-# evaluated at the summary's checkpoints only (a fit takes about 0.5 s at u = 4000, and
-# random queries do not need the model in between); no nested selection
+# evaluated at the summary's checkpoints only (random queries do not need the model in
+# between); no nested selection
 GRAPH_MODELS = ("labelspreading", "labelspreading_knn")
 # models whose curves use random sampling, evaluated at the checkpoints only: LabelSpreading,
 # and SSKLR with eq. (1)'s sum, whose selected epsilon / l makes each Newton solve at
-# u = 4000 take seconds (every step of its 20 curves: about 20 minutes a strategy)
+# u = 4000 slow (docs/speed.md gives the costs)
 CHECKPOINT_MODELS = (*GRAPH_MODELS, "ssklr_sum")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
 # the models of eq. (3), in every reading, that the solver check solves by both solvers

@@ -157,18 +157,6 @@ def _cylinder(radius, height, at=(0, 0, 0), rotation=None, sections=SECTIONS):
     return cylinder
 
 
-def _frustum(r_bottom, r_top, z_bottom, z_top, sections=SECTIONS):
-    angles = np.linspace(0, 2 * np.pi, sections, endpoint=False)
-    ring = np.column_stack([np.cos(angles), np.sin(angles)])
-    points = np.vstack(
-        [
-            np.column_stack([r_bottom * ring, np.full(sections, z_bottom)]),
-            np.column_stack([r_top * ring, np.full(sections, z_top)]),
-        ]
-    )
-    return trimesh.convex.convex_hull(points)
-
-
 def _about(axis, angle):
     return rotation_matrix(angle, axis)
 
@@ -543,7 +531,7 @@ RELATIONS = {
 }
 
 
-def check_params(name: str, params: dict, prefix: str | None = None) -> None:
+def check_object_params(name: str, params: dict, prefix: str | None = None) -> None:
     """Refuse a library parameter that is unknown, of the wrong type or out of range
     (lengths, densities and frictions positive and finite, ``segments`` an integer of at
     least 3, ``extents`` three of them), naming it, before anything is built."""
@@ -599,10 +587,10 @@ def _numeric(value) -> bool:
 
 def make_object(name: str, **params) -> GraspObject:
     """Build a library object; ``params`` override its dimensions, ``density`` and ``friction``
-    (each checked by ``check_params``)."""
+    (each checked by ``check_object_params``)."""
     if name not in LIBRARY:
         raise ValueError(f"unknown object {name!r}; known: {', '.join(LIBRARY)}")
-    check_params(name, params)
+    check_object_params(name, params)
     builder = LIBRARY[name]
     arguments = dict(params)
     # objects of several materials (the hammer) take one density override for all parts
@@ -653,7 +641,7 @@ def check_spec(name: str, spec: dict) -> None:
             f"objects.{name}: unknown object type {kind!r}; known: "
             f"{', '.join(LIBRARY)} (or give a mesh: path)"
         )
-    check_params(kind, spec, f"objects.{name}.")
+    check_object_params(kind, spec, f"objects.{name}.")
 
 
 def _mesh_file_problem(path) -> str | None:

@@ -11,9 +11,9 @@ are gathered once.
 
 The answers are the same certified optima as one fit at a time; only the rounding of the
 products differs (sums in another order). With the same Newton iterations p moves by about
-1e-11 at the selected epsilon (5e-8 at 1e-4; tests/test_batch.py, benchmarks/bench_batch.py);
-where the rounding moves a duality gap across the stopping threshold, one Newton step more
-or less moves p by up to about 1e-7, the precision to which the optimum fixes p.
+1e-11 at the selected epsilon (5e-8 at 1e-4; tests/learn/test_lockstep.py,
+benchmarks/bench_lockstep.py); where the rounding moves a duality gap across the stopping
+threshold, one Newton step more or less moves p by up to about 1e-7, the precision to which the optimum fixes p.
 Which fits share the rounds moves that rounding (the matrix product may take another path
 for another number of rows), so a run is reproducible for a given cut of realizations into
 jobs (``study.realizations_per_job``).
@@ -30,8 +30,8 @@ from .soft_labels import nearest_unlabeled
 from .solvers import solve_newton_many
 
 # Unlabeled grasps from which fits go in lockstep (by conjugate gradients, preconditioned
-# by the Gram's head eigenpairs): at 1000 a 20-realization curve job takes 7 s this way and
-# 64 s by direct Newton steps, with the same queries; at 100 the direct steps are as fast.
+# by the Gram's head eigenpairs): far faster than direct Newton steps at u = 1000 with the
+# same queries, no faster at u = 100 (benchmarks/bench_lockstep.py measures it).
 LOCKSTEP_SIZE = 200
 
 
@@ -93,18 +93,18 @@ class SharedUnlabeled:
         neighbours = np.column_stack([self._ranked[c][:k] for c in columns.tolist()])
         return self.raw[:, columns], neighbours
 
-    def products(self, precision, batch, train_positions):
-        """K x for each (problem, x) of ``batch``: one product over the shared block for all
+    def products(self, precision, requests, train_positions):
+        """K x for each (problem, x) of ``requests``: one product over the shared block for all
         of them. As rows (x' K, K symmetric): OpenBLAS streams the large matrix once for a
         few right-hand rows, where K X with a few columns costs as much as one product each.
         """
         K = self.K_single if precision == "single" else self.K
         # at least two rows: one alone would go to a matrix-vector product
-        X = np.zeros((max(2, len(batch)), K.shape[0]), dtype=batch[0][1].dtype)
-        for j, (problem, x) in enumerate(batch):
+        X = np.zeros((max(2, len(requests)), K.shape[0]), dtype=requests[0][1].dtype)
+        for j, (problem, x) in enumerate(requests):
             X[j, train_positions[problem]] = x
         KX = X @ K
-        return [KX[j, train_positions[problem]] for j, (problem, _) in enumerate(batch)]
+        return [KX[j, train_positions[problem]] for j, (problem, _) in enumerate(requests)]
 
     def rows_at(self, indices) -> np.ndarray:
         """Positions of Gram indices in ``self.rows`` (the shared and scored rows)."""
@@ -122,7 +122,7 @@ class SharedUnlabeled:
         return list(expit(2 * (self.K_RN @ alpha)).T[: len(models)])
 
 
-def batchable(model, unlabeled) -> bool:
+def in_lockstep(model, unlabeled) -> bool:
     """Whether :func:`fit_many` solves this model in lockstep with others on ``unlabeled``:
     an SSKLR (any reading, or the soft-label ablation's) by Newton on at least
     ``LOCKSTEP_SIZE`` unlabeled grasps (below that a fit is cheap, and is left to the model
@@ -149,7 +149,7 @@ def fit_many(models, shared: SharedUnlabeled, training_sets, warm_starts=None, u
         prepared.append((train, c))
     positions = [shared.positions(train) for train, _ in prepared]
     solutions = solve_newton_many(
-        problems, lambda precision, batch: shared.products(precision, batch, positions)
+        problems, lambda precision, requests: shared.products(precision, requests, positions)
     )
     for model, (train, c), solution in zip(models, prepared, solutions):
         model.lockstep_solved(gram, train, c, solution)
@@ -194,7 +194,7 @@ def predictors(models, shared=None):
 
 def shared_for(model, gram, unlabeled, anchors, scored=()):
     """The :class:`SharedUnlabeled` that ``model``'s kind fits in lockstep on
-    ``unlabeled``, or None where it is fit one at a time (:func:`batchable`)."""
-    if not batchable(model, unlabeled):
+    ``unlabeled``, or None where it is fit one at a time (:func:`in_lockstep`)."""
+    if not in_lockstep(model, unlabeled):
         return None
     return SharedUnlabeled(gram, unlabeled, anchors, scored)

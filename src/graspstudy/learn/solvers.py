@@ -253,8 +253,8 @@ def solve_newton_many(problems, products) -> list[Solution]:
         # wait until every problem does, so that one pass over K serves them all
         waiting = {kind for kind, _ in pending.values()}
         precision = "single" if "single" in waiting else "double"
-        batch = [(i, x) for i, (kind, x) in pending.items() if kind == precision]
-        for (i, _), product in zip(batch, products(precision, batch)):
+        requests = [(i, x) for i, (kind, x) in pending.items() if kind == precision]
+        for (i, _), product in zip(requests, products(precision, requests)):
             try:
                 pending[i] = problems[i].send(product)
             except StopIteration as done:
@@ -322,7 +322,7 @@ class ClarabelProblem:
         if self.weights is not None:
             self.weights.value = weights
         # faer's supernodal LDL: the KKT system holds the dense factor L, where it is
-        # several times faster than the default QDLDL (measured: 4.5 s vs 26 s at n = 1000).
+        # several times faster than the default QDLDL (benchmarks/bench_solvers.py).
         self.problem.solve(
             solver="CLARABEL",
             tol_gap_abs=1e-9,

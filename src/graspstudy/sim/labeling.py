@@ -9,7 +9,7 @@ import pandas as pd
 
 from ..base.grasps import GRASP_COLUMNS
 from ..base.seeds import derive_seed
-from .trial import check_params, robust_success, simulate_grasps
+from .trial import check_sim_params, robust_success, simulate_grasps
 
 
 def chunk_rows(n: int, chunk: int, chunks: int) -> np.ndarray:
@@ -26,7 +26,7 @@ def label_chunk(
 ) -> pd.DataFrame:
     """The nominal labels of one chunk of ``hypotheses`` (id and the grasp columns): one
     row per grasp, ``id`` first, then :func:`simulate_grasps`'s columns."""
-    check_params(params)
+    check_sim_params(params)
     if hypotheses.empty:
         raise ValueError("no hypotheses to label")
     part = hypotheses.iloc[chunk_rows(len(hypotheses), chunk, chunks)]
@@ -62,9 +62,9 @@ def robust_labels(
     the label stage's: at zero noise the executions repeat the nominal labels exactly."""
     if not (np.isfinite(noise_scale) and noise_scale >= 0):
         raise ValueError(f"noise scale must be a non-negative number, got {noise_scale}")
-    params = check_params(params)
+    params = check_sim_params(params)
     params["noise"] = {key: noise_scale * value for key, value in params["noise"].items()}
-    params = check_params(params)
+    params = check_sim_params(params)
     test = np.asarray(test, dtype=int)
     if not 0 <= test_subset <= len(test):
         raise ValueError(f"test subset {test_subset} is outside 0..{len(test)} (the test set)")

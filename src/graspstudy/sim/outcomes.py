@@ -21,7 +21,6 @@ RESULT_COLUMNS = (
     "time_held",
     "epsilon",
 )
-HAND_PARTS = ("f1", "f2", "f3", "palm")
 
 
 @dataclass

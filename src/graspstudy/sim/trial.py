@@ -55,7 +55,7 @@ __all__ = [
     "OUTCOMES",
     "RESULT_COLUMNS",
     "GraspTrial",
-    "check_params",
+    "check_sim_params",
     "robust_success",
     "simulate_grasps",
 ]
@@ -104,7 +104,7 @@ BACKLASH = 0.01  # rad a stalled finger can still be pushed back
 MONITOR_PERIOD = 4  # steps between checks of the object's contact while the wrist moves
 
 
-def check_params(params) -> dict:
+def check_sim_params(params) -> dict:
     p = with_defaults(params, DEFAULTS, "simulation")
     for key, value in p.items():
         if key == "noise":
@@ -367,7 +367,7 @@ def simulate_grasps(
     same shaking phases as the nominal one (its ``epsilon`` is not computed: NaN).
     """
     poses = as_grasp_rows(poses, "poses")
-    p = check_params(params)
+    p = check_sim_params(params)
     ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
     if len(ids) != len(poses):
         raise ValueError(f"ids: {len(ids)} given for {len(poses)} poses")

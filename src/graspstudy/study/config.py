@@ -15,7 +15,7 @@ import yaml
 
 from ..base.names import SOLVER_CHECKED, batch_strategy
 from ..geometry.objects import check_spec
-from ..sim.trial import check_params
+from ..sim.trial import check_sim_params
 
 # keys that were renamed: the old name stops the run with the new one
 RENAMED = {
@@ -97,7 +97,7 @@ def checked_config(config: dict, schema_path) -> dict:
     for name, spec in config["objects"].items():
         check_spec(name, spec or {})
     try:
-        check_params(config.get("simulation") or {})
+        check_sim_params(config.get("simulation") or {})
     except ValueError as error:
         raise ValueError(f"simulation: {error}") from None
     config = completed(config, schema_path)

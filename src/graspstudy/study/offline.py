@@ -23,7 +23,7 @@ from ..base.names import (
 from ..learn.ablation import OracleSoftLabelSSKLR, flips
 from ..learn.estimators import MODELS, STUDY_MODELS
 from ..learn.kernels import ProjectedGram, joint_kernel
-from ..learn.lockstep import SharedUnlabeled, batchable
+from ..learn.lockstep import SharedUnlabeled, in_lockstep
 from ..learn.query import representativeness
 from ..learn.soft_labels import soft_label_quality
 from .curves import learning_curves
@@ -121,7 +121,7 @@ def run_selection(
     fold it is judged on (it needs at least 3 folds)."""
     make, grid, _ = model_factory(model, data.gram)
     unlabeled = data.unlabeled
-    shared = data.shared() if batchable(make(**grid[0]), unlabeled) else None
+    shared = data.shared() if in_lockstep(make(**grid[0]), unlabeled) else None
     if not nested:
         best, table = select_model(
             make,
@@ -261,7 +261,7 @@ def run_curves(
     if record_steps is None:  # the stopping rule's stop set: the unlabeled grasps
         options["stop"] = data.unlabeled
     # all curves at once, in lockstep where they share the unlabeled block
-    shared = data.shared() if batchable(make(**params), data.unlabeled) else None
+    shared = data.shared() if in_lockstep(make(**params), data.unlabeled) else None
     bar = None
     if progress:
         from tqdm import tqdm
@@ -380,7 +380,7 @@ def solver_check(
     |dR| and the largest difference of p(success) over all hypotheses, on
     ``realizations_checked`` realizations spread over the folds (None: all). SSKLR uses a
     fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
-    grows steeply with n: about 45 min per solve at u = 4000 on one core)."""
+    grows steeply with n: see ``clarabel_estimate``)."""
     every = realizations(data, protocol, seed)
     numbers = spread(len(every), realizations_checked)
     rng = np.random.default_rng(seed)

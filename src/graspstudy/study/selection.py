@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import as_labels
-from ..learn.lockstep import batchable, fit_all, predictors
+from ..learn.lockstep import fit_all, in_lockstep, predictors
 from ..learn.metrics import error_rate
 from .dataset import Realization, make_realizations
 
@@ -87,7 +87,7 @@ def fit_and_validate(
     models go in lockstep) and return each one's error on its realization's validation
     fold."""
     sets = [(labeled[r.initial], y[r.initial]) for r in realizations]
-    shared = shared if shared is not None and batchable(models[0], unlabeled) else None
+    shared = shared if shared is not None and in_lockstep(models[0], unlabeled) else None
     fit_all(models, gram, sets, unlabeled, shared, warm_starts)
     return np.array(
         [

@@ -2,7 +2,7 @@
 side on one core, on an object of a finished study: time, Newton iterations and the largest
 difference of p(success) over all its hypotheses.
 
-    python benchmarks/bench_batch.py [results/table_tennis_paddle] [--fits 20] [--labeled 40]
+    python benchmarks/bench_lockstep.py [results/table_tennis_paddle] [--fits 20] [--labeled 40]
 
 Each fit: a realization's initial set plus its first pool grasps (``--labeled`` in all),
 the object's 4000 unlabeled grasps, K = 30, at each epsilon of the paper's grid.

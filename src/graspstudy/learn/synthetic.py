@@ -1,4 +1,5 @@
-"""Paddle-like grasp hypotheses for benchmarks: edge grasps around a 15 cm disc rim.
+"""Paddle-like grasp hypotheses for tests and benchmarks of the learning core: edge grasps
+around a 15 cm disc rim.
 
 Positions lie on the rim (both faces, 2 mm noise); the approach is either along the disc
 normal or radial, x along the rim tangent, 3 degrees of rotation noise. A grasp "succeeds"
