@@ -13,7 +13,8 @@ The answers are the same certified optima as one fit at a time; only the roundin
 products differs (sums in another order). With the same Newton iterations p moves by about
 1e-11 at the selected epsilon (5e-8 at 1e-4; tests/learn/test_lockstep.py,
 benchmarks/bench_lockstep.py); where the rounding moves a duality gap across the stopping
-threshold, one Newton step more or less moves p by up to about 1e-7, the precision to which the optimum fixes p.
+threshold, one Newton step more or less moves p by up to about 1e-7, the precision to which
+the optimum fixes p.
 Which fits share the rounds moves that rounding (the matrix product may take another path
 for another number of rows), so a run is reproducible for a given cut of realizations into
 jobs (``study.realizations_per_job``).
