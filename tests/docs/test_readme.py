@@ -5,7 +5,7 @@ from pathlib import Path
 
 def test_readme_examples_run():
     """Every Python block of the README, in order, in one namespace (as a reader pastes them)."""
-    text = (Path(__file__).parents[1] / "README.md").read_text()
+    text = (Path(__file__).parents[2] / "README.md").read_text()
     blocks = [block.split("```", 1)[0] for block in text.split("```python\n")[1:]]
     assert len(blocks) >= 2
     namespace = {}
@@ -20,7 +20,7 @@ def test_the_functions_the_readme_presents_are_importable_from_graspstudy():
 
     import graspstudy
 
-    text = (Path(__file__).parents[1] / "README.md").read_text()
+    text = (Path(__file__).parents[2] / "README.md").read_text()
     api = text.split("## Objects, descriptors, hypotheses", 1)[1].split("## Command line")[0]
     names = {n.split(".")[0] for n in re.findall(r"`([A-Za-z_][\w.]*)\(", api)}
     # the library objects' builders are named by make_object, not exported themselves

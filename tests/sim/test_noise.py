@@ -86,7 +86,7 @@ def _study_noise():
     """The default study's execution noise, as config.yaml sets it."""
     import yaml
 
-    config = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())
+    config = yaml.safe_load((Path(__file__).parents[2] / "config.yaml").read_text())
     return config["simulation"]["noise"]
 
 
