@@ -13,14 +13,28 @@ if not config:
 
 
 SCHEMA = f"{workflow.basedir}/workflow/schemas/config.schema.yaml"
+# --resources mem_mb=N bounds what a job may ask for (else this machine's memory)
+DECLARED = workflow.resource_settings.resources.get("mem_mb")
 # one line naming the first problem, before any job; then every default filled in
-config.update(checked_config_or_stop(config, SCHEMA))
+config.update(
+    checked_config_or_stop(config, SCHEMA, DECLARED.value if DECLARED is not None else None)
+)
+
+
+# every output under the config's folder (`results`): the rules' paths start with <results>
+pathvars:
+    results=config["results"],
 
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/objects.smk"
 include: "workflow/rules/labels.smk"
-include: "workflow/rules/study.smk"
+include: "workflow/rules/kernels.smk"
+include: "workflow/rules/selection.smk"
+include: "workflow/rules/curves.smk"
+include: "workflow/rules/analyses.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/onpolicy.smk"
 include: "workflow/rules/replicates.smk"
 
 

@@ -49,7 +49,7 @@ def _json(text: str) -> dict:
 
 SEED = arg("--seed", type=int, default=0, help="the stage's seed")
 PROGRESS = arg("--progress", action="store_true", help="show a progress bar")
-OBJECT = arg("object", type=Path, help="the object's folder")
+OBJECT = arg("object", type=Path, help="the object's folder (or its object.json)")
 HYPOTHESES = arg("hypotheses", type=Path, help="hypotheses.parquet")
 DESCRIPTORS = arg("descriptors", type=Path, help="descriptors.parquet")
 FIGURE = arg("--figure", type=Path, required=True, help="PNG to write")

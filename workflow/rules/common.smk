@@ -1,9 +1,11 @@
 # Helpers shared by the rules: wildcard constraints, stage seeds and parameters, targets.
-# (The config is checked and completed in the Snakefile, by graspstudy.config.)
+# (The config is checked and completed in the Snakefile, by graspstudy.study.config.)
 import json
+import os
 
 from graspstudy.base.names import CHECKPOINT_MODELS, MODEL_NAMES, PAPER_FIGURES
 from graspstudy.base.seeds import derive_seed
+from graspstudy.study.config import job_memory_mb
 from graspstudy.study.dataset import realization_jobs
 
 OBJECTS = list(config["objects"])
@@ -36,18 +38,29 @@ def stage_params(section, exclude=()):
 
 
 def label_chunks(wildcards):
-    return expand("results/{object}/labels/chunk_{chunk}.parquet", object=wildcards.object,
+    return expand("<results>/{object}/labels/chunk_{chunk}.parquet", object=wildcards.object,
                   chunk=range(config["labels"]["chunks"]))
 
 
 def gram_memory(copies):
-    """mem_mb of a job holding ``copies`` of an object's H x H Gram (8 H^2 bytes each, H the
-    hypotheses' count) and, for the learning jobs, the block shared by the fits in lockstep
-    (about 12 (U + 200)^2 bytes, a few times that with their solvers' state): at least the
-    4 GB that the default sizes need (measured peaks in the README)."""
-    H = config["hypotheses"]["count"]
-    U = config["dataset"]["unlabeled"] + 2 * config["dataset"]["per_class"]
-    return max(4000, int(1000 + copies * 8 * H**2 / 1e6 + 60 * U**2 / 1e6))
+    """mem_mb of a job holding ``copies`` of an object's Gram (graspstudy.study.config)."""
+    return job_memory_mb(config, copies)
+
+
+def figure_folder(wildcards, output):
+    """Where a figure rule writes (its PNGs' folder)."""
+    return os.path.dirname(output.figures[0])
+
+
+def figure_files(name, caption, category, **wildcards):
+    """A rule's figures ``<results>/figures/{name}`` (expanded over ``wildcards``): the PNGs
+    in the report, the PDFs beside them."""
+    pattern = f"<results>/figures/{name}"
+    return {
+        "figures": report(expand(f"{pattern}.png", **wildcards), caption=caption,
+                          category=category),
+        "pdfs": expand(f"{pattern}.pdf", **wildcards),
+    }
 
 
 STUDY = config["study"]
@@ -69,9 +82,9 @@ def n_realizations():
 def curve_parts(suffix="", infix=False):
     """The realization chunks of one curve (``suffix``: "_chordal" for the kernel comparison;
     ``infix``: it goes between model and strategy, as "_noise10" of the ablation)."""
-    pattern = ("results/{object}/curves/parts/{model}{suffix}_{strategy}_{part}.parquet"
+    pattern = ("<results>/{object}/curves/parts/{model}{suffix}_{strategy}_{part}.parquet"
                if infix else
-               "results/{object}/curves/parts/{model}_{strategy}{suffix}_{part}.parquet")
+               "<results>/{object}/curves/parts/{model}_{strategy}{suffix}_{part}.parquet")
     def parts(wildcards):
         return expand(pattern, object=wildcards.object, model=wildcards.model,
                       strategy=wildcards.strategy, suffix=suffix,
@@ -94,6 +107,24 @@ def main_curve_options(wildcards):
     if wildcards.model in STUDY["random_at_checkpoints"]:
         return checkpoints_only(wildcards)
     return []
+
+
+def main_curve_options_and_predictions(wildcards, output):
+    """The main curves' options, and where their test predictions go (the calibration's)."""
+    return main_curve_options(wildcards) + ["--predictions", output.predictions]
+
+
+def curve_params(extra=main_curve_options, seed=None):
+    """The params of a curve job: the protocol, the samples added, the seed (default the
+    protocol stage's), the realizations per job, the solver and ``extra`` options."""
+    return {
+        "protocol": protocol_args(),
+        "added": STUDY["added"],
+        "seed": seed or stage_seed("protocol"),
+        "per_job": STUDY["realizations_per_job"],
+        "extra": extra,
+        "solver": STUDY["solver"],
+    }
 
 
 # models whose curves are also run with the chordal kernel (the kernel comparison), with
@@ -125,7 +156,7 @@ def model_strategies():
 
 def stopping_curves():
     """The main curves evaluated at every round (the stopping rule's)."""
-    return [f"results/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
+    return [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
             for m, s in model_strategies()
             if not (s == "random" and (m in CHECKPOINT_MODELS
                                        or m in STUDY["random_at_checkpoints"]))]
@@ -141,13 +172,13 @@ NOISE_SCALES = (0, 0.5, 1, 2)  # the label-stability sweep's default
 
 def robust_tables():
     scales = [s for s in ROBUST.get("noise_scales", NOISE_SCALES) if s != 1]
-    return expand("results/{object}/robust_labels.parquet", object=OFFLINE) + \
-        expand("results/{object}/robust_labels_x{scale}.parquet", object=OFFLINE, scale=scales)
+    return expand("<results>/{object}/robust_labels.parquet", object=OFFLINE) + \
+        expand("<results>/{object}/robust_labels_x{scale}.parquet", object=OFFLINE, scale=scales)
 
 
 def curve_predictions(wildcards):
     """The test predictions of an object's main curves (every model and strategy)."""
-    return [f"results/{wildcards.object}/curves/parts/{m}_{s}_{part}_test.parquet"
+    return [f"<results>/{wildcards.object}/curves/parts/{m}_{s}_{part}_test.parquet"
             for m, s in model_strategies()
             for part in range(realization_jobs(n_realizations(), STUDY["realizations_per_job"]))]
 
@@ -157,11 +188,11 @@ NESTED_MODELS = [m for m in STUDY["models"] if m in STUDY["nested_selection"]]
 
 
 def study_curves():
-    return [f"results/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
+    return [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
             for m, s in model_strategies()] + \
-        expand("results/{object}/curves/{model}_random_chordal.parquet", object=OFFLINE,
+        expand("<results>/{object}/curves/{model}_random_chordal.parquet", object=OFFLINE,
                model=KERNEL_MODELS) + \
-        expand("results/{object}/curves/ssklr_noise{noise}_random.parquet", object=OFFLINE,
+        expand("<results>/{object}/curves/ssklr_noise{noise}_random.parquet", object=OFFLINE,
                noise=SOFT_LABEL_NOISE)
 
 
@@ -171,43 +202,43 @@ UNLABELED_SIZES = STUDY.get("unlabeled_sizes", [])
 
 def unlabeled_size_curves():
     """SSKLR's curves at each unlabeled-set size, the full size (the main curves) included."""
-    return expand("results/{object}/curves/ssklr_{strategy}_u{size}.parquet", object=OFFLINE,
+    return expand("<results>/{object}/curves/ssklr_{strategy}_u{size}.parquet", object=OFFLINE,
                   strategy=STUDY["strategies"], size=UNLABELED_SIZES) + \
-        expand("results/{object}/curves/ssklr_{strategy}.parquet", object=OFFLINE,
+        expand("<results>/{object}/curves/ssklr_{strategy}.parquet", object=OFFLINE,
                strategy=STUDY["strategies"])
 
 
 def gram_summaries():
     """The Gram summaries the study computes: every offline and on-policy object's, and the
     chordal kernel's where it is compared."""
-    grams = expand("results/{object}/gram.json", object=sorted(set(OFFLINE)
+    grams = expand("<results>/{object}/gram.json", object=sorted(set(OFFLINE)
                                                                 | set(ONPOLICY["objects"])))
-    return grams + (expand("results/{object}/gram_chordal.json", object=OFFLINE)
+    return grams + (expand("<results>/{object}/gram_chordal.json", object=OFFLINE)
                     if KERNEL_MODELS else [])
 
 
 def all_targets():
     """Every output of the study, intermediates included: deleting any of them reruns it
     and, through its newer timestamp, only what depends on it."""
-    per_object = expand(["results/{object}/hypotheses.png", "results/{object}/outcomes.png",
-                         "results/{object}/recordings", "results/{object}/labels.parquet",
-                         "results/{object}/dataset.json"], object=OBJECTS) + \
-        ["results/epsilon.csv", "results/figures/epsilon.png"]
-    affordance = expand(["results/{object}/affordance.png"], object=OFFLINE) \
+    per_object = expand(["<results>/{object}/hypotheses.png", "<results>/{object}/outcomes.png",
+                         "<results>/{object}/recordings", "<results>/{object}/labels.parquet",
+                         "<results>/{object}/dataset.json"], object=OBJECTS) + \
+        ["<results>/epsilon.csv", "<results>/figures/epsilon.png"]
+    affordance = expand(["<results>/{object}/affordance.png"], object=OFFLINE) \
         if "ssklr" in STUDY["models"] else []
-    offline = affordance + expand(["results/{object}/gram.npz",
-                                   "results/{object}/selection/{model}.json"],
+    offline = affordance + expand(["<results>/{object}/gram.npz",
+                                   "<results>/{object}/selection/{model}.json"],
                                   object=OFFLINE, model=STUDY["models"]) + \
-        expand("results/{object}/selection/{model}_nested.json", object=OFFLINE,
+        expand("<results>/{object}/selection/{model}_nested.json", object=OFFLINE,
                model=NESTED_MODELS)
     if ROBUST is not None and OFFLINE:
-        offline += ["results/label_stability.csv"] + expand(
-            ["results/{object}/calibration.csv", "results/figures/{object}_calibration.png"],
+        offline += ["<results>/label_stability.csv"] + expand(
+            ["<results>/{object}/calibration.csv", "<results>/figures/{object}_calibration.png"],
             object=OFFLINE)
-    onpolicy = expand("results/{object}/onpolicy.json", object=ONPOLICY["objects"])
+    onpolicy = expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"])
     if config["solver_check"]["models"]:
-        onpolicy += expand("results/{object}/solver_check.csv", object=OFFLINE)
-    summary = ["results/summary.csv", *rules.paper_figures.output] if OFFLINE else []
+        onpolicy += expand("<results>/{object}/solver_check.csv", object=OFFLINE)
+    summary = ["<results>/summary.csv", *rules.paper_figures.output] if OFFLINE else []
     if OFFLINE:
         summary += [*rules.query_strategies.output, *rules.stopping.output]
     if OFFLINE and KERNEL_MODELS:
@@ -222,7 +253,7 @@ def all_targets():
         summary += rules.readings_figure.output
     if OFFLINE and STUDY["replicates"] > 1:
         summary += rules.replicates.output
-    spectra = ["results/kernels.csv"] if gram_summaries() else []
+    spectra = ["<results>/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra
 
 
@@ -238,7 +269,7 @@ def replicate_seed(stage):
 
 def replicate_curve_parts(wildcards):
     return expand(
-        "results/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+        "<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
         object=wildcards.object, replicate=wildcards.replicate, model=wildcards.model,
         strategy=wildcards.strategy,
         part=range(realization_jobs(n_realizations(), STUDY["realizations_per_job"])))
@@ -246,9 +277,9 @@ def replicate_curve_parts(wildcards):
 
 def replicate_curves():
     """Every replicate's curves of the replicate models, replicate 0 being the main ones."""
-    main = expand("results/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
+    main = expand("<results>/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
                   model=REPLICATE_MODELS, strategy=STUDY["strategies"])
     return main + expand(
-        "results/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+        "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
         object=OFFLINE, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
         strategy=STUDY["strategies"])

@@ -6,15 +6,15 @@ rule label_chunk:
         object=rules.object.output.json,
         hypotheses=rules.hypotheses.output,
     output:
-        "results/{object}/labels/chunk_{chunk}.parquet",
+        "<results>/{object}/labels/chunk_{chunk}.parquet",
     params:
         chunks=config["labels"]["chunks"],
         seed=stage_seed("labels"),
         config=stage_params("simulation"),
     log:
-        "results/logs/label/{object}_{chunk}.log",
+        "<results>/logs/label/{object}_{chunk}.log",
     benchmark:
-        "results/benchmarks/label/{object}_{chunk}.tsv"
+        "<results>/benchmarks/label/{object}_{chunk}.tsv"
     threads: 1
     resources:
         mem_mb=1500,
@@ -22,7 +22,7 @@ rule label_chunk:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy label results/{wildcards.object:q} {input.hypotheses:q} {output:q} "
+        "graspstudy label {input.object:q} {input.hypotheses:q} {output:q} "
         "--chunk {wildcards.chunk:q} --chunks {params.chunks:q} --seed {params.seed:q} "
         "--params {params.config:q} > {log:q} 2>&1"
 
@@ -31,11 +31,11 @@ rule labels:
     input:
         label_chunks,
     output:
-        "results/{object}/labels.parquet",
+        "<results>/{object}/labels.parquet",
     log:
-        "results/logs/labels/{object}.log",
+        "<results>/logs/labels/{object}.log",
     benchmark:
-        "results/benchmarks/labels/{object}.tsv"
+        "<results>/benchmarks/labels/{object}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -53,13 +53,13 @@ rule outcomes:
         hypotheses=rules.hypotheses.output,
         labels=rules.labels.output,
     output:
-        figure=report("results/{object}/outcomes.png", caption="../report/outcomes.rst",
+        figure=report("<results>/{object}/outcomes.png", caption="../report/outcomes.rst",
                       category="Hypotheses", subcategory="{object}"),
-        recording="results/{object}/outcomes.rrd",
+        recording="<results>/{object}/outcomes.rrd",
     log:
-        "results/logs/outcomes/{object}.log",
+        "<results>/logs/outcomes/{object}.log",
     benchmark:
-        "results/benchmarks/outcomes/{object}.tsv"
+        "<results>/benchmarks/outcomes/{object}.tsv"
     threads: 1
     resources:
         mem_mb=2000,
@@ -67,7 +67,7 @@ rule outcomes:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy outcomes results/{wildcards.object:q} {input.descriptors:q} "
+        "graspstudy outcomes {input.object:q} {input.descriptors:q} "
         "{input.hypotheses:q} {input.labels:q} --figure {output.figure:q} "
         "--recording {output.recording:q} > {log:q} 2>&1"
 
@@ -76,16 +76,16 @@ rule dataset:
     input:
         rules.labels.output,
     output:
-        "results/{object}/dataset.json",
+        "<results>/{object}/dataset.json",
     params:
         per_class=config["dataset"]["per_class"],
         unlabeled=config["dataset"]["unlabeled"],
         record=config["recordings"],
         seed=stage_seed("dataset"),
     log:
-        "results/logs/dataset/{object}.log",
+        "<results>/logs/dataset/{object}.log",
     benchmark:
-        "results/benchmarks/dataset/{object}.tsv"
+        "<results>/benchmarks/dataset/{object}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -104,14 +104,14 @@ rule recordings:
         hypotheses=rules.hypotheses.output,
         dataset=rules.dataset.output,
     output:
-        directory("results/{object}/recordings"),
+        directory("<results>/{object}/recordings"),
     params:
         seed=stage_seed("labels"),
         config=stage_params("simulation"),
     log:
-        "results/logs/recordings/{object}.log",
+        "<results>/logs/recordings/{object}.log",
     benchmark:
-        "results/benchmarks/recordings/{object}.tsv"
+        "<results>/benchmarks/recordings/{object}.tsv"
     threads: 1
     resources:
         mem_mb=2000,
@@ -119,7 +119,7 @@ rule recordings:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy record results/{wildcards.object:q} {input.hypotheses:q} {output:q} "
+        "graspstudy record {input.object:q} {input.hypotheses:q} {output:q} "
         "--ids {input.dataset:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
 
 
@@ -132,7 +132,7 @@ rule robust_labels:
         hypotheses=rules.hypotheses.output,
         dataset=rules.dataset.output,
     output:
-        "results/{object}/robust_labels.parquet",
+        "<results>/{object}/robust_labels.parquet",
     params:
         trials=lambda w: config["labels"]["robust"]["trials"],
         test_subset=lambda w: config["labels"]["robust"]["test_subset"],
@@ -140,9 +140,9 @@ rule robust_labels:
         config=stage_params("simulation"),
         scale=1,
     log:
-        "results/logs/robust_labels/{object}.log",
+        "<results>/logs/robust_labels/{object}.log",
     benchmark:
-        "results/benchmarks/robust_labels/{object}.tsv"
+        "<results>/benchmarks/robust_labels/{object}.tsv"
     threads: 1
     resources:
         mem_mb=1500,
@@ -150,7 +150,7 @@ rule robust_labels:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy robust-labels results/{wildcards.object:q} {input.hypotheses:q} "
+        "graspstudy robust-labels {input.object:q} {input.hypotheses:q} "
         "{input.dataset:q} {output:q} --trials {params.trials:q} "
         "--test-subset {params.test_subset:q} --noise-scale {params.scale:q} "
         "--seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
@@ -161,7 +161,7 @@ rule robust_labels:
 # that an exact execution repeats the label).
 use rule robust_labels as robust_labels_scaled with:
     output:
-        "results/{object}/robust_labels_x{scale}.parquet",
+        "<results>/{object}/robust_labels_x{scale}.parquet",
     params:
         # at zero noise every execution is the nominal one: once shows it repeats the label
         trials=lambda w: 1 if float(w.scale) == 0 else config["labels"]["robust"]["trials"],
@@ -170,9 +170,9 @@ use rule robust_labels as robust_labels_scaled with:
         config=stage_params("simulation"),
         scale=lambda w: w.scale,
     log:
-        "results/logs/robust_labels/{object}_x{scale}.log",
+        "<results>/logs/robust_labels/{object}_x{scale}.log",
     benchmark:
-        "results/benchmarks/robust_labels/{object}_x{scale}.tsv"
+        "<results>/benchmarks/robust_labels/{object}_x{scale}.tsv"
 
 
 localrules:
@@ -182,15 +182,15 @@ localrules:
 
 rule label_stability:
     input:
-        labels=expand("results/{object}/labels.parquet", object=OFFLINE),
+        labels=expand("<results>/{object}/labels.parquet", object=OFFLINE),
         robust=lambda w: robust_tables(),
     output:
-        report("results/label_stability.csv", caption="../report/label_stability.rst",
+        report("<results>/label_stability.csv", caption="../report/label_stability.rst",
                category="Labels"),
     log:
-        "results/logs/label_stability.log",
+        "<results>/logs/label_stability.log",
     benchmark:
-        "results/benchmarks/label_stability.tsv"
+        "<results>/benchmarks/label_stability.tsv"
     conda:
         "../envs/graspstudy.yaml"
     shell:
@@ -202,17 +202,17 @@ rule label_stability:
 # grasp (a column of the labels) against its simulated outcome, per object.
 rule epsilon:
     input:
-        labels=expand("results/{object}/labels.parquet", object=OBJECTS),
-        datasets=expand("results/{object}/dataset.json", object=OBJECTS),
+        labels=expand("<results>/{object}/labels.parquet", object=OBJECTS),
+        datasets=expand("<results>/{object}/dataset.json", object=OBJECTS),
     output:
-        table=report("results/epsilon.csv", caption="../report/epsilon.rst", category="Labels"),
-        disagreements="results/epsilon_disagreements.csv",
-        figure=report("results/figures/epsilon.png", caption="../report/epsilon.rst",
+        table=report("<results>/epsilon.csv", caption="../report/epsilon.rst", category="Labels"),
+        disagreements="<results>/epsilon_disagreements.csv",
+        figure=report("<results>/figures/epsilon.png", caption="../report/epsilon.rst",
                       category="Labels"),
     log:
-        "results/logs/epsilon.log",
+        "<results>/logs/epsilon.log",
     benchmark:
-        "results/benchmarks/epsilon.tsv"
+        "<results>/benchmarks/epsilon.tsv"
     conda:
         "../envs/graspstudy.yaml"
     shell:

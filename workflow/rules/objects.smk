@@ -3,15 +3,16 @@
 
 rule object:
     output:
-        json="results/{object}/object.json",
-        mesh="results/{object}/object.glb",
-        parts=directory("results/{object}/parts"),
+        json="<results>/{object}/object.json",
+        mesh="<results>/{object}/object.glb",
+        parts=directory("<results>/{object}/parts"),
     params:
+        folder=lambda w, output: os.path.dirname(output.json),
         spec=object_spec,
     log:
-        "results/logs/object/{object}.log",
+        "<results>/logs/object/{object}.log",
     benchmark:
-        "results/benchmarks/object/{object}.tsv"
+        "<results>/benchmarks/object/{object}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -19,7 +20,7 @@ rule object:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy object {wildcards.object:q} results/{wildcards.object:q} "
+        "graspstudy object {wildcards.object:q} {params.folder:q} "
         "--spec {params.spec:q} > {log:q} 2>&1"
 
 
@@ -27,14 +28,14 @@ rule descriptors:
     input:
         rules.object.output.json,
     output:
-        "results/{object}/descriptors.parquet",
+        "<results>/{object}/descriptors.parquet",
     params:
         seed=stage_seed("descriptors"),
         config=stage_params("descriptors"),
     log:
-        "results/logs/descriptors/{object}.log",
+        "<results>/logs/descriptors/{object}.log",
     benchmark:
-        "results/benchmarks/descriptors/{object}.tsv"
+        "<results>/benchmarks/descriptors/{object}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -42,7 +43,7 @@ rule descriptors:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy descriptors results/{wildcards.object:q} {output:q} --seed {params.seed:q} "
+        "graspstudy descriptors {input:q} {output:q} --seed {params.seed:q} "
         "--params {params.config:q} > {log:q} 2>&1"
 
 
@@ -51,15 +52,15 @@ rule hypotheses:
         object=rules.object.output.json,
         descriptors=rules.descriptors.output,
     output:
-        "results/{object}/hypotheses.parquet",
+        "<results>/{object}/hypotheses.parquet",
     params:
         seed=stage_seed("hypotheses"),
         n=config["hypotheses"]["count"],
         config=stage_params("hypotheses", exclude=("count",)),
     log:
-        "results/logs/hypotheses/{object}.log",
+        "<results>/logs/hypotheses/{object}.log",
     benchmark:
-        "results/benchmarks/hypotheses/{object}.tsv"
+        "<results>/benchmarks/hypotheses/{object}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -67,7 +68,7 @@ rule hypotheses:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy hypotheses results/{wildcards.object:q} {input.descriptors:q} {output:q} "
+        "graspstudy hypotheses {input.object:q} {input.descriptors:q} {output:q} "
         "--count {params.n:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
 
 
@@ -77,13 +78,13 @@ rule hypotheses_overview:
         descriptors=rules.descriptors.output,
         hypotheses=rules.hypotheses.output,
     output:
-        figure=report("results/{object}/hypotheses.png", caption="../report/hypotheses.rst",
+        figure=report("<results>/{object}/hypotheses.png", caption="../report/hypotheses.rst",
                       category="Hypotheses", subcategory="{object}"),
-        recording="results/{object}/hypotheses.rrd",
+        recording="<results>/{object}/hypotheses.rrd",
     log:
-        "results/logs/hypotheses_overview/{object}.log",
+        "<results>/logs/hypotheses_overview/{object}.log",
     benchmark:
-        "results/benchmarks/hypotheses_overview/{object}.tsv"
+        "<results>/benchmarks/hypotheses_overview/{object}.tsv"
     threads: 1
     resources:
         mem_mb=2000,
@@ -91,5 +92,5 @@ rule hypotheses_overview:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy overview results/{wildcards.object:q} {input.descriptors:q} {input.hypotheses:q} "
+        "graspstudy overview {input.object:q} {input.descriptors:q} {input.hypotheses:q} "
         "--figure {output.figure:q} --recording {output.recording:q} > {log:q} 2>&1"

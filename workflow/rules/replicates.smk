@@ -10,16 +10,16 @@ localrules:
 
 use rule dataset as dataset_replicate with:
     output:
-        "results/{object}/replicates/{replicate}/dataset.json",
+        "<results>/{object}/replicates/{replicate}/dataset.json",
     params:
         per_class=config["dataset"]["per_class"],
         unlabeled=config["dataset"]["unlabeled"],
         record="none",  # the main study's labeled grasps are the recorded ones
         seed=replicate_seed("dataset"),
     log:
-        "results/logs/dataset/{object}_replicate{replicate}.log",
+        "<results>/logs/dataset/{object}_replicate{replicate}.log",
     benchmark:
-        "results/benchmarks/dataset/{object}_replicate{replicate}.tsv"
+        "<results>/benchmarks/dataset/{object}_replicate{replicate}.tsv"
 
 
 use rule select as select_replicate with:
@@ -28,14 +28,14 @@ use rule select as select_replicate with:
         dataset=rules.dataset_replicate.output,
         labels=rules.labels.output,
     output:
-        "results/{object}/replicates/{replicate}/selection/{model}.json",
+        "<results>/{object}/replicates/{replicate}/selection/{model}.json",
     params:
         protocol=protocol_args(),
         seed=replicate_seed("protocol"),
     log:
-        "results/logs/select/{object}_{model}_replicate{replicate}.log",
+        "<results>/logs/select/{object}_{model}_replicate{replicate}.log",
     benchmark:
-        "results/benchmarks/select/{object}_{model}_replicate{replicate}.tsv"
+        "<results>/benchmarks/select/{object}_{model}_replicate{replicate}.tsv"
 
 
 use rule curves_part as curves_part_replicate with:
@@ -45,44 +45,39 @@ use rule curves_part as curves_part_replicate with:
         labels=rules.labels.output,
         selection=rules.select_replicate.output,
     output:
-        curves="results/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+        curves="<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
     params:
-        protocol=protocol_args(),
-        added=config["study"]["added"],
-        seed=replicate_seed("protocol"),
-        per_job=STUDY["realizations_per_job"],
-        extra=main_curve_options,
-        solver=STUDY["solver"],
+        **curve_params(seed=replicate_seed("protocol")),
     log:
-        "results/logs/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.log",
+        "<results>/logs/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.log",
     benchmark:
-        "results/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv"
+        "<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv"
 
 
 use rule curves as curves_replicate with:
     input:
         replicate_curve_parts,
     output:
-        "results/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+        "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
     log:
-        "results/logs/curves/{object}_{model}_{strategy}_replicate{replicate}.log",
+        "<results>/logs/curves/{object}_{model}_{strategy}_replicate{replicate}.log",
     benchmark:
-        "results/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}.tsv"
+        "<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}.tsv"
 
 
 rule replicates:
     input:
         replicate_curves(),
     output:
-        table=report("results/replicates.csv", caption="../report/replicates.rst",
+        table=report("<results>/replicates.csv", caption="../report/replicates.rst",
                      category="Replicates"),
-        figures=report(expand("results/figures/{object}_replicates.{ext}", object=OFFLINE,
-                              ext=("png", "pdf")),
-                       caption="../report/replicates.rst", category="Replicates"),
+        **figure_files("{object}_replicates", "../report/replicates.rst", "Replicates", object=OFFLINE),
+    params:
+        figures=figure_folder,
     log:
-        "results/logs/replicates.log",
+        "<results>/logs/replicates.log",
     benchmark:
-        "results/benchmarks/replicates.tsv"
+        "<results>/benchmarks/replicates.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -90,4 +85,4 @@ rule replicates:
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy replicates {output.table:q} results/figures {input:q} > {log:q} 2>&1"
+        "graspstudy replicates {output.table:q} {params.figures:q} {input:q} > {log:q} 2>&1"

@@ -9,6 +9,13 @@ properties:
     minimum: 0
     default: 0
     description: the seed every random choice of the study derives from
+  results:
+    type: string
+    pattern: "^[A-Za-z0-9_./-]+$"
+    default: results
+    description: >
+      the folder every output of this configuration goes to (relative to the working
+      directory), so that the results of another configuration do not overwrite these
   objects:
     type: object
     minProperties: 1
@@ -25,6 +32,7 @@ properties:
         density: {type: number, exclusiveMinimum: 0}
         friction: {type: number, exclusiveMinimum: 0}
         parts: {type: array, items: {type: string}}
+        unit: {enum: [m, mm, cm]}
   descriptors:
     type: object
     additionalProperties: false

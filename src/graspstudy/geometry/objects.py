@@ -10,7 +10,6 @@ each wall is a ring of convex sectors (``_wall``), so rims and openings exist fo
 from __future__ import annotations
 
 import inspect
-import json
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,7 +18,7 @@ import numpy as np
 import trimesh
 from trimesh.transformations import rotation_matrix
 
-from ..base.io import atomic_output, write_json
+from ..base.io import atomic_output, read_json, write_json
 
 SECTIONS = 48  # facets around a cylinder: about 1 cm per facet on a 15 cm disc
 MESH_SUFFIXES = (".obj", ".stl", ".ply", ".glb")
@@ -121,11 +120,21 @@ class GraspObject:
 
     @classmethod
     def load(cls, directory) -> GraspObject:
-        """Read an object written by :meth:`save`."""
+        """Read an object written by :meth:`save`: its folder, or the ``object.json`` in
+        it. A missing or corrupt file raises ``ValueError`` naming it."""
         directory = Path(directory)
-        info = json.loads((directory / "object.json").read_text())
-        mesh = _single_mesh(trimesh.load(directory / "object.glb", force="mesh"))
-        parts = [_single_mesh(trimesh.load(directory / p, force="mesh")) for p in info["parts"]]
+        if directory.name == "object.json":
+            directory = directory.parent
+        keys = ("name", "parts", "densities", "friction", "params")
+        info = read_json(directory / "object.json", keys)
+        files = [directory / "object.glb", *(directory / p for p in info["parts"])]
+        missing = [f for f in files if not f.is_file()]
+        if missing:
+            raise ValueError(f"{missing[0]}: no such file (listed by {directory}/object.json)")
+                f"{missing[0]}: no such file (written with {directory / 'object.json'})"
+            )
+        mesh = _single_mesh(trimesh.load(files[0], force="mesh"))
+        parts = [_single_mesh(trimesh.load(f, force="mesh")) for f in files[1:]]
         return cls(info["name"], mesh, parts, info["densities"], info["friction"], info["params"])
 
 

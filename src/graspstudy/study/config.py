@@ -203,12 +203,52 @@ def _check_study(config: dict) -> None:
             )
 
 
-def checked_config_or_stop(config: dict, schema_path) -> dict:
+def job_memory_mb(config: dict, copies: int) -> int:
+    """mem_mb of a job holding ``copies`` of an object's H x H Gram (8 H^2 bytes each, H the
+    hypotheses' count) and, for the learning jobs, the block shared by the fits in lockstep
+    (about 12 (U + 200)^2 bytes, a few times that with their solvers' state): at least the
+    4 GB that the default sizes need (docs/speed.md gives the measured peaks)."""
+    H = config["hypotheses"]["count"]
+    U = config["dataset"]["unlabeled"] + 2 * config["dataset"]["per_class"]
+    return max(4000, int(1000 + copies * 8 * H**2 / 1e6 + 60 * U**2 / 1e6))
+
+
+GRAM_COPIES = 4  # the most copies of the Gram a job holds (the gram job's eigendecomposition)
+
+
+def machine_memory_mb() -> int:
+    """This machine's physical memory in MB."""
+    import os
+
+    return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 1e6)
+
+
+def check_sizes(config: dict, memory_mb: int) -> None:
+    """The largest job must fit in ``memory_mb`` (the declared ``--resources mem_mb`` or the
+    machine's): a ``hypotheses.count`` or ``dataset.unlabeled`` too large stops the run
+    here, naming the key, before any job asks for the memory."""
+    needed = job_memory_mb(config, GRAM_COPIES)
+    if needed <= memory_mb:
+        return
+    count, unlabeled = config["hypotheses"]["count"], config["dataset"]["unlabeled"]
+    gram = 8 * count**2 / 1e9
+    key = "hypotheses.count" if gram * GRAM_COPIES * 1e3 >= needed / 2 else "dataset.unlabeled"
+    value = count if key == "hypotheses.count" else unlabeled
+    raise ValueError(
+        f"{key}: {value} needs jobs of {needed / 1e3:,.0f} GB (a Gram of {gram:,.1f} GB, "
+        f"{GRAM_COPIES} copies at most, and the lockstep block), more than the "
+        f"{memory_mb / 1e3:,.0f} GB here (declare more with --resources mem_mb=...)"
+    )
+
+
+def checked_config_or_stop(config: dict, schema_path, memory_mb: int | None = None) -> dict:
     """For the Snakefile: the completed config, or the run ends before any job with one
-    line naming the problem."""
+    line naming the problem. ``memory_mb``: what jobs may use (default this machine's)."""
     from snakemake.exceptions import WorkflowError
 
     try:
-        return checked_config(config, schema_path)
+        config = checked_config(config, schema_path)
+        check_sizes(config, memory_mb or machine_memory_mb())
+        return config
     except ValueError as error:
         raise WorkflowError(f"config: {error}") from None
