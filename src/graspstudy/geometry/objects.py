@@ -131,8 +131,6 @@ class GraspObject:
         missing = [f for f in files if not f.is_file()]
         if missing:
             raise ValueError(f"{missing[0]}: no such file (listed by {directory}/object.json)")
-                f"{missing[0]}: no such file (written with {directory / 'object.json'})"
-            )
         mesh = _single_mesh(trimesh.load(files[0], force="mesh"))
         parts = [_single_mesh(trimesh.load(f, force="mesh")) for f in files[1:]]
         return cls(info["name"], mesh, parts, info["densities"], info["friction"], info["params"])
