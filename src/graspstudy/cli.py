@@ -913,32 +913,13 @@ def _aggregate(args) -> None:
     exclusive=[("--kernels", "--objects", "--readings")],
 )
 def _figures(args) -> None:
-    import pandas as pd
+    from .base.io import read_table
+    from .plots.figures import plot_statistics
 
-    from .plots.figures import (
-        PAPER_FIGURES,
-        plot_curves,
-        plot_kernel_comparison,
-        plot_objects,
-        plot_readings,
-    )
-
-    stats = pd.read_parquet(args.statistics)
-    objects = sorted(stats["object"].unique())
-    if args.objects:
-        plot_objects(stats, args.output / "objects.png")
-    elif args.readings:
-        for obj in objects:
-            plot_readings(stats, obj, args.output / f"{obj}_readings.png")
-    elif args.kernels:
-        for obj in objects:
-            plot_kernel_comparison(stats, obj, args.output / f"{obj}_kernels.png")
-    else:
-        for obj in objects:
-            for name, (metric, strategies, title) in PAPER_FIGURES.items():
-                plot_curves(
-                    stats, obj, metric, strategies, title, args.output / f"{obj}_{name}.png"
-                )
+    kinds = {"objects": args.objects, "readings": args.readings, "kernels": args.kernels}
+    kind = next((name for name, chosen in kinds.items() if chosen), "paper")
+    stats = read_table(args.statistics, ("object", "model", "strategy", "step"))
+    plot_statistics(stats, args.output, kind)
     print(f"figures in {args.output}")
 
 

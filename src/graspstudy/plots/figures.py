@@ -14,7 +14,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection  # noq
 
 from ..base.grasps import ARROW_LENGTH, approach_arrows  # noqa: E402
 from ..base.io import atomic_output  # noqa: E402
-from ..base.names import MAIN_KERNEL, MODEL_LABELS  # noqa: E402
+from ..base.names import MAIN_KERNEL, MODEL_LABELS, PAPER_FIGURES  # noqa: E402
 
 COLORS = {
     "success": "#2ca02c",
@@ -701,3 +701,23 @@ def plot_epsilon(tables, summary, path):
     box.grid(alpha=0.3, axis="y")
     fig.tight_layout()
     return save_figure(fig, path, formats=(".png", ".pdf"))
+
+
+def plot_statistics(stats, folder, kind="paper") -> None:
+    """The figures of the curve statistics in ``folder``: ``paper``, Fig. 3-7 per object
+    ({object}_{figure}); ``kernels``, ``readings`` ({object}_kernels, {object}_readings);
+    ``objects``, the objects side by side (objects)."""
+    folder = Path(folder)
+    objects = sorted(stats["object"].unique())
+    if kind == "objects":
+        plot_objects(stats, folder / "objects.png")
+    elif kind in ("readings", "kernels"):
+        plot = plot_readings if kind == "readings" else plot_kernel_comparison
+        for obj in objects:
+            plot(stats, obj, folder / f"{obj}_{kind}.png")
+    elif kind == "paper":
+        for obj in objects:
+            for name, (metric, strategies, title) in PAPER_FIGURES.items():
+                plot_curves(stats, obj, metric, strategies, title, folder / f"{obj}_{name}.png")
+    else:
+        raise ValueError(f"unknown kind of figures {kind!r}")

@@ -237,8 +237,31 @@ def learning_curves(
         Curve(labeled, y, r, strategy, n_added, seed, test, **options) for r, strategy in curves_of
     ]
     models = [make_model() for _ in curves]
+    # in lockstep all curves grow together; one at a time, one curve after another
+    groups = [range(len(curves))] if shared is not None else [[i] for i in range(len(curves))]
+    for group in groups:
+        _grow(
+            [curves[i] for i in group],
+            [models[i] for i in group],
+            gram,
+            unlabeled,
+            shared,
+            range(0, n_added + 1, options.get("batch_size", 1)),
+            record_steps,
+            warm_start,
+            on_step,
+        )
+    if predictions is not None:
+        predictions.extend(curve.predictions() for curve in curves)
+    return [curve.table() for curve in curves]
+
+
+def _grow(curves, models, gram, unlabeled, shared, steps, record_steps, warm_start, on_step):
+    """The curve loop: at each step after the first, each curve queries one round with its
+    model; at each recorded step, every model is refit (in lockstep over ``shared`` where
+    given) and each curve records its row."""
     fitted = False
-    for step in range(0, n_added + 1, options.get("batch_size", 1)):
+    for step in steps:
         if step:
             asked = predictors(models, shared) if record_steps is None else [None] * len(curves)
             for curve, proba in zip(curves, asked):
@@ -252,6 +275,3 @@ def learning_curves(
             curve.record(step, proba)
             if on_step is not None:
                 on_step(step, model)
-    if predictions is not None:
-        predictions.extend(curve.predictions() for curve in curves)
-    return [curve.table() for curve in curves]

@@ -88,13 +88,24 @@ def fit_and_validate(
     fold."""
     sets = [(labeled[r.initial], y[r.initial]) for r in realizations]
     shared = shared if shared is not None and in_lockstep(models[0], unlabeled) else None
-    fit_all(models, gram, sets, unlabeled, shared, warm_starts)
-    return np.array(
-        [
-            error_rate(y[r.validation], proba(labeled[r.validation]))
-            for r, proba in zip(realizations, predictors(models, shared))
-        ]
-    )
+    warm_starts = warm_starts or [None] * len(models)
+    # in lockstep all fits go together; one at a time, each is fit and judged in turn
+    groups = [range(len(models))] if shared is not None else [[j] for j in range(len(models))]
+    errors = np.zeros(len(models))
+    for group in groups:
+        fit_all(
+            [models[j] for j in group],
+            gram,
+            [sets[j] for j in group],
+            unlabeled,
+            shared,
+            [warm_starts[j] for j in group],
+        )
+        probas = predictors([models[j] for j in group], shared)
+        for j, proba in zip(group, probas):
+            r = realizations[j]
+            errors[j] = error_rate(y[r.validation], proba(labeled[r.validation]))
+    return errors
 
 
 def select_model_nested(
