@@ -349,7 +349,7 @@ def _query_strategies(args) -> None:
         "--thresholds",
         type=float,
         nargs="+",
-        default=[0.99],
+        default=[0.99, 0.95, 0.9],
         help="kappa to stay at or above (the first is the figure's; the others a sweep)",
     ),
     arg("--window", type=int, default=3, help="rounds in a row"),
@@ -623,7 +623,7 @@ def _strategy(name: str) -> str:
     arg(
         "--beta",
         type=float,
-        default=1.0,
+        default=0.25,
         help="the density strategy's power of representativeness (0: uncertainty sampling)",
     ),
     arg("--part", type=int, help="which job (0-based) of --per-job realizations each"),
