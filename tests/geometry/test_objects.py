@@ -144,11 +144,51 @@ def test_bad_meshes_are_refused_with_one_line(tmp_path, kind, message):
     assert "\n" not in str(error.value) and "bad.ply" in str(error.value)
 
 
-def test_large_mesh_warns_about_millimetres(tmp_path):
+def test_a_mesh_in_millimetres_is_refused_unless_its_unit_is_given(tmp_path):
     path = tmp_path / "big.stl"
     trimesh.creation.box(extents=(40.0, 30.0, 20.0)).export(path)
-    with pytest.warns(UserWarning, match="millimetres"):
+    with pytest.raises(ValueError, match="40.0 m across.*unit: mm"):
         load_object(path)
+    with pytest.raises(ValueError, match="objects.crate.mesh: .*40.0 m across"):
+        check_spec("crate", {"mesh": str(path)})
+    obj = load_object(path, unit="mm")
+    np.testing.assert_allclose(sorted(obj.extents), [0.02, 0.03, 0.04])
+    assert obj.params["unit"] == "mm"
+    assert load_object(path, unit="m").extents.max() == pytest.approx(40.0)
+
+
+def test_a_mesh_with_nan_vertices_is_named_as_such(tmp_path):
+    path = tmp_path / "nan.obj"
+    box = trimesh.creation.box(extents=(0.05, 0.05, 0.05))
+    vertices = box.vertices.copy()
+    vertices[3, 1] = np.nan
+    lines = [f"v {x} {y} {z}" for x, y, z in vertices]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in box.faces]
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(ValueError, match="vertex 3 is not finite"):
+        check_spec("bad", {"mesh": str(path)})
+
+
+def test_a_fine_non_convex_mesh_is_refused_before_its_decomposition(tmp_path, monkeypatch):
+    import graspstudy.geometry.objects as objects
+
+    path = tmp_path / "ring.stl"
+    trimesh.creation.annulus(r_min=0.02, r_max=0.04, height=0.02, sections=64).export(path)
+    monkeypatch.setattr(objects, "MAX_FACES", 100)
+    with pytest.raises(ValueError, match=r"objects.ring.mesh: .*faces, more than the 100"):
+        check_spec("ring", {"mesh": str(path)})
+    decomposed = []
+    monkeypatch.setattr(objects, "convex_decomposition", lambda *a: decomposed.append(a))
+    with pytest.raises(ValueError, match="decimate"):
+        load_object(path)
+    assert not decomposed  # refused before any work
+
+
+def test_mesh_parts_are_checked_at_config_time(tmp_path):
+    path = tmp_path / "box.stl"
+    trimesh.creation.box(extents=(0.05, 0.05, 0.05)).export(path)
+    with pytest.raises(ValueError, match="objects.crate.mesh: parts: no such mesh file"):
+        check_spec("crate", {"mesh": str(path), "parts": [str(tmp_path / "missing.stl")]})
 
 
 def test_unsupported_format(tmp_path):

@@ -15,8 +15,9 @@ rule object:
         "<results>/benchmarks/object/{object}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        # a user mesh may need a convex decomposition (CoACD, at most MAX_FACES faces)
+        mem_mb=lambda w: 4000 if "mesh" in (config["objects"][w.object] or {}) else 1000,
+        runtime=lambda w: 30 if "mesh" in (config["objects"][w.object] or {}) else 10,
     conda:
         "../envs/graspstudy.yaml"
     shell:

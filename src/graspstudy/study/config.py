@@ -30,8 +30,46 @@ def _where(path) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
 
 
+# A config holds some hundred values; far more under one key is a mistake (or a YAML alias
+# bomb, a few hundred bytes that expand to billions of values), stopped before validation.
+MAX_VALUES = 100_000
+SHOWN = 80  # characters of an offending value shown in a message
+
+
+def shown(value) -> str:
+    """``value`` as a message shows it: its repr, cut to ``SHOWN`` characters."""
+    import reprlib
+
+    short = reprlib.Repr()
+    short.maxlevel, short.maxlist, short.maxdict = 3, 6, 6
+    short.maxstring = short.maxother = SHOWN
+    text = short.repr(value)
+    return text if len(text) <= SHOWN else text[: SHOWN - 3] + "..."
+
+
+def oversized_key(config: dict, limit=MAX_VALUES) -> str | None:
+    """The first top-level key under which ``config`` holds more than ``limit`` values
+    (counting every value reached, so that shared YAML aliases count each time), if any."""
+    for key, value in config.items():
+        budget, stack = limit, [value]
+        while stack:
+            item = stack.pop()
+            budget -= 1
+            if budget < 0:
+                return str(key)
+            if isinstance(item, dict):
+                stack.extend(item.values())
+            elif isinstance(item, list):
+                stack.extend(item)
+    return None
+
+
 def schema_errors(config: dict, schema_path) -> list[str]:
-    """One line per problem, naming the key: unknown keys, wrong types, bad values."""
+    """One line per problem, naming the key: unknown keys, wrong types, bad values (each
+    shown cut short)."""
+    big = oversized_key(config) if isinstance(config, dict) else None
+    if big is not None:
+        return [f"{big}: holds more than {MAX_VALUES:,} values (a YAML alias expanded?)"]
     schema = yaml.safe_load(Path(schema_path).read_text())
     validator = jsonschema.Draft202012Validator(schema)
     lines = [
@@ -49,9 +87,13 @@ def schema_errors(config: dict, schema_path) -> list[str]:
                 f"{', '.join(known)}"
             )
         elif error.validator == "type":
-            lines.append(f"{where}: expected {error.validator_value}, got {error.instance!r}")
+            lines.append(f"{where}: expected {error.validator_value}, got {shown(error.instance)}")
         else:
-            lines.append(f"{where}: {error.message}")
+            message = error.message
+            if len(message) > 3 * SHOWN:  # jsonschema's messages repeat the whole value
+                rule = f"{error.validator} {shown(error.validator_value)}"
+                message = f"{shown(error.instance)} fails {rule}"
+            lines.append(f"{where}: {message}")
     return lines
 
 
