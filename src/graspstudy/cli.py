@@ -562,6 +562,8 @@ def _gram(args) -> None:
     from .learn.kernels import ProjectedGram
 
     table = read_table(args.hypotheses, GRASP_COLUMNS)
+    if len(table) < 3:
+        raise ValueError(f"{args.hypotheses}: {len(table)} hypotheses; a Gram needs at least 3")
     gram = ProjectedGram.of_hypotheses(
         table[list(GRASP_COLUMNS)].to_numpy(), args.rotation, str(args.hypotheses)
     )

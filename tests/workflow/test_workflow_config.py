@@ -171,3 +171,47 @@ def test_a_mesh_path_with_a_space_and_an_apostrophe_works(tmp_path):
 
     obj = GraspObject.load(tmp_path / "results" / "mine")
     assert obj.name == "mine" and obj.mesh.is_watertight
+
+
+def test_sizes_beyond_the_memory_stop_the_run_naming_the_key():
+    from graspstudy.study.config import check_sizes, checked_config
+
+    config = checked_config({**_default(), "hypotheses": {"count": 100_000_000}}, SCHEMA)
+    with pytest.raises(ValueError, match=r"hypotheses.count: 100000000 needs jobs of .* GB"):
+        check_sizes(config, 24_000)
+    check_sizes(checked_config(_default(), SCHEMA), 24_000)  # the default study fits here
+
+
+def test_an_onpolicy_challenger_that_is_no_strategy_names_its_key():
+    config = {**_default(), "onpolicy": {"params": {"challenger": "diverse_b0"}}}
+    with pytest.raises(ValueError, match="onpolicy.params.challenger: strategy must be"):
+        check_config(config, SCHEMA)
+
+
+@pytest.mark.workflow
+def test_a_yaml_alias_bomb_stops_the_run_in_one_short_line(tmp_path):
+    levels = ['a0: &a0 ["x","x","x","x","x","x","x","x","x"]'] + [
+        f"a{k}: &a{k} [" + ",".join([f"*a{k - 1}"] * 9) + "]" for k in range(1, 9)
+    ]
+    config = tmp_path / "bomb.yaml"
+    config.write_text(
+        "objects:\n  table_tennis_paddle: {}\nseed: &s\n  " + "\n  ".join(levels) + "\n"
+    )
+    run = snakemake(tmp_path, "--configfile", str(config), "-n")
+    assert run.returncode != 0
+    lines = [line for line in (run.stdout + run.stderr).splitlines() if "config: seed" in line]
+    assert lines and len(lines[0]) < 200, lines
+    assert "holds more than 100,000 values" in lines[0]
+
+
+@pytest.mark.workflow
+def test_a_config_names_its_own_results_folder(tmp_path):
+    config = tmp_path / "cup.yaml"
+    config.write_text("results: results/cup\nobjects:\n  cup: {}\n")
+    dry = snakemake(tmp_path, "--configfile", str(config), "-n")
+    assert dry.returncode == 0, (dry.stdout + dry.stderr)[-3000:]
+    planned = dry.stdout
+    assert "results/cup/cup/labels.parquet" in planned
+    assert "results/cup/summary.csv" in planned
+    assert "results/cup/figures/cup_fig7_error_all.png" in planned
+    assert " results/cup/" in planned and " results/summary.csv" not in planned

@@ -6,13 +6,12 @@ Everything works on the object's projected Gram (all its hypotheses, computed on
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from ..base.io import read_json, read_table
 from ..base.names import (
     CHECKPOINT_MODELS,
     CHECKPOINTS,
@@ -53,8 +52,8 @@ class StudyData:
     @classmethod
     def load(cls, gram_path, dataset_path, labels_path):
         gram = ProjectedGram.load(gram_path)
-        data = json.loads(Path(dataset_path).read_text())
-        table = pd.read_parquet(labels_path).set_index("id")
+        data = read_json(dataset_path, ("labeled", "labels", "unlabeled", "test"))
+        table = read_table(labels_path, ("id", "success")).set_index("id")
         if len(table) != len(gram.points):
             raise ValueError(
                 f"{labels_path}: {len(table)} labels for a Gram of {len(gram.points)} hypotheses"
