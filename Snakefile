@@ -21,6 +21,10 @@ config.update(
 )
 
 
+# the report opens on the study's questions and where their answers are
+report: "workflow/report/workflow.rst"
+
+
 # every output under the config's folder (`results`): the rules' paths start with <results>
 pathvars:
     results=config["results"],
