@@ -8,7 +8,7 @@ CONFIG ?= config.yaml
 # the rules call the `graspstudy` command installed in .venv
 export PATH := $(abspath $(BIN)):$(PATH)
 
-.PHONY: study test test-fast smoke lint format unlock bench profile clean
+.PHONY: study test test-fast smoke lint format unlock bench profile docs clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -53,6 +53,10 @@ bench: $(STAMP)
 # job-seconds and peak memory per stage of the last run (BEFORE=other/results/benchmarks beside it)
 profile: $(STAMP)
 	$(BIN)/python benchmarks/profile_study.py results/benchmarks $(if $(BEFORE),--before $(BEFORE))
+
+# the command reference, from graspstudy --help
+docs: $(STAMP)
+	$(BIN)/python -c 'from graspstudy.cli import command_reference; print(command_reference(), end="")' > docs/commands.md
 
 clean:
 	rm -rf results .snakemake

@@ -1,0 +1,69 @@
+"""The documents a newcomer reads hold what they show: every code block runs on its own,
+every link resolves, the command reference is the CLI's, the README fits a screenful or so."""
+
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).parents[2]
+DOCUMENTS = [
+    ROOT / "README.md",
+    *sorted((ROOT / "docs").glob("*.md")),
+    ROOT / "benchmarks" / "README.md",
+]
+
+
+def blocks(language):
+    for path in DOCUMENTS:
+        found = re.findall(rf"```{language}\n(.*?)```", path.read_text(), re.S)
+        for k, code in enumerate(found):
+            yield pytest.param(code, id=f"{path.relative_to(ROOT)}-{k}")
+
+
+@pytest.mark.parametrize("code", list(blocks("python")))
+def test_every_python_block_runs_on_its_own(code):
+    exec(compile(code, "block", "exec"), {})  # noqa: S102 (a fresh namespace each)
+
+
+@pytest.mark.parametrize("code", list(blocks("yaml")))
+def test_every_config_block_is_a_valid_config(code):
+    from graspstudy.study.config import schema_errors
+
+    schema = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+    assert schema_errors(yaml.safe_load(code), schema) == []
+
+
+def test_every_local_link_resolves():
+    missing = []
+    for path in DOCUMENTS:
+        for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", path.read_text()):
+            if not target.startswith("http") and not (path.parent / target).exists():
+                missing.append(f"{path.relative_to(ROOT)}: {target}")
+    assert not missing
+
+
+def test_the_command_reference_is_generated_from_the_cli():
+    from graspstudy.cli import command_reference
+
+    assert (ROOT / "docs" / "commands.md").read_text() == command_reference(), "run make docs"
+
+
+def test_the_readme_is_short_and_opens_on_what_the_study_does():
+    text = (ROOT / "README.md").read_text()
+    assert len(text.splitlines()) <= 200
+    first_screen = "\n".join(text.splitlines()[:40])
+    for needle in ("make study", "make test", "Erkan", "SSKLR", "docs/figures/"):
+        assert needle in first_screen
+
+
+def test_the_names_the_documents_present_are_importable_from_graspstudy():
+    import graspstudy
+
+    text = (ROOT / "docs" / "learning.md").read_text() + (ROOT / "README.md").read_text()
+    names = set(re.findall(r"`([A-Za-z_]\w*)\(", text))
+    methods = {"fit", "fit_indices", "compute", "exp", "arccos", "sin", "min", "max", "query"}
+    methods |= {"lockstep_problem", "lockstep_solved", "save", "load", "R"}
+    missing = sorted(n for n in names - methods if not hasattr(graspstudy, n))
+    assert not missing, f"the documents present {missing}, which graspstudy does not export"
