@@ -158,6 +158,17 @@ class ProjectedGram:
     rank: int
     # the last few blocks taken, grown in place of gathered anew (see `block`)
     _recent: list = field(default_factory=list, init=False, repr=False, compare=False)
+    # the raw kernel among the points asked for so far (see `raw_block`)
+    _raw: RawKernel | None = field(default=None, init=False, repr=False, compare=False)
+
+    def raw_block(self, rows, columns) -> np.ndarray:
+        """The raw (unprojected) joint kernel between the points ``rows`` and ``columns``,
+        kept and grown as new points are asked for: LabelSpreading's fits on one object
+        (every step, realization and grid point) share the unlabeled set, and its kernel
+        takes longer than the spreading."""
+        if self._raw is None:
+            self._raw = RawKernel(self)
+        return self._raw.block(rows, columns)
 
     @classmethod
     def compute(
@@ -281,3 +292,26 @@ class ProjectedGram:
                 negative_mass=float(f["negative_mass"]),
                 rank=int(f["rank"]),
             )
+
+
+class RawKernel:
+    """The raw joint kernel among the points of one Gram that have been asked for, grown by
+    the new ones (:meth:`ProjectedGram.raw_block`)."""
+
+    def __init__(self, gram):
+        self.gram, self.members = gram, np.zeros(0, dtype=int)
+        self.at, self.matrix = np.full(len(gram.points), -1), np.zeros((0, 0))
+
+    def block(self, rows, columns) -> np.ndarray:
+        gram = self.gram
+        new = np.setdiff1d(np.union1d(rows, columns), self.members)
+        if len(new):
+            P, old = gram.points, self.members
+            kernel = lambda a, b: joint_kernel(  # noqa: E731
+                P[a], P[b], gram.sigma_s, gram.sigma_r, gram.rotation
+            )
+            across = kernel(new, old)
+            self.matrix = np.block([[self.matrix, across.T], [across, kernel(new, new)]])
+            self.at[new] = np.arange(len(old), len(old) + len(new))
+            self.members = np.concatenate([old, new])
+        return self.matrix[np.ix_(self.at[rows], self.at[columns])]

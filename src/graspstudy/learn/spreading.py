@@ -58,7 +58,7 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
 
     def _affinity(self, A, B):
         if self.gram_ is not None:  # A, B: columns of Gram indices (see fit_indices)
-            K = _RAW.block(self.gram_, A[:, 0].astype(int), B[:, 0].astype(int))
+            K = self.gram_.raw_block(A[:, 0].astype(int), B[:, 0].astype(int))
         else:
             K = joint_kernel(A, B, self.sigma_s_, self.sigma_r_, self.rotation)
         if self.n_neighbors is None or A.shape != B.shape or not np.array_equal(A, B):
@@ -134,31 +134,3 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
 
     def predict(self, X) -> np.ndarray:
         return self.classes_[(self.predict_proba(X)[:, 1] > 0.5).astype(int)]
-
-
-class _RawKernel:
-    """The raw joint kernel among the grasps of one Gram that fits have asked for, kept and
-    grown as new grasps come: LabelSpreading's fits on one object (every step, realization
-    and grid point) share the unlabeled set, and its kernel takes longer than the spreading."""
-
-    def __init__(self):
-        self.gram = None
-
-    def block(self, gram, rows, columns) -> np.ndarray:
-        if gram is not self.gram:  # one object at a time
-            self.gram, self.members = gram, np.zeros(0, dtype=int)
-            self.at, self.matrix = np.full(len(gram.points), -1), np.zeros((0, 0))
-        new = np.setdiff1d(np.union1d(rows, columns), self.members)
-        if len(new):
-            P, old = gram.points, self.members
-            kernel = lambda a, b: joint_kernel(  # noqa: E731
-                P[a], P[b], gram.sigma_s, gram.sigma_r, gram.rotation
-            )
-            across = kernel(new, old)
-            self.matrix = np.block([[self.matrix, across.T], [across, kernel(new, new)]])
-            self.at[new] = np.arange(len(old), len(old) + len(new))
-            self.members = np.concatenate([old, new])
-        return self.matrix[np.ix_(self.at[rows], self.at[columns])]
-
-
-_RAW = _RawKernel()
