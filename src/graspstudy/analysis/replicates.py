@@ -16,8 +16,9 @@ import numpy as np
 import pandas as pd
 from scipy.stats import ttest_rel
 
+from ..base.io import read_table
 from ..base.names import CHECKPOINTS
-from .summary import mean_difference_interval, tested_at_initial_step, with_holm
+from .summary import CURVE_COLUMNS, mean_difference_interval, tested_at_initial_step, with_holm
 
 METRICS = ("test_error", "test_balanced_error")  # on each replicate's natural test set
 METHOD = "paired t-test over replicates (two-sided), t interval; Holm over the table"
@@ -41,7 +42,7 @@ def read_replicate_curves(paths) -> pd.DataFrame:
     tables = []
     for path in paths:
         obj, replicate = replicate_of(path)
-        tables.append(pd.read_parquet(path).assign(object=obj, replicate=replicate))
+        tables.append(read_table(path, CURVE_COLUMNS).assign(object=obj, replicate=replicate))
     return pd.concat(tables, ignore_index=True)
 
 

@@ -10,6 +10,7 @@ import pandas as pd
 from scipy.stats import bootstrap, wilcoxon
 from statsmodels.stats.multitest import multipletests
 
+from ..base.io import read_json, read_table
 from ..base.names import CHECKPOINTS, STRATEGIES
 
 METRICS = (
@@ -221,10 +222,17 @@ def unlabeled_size_table(curves: pd.DataFrame) -> pd.DataFrame:
     ).reset_index()
 
 
+# what every curve table holds (graspstudy.study.curves)
+CURVE_COLUMNS = ("model", "strategy", "realization", "step", "error")
+
+
 def read_curves(paths) -> pd.DataFrame:
     """Curve tables of ``results/{object}/curves/*.parquet``, with their object's name."""
     return pd.concat(
-        [pd.read_parquet(path).assign(object=Path(path).parent.parent.name) for path in paths],
+        [
+            read_table(path, CURVE_COLUMNS).assign(object=Path(path).parent.parent.name)
+            for path in paths
+        ],
         ignore_index=True,
     )
 
@@ -238,7 +246,7 @@ def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
     Every kernel's curves use the hyperparameters selected with the main kernel."""
     selection = {}
     for path in paths:
-        data = json.loads(Path(path).read_text())
+        data = read_json(path, ("model",))
         entry = selection.setdefault((Path(path).parent.parent.name, data["model"]), {})
         if "paper" in data:
             entry["selected"] = json.dumps(data["paper"], sort_keys=True)
@@ -260,7 +268,7 @@ def kernel_table(paths) -> pd.DataFrame:
     bandwidths, rank and the negative spectral mass the projection removed."""
     rows = []
     for path in paths:
-        summary = json.loads(Path(path).read_text())
+        summary = read_json(path)
         rows.append(
             {
                 "object": Path(path).parent.name,
