@@ -18,10 +18,12 @@ $(STAMP): $(BIN)/python pyproject.toml requirements.lock
 	$(BIN)/pip install --quiet -c requirements.lock -e '.[test]'
 	touch $@
 
-# ARGS: more Snakemake options, e.g. ARGS=--rerun-incomplete to resume an interrupted run
+# ARGS: more Snakemake options, e.g. ARGS=--dry-run (the default profile reruns incomplete jobs)
 study: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG) $(ARGS)
-	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG) --report results/report.html
+	$(BIN)/snakemake --cores $(CORES) --configfile $(CONFIG) --report "$$($(BIN)/python -c \
+	  'import sys, yaml; print((yaml.safe_load(open(sys.argv[1])) or {}).get("results", "results"))' \
+	  '$(CONFIG)')/report.html"
 
 smoke: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --configfile tests/smoke.yaml $(ARGS)
@@ -43,7 +45,7 @@ lint: $(STAMP)
 format: $(STAMP)
 	$(BIN)/ruff format .
 
-# after a crash or kill: release Snakemake's lock (then `make study ARGS=--rerun-incomplete`)
+# after a crash or kill: release Snakemake's lock (then `make study` resumes)
 unlock: $(STAMP)
 	$(BIN)/snakemake --unlock --configfile $(CONFIG)
 
