@@ -32,7 +32,7 @@ def main():
     parser.add_argument("object", type=Path, nargs="?", default=Path("results/table_tennis_paddle"))
     parser.add_argument("--fits", type=int, default=20)
     parser.add_argument("--labeled", type=int, default=40)
-    parser.add_argument("--out", type=Path, default=Path("benchmarks/out/batch.json"))
+    parser.add_argument("--out", type=Path, default=Path("benchmarks/out/lockstep.json"))
     args = parser.parse_args()
     folder = args.object
     data = StudyData.load(folder / "gram.npz", folder / "dataset.json", folder / "labels.parquet")
