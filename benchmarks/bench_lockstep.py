@@ -18,13 +18,13 @@ import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from graspstudy.study.offline.dataset import make_realizations
-from graspstudy.study.offline.offline import StudyData  # noqa: E402
-from graspstudy.study.offline.selection import PAPER_EPSILONS  # noqa: E402
 
 from graspstudy import SSKLR  # noqa: E402
 from graspstudy.base.io import write_json  # noqa: E402
 from graspstudy.learn.lockstep import fit_many  # noqa: E402
+from graspstudy.study.dataset import make_realizations
+from graspstudy.study.offline import StudyData  # noqa: E402
+from graspstudy.study.selection import PAPER_EPSILONS  # noqa: E402
 
 
 def main():

@@ -22,8 +22,6 @@ import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from graspstudy.study.offline.curves import learning_curve  # noqa: E402
-from graspstudy.study.offline.dataset import make_realizations
 
 from graspstudy import (  # noqa: E402
     KLR,
@@ -36,6 +34,8 @@ from graspstudy import (  # noqa: E402
 from graspstudy.base.io import write_json  # noqa: E402
 from graspstudy.learn.solvers import ClarabelProblem  # noqa: E402
 from graspstudy.learn.synthetic import paddle_like_hypotheses  # noqa: E402
+from graspstudy.study.curves import learning_curve  # noqa: E402
+from graspstudy.study.dataset import make_realizations
 
 ClarabelProblem.threads = 1
 

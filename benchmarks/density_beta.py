@@ -16,10 +16,10 @@ import json
 from pathlib import Path
 
 import pandas as pd
-from graspstudy.study.offline.offline import StudyData, run_curves
 
 from graspstudy.analysis.strategies import labels_needed
 from graspstudy.base.seeds import derive_seed
+from graspstudy.study.offline import StudyData, run_curves
 
 
 def sweep(folder: Path, betas, protocol, seed, models=("klr", "ssklr")) -> pd.DataFrame:

@@ -36,3 +36,22 @@ def test_importing_the_package_or_the_config_loads_no_heavy_library():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_the_benchmarks_import_names_the_library_has():
+    """The benchmark scripts are not run by the suite; their imports of graspstudy are
+    checked here, so that a moved name moves with them."""
+    import ast
+    import importlib
+
+    missing = []
+    for script in sorted((ROOT / "benchmarks").glob("*.py")):
+        for node in ast.walk(ast.parse(script.read_text())):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("graspstudy"):
+                module = importlib.import_module(node.module)
+                missing += [
+                    f"{script.name}: {node.module}.{a.name}"
+                    for a in node.names
+                    if not hasattr(module, a.name)
+                ]
+    assert not missing
