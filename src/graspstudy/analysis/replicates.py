@@ -1,7 +1,7 @@
 """Independent replicates of the offline study, and the headline tests paired over them.
 
 A replicate draws its own balanced labeled set, unlabeled set and test set from the
-object's hypotheses (``protocol.choose_dataset`` with its own seed), its own folds and
+object's hypotheses (``study.dataset.choose_dataset`` with its own seed), its own folds and
 initial sets, and selects its own hyperparameters. Its realizations share that one
 dataset, so the replicate, not the realization, is the independent unit: each replicate
 contributes one number per curve and step (the mean over its realizations), and the

@@ -76,3 +76,26 @@ def batch_strategy(strategy: str) -> tuple[str, int]:
             f"({'|'.join(BATCH_STRATEGIES)})_b<size>, got {strategy!r}"
         )
     return strategy, 1
+
+
+ONPOLICY_ORDER = ("random", "uncertainty")  # RS and AS, in the order of the on-policy output
+
+
+def onpolicy_strategies(challenger, queries: int) -> tuple:
+    """RS, AS and the on-policy ``challenger``, if any: a strategy name of
+    :func:`batch_strategy` other than those two whose rounds fit ``queries`` (each failure
+    raises ``ValueError`` naming ``challenger``)."""
+    if challenger is None:
+        return ONPOLICY_ORDER
+    try:
+        _, size = batch_strategy(challenger)
+    except ValueError as error:
+        raise ValueError(f"challenger: {error}") from None
+    if queries % size:
+        raise ValueError(
+            f"challenger: {queries} queries (queries) are not whole rounds of {size} "
+            f"({challenger})"
+        )
+    if challenger in ONPOLICY_ORDER:
+        raise ValueError(f"challenger: {challenger} is already one of {ONPOLICY_ORDER}")
+    return (*ONPOLICY_ORDER, challenger)

@@ -13,7 +13,7 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from ..base.names import SOLVER_CHECKED, batch_strategy
+from ..base.names import SOLVER_CHECKED, onpolicy_strategies
 from ..geometry.objects import check_spec
 from ..sim.trial import check_sim_params
 
@@ -196,16 +196,10 @@ def _check_study(config: dict) -> None:
             f"batches of {study['batch_size']}"
         )
     onpolicy = config["onpolicy"]["params"]
-    if onpolicy["challenger"] is not None:
-        try:
-            size = batch_strategy(onpolicy["challenger"])[1]
-        except ValueError as error:
-            raise ValueError(f"onpolicy.params.challenger: {error}") from None
-        if onpolicy["queries"] % size:
-            raise ValueError(
-                f"onpolicy.params.challenger: {onpolicy['queries']} queries "
-                f"(onpolicy.params.queries) are not whole rounds of {size}"
-            )
+    try:
+        onpolicy_strategies(onpolicy["challenger"], onpolicy["queries"])
+    except ValueError as error:
+        raise ValueError(f"onpolicy.params.{error}") from None
     if study["soft_label_noise"] and "ssklr" not in models:
         raise ValueError("study.soft_label_noise: needs ssklr under study.models")
     for size in sizes:

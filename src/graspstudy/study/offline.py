@@ -201,7 +201,7 @@ def ablation_name(noise_percent: int) -> str:
 def oracle_factory(data: StudyData, noise_percent: int, seed: int, solver="newton"):
     """``make(**params)`` for SSKLR whose soft labels are the simulated labels with
     ``noise_percent`` % of them flipped (the same grasps at every step and strategy, and
-    nested across rates: see :func:`softlabels.flips`)."""
+    nested across rates: see :func:`graspstudy.learn.ablation.flips`)."""
     if data.truth is None:
         raise ValueError("the soft-label ablation needs the simulated label of every grasp")
     if not 0 <= noise_percent <= 100:
@@ -233,7 +233,7 @@ def run_curves(
     beta=1.0,
 ) -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers
-    (a name of :func:`protocol.batch_strategy`: "density" with ``beta``, "diverse_b5", ...);
+    (a name of :func:`graspstudy.base.names.batch_strategy`: "density" with ``beta``, "diverse_b5", ...);
     ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
     soft labels (model name ``ssklr_noise{percent}`` in the table); ``checkpoints_only``
     (random sampling): evaluate at ``CHECKPOINTS`` only, as ``CHECKPOINT_MODELS`` always are

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import GRASP_COLUMNS
-from ..base.names import batch_strategy
+from ..base.names import batch_strategy, onpolicy_strategies
 from ..base.params import with_defaults
 from ..learn.estimators import SSKLR
 from ..learn.kernels import joint_kernel
@@ -32,7 +32,7 @@ DEFAULTS = {
     "seeds": 10,
     "n_neighbors": 30,
     "epsilon": 1e-3,
-    "challenger": None,  # a strategy name of protocol.batch_strategy, tested against RS
+    "challenger": None,  # a strategy name of base.names.batch_strategy, tested against RS
     "beta": 0.25,  # the challenger's density power, if it is "density" (the study's beta)
 }
 
@@ -151,27 +151,9 @@ class OnPolicyRun:
     initial: tuple
 
 
-ORDER = ("random", "uncertainty")  # RS and AS, in the order of the output
-
-
 def strategy_order(p) -> tuple:
-    """RS, AS and the challenger, if any (checked: a strategy name of batch_strategy that
-    fits the queries in whole rounds)."""
-    challenger = p["challenger"]
-    if challenger is None:
-        return ORDER
-    try:
-        _, size = batch_strategy(challenger)
-    except ValueError as error:
-        raise ValueError(f"challenger: {error}") from None
-    if p["queries"] % size:
-        raise ValueError(
-            f"on-policy challenger {challenger}: {p['queries']} queries are not whole rounds "
-            f"of {size}"
-        )
-    if challenger in ORDER:
-        raise ValueError(f"on-policy challenger {challenger} is already one of {ORDER}")
-    return (*ORDER, challenger)
+    """RS, AS and the challenger, if any (:func:`graspstudy.base.names.onpolicy_strategies`)."""
+    return onpolicy_strategies(p["challenger"], p["queries"])
 
 
 def check_onpolicy_params(params: dict) -> dict:
