@@ -93,8 +93,7 @@ def onpolicy_strategies(challenger, queries: int) -> tuple:
         raise ValueError(f"challenger: {error}") from None
     if queries % size:
         raise ValueError(
-            f"challenger: {queries} queries (queries) are not whole rounds of {size} "
-            f"({challenger})"
+            f"challenger: {queries} queries (queries) are not whole rounds of {size} ({challenger})"
         )
     if challenger in ONPOLICY_ORDER:
         raise ValueError(f"challenger: {challenger} is already one of {ONPOLICY_ORDER}")
