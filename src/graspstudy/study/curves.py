@@ -41,7 +41,8 @@ class Curve:
     Each query adds ``batch_size`` grasps (one round, one robot session): ``random``,
     ``uncertainty`` (the most uncertain: top-b), ``density`` (information density with one
     ``density`` per labeled grasp to the power ``beta``, top-b) or ``diverse`` (a kernel
-    k-center batch among the most uncertain, :func:`graspstudy.learn.query.diverse_batch`, on ``kernel``).
+    k-center batch among the most uncertain, :func:`graspstudy.learn.query.diverse_batch`,
+    on ``kernel``).
     ``kernel`` (a Gram matrix on Gram indices) also gives each row ``queried_kernel``: the
     largest kernel value of a queried grasp to the training set it was picked against (mean
     over the batch), and ``pool_kernel``: the median of the same over the pool then.

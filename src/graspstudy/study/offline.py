@@ -233,7 +233,8 @@ def run_curves(
     beta=1.0,
 ) -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers
-    (a name of :func:`graspstudy.base.names.batch_strategy`: "density" with ``beta``, "diverse_b5", ...);
+    (a name of :func:`graspstudy.base.names.batch_strategy`: "density" with ``beta``,
+    "diverse_b5", ...);
     ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
     soft labels (model name ``ssklr_noise{percent}`` in the table); ``checkpoints_only``
     (random sampling): evaluate at ``CHECKPOINTS`` only, as ``CHECKPOINT_MODELS`` always are
