@@ -1,4 +1,6 @@
 # graspstudy: the study as a Snakemake workflow. Stages live in workflow/rules/*.smk.
+import os
+
 from snakemake.utils import min_version
 
 from graspstudy.study.config import checked_config_or_stop
@@ -21,8 +23,12 @@ config.update(
 )
 
 
-# the report opens on the study's questions and where their answers are
-report: "workflow/report/workflow.rst"
+# the report opens on the headline written from the results (the findings rule), or on the
+# study's questions where the run has none yet
+FINDINGS = os.path.abspath(f"{config['results']}/findings.rst")
+
+
+report: FINDINGS if os.path.exists(FINDINGS) else "workflow/report/workflow.rst"
 
 
 # every output under the config's folder (`results`): the rules' paths start with <results>

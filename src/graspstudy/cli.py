@@ -978,6 +978,29 @@ def _replicates(args) -> None:
 
 
 @command(
+    "findings",
+    "the headline written from the result files: the report's landing page (rst)",
+    arg("output", type=Path, help="findings.rst"),
+    arg("summary", type=Path, help="summary.csv"),
+    arg("--onpolicy", type=Path, nargs="*", default=[], help="results/{object}/onpolicy.json"),
+)
+def _findings(args) -> None:
+    import pandas as pd
+
+    from .analysis.headline import headline_rst
+    from .base.io import atomic_output, read_json
+
+    if not args.summary.is_file():
+        raise ValueError(f"{args.summary}: no such file")
+    summary = pd.read_csv(args.summary)
+    onpolicy = {p.parent.name: read_json(p, ("tests",)) for p in args.onpolicy}
+    text = headline_rst(summary, onpolicy)
+    with atomic_output(args.output) as tmp:
+        tmp.write_text(text)
+    print(text)
+
+
+@command(
     "spectra",
     "one table of the kernels' bandwidths, ranks and removed negative mass",
     arg("output", type=Path, help="kernels.csv"),

@@ -5,6 +5,7 @@
 # Merges, tables and figures take a second or two each: on a cluster they run in the
 # Snakemake process itself, not as jobs of their own (a SLURM job costs more to start).
 localrules:
+    findings,
     calibration,
     aggregate,
 
@@ -177,4 +178,26 @@ rule stopping:
     shell:
         "graspstudy stopping {output.table:q} {output.realizations:q} {input:q} "
         "--thresholds {params.thresholds:q} --window {params.window:q} --figures {params.figures:q} "
+        "> {log:q} 2>&1"
+
+
+# The report's landing page: the headline written from the summary and the on-policy tests.
+rule findings:
+    input:
+        summary=rules.aggregate.output.summary,
+        onpolicy=expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"]),
+    output:
+        "<results>/findings.rst",
+    log:
+        "<results>/logs/findings.log",
+    benchmark:
+        "<results>/benchmarks/findings.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy findings {output:q} {input.summary:q} --onpolicy {input.onpolicy:q} "
         "> {log:q} 2>&1"

@@ -1,0 +1,114 @@
+"""The study's headline, written from its result files: the report's landing page."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from ..base.names import MAIN_KERNEL, MODEL_LABELS
+
+INTRO = """This report is the **graspstudy** study of its configuration: a reproduction and
+extension of Erkan, Kroemer, Detry, Altun, Piater and Peters, *Learning Probabilistic
+Discriminative Models of Grasp Affordances under Limited Supervision* (IROS 2010), with a
+simulated Barrett hand in SAPIEN as the robot. The headline below is written from this run's
+result files (``summary.csv``: mean validation error over the realizations, the difference
+with its 95 % bootstrap interval over realizations, the Wilcoxon p-value after Holm's
+correction; ``onpolicy.json``: seeds are the units). The tables and figures follow, then the
+workflow graph and the run's statistics.
+"""
+
+
+def _number(value, digits=3) -> str:
+    return (
+        "n/a"
+        if value is None or (isinstance(value, float) and math.isnan(value))
+        else (f"{value:.{digits}f}")
+    )
+
+
+def _row(summary, obj, model, strategy):
+    rows = summary[
+        (summary["object"] == obj)
+        & (summary["kernel"] == MAIN_KERNEL)
+        & (summary["model"] == model)
+        & (summary["strategy"] == strategy)
+    ]
+    return rows.iloc[0] if len(rows) else None
+
+
+def _comparison(row, other, versus, added) -> str | None:
+    """'a vs b, +d [low, high], Holm p' of a summary row against the row it was tested with."""
+    if row is None or other is None or f"diff_vs_{versus}@{added}" not in row.index:
+        return None
+    diff = row[f"diff_vs_{versus}@{added}"]
+    if isinstance(diff, float) and math.isnan(diff):
+        return None
+    low, high = row[f"ci_low_vs_{versus}@{added}"], row[f"ci_high_vs_{versus}@{added}"]
+    holm = row.get(f"p_holm_vs_{versus}@{added}", float("nan"))
+    return (
+        f"{_number(row[f'error_mean@{added}'])} vs {_number(other[f'error_mean@{added}'])}, "
+        f"{diff:+.3f} [{low:+.3f}, {high:+.3f}], Holm p = {_number(holm, 2)}"
+    )
+
+
+def headline_lines(summary: pd.DataFrame, onpolicy: dict | None = None) -> list[str]:
+    """The headline's bullet points: per offline object, SSKLR against KLR with random
+    sampling at the first and last checkpoint reached, uncertainty against random sampling
+    for KLR and SSKLR at the last, and the perplexities there; per on-policy object, the
+    paper's disagreement test and the balanced accuracy over every unseen hypothesis."""
+    lines = []
+    checkpoints = sorted(
+        int(c.split("@")[1]) for c in summary.columns if c.startswith("error_mean@")
+    )
+    last = checkpoints[-1] if checkpoints else 0
+    for obj in sorted(summary["object"].unique()):
+        klr, ssklr = _row(summary, obj, "klr", "random"), _row(summary, obj, "ssklr", "random")
+        for added in dict.fromkeys([checkpoints[0], last]) if checkpoints else []:
+            text = _comparison(ssklr, klr, "klr", added)
+            if text:
+                lines.append(
+                    f"**{obj}**, SSKLR against KLR with random sampling after {added} added "
+                    f"labels (validation error): {text}."
+                )
+        for model in ("klr", "ssklr"):
+            active, random = (
+                _row(summary, obj, model, "uncertainty"),
+                _row(summary, obj, model, "random"),
+            )
+            text = _comparison(active, random, "random", last)
+            if text and last:
+                lines.append(
+                    f"**{obj}**, uncertainty against random sampling for "
+                    f"{MODEL_LABELS[model]} after {last} added labels: {text}."
+                )
+        if klr is not None and ssklr is not None and f"perplexity_mean@{last}" in summary:
+            lines.append(
+                f"**{obj}**, perplexity after {last} random labels (lower: more confident): "
+                f"SSKLR {_number(ssklr[f'perplexity_mean@{last}'], 2)}, KLR "
+                f"{_number(klr[f'perplexity_mean@{last}'], 2)}."
+            )
+    for obj, result in sorted((onpolicy or {}).items()):
+        if not result.get("tests"):
+            continue
+        line = (
+            f"**{obj}**, on-policy: uncertainty sampling is right on {result['active_right']} "
+            f"of the {result['tests']} hypotheses where the final models disagree most "
+            f"({result['seeds']} seeds; the paper: 10 of 10)"
+        )
+        unseen = result.get("scores", {}).get("active_minus_random_balanced_accuracy_unseen")
+        if unseen and unseen.get("ci95"):
+            low, high = unseen["ci95"]
+            line += (
+                f"; over every unseen hypothesis its balanced accuracy is "
+                f"{unseen['mean_over_seeds']:+.3f} [{low:+.3f}, {high:+.3f}] against random "
+                "sampling's"
+            )
+        lines.append(line + ".")
+    return lines
+
+
+def headline_rst(summary: pd.DataFrame, onpolicy: dict | None = None) -> str:
+    """The report's landing page: what the study is, and its headline from the results."""
+    bullets = "\n".join(f"- {line}" for line in headline_lines(summary, onpolicy))
+    return f"{INTRO}\n{bullets}\n"

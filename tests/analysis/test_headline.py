@@ -1,0 +1,86 @@
+"""The report's headline is written from the summary's numbers, not typed."""
+
+import pandas as pd
+
+from graspstudy.analysis.headline import headline_lines, headline_rst
+
+
+def summary():
+    rows = []
+    for model, strategy, error0, error50 in [
+        ("klr", "random", 0.31, 0.17),
+        ("ssklr", "random", 0.33, 0.21),
+        ("klr", "uncertainty", 0.31, 0.13),
+        ("ssklr", "uncertainty", 0.33, 0.18),
+    ]:
+        row = {
+            "object": "paddle",
+            "kernel": "geodesic",
+            "model": model,
+            "strategy": strategy,
+            "error_mean@0": error0,
+            "error_mean@50": error50,
+            "perplexity_mean@0": 1.9,
+            "perplexity_mean@50": 1.6 if model == "ssklr" else 1.2,
+        }
+        if model == "ssklr" and strategy == "random":
+            row |= {
+                "diff_vs_klr@0": 0.02,
+                "ci_low_vs_klr@0": -0.01,
+                "ci_high_vs_klr@0": 0.05,
+                "p_holm_vs_klr@0": 0.9,
+                "diff_vs_klr@50": 0.04,
+                "ci_low_vs_klr@50": 0.02,
+                "ci_high_vs_klr@50": 0.06,
+                "p_holm_vs_klr@50": 0.15,
+            }
+        if strategy == "uncertainty":
+            row |= {
+                "diff_vs_random@50": error50 - (0.17 if model == "klr" else 0.21),
+                "ci_low_vs_random@50": -0.07,
+                "ci_high_vs_random@50": -0.01,
+                "p_holm_vs_random@50": 0.2,
+            }
+        rows.append(row)
+    rows.append(
+        {
+            "object": "paddle",
+            "kernel": "chordal",
+            "model": "ssklr",
+            "strategy": "random",
+            "error_mean@0": 0.9,
+            "error_mean@50": 0.9,
+            "diff_vs_klr@50": 0.5,
+        }
+    )
+    return pd.DataFrame(rows)
+
+
+def test_the_headline_states_the_summary_numbers_of_the_main_kernel():
+    lines = headline_lines(summary())
+    assert lines[0].endswith("0.330 vs 0.310, +0.020 [-0.010, +0.050], Holm p = 0.90.")
+    assert (
+        "after 50 added labels (validation error): 0.210 vs 0.170, +0.040 [+0.020, +0.060]"
+        in lines[1]
+    )
+    assert "uncertainty against random sampling for KLR after 50" in lines[2]
+    assert "0.130 vs 0.170, -0.040" in lines[2]
+    assert "SSKLR 1.60, KLR 1.20" in lines[4]
+    assert not any("0.900" in line for line in lines)  # the chordal kernel's row is not it
+
+
+def test_the_onpolicy_line_counts_the_paper_test_and_the_unseen_grasps():
+    result = {
+        "tests": 100,
+        "seeds": 10,
+        "active_right": 20,
+        "scores": {
+            "active_minus_random_balanced_accuracy_unseen": {
+                "mean_over_seeds": 0.038,
+                "ci95": [0.026, 0.05],
+            }
+        },
+    }
+    text = headline_rst(summary(), {"watering_can": result})
+    assert "right on 20 of the 100 hypotheses" in text and "+0.038 [+0.026, +0.050]" in text
+    assert text.startswith("This report is the **graspstudy** study")
