@@ -77,10 +77,12 @@ def _protocol(args) -> dict:
     }
 
 
-def _study_data(args):
+def _study_data(args, unlabeled_size=None):
+    """The object's study data; with ``unlabeled_size``, its nested unlabeled subset."""
     from .study.offline import StudyData
 
-    return StudyData.load(args.gram, args.dataset, args.labels)
+    data = StudyData.load(args.gram, args.dataset, args.labels)
+    return data if unlabeled_size is None else data.with_unlabeled(unlabeled_size, args.seed)
 
 
 # --- objects, descriptors, hypotheses ---------------------------------------------------
@@ -671,36 +673,22 @@ def _curves(args) -> None:
         raise ValueError("--part and --per-job go together")
     params = read_json(args.selection, ("paper",))["paper"]
     numbers = realization_numbers(args.folds * args.train_sets, args.part, args.per_job)
-    data = _study_data(args)
-    if args.unlabeled_size is not None:
-        data = data.with_unlabeled(args.unlabeled_size, args.seed)
+    data = _study_data(args, args.unlabeled_size)
     if args.solver == "clarabel":
         notice = clarabel_notice(data, args.model, _protocol(args), len(numbers))
         print(f"graspstudy curves: {notice}", file=sys.stderr, flush=True)
+    options = ("progress", "solver", "soft_label_noise", "checkpoints_only", "beta")
     predictions = [] if args.predictions else None
     table = run_curves(
-        data,
-        args.model,
-        args.strategy,
-        params,
-        _protocol(args),
-        args.seed,
-        numbers,
-        progress=args.progress,
-        solver=args.solver,
-        soft_label_noise=args.soft_label_noise,
-        checkpoints_only=args.checkpoints_only,
-        predictions=predictions,
-        beta=args.beta,
-    )
+        data, args.model, args.strategy, params, _protocol(args), args.seed, numbers,
+        predictions=predictions, **{key: getattr(args, key) for key in options},
+    )  # fmt: skip
     if args.predictions:
         write_parquet(prediction_table(data, predictions, table, args.strategy), args.predictions)
     write_parquet(table, args.output)
     last = table[table["step"] == table["step"].max()]
-    print(
-        f"{table['model'].iloc[0]} {args.strategy}: {len(numbers)} curves, final validation "
-        f"error {last['error'].mean():.3f}"
-    )
+    print(f"{table['model'].iloc[0]} {args.strategy}: {len(numbers)} curves, final validation "
+          f"error {last['error'].mean():.3f}")  # fmt: skip
 
 
 @command(
@@ -831,32 +819,20 @@ def _affordance(args) -> None:
 )
 def _onpolicy(args) -> None:
     from .analysis.onpolicy import summarize_run
-    from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_json, read_table, write_csv, write_json
-    from .geometry.objects import GraspObject
-    from .learn.kernels import ProjectedGram
+    from .base.io import write_csv, write_json
     from .plots.figures import plot_initial_set
     from .sim.trial import check_sim_params
-    from .study.onpolicy import check_onpolicy_params, run
+    from .study.onpolicy import check_onpolicy_params, load_inputs, run
 
     check_onpolicy_params(args.params)  # before any work
     check_sim_params(args.sim_params)
-    obj = GraspObject.load(args.object)
-    hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
-    labels = read_table(args.labels, ("id", "success"))
-    gram = ProjectedGram.load(args.gram)
-    unlabeled = np.asarray(read_json(args.dataset, ("unlabeled",))["unlabeled"], dtype=int)
-    result = run(
-        obj,
-        hypotheses,
-        labels,
-        gram,
-        unlabeled,
-        args.seed,
-        args.params,
-        args.sim_params,
-        args.recordings,
+    obj, hypotheses, labels, gram, unlabeled = load_inputs(
+        args.object, args.hypotheses, args.labels, args.gram, args.dataset
     )
+    result = run(
+        obj, hypotheses, labels, gram, unlabeled, args.seed, args.params, args.sim_params,
+        args.recordings,
+    )  # fmt: skip
     summary = summarize_run(result)
     plot_initial_set(obj, hypotheses, *result.initial, args.figure)
     write_csv(result.table, args.output)

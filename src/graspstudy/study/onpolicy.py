@@ -156,6 +156,21 @@ def strategy_order(p) -> tuple:
     return onpolicy_strategies(p["challenger"], p["queries"])
 
 
+def load_inputs(object_path, hypotheses_path, labels_path, gram_path, dataset_path):
+    """The on-policy run's inputs from the workflow's files: (the object, its hypotheses,
+    their stored labels, the Gram, the unlabeled set's Gram indices), each file checked."""
+    from ..base.io import read_json, read_table
+    from ..geometry.objects import GraspObject
+    from ..learn.kernels import ProjectedGram
+
+    obj = GraspObject.load(object_path)
+    hypotheses = read_table(hypotheses_path, ("id", *GRASP_COLUMNS))
+    labels = read_table(labels_path, ("id", "success"))
+    gram = ProjectedGram.load(gram_path)
+    unlabeled = np.asarray(read_json(dataset_path, ("unlabeled",))["unlabeled"], dtype=int)
+    return obj, hypotheses, labels, gram, unlabeled
+
+
 def check_onpolicy_params(params: dict) -> dict:
     """The on-policy parameters completed from ``DEFAULTS``; an unknown key or a challenger
     that is no strategy, or does not fit the queries in whole rounds, raises
