@@ -112,7 +112,10 @@ def test_every_output_exists_and_is_well_formed(study):
     assert onpolicy["tests"] == 8 and 0 <= onpolicy["active_share"] <= 1
     assert (results / "table_tennis_paddle" / "affordance.png").read_bytes()[:8] == PNG
     html = (results / "report.html").read_text(errors="ignore")
-    assert "Does SSKLR beat KLR when labels are few?" in html  # the landing page
+    # the landing page: the headline written from this run's summary (findings.rst)
+    findings = (results / "findings.rst").read_text()
+    assert "SSKLR against KLR with random sampling after 0 added labels" in findings
+    assert "written from this run's" in html and "SSKLR against KLR with random" in html
     assert "summary.csv" in html and "fig3_error_random" in html
     assert "label_stability.csv" in html and "table_tennis_paddle_calibration" in html
     assert "strategies.csv" in html and "table_tennis_paddle_stopping" in html
