@@ -115,7 +115,7 @@ def test_every_output_exists_and_is_well_formed(study):
     # the landing page: the headline written from this run's summary (findings.rst)
     findings = (results / "findings.rst").read_text()
     assert "SSKLR against KLR with random sampling after 0 added labels" in findings
-    assert "written from this run's" in html and "SSKLR against KLR with random" in html
+    assert "The headline below is written from" in html and "SSKLR against KLR with random" in html
     assert "summary.csv" in html and "fig3_error_random" in html
     assert "label_stability.csv" in html and "table_tennis_paddle_calibration" in html
     assert "strategies.csv" in html and "table_tennis_paddle_stopping" in html
