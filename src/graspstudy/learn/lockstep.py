@@ -185,6 +185,13 @@ def fit_all(models, gram, training_sets, unlabeled=(), shared=None, warm_starts=
     return models
 
 
+def fit_groups(count: int, shared=None) -> list:
+    """Which of ``count`` fits go together: all of them in lockstep over ``shared``; one at
+    a time, each alone (in order), so that per-fit state such as a Gram's raw-kernel cache
+    fills in the same order whichever caller asks."""
+    return [range(count)] if shared is not None else [[i] for i in range(count)]
+
+
 def predictors(models, shared=None):
     """predict_proba on Gram indices of each fitted model: from one product over the
     shared rows for models fit in lockstep, else each model's own."""

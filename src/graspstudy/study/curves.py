@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..base.grasps import as_labels
 from ..base.names import CHECKPOINTS, QUERY_STRATEGIES
-from ..learn.lockstep import fit_all, predictors
+from ..learn.lockstep import fit_all, fit_groups, predictors
 from ..learn.metrics import (
     balanced_error,
     brier_score,
@@ -238,9 +238,7 @@ def learning_curves(
         Curve(labeled, y, r, strategy, n_added, seed, test, **options) for r, strategy in curves_of
     ]
     models = [make_model() for _ in curves]
-    # in lockstep all curves grow together; one at a time, one curve after another
-    groups = [range(len(curves))] if shared is not None else [[i] for i in range(len(curves))]
-    for group in groups:
+    for group in fit_groups(len(curves), shared):  # one curve after another unless in lockstep
         _grow(
             [curves[i] for i in group],
             [models[i] for i in group],

@@ -78,6 +78,11 @@ class StudyData:
             self._shared = SharedUnlabeled(self.gram, self.unlabeled, self.labeled, self.test)
         return self._shared
 
+    def shared_for(self, model) -> SharedUnlabeled | None:
+        """The shared blocks where ``model``'s kind fits in lockstep on this unlabeled set,
+        else None (one fit at a time)."""
+        return self.shared() if in_lockstep(model, self.unlabeled) else None
+
     def with_unlabeled(self, size: int, seed: int) -> StudyData:
         """The same data with the first ``size`` unlabeled grasps of a fixed-seed shuffle:
         the sets of different sizes are nested, and nothing else changes."""
@@ -120,7 +125,7 @@ def run_selection(
     fold it is judged on (it needs at least 3 folds)."""
     make, grid, _ = model_factory(model, data.gram)
     unlabeled = data.unlabeled
-    shared = data.shared() if in_lockstep(make(**grid[0]), unlabeled) else None
+    shared = data.shared_for(make(**grid[0]))
     if not nested:
         best, table = select_model(
             make,
@@ -261,7 +266,7 @@ def run_curves(
     if record_steps is None:  # the stopping rule's stop set: the unlabeled grasps
         options["stop"] = data.unlabeled
     # all curves at once, in lockstep where they share the unlabeled block
-    shared = data.shared() if in_lockstep(make(**params), data.unlabeled) else None
+    shared = data.shared_for(make(**params))
     bar = None
     if progress:
         from tqdm import tqdm

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import as_labels
-from ..learn.lockstep import fit_all, in_lockstep, predictors
+from ..learn.lockstep import fit_all, fit_groups, in_lockstep, predictors
 from ..learn.metrics import error_rate
 from .dataset import Realization, make_realizations
 
@@ -89,10 +89,8 @@ def fit_and_validate(
     sets = [(labeled[r.initial], y[r.initial]) for r in realizations]
     shared = shared if shared is not None and in_lockstep(models[0], unlabeled) else None
     warm_starts = warm_starts or [None] * len(models)
-    # in lockstep all fits go together; one at a time, each is fit and judged in turn
-    groups = [range(len(models))] if shared is not None else [[j] for j in range(len(models))]
     errors = np.zeros(len(models))
-    for group in groups:
+    for group in fit_groups(len(models), shared):  # each fit and judged in turn unless in lockstep
         fit_all(
             [models[j] for j in group],
             gram,
