@@ -12,7 +12,9 @@ import pandas as pd
 import pytest
 from runner import ROOT, snakemake
 
-pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
+# Snakemake runs: not in `make test-fast`. One worker runs these tests (they change the
+# shared study: one removes an intermediate and reruns); the SLURM test runs on another.
+pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("smoke_study")]
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
 PNG = b"\x89PNG\r\n\x1a\n"

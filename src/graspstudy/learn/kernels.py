@@ -107,10 +107,11 @@ class _GrowingBlock:
     """matrix[rows][:, cols] in a buffer with room to append rows and columns: an active-
     learning curve asks, step after step, for the previous block plus the queried grasp."""
 
-    def __init__(self, matrix, rows, cols, dtype):
+    def __init__(self, matrix, rows, cols, dtype, symmetric=False):
         self.rows, self.cols, self.dtype = rows, cols, dtype
+        self.symmetric = symmetric
         self.buffer = np.empty((len(rows) + SPARE, len(cols) + SPARE), dtype=dtype)
-        self.buffer[: len(rows), : len(cols)] = matrix[np.ix_(rows, cols)]
+        self.buffer[: len(rows), : len(cols)] = gather(matrix, rows, cols, symmetric)
 
     def view(self):
         view = self.buffer[: len(self.rows), : len(self.cols)]
@@ -126,10 +127,24 @@ class _GrowingBlock:
             return None
         if len(rows) > len(self.rows):
             self.buffer[len(rows) - 1, : len(cols)] = matrix[rows[-1], cols]
-        if len(cols) > len(self.cols):
-            self.buffer[: len(rows), len(cols) - 1] = matrix[rows, cols[-1]]
+        if len(cols) > len(self.cols):  # a column of a symmetric matrix is read as its row
+            column = matrix[cols[-1], rows] if self.symmetric else matrix[rows, cols[-1]]
+            self.buffer[: len(rows), len(cols) - 1] = column
         self.rows, self.cols = rows, cols
         return self.view()
+
+
+TALL = 4  # a block with this many times more rows than columns is gathered by its columns
+
+
+def gather(matrix, rows, cols, symmetric=False) -> np.ndarray:
+    """``matrix[np.ix_(rows, cols)]``, the same values. A tall block of a ``symmetric``
+    matrix (thousands of grasps scored against a training set of a hundred) is read as the
+    transpose of its few long rows: whole rows, not one element at a time, and more than
+    ten times faster."""
+    if symmetric and len(rows) >= 500 and TALL * len(cols) <= len(rows):
+        return np.take(matrix.take(cols, axis=0), rows, axis=1).T
+    return matrix[np.ix_(rows, cols)]
 
 
 def _appends(old, new) -> bool:
@@ -160,6 +175,8 @@ class ProjectedGram:
     _recent: list = field(default_factory=list, init=False, repr=False, compare=False)
     # the raw kernel among the points asked for so far (see `raw_block`)
     _raw: RawKernel | None = field(default=None, init=False, repr=False, compare=False)
+    # whether matrix equals its transpose exactly (checked once, by the first block taken)
+    _symmetric: bool | None = field(default=None, init=False, repr=False, compare=False)
 
     def raw_block(self, rows, columns) -> np.ndarray:
         """The raw (unprojected) joint kernel between the points ``rows`` and ``columns``,
@@ -247,7 +264,9 @@ class ProjectedGram:
             if view is not None:
                 self._recent.insert(0, self._recent.pop(k))
                 return view
-        entry = _GrowingBlock(self.matrix, rows, cols, dtype)
+        if self._symmetric is None:
+            self._symmetric = bool(np.array_equal(self.matrix, self.matrix.T))
+        entry = _GrowingBlock(self.matrix, rows, cols, dtype, self._symmetric)
         self._recent = [entry] + self._recent[: RECENT_BLOCKS - 1]
         return entry.view()
 

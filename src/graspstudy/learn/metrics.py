@@ -1,4 +1,10 @@
-"""Evaluation measures of Sec. V-B, computed from ``predict_proba`` output (columns -1, +1)."""
+"""Evaluation measures of Sec. V-B, computed from ``predict_proba`` output (columns -1, +1).
+
+The balanced error, the Brier score and Cohen's kappa are scikit-learn's, computed here with
+the same floating-point operations (tests/learn/test_metrics.py checks that they are equal
+to the last bit): a learning curve scores every step of every realization, and the
+validation of scikit-learn's public functions costs fifty times the arithmetic there.
+"""
 
 from __future__ import annotations
 
@@ -45,23 +51,54 @@ def cross_entropy_perplexity(y_true, proba) -> float:
         return float(2 ** (-np.log2(p_true).mean()))
 
 
+def confusion_counts(y_true, y_pred) -> np.ndarray:
+    """scikit-learn's ``confusion_matrix(y_true, y_pred)``: counts (int64) over the sorted
+    labels present in either, rows the true label."""
+    y_true, y_pred = np.asarray(y_true), np.asarray(y_pred)
+    labels = np.union1d(y_true, y_pred)
+    n = len(labels)
+    cells = np.searchsorted(labels, y_true) * n + np.searchsorted(labels, y_pred)
+    return np.bincount(cells, minlength=n * n).reshape(n, n).astype(np.int64)
+
+
 def balanced_error(y_true, proba) -> float:
     """The mean of the error on the successes and the error on the failures: what the
     error is on a set of natural class balance (successes are rare) once each class
     counts equally; 1 - scikit-learn's balanced accuracy."""
-    from sklearn.metrics import balanced_accuracy_score  # here: it takes a second to import
-
     proba = _check_proba(proba)
     y = as_labels(y_true, len(proba), "y_true", both_classes=False)
     predicted = np.where(proba[:, 1] > proba[:, 0], 1, -1)
-    return float(1 - balanced_accuracy_score(y, predicted))
+    C = confusion_counts(y, predicted)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        per_class = np.diagonal(C) / C.sum(axis=1)
+    # a class predicted but absent from y_true has no recall (scikit-learn drops it too)
+    return float(1 - float(np.mean(per_class[~np.isnan(per_class)])))
 
 
 def brier_score(y_true, proba) -> float:
     """mean (p(success | x) - [y = +1])^2: a proper score, unlike the paper's perplexity
-    (which rewards confidence whether it is right or wrong)."""
-    from sklearn.metrics import brier_score_loss
-
+    (which rewards confidence whether it is right or wrong); scikit-learn's
+    ``brier_score_loss`` (both classes' squares, halved)."""
     proba = _check_proba(proba)
     y = as_labels(y_true, len(proba), "y_true", both_classes=False)
-    return float(brier_score_loss(y == 1, proba[:, 1]))
+    p = proba[:, 1]
+    if p.max() > 1 or p.min() < 0:
+        raise ValueError("proba: success probabilities outside [0, 1]")
+    success = (y == 1).astype(float)
+    labels = np.stack((1 - success, success), axis=1)
+    squares = np.sum((labels - np.stack((1 - p, p), axis=1)) ** 2, axis=1)
+    return float(np.average(squares) * 0.5)
+
+
+def cohen_kappa(a, b) -> float:
+    """scikit-learn's ``cohen_kappa_score(a, b)``: NaN where it is undefined (both
+    labelings give one and the same class only)."""
+    confusion = confusion_counts(a, b).astype(np.float64)
+    sum0, sum1 = confusion.sum(axis=0), confusion.sum(axis=1)
+    expected = np.outer(sum0, sum1) / np.sum(sum0)
+    weights = np.ones_like(confusion)
+    np.fill_diagonal(weights, 0)
+    denominator = np.sum(weights * expected)
+    if denominator == 0:
+        return np.nan
+    return float(1 - np.sum(weights * confusion) / denominator)

@@ -9,16 +9,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from .metrics import cohen_kappa
+
 
 def agreement(previous, labels) -> float:
     """Cohen's kappa between two labelings of the stop set; 1 where they are identical
     (scikit-learn's kappa is NaN when both give one and the same class only)."""
-    from sklearn.metrics import cohen_kappa_score
-
     previous, labels = np.asarray(previous), np.asarray(labels)
     if np.array_equal(previous, labels):
         return 1.0
-    return float(cohen_kappa_score(previous, labels))
+    return cohen_kappa(previous, labels)
 
 
 def stop_round(kappas, threshold=0.99, window=3) -> int | None:
