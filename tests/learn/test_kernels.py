@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 from conftest import random_grasps
@@ -133,3 +135,24 @@ def test_blocks_grown_step_by_step_equal_the_gathered_ones():
             assert block.dtype == dtype and not block.flags.writeable
     shuffled = rng.permutation(order[:30])  # not an extension: gathered anew
     np.testing.assert_array_equal(gram.block(shuffled), gram.matrix[np.ix_(shuffled, shuffled)])
+
+
+def test_tall_blocks_of_a_symmetric_matrix_are_gathered_exactly():
+    from graspstudy.learn.kernels import gather
+
+    X = random_grasps(900, seed=4)
+    gram = ProjectedGram.compute(X, *bandwidths(X), head_size=10)
+    assert np.array_equal(gram.matrix, gram.matrix.T)  # the projection keeps it symmetric
+    rng = np.random.default_rng(1)
+    rows, cols = rng.permutation(900)[:700], rng.permutation(900)[:40]
+    expected = gram.matrix[np.ix_(rows, cols)]
+    np.testing.assert_array_equal(gather(gram.matrix, rows, cols, symmetric=True), expected)
+    np.testing.assert_array_equal(gram.block(rows, cols), expected)
+    grown = gram.block(rows, np.append(cols, 5))  # one more column: read as a row
+    np.testing.assert_array_equal(grown, gram.matrix[np.ix_(rows, np.append(cols, 5))])
+    # a matrix that is not symmetric is gathered element by element: read by its columns,
+    # the block would be another one
+    asymmetric = dataclasses.replace(gram, matrix=gram.matrix + np.triu(np.full((900, 900), 1e-3)))
+    expected = asymmetric.matrix[np.ix_(rows, cols)]
+    assert not np.array_equal(gather(asymmetric.matrix, rows, cols, symmetric=True), expected)
+    np.testing.assert_array_equal(asymmetric.block(rows, cols), expected)
