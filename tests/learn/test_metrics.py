@@ -55,4 +55,3 @@ def test_confusion_counts_rows_are_the_true_labels():
 def test_brier_refuses_probabilities_outside_the_unit_interval():
     with pytest.raises(ValueError, match="outside"):
         brier_score([1, -1], np.array([[-0.5, 1.5], [0.5, 0.5]]))
-
