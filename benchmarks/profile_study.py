@@ -1,5 +1,5 @@
 """Where a study's time goes: job-seconds and peak memory per stage, from Snakemake's
-benchmark files, optionally beside an earlier run's.
+benchmark files, optionally beside an earlier run's (with the ratio of their job-seconds).
 
     python benchmarks/profile_study.py [results/benchmarks] [--before OTHER/results/benchmarks]
 
@@ -63,7 +63,10 @@ def markdown(table: pd.DataFrame) -> str:
     columns = list(table.columns)
     lines = ["| stage | " + " | ".join(columns) + " |", "|---" * (len(columns) + 1) + "|"]
     for name, row in table.iterrows():
-        cells = [f"{row[c]:.0f}" if pd.notna(row[c]) else "" for c in columns]
+        cells = [
+            "" if pd.isna(row[c]) else f"{row[c]:.2f}" if "/" in c else f"{row[c]:.0f}"
+            for c in columns
+        ]
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -80,6 +83,8 @@ def main():
         before = stages(args.before)
         table = pd.concat(
             {
+                "before jobs": before["jobs"],
+                "after jobs": after["jobs"],
                 "before s": before["seconds"],
                 "after s": after["seconds"],
                 "before MB": before["peak_mb"],
@@ -92,6 +97,8 @@ def main():
         if column.endswith("MB") or column == "peak_mb":
             total[column] = table[column].max()
     table.loc["total"] = total
+    if args.before is not None:  # after over before, per stage and in all
+        table.insert(4, "after/before", table["after s"] / table["before s"])
     print(markdown(table))
 
 

@@ -260,9 +260,10 @@ def _grow(curves, models, gram, unlabeled, shared, steps, record_steps, warm_sta
     model; at each recorded step, every model is refit (in lockstep over ``shared`` where
     given) and each curve records its row."""
     fitted = False
+    latest = None  # the predictors of the models as last fit: the next round queries with them
     for step in steps:
         if step:
-            asked = predictors(models, shared) if record_steps is None else [None] * len(curves)
+            asked = latest if record_steps is None else [None] * len(curves)
             for curve, proba in zip(curves, asked):
                 curve.query(proba)
         if record_steps is not None and step not in record_steps:
@@ -270,7 +271,8 @@ def _grow(curves, models, gram, unlabeled, shared, steps, record_steps, warm_sta
         warm = models if fitted and warm_start else None
         fit_all(models, gram, [curve.training_set for curve in curves], unlabeled, shared, warm)
         fitted = True
-        for curve, model, proba in zip(curves, models, predictors(models, shared)):
+        latest = predictors(models, shared)
+        for curve, model, proba in zip(curves, models, latest):
             curve.record(step, proba)
             if on_step is not None:
                 on_step(step, model)
