@@ -134,7 +134,9 @@ class _GrowingBlock:
         return self.view()
 
 
-TALL = 4  # a block with this many times more rows than columns is gathered by its columns
+# a block of at least TALL_ROWS rows and TALL times more rows than columns is gathered by
+# its columns (below that, element by element is as fast)
+TALL, TALL_ROWS = 4, 500
 
 
 def gather(matrix, rows, cols, symmetric=False) -> np.ndarray:
@@ -142,7 +144,7 @@ def gather(matrix, rows, cols, symmetric=False) -> np.ndarray:
     matrix (thousands of grasps scored against a training set of a hundred) is read as the
     transpose of its few long rows: whole rows, not one element at a time, and more than
     ten times faster."""
-    if symmetric and len(rows) >= 500 and TALL * len(cols) <= len(rows):
+    if symmetric and len(rows) >= TALL_ROWS and TALL * len(cols) <= len(rows):
         return np.take(matrix.take(cols, axis=0), rows, axis=1).T
     return matrix[np.ix_(rows, cols)]
 

@@ -72,7 +72,7 @@ def balanced_error(y_true, proba) -> float:
     with np.errstate(divide="ignore", invalid="ignore"):
         per_class = np.diagonal(C) / C.sum(axis=1)
     # a class predicted but absent from y_true has no recall (scikit-learn drops it too)
-    return float(1 - float(np.mean(per_class[~np.isnan(per_class)])))
+    return float(1 - np.mean(per_class[~np.isnan(per_class)]))
 
 
 def brier_score(y_true, proba) -> float:
