@@ -215,3 +215,29 @@ def test_a_config_names_its_own_results_folder(tmp_path):
     assert "results/cup/summary.csv" in planned
     assert "results/cup/figures/cup_fig7_error_all.png" in planned
     assert " results/cup/" in planned and " results/summary.csv" not in planned
+
+
+def _job_counts(dry) -> dict:
+    table = (dry.stdout + dry.stderr).split("Job stats:")[1].split("total")[0]
+    rows = [line.split() for line in table.splitlines()[3:] if line.strip()]
+    return {row[0]: int(row[1]) for row in rows}
+
+
+@pytest.mark.workflow
+def test_a_curve_is_one_job_or_its_parts_and_their_merge(tmp_path):
+    smoke = yaml.safe_load((ROOT / "tests" / "smoke.yaml").read_text())
+    one = snakemake(tmp_path, "--configfile", str(ROOT / "tests" / "smoke.yaml"), "-n")
+    assert one.returncode == 0, (one.stdout + one.stderr)[-3000:]
+    whole = _job_counts(one)
+    assert "curves" not in whole  # the one job per curve writes the curve itself
+    assert "results/table_tennis_paddle/curves/ssklr_uncertainty.parquet" in one.stdout
+    smoke["study"]["realizations_per_job"] = 3  # 6 realizations: two parts a curve
+    config = tmp_path / "parts.yaml"
+    config.write_text(yaml.safe_dump(smoke))
+    two = snakemake(tmp_path, "--configfile", str(config), "-n")
+    assert two.returncode == 0, (two.stdout + two.stderr)[-3000:]
+    parts = _job_counts(two)
+    assert parts["curves_part"] == 2 * whole["curves_part"]
+    assert parts["curves"] == whole["curves_part"]
+    assert parts["curves_replicate"] == whole["curves_part_replicate"]
+    assert "results/table_tennis_paddle/curves/parts/ssklr_uncertainty_1.parquet" in two.stdout

@@ -79,6 +79,19 @@ def n_realizations():
     return STUDY["folds"] * STUDY["train_sets"]
 
 
+# How many jobs a curve's realizations are cut into. With one (study.realizations_per_job at
+# least the realizations, the default), the job writes the curve itself: no merge job.
+CURVE_JOBS = realization_jobs(n_realizations(), STUDY["realizations_per_job"])
+
+
+def curve_job(curve, part=None):
+    """A curve job's file: ``part`` (a pattern with ``{part}``) where a curve's realizations
+    are cut into several jobs, else ``curve`` (with ``{part}`` read as 0). One argument:
+    the same file either way (a log, a benchmark, the test predictions)."""
+    part = curve if part is None else part
+    return part if CURVE_JOBS > 1 else curve.replace("{part}", "0")
+
+
 def curve_parts(suffix="", infix=False):
     """The realization chunks of one curve (``suffix``: "_chordal" for the kernel comparison;
     ``infix``: it goes between model and strategy, as "_noise10" of the ablation)."""
@@ -88,8 +101,7 @@ def curve_parts(suffix="", infix=False):
     def parts(wildcards):
         return expand(pattern, object=wildcards.object, model=wildcards.model,
                       strategy=wildcards.strategy, suffix=suffix,
-                      part=range(realization_jobs(n_realizations(),
-                                                  STUDY["realizations_per_job"])))
+                      part=range(CURVE_JOBS))
     return parts
 
 
@@ -116,12 +128,14 @@ def main_curve_options_and_predictions(wildcards, output):
 
 def curve_params(extra=main_curve_options, seed=None):
     """The params of a curve job: the protocol, the samples added, the seed (default the
-    protocol stage's), the realizations per job, the solver and ``extra`` options."""
+    protocol stage's), the realizations per job and this job's part, the solver and
+    ``extra`` options."""
     return {
         "protocol": protocol_args(),
         "added": STUDY["added"],
         "seed": seed or stage_seed("protocol"),
         "per_job": STUDY["realizations_per_job"],
+        "part": lambda w: w.part if CURVE_JOBS > 1 else 0,
         "extra": extra,
         "solver": STUDY["solver"],
     }
@@ -180,7 +194,7 @@ def curve_predictions(wildcards):
     """The test predictions of an object's main curves (every model and strategy)."""
     return [f"<results>/{wildcards.object}/curves/parts/{m}_{s}_{part}_test.parquet"
             for m, s in model_strategies()
-            for part in range(realization_jobs(n_realizations(), STUDY["realizations_per_job"]))]
+            for part in range(CURVE_JOBS)]
 
 
 # models with the honest nested selection beside the paper's
@@ -273,7 +287,7 @@ def replicate_curve_parts(wildcards):
         "<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
         object=wildcards.object, replicate=wildcards.replicate, model=wildcards.model,
         strategy=wildcards.strategy,
-        part=range(realization_jobs(n_realizations(), STUDY["realizations_per_job"])))
+        part=range(CURVE_JOBS))
 
 
 def replicate_curves():

@@ -1,15 +1,7 @@
-# Learning curves (Sec. V-B): one job per realization chunk, merged per model and strategy;
-# beyond the paper, the same curves with smaller unlabeled sets, the chordal kernel and the
-# soft-label ablation.
-
-
-# Merges, tables and figures take a second or two each: on a cluster they run in the
-# Snakemake process itself, not as jobs of their own (a SLURM job costs more to start).
-localrules:
-    curves,
-    curves_unlabeled,
-    curves_chordal,
-    curves_ablation,
+# Learning curves (Sec. V-B): one job per model, strategy and realization chunk; the chunks
+# merged per model and strategy where there are several (CURVE_JOBS > 1; by default one job
+# holds every realization and writes the curve itself); beyond the paper, the same curves
+# with smaller unlabeled sets, the chordal kernel and the soft-label ablation.
 
 
 rule curves_part:
@@ -19,15 +11,16 @@ rule curves_part:
         labels=rules.labels.output,
         selection=rules.select.output,
     output:
-        curves="<results>/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
+        curves=curve_job("<results>/{object}/curves/{model}_{strategy}.parquet",
+                         "<results>/{object}/curves/parts/{model}_{strategy}_{part}.parquet"),
         # the test grasps' success probabilities at the checkpoints, for the calibration
-        predictions="<results>/{object}/curves/parts/{model}_{strategy}_{part}_test.parquet",
+        predictions=curve_job("<results>/{object}/curves/parts/{model}_{strategy}_{part}_test.parquet"),
     params:
         **curve_params(extra=main_curve_options_and_predictions),
     log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_{part}.log",
+        curve_job("<results>/logs/curves/{object}_{model}_{strategy}_{part}.log"),
     benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_{part}.tsv"
+        curve_job("<results>/benchmarks/curves/{object}_{model}_{strategy}_{part}.tsv")
     threads: 1
     resources:
         mem_mb=gram_memory(2),
@@ -37,7 +30,7 @@ rule curves_part:
     shell:
         "graspstudy curves {input.gram:q} {input.dataset:q} {input.labels:q} {input.selection:q} "
         "{output.curves:q} --model {wildcards.model:q} --strategy {wildcards.strategy:q} "
-        "--part {wildcards.part:q} --per-job {params.per_job:q} --added {params.added:q} "
+        "--part {params.part:q} --per-job {params.per_job:q} --added {params.added:q} "
         "--seed {params.seed:q} {params.protocol:q} {params.extra:q} --solver {params.solver:q} "
         "> {log:q} 2>&1"
 
@@ -46,15 +39,16 @@ rule curves_part:
 # labeled sets, realizations and test set unchanged.
 use rule curves_part as curves_part_unlabeled with:
     output:
-        curves="<results>/{object}/curves/parts/{model}_{strategy}_u{size}_{part}.parquet",
+        curves=curve_job("<results>/{object}/curves/{model}_{strategy}_u{size}.parquet",
+                         "<results>/{object}/curves/parts/{model}_{strategy}_u{size}_{part}.parquet"),
     params:
         # random queries do not need the model between checkpoints, and the figure of
         # error against u reads the checkpoints only
         **curve_params(extra=lambda w: ["--unlabeled-size", w.size] + checkpoints_only(w)),
     log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_u{size}_{part}.log",
+        curve_job("<results>/logs/curves/{object}_{model}_{strategy}_u{size}_{part}.log"),
     benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_u{size}_{part}.tsv"
+        curve_job("<results>/benchmarks/curves/{object}_{model}_{strategy}_u{size}_{part}.tsv")
 
 
 use rule curves_part as curves_part_chordal with:
@@ -64,14 +58,15 @@ use rule curves_part as curves_part_chordal with:
         labels=rules.labels.output,
         selection=rules.select.output,
     output:
-        curves="<results>/{object}/curves/parts/{model}_{strategy}_chordal_{part}.parquet",
+        curves=curve_job("<results>/{object}/curves/{model}_{strategy}_chordal.parquet",
+                         "<results>/{object}/curves/parts/{model}_{strategy}_chordal_{part}.parquet"),
     params:
         # random sampling: compared at the checkpoints
         **curve_params(extra=checkpoints_only),
     log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_chordal_{part}.log",
+        curve_job("<results>/logs/curves/{object}_{model}_{strategy}_chordal_{part}.log"),
     benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_chordal_{part}.tsv"
+        curve_job("<results>/benchmarks/curves/{object}_{model}_{strategy}_chordal_{part}.tsv")
 
 
 # Beyond the paper: the soft-label ablation, SSKLR (with its selected hyperparameters) whose
@@ -83,62 +78,74 @@ use rule curves_part as curves_part_ablation with:
         labels=rules.labels.output,
         selection="<results>/{object}/selection/ssklr.json",
     output:
-        curves="<results>/{object}/curves/parts/{model}_noise{noise}_{strategy}_{part}.parquet",
+        curves=curve_job("<results>/{object}/curves/{model}_noise{noise}_{strategy}.parquet",
+                         "<results>/{object}/curves/parts/{model}_noise{noise}_{strategy}_{part}.parquet"),
     params:
         **curve_params(extra=lambda w: ["--soft-label-noise", w.noise]),
     log:
-        "<results>/logs/curves/{object}_{model}_noise{noise}_{strategy}_{part}.log",
+        curve_job("<results>/logs/curves/{object}_{model}_noise{noise}_{strategy}_{part}.log"),
     benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_noise{noise}_{strategy}_{part}.tsv"
+        curve_job("<results>/benchmarks/curves/{object}_{model}_noise{noise}_{strategy}_{part}.tsv")
 
 
-rule curves:
-    input:
-        curve_parts(),
-    output:
-        "<results>/{object}/curves/{model}_{strategy}.parquet",
-    log:
-        "<results>/logs/curves/{object}_{model}_{strategy}.log",
-    benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}.tsv"
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=5,
-    conda:
-        "../envs/graspstudy.yaml"
-    shell:
-        "graspstudy merge {output:q} {input:q} --by realization,step > {log:q} 2>&1"
+if CURVE_JOBS > 1:
+
+    # Merges take a second or two each: on a cluster they run in the Snakemake process itself,
+    # not as jobs of their own (a SLURM job costs more to start).
+    localrules:
+        curves,
+        curves_unlabeled,
+        curves_chordal,
+        curves_ablation,
 
 
-use rule curves as curves_unlabeled with:
-    input:
-        lambda w: curve_parts(f"_u{w.size}")(w),
-    output:
-        "<results>/{object}/curves/{model}_{strategy}_u{size}.parquet",
-    log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_u{size}.log",
-    benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_u{size}.tsv"
+    rule curves:
+        input:
+            curve_parts(),
+        output:
+            "<results>/{object}/curves/{model}_{strategy}.parquet",
+        log:
+            "<results>/logs/curves/{object}_{model}_{strategy}.log",
+        benchmark:
+            "<results>/benchmarks/curves/{object}_{model}_{strategy}.tsv"
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=5,
+        conda:
+            "../envs/graspstudy.yaml"
+        shell:
+            "graspstudy merge {output:q} {input:q} --by realization,step > {log:q} 2>&1"
 
 
-use rule curves as curves_ablation with:
-    input:
-        lambda w: curve_parts(f"_noise{w.noise}", infix=True)(w),
-    output:
-        "<results>/{object}/curves/{model}_noise{noise}_{strategy}.parquet",
-    log:
-        "<results>/logs/curves/{object}_{model}_noise{noise}_{strategy}.log",
-    benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_noise{noise}_{strategy}.tsv"
+    use rule curves as curves_unlabeled with:
+        input:
+            lambda w: curve_parts(f"_u{w.size}")(w),
+        output:
+            "<results>/{object}/curves/{model}_{strategy}_u{size}.parquet",
+        log:
+            "<results>/logs/curves/{object}_{model}_{strategy}_u{size}.log",
+        benchmark:
+            "<results>/benchmarks/curves/{object}_{model}_{strategy}_u{size}.tsv"
 
 
-use rule curves as curves_chordal with:
-    input:
-        curve_parts("_chordal"),
-    output:
-        "<results>/{object}/curves/{model}_{strategy}_chordal.parquet",
-    log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_chordal.log",
-    benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_chordal.tsv"
+    use rule curves as curves_ablation with:
+        input:
+            lambda w: curve_parts(f"_noise{w.noise}", infix=True)(w),
+        output:
+            "<results>/{object}/curves/{model}_noise{noise}_{strategy}.parquet",
+        log:
+            "<results>/logs/curves/{object}_{model}_noise{noise}_{strategy}.log",
+        benchmark:
+            "<results>/benchmarks/curves/{object}_{model}_noise{noise}_{strategy}.tsv"
+
+
+    use rule curves as curves_chordal with:
+        input:
+            curve_parts("_chordal"),
+        output:
+            "<results>/{object}/curves/{model}_{strategy}_chordal.parquet",
+        log:
+            "<results>/logs/curves/{object}_{model}_{strategy}_chordal.log",
+        benchmark:
+            "<results>/benchmarks/curves/{object}_{model}_{strategy}_chordal.tsv"

@@ -5,7 +5,6 @@
 # are then paired over replicates, the independent unit.
 
 localrules:
-    curves_replicate,
     replicates,
 
 use rule dataset as dataset_replicate with:
@@ -45,24 +44,31 @@ use rule curves_part as curves_part_replicate with:
         labels=rules.labels.output,
         selection=rules.select_replicate.output,
     output:
-        curves="<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+        curves=curve_job(
+            "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+            "<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet"),
     params:
         **curve_params(seed=replicate_seed("protocol")),
     log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.log",
+        curve_job("<results>/logs/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.log"),
     benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv"
+        curve_job("<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv")
 
 
-use rule curves as curves_replicate with:
-    input:
-        replicate_curve_parts,
-    output:
-        "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
-    log:
-        "<results>/logs/curves/{object}_{model}_{strategy}_replicate{replicate}.log",
-    benchmark:
-        "<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}.tsv"
+if CURVE_JOBS > 1:
+
+    localrules:
+        curves_replicate,
+
+    use rule curves as curves_replicate with:
+        input:
+            replicate_curve_parts,
+        output:
+            "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
+        log:
+            "<results>/logs/curves/{object}_{model}_{strategy}_replicate{replicate}.log",
+        benchmark:
+            "<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}.tsv"
 
 
 rule replicates:
