@@ -76,3 +76,15 @@ def test_oracle_model_needs_its_truth(problem):
         OracleSoftLabelSSKLR(truth=truth, noise=0.1).fit_indices(
             gram, labeled, truth[labeled], unlabeled
         )
+
+
+@pytest.mark.parametrize("k", [1, 7, 50, 120])
+def test_nearest_unlabeled_ranks_as_a_stable_sort_of_every_column(k):
+    from graspstudy.learn.soft_labels import nearest_unlabeled
+
+    rng = np.random.default_rng(k)
+    # coarse values: many ties, also at the k-th value, that must keep the lower row first
+    K_ul = np.round(rng.random((600, 9)), 2)
+    K_ul[:, 0] = 0.5  # a column of ties only
+    expected = np.argsort(-K_ul, axis=0, kind="stable")[:k]
+    assert np.array_equal(nearest_unlabeled(K_ul, k), expected)

@@ -30,8 +30,21 @@ def soft_labels(K_ul, y, n_neighbors: int, neighbours=None) -> np.ndarray:
 
 def nearest_unlabeled(K_ul, k: int) -> np.ndarray:
     """(k, l): for each labeled column of ``K_ul``, its ``k`` unlabeled rows with the largest
-    kernel value, in decreasing order; equal values keep the lower row first."""
-    return np.argsort(-np.asarray(K_ul), axis=0, kind="stable")[:k]
+    kernel value, in decreasing order; equal values keep the lower row first.
+
+    The same rows as a stable sort of each whole column, from a partial one: the rows at or
+    above the column's k-th largest value (ties included, in row order), sorted stably."""
+    negative = -np.asarray(K_ul)
+    u, l = negative.shape
+    k = min(int(k), u)
+    if k == 0 or 4 * k >= u:  # a partial sort saves little here
+        return np.argsort(negative, axis=0, kind="stable")[:k]
+    kth = np.partition(negative, k - 1, axis=0)[k - 1]
+    ranked = np.empty((k, l), dtype=np.intp)
+    for j in range(l):
+        rows = np.flatnonzero(negative[:, j] <= kth[j])
+        ranked[:, j] = rows[np.argsort(negative[rows, j], kind="stable")[:k]]
+    return ranked
 
 
 def soft_label_quality(K_ul, y, truth, n_neighbors: int) -> dict:
