@@ -158,12 +158,12 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
     def _newton_options(self, gram, train, warm_start):
         """The Newton solver's options on ``gram``'s rows ``train``: its stopping rule, the
         preconditioner (only the eigenpairs above 2 epsilon n, at least one), a warm start."""
-        above = np.flatnonzero(gram.head_values > 2 * self.epsilon * len(train))
-        above = above if len(above) else np.arange(1)
+        # the head is in decreasing order: the eigenpairs above the threshold are its first
+        above = max(1, int(np.count_nonzero(gram.head_values > 2 * self.epsilon * len(train))))
         options = {
             "tol": self.tol,
             "max_iter": self.max_iter,
-            "head": (gram.head_values[above], gram.head_vectors[np.ix_(train, above)]),
+            "head": (gram.head_values[:above], gram.head_vectors[train, :above]),
         }
         if warm_start is not None:
             options["alpha0"] = warm_start._alpha_on(gram, train)

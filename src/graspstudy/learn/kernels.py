@@ -161,7 +161,7 @@ class ProjectedGram:
     ``matrix`` is ``K+ = V max(W, 0) V'`` (eigenvalues below ``PROJECTION_RTOL`` times the
     largest count as zero). Every principal block of it is PSD, so every fit on a subset of
     ``points`` is a concave problem. ``head_values``/``head_vectors`` keep the largest
-    eigenpairs: the Newton solver builds its preconditioner from them.
+    eigenpairs, largest first: the Newton solver builds its preconditioner from them.
     """
 
     points: np.ndarray

@@ -102,8 +102,11 @@ class _NewtonSystem:
         keep = values > a
         if not keep.any():  # the whole spectrum is within a of zero: a I alone is close
             keep[:1] = True
-        self.Y = self.S[:, None] * vectors[:, keep]
-        inner = np.diag(a / values[keep]) + self.Y.T @ self.Y
+        if not keep.all():  # (all kept, the usual case: no copy of the vectors)
+            values, vectors = values[keep], vectors[:, keep]
+        # column-major: the products with Y sum in that order (another layout rounds apart)
+        self.Y = np.multiply(self.S[:, None], vectors, order="F")
+        inner = np.diag(a / values) + self.Y.T @ self.Y
         self.inner = scipy.linalg.cho_factor(inner, lower=True, check_finite=False)
 
     def _matvec(self, x):
