@@ -47,6 +47,7 @@ def test_quaternion_off_unit_norm_names_the_row():
     "labels, message",
     [
         ([1, 0, 1, -1, 1, -1, 1, -1, 1, -1], "row 1 has label 0"),
+        (["yes", "no"] * 5, "row 0 has label 'yes'"),
         ([1] * 10, "both classes"),
         ([1, -1], "expected 10 labels"),
     ],

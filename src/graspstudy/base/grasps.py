@@ -40,10 +40,10 @@ def as_labels(y, n: int, name: str = "y", both_classes: bool = True) -> np.ndarr
     y = np.asarray(y)
     if y.ndim != 1 or len(y) != n:
         raise ValueError(f"{name}: expected {n} labels, got shape {y.shape}")
-    bad = ~np.isin(y, (-1, 1))
+    bad = ~((y == 1) | (y == -1))  # np.isin's sort costs more than the fit at this size
     if bad.any():
         row = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name}: row {row} has label {y[row].item()!r}; labels must be -1 or +1")
+        raise ValueError(f"{name}: row {row} has label {np.asarray(y[row]).tolist()!r}; labels must be -1 or +1")
     y = y.astype(int)
     if both_classes and not ((y == 1).any() and (y == -1).any()):
         raise ValueError(f"{name}: both classes (-1 and +1) must be present, got only {y[0]:+d}")
