@@ -1,4 +1,5 @@
-# A small configuration that runs every stage of the workflow in under two minutes on 2 cores:
+# A small configuration that runs every stage of the workflow in about 3 minutes on 2 cores
+# (docs/speed.md names the run):
 #   snakemake --cores 2 --configfile tests/smoke.yaml
 seed: 0
 objects:

@@ -43,7 +43,8 @@ def as_labels(y, n: int, name: str = "y", both_classes: bool = True) -> np.ndarr
     bad = ~((y == 1) | (y == -1))  # np.isin's sort costs more than the fit at this size
     if bad.any():
         row = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name}: row {row} has label {np.asarray(y[row]).tolist()!r}; labels must be -1 or +1")
+        label = np.asarray(y[row]).tolist()
+        raise ValueError(f"{name}: row {row} has label {label!r}; labels must be -1 or +1")
     y = y.astype(int)
     if both_classes and not ((y == 1).any() and (y == -1).any()):
         raise ValueError(f"{name}: both classes (-1 and +1) must be present, got only {y[0]:+d}")
