@@ -12,12 +12,16 @@ from __future__ import annotations
 import inspect
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import trimesh
-from trimesh.transformations import rotation_matrix
 
 from ..base.io import atomic_output, read_json, write_json
+
+# trimesh (about a second to import) is imported where a mesh is built or read: the
+# Snakefile checks every config with this module (check_spec) before each run and job
+if TYPE_CHECKING:
+    import trimesh
 
 SECTIONS = 48  # facets around a cylinder: about 1 cm per facet on a 15 cm disc
 MESH_SUFFIXES = (".obj", ".stl", ".ply", ".glb")
@@ -40,6 +44,8 @@ class GraspObject:
     def mass_properties(self):
         """(mass, centre of mass, inertia about it), counting overlapping parts once: each
         part contributes only what earlier parts do not already cover."""
+        import trimesh
+
         if not hasattr(self, "_mass_properties"):
             mass, first_moment, inertia = 0.0, np.zeros(3), np.zeros((3, 3))
             covered = None
@@ -121,6 +127,8 @@ class GraspObject:
     def load(cls, directory) -> GraspObject:
         """Read an object written by :meth:`save`: its folder, or the ``object.json`` in
         it. A missing or corrupt file raises ``ValueError`` naming it."""
+        import trimesh
+
         directory = Path(directory)
         if directory.name == "object.json":
             directory = directory.parent
@@ -138,6 +146,8 @@ class GraspObject:
 def _single_mesh(mesh) -> trimesh.Trimesh:
     """A plain Trimesh; duplicate vertices (as STL stores them) are merged only when the mesh
     is not closed as it is, since merging can collapse the fine features of a union."""
+    import trimesh
+
     plain = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
     if plain.is_watertight:
         return plain
@@ -148,6 +158,8 @@ def _single_mesh(mesh) -> trimesh.Trimesh:
 
 
 def _box(extents, at=(0, 0, 0), rotation=None):
+    import trimesh
+
     box = trimesh.creation.box(extents=extents)
     if rotation is not None:
         box.apply_transform(rotation)
@@ -156,6 +168,8 @@ def _box(extents, at=(0, 0, 0), rotation=None):
 
 
 def _cylinder(radius, height, at=(0, 0, 0), rotation=None, sections=SECTIONS):
+    import trimesh
+
     cylinder = trimesh.creation.cylinder(radius=radius, height=height, sections=sections)
     if rotation is not None:
         cylinder.apply_transform(rotation)
@@ -164,6 +178,8 @@ def _cylinder(radius, height, at=(0, 0, 0), rotation=None, sections=SECTIONS):
 
 
 def _about(axis, angle):
+    from trimesh.transformations import rotation_matrix
+
     return rotation_matrix(angle, axis)
 
 
@@ -180,6 +196,8 @@ def _wall(r_bottom, r_top, z_bottom, z_top, thickness, segments=SHELL_SEGMENTS):
     runs from radius ``r_bottom`` at ``z_bottom`` to ``r_top`` at ``z_top``, ``thickness``
     thick (normal to the wall), as ``segments`` convex ring sectors sharing their faces: the
     pieces' union is the wall exactly, with flat rims at both ends."""
+    import trimesh
+
     slant = np.arctan2(r_top - r_bottom, z_top - z_bottom)
     inset = thickness / np.cos(slant)  # horizontal thickness of a slanted wall
     rings = [
@@ -198,6 +216,8 @@ def _wall(r_bottom, r_top, z_bottom, z_top, thickness, segments=SHELL_SEGMENTS):
 def _base(r_bottom, r_top, z_bottom, z_top, thickness, segments=SHELL_SEGMENTS):
     """The closed bottom of a ``_wall`` of the same outline: a solid slab ``thickness`` high
     whose sides lie on the wall's outer faces (so the union has no step there)."""
+    import trimesh
+
     r_lid = r_bottom + (r_top - r_bottom) * thickness / (z_top - z_bottom)
     points = np.vstack(
         [_ring(r_bottom, z_bottom, segments), _ring(r_lid, z_bottom + thickness, segments)]
@@ -458,6 +478,8 @@ def cylinder(radius=0.03, height=0.1, density=500.0, friction=0.5):
 
 def sphere(radius=0.03, density=500.0, friction=0.5):
     """A sphere centred on the origin."""
+    import trimesh
+
     return [trimesh.creation.icosphere(subdivisions=3, radius=radius)], [density], friction
 
 
@@ -660,6 +682,8 @@ def _mesh_file_problem(path) -> str | None:
 
 
 def _union(parts, name) -> trimesh.Trimesh:
+    import trimesh
+
     mesh = parts[0].copy() if len(parts) == 1 else trimesh.boolean.union(parts, engine="manifold")
     mesh = _single_mesh(mesh)
     if not mesh.is_watertight:
@@ -707,6 +731,8 @@ MAX_FACES = 50_000
 
 
 def _read_mesh(path: Path, unit=None) -> trimesh.Trimesh:
+    import trimesh
+
     problem = _mesh_file_problem(path)
     if problem:
         raise ValueError(problem)
@@ -771,6 +797,7 @@ def _check_mesh(mesh, path, unit=None) -> None:
 def convex_decomposition(mesh, seed=0) -> list[trimesh.Trimesh]:
     """CoACD's approximate convex decomposition (collision-aware, deterministic for a seed)."""
     import coacd
+    import trimesh
 
     coacd.set_log_level("error")
     result = coacd.run_coacd(coacd.Mesh(mesh.vertices, mesh.faces), threshold=0.05, seed=seed)

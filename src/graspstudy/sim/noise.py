@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ..base.params import with_defaults
 
@@ -44,6 +43,8 @@ def noisy_execution(pose, finger_friction: float, noise: dict, rng) -> tuple[np.
     """(the executed grasp row, the executed finger friction) for the planned ``pose``
     (x, y, z, qw, qx, qy, qz); the quaternion stays in the planned one's hemisphere. No
     noise: the plan itself, bit for bit, and nothing drawn."""
+    from scipy.spatial.transform import Rotation  # not at import: config checks load this module
+
     pose = np.asarray(pose, dtype=float)
     if is_exact(noise):
         return pose, finger_friction

@@ -31,9 +31,9 @@ from __future__ import annotations
 
 from operator import itemgetter
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from ..base.grasps import as_grasp_rows
 from ..base.params import with_defaults
@@ -49,6 +49,9 @@ from .noise import NOISE_DEFAULTS, check_noise, noisy_execution
 from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
 from .quality import ferrari_canny
 from .scene import GraspScene, Unstable, configure_physx
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "DEFAULTS",
@@ -407,6 +410,8 @@ def simulate_grasps(
         if recorder is not None:
             path = Path(record_dir) / f"{ids[i]}.rrd"
             recorder.write(trial.trace, result, path, recording_id(obj.name, path))
+    import pandas as pd  # not at import: config checks load this module (check_sim_params)
+
     table = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     return table
 
@@ -430,6 +435,8 @@ def robust_success(obj, poses, trials: int, seed=0, ids=None, progress=False, **
         )
         successes += table["success"].to_numpy(dtype=int)
     share = successes / trials
+    import pandas as pd
+
     return pd.DataFrame(
         {
             "trials": np.full(len(poses), trials),
