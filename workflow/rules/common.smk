@@ -84,12 +84,16 @@ def n_realizations():
 CURVE_JOBS = realization_jobs(n_realizations(), STUDY["realizations_per_job"])
 
 
-def curve_job(curve, part=None):
-    """A curve job's file: ``part`` (a pattern with ``{part}``) where a curve's realizations
-    are cut into several jobs, else ``curve`` (with ``{part}`` read as 0). One argument:
-    the same file either way (a log, a benchmark, the test predictions)."""
-    part = curve if part is None else part
-    return part if CURVE_JOBS > 1 else curve.replace("{part}", "0")
+def curve_job(part, whole=False):
+    """A curve job's file from its ``part`` pattern (with ``{part}``): that pattern where a
+    curve's realizations are cut into several jobs; else part 0's name, or with ``whole``
+    the curve itself (``parts/`` and ``_{part}`` dropped: the merged curve's path)."""
+    if CURVE_JOBS > 1:
+        return part
+    if not whole:
+        return part.replace("{part}", "0")
+    folder, _, name = part.rpartition("parts/")
+    return folder + name.replace("_{part}", "")
 
 
 def curve_parts(suffix="", infix=False):

@@ -11,8 +11,9 @@ rule curves_part:
         labels=rules.labels.output,
         selection=rules.select.output,
     output:
-        curves=curve_job("<results>/{object}/curves/{model}_{strategy}.parquet",
-                         "<results>/{object}/curves/parts/{model}_{strategy}_{part}.parquet"),
+        curves=curve_job(
+            "<results>/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
+            whole=True),
         # the test grasps' success probabilities at the checkpoints, for the calibration
         predictions=curve_job("<results>/{object}/curves/parts/{model}_{strategy}_{part}_test.parquet"),
     params:
@@ -39,8 +40,9 @@ rule curves_part:
 # labeled sets, realizations and test set unchanged.
 use rule curves_part as curves_part_unlabeled with:
     output:
-        curves=curve_job("<results>/{object}/curves/{model}_{strategy}_u{size}.parquet",
-                         "<results>/{object}/curves/parts/{model}_{strategy}_u{size}_{part}.parquet"),
+        curves=curve_job(
+            "<results>/{object}/curves/parts/{model}_{strategy}_u{size}_{part}.parquet",
+            whole=True),
     params:
         # random queries do not need the model between checkpoints, and the figure of
         # error against u reads the checkpoints only
@@ -58,8 +60,9 @@ use rule curves_part as curves_part_chordal with:
         labels=rules.labels.output,
         selection=rules.select.output,
     output:
-        curves=curve_job("<results>/{object}/curves/{model}_{strategy}_chordal.parquet",
-                         "<results>/{object}/curves/parts/{model}_{strategy}_chordal_{part}.parquet"),
+        curves=curve_job(
+            "<results>/{object}/curves/parts/{model}_{strategy}_chordal_{part}.parquet",
+            whole=True),
     params:
         # random sampling: compared at the checkpoints
         **curve_params(extra=checkpoints_only),
@@ -78,8 +81,9 @@ use rule curves_part as curves_part_ablation with:
         labels=rules.labels.output,
         selection="<results>/{object}/selection/ssklr.json",
     output:
-        curves=curve_job("<results>/{object}/curves/{model}_noise{noise}_{strategy}.parquet",
-                         "<results>/{object}/curves/parts/{model}_noise{noise}_{strategy}_{part}.parquet"),
+        curves=curve_job(
+            "<results>/{object}/curves/parts/{model}_noise{noise}_{strategy}_{part}.parquet",
+            whole=True),
     params:
         **curve_params(extra=lambda w: ["--soft-label-noise", w.noise]),
     log:

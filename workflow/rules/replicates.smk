@@ -45,8 +45,8 @@ use rule curves_part as curves_part_replicate with:
         selection=rules.select_replicate.output,
     output:
         curves=curve_job(
-            "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
-            "<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet"),
+            "<results>/{object}/replicates/{replicate}/curves/parts/{model}_{strategy}_{part}.parquet",
+            whole=True),
     params:
         **curve_params(seed=replicate_seed("protocol")),
     log:
