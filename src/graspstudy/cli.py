@@ -556,6 +556,12 @@ def _dataset(args) -> None:
     arg("hypotheses", type=Path, help="hypotheses.parquet (x, y, z, qw, qx, qy, qz)"),
     arg("output", type=Path, help="where to write the Gram (.npz)"),
     arg("--rotation", choices=ROTATIONS, default="geodesic"),
+    arg(
+        "--bandwidth-scale",
+        type=float,
+        default=1.0,
+        help="both bandwidths times this (the wider grid's multiplier; default 1)",
+    ),
     arg("--summary", type=Path, help="also write the summary JSON here"),
 )
 def _gram(args) -> None:
@@ -567,10 +573,15 @@ def _gram(args) -> None:
     if len(table) < 3:
         raise ValueError(f"{args.hypotheses}: {len(table)} hypotheses; a Gram needs at least 3")
     gram = ProjectedGram.of_hypotheses(
-        table[list(GRASP_COLUMNS)].to_numpy(), args.rotation, str(args.hypotheses)
+        table[list(GRASP_COLUMNS)].to_numpy(),
+        args.rotation,
+        str(args.hypotheses),
+        args.bandwidth_scale,
     )
     gram.save(args.output)
     summary = gram.summary()
+    if args.bandwidth_scale != 1:
+        summary["bandwidth_scale"] = args.bandwidth_scale
     if args.summary:
         write_json(summary, args.summary)
     print(json.dumps(summary, indent=2))
@@ -588,15 +599,52 @@ def _gram(args) -> None:
         action="store_true",
         help="the honest nested selection (one choice per fold) instead",
     ),
+    arg(
+        "--wide",
+        type=_json,
+        help="the wider grid's axes for this model as JSON (e.g. {\"epsilon\": [10, 1, 0.1]}) "
+        "instead of the paper's grid, at the Gram's bandwidths",
+    ),
+    arg(
+        "--bandwidth-scale",
+        type=float,
+        default=1.0,
+        help="with --wide: the multiplier the Gram's bandwidths were computed with",
+    ),
     *PROTOCOL,
 )
 def _select(args) -> None:
     from .base.io import write_json
     from .study.offline import run_selection
 
-    result = run_selection(_study_data(args), args.model, _protocol(args), args.seed, args.nested)
+    result = run_selection(
+        _study_data(args), args.model, _protocol(args), args.seed, args.nested, args.wide,
+        args.bandwidth_scale,
+    )  # fmt: skip
     write_json(result, args.output)
-    print(f"{args.model}: {result.get('paper') or result.get('nested')}")
+    print(f"{args.model}: {result.get('paper') or result.get('wide') or result.get('nested')}")
+
+
+@command(
+    "select-wide",
+    "one model's wider-grid choice over its selections at each bandwidth multiplier",
+    arg("output", type=Path, help="selection JSON ({model}_wide.json)"),
+    arg("parts", type=Path, nargs="+", help="the model's `select --wide` JSON, one per multiplier"),
+)
+def _select_wide(args) -> None:
+    from .base.io import read_json, write_json
+    from .study.selection import best_over_bandwidths
+
+    parts = [read_json(p, ("model", "bandwidth_scale", "grid")) for p in args.parts]
+    models = sorted({part["model"] for part in parts})
+    if len(models) != 1:
+        raise ValueError(f"{args.parts[0]}: the parts are of several models: {', '.join(models)}")
+    scales = [part["bandwidth_scale"] for part in parts]
+    if len(set(scales)) != len(scales):
+        raise ValueError(f"{args.parts[0]}: a bandwidth multiplier repeats among the parts")
+    best, rows = best_over_bandwidths({part["bandwidth_scale"]: part["grid"] for part in parts})
+    write_json({"model": models[0], "wide": best, "grid": rows}, args.output)
+    print(f"{models[0]}: {best}")
 
 
 def _strategy(name: str) -> str:
@@ -674,10 +722,11 @@ def _curves(args) -> None:
     from .base.io import read_json, write_parquet
     from .study.dataset import realization_numbers
     from .study.offline import clarabel_notice, prediction_table, run_curves
+    from .study.selection import chosen_params
 
     if (args.part is None) != (args.per_job is None):
         raise ValueError("--part and --per-job go together")
-    params = read_json(args.selection, ("paper",))["paper"]
+    params = chosen_params(read_json(args.selection), args.selection)
     numbers = realization_numbers(args.folds * args.train_sets, args.part, args.per_job)
     data = _study_data(args, args.unlabeled_size)
     if args.solver == "clarabel":
@@ -1017,15 +1066,36 @@ def _findings(args) -> None:
     arg("output", type=Path, help="claims.csv"),
     arg("curves", type=Path, nargs="+", help="results/{object}/curves/*.parquet"),
     arg("--onpolicy", type=Path, nargs="*", default=[], help="results/{object}/onpolicy.json"),
+    arg(
+        "--wide-curves",
+        type=Path,
+        nargs="*",
+        default=[],
+        help="the same curves with the wider grid's selection (results/{object}/curves_wide)",
+    ),
+    arg(
+        "--replicates",
+        action="store_true",
+        help="the curves are of independent replicates (results/{object}/replicates/*/"
+        "curves and the main curves as replicate 0): the replicate is the unit",
+    ),
     arg("--markdown", type=Path, help="also write the claims as a Markdown page here"),
 )
 def _claims(args) -> None:
+    import pandas as pd
+
     from .analysis.claims import claims_markdown, claims_table
+    from .analysis.replicates import read_replicate_curves
     from .analysis.summary import read_curves
     from .base.io import atomic_output, read_json, write_csv
 
     onpolicy = {p.parent.name: read_json(p, ("tests",)) for p in args.onpolicy}
-    table = claims_table(read_curves(args.curves), onpolicy)
+    read = read_replicate_curves if args.replicates else read_curves
+    table = claims_table(read(args.curves), onpolicy)
+    if args.wide_curves:
+        wide = claims_table(read(args.wide_curves), grid="wide")
+        # each object's rows: the paper grid's, the on-policy test's, the wider grid's
+        table = pd.concat([table, wide], ignore_index=True).sort_values("object", kind="stable")
     write_csv(table, args.output)
     if args.markdown:
         with atomic_output(args.markdown) as tmp:

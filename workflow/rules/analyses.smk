@@ -17,7 +17,7 @@ rule aggregate:
         selections=expand("<results>/{object}/selection/{model}.json", object=OFFLINE,
                           model=STUDY["models"]) +
                    expand("<results>/{object}/selection/{model}_nested.json", object=OFFLINE,
-                          model=NESTED_MODELS),
+                          model=NESTED_MODELS) + wide_selections(),
         datasets=expand("<results>/{object}/dataset.json", object=OFFLINE),
         labels=expand("<results>/{object}/labels.parquet", object=OFFLINE),
     output:
@@ -193,6 +193,7 @@ rule claims:
                           for m in ("klr", "ssklr") for s in ("random", "uncertainty")
                           if m in STUDY["models"] and s in STUDY["strategies"]],
         onpolicy=expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"]),
+        wide=wide_curves(),
     output:
         table=report("<results>/claims.csv", caption="../report/claims.rst", category="Summary"),
         page="<results>/claims.md",
@@ -208,7 +209,7 @@ rule claims:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy claims {output.table:q} {input.curves:q} --onpolicy {input.onpolicy:q} "
-        "--markdown {output.page:q} > {log:q} 2>&1"
+        "--wide-curves {input.wide:q} --markdown {output.page:q} > {log:q} 2>&1"
 
 
 # The report's landing page: the headline written from the summary and the on-policy tests.

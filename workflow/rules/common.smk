@@ -20,6 +20,7 @@ wildcard_constraints:
     size=r"\d+",
     noise=r"\d+",
     variant="success_flips|failure_flips|class_flips|prior_corrected",
+    scale=r"\d+(\.\d+)?",
 
 
 def object_spec(wildcards):
@@ -221,6 +222,44 @@ def study_curves():
                variant=SOFT_LABEL_VARIANTS)
 
 
+# the wider grid (workflow/rules/wide_grid.smk): its models, its bandwidth multipliers (as
+# the Gram files name them: 0.5, 1, 2) and each model's axes
+WIDE = STUDY["wide_grid"]
+WIDE_MODELS = [m for m in WIDE["models"] if m in STUDY["models"]] if OFFLINE else []
+WIDE_SCALES = [f"{float(s):g}" for s in WIDE["bandwidth_scale"]]
+
+
+def scaled_gram(obj, scale):
+    """The Gram at a bandwidth multiplier: the study's own at 1."""
+    return (f"<results>/{obj}/gram.npz" if float(scale) == 1
+            else f"<results>/{obj}/gram_x{float(scale):g}.npz")
+
+
+def wide_axes(model):
+    """A model's wider-grid axes as JSON for `graspstudy select --wide`."""
+    return json.dumps(WIDE[model], sort_keys=True)
+
+
+def wide_choice_gram(wildcards):
+    """The Gram of the bandwidth multiplier the wider grid chose for the model (known once
+    its select_wide checkpoint has run)."""
+    path = checkpoints.select_wide.get(object=wildcards.object, model=wildcards.model).output[0]
+    with open(path) as handle:
+        scale = json.load(handle)["wide"]["bandwidth_scale"]
+    return scaled_gram(wildcards.object, scale)
+
+
+def wide_selections():
+    return expand("<results>/{object}/selection/{model}_wide.json", object=OFFLINE,
+                  model=WIDE_MODELS)
+
+
+def wide_curves():
+    """The wider grid's curves: its models with the paper's strategies."""
+    return expand("<results>/{object}/curves/{model}_wide_{strategy}.parquet", object=OFFLINE,
+                  model=WIDE_MODELS, strategy=STUDY["strategies"])
+
+
 # smaller unlabeled sets for SSKLR (the study's full set is the main curves)
 UNLABELED_SIZES = STUDY.get("unlabeled_sizes", [])
 
@@ -238,8 +277,10 @@ def gram_summaries():
     chordal kernel's where it is compared."""
     grams = expand("<results>/{object}/gram.json", object=sorted(set(OFFLINE)
                                                                 | set(ONPOLICY["objects"])))
+    scaled = [s for s in WIDE_SCALES if float(s) != 1] if WIDE_MODELS else []
     return grams + (expand("<results>/{object}/gram_chordal.json", object=OFFLINE)
-                    if KERNEL_MODELS else [])
+                    if KERNEL_MODELS else []) + \
+        expand("<results>/{object}/gram_x{scale}.json", object=OFFLINE, scale=scaled)
 
 
 def all_targets():
@@ -279,6 +320,8 @@ def all_targets():
         summary += rules.readings_figure.output
     if OFFLINE and STUDY["replicates"] > 1:
         summary += rules.replicates.output
+    if WIDE_MODELS:
+        summary += ["<results>/summary_wide.csv", *wide_selections()]
     spectra = ["<results>/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra
 

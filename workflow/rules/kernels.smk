@@ -16,6 +16,7 @@ rule gram:
         summary="<results>/{object}/gram.json",
     params:
         rotation="geodesic",
+        extra=[],
     log:
         "<results>/logs/gram/{object}.log",
     benchmark:
@@ -28,7 +29,7 @@ rule gram:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy gram {input:q} {output.gram:q} --summary {output.summary:q} "
-        "--rotation {params.rotation:q} > {log:q} 2>&1"
+        "--rotation {params.rotation:q} {params.extra:q} > {log:q} 2>&1"
 
 
 # The kernel comparison: the positive semidefinite chordal kernel in place of the paper's
@@ -40,6 +41,7 @@ use rule gram as gram_chordal with:
         summary="<results>/{object}/gram_chordal.json",
     params:
         rotation="chordal",
+        extra=[],
     log:
         "<results>/logs/gram/{object}_chordal.log",
     benchmark:

@@ -231,6 +231,66 @@ properties:
           models (of study.models) whose random-sampling curves are evaluated at 0, 10, 25
           and 50 added only (the same queries: random sampling does not use the model in
           between), to save time; uncertainty sampling always runs every step
+      wide_grid:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          beyond the paper: the headline models' hyperparameters chosen again, by the same
+          protocol, on a grid past both of the paper's edges (graspstudy.study.selection.
+          WIDE_GRID), their curves run with that choice and every claim judged under both
+          grids
+        properties:
+          models:
+            type: array
+            items: {enum: [klr, ssklr]}
+            uniqueItems: true
+            default: [klr, ssklr]
+            description: models chosen again on the wider grid (those under study.models); [] skips it
+          bandwidth_scale:
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
+            uniqueItems: true
+            default: [0.5, 1.0, 2.0]
+            description: >
+              multipliers of both bandwidths (sigma_s, sigma_r; 1 is the paper's): each
+              one other than 1 is a Gram of its own
+          klr:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              epsilon: &wide_epsilon
+                type: array
+                items: {type: number, exclusiveMinimum: 0}
+                minItems: 1
+                uniqueItems: true
+                default: [1000.0, 100.0, 10.0, 1.0, 0.1, 0.01, 0.001, 0.0001, 0.00001]
+          ssklr:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              epsilon:
+                <<: *wide_epsilon
+                default: [1000.0, 100.0, 10.0, 1.0, 0.1, 0.01, 0.001]
+                description: >
+                  below 1e-3 each SSKLR fit costs 10 to 40 times more; the paper's grid has
+                  SSKLR at 1e-4
+              n_neighbors:
+                type: array
+                items: {type: integer, minimum: 0}
+                minItems: 1
+                uniqueItems: true
+                default: [1, 3, 10, 30, 50, 100]
+              unlabeled_weight:
+                type: array
+                items: {type: number, exclusiveMinimum: 0}
+                minItems: 1
+                uniqueItems: true
+                default: [0.1, 0.3, 1.0, 3.0]
+                description: lambda, the weight of the soft-labeled term (1 is the paper's)
       kernel_comparison:
         type: array
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}

@@ -3,16 +3,18 @@
 Each claim is measured on the main kernel's curves of one object (``results/{object}/
 curves``) or on its on-policy test (``onpolicy.json``) and judged by a stated rule:
 
-- a difference (this minus that, per realization, averaged within each validation fold) is
-  ``confirmed`` when the 95 % t interval over the fold means excludes 0 on the side the
+- a difference (this minus that, per realization, averaged within each unit) is
+  ``confirmed`` when the 95 % t interval over the unit means excludes 0 on the side the
   paper claims, ``refuted`` when it excludes 0 on the other side, else ``inconclusive``.
-  The fold is the unit: the realizations of one fold share its validation set (within one
-  dataset the folds are the independent units there are; across datasets, replicates);
+  Within one dataset the unit is the fold (its realizations share its validation set);
+  over independent replicates (``workflow/configs/replicated.yaml``), the replicate;
 - a claim whose premise does not hold here (the gap that should shrink does not exist) is
   ``not reproduced``, as is a threshold the curves never reach.
 
-Measures: the paper's validation error, and the balanced error and ROC AUC on the natural
-test set (where a constant predictor cannot win).
+Each claim is judged with the hyperparameters chosen on the paper's grid and again on the
+wider grid (the ``grid`` column); the on-policy test has fixed ones. Measures: the paper's
+validation error, and the balanced error and ROC AUC on the natural test set (where a
+constant predictor cannot win).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from .summary import fold_mean_test
 
 CLAIM_COLUMNS = (
     "object",
+    "grid",
     "claim",
     "paper",
     "measure",
@@ -46,6 +49,7 @@ MEASURES = {
 SMALL_L = (0, 10)  # added labels the paper's "small l" is judged at
 LARGE_L = 50
 FOLDS = "fold means (t interval, 95 %)"
+REPLICATES = "replicate means (t interval, 95 %)"
 INTERVAL_RULE = "the interval excludes 0 on the claimed side (else the other side: refuted)"
 
 
@@ -85,7 +89,7 @@ def _row(obj, claim, paper, measure, setting, estimate, low, high, rule, verdict
     return dict(
         zip(
             CLAIM_COLUMNS,
-            (obj, claim, paper, MEASURES.get(measure, (measure,))[0], setting, estimate,
+            (obj, "", claim, paper, MEASURES.get(measure, (measure,))[0], setting, estimate,
              low, high, FOLDS if not np.isnan(low) else "", rule, verdict, evidence),
         )
     )  # fmt: skip
@@ -104,7 +108,7 @@ def ssklr_below_klr(obj, curves) -> list[dict]:
                 _row(obj, "ssklr_better_at_small_l", "SSKLR outperforms KLR at small l",
                      measure, f"random sampling, {step} added", float(d.mean()), low, high,
                      INTERVAL_RULE, interval_verdict(low, high, better),
-                     f"SSKLR - KLR over {len(d)} realizations in {len(set(folds))} folds")
+                     f"SSKLR - KLR over {len(d)} realizations in {len(set(folds))} units")
             )  # fmt: skip
     return rows
 
@@ -170,7 +174,7 @@ def ssklr_more_confident(obj, curves) -> list[dict]:
                  "SSKLR's perplexity varies less across validation sets at small l",
                  "perplexity", f"random sampling, {step} added", float(ratio.mean()), low, high,
                  INTERVAL_RULE, interval_verdict(low, high, -1),
-                 "log of SSKLR's over KLR's standard deviation across the realizations of a fold")
+                 "log of SSKLR's over KLR's standard deviation across the realizations of a unit")
         )  # fmt: skip
     return rows
 
@@ -257,21 +261,43 @@ def active_right_on_disagreements(obj, onpolicy: dict) -> list[dict]:
     ]  # fmt: skip
 
 
-def claims_table(curves: pd.DataFrame, onpolicy: dict | None = None) -> pd.DataFrame:
-    """Every claim's rows for each object of ``curves`` (the main kernel's) and of
-    ``onpolicy`` (object -> its ``onpolicy.json``); ``unit`` names the interval's unit."""
+def by_replicate(curves: pd.DataFrame) -> pd.DataFrame:
+    """Curves of several replicates (a ``replicate`` column) with the replicate as the unit:
+    each realization keyed by its replicate and number, its ``fold`` the replicate, so
+    that the claims' intervals are over replicate means (the independent unit: each
+    replicate draws its own data sets)."""
+    realization = curves["replicate"].astype(int) * 10_000 + curves["realization"].astype(int)
+    return curves.assign(realization=realization, fold=curves["replicate"].astype(int))
+
+
+def claims_table(
+    curves: pd.DataFrame, onpolicy: dict | None = None, grid: str = "paper"
+) -> pd.DataFrame:
+    """Every claim's rows for each object of ``curves`` (the main kernel's, selected on
+    ``grid``: the paper's or the wider one) and of ``onpolicy`` (object -> its
+    ``onpolicy.json``; its hyperparameters are fixed, so no grid); ``unit`` names the
+    interval's unit: the fold within one dataset, the replicate where ``curves`` holds
+    several (a ``replicate`` column, :func:`by_replicate`)."""
     rows = []
     main = curves[curves["kernel"] == MAIN_KERNEL]
     if "unlabeled" in main.columns:  # the study's unlabeled set, not its nested subsets
         largest = main.groupby(["object", "model"])["unlabeled"].transform("max")
         main = main[main["unlabeled"] == largest]
+    replicated = "replicate" in main.columns and main["replicate"].nunique() > 1
+    if replicated:
+        main = by_replicate(main)
     for obj, table in main.groupby("object", sort=True):
         for claim in (ssklr_below_klr, gap_shrinks, ssklr_more_confident, active_like_random):
             rows += claim(obj, table)
         rows += active_reaches_sooner(obj, table)
+    for row in rows:
+        row["grid"] = grid
+        if replicated and row["unit"] == FOLDS:
+            row["unit"] = REPLICATES
     for obj, result in sorted((onpolicy or {}).items()):
         for row in active_right_on_disagreements(obj, result):
             row["unit"] = "seeds (t interval, 95 %)"
+            row["grid"] = "fixed"
             rows.append(row)
     return pd.DataFrame(rows, columns=list(CLAIM_COLUMNS))
 
@@ -289,12 +315,14 @@ def claims_markdown(table: pd.DataFrame, title="The paper's claims, judged") -> 
     """The claims table as a Markdown page (rounded numbers, one table per object)."""
     lines = [f"# {title}", "", __doc__.split("\n\n", 1)[1].strip(), ""]
     for obj, rows in table.groupby("object", sort=True):
-        lines += [f"## {obj}", "", "| claim | measure | setting | estimate [95 % interval] | "
-                  "verdict | evidence |", "|---|---|---|---|---|---|"]  # fmt: skip
+        lines += [f"## {obj}", "", "| claim | grid | measure | setting | estimate [95 % "
+                  "interval] | unit | verdict | evidence |",
+                  "|---|---|---|---|---|---|---|---|"]  # fmt: skip
         for _, row in rows.iterrows():
             lines.append(
-                f"| {row['paper']} | {row['measure']} | {row['setting']} | {estimate_text(row)} | "
-                f"**{row['verdict']}** | {row['evidence']} |"
+                f"| {row['paper']} | {row['grid']} | {row['measure']} | {row['setting']} | "
+                f"{estimate_text(row)} | {row['unit']} | **{row['verdict']}** | "
+                f"{row['evidence']} |"
             )
         lines.append("")
     return "\n".join(lines)

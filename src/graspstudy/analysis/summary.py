@@ -325,6 +325,9 @@ SELECTION_COLUMNS = (
     "selected_at_edge",
     "nested_selected",
     "nested_selection_error",
+    "wide_selected",
+    "wide_selection_error",
+    "wide_selected_at_edge",
 )
 
 
@@ -342,17 +345,19 @@ def grid_edges(selected: dict, grid: list[dict]) -> str:
 
 def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
     """The summary with each model's selections (``results/{object}/selection/*.json``):
-    the paper's choice and its grid error, the nested choices and their honest error.
+    the paper's choice and its grid error, the nested choices and their honest error, the
+    wider grid's choice (``{model}_wide.json``) and its error.
     Every kernel's curves use the hyperparameters selected with the main kernel."""
     selection = {}
     for path in paths:
         data = read_json(path, ("model",))
         entry = selection.setdefault((Path(path).parent.parent.name, data["model"]), {})
-        if "paper" in data:
-            entry["selected"] = json.dumps(data["paper"], sort_keys=True)
-            entry["selection_error"] = min(row["mean_error"] for row in data["grid"])
-            entry["selected_at_edge"] = grid_edges(data["paper"], data["grid"])
-        else:
+        for key, prefix in (("paper", ""), ("wide", "wide_")):
+            if key in data:
+                entry[f"{prefix}selected"] = json.dumps(data[key], sort_keys=True)
+                entry[f"{prefix}selection_error"] = min(row["mean_error"] for row in data["grid"])
+                entry[f"{prefix}selected_at_edge"] = grid_edges(data[key], data["grid"])
+        if "nested" in data:
             entry["nested_selected"] = json.dumps(data["nested"], sort_keys=True)
             entry["nested_selection_error"] = data["mean_error"]
     summary = summary.copy()
@@ -377,7 +382,11 @@ def kernel_table(paths) -> pd.DataFrame:
                 **{k: v for k, v in summary.items() if k != "rotation"},
             }
         )
-    return pd.DataFrame(rows).sort_values(["object", "kernel"])
+    table = pd.DataFrame(rows)
+    if "bandwidth_scale" in table.columns:  # the wider grid's Grams (1: the paper's bandwidths)
+        table["bandwidth_scale"] = table["bandwidth_scale"].fillna(1.0)
+        return table.sort_values(["object", "kernel", "bandwidth_scale"])
+    return table.sort_values(["object", "kernel"])
 
 
 def stack_objects(tables: dict) -> pd.DataFrame:

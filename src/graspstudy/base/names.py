@@ -27,6 +27,8 @@ CHECKPOINT_MODELS = (*GRAPH_MODELS, "ssklr_sum")
 # models that run the paper's two strategies only: GP classification, the probabilistic
 # baseline (graspstudy.learn.gaussian_process)
 PAPER_STRATEGY_MODELS = ("gaussian_process",)
+# the headline models, whose hyperparameters are chosen again on the wider grid
+WIDE_GRID_MODELS = ("klr", "ssklr")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
 # the models of eq. (3), in every reading, that the solver check solves by both solvers
 # (self-training is a sequence of KLR fits)

@@ -53,6 +53,7 @@ class OracleSoftLabelSSKLR(SSKLR):
         rank=None,
         marginal="paper",
         likelihood="mean",
+        unlabeled_weight=1.0,
         truth=None,
         noise=0.0,
         flip_draws=None,
@@ -70,6 +71,7 @@ class OracleSoftLabelSSKLR(SSKLR):
             rank,
             marginal,
             likelihood,
+            unlabeled_weight,
         )
         self.truth = truth
         self.noise = noise

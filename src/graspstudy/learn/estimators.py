@@ -314,6 +314,9 @@ class SSKLR(_KernelLogisticRegression):
     weight in p_j is 1 / Z_j (Z_j the joint's total mass, labeled and soft: many times the
     labeled mass, ``soft_labels.csv``'s mass_ratio), so scaled by l it becomes l / Z_j, not 1.
     ``rank``: as for KLR; the landmarks are then drawn from the unlabeled rows.
+    ``unlabeled_weight`` (lambda): each soft-label mass of eq. (2) times lambda before the
+    joint is normalized, the weight of the soft-labeled term against the labeled one
+    (1 as printed; the wider grid's axis, ``graspstudy.study.selection.wide_grid``).
     """
 
     uses_unlabeled = True
@@ -331,6 +334,7 @@ class SSKLR(_KernelLogisticRegression):
         rank=None,
         marginal="paper",
         likelihood="mean",
+        unlabeled_weight=1.0,
     ):
         self.epsilon = epsilon
         self.n_neighbors = n_neighbors
@@ -343,9 +347,12 @@ class SSKLR(_KernelLogisticRegression):
         self.rank = rank
         self.marginal = marginal
         self.likelihood = likelihood
+        self.unlabeled_weight = unlabeled_weight
 
     def _check_params(self):
         super()._check_params()
+        if not self.unlabeled_weight > 0:
+            raise ValueError(f"unlabeled_weight must be positive, got {self.unlabeled_weight!r}")
         if not (isinstance(self.n_neighbors, (int, np.integer)) and self.n_neighbors >= 0):
             raise ValueError(
                 f"n_neighbors must be a non-negative integer, got {self.n_neighbors!r}"
@@ -399,7 +406,7 @@ class SSKLR(_KernelLogisticRegression):
             K_ul = joint_kernel(
                 points[unlabeled], points[labeled], gram.sigma_s, gram.sigma_r, gram.rotation
             )
-        joint = soft_labels(K_ul, y, self.n_neighbors, neighbours)
+        joint = soft_labels(K_ul, y, self.n_neighbors, neighbours, self.unlabeled_weight)
         self.soft_joint_ = joint
         l = len(labeled)
         c = joint[:, 1] - joint[:, 0]

@@ -242,11 +242,19 @@ class ProjectedGram:
         )
 
     @classmethod
-    def of_hypotheses(cls, rows, rotation: str = "geodesic", name: str = "hypotheses"):
+    def of_hypotheses(
+        cls, rows, rotation: str = "geodesic", name: str = "hypotheses", bandwidth_scale=1.0
+    ):
         """The Gram of an object's hypotheses as the study learns on them: positions
-        standardized (Sec. V-A), bandwidths from the points (Sec. III-A)."""
+        standardized (Sec. V-A), bandwidths from the points (Sec. III-A), both times
+        ``bandwidth_scale`` (the wider grid's multiplier; 1 as in the paper)."""
+        if not bandwidth_scale > 0:
+            raise ValueError(f"bandwidth_scale must be positive, got {bandwidth_scale!r}")
         points = standardize_positions(as_grasp_rows(rows, name))
-        return cls.compute(points, *bandwidths(points, rotation), rotation)
+        sigma_s, sigma_r = bandwidths(points, rotation)
+        if bandwidth_scale != 1:
+            sigma_s, sigma_r = sigma_s * bandwidth_scale, sigma_r * bandwidth_scale
+        return cls.compute(points, sigma_s, sigma_r, rotation)
 
     def summary(self) -> dict:
         """Size, kernel, bandwidths, rank and the negative spectral mass removed."""

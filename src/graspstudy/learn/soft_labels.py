@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 
-def soft_labels(K_ul, y, n_neighbors: int, neighbours=None) -> np.ndarray:
+def soft_labels(K_ul, y, n_neighbors: int, neighbours=None, unlabeled_weight=1.0) -> np.ndarray:
     """The soft empirical joint p_j of eq. (2), shape (l + u, 2), columns for y = -1, +1.
 
     ``K_ul`` (u x l) holds the kernel values k(x_i, x_k) between unlabeled i and labeled k.
@@ -13,7 +13,9 @@ def soft_labels(K_ul, y, n_neighbors: int, neighbours=None) -> np.ndarray:
     points with the largest kernel value (ties by lower index) gets mass s_ik = k(x_i, x_k)
     on y_k. Rows are labeled points first, then unlabeled; the whole table sums to one.
     ``neighbours``: those unlabeled points already ranked (at least ``n_neighbors`` rows of
-    :func:`nearest_unlabeled` of ``K_ul``), to skip the sort.
+    :func:`nearest_unlabeled` of ``K_ul``), to skip the sort. ``unlabeled_weight`` (lambda):
+    the soft masses are lambda s_ik before the table is normalized, so lambda weighs the
+    soft-labeled term against the labeled one (1: eq. (2) as printed).
     """
     K_ul = np.asarray(K_ul, dtype=float)
     u, l = K_ul.shape
@@ -24,7 +26,9 @@ def soft_labels(K_ul, y, n_neighbors: int, neighbours=None) -> np.ndarray:
     if k > 0:
         neighbours = nearest_unlabeled(K_ul, k) if neighbours is None else neighbours[:k]
         columns = np.broadcast_to((y == 1).astype(int), neighbours.shape)
-        np.add.at(joint, (l + neighbours, columns), np.take_along_axis(K_ul, neighbours, 0))
+        mass = np.take_along_axis(K_ul, neighbours, 0)
+        np.add.at(joint, (l + neighbours, columns), mass if unlabeled_weight == 1 else
+                  unlabeled_weight * mass)
     return joint / joint.sum()
 
 

@@ -17,6 +17,7 @@ from ..base.names import (
     CHECKPOINTS,
     GRAPH_MODELS,
     SOLVER_CHECKED,
+    WIDE_GRID_MODELS,
     batch_strategy,
 )
 from ..learn.ablation import OracleSoftLabelSSKLR, flips
@@ -29,11 +30,15 @@ from ..learn.soft_labels import soft_label_quality
 from .curves import learning_curves
 from .dataset import make_realizations
 from .selection import (
+    best_of_grid,
+    best_over_bandwidths,
     fit_and_validate,
+    grid_errors,
     paper_grid,
     select_model,
     select_model_nested,
     spreading_grid,
+    wide_grid,
 )
 
 
@@ -93,9 +98,10 @@ class StudyData:
         return replace(self, unlabeled=np.sort(order[:size]), _shared=None)
 
 
-def model_factory(name: str, gram: ProjectedGram, solver="newton"):
+def model_factory(name: str, gram: ProjectedGram, solver="newton", wide=None):
     """``make(**params)`` for a study model on ``gram``'s kernel; returns (factory, the
-    paper's grid for it, whether it uses unlabeled data)."""
+    paper's grid for it, or with ``wide`` (the wider grid's axes) the wider grid at
+    ``gram``'s bandwidths, whether it uses unlabeled data)."""
     if name not in MODELS:
         raise ValueError(f"model must be one of {tuple(MODELS)}, got {name!r}")
     model, options = STUDY_MODELS[name]
@@ -106,8 +112,14 @@ def model_factory(name: str, gram: ProjectedGram, solver="newton"):
         grid = [{"amplitude": a} for a in AMPLITUDES]
         fixed = {"rotation": gram.rotation, **options}
     else:
-        grid = paper_grid("n_neighbors" in model().get_params())
+        semi_supervised = "n_neighbors" in model().get_params()
+        grid = paper_grid(semi_supervised) if wide is None else wide_grid(semi_supervised, wide)
         fixed = {"rotation": gram.rotation, "solver": solver, **options}
+    if wide is not None and name not in WIDE_GRID_MODELS:
+        raise ValueError(
+            f"the wider grid is for {', '.join(WIDE_GRID_MODELS)} (KLR's and SSKLR's "
+            f"axes), not {name!r}"
+        )
     return (
         lambda **p: model(**{**fixed, **p}),
         grid,
@@ -122,14 +134,34 @@ def realizations(data: StudyData, protocol: dict, seed: int):
 
 
 def run_selection(
-    data: StudyData, model: str, protocol: dict, seed: int, nested: bool = False
+    data: StudyData,
+    model: str,
+    protocol: dict,
+    seed: int,
+    nested: bool = False,
+    wide=None,
+    bandwidth_scale=1.0,
 ) -> dict:
     """The paper's selection (validation error at the initial step, averaged over the
     realizations), or with ``nested`` the honest one per fold, which never sees the
-    fold it is judged on (it needs at least 3 folds)."""
-    make, grid, _ = model_factory(model, data.gram)
+    fold it is judged on (it needs at least 3 folds). With ``wide`` (the wider grid's
+    axes), the same protocol on the wider grid at the Gram's bandwidths (``bandwidth_scale``
+    times the paper's), under the key ``wide`` (:func:`graspstudy.study.selection.
+    best_over_bandwidths` merges the multipliers)."""
+    make, grid, _ = model_factory(model, data.gram, wide=wide)
     unlabeled = data.unlabeled
     shared = data.shared_for(make(**grid[0]))
+    if wide is not None:
+        if nested:
+            raise ValueError("the wider grid has the paper's selection only, not the nested one")
+        errors = grid_errors(
+            make, grid, data.gram, data.labeled, data.labels,
+            realizations(data, protocol, seed), unlabeled, shared,
+        )  # fmt: skip
+        _, table = best_of_grid(grid, errors)
+        best, rows = best_over_bandwidths({bandwidth_scale: table.to_dict(orient="records")})
+        return {"model": model, "bandwidth_scale": float(bandwidth_scale), "wide": best,
+                "grid": rows}  # fmt: skip
     if not nested:
         best, table = select_model(
             make,

@@ -1,5 +1,5 @@
-"""Model selection (Sec. V-A): the paper's grid chosen at the initial step, and the honest
-nested selection."""
+"""Model selection (Sec. V-A): the paper's grid chosen at the initial step, the honest
+nested selection, and a wider grid past the paper's edges."""
 
 from __future__ import annotations
 
@@ -16,24 +16,62 @@ from .dataset import Realization, make_realizations
 PAPER_NEIGHBORS = (10, 20, 30, 50)
 PAPER_EPSILONS = (1e-2, 1e-3, 1e-4)
 SPREADING_ALPHAS = (0.2, 0.5, 0.8)
+# the wider grid by default (study.wide_grid): epsilon, K and lambda (the weight of SSKLR's
+# soft-labeled term) past both of the paper's edges, each Gram's bandwidths times a
+# multiplier. SSKLR's epsilon stops at 1e-3: below it each fit costs 10 to 40 times more
+# (the Newton preconditioner keeps every eigenpair above 2 epsilon n), and the paper's grid
+# already has SSKLR at 1e-4, where its validation error is higher at every K.
+WIDE_GRID = {
+    "bandwidth_scale": (0.5, 1.0, 2.0),
+    "klr": {"epsilon": (1e3, 1e2, 1e1, 1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5)},
+    "ssklr": {
+        "epsilon": (1e3, 1e2, 1e1, 1.0, 1e-1, 1e-2, 1e-3),
+        "n_neighbors": (1, 3, 10, 30, 50, 100),
+        "unlabeled_weight": (0.1, 0.3, 1.0, 3.0),
+    },
+}
 
 
-def spreading_grid(knn: bool) -> list[dict]:
-    """LabelSpreading's grid: alpha in {0.2, 0.5, 0.8} for the dense kernel graph; for the
-    kNN graph, its k in the paper's K grid at scikit-learn's default alpha 0.2."""
-    if knn:
-        return [{"alpha": 0.2, "n_neighbors": k} for k in PAPER_NEIGHBORS]
-    return [{"alpha": a} for a in SPREADING_ALPHAS]
-
-
-def paper_grid(semi_supervised: bool) -> list[dict]:
-    """The grid of Sec. V-A: n_neighbors in {10, 20, 30, 50} x epsilon in {1e-2, 1e-3, 1e-4}."""
+def wide_grid(semi_supervised: bool, axes: dict | None = None) -> list[dict]:
+    """The wider grid at one bandwidth (each bandwidth multiplier is its own Gram): epsilon
+    for KLR; K x lambda x epsilon for SSKLR (``axes`` overrides ``WIDE_GRID``'s). Epsilon
+    varies fastest, from large to small, so that each fit warm-starts from the last (see
+    :func:`grid_errors`)."""
+    axes = {**WIDE_GRID["ssklr" if semi_supervised else "klr"], **(axes or {})}
+    epsilons = sorted(axes["epsilon"], reverse=True)
     if not semi_supervised:
-        return [{"epsilon": e} for e in PAPER_EPSILONS]
+        return [{"epsilon": e} for e in epsilons]
     return [
-        {"n_neighbors": k, "epsilon": e}
-        for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)
+        {"n_neighbors": int(k), "unlabeled_weight": float(w), "epsilon": e}
+        for k, w, e in itertools.product(axes["n_neighbors"], axes["unlabeled_weight"], epsilons)
     ]
+
+
+def best_over_bandwidths(selections: dict) -> tuple[dict, list[dict]]:
+    """(the best point, the whole table) of one model's wider-grid selections, one per
+    bandwidth multiplier (``{scale: grid rows with their mean_error}``): the lowest mean
+    validation error over every multiplier. Ties (a plateau: past some epsilon the
+    decision function only shrinks towards 0, its signs stay) go to the smallest epsilon,
+    the least regularization that reaches the minimum, then to the paper's bandwidths
+    (multiplier 1), the smaller multiplier and the earlier grid point."""
+    order = sorted(selections, key=lambda scale: (float(scale) != 1, float(scale)))
+    rows = [{"bandwidth_scale": float(scale), **row} for scale in order for row in selections[scale]]
+    if not rows:
+        raise ValueError("no wider-grid selection to choose from")
+    errors = np.array([row["mean_error"] for row in rows])
+    tied = np.flatnonzero(np.isclose(errors, errors.min(), rtol=0, atol=1e-12))
+    best = rows[min(tied, key=lambda i: (rows[i]["epsilon"], i))]
+    return {k: v for k, v in best.items() if k not in ("mean_error", "std_error")}, rows
+
+
+def chosen_params(document: dict, path="selection") -> dict:
+    """The hyperparameters a selection JSON chose for the curves: the paper grid's
+    (``paper``) or the wider grid's (``wide``; its bandwidth multiplier is the Gram's own,
+    so it is left out)."""
+    for key in ("paper", "wide"):
+        if key in document:
+            return {k: v for k, v in document[key].items() if k != "bandwidth_scale"}
+    raise ValueError(f"{path}: no 'paper' or 'wide' choice in it")
 
 
 def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
@@ -45,7 +83,7 @@ def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=(),
     realizations of a grid point in lockstep. Returns (best params, table).
     """
     errors = grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled, shared)
-    return _best(grid, errors)
+    return best_of_grid(grid, errors)
 
 
 def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
@@ -69,7 +107,7 @@ def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), 
     return errors
 
 
-def _best(grid, errors):
+def best_of_grid(grid, errors):
     """(the grid point with the lowest mean error, first on ties; the table)."""
     rows = [
         {**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
@@ -140,4 +178,4 @@ def select_model_nested(
             folds.append(fold)
     errors = grid_errors(make_model, grid, gram, labeled, y, inner, unlabeled, shared)
     folds = np.array(folds)
-    return {fold: _best(grid, errors[:, folds == fold])[0] for fold in range(n_folds)}
+    return {fold: best_of_grid(grid, errors[:, folds == fold])[0] for fold in range(n_folds)}
