@@ -114,3 +114,30 @@ def test_the_claims_table_and_its_page():
     page = claims_markdown(table)
     assert page.startswith("# The paper's claims, judged") and "## thing" in page
     assert "**refuted**" in page
+
+
+def test_over_replicates_the_replicate_is_the_unit():
+    # 3 replicates whose realizations repeat the numbers 0..19: the claims must average each
+    # replicate's 20 into one value and take the t interval over the 3
+    replicates = []
+    for replicate, shift in enumerate((-0.05, -0.06, -0.04)):
+        table = curves({0: shift, 10: shift, 50: 0.0}, spread=0.0)
+        replicates.append(table.assign(replicate=replicate))
+    table = claims_table(pd.concat(replicates, ignore_index=True))
+    rows = table[table["claim"] == "ssklr_better_at_small_l"]
+    assert set(rows["unit"]) == {"replicate means (t interval, 95 %)"}
+    assert set(rows["verdict"]) == {"confirmed"}
+    error = rows[(rows["measure"] == "validation error") & (rows["setting"].str.contains(" 0 "))]
+    assert error["estimate"].iloc[0] == pytest.approx(-0.05)
+    assert "in 3 units" in error["evidence"].iloc[0]
+    # the t interval over the three replicate means (standard deviation 0.01, t 4.3027)
+    width = 2 * 4.302653 * 0.01 / np.sqrt(3)
+    assert error["ci_high"].iloc[0] - error["ci_low"].iloc[0] == pytest.approx(width, rel=1e-4)
+
+
+def test_each_row_names_its_grid():
+    paper = claims_table(curves({0: 0.05, 10: 0.05, 50: 0.08}))
+    wide = claims_table(curves({0: -0.05, 10: -0.05, 50: 0.0}), grid="wide")
+    assert set(paper["grid"]) == {"paper"} and set(wide["grid"]) == {"wide"}
+    page = claims_markdown(pd.concat([paper, wide], ignore_index=True))
+    assert "| wide |" in page and "| paper |" in page

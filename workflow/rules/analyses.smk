@@ -197,6 +197,8 @@ rule claims:
     output:
         table=report("<results>/claims.csv", caption="../report/claims.rst", category="Summary"),
         page="<results>/claims.md",
+    params:
+        extra=[],
     log:
         "<results>/logs/claims.log",
     benchmark:
@@ -209,7 +211,7 @@ rule claims:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy claims {output.table:q} {input.curves:q} --onpolicy {input.onpolicy:q} "
-        "--wide-curves {input.wide:q} --markdown {output.page:q} > {log:q} 2>&1"
+        "--wide-curves {input.wide:q} --markdown {output.page:q} {params.extra:q} > {log:q} 2>&1"
 
 
 # The report's landing page: the headline written from the summary and the on-policy tests.

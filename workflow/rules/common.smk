@@ -319,7 +319,7 @@ def all_targets():
     if OFFLINE and READING_MODELS:
         summary += rules.readings_figure.output
     if OFFLINE and STUDY["replicates"] > 1:
-        summary += rules.replicates.output
+        summary += [*rules.replicates.output, *rules.claims_replicates.output]
     if WIDE_MODELS:
         summary += ["<results>/summary_wide.csv", *wide_selections()]
     spectra = ["<results>/kernels.csv"] if gram_summaries() else []

@@ -6,6 +6,7 @@
 
 localrules:
     replicates,
+    claims_replicates,
 
 use rule dataset as dataset_replicate with:
     output:
@@ -92,3 +93,22 @@ rule replicates:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy replicates {output.table:q} {params.figures:q} {input:q} > {log:q} 2>&1"
+
+
+# The paper's claims judged over the replicates, the independent unit (each replicate's
+# realizations averaged into one value per replicate; graspstudy.analysis.claims).
+use rule claims as claims_replicates with:
+    input:
+        curves=replicate_curves(),
+        onpolicy=[],
+        wide=[],
+    output:
+        table=report("<results>/claims_replicates.csv", caption="../report/claims.rst",
+                     category="Replicates"),
+        page="<results>/claims_replicates.md",
+    params:
+        extra=["--replicates"],
+    log:
+        "<results>/logs/claims_replicates.log",
+    benchmark:
+        "<results>/benchmarks/claims_replicates.tsv"

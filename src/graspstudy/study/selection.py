@@ -32,6 +32,24 @@ WIDE_GRID = {
 }
 
 
+def spreading_grid(knn: bool) -> list[dict]:
+    """LabelSpreading's grid: alpha in {0.2, 0.5, 0.8} for the dense kernel graph; for the
+    kNN graph, its k in the paper's K grid at scikit-learn's default alpha 0.2."""
+    if knn:
+        return [{"alpha": 0.2, "n_neighbors": k} for k in PAPER_NEIGHBORS]
+    return [{"alpha": a} for a in SPREADING_ALPHAS]
+
+
+def paper_grid(semi_supervised: bool) -> list[dict]:
+    """The grid of Sec. V-A: n_neighbors in {10, 20, 30, 50} x epsilon in {1e-2, 1e-3, 1e-4}."""
+    if not semi_supervised:
+        return [{"epsilon": e} for e in PAPER_EPSILONS]
+    return [
+        {"n_neighbors": k, "epsilon": e}
+        for k, e in itertools.product(PAPER_NEIGHBORS, PAPER_EPSILONS)
+    ]
+
+
 def wide_grid(semi_supervised: bool, axes: dict | None = None) -> list[dict]:
     """The wider grid at one bandwidth (each bandwidth multiplier is its own Gram): epsilon
     for KLR; K x lambda x epsilon for SSKLR (``axes`` overrides ``WIDE_GRID``'s). Epsilon
