@@ -354,7 +354,14 @@ def _query_strategies(args) -> None:
         default=[0.99, 0.95, 0.9],
         help="kappa to stay at or above (the first is the figure's; the others a sweep)",
     ),
-    arg("--window", type=int, default=3, help="rounds in a row"),
+    arg("--window", type=int, default=3, help="the last rounds the rule looks at"),
+    arg(
+        "--form",
+        choices=("mean", "all"),
+        default="mean",
+        help="stop when the mean of the last --window kappas reaches the threshold (the rule "
+        "as published), or each of them (stricter)",
+    ),
     arg("--figures", type=Path, help="folder for {object}_stopping.png and .pdf"),
 )
 def _stopping(args) -> None:
@@ -368,7 +375,8 @@ def _stopping(args) -> None:
     if "stop_kappa" not in curves.columns:
         raise ValueError(f"{args.curves[0]}: the curves carry no stop_kappa column")
     rows = pd.concat(
-        [stopping_rows(curves, t, args.window) for t in args.thresholds], ignore_index=True
+        [stopping_rows(curves, t, args.window, form=args.form) for t in args.thresholds],
+        ignore_index=True,
     )
     summary = stopping_summary(rows)
     write_csv(rows, args.realizations)
@@ -643,7 +651,10 @@ def _select_wide(args) -> None:
     if len(set(scales)) != len(scales):
         raise ValueError(f"{args.parts[0]}: a bandwidth multiplier repeats among the parts")
     best, rows = best_over_bandwidths({part["bandwidth_scale"]: part["grid"] for part in parts})
-    write_json({"model": models[0], "wide": best, "grid": rows}, args.output)
+    document = {"model": models[0], "wide": best, "grid": rows}
+    if "realizations" in parts[0]:
+        document["realizations"] = parts[0]["realizations"]
+    write_json(document, args.output)
     print(f"{models[0]}: {best}")
 
 

@@ -99,3 +99,23 @@ def test_a_batch_strategy_meets_random_and_top_batches_of_its_size():
     assert diverse["diff_labels_vs_random_batch"] == pytest.approx(-2.0)  # 2 against 4
     assert diverse["diff_labels_vs_top_batch"] == pytest.approx(-1.0)  # 2 against 4, 2
     assert diverse["diff_test_error_final_vs_top_batch"] == pytest.approx(-0.05)
+
+
+def test_every_model_is_also_counted_to_klrs_target():
+    # KLR's random curves end at 0.25 (its target and the common one); SSKLR's at 0.35 (its
+    # own): to its own target SSKLR needs 1 label, to KLR's it needs 3 or never
+    klr = pd.concat([_curve("random", r, [0.5, 0.4, 0.3, 0.25]) for r in (0, 1)])
+    ssklr = pd.concat(
+        [
+            _curve("random", 0, [0.5, 0.35, 0.3, 0.25]),
+            _curve("random", 1, [0.5, 0.35, 0.4, 0.45]),
+        ]
+    ).assign(model="ssklr")
+    needed = labels_needed(pd.concat([klr, ssklr])).set_index(["model", "realization"])
+    assert needed.loc[("ssklr", 0), ["labels", "common_labels"]].tolist() == [1, 3]
+    assert needed.loc[("ssklr", 1), ["common_reached", "common_labels"]].tolist() == [False, 4]
+    np.testing.assert_allclose(needed["common_target"], 0.25)
+    table = strategy_table(pd.concat([klr, ssklr])).set_index("model")
+    assert table.loc["ssklr", "target"] == pytest.approx(0.35)
+    assert table.loc["ssklr", "common_labels_mean"] == pytest.approx(3.5)
+    assert table.loc["ssklr", "common_reached"] == 1

@@ -123,6 +123,13 @@ def test_the_stop_round_of_a_kappa_sequence_is_the_rules():
     assert stop_round(kappas, 0.85, 3) == 4
     with pytest.raises(ValueError, match="window"):
         stop_round(kappas, 0.99, 0)
+    # the published rule takes the mean of the last window kappas, the stricter form each one
+    dip = [1.0, 0.98, 1.0]
+    assert stop_round(dip, 0.99, 3) == 3  # mean 0.993
+    assert stop_round(dip, 0.99, 3, form="all") is None
+    assert stop_round([np.nan, 1.0, 1.0, 1.0], 0.99, 3) == 4  # a NaN keeps the mean going
+    with pytest.raises(ValueError, match="form must be one of mean, all"):
+        stop_round(dip, 0.99, 3, form="median")
 
 
 def test_top_b_uncertainty_picks_what_scikit_activeml_batches():

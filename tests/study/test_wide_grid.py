@@ -9,7 +9,7 @@ import yaml
 from conftest import random_grasps, smooth_labels
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths
-from graspstudy.analysis.summary import grid_edges
+from graspstudy.analysis.summary import edge_gap, grid_edges
 from graspstudy.learn.soft_labels import soft_labels
 from graspstudy.study.selection import (
     PAPER_EPSILONS,
@@ -124,3 +124,16 @@ def test_the_curves_take_the_choice_of_either_grid():
     assert chosen_params(wide) == {"epsilon": 10.0, "n_neighbors": 3}
     with pytest.raises(ValueError, match="x.json: no 'paper' or 'wide' choice"):
         chosen_params({"model": "klr"}, "x.json")
+
+
+def test_the_edge_gap_says_how_much_an_edge_decides():
+    # epsilon 10 (an edge) errs 0.30 with std 0.04 over 16 realizations (standard error
+    # 0.01); the best inner point (epsilon 1) 0.32: the edge leads by 2 standard errors
+    rows = [
+        {"epsilon": 10.0, "mean_error": 0.30, "std_error": 0.04},
+        {"epsilon": 1.0, "mean_error": 0.32, "std_error": 0.04},
+        {"epsilon": 0.1, "mean_error": 0.35, "std_error": 0.04},
+    ]
+    assert edge_gap({"epsilon": 10.0}, rows, 16) == pytest.approx(2.0)
+    assert edge_gap({"epsilon": 1.0}, rows, 16) == 0.0  # inside: no edge to decide
+    assert np.isnan(edge_gap({"epsilon": 10.0}, rows, None))  # no count, no standard error

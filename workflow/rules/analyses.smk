@@ -169,6 +169,7 @@ rule stopping:
         figures=figure_folder,
         thresholds=STUDY["stopping"]["thresholds"],
         window=STUDY["stopping"]["window"],
+        form=STUDY["stopping"]["form"],
     log:
         "<results>/logs/stopping.log",
     benchmark:
@@ -181,7 +182,8 @@ rule stopping:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy stopping {output.table:q} {output.realizations:q} {input:q} "
-        "--thresholds {params.thresholds:q} --window {params.window:q} --figures {params.figures:q} "
+        "--thresholds {params.thresholds:q} --window {params.window:q} --form {params.form:q} "
+        "--figures {params.figures:q} "
         "> {log:q} 2>&1"
 
 

@@ -147,9 +147,9 @@ properties:
         default: {}
         description: >
           the stabilizing-predictions stopping rule, applied to every curve evaluated at
-          every round: stop once Cohen's kappa between successive models' labels of the
-          unlabeled set stays at least the threshold for window rounds; the first threshold
-          is the rule's (the figure's), the others a sweep
+          every round: stop once the mean of the last window kappas (Cohen's, between
+          successive models' labels of the unlabeled set) is at least the threshold; the
+          first threshold is the rule's (the figure's), the others a sweep
         properties:
           thresholds:
             type: array
@@ -157,6 +157,12 @@ properties:
             minItems: 1
             default: [0.99, 0.95, 0.9]
           window: {type: integer, minimum: 1, default: 3}
+          form:
+            enum: [mean, all]
+            default: mean
+            description: >
+              mean: the mean of the last window kappas (Bloodgood and Vijay-Shanker's rule);
+              all: each of them (stricter)
       folds: {type: integer, minimum: 2, default: 4, description: validation folds}
       train_sets: {type: integer, minimum: 1, default: 5, description: initial training sets per fold}
       initial: {type: integer, minimum: 2, default: 10, description: size of each initial training set}
@@ -252,7 +258,7 @@ properties:
             items: {type: number, exclusiveMinimum: 0}
             minItems: 1
             uniqueItems: true
-            default: [0.5, 1.0, 2.0]
+            default: [0.25, 0.5, 1.0, 2.0]
             description: >
               multipliers of both bandwidths (sigma_s, sigma_r; 1 is the paper's): each
               one other than 1 is a Gram of its own
@@ -289,7 +295,7 @@ properties:
                 items: {type: number, exclusiveMinimum: 0}
                 minItems: 1
                 uniqueItems: true
-                default: [0.1, 0.3, 1.0, 3.0]
+                default: [0.1, 0.3, 1.0, 3.0, 10.0]
                 description: lambda, the weight of the soft-labeled term (1 is the paper's)
       kernel_comparison:
         type: array

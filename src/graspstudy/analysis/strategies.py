@@ -5,6 +5,9 @@ The target of a model is the error its random-sampling curve reaches after all t
 samples (the mean over realizations). Each curve (one realization of one strategy, evaluated
 at every round) needs the first number of added labels at which its error is at most that
 target; a curve that never reaches it counts as needing one batch more than it was given.
+Those counts compare strategies within a model; the models' targets differ, so across
+models the ``common_*`` columns count the labels to one target for all of them: KLR's with
+random sampling (the paper's baseline).
 Strategies are compared paired by realization (the curves of one realization start from
 the same initial set): the mean difference with its 95 % percentile-bootstrap interval over
 the realizations of one dataset, the Wilcoxon signed-rank p-value and Holm's correction
@@ -31,18 +34,35 @@ def _every_round(curve: pd.DataFrame, added: int) -> bool:
     return curve["step"].max() == added and len(curve) == curve["round"].max() + 1
 
 
+def _random_target(model_curves, metric):
+    """The mean ``metric`` of a model's random-sampling curves at the last step (None
+    without a random curve to the end)."""
+    random = model_curves[model_curves["strategy"] == "random"]
+    added = int(model_curves["step"].max())
+    if not len(random) or random["step"].max() != added or not added:
+        return None
+    return float(random.loc[random["step"] == added, metric].mean())
+
+
 def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
     """Per model, strategy and realization: the labels added (``labels``) and rounds
     (``rounds``) until ``metric`` first reaches the model's target (``target``: its random
-    curve's mean at the last step), ``reached`` False where it never does; curves evaluated
-    at checkpoints only are left out (their first step below the target is unknown)."""
+    curve's mean at the last step), ``reached`` False where it never does, and the same
+    against the common target (``common_target``, ``common_reached``, ``common_labels``:
+    KLR's random curve's; NaN without KLR); curves evaluated at checkpoints only are left
+    out (their first step below the target is unknown)."""
     rows = []
+    common = {
+        key[:2]: _random_target(group, metric)
+        for key, group in curves.groupby(CURVE_KEYS, sort=True)
+        if key[2] == "klr"
+    }
     for key, model_curves in curves.groupby(CURVE_KEYS, sort=True):
-        random = model_curves[model_curves["strategy"] == "random"]
         added = int(model_curves["step"].max())
-        if not len(random) or random["step"].max() != added or not added:
+        target = _random_target(model_curves, metric)
+        if target is None:
             continue  # no random curve to the end: no target
-        target = float(random.loc[random["step"] == added, metric].mean())
+        common_target = common.get(key[:2])
         for (strategy, realization), curve in model_curves.groupby(
             ["strategy", "realization"], sort=True
         ):
@@ -52,6 +72,7 @@ def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
             size = batch_strategy(strategy)[1]
             hit = curve.loc[curve[metric] <= target, "step"]
             labels = int(hit.iloc[0]) if len(hit) else int(curve["step"].max()) + size
+            common_hit = curve.loc[curve[metric] <= (common_target or np.nan), "step"]
             rows.append(
                 {
                     **dict(zip(CURVE_KEYS, key)),
@@ -62,6 +83,11 @@ def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
                     "reached": bool(len(hit)),
                     "labels": labels,
                     "rounds": labels // size,
+                    "common_target": np.nan if common_target is None else common_target,
+                    "common_reached": bool(len(common_hit)),
+                    "common_labels": int(common_hit.iloc[0])
+                    if len(common_hit)
+                    else int(curve["step"].max()) + size,
                     f"{metric}_final": float(curve[metric].iloc[-1]),
                 }
             )
@@ -97,6 +123,11 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
                 row[f"{column}_mean"], row[f"{column}_ci_low"], row[f"{column}_ci_high"] = (
                     mean_interval(mine[column])
                 )
+            row["common_target"] = float(mine["common_target"].iloc[0])
+            row["common_reached"] = int(mine["common_reached"].sum())
+            row["common_labels_mean"], row["common_labels_ci_low"], row["common_labels_ci_high"] = (
+                mean_interval(mine["common_labels"])
+            )
             row[f"{metric}_final_mean"] = float(mine[f"{metric}_final"].mean())
             size = row["batch_size"]
             references = [  # (its name in the columns, the strategy, what is compared)
@@ -131,8 +162,9 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
     return with_holm(table) if len(table) else table
 
 
-def stopping_rows(curves, threshold=0.99, window=3, metric="test_error"):
-    """The rule applied to each learning curve (one realization of one model and strategy,
+def stopping_rows(curves, threshold=0.99, window=3, metric="test_error", form="mean"):
+    """The rule (of ``form``, :func:`graspstudy.learn.stopping.stop_round`) applied to each
+    learning curve (one realization of one model and strategy,
     evaluated at every round, with ``stop_kappa``): where it stops (``stop_added``,
     ``stop_round``, the last round if it never does: ``stopped`` False), the ``metric``
     there, the best reached within the curve and at its end, and ``oracle_added``: the
@@ -143,7 +175,7 @@ def stopping_rows(curves, threshold=0.99, window=3, metric="test_error"):
     for key, curve in curves.groupby([*keys, "realization"], sort=True):
         curve = curve.sort_values("step")
         kappas = curve["stop_kappa"].to_numpy(dtype=float)
-        at = stop_round(kappas[1:], threshold, window)  # kappas[i + 1]: row i + 1 against i
+        at = stop_round(kappas[1:], threshold, window, form)  # kappas[i + 1]: row i + 1 vs i
         row = len(curve) - 1 if at is None else at
         errors = curve[metric].to_numpy(dtype=float)
         steps = curve["step"].to_numpy()
@@ -153,6 +185,7 @@ def stopping_rows(curves, threshold=0.99, window=3, metric="test_error"):
                 **dict(zip([*keys, "realization"], key)),
                 "threshold": threshold,
                 "window": window,
+                "form": form,
                 "stopped": at is not None,
                 "stop_round": int(curve["round"].iloc[row]),
                 "stop_added": int(steps[row]),
@@ -172,7 +205,9 @@ def stopping_summary(rows, metric="test_error"):
     (with its interval) and over the error at the end, and the mean added an oracle-informed
     stop needs for the same error."""
     out = []
-    keys = [k for k in KEYS if k in rows.columns] + ["threshold", "window"]
+    keys = [k for k in KEYS if k in rows.columns] + [
+        k for k in ("threshold", "window", "form") if k in rows.columns
+    ]
     for key, group in rows.groupby(keys, sort=True):
         added = mean_interval(group["stop_added"])
         excess = mean_interval(group[f"{metric}_at_stop"] - group[f"best_{metric}"])

@@ -325,9 +325,11 @@ SELECTION_COLUMNS = (
     "selected_at_edge",
     "nested_selected",
     "nested_selection_error",
+    "edge_gap_se",
     "wide_selected",
     "wide_selection_error",
     "wide_selected_at_edge",
+    "wide_edge_gap_se",
 )
 
 
@@ -341,6 +343,28 @@ def grid_edges(selected: dict, grid: list[dict]) -> str:
         if len(values) > 1 and value in (values[0], values[-1]):
             edges.append(f"{name}={'low' if value == values[0] else 'high'}")
     return "; ".join(edges)
+
+
+def edge_gap(selected: dict, grid: list[dict], realizations) -> float:
+    """How much an edge decides a choice at an edge of the ``grid``: the lowest mean error
+    of the grid points with no hyperparameter at an edge, minus the choice's, in standard
+    errors of the choice's mean (its ``std_error`` over ``realizations``); 0 for a choice
+    inside the grid, NaN without inner points or without the count. Below about 1 the
+    edge point's lead is within the selection's noise."""
+    if not grid_edges(selected, grid):
+        return 0.0
+    chosen = next(
+        row for row in grid if all(row.get(k) == v for k, v in selected.items())
+    )
+    inner = [row["mean_error"] for row in grid if not grid_edges(_params(row), grid)]
+    if not inner or not realizations or not chosen["std_error"] > 0:
+        return float("nan")
+    standard_error = chosen["std_error"] / np.sqrt(realizations)
+    return float((min(inner) - chosen["mean_error"]) / standard_error)
+
+
+def _params(row: dict) -> dict:
+    return {k: v for k, v in row.items() if k not in ("mean_error", "std_error")}
 
 
 def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
@@ -357,6 +381,9 @@ def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
                 entry[f"{prefix}selected"] = json.dumps(data[key], sort_keys=True)
                 entry[f"{prefix}selection_error"] = min(row["mean_error"] for row in data["grid"])
                 entry[f"{prefix}selected_at_edge"] = grid_edges(data[key], data["grid"])
+                entry[f"{prefix}edge_gap_se"] = edge_gap(
+                    data[key], data["grid"], data.get("realizations")
+                )
         if "nested" in data:
             entry["nested_selected"] = json.dumps(data["nested"], sort_keys=True)
             entry["nested_selection_error"] = data["mean_error"]

@@ -151,29 +151,23 @@ def run_selection(
     make, grid, _ = model_factory(model, data.gram, wide=wide)
     unlabeled = data.unlabeled
     shared = data.shared_for(make(**grid[0]))
+    every = realizations(data, protocol, seed)
     if wide is not None:
         if nested:
             raise ValueError("the wider grid has the paper's selection only, not the nested one")
         errors = grid_errors(
-            make, grid, data.gram, data.labeled, data.labels,
-            realizations(data, protocol, seed), unlabeled, shared,
-        )  # fmt: skip
+            make, grid, data.gram, data.labeled, data.labels, every, unlabeled, shared
+        )
         _, table = best_of_grid(grid, errors)
         best, rows = best_over_bandwidths({bandwidth_scale: table.to_dict(orient="records")})
         return {"model": model, "bandwidth_scale": float(bandwidth_scale), "wide": best,
-                "grid": rows}  # fmt: skip
+                "grid": rows, "realizations": len(every)}  # fmt: skip
     if not nested:
         best, table = select_model(
-            make,
-            grid,
-            data.gram,
-            data.labeled,
-            data.labels,
-            realizations(data, protocol, seed),
-            unlabeled,
-            shared,
+            make, grid, data.gram, data.labeled, data.labels, every, unlabeled, shared
         )
-        return {"model": model, "paper": best, "grid": table.to_dict(orient="records")}
+        return {"model": model, "paper": best, "grid": table.to_dict(orient="records"),
+                "realizations": len(every)}  # fmt: skip
     if protocol["folds"] < 3:
         raise ValueError(f"nested selection needs at least 3 folds, got {protocol['folds']}")
     chosen = select_model_nested(
@@ -308,6 +302,8 @@ def run_curves(
     test = (data.test, data.test_labels) if len(data.test) else None
     options = {"batch_size": size, "kernel": data.gram.matrix, "beta": beta}
     if query == "density":
+        # against the unlabeled set (the object's hypotheses at their natural success rate),
+        # not the balanced pool the queries come from: how typical a grasp is of the object
         options["density"] = representativeness(data.gram.block(data.labeled, data.unlabeled))
     if record_steps is None:  # the stopping rule's stop set: the unlabeled grasps
         options["stop"] = data.unlabeled

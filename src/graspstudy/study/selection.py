@@ -20,14 +20,14 @@ SPREADING_ALPHAS = (0.2, 0.5, 0.8)
 # soft-labeled term) past both of the paper's edges, each Gram's bandwidths times a
 # multiplier. SSKLR's epsilon stops at 1e-3: below it each fit costs 10 to 40 times more
 # (the Newton preconditioner keeps every eigenpair above 2 epsilon n), and the paper's grid
-# already has SSKLR at 1e-4, where its validation error is higher at every K.
+# already has SSKLR at 1e-4 (its selection table gives the errors there).
 WIDE_GRID = {
-    "bandwidth_scale": (0.5, 1.0, 2.0),
+    "bandwidth_scale": (0.25, 0.5, 1.0, 2.0),
     "klr": {"epsilon": (1e3, 1e2, 1e1, 1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5)},
     "ssklr": {
         "epsilon": (1e3, 1e2, 1e1, 1.0, 1e-1, 1e-2, 1e-3),
         "n_neighbors": (1, 3, 10, 30, 50, 100),
-        "unlabeled_weight": (0.1, 0.3, 1.0, 3.0),
+        "unlabeled_weight": (0.1, 0.3, 1.0, 3.0, 10.0),
     },
 }
 
