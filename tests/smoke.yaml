@@ -31,7 +31,11 @@ study:
   unlabeled_sizes: [100]        # beside the 300 of the main curves
   soft_label_noise: [0, 30]
   soft_label_variants: [success_flips]
-  replicates: 3                  # the main study and two more (klr and ssklr)
+  wide_grid:                     # a grid past the paper's, at two bandwidths
+    bandwidth_scale: [1.0, 2.0]
+    klr: {epsilon: [10.0, 0.1, 0.001]}
+    ssklr: {epsilon: [10.0, 0.1], n_neighbors: [1, 10], unlabeled_weight: [0.3, 1.0]}
+  replicates: 2                  # the main study and one more (klr and ssklr)
 onpolicy:
   objects: [watering_can]
   params: {initial_per_class: 3, queries: 4, disagreements: 4, seeds: 2, challenger: diverse_b2}

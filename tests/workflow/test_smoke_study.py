@@ -203,7 +203,7 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
     paddle = results / "table_tennis_paddle"
     main = json.loads((paddle / "dataset.json").read_text())
     labeled = [set(main["labeled"])]
-    for replicate in (1, 2):
+    for replicate in (1,):
         data = json.loads((paddle / "replicates" / str(replicate) / "dataset.json").read_text())
         assert sorted(data["labels"]) == [-1] * 12 + [1] * 12  # balanced, 12 per class
         assert not set(data["labeled"]) & set(data["unlabeled"])
@@ -213,7 +213,7 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
             paddle / "replicates" / str(replicate) / "curves" / "ssklr_random.parquet"
         )
         assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
-    assert labeled[0] != labeled[1] != labeled[2] != labeled[0]
+    assert labeled[0] != labeled[1]
     table = pd.read_csv(results / "replicates.csv")
     columns = {
         "object",
@@ -237,11 +237,44 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
     assert columns <= set(table.columns)
     # ssklr - klr at step 0 (the only checkpoint reached), once: the strategies share it;
     # 2 metrics
-    assert len(table) == 2 and (table["replicates"] == 3).all()
+    assert len(table) == 2 and (table["replicates"] == 2).all()
     assert (table["ci_low"] <= table["diff"]).all() and (table["diff"] <= table["ci_high"]).all()
     assert table["p_holm_vs_baseline"].between(0, 1).all()
     html = (results / "report.html").read_text(errors="ignore")
     assert "replicates.csv" in html
+    # the paper's claims over the replicates: the replicate is the interval's unit
+    claims = pd.read_csv(results / "claims_replicates.csv")
+    intervals = claims[claims["ci_low"].notna()]
+    assert len(intervals) and set(intervals["unit"]) == {"replicate means (t interval, 95 %)"}
+    assert (results / "claims_replicates.md").read_text().startswith("# The paper's claims")
+
+
+def test_the_wider_grid_chooses_again_and_every_claim_is_judged_under_both(study):
+    results = study / "results"
+    paddle = results / "table_tennis_paddle"
+    for model in ("klr", "ssklr"):
+        choice = json.loads((paddle / "selection" / f"{model}_wide.json").read_text())
+        scales = {row["bandwidth_scale"] for row in choice["grid"]}
+        assert scales == {1.0, 2.0} and choice["wide"]["bandwidth_scale"] in scales
+        best = min(row["mean_error"] for row in choice["grid"])
+        chosen = [row for row in choice["grid"]
+                  if all(row[k] == v for k, v in choice["wide"].items())]  # fmt: skip
+        assert len(chosen) == 1 and chosen[0]["mean_error"] == pytest.approx(best)
+        curves = pd.read_parquet(paddle / "curves" / f"{model}_wide_random.parquet")
+        assert curves["realization"].nunique() == 6 and curves["step"].max() == 4
+    ssklr = json.loads((paddle / "selection" / "ssklr_wide.json").read_text())
+    assert {row["unlabeled_weight"] for row in ssklr["grid"]} == {0.3, 1.0}
+    assert (paddle / "gram_x2.npz").exists()
+    wide = pd.read_csv(results / "summary_wide.csv")
+    assert set(wide["model"]) >= {"klr", "ssklr"}
+    summary = pd.read_csv(results / "summary.csv")
+    rows = summary[summary["model"].isin(["klr", "ssklr"])]
+    assert rows["wide_selected"].notna().all() and "wide_edge_gap_se" in summary.columns
+    claims = pd.read_csv(results / "claims.csv")
+    paddle_claims = claims[claims["object"] == "table_tennis_paddle"]
+    paper, wider = (set(paddle_claims.loc[paddle_claims["grid"] == g, "claim"])
+                    for g in ("paper", "wide"))  # fmt: skip
+    assert paper and paper == wider
 
 
 def test_robust_labels_repeat_noisy_executions_of_labeled_and_test_grasps(study):
@@ -347,9 +380,12 @@ def test_the_summary_is_a_function_of_its_curves(study, tmp_path):
     from graspstudy.cli import main
 
     results = study / "results"
-    # the curves of the summary: all but the unlabeled-size ones (``_u{size}``)
+    # the curves of the summary: all but the unlabeled-size ones (``_u{size}``) and the
+    # wider grid's (``summary_wide.csv``)
     curves = sorted(
-        str(p) for p in results.glob("*/curves/*.parquet") if not re.search(r"_u\d+$", p.stem)
+        str(p)
+        for p in results.glob("*/curves/*.parquet")
+        if not re.search(r"_u\d+$", p.stem) and "_wide_" not in p.stem
     )
     selections = sorted(str(p) for p in results.glob("*/selection/*.json"))
     offline = results / "table_tennis_paddle"

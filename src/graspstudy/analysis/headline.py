@@ -93,16 +93,20 @@ def _comparisons(row, other, versus, added) -> str | None:
     return "; ".join(parts) or None
 
 
-def _selections(summary, obj) -> str:
-    """Each model's selected hyperparameters, with the grid edges they sit at."""
-    if "selected" not in summary.columns:
+def _selections(summary, obj, prefix="") -> str:
+    """Each model's selected hyperparameters (``prefix`` "wide_": on the wider grid), with
+    the grid edges they sit at and by how many standard errors the edge leads."""
+    if f"{prefix}selected" not in summary.columns:
         return ""
-    rows = summary[(summary["object"] == obj) & summary["selected"].notna()]
+    rows = summary[(summary["object"] == obj) & summary[f"{prefix}selected"].notna()]
     parts = []
     for model, row in rows.drop_duplicates("model").set_index("model").iterrows():
-        edge = row.get("selected_at_edge")
-        at_edge = f" (at the grid's edge: {edge})" if isinstance(edge, str) and edge else ""
-        parts.append(f"{MODEL_LABELS.get(model, model)} {row['selected']}{at_edge}")
+        edge, gap = row.get(f"{prefix}selected_at_edge"), row.get(f"{prefix}edge_gap_se")
+        at_edge = ""
+        if isinstance(edge, str) and edge:
+            lead = f", ahead of the best inner point by {gap:.1f} standard errors" if pd.notna(gap) else ""
+            at_edge = f" (at the grid's edge: {edge}{lead})"
+        parts.append(f"{MODEL_LABELS.get(model, model)} {row[f'{prefix}selected']}{at_edge}")
     return "; ".join(parts)
 
 
@@ -142,6 +146,12 @@ def headline_lines(summary: pd.DataFrame, onpolicy: dict | None = None) -> list[
                 f"**{obj}**, the hyperparameters selected (the paper's selection on the "
                 f"validation folds at the initial step): {chosen}."
             )
+        chosen = _selections(summary, obj, "wide_")
+        if chosen:
+            lines.append(
+                f"**{obj}**, the same selection on the wider grid (``summary_wide.csv``; "
+                f"bandwidth_scale multiplies both bandwidths): {chosen}."
+            )
         if klr is not None and ssklr is not None and f"perplexity_mean@{last}" in summary:
             lines.append(
                 f"**{obj}**, perplexity after {last} random labels (lower: more confident): "
@@ -174,8 +184,10 @@ def claim_lines(claims: pd.DataFrame) -> list[str]:
     for _, row in claims.iterrows():
         value = estimate_text(row, unit=True)
         value = f" {value}" if value else ""
+        grid = row.get("grid")
+        where = f", {grid} grid" if isinstance(grid, str) and grid in ("paper", "wide") else ""
         lines.append(
-            f'**{row["object"]}**, "{row["paper"]}" ({row["measure"]}, {row["setting"]}):'
+            f'**{row["object"]}**, "{row["paper"]}" ({row["measure"]}, {row["setting"]}{where}):'
             f" **{row['verdict']}**;{value} ({row['evidence']})."
         )
     return lines
