@@ -610,7 +610,7 @@ def _gram(args) -> None:
     arg(
         "--wide",
         type=_json,
-        help="the wider grid's axes for this model as JSON (e.g. {\"epsilon\": [10, 1, 0.1]}) "
+        help='the wider grid\'s axes for this model as JSON (e.g. {"epsilon": [10, 1, 0.1]}) '
         "instead of the paper's grid, at the Gram's bandwidths",
     ),
     arg(

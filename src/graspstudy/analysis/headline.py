@@ -104,7 +104,11 @@ def _selections(summary, obj, prefix="") -> str:
         edge, gap = row.get(f"{prefix}selected_at_edge"), row.get(f"{prefix}edge_gap_se")
         at_edge = ""
         if isinstance(edge, str) and edge:
-            lead = f", ahead of the best inner point by {gap:.1f} standard errors" if pd.notna(gap) else ""
+            lead = (
+                f", ahead of the best inner point by {gap:.1f} standard errors"
+                if pd.notna(gap)
+                else ""
+            )
             at_edge = f" (at the grid's edge: {edge}{lead})"
         parts.append(f"{MODEL_LABELS.get(model, model)} {row[f'{prefix}selected']}{at_edge}")
     return "; ".join(parts)

@@ -353,9 +353,7 @@ def edge_gap(selected: dict, grid: list[dict], realizations) -> float:
     edge point's lead is within the selection's noise."""
     if not grid_edges(selected, grid):
         return 0.0
-    chosen = next(
-        row for row in grid if all(row.get(k) == v for k, v in selected.items())
-    )
+    chosen = next(row for row in grid if all(row.get(k) == v for k, v in selected.items()))
     inner = [row["mean_error"] for row in grid if not grid_edges(_params(row), grid)]
     if not inner or not realizations or not chosen["std_error"] > 0:
         return float("nan")

@@ -27,8 +27,11 @@ def soft_labels(K_ul, y, n_neighbors: int, neighbours=None, unlabeled_weight=1.0
         neighbours = nearest_unlabeled(K_ul, k) if neighbours is None else neighbours[:k]
         columns = np.broadcast_to((y == 1).astype(int), neighbours.shape)
         mass = np.take_along_axis(K_ul, neighbours, 0)
-        np.add.at(joint, (l + neighbours, columns), mass if unlabeled_weight == 1 else
-                  unlabeled_weight * mass)
+        np.add.at(
+            joint,
+            (l + neighbours, columns),
+            mass if unlabeled_weight == 1 else unlabeled_weight * mass,
+        )
     return joint / joint.sum()
 
 

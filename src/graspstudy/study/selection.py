@@ -73,7 +73,9 @@ def best_over_bandwidths(selections: dict) -> tuple[dict, list[dict]]:
     the least regularization that reaches the minimum, then to the paper's bandwidths
     (multiplier 1), the smaller multiplier and the earlier grid point."""
     order = sorted(selections, key=lambda scale: (float(scale) != 1, float(scale)))
-    rows = [{"bandwidth_scale": float(scale), **row} for scale in order for row in selections[scale]]
+    rows = [
+        {"bandwidth_scale": float(scale), **row} for scale in order for row in selections[scale]
+    ]
     if not rows:
         raise ValueError("no wider-grid selection to choose from")
     errors = np.array([row["mean_error"] for row in rows])
