@@ -258,7 +258,7 @@ properties:
             items: {type: number, exclusiveMinimum: 0}
             minItems: 1
             uniqueItems: true
-            default: [0.25, 0.5, 1.0, 2.0]
+            default: [0.125, 0.25, 0.5, 1.0, 2.0]
             description: >
               multipliers of both bandwidths (sigma_s, sigma_r; 1 is the paper's): each
               one other than 1 is a Gram of its own
@@ -295,7 +295,7 @@ properties:
                 items: {type: number, exclusiveMinimum: 0}
                 minItems: 1
                 uniqueItems: true
-                default: [0.1, 0.3, 1.0, 3.0, 10.0]
+                default: [0.03, 0.1, 0.3, 1.0, 3.0]
                 description: lambda, the weight of the soft-labeled term (1 is the paper's)
       kernel_comparison:
         type: array

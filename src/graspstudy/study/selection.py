@@ -22,12 +22,12 @@ SPREADING_ALPHAS = (0.2, 0.5, 0.8)
 # (the Newton preconditioner keeps every eigenpair above 2 epsilon n), and the paper's grid
 # already has SSKLR at 1e-4 (its selection table gives the errors there).
 WIDE_GRID = {
-    "bandwidth_scale": (0.25, 0.5, 1.0, 2.0),
+    "bandwidth_scale": (0.125, 0.25, 0.5, 1.0, 2.0),
     "klr": {"epsilon": (1e3, 1e2, 1e1, 1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5)},
     "ssklr": {
         "epsilon": (1e3, 1e2, 1e1, 1.0, 1e-1, 1e-2, 1e-3),
         "n_neighbors": (1, 3, 10, 30, 50, 100),
-        "unlabeled_weight": (0.1, 0.3, 1.0, 3.0, 10.0),
+        "unlabeled_weight": (0.03, 0.1, 0.3, 1.0, 3.0),
     },
 }
 
