@@ -141,3 +141,8 @@ def test_each_row_names_its_grid():
     assert set(paper["grid"]) == {"paper"} and set(wide["grid"]) == {"wide"}
     page = claims_markdown(pd.concat([paper, wide], ignore_index=True))
     assert "| wide |" in page and "| paper |" in page
+    # the verdicts side by side: refuted on the paper's grid, confirmed on the wider one
+    assert (
+        "| SSKLR outperforms KLR at small l | validation error | random sampling, 0 added "
+        "| refuted | confirmed (changes) |" in page
+    )

@@ -311,11 +311,32 @@ def estimate_text(row, unit=False) -> str:
     return text.strip()
 
 
+def _both_grids(rows: pd.DataFrame) -> list[str]:
+    """Markdown lines of one object's verdicts side by side under the paper's grid and the
+    wider one (none when the table has one grid only)."""
+    grids = [g for g in ("paper", "wide") if g in set(rows["grid"])]
+    if len(grids) < 2:
+        return []
+    keys = ["paper", "measure", "setting"]
+    both = rows[rows["grid"].isin(grids)].pivot_table(
+        index=keys, columns="grid", values="verdict", aggfunc="first", sort=False
+    )
+    lines = ["| claim | measure | setting | paper's grid | wider grid |", "|---|---|---|---|---|"]
+    for (claim, measure, setting), verdicts in both.iterrows():
+        changed = " (changes)" if verdicts["paper"] != verdicts["wide"] else ""
+        lines.append(
+            f"| {claim} | {measure} | {setting} | {verdicts['paper']} | "
+            f"{verdicts['wide']}{changed} |"
+        )
+    return lines + ["", "Each verdict with its evidence:", ""]
+
+
 def claims_markdown(table: pd.DataFrame, title="The paper's claims, judged") -> str:
     """The claims table as a Markdown page (rounded numbers, one table per object)."""
     lines = [f"# {title}", "", __doc__.split("\n\n", 1)[1].strip(), ""]
     for obj, rows in table.groupby("object", sort=True):
-        lines += [f"## {obj}", "", "| claim | grid | measure | setting | estimate [95 % "
+        lines += [f"## {obj}", ""] + _both_grids(rows)
+        lines += ["| claim | grid | measure | setting | estimate [95 % "
                   "interval] | unit | verdict | evidence |",
                   "|---|---|---|---|---|---|---|---|"]  # fmt: skip
         for _, row in rows.iterrows():
