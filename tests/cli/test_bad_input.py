@@ -175,3 +175,36 @@ def test_an_onpolicy_challenger_that_is_no_strategy_names_the_key(tmp_path, caps
     args = ["onpolicy", *(str(tmp_path / n) for n in ("o", "h", "l", "g", "d", "t", "s"))]
     assert main([*args, "--figure", str(tmp_path / "f.png"), "--params", params]) == 2
     one_line_error(capsys, "challenger: strategy must be one of")
+
+
+def _wide_part(files, name, model, scale):
+    argv = ["select", str(files / "gram.npz"), str(files / "dataset.json")]
+    argv += [str(files / "labels.parquet"), str(files / name), "--model", model]
+    argv += ["--folds", "2", "--train-sets", "1", "--initial", "4"]
+    argv += ["--wide", json.dumps({"epsilon": [1.0, 0.01]}), "--bandwidth-scale", str(scale)]
+    assert main(argv) == 0
+    return str(files / name)
+
+
+def test_the_wider_grids_merge_refuses_mixed_models_and_repeated_multipliers(study_files, capsys):
+    klr = _wide_part(study_files, "klr_x1.json", "klr", 1)
+    capsys.readouterr()
+    out = study_files / "klr_wide.json"
+    assert main(["select-wide", str(out), klr, klr]) == 2
+    one_line_error(capsys, "klr_x1.json", "a bandwidth multiplier repeats")
+    other = study_files / "ssklr_x2.json"
+    other.write_text(json.dumps({"model": "ssklr", "bandwidth_scale": 2.0, "grid": []}))
+    assert main(["select-wide", str(out), klr, str(other)]) == 2
+    one_line_error(capsys, "several models: klr, ssklr")
+    assert not out.exists()
+    assert main(["select-wide", str(out), klr]) == 0
+    assert json.loads(out.read_text())["wide"]["bandwidth_scale"] == 1.0
+
+
+def test_the_wider_grid_is_refused_for_a_model_without_its_axes(study_files, capsys):
+    argv = ["select", str(study_files / "gram.npz"), str(study_files / "dataset.json")]
+    argv += [str(study_files / "labels.parquet"), str(study_files / "x.json")]
+    argv += ["--model", "labelspreading", "--wide", "{}"]
+    assert main(argv) == 2
+    one_line_error(capsys, "the wider grid is for klr, ssklr")
+    assert not (study_files / "x.json").exists()
