@@ -658,6 +658,34 @@ def _select_wide(args) -> None:
     print(f"{models[0]}: {best}")
 
 
+@command(
+    "wide-grid-figure",
+    "the wider grid's selection landscape: the validation error along each axis",
+    arg("figures", type=Path, help="folder for {object}_wide_grid.png/pdf"),
+    arg(
+        "selections",
+        type=Path,
+        nargs="+",
+        help="results/{object}/selection/{model}_wide.json and the paper's {model}.json",
+    ),
+)
+def _wide_grid_figure(args) -> None:
+    from .base.io import read_json
+    from .plots.selection import plot_wide_grid
+
+    wide, paper = {}, {}
+    for path in args.selections:
+        document = read_json(path, ("model", "grid"))
+        obj = path.parent.parent.name
+        kind = wide if "wide" in document else paper
+        kind.setdefault(obj, {})[document["model"]] = document
+    if not wide:
+        raise ValueError(f"{args.selections[0]}: no wider-grid selection ({{model}}_wide.json)")
+    for obj, documents in sorted(wide.items()):
+        plot_wide_grid(documents, paper.get(obj, {}), obj, args.figures / f"{obj}_wide_grid.png")
+    print(f"figures in {args.figures}")
+
+
 def _strategy(name: str) -> str:
     """A curve's strategy name, checked (argparse shows the message)."""
     from .base.names import batch_strategy

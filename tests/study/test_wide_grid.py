@@ -137,3 +137,16 @@ def test_the_edge_gap_says_how_much_an_edge_decides():
     assert edge_gap({"epsilon": 10.0}, rows, 16) == pytest.approx(2.0)
     assert edge_gap({"epsilon": 1.0}, rows, 16) == 0.0  # inside: no edge to decide
     assert np.isnan(edge_gap({"epsilon": 10.0}, rows, None))  # no count, no standard error
+
+
+def test_the_landscape_figure_profiles_each_axis():
+    from graspstudy.plots.selection import profile
+
+    grid = [
+        {"bandwidth_scale": b, "epsilon": e, "mean_error": m, "std_error": 0.04}
+        for b, e, m in ((1.0, 1.0, 0.3), (1.0, 0.1, 0.25), (0.5, 1.0, 0.2), (0.5, 0.1, 0.4))
+    ]
+    values, best, se = profile(grid, "epsilon", 16)
+    assert values.tolist() == [0.1, 1.0] and best.tolist() == [0.25, 0.2]
+    assert se.tolist() == [0.01, 0.01]
+    assert len(profile(grid, "n_neighbors", 16)[0]) == 0  # KLR has no K

@@ -265,6 +265,8 @@ def test_the_wider_grid_chooses_again_and_every_claim_is_judged_under_both(study
     ssklr = json.loads((paddle / "selection" / "ssklr_wide.json").read_text())
     assert {row["unlabeled_weight"] for row in ssklr["grid"]} == {0.3, 1.0}
     assert (paddle / "gram_x2.npz").exists()
+    figure = results / "figures" / "table_tennis_paddle_wide_grid.png"
+    assert figure.read_bytes()[:8] == PNG
     wide = pd.read_csv(results / "summary_wide.csv")
     assert set(wide["model"]) >= {"klr", "ssklr"}
     summary = pd.read_csv(results / "summary.csv")

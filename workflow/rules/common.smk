@@ -321,7 +321,8 @@ def all_targets():
     if OFFLINE and STUDY["replicates"] > 1:
         summary += [*rules.replicates.output, *rules.claims_replicates.output]
     if WIDE_MODELS:
-        summary += ["<results>/summary_wide.csv", *wide_selections()]
+        summary += ["<results>/summary_wide.csv", *wide_selections(),
+                    *rules.wide_grid_figure.output]
     spectra = ["<results>/kernels.csv"] if gram_summaries() else []
     return per_object + offline + onpolicy + study_curves() + summary + spectra
 

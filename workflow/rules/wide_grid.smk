@@ -7,6 +7,7 @@
 localrules:
     select_wide,
     aggregate_wide,
+    wide_grid_figure,
 
 
 use rule gram as gram_scaled with:
@@ -108,3 +109,26 @@ use rule aggregate as aggregate_wide with:
         "<results>/logs/aggregate_wide.log",
     benchmark:
         "<results>/benchmarks/aggregate_wide.tsv"
+
+
+rule wide_grid_figure:
+    input:
+        wide_selections(),
+        expand("<results>/{object}/selection/{model}.json", object=OFFLINE, model=WIDE_MODELS),
+    output:
+        **figure_files("{object}_wide_grid", "../report/wide_grid.rst", "Selection",
+                       object=OFFLINE),
+    params:
+        figures=figure_folder,
+    log:
+        "<results>/logs/wide_grid_figure.log",
+    benchmark:
+        "<results>/benchmarks/wide_grid_figure.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy wide-grid-figure {params.figures:q} {input:q} > {log:q} 2>&1"
