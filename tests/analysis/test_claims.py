@@ -13,6 +13,7 @@ from graspstudy.analysis.claims import (
     gap_shrinks,
     interval_verdict,
     ssklr_below_klr,
+    ssklr_more_confident,
 )
 
 
@@ -146,3 +147,15 @@ def test_each_row_names_its_grid():
         "| SSKLR outperforms KLR at small l | validation error | random sampling, 0 added "
         "| refuted | confirmed (changes) |" in page
     )
+
+
+def test_no_confidence_to_compare_where_both_predict_one_half():
+    # a large epsilon: both models' perplexity within 0.01 of 2 bits
+    table = curves({0: -0.001, 10: -0.001, 50: 0.0}, spread=0.0005)
+    table["perplexity"] = 1.999 + table["perplexity"] - 1.5
+    rows = [r for r in ssklr_more_confident("thing", table)]
+    assert {r["verdict"] for r in rows} == {"not reproduced"}
+    assert all("no confidence to compare" in r["evidence"] for r in rows)
+    # confident models are judged by the interval as before
+    judged = ssklr_more_confident("thing", curves({0: -0.05, 10: -0.05, 50: 0.0}))
+    assert judged[0]["verdict"] == "confirmed"

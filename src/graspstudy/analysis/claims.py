@@ -8,7 +8,8 @@ curves``) or on its on-policy test (``onpolicy.json``) and judged by a stated ru
   paper claims, ``refuted`` when it excludes 0 on the other side, else ``inconclusive``.
   Within one dataset the unit is the fold (its realizations share its validation set);
   over independent replicates (``workflow/configs/replicated.yaml``), the replicate;
-- a claim whose premise does not hold here (the gap that should shrink does not exist) is
+- a claim whose premise does not hold here (the gap that should shrink does not exist; a
+  confidence to compare, where both models predict p = 1/2 nearly everywhere) is
   ``not reproduced``, as is a threshold the curves never reach.
 
 Each claim is judged with the hyperparameters chosen on the paper's grid and again on the
@@ -145,20 +146,37 @@ def gap_shrinks(obj, curves) -> list[dict]:
     return rows
 
 
+# a mean perplexity within this of 2 bits: the model predicts p = 1/2 nearly everywhere (a
+# large epsilon shrinks the decision function towards 0 and keeps its signs), and there is
+# no confidence to compare
+COIN_FLIP = 0.01
+
+
 def ssklr_more_confident(obj, curves) -> list[dict]:
     """ "SSKLR is more confident at small l": lower perplexity on the validation sets, and
-    less variance of it across them (the per-fold standard deviations' log ratio)."""
+    less variance of it across them (the per-fold standard deviations' log ratio). Where
+    both models predict p = 1/2 nearly everywhere (mean perplexity within ``COIN_FLIP`` of
+    2 bits), the premise of a confidence to compare fails: ``not reproduced``."""
     rows = []
     for step in SMALL_L:
         a, b = ("ssklr", "random"), ("klr", "random")
         d, folds = _difference(curves, a, b, step, "perplexity")
         if not len(d):
             continue
+        means = [float(_at(curves, *m, step, "perplexity").mean()) for m in (a, b)]
+        flat = all(abs(m - 2) < COIN_FLIP for m in means)
+        premise = (
+            f"; both predict p = 1/2 nearly everywhere (perplexity {means[0]:.3f} and "
+            f"{means[1]:.3f} bits of 2): no confidence to compare"
+            if flat
+            else ""
+        )
         _, low, high = fold_mean_test(d, folds)
         rows.append(
             _row(obj, "ssklr_lower_perplexity", "SSKLR has the lower perplexity at small l",
                  "perplexity", f"random sampling, {step} added", float(d.mean()), low, high,
-                 INTERVAL_RULE, interval_verdict(low, high, -1), "SSKLR - KLR, bits")
+                 INTERVAL_RULE, "not reproduced" if flat else interval_verdict(low, high, -1),
+                 "SSKLR - KLR, bits" + premise)
         )  # fmt: skip
         spread = {}
         fold = curves.drop_duplicates("realization").set_index("realization")["fold"]
@@ -173,8 +191,9 @@ def ssklr_more_confident(obj, curves) -> list[dict]:
             _row(obj, "ssklr_less_perplexity_variance",
                  "SSKLR's perplexity varies less across validation sets at small l",
                  "perplexity", f"random sampling, {step} added", float(ratio.mean()), low, high,
-                 INTERVAL_RULE, interval_verdict(low, high, -1),
-                 "log of SSKLR's over KLR's standard deviation across the realizations of a unit")
+                 INTERVAL_RULE, "not reproduced" if flat else interval_verdict(low, high, -1),
+                 "log of SSKLR's over KLR's standard deviation across the realizations of a "
+                 "unit" + premise)
         )  # fmt: skip
     return rows
 
