@@ -100,7 +100,9 @@ def test_every_output_exists_and_is_well_formed(study):
     assert summary.loc[summary["model"] == "klr", "p_vs_klr@0"].isna().all()
     spectra = pd.read_csv(results / "kernels.csv")
     assert {"object", "kernel", "rank", "negative_mass"} <= set(spectra.columns)
-    assert len(spectra) == 3  # paddle and can geodesic, paddle chordal
+    # paddle and can geodesic, paddle chordal, paddle at twice the bandwidths (wider grid)
+    assert len(spectra) == 4
+    assert sorted(spectra["bandwidth_scale"]) == [1.0, 1.0, 1.0, 2.0]
     # the unlabeled-set size changes the unlabeled set only: same realizations, same
     # randomly queried grasps, other errors (random sampling: at the checkpoints)
     small = pd.read_parquet(
@@ -116,8 +118,8 @@ def test_every_output_exists_and_is_well_formed(study):
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
-    # epsilon, strategies, stopping
-    assert len(figures) == 14 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # epsilon, strategies, stopping, the wider grid
+    assert len(figures) == 15 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
