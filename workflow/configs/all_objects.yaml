@@ -14,7 +14,9 @@
 # its contours give 1900 co-planar pairs, fewer than the 3000 needed).
 # Cost, from the default study's stage times: per object about 4 min of labeling, 1 min per
 # Gram, 18 min of learning curves and 6 min of model selection (core minutes), plus the
-# unlabeled-size curves and the solver check at u = 4000 (about 45 min per Clarabel solve).
+# unlabeled-size curves, the solver check at u = 4000 (about 45 min per Clarabel solve) and
+# the wider grid (study.wide_grid: about 20 core minutes per object, 1200 job-seconds on the
+# paddle in the default study at aafbcf4; `wide_grid: {models: []}` skips it).
 # Report and summary then compare the objects side by side (figures/objects.png, one summary
 # row per object, kernel, model and strategy).
 seed: 0
