@@ -44,6 +44,15 @@ def _random_target(model_curves, metric):
     return float(random.loc[random["step"] == added, metric].mean())
 
 
+def _first_reach(curve, metric, target, size) -> tuple[bool, int]:
+    """(whether the curve reaches ``target`` (None: there is none), the labels added when it
+    first does; one batch of ``size`` past its end where it never does)."""
+    hit = curve.loc[curve[metric] <= target, "step"] if target is not None else curve["step"][:0]
+    if len(hit):
+        return True, int(hit.iloc[0])
+    return False, int(curve["step"].max()) + size
+
+
 def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
     """Per model, strategy and realization: the labels added (``labels``) and rounds
     (``rounds``) until ``metric`` first reaches the model's target (``target``: its random
@@ -70,9 +79,8 @@ def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
             if not _every_round(curve, added):
                 continue
             size = batch_strategy(strategy)[1]
-            hit = curve.loc[curve[metric] <= target, "step"]
-            labels = int(hit.iloc[0]) if len(hit) else int(curve["step"].max()) + size
-            common_hit = curve.loc[curve[metric] <= (common_target or np.nan), "step"]
+            reached, labels = _first_reach(curve, metric, target, size)
+            common_reached, common_labels = _first_reach(curve, metric, common_target, size)
             rows.append(
                 {
                     **dict(zip(CURVE_KEYS, key)),
@@ -80,14 +88,12 @@ def labels_needed(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
                     "batch_size": size,
                     "realization": realization,
                     "target": target,
-                    "reached": bool(len(hit)),
+                    "reached": reached,
                     "labels": labels,
                     "rounds": labels // size,
                     "common_target": np.nan if common_target is None else common_target,
-                    "common_reached": bool(len(common_hit)),
-                    "common_labels": int(common_hit.iloc[0])
-                    if len(common_hit)
-                    else int(curve["step"].max()) + size,
+                    "common_reached": common_reached,
+                    "common_labels": common_labels,
                     f"{metric}_final": float(curve[metric].iloc[-1]),
                 }
             )

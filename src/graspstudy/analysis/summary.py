@@ -333,15 +333,31 @@ SELECTION_COLUMNS = (
 )
 
 
-def grid_edges(selected: dict, grid: list[dict]) -> str:
+SCORES = ("mean_error", "std_error")  # a selection grid row's scores beside its parameters
+
+
+def grid_ends(grid: list[dict]) -> dict:
+    """{hyperparameter: (lowest, highest value)} of a selection ``grid``'s rows, for the
+    hyperparameters with more than one value (one value has no edge)."""
+    names = {name for row in grid for name in row if name not in SCORES}
+    ends = {}
+    for name in names:
+        values = sorted({row[name] for row in grid if name in row})
+        if len(values) > 1:
+            ends[name] = (values[0], values[-1])
+    return ends
+
+
+def grid_edges(selected: dict, grid: list[dict], ends: dict | None = None) -> str:
     """The hyperparameters of ``selected`` that sit at an edge of the ``grid`` (its rows:
-    one value per hyperparameter each), as ``name=low`` or ``name=high`` joined by "; "; ""
-    when none does (a grid with one value of a hyperparameter has no edge there)."""
+    one value per hyperparameter each; ``ends``: its :func:`grid_ends`, computed unless
+    given), as ``name=low`` or ``name=high`` joined by "; "; "" when none does (a grid with
+    one value of a hyperparameter has no edge there)."""
+    ends = grid_ends(grid) if ends is None else ends
     edges = []
     for name, value in sorted(selected.items()):
-        values = sorted({row[name] for row in grid if name in row})
-        if len(values) > 1 and value in (values[0], values[-1]):
-            edges.append(f"{name}={'low' if value == values[0] else 'high'}")
+        if name in ends and value in ends[name]:
+            edges.append(f"{name}={'low' if value == ends[name][0] else 'high'}")
     return "; ".join(edges)
 
 
@@ -351,18 +367,19 @@ def edge_gap(selected: dict, grid: list[dict], realizations) -> float:
     errors of the choice's mean (its ``std_error`` over ``realizations``); 0 for a choice
     inside the grid, NaN without inner points or without the count. Below about 1 the
     edge point's lead is within the selection's noise."""
-    if not grid_edges(selected, grid):
+    ends = grid_ends(grid)
+    if not grid_edges(selected, grid, ends):
         return 0.0
     chosen = next(row for row in grid if all(row.get(k) == v for k, v in selected.items()))
-    inner = [row["mean_error"] for row in grid if not grid_edges(_params(row), grid)]
+    inner = [
+        row["mean_error"]
+        for row in grid
+        if not any(name in row and row[name] in pair for name, pair in ends.items())
+    ]
     if not inner or not realizations or not chosen["std_error"] > 0:
         return float("nan")
     standard_error = chosen["std_error"] / np.sqrt(realizations)
     return float((min(inner) - chosen["mean_error"]) / standard_error)
-
-
-def _params(row: dict) -> dict:
-    return {k: v for k, v in row.items() if k not in ("mean_error", "std_error")}
 
 
 def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
