@@ -1,5 +1,13 @@
-"""One grasp trial's scene in SAPIEN (CPU PhysX, no render device): the object, the hand on
-its virtual wrist, stepping with a stability watch, and what the hand senses.
+"""What a grasp trial needs from a physics engine: the scene contract both engines keep.
+
+A scene holds one trial: the object (held still until ``release``, in its own frame, which
+is the world frame) and the hand on its virtual wrist with its tool frame at the grasp pose.
+The trial (``graspstudy.sim.trial``) runs the controller's phases against this contract
+alone; only building, stepping and sensing are per engine:
+
+- ``sapien``: ``sapien_scene.SapienScene`` (PhysX, CPU), the study's default;
+- ``mujoco``: ``mujoco_scene.MujocoScene`` (MuJoCo), its contact model set in the
+  ``simulation.mujoco`` block (docs/simulation.md, "MuJoCo").
 
 Gravity acts on the object only, as an applied force, so its direction can turn with the
 hand (the hold test); the hand itself is carried by its (virtual) arm and feels none.
@@ -7,19 +15,11 @@ hand (the hold test); the hand itself is carried by its (virtual) arm and feels 
 
 from __future__ import annotations
 
-import tempfile
-import warnings
-from functools import lru_cache
-from operator import itemgetter
-from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 
-from .hand import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS, WRIST_JOINTS, simulation_urdf
-
-WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
-FINGER_GAINS = {"spread": (20.0, 0.2, 2.0), "proximal": (10.0, 0.1), "distal": (2.0, 0.02)}
-ZERO_TORQUE = np.zeros(3, dtype=np.float32)
+ENGINES = ("sapien", "mujoco")
 STABILITY_PERIOD = 8  # steps between checks for a NaN or exploding state
 CONTACT_SEPARATION = 1e-3  # m: contact points closer than this touch
 
@@ -28,232 +28,91 @@ class Unstable(Exception):
     """The simulation produced a NaN or exploding state."""
 
 
-@lru_cache(maxsize=4)
-def _hand_urdf(depth) -> str:
-    folder = Path(tempfile.mkdtemp(prefix="graspstudy-hand-"))
-    return str(simulation_urdf(folder / "barrett_bh8_282_collision.urdf", depth))
+class GraspScene(Protocol):
+    """The contract (tests/sim/test_scene_contract.py holds both engines to it).
 
+    Joint state: ``index`` (joint name -> its position in ``qpos()``, ``qvel()`` and
+    ``target``) over the six wrist joints and the eight finger joints; ``target`` the drive
+    targets (rad or m), sent with ``apply_targets(names)`` or, in hot loops, through
+    ``target_setters(names)`` (one callable per joint taking its new target).
+    """
 
-@lru_cache(maxsize=4)
-def _hand_builder(depth):
-    """The hand's articulation builder, parsed and configured once per process (that costs
-    more than a short trial) and built into each trial's fresh scene, with the finger pads'
-    material (its friction is set per trial: noisy executions vary it)."""
-    import sapien
-    from sapien import physx
+    dt: float  # s per step
+    time: float  # s simulated
+    step_count: int
+    index: dict
+    target: np.ndarray
+    finger_joint_names: tuple  # the finger joints, in the order frames keep them
+    links: dict  # link name -> the engine's key for it, as object_contacts() yields
+    gravity_force: np.ndarray  # the object's weight (N, world)
+    grasp_rotation: np.ndarray  # 3 x 3, the grasp (tool) frame's axes in the world
 
-    scene = sapien.Scene([physx.PhysxCpuSystem()])
-    loader = scene.create_urdf_loader()
-    loader.fix_root_link = True
-    builder = loader.load_file_as_articulation_builder(_hand_urdf(depth))
-    pad = physx.PhysxMaterial(1.0, 1.0, 0.0)
-    for link in builder.link_builders:
-        link.collision_groups[2] = 1  # the hand's links never collide with each other
-        if link.name.startswith("f"):
-            for record in link.collision_records:
-                record.material = pad
-    return builder, scene, pad
+    def apply_targets(self, names) -> None: ...
 
+    def target_setters(self, names) -> list: ...
 
-def configure_physx(p):
-    """PhysX's process-wide settings for the trials of parameters ``p``."""
-    # no render device here, and none is needed: SAPIEN's fallback notice is noise
-    warnings.filterwarnings("ignore", message="Failed to find system libvulkan")
-    from sapien import physx
+    def qpos(self) -> np.ndarray: ...
 
-    # gravity is applied to the object by hand (it turns with the hand in the hold test)
-    physx.set_scene_config(
-        gravity=np.zeros(3, dtype=np.float32), enable_enhanced_determinism=True, cpu_workers=0
-    )
-    physx.set_body_config(
-        solver_position_iterations=int(p["solver_position_iterations"]),
-        solver_velocity_iterations=int(p["solver_velocity_iterations"]),
-    )
-    physx.set_shape_config(contact_offset=p["contact_offset"], rest_offset=0.0)
+    def qvel(self) -> np.ndarray: ...
 
+    def set_joint_limits(self, name: str, lower: float, upper: float) -> None: ...
 
-def pose_row(pose) -> np.ndarray:
-    return np.concatenate([pose.p, pose.q])  # x, y, z, qw, qx, qy, qz
-
-
-class GraspScene:
-    """A fresh scene with ``obj`` (kinematic, in its own frame, which is the world frame)
-    and the hand with its tool frame at ``pose`` (a grasp row), backed off
-    ``pregrasp_distance`` along -z, fingers open at the preshape ``spread``."""
-
-    def __init__(self, obj, pose, params):
-        import sapien
-        from sapien import physx
-
-        self.sapien, self.physx = sapien, physx
-        self.p = params
-        self.dt = params["timestep"]
-        self.max_speed_squared = params["max_speed"] ** 2
-        self.time = 0.0
-        self.step_count = 0
-        self.scene = sapien.Scene([physx.PhysxCpuSystem()])
-        self.scene.set_timestep(self.dt)
-        self.system = self.scene.physx_system
-        self.step_physics = self.system.step  # the bare PhysX step (the benchmark times it)
-        self.body = self._add_object(obj)
-        self.grasp = sapien.Pose(p=pose[:3], q=pose[3:])
-        self.hand = self._add_hand()
-
-    # --- building -----------------------------------------------------------------------
-
-    def _add_object(self, obj):
-        sapien, physx = self.sapien, self.physx
-        body = physx.PhysxRigidDynamicComponent()
-        material = physx.PhysxMaterial(obj.friction, obj.friction, 0.0)
-        for part in obj.parts:
-            shape = physx.PhysxCollisionShapeConvexMesh(
-                np.asarray(part.vertices, dtype=np.float32), np.ones(3, dtype=np.float32), material
-            )
-            body.attach(shape)
-        mass, com, axes, moments = obj.principal_inertia()
-        body.set_mass(mass)
-        body.set_cmass_local_pose(sapien.Pose(p=com, q=axes))
-        body.set_inertia(moments.astype(np.float32))
-        body.set_disable_gravity(True)
-        body.set_kinematic(True)
-        entity = sapien.Entity()
-        entity.set_name("object")
-        entity.add_component(body)
-        self.scene.add_entity(entity)
-        self.gravity_force = np.array([0.0, 0.0, -mass * self.p["gravity"]])
-        return body
-
-    def _add_hand(self):
-        builder, _, pad = _hand_builder(self.p["grasp_depth"])
-        # one trial runs at a time: the shared material holds this trial's friction
-        pad.static_friction = pad.dynamic_friction = self.p["finger_friction"]
-        builder.set_scene(self.scene)
-        hand = builder.build(fix_root_link=True)
-        hand.set_root_pose(self.grasp)
-        self.links = {link.name: link for link in hand.links}
-        self.part_of = {}  # link component -> the hand part it belongs to: f1, f2, f3 or palm
-        for link in hand.links:
-            link.disable_gravity = True
-            if link.name.startswith(("f1", "f2", "f3")) and "knuckle" not in link.name:
-                self.part_of[link] = link.name[:2]
-            elif link.name == "palm" or "knuckle" in link.name:
-                self.part_of[link] = "palm"
-        hand.set_solver_position_iterations(int(self.p["solver_position_iterations"]))
-        hand.set_solver_velocity_iterations(int(self.p["solver_velocity_iterations"]))
-        self.joints = {joint.name: joint for joint in hand.active_joints}
-        self.index = {joint.name: i for i, joint in enumerate(hand.active_joints)}
-        # the finger joints (not the virtual wrist), whose values recordings keep
-        self.finger_joint_names = tuple(n for n in self.joints if n not in WRIST_JOINTS)
-        self._finger_values = itemgetter(*(self.index[n] for n in self.finger_joint_names))
-        for i, name in enumerate(WRIST_JOINTS):
-            kind = "prismatic" if i < 3 else "revolute"
-            self.joints[name].set_drive_property(*WRIST_GAINS[kind])
-        for name in SPREAD_JOINTS:
-            self.joints[name].set_drive_property(*FINGER_GAINS["spread"])
-        for name in PROXIMAL_JOINTS:
-            self.joints[name].set_drive_property(
-                *FINGER_GAINS["proximal"], self.p["proximal_effort"]
-            )
-        for name in DISTAL_JOINTS:
-            self.joints[name].set_drive_property(*FINGER_GAINS["distal"], self.p["distal_effort"])
-        qpos = np.zeros(hand.dof)
-        qpos[self.index["wrist_z"]] = -self.p["pregrasp_distance"]
-        for name in SPREAD_JOINTS:
-            qpos[self.index[name]] = self.p["spread"]
-        hand.set_qpos(qpos)
-        self.target = qpos.copy()
-        self.hand = hand
-        self.apply_targets(self.joints)
-        return hand
-
-    def apply_targets(self, names):
-        """Send the joints ``names`` their targets in ``self.target``."""
-        for name in names:
-            self.joints[name].set_drive_target(float(self.target[self.index[name]]))
-
-    # --- stepping -----------------------------------------------------------------------
-
-    def step(self, gravity=None):
-        """One PhysX step, under the force ``gravity`` on the object if given; every
+    def step(self, gravity=None) -> None:
+        """One step, under the force ``gravity`` (N, world) on the object if given; every
         ``STABILITY_PERIOD`` steps a NaN or exploding state raises ``Unstable``."""
-        if gravity is not None:
-            self.body.add_force_torque(gravity, ZERO_TORQUE)
-        self.step_physics()
-        self.time += self.dt
-        self.step_count += 1
-        if self.step_count % STABILITY_PERIOD == 0:
-            self._check_stable()
 
-    def _check_stable(self):
-        # written so that NaN fails each comparison
-        pose = self.body.entity_pose
-        if not abs(float(pose.p.sum()) + float(pose.q.sum())) < np.inf:
-            raise Unstable("non-finite object pose")
-        velocity = self.body.linear_velocity
-        if not float(velocity @ velocity) <= self.max_speed_squared:
-            raise Unstable("object speed beyond max_speed")
-        if not abs(float(self.hand.qpos.sum())) < np.inf:
-            raise Unstable("non-finite hand state")
-
-    # --- sensing ------------------------------------------------------------------------
-
-    def _object_contact_pairs(self):
-        """(hand link component, its contact points within ``CONTACT_SEPARATION``, +1 if the
-        object is the pair's first body else -1) for each link touching the object."""
-        body, part_of = self.body, self.part_of
-        for contact in self.system.get_contacts():
-            a, b = contact.bodies
-            other = b if a is body else a if b is body else None
-            if other is None or other not in part_of:
-                continue
-            touching = [pt for pt in contact.points if pt.separation < CONTACT_SEPARATION]
-            if touching:
-                yield other, touching, 1.0 if a is body else -1.0
+    def release(self) -> None:
+        """The object, held still until now, moves freely from here on."""
 
     def object_contacts(self):
-        """(hand link component, its contact points within ``CONTACT_SEPARATION``) for each
-        link touching the object."""
-        for other, touching, _ in self._object_contact_pairs():
-            yield other, touching
+        """(link key, its contact points within ``CONTACT_SEPARATION``) per hand link
+        touching the object."""
 
-    def touching(self) -> bool:
-        return next(self.object_contacts(), None) is not None
+    def touching(self) -> bool: ...
 
-    def contacts(self):
+    def contacts(self) -> tuple:
         """(frozenset of touching hand parts among f1, f2, f3, palm; contact points)."""
-        parts, points = set(), []
-        for link, touching in self.object_contacts():
-            parts.add(self.part_of[link])
-            points.extend(pt.position for pt in touching)
-        return frozenset(parts), points
 
-    def contact_forces(self):
-        """(points, unit normals) of the hand's contacts on the object, in the world, each
-        normal the direction the hand pushes the object (PhysX's normal points the way its
-        first shape must move to leave the second)."""
-        points, normals = [], []
-        for _, touching, sign in self._object_contact_pairs():
-            for pt in touching:
-                points.append(pt.position)
-                normals.append(sign * np.asarray(pt.normal, dtype=float))
-        points = np.array(points, dtype=float).reshape(-1, 3)
-        normals = np.array(normals, dtype=float).reshape(-1, 3)
-        # PhysX lists contacts in no fixed order: sorted, a hull of them is computed alike
-        order = np.lexsort(np.column_stack([points, normals]).T[::-1])
-        return points[order], normals[order]
+    def contact_forces(self) -> tuple:
+        """(points, unit normals) of the hand's contacts on the object in the world, each
+        normal the direction the hand pushes the object, sorted."""
 
-    def hand_frame(self):
-        """The tool frame's pose in the world (the grasp frame, moved with the hand)."""
-        return self.links["wrist_yaw_link"].entity_pose
+    def hand_rotation(self) -> np.ndarray:
+        """3 x 3: the tool frame's axes in the world now."""
+
+    def link_pose(self, name: str) -> np.ndarray:
+        """A link's pose in the world now (a grasp row)."""
 
     def relative_object_pose(self):
-        return self.hand_frame().inv() * self.body.entity_pose
+        """The object's pose in the tool frame now, in the engine's own pose type."""
 
-    def frame(self):
+    def object_motion(self, reference) -> tuple:
+        """(displacement m, rotation rad) of the object relative to the hand since its
+        relative pose was ``reference``: how far the object point at the grasp centre then
+        moved, and the angle it turned."""
+
+    def frame(self) -> tuple:
         """(palm pose row, finger joint values, object pose row, contact points) now."""
-        return (
-            pose_row(self.links["palm"].entity_pose),
-            self._finger_values(self.hand.qpos.tolist()),
-            pose_row(self.body.entity_pose),
-            np.array(self.contacts()[1], dtype=np.float32).reshape(-1, 3),
-        )
+
+
+def pose_row(position, quaternion) -> np.ndarray:
+    return np.concatenate([position, quaternion])  # x, y, z, qw, qx, qy, qz
+
+
+def configure_engine(p) -> None:
+    """The engine's process-wide settings for the trials of parameters ``p``."""
+    if p["engine"] == "sapien":
+        from .sapien_scene import configure_physx
+
+        configure_physx(p)
+
+
+def open_scene(obj, pose, params) -> GraspScene:
+    """A fresh scene of ``params["engine"]`` with ``obj`` and the hand at ``pose``."""
+    if params["engine"] == "mujoco":
+        from .mujoco_scene import MujocoScene
+
+        return MujocoScene(obj, pose, params)
+    from .sapien_scene import SapienScene
+
+    return SapienScene(obj, pose, params)

@@ -45,10 +45,11 @@ from .hand import (
     PROXIMAL_LIMIT,
     WRIST_JOINTS,
 )
+from .mujoco_scene import MUJOCO_DEFAULTS, check_mujoco
 from .noise import NOISE_DEFAULTS, check_noise, noisy_execution
 from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
 from .quality import ferrari_canny
-from .scene import GraspScene, Unstable, configure_physx
+from .scene import ENGINES, Unstable, configure_engine, open_scene
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -65,6 +66,7 @@ __all__ = [
 
 # Every physics and trial parameter, with units; config.yaml's `simulation:` overrides them.
 DEFAULTS = {
+    "engine": "sapien",  # the physics engine behind the trial: sapien or mujoco
     "timestep": 1 / 240,  # s
     "solver_position_iterations": 8,  # PhysX TGS iterations, hand and object
     "solver_velocity_iterations": 1,
@@ -101,6 +103,9 @@ DEFAULTS = {
     # the noisy executions' model (graspstudy.sim.noise): wrist position (m) and rotation (rad)
     # standard deviations, the log-sd of the finger friction; the nominal label is exact
     "noise": dict(NOISE_DEFAULTS),
+    # MuJoCo's own settings (its timestep, contact model and solver), used when engine is
+    # mujoco; timestep, solver iterations and contact_offset above are SAPIEN's
+    "mujoco": dict(MUJOCO_DEFAULTS),
 }
 
 BACKLASH = 0.01  # rad a stalled finger can still be pushed back
@@ -112,6 +117,11 @@ def check_sim_params(params) -> dict:
     for key, value in p.items():
         if key == "noise":
             p["noise"] = check_noise(value)
+        elif key == "mujoco":
+            p["mujoco"] = check_mujoco(value)
+        elif key == "engine":
+            if value not in ENGINES:
+                raise ValueError(f"simulation.engine must be one of {ENGINES}, got {value!r}")
         elif key == "spread":
             if not 0 <= value <= np.pi:
                 raise ValueError(f"simulation parameter spread must be in [0, pi], got {value}")
@@ -132,9 +142,12 @@ class GraspTrial:
         self.obj = obj
         self.rng = rng
         self.record = record
-        self.record_every = int(params["record_every"])
-        self.scene = GraspScene(obj, pose, params)
+        self.scene = open_scene(obj, pose, params)
         self.trace = TrialTrace(finger_joint_names=self.scene.finger_joint_names)
+        # record_every counts steps of `timestep`: the same frame period in any engine's steps
+        self.record_every = max(
+            1, round(int(params["record_every"]) * params["timestep"] / self.scene.dt)
+        )
         # for epsilon: the friction PhysX applies, the mean of the two materials'
         self.mu = (params["finger_friction"] + obj.friction) / 2
 
@@ -185,7 +198,7 @@ class GraspTrial:
             scene.apply_targets(("wrist_z",))
             self._step()
             if scene.touching():
-                scene.target[z] = scene.hand.qpos[z]  # guarded: stop at first contact
+                scene.target[z] = scene.qpos()[z]  # guarded: stop at first contact
                 scene.apply_targets(("wrist_z",))
                 return
 
@@ -193,7 +206,7 @@ class GraspTrial:
         scene = self.scene
         self._phase("close")
         prox = np.array([scene.index[n] for n in PROXIMAL_JOINTS])
-        drives = [scene.joints[n] for n in PROXIMAL_JOINTS + DISTAL_JOINTS]
+        drives = scene.target_setters(PROXIMAL_JOINTS + DISTAL_JOINTS)
         finger_joints = [scene.index[n] for n in PROXIMAL_JOINTS + DISTAL_JOINTS]
         finger_velocities = itemgetter(*finger_joints)
         proximal_links = [scene.links[f"{n[:2]}_proximal_link"] for n in PROXIMAL_JOINTS]
@@ -203,7 +216,7 @@ class GraspTrial:
         broken_away = [False] * 3
         still = 0
         steps = int(self.p["close_time"] / scene.dt)
-        qvel = scene.hand.qvel.tolist()
+        qvel = scene.qvel().tolist()
         for step in range(steps):
             # TorqueSwitch: a finger whose proximal joint stalls with its proximal link on the
             # object is blocked; from then on its distal link closes on alone. The contacts
@@ -217,15 +230,15 @@ class GraspTrial:
                 touching = {link for link, _ in scene.object_contacts()}
                 for k in stalled:
                     broken_away[k] = proximal_links[k] in touching
-            coupled = (DISTAL_RATIO * scene.hand.qpos[prox]).tolist()  # float32, as PhysX's
+            coupled = (DISTAL_RATIO * scene.qpos()[prox]).tolist()
             distal = [0.0] * 3
             for k in range(3):
                 proximal[k] = min(PROXIMAL_LIMIT, proximal[k] + step_angle)
                 distal[k] = DISTAL_LIMIT if broken_away[k] else min(DISTAL_LIMIT, coupled[k])
-            for joint, value in zip(drives, proximal + distal):
-                joint.set_drive_target(value)
+            for set_target, value in zip(drives, proximal + distal):
+                set_target(value)
             self._step()
-            qvel = scene.hand.qvel.tolist()
+            qvel = scene.qvel().tolist()
             moving = max(map(abs, finger_velocities(qvel)))
             still = still + 1 if moving < stall_velocity else 0
             if step * scene.dt > 0.1 and still * scene.dt >= self.p["stall_time"]:
@@ -238,18 +251,17 @@ class GraspTrial:
         open, while its motor keeps its grip. Each finger joint's lower limit moves up to
         where it stalled; the effort-limited drive keeps pressing."""
         scene = self.scene
-        qpos = scene.hand.qpos
+        qpos = scene.qpos()
         for name in PROXIMAL_JOINTS + DISTAL_JOINTS:
-            joint = scene.joints[name]
             upper = PROXIMAL_LIMIT if name in PROXIMAL_JOINTS else DISTAL_LIMIT
-            joint.set_limits(np.array([[max(0.0, qpos[scene.index[name]] - BACKLASH), upper]]))
+            scene.set_joint_limits(name, max(0.0, qpos[scene.index[name]] - BACKLASH), upper)
 
     def _move_wrist(self, offset_world, angles, duration, gravity_of=None, monitor=None):
         """Drive the wrist along a path: ``offset_world(s)`` (m, world) and ``angles(s)``
         (roll, pitch, yaw) for an array s of path fractions in (0, 1], over ``duration``
         seconds, under the object's weight (or the force ``gravity_of``)."""
         scene = self.scene
-        rotation = scene.grasp.to_transformation_matrix()[:3, :3]
+        rotation = scene.grasp_rotation
         wrist = [scene.index[n] for n in WRIST_JOINTS]
         steps = max(1, int(round(duration / scene.dt)))
         s = (np.arange(1, steps + 1) / steps)[:, None]
@@ -259,12 +271,12 @@ class GraspTrial:
         path[:, :3] = scene.target[wrist[:3]] + offsets @ rotation
         path[:, 3:] = scene.target[wrist[3:]] + np.broadcast_to(angles(s), (steps, 3))
         gravity = (scene.gravity_force if gravity_of is None else gravity_of).astype(np.float32)
-        drives = [scene.joints[n] for n in WRIST_JOINTS]
+        drives = scene.target_setters(WRIST_JOINTS)
         previous = [None] * 6
         for k, row in enumerate(path.tolist(), start=1):
-            for joint, value, last in zip(drives, row, previous):
+            for set_target, value, last in zip(drives, row, previous):
                 if value != last:  # still wrist axes keep their targets
-                    joint.set_drive_target(value)
+                    set_target(value)
             previous = row
             self._step(gravity)
             if monitor is not None and k % MONITOR_PERIOD == 0 and monitor():
@@ -290,7 +302,7 @@ class GraspTrial:
             return
         trace.epsilon = self._epsilon() if self.quality else np.nan
         reference = scene.relative_object_pose()
-        scene.body.set_kinematic(False)
+        scene.release()
         released = scene.time
         lost = [0]
 
@@ -316,7 +328,7 @@ class GraspTrial:
                 p["shake_time"],
                 monitor=dropped,
             )
-        moved = reference.inv() * scene.relative_object_pose()  # after lift and shake
+        motion = scene.object_motion(reference)  # after lift and shake
         if ok:
             self._phase("hold")
             ok = self._hold(lift, dropped)
@@ -324,9 +336,7 @@ class GraspTrial:
         trace.time_held = scene.time - released
         trace.at_end, _ = scene.contacts()
         if ok:
-            # how far the object point that sat at the grasp centre moved, relative to the hand
-            trace.displacement = float(np.linalg.norm((reference * moved * reference.inv()).p))
-            trace.rotation = float(2 * np.arccos(min(1.0, abs(moved.q[0]))))
+            trace.displacement, trace.rotation = motion
 
     def _epsilon(self) -> float:
         """epsilon of the contacts now; the object is still where it started, so world and
@@ -338,7 +348,7 @@ class GraspTrial:
     def _hold(self, lift, dropped) -> bool:
         """Gravity along each of the six axis directions of the hand frame in turn, while
         the hand stays still; False as soon as the object is lost."""
-        frame = self.scene.hand_frame().to_transformation_matrix()[:3, :3]
+        frame = self.scene.hand_rotation()
         weight = np.linalg.norm(self.scene.gravity_force)
         for axis in range(3):
             for sign in (1.0, -1.0):
@@ -374,10 +384,7 @@ def simulate_grasps(
     ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
     if len(ids) != len(poses):
         raise ValueError(f"ids: {len(ids)} given for {len(poses)} poses")
-    configure_physx(p)
-    import sapien
-
-    sapien.set_log_level("error")
+    configure_engine(p)
     rows = []
     iterator = range(len(poses))
     if progress:
