@@ -20,7 +20,7 @@ from graspstudy.base.grasps import GRASP_COLUMNS
 from graspstudy.base.seeds import derive_seed
 from graspstudy.geometry.objects import GraspObject
 from graspstudy.sim.quality import ferrari_canny
-from graspstudy.sim.scene import configure_physx
+from graspstudy.sim.scene import configure_engine
 from graspstudy.sim.trial import GraspTrial, check_sim_params
 
 
@@ -49,7 +49,7 @@ def line_spread(points) -> float:
 def explain(results: Path, config: dict) -> pd.DataFrame:
     picks = pd.read_csv(results / "epsilon_disagreements.csv")
     params = check_sim_params(config.get("simulation") or {})
-    configure_physx(params)  # as simulate_grasps does: the same trials as the labels
+    configure_engine(params)  # as simulate_grasps does: the same trials as the labels
     rows = []
     for obj_name, group in picks.groupby("object", sort=False):
         folder = results / obj_name

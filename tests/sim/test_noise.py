@@ -90,11 +90,12 @@ def _study_noise():
     return config["simulation"]["noise"]
 
 
+@pytest.mark.parametrize("engine", ["sapien", "mujoco"])
 @pytest.mark.parametrize("noise", [_study_noise(), NOISE], ids=["study default", "5 mm"])
-def test_robust_success_of_a_far_grasp_is_zero_and_of_a_firm_one_near_one(box, noise):
+def test_robust_success_of_a_far_grasp_is_zero_and_of_a_firm_one_near_one(box, noise, engine):
     from_above = Rotation.from_euler("x", np.pi).as_quat(scalar_first=True)
     poses = np.array([[0.3, 0, 0, 1, 0, 0, 0], [0, 0, 0, *from_above]])
-    table = robust_success(box, poses, trials=10, seed=1, noise=noise)
+    table = robust_success(box, poses, trials=10, seed=1, noise=noise, engine=engine)
     assert list(table.columns) == list(ROBUST_COLUMNS)
     assert (table["trials"] == 10).all()
     far, firm = table.iloc[0], table.iloc[1]
@@ -104,10 +105,11 @@ def test_robust_success_of_a_far_grasp_is_zero_and_of_a_firm_one_near_one(box, n
     assert firm["p_success_se"] == pytest.approx(np.sqrt(share * (1 - share) / 10))
 
 
-def test_robust_success_without_noise_is_the_nominal_label(box):
+@pytest.mark.parametrize("engine", ["sapien", "mujoco"])
+def test_robust_success_without_noise_is_the_nominal_label(box, engine):
     poses = np.array([[0.0, 0, 0, 1, 0, 0, 0], [0.3, 0, 0, 1, 0, 0, 0]])
-    nominal = simulate_grasps(box, poses, seed=4)["success"].to_numpy(dtype=float)
-    table = robust_success(box, poses, trials=3, seed=4)
+    nominal = simulate_grasps(box, poses, seed=4, engine=engine)["success"].to_numpy(dtype=float)
+    table = robust_success(box, poses, trials=3, seed=4, engine=engine)
     assert table["p_success"].tolist() == nominal.tolist()
     assert (table["p_success_se"] == 0).all()
 

@@ -1,4 +1,5 @@
-"""Physical sanity cases a fake oracle cannot pass, determinism, and recordings."""
+"""Physical sanity cases a fake oracle cannot pass, determinism, and recordings: each in
+both engines, with the same expected outcomes."""
 
 import os
 import subprocess
@@ -10,7 +11,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS, check_sim_params
+from graspstudy.sim.scene import ENGINES, configure_engine
+from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS, GraspTrial, check_sim_params
 
 FROM_BELOW = [1.0, 0.0, 0.0, 0.0]  # approach +z: the hand comes up from below
 
@@ -24,53 +26,69 @@ def box():
     return make_object("box", extents=(0.05, 0.05, 0.05))
 
 
-def test_a_centred_enveloping_grasp_on_a_small_box_holds(box):
+@pytest.fixture(params=ENGINES)
+def engine(request):
+    return request.param
+
+
+def _trial(obj, pose, engine, record=False):
+    params = check_sim_params({"engine": engine})
+    configure_engine(params)
+    return GraspTrial(obj, pose, params, np.random.default_rng(0), record=record)
+
+
+def test_a_centred_enveloping_grasp_on_a_small_box_holds(box, engine):
     from_above = Rotation.from_euler("x", np.pi).as_quat(scalar_first=True)
-    result = simulate_grasps(box, [_grasp([0, 0, 0]), _grasp([0, 0, 0], from_above)])
+    result = simulate_grasps(box, [_grasp([0, 0, 0]), _grasp([0, 0, 0], from_above)], engine=engine)
     assert list(result.columns) == list(RESULT_COLUMNS)
     assert result["success"].all() and (result["outcome"] == "held").all()
     assert (result["contact_links"] >= 2).all()
     assert (result["displacement"] < 0.01).all()
 
 
-def test_a_grasp_30_cm_away_touches_nothing(box):
-    result = simulate_grasps(box, [_grasp([0.3, 0, 0])])
+def test_a_grasp_30_cm_away_touches_nothing(box, engine):
+    result = simulate_grasps(box, [_grasp([0.3, 0, 0])], engine=engine)
     assert result["outcome"].item() == "no_contact" and not result["success"].item()
 
 
-def test_a_hand_placed_inside_the_object_fails(box):
+def test_a_hand_placed_inside_the_object_fails(engine):
     inside = make_object("box", extents=(0.3, 0.3, 0.3))
-    result = simulate_grasps(inside, [_grasp([0, 0, 0])])
+    result = simulate_grasps(inside, [_grasp([0, 0, 0])], engine=engine)
     assert result["outcome"].item() == "collision_at_pregrasp"
 
 
-def test_a_heavy_slippery_object_slips_out():
+def test_a_heavy_slippery_object_slips_out(engine):
     heavy = make_object("box", extents=(0.05, 0.05, 0.05), density=8000.0, friction=0.05)
-    result = simulate_grasps(heavy, [_grasp([0, 0, 0])])
+    result = simulate_grasps(heavy, [_grasp([0, 0, 0])], engine=engine)
     assert result["outcome"].item() in ("slipped", "dropped")
 
 
-def test_an_object_resting_on_an_upturned_hand_is_dropped():
-    # a 14 cm ball on the hand held up from below: the fingers touch it but cannot close
+def test_an_object_resting_on_an_upturned_hand_is_dropped(engine):
+    # a 12 cm ball on the hand held up from below: the fingertips touch it but cannot close
     # around it, so it falls off once gravity turns with the hand
-    from graspstudy.sim.scene import configure_physx
-    from graspstudy.sim.trial import GraspTrial
-
-    ball = make_object("sphere", radius=0.07)
-    params = check_sim_params({})
-    configure_physx(params)
-    trial = GraspTrial(ball, _grasp([0, 0, -0.05]), params, np.random.default_rng(0))
+    ball = make_object("sphere", radius=0.06)
+    trial = _trial(ball, _grasp([0, 0, -0.04]), engine)
     result = trial.run()
     assert result["outcome"] == "dropped"
     assert trial.trace.after_close  # it was touched: not a grasp that missed
-    assert simulate_grasps(ball, [_grasp([0, 0, -0.05])])["outcome"].item() == "dropped"
+    outcome = simulate_grasps(ball, [_grasp([0, 0, -0.04])], engine=engine)["outcome"]
+    assert outcome.item() == "dropped"
 
 
-def test_a_collision_at_pregrasp_recording_still_shows_the_object_and_the_hand(tmp_path):
+def test_a_non_finite_state_is_labeled_sim_unstable(box, engine):
+    # a weight beyond float32's range turns the object's state into NaN (and an exploding
+    # speed is allowed, so only the non-finite state can catch it)
+    result = simulate_grasps(box, [_grasp([0, 0, 0])], engine=engine, gravity=1e39, max_speed=1e150)
+    assert result["outcome"].item() == "sim_unstable" and not result["success"].item()
+
+
+def test_a_collision_at_pregrasp_recording_still_shows_the_object_and_the_hand(tmp_path, engine):
     from rerun.chunk import RrdReader
 
     inside = make_object("box", extents=(0.3, 0.3, 0.3))
-    result = simulate_grasps(inside, [_grasp([0, 0, 0])], record_dir=tmp_path, ids=[3])
+    result = simulate_grasps(
+        inside, [_grasp([0, 0, 0])], record_dir=tmp_path, ids=[3], engine=engine
+    )
     assert result["outcome"].item() == "collision_at_pregrasp"
     chunks = {c.entity_path: c for c in RrdReader(tmp_path / "3.rrd").stream().to_chunks()}
     pose = chunks["/object"].to_record_batch()
@@ -100,11 +118,11 @@ def test_the_outcome_panel_rounds_to_each_unit():
     assert "**rotation**: 0.123 rad (7.1 deg)" in text and "2.2500000" not in text
 
 
-def test_labels_are_deterministic_and_independent_of_batching(box):
+def test_labels_are_deterministic_and_independent_of_batching(box, engine):
     poses = np.array([_grasp([0, 0, 0]), _grasp([0.01, 0.005, 0.0]), _grasp([0.02, 0, 0.01])])
-    together = simulate_grasps(box, poses, seed=3)
-    again = simulate_grasps(box, poses, seed=3)
-    alone = simulate_grasps(box, poses[1:2], seed=3, ids=[1])
+    together = simulate_grasps(box, poses, seed=3, engine=engine)
+    again = simulate_grasps(box, poses, seed=3, engine=engine)
+    alone = simulate_grasps(box, poses[1:2], seed=3, ids=[1], engine=engine)
     assert together.equals(again)
     assert together.iloc[[1]].reset_index(drop=True).equals(alone)
     assert set(together["outcome"]) <= set(OUTCOMES)
@@ -117,15 +135,23 @@ def test_bad_simulation_parameters_are_refused():
         check_sim_params({"spread": 4.0})
     with pytest.raises(ValueError, match="timestep must be positive"):
         check_sim_params({"timestep": -1})
+    with pytest.raises(ValueError, match="simulation.engine must be one of"):
+        check_sim_params({"engine": "bullet"})
+    with pytest.raises(ValueError, match="unknown simulation.mujoco parameter 'con'"):
+        check_sim_params({"mujoco": {"con": "elliptic"}})
+    with pytest.raises(ValueError, match="simulation.mujoco.cone must be one of"):
+        check_sim_params({"mujoco": {"cone": "round"}})
+    with pytest.raises(ValueError, match="below two timesteps"):
+        check_sim_params({"mujoco": {"solref": [0.001, 1.0]}})
 
 
-def test_an_exploding_simulation_is_labeled_not_raised(box):
-    result = simulate_grasps(box, [_grasp([0, 0, 0])], max_speed=1e-6, timestep=1 / 240)
+def test_an_exploding_simulation_is_labeled_not_raised(box, engine):
+    result = simulate_grasps(box, [_grasp([0, 0, 0])], max_speed=1e-6, engine=engine)
     assert result["outcome"].item() == "sim_unstable"
 
 
-def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path):
-    simulate_grasps(box, [_grasp([0, 0, 0])], record_dir=tmp_path, ids=[7])
+def test_a_recording_verifies_and_holds_the_expected_entities(box, tmp_path, engine):
+    simulate_grasps(box, [_grasp([0, 0, 0])], record_dir=tmp_path, ids=[7], engine=engine)
     path = tmp_path / "7.rrd"
     rerun = Path(sys.executable).parent / "rerun"
     subprocess.run([str(rerun), "rrd", "verify", str(path)], check=True, capture_output=True)
@@ -158,18 +184,15 @@ def test_recording_many_grasps_leaves_no_threads_behind(box, tmp_path):
     assert threads() <= before + 1, threading.enumerate()
 
 
-def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_path):
+def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_path, engine):
     """Recordings keep joint values and let rerun's URDF kinematics place the links: the
     transforms in the file are the link poses the simulation had."""
     from rerun.chunk import RrdReader
+    from scipy.spatial.transform import Rotation as R
 
     from graspstudy.sim.recording import GraspRecorder, _hand_tree
-    from graspstudy.sim.scene import configure_physx
-    from graspstudy.sim.trial import GraspTrial
 
-    params = check_sim_params({})
-    configure_physx(params)
-    trial = GraspTrial(box, _grasp([0, 0, 0]), params, np.random.default_rng(0), record=True)
+    trial = _trial(box, _grasp([0, 0, 0]), engine, record=True)
     trial._step()
     trial._approach()
     trial._close()
@@ -194,10 +217,12 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
         last[child[0]] = np.asarray(translation[0]), np.asarray(xyzw[0])
     names = trial.trace.finger_joint_names
     assert len(last) == len(names) + 1  # and the palm
-    links = trial.scene.links
+    scene = trial.scene
     for name in names:
         joint = _hand_tree().get_joint_by_name(name)
         translation, xyzw = last[joint.child_link]
-        simulated = links[joint.parent_link].entity_pose.inv() * links[joint.child_link].entity_pose
-        np.testing.assert_allclose(translation, simulated.p, atol=1e-5)
-        assert abs(abs(xyzw @ np.r_[simulated.q[1:], simulated.q[0]]) - 1) < 1e-6
+        parent, child = scene.link_pose(joint.parent_link), scene.link_pose(joint.child_link)
+        turn = R.from_quat(parent[3:], scalar_first=True)
+        relative = turn.inv() * R.from_quat(child[3:], scalar_first=True)
+        np.testing.assert_allclose(translation, turn.inv().apply(child[:3] - parent[:3]), atol=1e-5)
+        assert abs(abs(xyzw @ relative.as_quat()) - 1) < 1e-6

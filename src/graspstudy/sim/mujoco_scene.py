@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import tempfile
-from functools import lru_cache
+from functools import lru_cache, partial
 from pathlib import Path
 
 import numpy as np
@@ -195,6 +195,7 @@ class MujocoScene:
         self.p = params
         m = self.model = _model(obj, params)
         self.data = d = mujoco.MjData(m)
+        self.step_physics = partial(mujoco.mj_step, m, d)  # the bare step (the benchmark times it)
         self.dt = m.opt.timestep
         self.max_speed_squared = params["max_speed"] ** 2
         self.time = 0.0
@@ -235,6 +236,7 @@ class MujocoScene:
         self.pinned = True
         self.apply_targets(joints)
         mujoco.mj_forward(m, d)
+        self._posed = True
 
     def _reset_model(self, obj, pose):
         """The model's per-trial fields: the wrist's root at the grasp pose, the finger
@@ -292,14 +294,21 @@ class MujocoScene:
     def step(self, gravity=None):
         d = self.data
         d.xfrc_applied[self.object_body, :3] = 0.0 if gravity is None else gravity
-        self.mujoco.mj_step(self.model, d)
+        self.step_physics()
         if self.pinned:
             d.qpos[self.object_qpos : self.object_qpos + 7] = self.home
             d.qvel[self.object_qvel : self.object_qvel + 6] = 0.0
         self.time += self.dt
         self.step_count += 1
+        self._posed = False
         if self.step_count % STABILITY_PERIOD == 0:
             self._check_stable()
+
+    def _sync(self):
+        """Body poses of the state now: mj_step leaves those of the step's start."""
+        if not self._posed:
+            self.mujoco.mj_kinematics(self.model, self.data)
+            self._posed = True
 
     def _check_stable(self):
         d = self.data
@@ -363,6 +372,7 @@ class MujocoScene:
         return points[order], normals[order]
 
     def _pose(self, body):
+        self._sync()
         d = self.data
         return d.xpos[body].copy(), d.xmat[body].reshape(3, 3).copy()
 
@@ -370,6 +380,7 @@ class MujocoScene:
         return self._pose(self.links["wrist_yaw_link"])[1]
 
     def link_pose(self, name):
+        self._sync()
         body = self.links[name]
         return pose_row(self.data.xpos[body], self.data.xquat[body])
 
@@ -390,6 +401,7 @@ class MujocoScene:
         return float(np.linalg.norm(shift[:3, 3])), float(np.arccos(np.clip(cosine, -1, 1)))
 
     def frame(self):
+        self._sync()
         d = self.data
         qpos = d.qpos
         return (

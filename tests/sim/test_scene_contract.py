@@ -1,0 +1,110 @@
+"""Both engines' scenes keep the contract the trial runs against (graspstudy.sim.scene)."""
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from graspstudy import make_object
+from graspstudy.sim.hand import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS, WRIST_JOINTS
+from graspstudy.sim.scene import ENGINES, configure_engine, open_scene
+from graspstudy.sim.trial import check_sim_params
+
+JOINTS = set(WRIST_JOINTS + SPREAD_JOINTS + PROXIMAL_JOINTS + DISTAL_JOINTS)
+TURNED = Rotation.from_euler("xyz", [0.3, -0.2, 0.5]).as_quat(scalar_first=True)
+
+
+@pytest.fixture(params=ENGINES)
+def params(request):
+    p = check_sim_params({"engine": request.param})
+    configure_engine(p)
+    return p
+
+
+@pytest.fixture(scope="module")
+def box():
+    return make_object("box", extents=(0.05, 0.05, 0.05))
+
+
+def test_a_new_scene_has_the_hand_backed_off_at_the_grasp_pose_and_touches_nothing(box, params):
+    pose = np.array([0.3, 0.1, -0.2, *TURNED])
+    scene = open_scene(box, pose, params)
+    assert set(scene.index) == JOINTS and len(scene.qpos()) == len(JOINTS)
+    assert set(scene.finger_joint_names) == JOINTS - set(WRIST_JOINTS)
+    rotation = Rotation.from_quat(TURNED, scalar_first=True).as_matrix()
+    np.testing.assert_allclose(scene.grasp_rotation, rotation, atol=1e-6)
+    np.testing.assert_allclose(scene.hand_rotation(), rotation, atol=1e-5)
+    # the palm sits grasp_depth behind the tool frame, itself pregrasp_distance behind the pose
+    palm = scene.link_pose("palm")
+    behind = params["grasp_depth"] + params["pregrasp_distance"]
+    np.testing.assert_allclose(palm[:3], pose[:3] - behind * rotation[:, 2], atol=1e-5)
+    assert not scene.touching() and scene.contacts() == (frozenset(), [])
+    np.testing.assert_allclose(
+        scene.gravity_force, [0, 0, -box.mass * params["gravity"]], rtol=1e-6
+    )
+    palm_row, joints, obj, contacts = scene.frame()
+    assert len(palm_row) == 7 and len(joints) == len(scene.finger_joint_names)
+    np.testing.assert_allclose(obj, [0, 0, 0, 1, 0, 0, 0], atol=1e-6)
+    assert contacts.shape == (0, 3)
+
+
+def test_driving_the_wrist_moves_the_hand_and_the_held_object_stays(box, params):
+    scene = open_scene(box, np.array([0.3, 0, 0, 1, 0, 0, 0]), params)
+    z = scene.index["wrist_z"]
+    start = scene.link_pose("palm")[2]
+    set_z = scene.target_setters(["wrist_z"])[0]
+    set_z(0.0)
+    for _ in range(round(0.5 / scene.dt)):
+        scene.step(gravity=scene.gravity_force)  # still held: its weight moves nothing
+    assert scene.qpos()[z] == pytest.approx(0.0, abs=2e-3)
+    assert scene.link_pose("palm")[2] - start == pytest.approx(
+        params["pregrasp_distance"], abs=2e-3
+    )
+    assert scene.time == pytest.approx(scene.step_count * scene.dt)
+    reference = scene.relative_object_pose()
+    np.testing.assert_allclose(scene.frame()[2], [0, 0, 0, 1, 0, 0, 0], atol=1e-6)
+    assert scene.object_motion(reference) == pytest.approx((0.0, 0.0), abs=1e-6)
+
+
+def test_a_released_object_falls_and_its_motion_relative_to_the_hand_is_measured(box, params):
+    scene = open_scene(box, np.array([0.3, 0, 0, 1, 0, 0, 0]), params)
+    reference = scene.relative_object_pose()
+    scene.release()
+    seconds = 0.2
+    for _ in range(round(seconds / scene.dt)):
+        scene.step(gravity=scene.gravity_force)
+    fallen = 0.5 * params["gravity"] * seconds**2
+    assert -scene.frame()[2][2] == pytest.approx(fallen, rel=0.05)
+    displacement, rotation = scene.object_motion(reference)
+    assert displacement == pytest.approx(fallen, rel=0.05) and rotation < 1e-3
+
+
+def test_closing_on_the_box_senses_the_fingers_pushing_into_it(box, params):
+    scene = open_scene(box, np.array([0, 0, 0, 1, 0, 0, 0]), params)
+    scene.target[scene.index["wrist_z"]] = 0.0
+    scene.apply_targets(["wrist_z"])
+    for _ in range(round(0.5 / scene.dt)):
+        scene.step()
+    assert not scene.touching()  # the open hand around the box, the box between the fingers
+    for name in PROXIMAL_JOINTS + DISTAL_JOINTS:
+        scene.target[scene.index[name]] = 2.44 if name in PROXIMAL_JOINTS else 0.84
+    scene.apply_targets(PROXIMAL_JOINTS + DISTAL_JOINTS)
+    for _ in range(round(0.8 / scene.dt)):
+        scene.step()
+    parts, points = scene.contacts()
+    assert {"f1", "f2", "f3"} <= parts and len(points) >= 3
+    assert {scene.links["f3_proximal_link"], scene.links["f3_distal_link"]} & {
+        link for link, _ in scene.object_contacts()
+    }
+    points, normals = scene.contact_forces()
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-5)
+    # each finger pushes the box towards its centre: the normal points from the point inwards
+    assert np.all(np.einsum("ij,ij->i", normals, -points) > 0)
+    # a stalled finger's limit narrowed: it cannot be pushed open past it
+    name = PROXIMAL_JOINTS[0]
+    value = float(scene.qpos()[scene.index[name]])
+    scene.set_joint_limits(name, value, 2.44)
+    scene.target[scene.index[name]] = 0.0
+    scene.apply_targets([name])
+    for _ in range(round(0.3 / scene.dt)):
+        scene.step()
+    assert scene.qpos()[scene.index[name]] > value - 0.02
