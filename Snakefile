@@ -39,6 +39,7 @@ pathvars:
 include: "workflow/rules/common.smk"
 include: "workflow/rules/objects.smk"
 include: "workflow/rules/labels.smk"
+include: "workflow/rules/engines.smk"
 include: "workflow/rules/kernels.smk"
 include: "workflow/rules/selection.smk"
 include: "workflow/rules/curves.smk"

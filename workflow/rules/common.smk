@@ -324,7 +324,7 @@ def all_targets():
         summary += ["<results>/summary_wide.csv", *wide_selections(),
                     *rules.wide_grid_figure.output]
     spectra = ["<results>/kernels.csv"] if gram_summaries() else []
-    return per_object + offline + onpolicy + study_curves() + summary + spectra
+    return per_object + offline + onpolicy + study_curves() + summary + spectra + engine_targets()
 
 
 # Beyond the paper: independent replicates of the offline study (workflow/rules/replicates.smk)

@@ -80,6 +80,35 @@ properties:
               the label-stability sweep (default [0, 0.5, 1, 2]): the labeled grasps again at
               simulation.noise times each scale (1 is the main robust labels; 0 runs each
               grasp once, the nominal execution, which must repeat its label)
+  engines:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      the second physics engine's labels of the same grasps and their agreement with the
+      study's (results/engine_agreement.csv)
+    properties:
+      second:
+        enum: [sapien, mujoco, null]
+        default: null
+        description: the engine to compare with; null is the one simulation.engine is not
+      objects:
+        type: array
+        items: {type: string}
+        description: >
+          objects whose labeled and test grasps are labeled in the second engine. Default:
+          the offline and on-policy objects; [] runs no comparison
+      test_subset:
+        type: integer
+        minimum: 0
+        description: >
+          test hypotheses labeled too (the robust labels' fixed sample). Default:
+          labels.robust.test_subset, or 1000 without robust labels
+      replays:
+        type: integer
+        minimum: 0
+        default: 2
+        description: disagreements per direction recorded in both engines, per object
   recordings:
     enum: [all, labeled, none]
     default: labeled

@@ -42,6 +42,56 @@ def label_chunk(
     return labels
 
 
+def fixed_grasps(labeled, test, test_subset: int, seed=0) -> tuple[np.ndarray, list]:
+    """(ids, roles): the ``labeled`` grasps, then a sorted fixed-seed sample of
+    ``test_subset`` of the ``test`` grasps (the label stage's ``seed``): the grasps the
+    robust labels and the second engine execute."""
+    test = np.asarray(test, dtype=int)
+    if not 0 <= test_subset <= len(test):
+        raise ValueError(f"test subset {test_subset} is outside 0..{len(test)} (the test set)")
+    rng = np.random.default_rng(derive_seed(seed, "test_subset"))
+    sample = np.sort(rng.choice(test, test_subset, replace=False))
+    labeled = np.asarray(labeled, dtype=int)
+    return np.concatenate([labeled, sample]), ["labeled"] * len(labeled) + ["test"] * len(sample)
+
+
+def _poses(hypotheses: pd.DataFrame, ids) -> np.ndarray:
+    rows = hypotheses.set_index("id")
+    missing = np.setdiff1d(ids, rows.index.to_numpy())
+    if len(missing):
+        raise ValueError(f"grasp {missing[0]} is not among the hypotheses")
+    return rows.loc[ids, list(GRASP_COLUMNS)].to_numpy()
+
+
+def engine_labels(
+    obj,
+    hypotheses: pd.DataFrame,
+    labeled,
+    test,
+    test_subset,
+    engine,
+    seed=0,
+    progress=False,
+    **params,
+) -> pd.DataFrame:
+    """The nominal labels in ``engine`` of the ``labeled`` grasps and the robust labels'
+    fixed sample of ``test_subset`` test grasps (:func:`fixed_grasps`), with the label
+    stage's ``seed`` (the same shaking phases as the other engine's labels): ``id``,
+    ``role``, ``approach`` (``graspstudy.geometry.approach``), ``engine`` and
+    :func:`simulate_grasps`'s columns."""
+    from ..geometry.approach import approach_class
+
+    params = check_sim_params({**params, "engine": engine})
+    ids, roles = fixed_grasps(labeled, test, test_subset, seed)
+    poses = _poses(hypotheses, ids)
+    table = simulate_grasps(obj, poses, seed=seed, ids=ids, progress=progress, **params)
+    table.insert(0, "engine", engine)
+    table.insert(0, "approach", approach_class(obj.mesh, poses))
+    table.insert(0, "role", roles)
+    table.insert(0, "id", ids)
+    return table
+
+
 def robust_labels(
     obj,
     hypotheses: pd.DataFrame,
@@ -65,26 +115,17 @@ def robust_labels(
     params = check_sim_params(params)
     params["noise"] = {key: noise_scale * value for key, value in params["noise"].items()}
     params = check_sim_params(params)
-    test = np.asarray(test, dtype=int)
-    if not 0 <= test_subset <= len(test):
-        raise ValueError(f"test subset {test_subset} is outside 0..{len(test)} (the test set)")
-    rng = np.random.default_rng(derive_seed(seed, "test_subset"))
-    sample = np.sort(rng.choice(test, test_subset, replace=False))
-    ids = np.concatenate([np.asarray(labeled, dtype=int), sample])
-    rows = hypotheses.set_index("id")
-    missing = np.setdiff1d(ids, rows.index.to_numpy())
-    if len(missing):
-        raise ValueError(f"grasp {missing[0]} is not among the hypotheses")
+    ids, roles = fixed_grasps(labeled, test, test_subset, seed)
     table = robust_success(
         obj,
-        rows.loc[ids, list(GRASP_COLUMNS)].to_numpy(),
+        _poses(hypotheses, ids),
         trials,
         seed=seed,
         ids=ids,
         progress=progress,
         **params,
     )
-    table.insert(0, "role", ["labeled"] * (len(ids) - len(sample)) + ["test"] * len(sample))
+    table.insert(0, "role", roles)
     table.insert(0, "id", ids)
     table["noise_scale"] = noise_scale
     for key, value in sorted(params["noise"].items()):

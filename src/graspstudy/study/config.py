@@ -98,6 +98,7 @@ def schema_errors(config: dict, schema_path) -> list[str]:
 
 
 NESTED_BY_DEFAULT = ("klr", "ssklr", "selftraining")
+DEFAULT_TEST_SUBSET = 1000  # test grasps the second engine labels without robust labels
 
 
 def default_objects(objects) -> tuple[list[str], list[str]]:
@@ -128,6 +129,18 @@ def completed(config: dict, schema_path) -> dict:
         check["models"] = [m for m in study["models"] if m in SOLVER_CHECKED]
     if study["replicate_models"] is None:  # the paper's two models
         study["replicate_models"] = [m for m in study["models"] if m in ("klr", "ssklr")]
+    engines = config["engines"]
+    if engines["second"] is None:  # the engine the labels do not come from
+        first = (config.get("simulation") or {}).get("engine", "sapien")
+        engines["second"] = "mujoco" if first == "sapien" else "sapien"
+    if engines.get("objects") is None:
+        engines["objects"] = list(dict.fromkeys(study["offline"] + config["onpolicy"]["objects"]))
+    if engines.get("test_subset") is None:
+        robust = config["labels"]["robust"]
+        dataset = config["dataset"]
+        test = config["hypotheses"]["count"] - 2 * dataset["per_class"] - dataset["unlabeled"]
+        default = min(DEFAULT_TEST_SUBSET, max(test, 0))
+        engines["test_subset"] = robust["test_subset"] if robust else default
     return config
 
 
@@ -158,6 +171,7 @@ def _check_study(config: dict) -> None:
     for key, names in (
         ("study.offline", study["offline"]),
         ("onpolicy.objects", config["onpolicy"]["objects"]),
+        ("engines.objects", config["engines"]["objects"]),
     ):
         for name in names:
             if name not in config["objects"]:
@@ -209,9 +223,20 @@ def _check_study(config: dict) -> None:
                 f"study.unlabeled_sizes: {size} is not below dataset.unlabeled "
                 f"({dataset['unlabeled']}), the size of the main curves"
             )
+    first = (config.get("simulation") or {}).get("engine", "sapien")
+    if config["engines"]["second"] == first and config["engines"]["objects"]:
+        raise ValueError(
+            f"engines.second: {first} is simulation.engine already; compare with the other one"
+        )
     robust = config["labels"]["robust"]
+    test = config["hypotheses"]["count"] - 2 * dataset["per_class"] - dataset["unlabeled"]
+    if config["engines"]["objects"] and config["engines"]["test_subset"] > test:
+        raise ValueError(
+            f"engines.test_subset: {config['engines']['test_subset']} test hypotheses asked "
+            f"for, the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
+            "dataset.unlabeled)"
+        )
     if robust is not None:
-        test = config["hypotheses"]["count"] - 2 * dataset["per_class"] - dataset["unlabeled"]
         if robust["test_subset"] > test:
             raise ValueError(
                 f"labels.robust.test_subset: {robust['test_subset']} test hypotheses asked for, "
