@@ -102,6 +102,11 @@ def test_workflow_stops_before_any_job(tmp_path):
             {"onpolicy": {"params": {"challenger": "diverse_b4"}}},
             "onpolicy.params.challenger: 15 queries .* not whole rounds of 4",
         ),
+        ({"engines": {"objects": ["mug"]}}, "engines.objects: 'mug' is not one of the objects"),
+        ({"engines": {"second": "sapien"}}, "engines.second: sapien is simulation.engine"),
+        ({"engines": {"second": "bullet"}}, "engines.second"),
+        ({"engines": {"test_subset": 5000}}, "engines.test_subset: 5000 test hypotheses"),
+        ({"simulation": {"engine": "physx"}}, "simulation: simulation.engine must be one of"),
     ],
 )
 def test_bad_protocol_in_config_is_named(change, message):
@@ -128,6 +133,13 @@ def test_the_study_objects_follow_the_configured_ones():
     assert both["onpolicy"]["objects"] == ["watering_can"]
     assert both["study"]["realizations_per_job"] == 20  # the schema's defaults, filled in
     assert both["onpolicy"]["params"]["seeds"] == 10
+    # the second engine labels the study's objects, in the engine the labels do not use
+    assert both["engines"]["objects"] == ["table_tennis_paddle", "watering_can"]
+    assert both["engines"]["second"] == "mujoco" and both["engines"]["test_subset"] == 1000
+    on_mujoco = checked_config(
+        {"objects": {"hammer": {}}, "simulation": {"engine": "mujoco"}}, SCHEMA
+    )
+    assert on_mujoco["engines"]["second"] == "sapien"
 
 
 def _mesh(path):

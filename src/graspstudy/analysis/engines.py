@@ -45,22 +45,23 @@ def _wilson(successes: int, n: int) -> tuple[float, float]:
     return float(low), float(high)
 
 
+def _binary_kappa(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cohen's kappa of binary labels along the last axis: (p_o - p_e) / (1 - p_e), NaN
+    where both engines give one and the same class only (kappa is undefined there)."""
+    observed = (a == b).mean(axis=-1)
+    pa, pb = a.mean(axis=-1), b.mean(axis=-1)
+    expected = pa * pb + (1 - pa) * (1 - pb)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(expected < 1, (observed - expected) / (1 - expected), np.nan)
+
+
 def _kappa(a: np.ndarray, b: np.ndarray, rng) -> tuple[float, float, float]:
-    """Cohen's kappa of two binary label vectors and its 95 % bootstrap interval (NaN where
-    one engine gives one class only, where kappa is undefined)."""
-    from sklearn.metrics import cohen_kappa_score
-
-    def kappa(x, y):
-        if len(np.unique(np.concatenate([x, y]))) < 2:
-            return np.nan
-        return float(cohen_kappa_score(x, y))
-
-    value = kappa(a, b)
+    """Cohen's kappa of two binary label vectors and its 95 % bootstrap interval."""
+    value = float(_binary_kappa(a, b))
     if np.isnan(value):
         return value, np.nan, np.nan
     draws = rng.integers(0, len(a), size=(BOOTSTRAP, len(a)))
-    samples = np.array([kappa(a[d], b[d]) for d in draws])
-    low, high = np.nanpercentile(samples, [2.5, 97.5])
+    low, high = np.nanpercentile(_binary_kappa(a[draws], b[draws]), [2.5, 97.5])
     return value, float(low), float(high)
 
 

@@ -9,7 +9,7 @@ SAPIEN's drives have (a PhysX drive and a MuJoCo position actuator are the same 
 object and settings; a trial moves the virtual wrist's root to its grasp pose and resets
 the state, which costs far less than compiling.
 
-Contacts (``simulation.mujoco``, chosen and explained in docs/simulation.md, "MuJoCo"):
+Contacts (``simulation.mujoco``; docs/robot.md, "The second engine: MuJoCo", says why):
 elliptic friction cones with ``impratio``, ``condim`` 4 (torsional friction, a soft finger
 pad's), ``solref``/``solimp`` per geom. A pair's friction is what PhysX gives it, the mean
 of the two materials' coefficients: MuJoCo takes the larger of two geoms' coefficients,
@@ -35,7 +35,7 @@ from .hand import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS, WRIST_JOINTS, s
 from .sapien_scene import FINGER_GAINS, WRIST_GAINS
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
-# The `simulation.mujoco` block: MuJoCo's own settings (docs/simulation.md, "MuJoCo").
+# The `simulation.mujoco` block: MuJoCo's own settings (docs/robot.md, "The second engine: MuJoCo").
 MUJOCO_DEFAULTS = {
     "timestep": 0.002,  # s, MuJoCo's default
     "integrator": "implicitfast",  # actuator damping integrated implicitly

@@ -7,7 +7,7 @@ alone; only building, stepping and sensing are per engine:
 
 - ``sapien``: ``sapien_scene.SapienScene`` (PhysX, CPU), the study's default;
 - ``mujoco``: ``mujoco_scene.MujocoScene`` (MuJoCo), its contact model set in the
-  ``simulation.mujoco`` block (docs/simulation.md, "MuJoCo").
+  ``simulation.mujoco`` block (docs/robot.md, "The second engine: MuJoCo").
 
 Gravity acts on the object only, as an applied force, so its direction can turn with the
 hand (the hold test); the hand itself is carried by its (virtual) arm and feels none.

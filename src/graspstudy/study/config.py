@@ -230,12 +230,6 @@ def _check_study(config: dict) -> None:
         )
     robust = config["labels"]["robust"]
     test = config["hypotheses"]["count"] - 2 * dataset["per_class"] - dataset["unlabeled"]
-    if config["engines"]["objects"] and config["engines"]["test_subset"] > test:
-        raise ValueError(
-            f"engines.test_subset: {config['engines']['test_subset']} test hypotheses asked "
-            f"for, the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
-            "dataset.unlabeled)"
-        )
     if robust is not None:
         if robust["test_subset"] > test:
             raise ValueError(
@@ -243,6 +237,12 @@ def _check_study(config: dict) -> None:
                 f"the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
                 "dataset.unlabeled)"
             )
+    if config["engines"]["objects"] and config["engines"]["test_subset"] > test:
+        raise ValueError(
+            f"engines.test_subset: {config['engines']['test_subset']} test hypotheses asked "
+            f"for, the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
+            "dataset.unlabeled)"
+        )
     if not study["offline"]:
         return  # no offline study: its protocol does not constrain the data
     per_class, folds = dataset["per_class"], study["folds"]
