@@ -1298,6 +1298,41 @@ def _claims(args) -> None:
     print(table[["object", "claim", "measure", "setting", "verdict"]].to_string(index=False))
 
 
+def _named_path(text: str):
+    name, sep, path = text.partition("=")
+    if not sep or not name or not path:
+        raise argparse.ArgumentTypeError(f"expected NAME=PATH, got {text!r}")
+    return name, Path(path)
+
+
+@command(
+    "claims-compare",
+    "several runs' claims verdicts side by side (e.g. the same study on two engines)",
+    arg("output", type=Path, help="the Markdown page to write"),
+    arg(
+        "--claims",
+        type=_named_path,
+        nargs="+",
+        required=True,
+        help="NAME=claims.csv per run, in the order of the columns",
+    ),
+    arg("--grid", choices=("paper", "wide"), default="paper", help="the grid's verdicts"),
+    arg("--title", default="The paper's claims, side by side"),
+)
+def _claims_compare(args) -> None:
+    from .analysis.claims import CLAIM_COLUMNS, claims_side_by_side
+    from .base.io import atomic_output, read_table
+
+    tables = {name: read_table(path, CLAIM_COLUMNS) for name, path in args.claims}
+    for (_, path), table in zip(args.claims, tables.values()):
+        if args.grid not in set(table["grid"]):
+            raise ValueError(f"{path}: no claims on the {args.grid} grid")
+    page = claims_side_by_side(tables, args.grid, args.title)
+    with atomic_output(args.output) as tmp:
+        tmp.write_text(page)
+    print(f"{len(tables)} runs' claims side by side in {args.output}")
+
+
 @command(
     "spectra",
     "one table of the kernels' bandwidths, ranks and removed negative mass",

@@ -9,6 +9,7 @@ from graspstudy.analysis.claims import (
     active_reaches_sooner,
     active_right_on_disagreements,
     claims_markdown,
+    claims_side_by_side,
     claims_table,
     gap_shrinks,
     interval_verdict,
@@ -115,6 +116,19 @@ def test_the_claims_table_and_its_page():
     page = claims_markdown(table)
     assert page.startswith("# The paper's claims, judged") and "## thing" in page
     assert "**refuted**" in page
+
+
+def test_two_runs_verdicts_side_by_side_mark_where_they_differ():
+    worse = claims_table(curves({0: 0.05, 10: 0.05, 50: 0.08}))
+    better = claims_table(curves({0: -0.05, 10: -0.05, 50: -0.02}))
+    page = claims_side_by_side({"sapien": worse, "mujoco": better}, title="Two engines")
+    assert page.startswith("# Two engines") and "| sapien | mujoco |" in page
+    row = next(
+        line for line in page.splitlines() if "validation error | random sampling, 0 added" in line
+    )
+    assert "(differs)" in row and "refuted +0.050" in row and "confirmed -0.050" in row
+    same = claims_side_by_side({"a": worse, "b": worse})
+    assert "(differs)" not in same
 
 
 def test_over_replicates_the_replicate_is_the_unit():

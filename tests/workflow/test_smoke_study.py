@@ -118,8 +118,8 @@ def test_every_output_exists_and_is_well_formed(study):
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
-    # epsilon, strategies, stopping, the wider grid
-    assert len(figures) == 15 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # epsilon, strategies, stopping, the wider grid, the engines' agreement
+    assert len(figures) == 16 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
@@ -294,6 +294,39 @@ def test_robust_labels_repeat_noisy_executions_of_labeled_and_test_grasps(study)
     assert (table["position_sigma"] == 0.005).all()  # the smoke config's noise
     doubled = pd.read_parquet(folder / "robust_labels_x2.parquet")
     assert (doubled["role"] == "labeled").all() and (doubled["position_sigma"] == 0.01).all()
+
+
+def test_the_second_engine_labels_the_same_grasps_and_the_agreement_is_tabled(study):
+    results = study / "results"
+    agreement = pd.read_csv(results / "engine_agreement.csv")
+    assert set(agreement["object"]) == {"table_tennis_paddle", "watering_can"}
+    assert set(agreement["first"]) == {"sapien"} and set(agreement["second"]) == {"mujoco"}
+    for name, table in agreement.groupby("object"):
+        data = json.loads((results / name / "dataset.json").read_text())
+        labels = pd.read_parquet(results / name / "engine_labels.parquet")
+        # the labeled grasps and the robust labels' test sample, in the second engine
+        robust = pd.read_parquet(results / "table_tennis_paddle" / "robust_labels.parquet")
+        assert labels.loc[labels["role"] == "labeled", "id"].tolist() == data["labeled"]
+        assert (labels["role"] == "test").sum() == 10 and set(labels["engine"]) == {"mujoco"}
+        if name == "table_tennis_paddle":
+            assert labels["id"].tolist() == robust["id"].tolist()
+        overall = table[table["split"] == "all"].iloc[0]
+        assert overall["grasps"] == len(labels) and 0 <= overall["agreement"] <= 1
+        assert set(table["split"]) == {"all", "closure", "approach", "role"}
+        index = pd.read_csv(results / name / "engine_replays" / "index.csv")
+        for row in index.itertuples():  # each disagreement recorded in both engines
+            assert row.outcome_1 != row.outcome_2
+            for recording in (row.recording_1, row.recording_2):
+                assert (results / name / "engine_replays" / recording).stat().st_size
+    confusion = pd.read_csv(results / "engine_confusion.csv")
+    assert confusion.groupby("object")["count"].sum().to_dict() == (
+        agreement[agreement["split"] == "all"].set_index("object")["grasps"].to_dict()
+    )
+    mechanisms = pd.read_csv(results / "engine_disagreements.csv")
+    disagree = agreement[agreement["split"] == "all"].set_index("object")
+    counted = mechanisms.groupby("object")["count"].sum()
+    for name, count in counted.items():
+        assert count == disagree.loc[name, "held_1_only"] + disagree.loc[name, "held_2_only"]
 
 
 def test_label_stability_per_noise_level_and_outcome(study):

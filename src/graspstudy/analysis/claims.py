@@ -366,3 +366,35 @@ def claims_markdown(table: pd.DataFrame, title="The paper's claims, judged") -> 
             )
         lines.append("")
     return "\n".join(lines)
+
+
+def claims_side_by_side(
+    tables: dict, grid="paper", title="The paper's claims, side by side"
+) -> str:
+    """The verdicts of several runs' claims tables (``tables``: run name -> claims table)
+    on ``grid``: one row per claim, measure and setting of the first run, each run's verdict
+    and estimate beside the others'; a row whose verdicts differ is marked."""
+    names = list(tables)
+    keys = ["object", "paper", "measure", "setting"]
+    merged = None
+    for name, table in tables.items():
+        rows = table[table["grid"] == grid].copy()
+        rows[name] = [
+            f"{row['verdict']} {estimate_text(row)}".strip() for _, row in rows.iterrows()
+        ]
+        rows[f"{name} verdict"] = rows["verdict"]
+        rows = rows[keys + [name, f"{name} verdict"]]
+        merged = rows if merged is None else merged.merge(rows, on=keys, how="left")
+    lines = [f"# {title}", ""]
+    for obj, rows in merged.groupby("object", sort=True):
+        lines += [f"## {obj}", "", "| claim | measure | setting | " + " | ".join(names) + " |"]
+        lines.append("|---|---|---|" + "---|" * len(names))
+        for _, row in rows.iterrows():
+            verdicts = {row[f"{n} verdict"] for n in names}
+            mark = " (differs)" if len(verdicts) > 1 else ""
+            cells = " | ".join("" if pd.isna(row[n]) else row[n] for n in names)
+            lines.append(
+                f"| {row['paper']}{mark} | {row['measure']} | {row['setting']} | {cells} |"
+            )
+        lines.append("")
+    return "\n".join(lines)
