@@ -37,15 +37,17 @@ from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
 # The `simulation.mujoco` block: MuJoCo's own settings (docs/robot.md, "The second engine: MuJoCo").
 MUJOCO_DEFAULTS = {
-    "timestep": 0.002,  # s, MuJoCo's default
+    # s: half MuJoCo's default; at 2 ms the labels still depend on the step (docs/robot.md)
+    "timestep": 0.001,
     "integrator": "implicitfast",  # actuator damping integrated implicitly
     "cone": "elliptic",
     "impratio": 10.0,  # frictional-to-normal impedance: harder friction, less creep
     "condim": 4,  # normal, two tangential and torsional friction
     "torsional_friction": 0.005,  # m, MuJoCo's default torsional coefficient
-    "solref": [0.004, 1.0],  # contact time constant (s, >= 2 timesteps) and damping ratio
+    "solref": [0.002, 1.0],  # contact time constant (s: two timesteps) and damping ratio
     "solimp": [0.95, 0.99, 0.001],  # impedance from 0.95 to 0.99 over 1 mm of penetration
     "iterations": 100,  # constraint solver (Newton) iterations, MuJoCo's default
+    "noslip_iterations": 0,  # MuJoCo's post-pass that removes slip in the friction cones
 }
 INTEGRATORS = ("euler", "implicitfast", "implicit", "rk4")
 CONES = ("pyramidal", "elliptic")
@@ -69,6 +71,11 @@ def check_mujoco(settings) -> dict:
         value = s[key]
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
             raise ValueError(f"simulation.mujoco.{key} must be positive, got {value!r}")
+    value = s["noslip_iterations"]
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise ValueError(
+            f"simulation.mujoco.noslip_iterations must be an integer >= 0, got {value!r}"
+        )
     for key, size in (("solref", 2), ("solimp", 3)):
         value = s[key]
         if not (isinstance(value, (list, tuple)) and len(value) == size):
@@ -120,6 +127,7 @@ def build_model(obj, params):
     option.cone = getattr(mujoco.mjtCone, f"mjCONE_{s['cone'].upper()}")
     option.impratio = s["impratio"]
     option.iterations = int(s["iterations"])
+    option.noslip_iterations = int(s["noslip_iterations"])
     friction = [1.0, s["torsional_friction"], 0.0001]
     for geom in spec.geoms:  # the hand's: sense within CONTACT_SEPARATION, never each other
         geom.contype, geom.conaffinity = 1, 2
@@ -278,10 +286,10 @@ class MujocoScene:
         return [lambda value, i=self.actuator[n]: ctrl.__setitem__(i, value) for n in names]
 
     def qpos(self):
-        return self.data.qpos[: self.hand_dofs].copy()
+        return self.data.qpos[: self.hand_dofs]  # a view: read it before the next step
 
     def qvel(self):
-        return self.data.qvel[: self.hand_dofs].copy()
+        return self.data.qvel[: self.hand_dofs]
 
     def set_joint_limits(self, name, lower, upper):
         self.model.jnt_range[self.joint_ids[name]] = (lower, upper)
@@ -349,7 +357,16 @@ class MujocoScene:
             yield other, positions[indices]
 
     def touching(self) -> bool:
-        return next(self._object_contact_pairs(), None) is not None
+        # the trial asks this every step of the approach: the short way (every geom but the
+        # object's is the hand's)
+        d = self.data
+        if not d.ncon:
+            return False
+        contact = d.contact
+        on_object = self.object_geoms[contact.geom]
+        return bool(
+            ((on_object[:, 0] != on_object[:, 1]) & (contact.dist < CONTACT_SEPARATION)).any()
+        )
 
     def contacts(self):
         parts, points = set(), []

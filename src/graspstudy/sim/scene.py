@@ -32,9 +32,10 @@ class GraspScene(Protocol):
     """The contract (tests/sim/test_scene_contract.py holds both engines to it).
 
     Joint state: ``index`` (joint name -> its position in ``qpos()``, ``qvel()`` and
-    ``target``) over the six wrist joints and the eight finger joints; ``target`` the drive
-    targets (rad or m), sent with ``apply_targets(names)`` or, in hot loops, through
-    ``target_setters(names)`` (one callable per joint taking its new target).
+    ``target``) over the six wrist joints and the eight finger joints (``qpos()`` and
+    ``qvel()`` may be views of the engine's state: read them before the next step);
+    ``target`` the drive targets (rad or m), sent with ``apply_targets(names)`` or, in hot
+    loops, through ``target_setters(names)`` (one callable per joint taking its target).
     """
 
     dt: float  # s per step

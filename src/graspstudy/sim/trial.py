@@ -109,7 +109,7 @@ DEFAULTS = {
 }
 
 BACKLASH = 0.01  # rad a stalled finger can still be pushed back
-MONITOR_PERIOD = 4  # steps between checks of the object's contact while the wrist moves
+MONITOR_PERIOD = 4  # steps of `timestep` between checks of the object's contact while moving
 
 
 def check_sim_params(params) -> dict:
@@ -144,10 +144,11 @@ class GraspTrial:
         self.record = record
         self.scene = open_scene(obj, pose, params)
         self.trace = TrialTrace(finger_joint_names=self.scene.finger_joint_names)
-        # record_every counts steps of `timestep`: the same frame period in any engine's steps
-        self.record_every = max(
-            1, round(int(params["record_every"]) * params["timestep"] / self.scene.dt)
-        )
+        # record_every and MONITOR_PERIOD count steps of `timestep`: the same periods in
+        # seconds whatever the engine's own step
+        per_step = params["timestep"] / self.scene.dt
+        self.record_every = max(1, round(int(params["record_every"]) * per_step))
+        self.monitor_every = max(1, round(MONITOR_PERIOD * per_step))
         # for epsilon: the friction PhysX applies, the mean of the two materials'
         self.mu = (params["finger_friction"] + obj.friction) / 2
 
@@ -279,7 +280,7 @@ class GraspTrial:
                     set_target(value)
             previous = row
             self._step(gravity)
-            if monitor is not None and k % MONITOR_PERIOD == 0 and monitor():
+            if monitor is not None and k % self.monitor_every == 0 and monitor():
                 scene.target[wrist] = row
                 return False
         scene.target[wrist] = path[-1]
@@ -306,8 +307,8 @@ class GraspTrial:
         released = scene.time
         lost = [0]
 
-        def dropped():  # called every MONITOR_PERIOD steps
-            lost[0] = 0 if scene.touching() else lost[0] + MONITOR_PERIOD
+        def dropped():  # called every monitor_every steps
+            lost[0] = 0 if scene.touching() else lost[0] + self.monitor_every
             return lost[0] * scene.dt >= p["lost_time"]
 
         self._phase("lift")
