@@ -44,7 +44,10 @@ def tunnelling():
                 scene = t.scene
                 angles = " ".join(f"{scene.qpos()[scene.index[n]]:.2f}" for n in PROXIMAL_JOINTS)
                 touching = ",".join(sorted(scene.contacts()[0])) or "nothing"
-                print(f"{thickness * 1000:7.1f}  {engine:6s}  {speed:11.0f}  {angles:>19s}  {touching}")
+                print(
+                    f"{thickness * 1000:7.1f}  {engine:6s}  {speed:11.0f}  {angles:>19s}  "
+                    f"{touching}"
+                )
 
 
 def wall_x(mesh, side, top):
