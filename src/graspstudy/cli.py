@@ -1237,6 +1237,7 @@ def _replicates(args) -> None:
     arg("summary", type=Path, help="summary.csv"),
     arg("--onpolicy", type=Path, nargs="*", default=[], help="results/{object}/onpolicy.json"),
     arg("--claims", type=Path, help="claims.csv: the paper's claims and their verdicts"),
+    arg("--engine", choices=("sapien", "mujoco"), default="sapien", help="the labels' engine"),
 )
 def _findings(args) -> None:
     import pandas as pd
@@ -1249,7 +1250,7 @@ def _findings(args) -> None:
     summary = pd.read_csv(args.summary)
     onpolicy = {p.parent.name: read_json(p, ("tests",)) for p in args.onpolicy}
     claims = None if args.claims is None else read_table(args.claims, ("claim", "verdict"))
-    text = headline_rst(summary, onpolicy, claims)
+    text = headline_rst(summary, onpolicy, claims, args.engine)
     with atomic_output(args.output) as tmp:
         tmp.write_text(text)
     print(text)

@@ -85,6 +85,9 @@ def test_the_onpolicy_line_counts_the_paper_test_and_the_unseen_grasps():
     text = headline_rst(summary(), {"watering_can": result})
     assert "right on 20 of the 100 hypotheses" in text and "+0.038 [+0.026, +0.050]" in text
     assert text.startswith("This report is the **graspstudy** study")
+    assert "Barrett hand in SAPIEN as the robot" in text
+    on_mujoco = headline_rst(summary(), {"watering_can": result}, engine="mujoco")
+    assert "Barrett hand in MuJoCo as the robot" in on_mujoco
 
 
 def test_the_headline_adds_the_test_set_measures_with_the_fold_as_unit():

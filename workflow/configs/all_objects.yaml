@@ -16,7 +16,9 @@
 # Gram, 18 min of learning curves and 6 min of model selection (core minutes), plus the
 # unlabeled-size curves, the solver check at u = 4000 (about 45 min per Clarabel solve) and
 # the wider grid (study.wide_grid: about 20 core minutes per object, 1200 job-seconds on the
-# paddle in the default study at aafbcf4; `wide_grid: {models: []}` skips it).
+# paddle in the default study at aafbcf4; `wide_grid: {models: []}` skips it) and the second
+# engine's labels of each object's 200 labeled and 1000 test grasps (engines: MuJoCo, about
+# 2 core minutes per object; `engines: {objects: []}` skips them).
 # Report and summary then compare the objects side by side (figures/objects.png, one summary
 # row per object, kernel, model and strategy).
 seed: 0

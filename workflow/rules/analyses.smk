@@ -224,6 +224,8 @@ rule findings:
         claims=rules.claims.output.table,
     output:
         "<results>/findings.rst",
+    params:
+        engine=(config.get("simulation") or {}).get("engine", "sapien"),
     log:
         "<results>/logs/findings.log",
     benchmark:
@@ -236,4 +238,4 @@ rule findings:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy findings {output:q} {input.summary:q} --onpolicy {input.onpolicy:q} "
-        "--claims {input.claims:q} > {log:q} 2>&1"
+        "--claims {input.claims:q} --engine {params.engine:q} > {log:q} 2>&1"

@@ -21,7 +21,7 @@ HEADLINE_METRICS = {
 INTRO = """This report is the **graspstudy** study of its configuration: a reproduction and
 extension of Erkan, Kroemer, Detry, Altun, Piater and Peters, *Learning Probabilistic
 Discriminative Models of Grasp Affordances under Limited Supervision* (IROS 2010), with a
-simulated Barrett hand in SAPIEN as the robot. The headline below is written from this run's
+simulated Barrett hand in {engine} as the robot. The headline below is written from this run's
 result files (``summary.csv``: the paper's validation error, then the balanced error and
 the ROC AUC on the natural test set, where a constant predictor cannot win; each a mean
 over the realizations, the difference with its 95 % bootstrap interval over realizations
@@ -197,13 +197,20 @@ def claim_lines(claims: pd.DataFrame) -> list[str]:
     return lines
 
 
+ENGINE_NAMES = {"sapien": "SAPIEN", "mujoco": "MuJoCo"}
+
+
 def headline_rst(
-    summary: pd.DataFrame, onpolicy: dict | None = None, claims: pd.DataFrame | None = None
+    summary: pd.DataFrame,
+    onpolicy: dict | None = None,
+    claims: pd.DataFrame | None = None,
+    engine: str = "sapien",
 ) -> str:
-    """The report's landing page: what the study is, its headline from the results and,
-    given ``claims.csv``, each of the paper's claims with its verdict."""
+    """The report's landing page: what the study is (its labels from ``engine``), its
+    headline from the results and, given ``claims.csv``, each of the paper's claims with
+    its verdict."""
     bullets = "\n".join(f"- {line}" for line in headline_lines(summary, onpolicy))
-    text = f"{INTRO}\n{bullets}\n"
+    text = f"{INTRO.format(engine=ENGINE_NAMES[engine])}\n{bullets}\n"
     if claims is not None and len(claims):
         verdicts = "\n".join(f"- {line}" for line in claim_lines(claims))
         text += (
