@@ -208,3 +208,53 @@ def test_the_wider_grid_is_refused_for_a_model_without_its_axes(study_files, cap
     assert main(argv) == 2
     one_line_error(capsys, "the wider grid is for klr, ssklr")
     assert not (study_files / "x.json").exists()
+
+
+def test_an_unknown_engine_is_named_before_any_work(study_files, capsys):
+    args = [
+        "engine-labels",
+        str(study_files / "obj"),
+        str(study_files / "hypotheses.parquet"),
+        str(study_files / "dataset.json"),
+        str(study_files / "engine_labels.parquet"),
+        "--engine",
+        "bullet",
+    ]
+    assert main(args) == 2
+    one_line_error(capsys, "simulation.engine must be one of", "bullet")
+    assert not (study_files / "engine_labels.parquet").exists()
+
+
+def test_engine_tables_of_another_object_or_count_are_refused(study_files, capsys):
+    (study_files / "paddle").mkdir()
+    (study_files / "can").mkdir()
+    labels = pd.DataFrame(
+        {"id": [0, 1], "success": [True, False], "outcome": ["held", "dropped"],
+         "epsilon": [0.1, 0.0], "time_held": [2.25, 0.5]}
+    )  # fmt: skip
+    labels.to_parquet(study_files / "paddle" / "labels.parquet")
+    other = labels.assign(role="labeled", approach="top", engine="mujoco")
+    other.to_parquet(study_files / "can" / "engine_labels.parquet")
+    common = ["--confusion", str(study_files / "c.csv"), "--mechanisms", str(study_files / "m.csv")]
+    out = str(study_files / "agreement.csv")
+    args = ["engine-agreement", out, "--labels", str(study_files / "paddle" / "labels.parquet")]
+    assert (
+        main(
+            [*args, "--engine-labels", str(study_files / "can" / "engine_labels.parquet"), *common]
+        )
+        == 2
+    )
+    one_line_error(capsys, "engine_labels.parquet: not the labels of paddle")
+    assert (
+        main(
+            [
+                *args,
+                "--engine-labels",
+                *[str(study_files / "can" / "engine_labels.parquet")] * 2,
+                *common,
+            ]
+        )
+        == 2
+    )
+    one_line_error(capsys, "--labels has 1 tables, --engine-labels 2")
+    assert not (study_files / "agreement.csv").exists()
