@@ -235,15 +235,22 @@ def _label(args) -> None:
     SIM_PARAMS,
     PROGRESS,
 )
-def _robust_labels(args) -> None:
+def _fixed_grasp_inputs(args):
+    """(object, hypotheses, dataset) of the stages that execute the labeled and test grasps."""
     from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_json, read_table, write_parquet
+    from .base.io import read_json, read_table
     from .geometry.objects import GraspObject
-    from .sim.labeling import robust_labels
 
     data = read_json(args.dataset, ("labeled", "test"))
     hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
-    obj = GraspObject.load(args.object)
+    return GraspObject.load(args.object), hypotheses, data
+
+
+def _robust_labels(args) -> None:
+    from .base.io import write_parquet
+    from .sim.labeling import robust_labels
+
+    obj, hypotheses, data = _fixed_grasp_inputs(args)
     table = robust_labels(
         obj,
         hypotheses,
@@ -277,16 +284,12 @@ def _robust_labels(args) -> None:
     PROGRESS,
 )
 def _engine_labels(args) -> None:
-    from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_json, read_table, write_parquet
-    from .geometry.objects import GraspObject
+    from .base.io import write_parquet
     from .sim.labeling import engine_labels
     from .sim.trial import check_sim_params
 
     check_sim_params({**args.params, "engine": args.engine})
-    data = read_json(args.dataset, ("labeled", "test"))
-    hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
-    obj = GraspObject.load(args.object)
+    obj, hypotheses, data = _fixed_grasp_inputs(args)
     table = engine_labels(
         obj,
         hypotheses,

@@ -69,11 +69,12 @@ def _agreement_row(group: pd.DataFrame, rng) -> dict:
     a, b = group["success_1"].to_numpy(bool), group["success_2"].to_numpy(bool)
     same = int((a == b).sum())
     kappa, low, high = _kappa(a.astype(int), b.astype(int), rng)
+    agreement_low, agreement_high = _wilson(same, len(group))
     return {
         "grasps": len(group),
         "agreement": same / len(group),
-        "agreement_low": _wilson(same, len(group))[0],
-        "agreement_high": _wilson(same, len(group))[1],
+        "agreement_low": agreement_low,
+        "agreement_high": agreement_high,
         "kappa": kappa,
         "kappa_low": low,
         "kappa_high": high,

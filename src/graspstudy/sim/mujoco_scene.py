@@ -31,7 +31,15 @@ from pathlib import Path
 import numpy as np
 
 from ..base.params import with_defaults
-from .hand import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS, WRIST_JOINTS, simulation_urdf
+from .hand import (
+    DISTAL_JOINTS,
+    DISTAL_LIMIT,
+    PROXIMAL_JOINTS,
+    PROXIMAL_LIMIT,
+    SPREAD_JOINTS,
+    WRIST_JOINTS,
+    simulation_urdf,
+)
 from .sapien_scene import FINGER_GAINS, WRIST_GAINS
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
@@ -55,6 +63,12 @@ CONDIMS = (1, 3, 4, 6)
 # SAPIEN's palm and knuckle carry PhysX's default material (0.3), the finger links the pads'
 PALM_FRICTION = 0.3
 OBJECT_NAME = "object"
+# the finger joints' ranges as the URDF has them (the trial narrows them as fingers stall)
+FINGER_LIMITS = {
+    **{n: (0.0, PROXIMAL_LIMIT) for n in PROXIMAL_JOINTS},
+    **{n: (0.0, DISTAL_LIMIT) for n in DISTAL_JOINTS},
+    **{n: (0.0, 3.1416) for n in SPREAD_JOINTS},
+}
 
 
 def check_mujoco(settings) -> dict:
@@ -252,9 +266,8 @@ class MujocoScene:
         m = self.model
         root = self.links[f"{WRIST_JOINTS[0]}_link"]
         m.body_pos[root], m.body_quat[root] = pose[:3], pose[3:]
-        for name in PROXIMAL_JOINTS + DISTAL_JOINTS + SPREAD_JOINTS:
-            joint = self.joint_ids[name]
-            m.jnt_range[joint] = self._limits[name]
+        for name, limits in FINGER_LIMITS.items():
+            m.jnt_range[self.joint_ids[name]] = limits
         pad = (self.p["finger_friction"] + obj.friction) / 2
         palm = (PALM_FRICTION + obj.friction) / 2
         for geom in range(m.ngeom):
@@ -264,15 +277,6 @@ class MujocoScene:
                 m.geom_friction[geom, 0] = min(pad, palm)
             elif part is not None:
                 m.geom_friction[geom, 0] = palm if part == "palm" else pad
-
-    @property
-    def _limits(self):
-        from .hand import DISTAL_LIMIT, PROXIMAL_LIMIT
-
-        limits = {n: (0.0, PROXIMAL_LIMIT) for n in PROXIMAL_JOINTS}
-        limits.update({n: (0.0, DISTAL_LIMIT) for n in DISTAL_JOINTS})
-        limits.update({n: (0.0, 3.1416) for n in SPREAD_JOINTS})
-        return limits
 
     # --- driving ------------------------------------------------------------------------
 
