@@ -15,7 +15,7 @@ $(BIN)/python:
 
 # requirements.lock pins every package (pip freeze of a tested install); pyproject pins the direct ones.
 $(STAMP): $(BIN)/python pyproject.toml requirements.lock
-	$(BIN)/pip install --quiet -c requirements.lock -e '.[test]'
+	$(BIN)/pip install --quiet --no-cache-dir -c requirements.lock -e '.[test]'
 	touch $@
 
 # ARGS: more Snakemake options, e.g. ARGS=--dry-run (the default profile reruns incomplete jobs)
