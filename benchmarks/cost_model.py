@@ -19,10 +19,22 @@ Job by job, from Snakemake's benchmark files:
 The prediction is for the default study's shape (config.yaml: one on-policy object, the
 rest offline, 20 realizations of 51 steps, the kernel comparison and the unlabeled sizes),
 its wall time the job-seconds over C cores.
+
+For any other configuration at the reference's sizes (more objects, replicates, fewer
+analyses), job by job from the DAG:
+
+    python benchmarks/cost_model.py --predict CONFIG RUN --reference-config RUN_CONFIG
+
+lists the jobs of CONFIG's DAG (``snakemake --dry-run``) and gives each the mean seconds of
+the reference run's jobs of the same rule and wildcards other than the object, replicate,
+chunk and part (e.g. every ``curves_part_replicate`` job of SSKLR with uncertainty sampling),
+or else of the same rule; RUN is a finished run (a clone with its results), RUN_CONFIG the
+configuration it ran, e.g. a pilot of CONFIG on one object.
 """
 
 import argparse
 import re
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -92,8 +104,75 @@ def fit(table: pd.DataFrame) -> dict:
     }
 
 
+# wildcards that name one instance of a job, not what it computes
+INSTANCE = {"object", "replicate", "chunk", "part"}
+
+
+def dag(config: Path, workdir: Path, forceall=False) -> pd.DataFrame:
+    """The jobs of ``config``'s DAG in ``workdir`` (``snakemake --dry-run``): rule, the key of
+    what it computes (rule and non-instance wildcards) and its benchmark file."""
+    command = ["snakemake", "--dry-run", "--cores", "1", "--configfile", str(config)]
+    run = subprocess.run(command + (["--forceall"] if forceall else []), cwd=workdir,
+                         capture_output=True, text=True)
+    if run.returncode:
+        raise SystemExit(f"snakemake --dry-run of {config} failed:\n{run.stderr[-2000:]}")
+    jobs, job = [], None
+    for line in run.stdout.splitlines():
+        head = re.match(r"^(?:local)?rule (\w+):$", line)
+        if head:
+            job = {"rule": head.group(1), "wildcards": {}, "benchmark": None}
+            jobs.append(job)
+        elif job is not None and line.strip().startswith("wildcards:"):
+            pairs = line.split(":", 1)[1].split(", ")
+            job["wildcards"] = dict(p.strip().split("=", 1) for p in pairs if "=" in p)
+        elif job is not None and line.strip().startswith("benchmark:"):
+            job["benchmark"] = line.split(":", 1)[1].strip()
+    rows = [
+        {
+            "rule": j["rule"],
+            "key": j["rule"] + "".join(f" {k}={v}" for k, v in sorted(j["wildcards"].items())
+                                       if k not in INSTANCE),
+            "object": j["wildcards"].get("object"),
+            "benchmark": j["benchmark"],
+        }
+        for j in jobs
+        if j["rule"] != "all"
+    ]
+    return pd.DataFrame(rows)
+
+
+def predict(config: Path, reference: Path, reference_config: Path, cores: int) -> None:
+    """Job-seconds of ``config``'s DAG from the reference run's jobs (module docstring)."""
+    done = dag(reference_config.resolve(), reference, forceall=True)
+    done = done[done["benchmark"].notna()].copy()
+    done["seconds"] = [
+        float(pd.read_csv(reference / path, sep="\t")["s"].sum())
+        if (reference / path).is_file() else np.nan
+        for path in done["benchmark"]
+    ]
+    done = done.dropna(subset=["seconds"])
+    by_key = done.groupby("key")["seconds"].mean()
+    by_rule = done.groupby("rule")["seconds"].mean()
+    todo = dag(config.resolve(), Path.cwd(), forceall=True)
+    todo["seconds"] = todo["key"].map(by_key).fillna(todo["rule"].map(by_rule))
+    unknown = sorted(todo[todo["seconds"].isna()]["rule"].unique())
+    per_rule = todo.groupby("rule").agg(jobs=("rule", "size"), seconds=("seconds", "sum"))
+    per_object = todo.dropna(subset=["object"]).groupby("object")["seconds"].sum()
+    total = float(todo["seconds"].sum())
+    print(per_rule.sort_values("seconds", ascending=False).round(0).to_string())
+    print("\nper object (job-seconds):", ", ".join(f"{o} {s:.0f}" for o, s in per_object.items()))
+    print(
+        f"\n{config}: {len(todo)} jobs, about {total:.0f} job-seconds, {total / cores / 60:.0f} "
+        f"min on {cores} cores (from {reference}'s {len(done)} benchmarked jobs)"
+        + (f"; no reference for {', '.join(unknown)}" if unknown else "")
+    )
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--predict", type=Path, help="a configuration to predict job by job")
+    parser.add_argument("--reference-config", type=Path,
+                        help="with --predict: the configuration RUN ran")
     parser.add_argument("runs", type=Path, nargs="+")
     parser.add_argument("--objects", type=int, default=2)
     parser.add_argument("--hypotheses", type=int, default=6000)
@@ -101,6 +180,11 @@ def main():
     parser.add_argument("--cores", type=int, default=2)
     parser.add_argument("--memory-gb", type=float, default=24)
     args = parser.parse_args()
+    if args.predict:
+        if len(args.runs) != 1 or args.reference_config is None:
+            parser.error("--predict takes one RUN and --reference-config")
+        predict(args.predict, args.runs[0], args.reference_config, args.cores)
+        return
     table = pd.concat([jobs(folder) for folder in args.runs], ignore_index=True)
     model = fit(table)
     g0, g1 = model["gram"]

@@ -1234,6 +1234,61 @@ def _replicates(args) -> None:
 
 
 @command(
+    "objects-summary",
+    "the headline comparisons per object over its replicates and pooled over the objects "
+    "(random effects): objects.csv and the forest plot",
+    arg("output", type=Path, help="objects.csv"),
+    arg("figure", type=Path, help="the forest plot, objects_forest.png (and .pdf)"),
+    arg(
+        "curves",
+        type=Path,
+        nargs="+",
+        help="results/{object}/curves/*.parquet (replicate 0) and "
+        "results/{object}/replicates/{k}/curves/*.parquet",
+    ),
+    arg("--groups", type=_json, default={}, help='JSON: each object\'s group, e.g. '
+        '{"mug": "library", "pybullet_random_017": "pybullet_random"} (default library)'),
+)
+def _objects_summary(args) -> None:
+    from .analysis.objects import METRICS, object_effects, objects_table
+    from .analysis.replicates import read_replicate_curves, replicate_means
+    from .base.io import write_csv
+    from .plots.objects import plot_objects_forest
+
+    means = replicate_means(read_replicate_curves(args.curves), METRICS)
+    table = objects_table(object_effects(means, args.groups))
+    write_csv(table, args.output)
+    plot_objects_forest(table, args.figure)
+    print(table.drop(columns="method").to_string(index=False))
+
+
+@command(
+    "objects-forest",
+    "one forest plot from the objects.csv of several runs (their objects pooled again, per "
+    "group and over all)",
+    arg("figure", type=Path, help="the forest plot (.png, and .pdf beside it)"),
+    arg("tables", type=Path, nargs="+", help="objects.csv of each run"),
+    arg("--output", type=Path, help="also write the merged table here"),
+)
+def _objects_forest(args) -> None:
+    import pandas as pd
+
+    from .analysis.objects import EFFECT_COLUMNS, POOLED, objects_table
+    from .base.io import read_table, write_csv
+    from .plots.objects import plot_objects_forest
+
+    tables = [read_table(path, EFFECT_COLUMNS) for path in args.tables]
+    effects = pd.concat([t[t["object"] != POOLED] for t in tables], ignore_index=True)
+    duplicated = effects.duplicated(["object", "metric", "comparison", "added"])
+    if duplicated.any():
+        raise ValueError(f"object {effects['object'][duplicated].iloc[0]!r} is in two tables")
+    table = objects_table(effects)
+    if args.output:
+        write_csv(table, args.output)
+    plot_objects_forest(table, args.figure)
+
+
+@command(
     "findings",
     "the headline written from the result files: the report's landing page (rst)",
     arg("output", type=Path, help="findings.rst"),
@@ -1241,6 +1296,7 @@ def _replicates(args) -> None:
     arg("--onpolicy", type=Path, nargs="*", default=[], help="results/{object}/onpolicy.json"),
     arg("--claims", type=Path, help="claims.csv: the paper's claims and their verdicts"),
     arg("--engine", choices=("sapien", "mujoco"), default="sapien", help="the labels' engine"),
+    arg("--objects", type=Path, help="objects.csv: the comparisons pooled across objects"),
 )
 def _findings(args) -> None:
     import pandas as pd
@@ -1253,7 +1309,8 @@ def _findings(args) -> None:
     summary = pd.read_csv(args.summary)
     onpolicy = {p.parent.name: read_json(p, ("tests",)) for p in args.onpolicy}
     claims = None if args.claims is None else read_table(args.claims, ("claim", "verdict"))
-    text = headline_rst(summary, onpolicy, claims, args.engine)
+    objects = None if args.objects is None else read_table(args.objects, ("object", "i2"))
+    text = headline_rst(summary, onpolicy, claims, args.engine, objects)
     with atomic_output(args.output) as tmp:
         tmp.write_text(text)
     print(text)

@@ -222,10 +222,12 @@ rule findings:
         summary=rules.aggregate.output.summary,
         onpolicy=expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"]),
         claims=rules.claims.output.table,
+        objects=["<results>/objects.csv"] if ACROSS_SUMMARY else [],
     output:
         "<results>/findings.rst",
     params:
         engine=(config.get("simulation") or {}).get("engine", "sapien"),
+        objects=lambda w, input: ["--objects", *input.objects] if input.objects else [],
     log:
         "<results>/logs/findings.log",
     benchmark:
@@ -238,4 +240,4 @@ rule findings:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy findings {output:q} {input.summary:q} --onpolicy {input.onpolicy:q} "
-        "--claims {input.claims:q} --engine {params.engine:q} > {log:q} 2>&1"
+        "--claims {input.claims:q} --engine {params.engine:q} {params.objects:q} > {log:q} 2>&1"

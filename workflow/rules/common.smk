@@ -320,6 +320,8 @@ def all_targets():
         summary += rules.readings_figure.output
     if OFFLINE and STUDY["replicates"] > 1:
         summary += [*rules.replicates.output, *rules.claims_replicates.output]
+    if ACROSS_SUMMARY:
+        summary += rules.objects_summary.output
     if WIDE_MODELS:
         summary += ["<results>/summary_wide.csv", *wide_selections(),
                     *rules.wide_grid_figure.output]
@@ -345,11 +347,26 @@ def replicate_curve_parts(wildcards):
         part=range(CURVE_JOBS))
 
 
-def replicate_curves():
-    """Every replicate's curves of the replicate models, replicate 0 being the main ones."""
-    main = expand("<results>/{object}/curves/{model}_{strategy}.parquet", object=OFFLINE,
+def replicate_curves(objects=OFFLINE):
+    """Every replicate's curves of the replicate models on ``objects`` (default the offline
+    ones), replicate 0 being the main ones."""
+    main = expand("<results>/{object}/curves/{model}_{strategy}.parquet", object=objects,
                   model=REPLICATE_MODELS, strategy=STUDY["strategies"])
     return main + expand(
         "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
-        object=OFFLINE, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
+        object=objects, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
         strategy=STUDY["strategies"])
+
+
+# the comparison across objects (workflow/rules/replicates.smk): its objects and their groups
+ACROSS = STUDY["across_objects"]
+ACROSS_SUMMARY = len(ACROSS) > 1 and REPLICATES > 1 and bool(REPLICATE_MODELS)
+
+
+def object_groups():
+    """Each compared object's group as JSON: its source (pybullet_random), a user mesh, or
+    the library."""
+    def group(spec):
+        spec = spec or {}
+        return spec.get("source") or ("user mesh" if "mesh" in spec else "library")
+    return json.dumps({o: group(config["objects"][o]) for o in ACROSS}, sort_keys=True)

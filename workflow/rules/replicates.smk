@@ -7,6 +7,7 @@
 localrules:
     replicates,
     claims_replicates,
+    objects_summary,
 
 use rule dataset as dataset_replicate with:
     output:
@@ -112,3 +113,29 @@ use rule claims as claims_replicates with:
         "<results>/logs/claims_replicates.log",
     benchmark:
         "<results>/benchmarks/claims_replicates.tsv"
+
+
+# Across objects: the headline comparisons per object over its replicates and pooled over the
+# objects of study.across_objects by random effects (graspstudy.analysis.objects).
+rule objects_summary:
+    input:
+        replicate_curves(ACROSS),
+    output:
+        table=report("<results>/objects.csv", caption="../report/objects_forest.rst",
+                     category="Across objects"),
+        **figure_files("objects_forest", "../report/objects_forest.rst", "Across objects"),
+    params:
+        groups=object_groups(),
+    log:
+        "<results>/logs/objects_summary.log",
+    benchmark:
+        "<results>/benchmarks/objects_summary.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy objects-summary {output.table:q} {output.figures[0]:q} {input:q} "
+        "--groups {params.groups:q} > {log:q} 2>&1"

@@ -257,6 +257,17 @@ properties:
         description: >
           the models of every replicate (each must be under study.models), with every
           strategy of study.strategies; null: those of klr and ssklr under study.models
+      across_objects:
+        type: [array, "null"]
+        items: {type: string}
+        uniqueItems: true
+        default: null
+        description: >
+          the objects whose replicates (study.replicate_models with study.strategies, the
+          main curves as replicate 0) enter the comparison across objects: from 2 objects and
+          2 replicates on, results/objects.csv (each object's mean difference over its
+          replicates, pooled by random effects) and figures/objects_forest; null: those of
+          study.offline. An object here but not offline gets only these curves
       random_at_checkpoints:
         type: array
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum]}

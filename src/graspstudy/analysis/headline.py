@@ -205,10 +205,11 @@ def headline_rst(
     onpolicy: dict | None = None,
     claims: pd.DataFrame | None = None,
     engine: str = "sapien",
+    objects: pd.DataFrame | None = None,
 ) -> str:
     """The report's landing page: what the study is (its labels from ``engine``), its
-    headline from the results and, given ``claims.csv``, each of the paper's claims with
-    its verdict."""
+    headline from the results, given ``claims.csv`` each of the paper's claims with its
+    verdict, and given ``objects.csv`` the comparisons pooled across objects."""
     bullets = "\n".join(f"- {line}" for line in headline_lines(summary, onpolicy))
     text = f"{INTRO.format(engine=ENGINE_NAMES[engine])}\n{bullets}\n"
     if claims is not None and len(claims):
@@ -216,5 +217,13 @@ def headline_rst(
         text += (
             "\nThe paper's claims, each judged by the rule in ``claims.csv`` "
             "(``graspstudy.analysis.claims``):\n\n" + verdicts + "\n"
+        )
+    if objects is not None and len(objects):
+        from .objects import pooled_sentences
+
+        lines = "\n".join(f"- {line}." for line in pooled_sentences(objects, steps=(0, 10, 50)))
+        text += (
+            "\nAcross objects (``objects.csv``: each object's mean over its replicates, "
+            "pooled by random effects; below 0 the first is lower):\n\n" + lines + "\n"
         )
     return text

@@ -46,9 +46,10 @@ def read_replicate_curves(paths) -> pd.DataFrame:
     return pd.concat(tables, ignore_index=True)
 
 
-def replicate_means(curves: pd.DataFrame) -> pd.DataFrame:
-    """Each replicate's mean over its realizations, per object, model, strategy and step."""
-    metrics = [m for m in METRICS if m in curves.columns]
+def replicate_means(curves: pd.DataFrame, metrics=METRICS) -> pd.DataFrame:
+    """Each replicate's mean over its realizations of ``metrics``, per object, model,
+    strategy and step."""
+    metrics = [m for m in metrics if m in curves.columns]
     means = curves.groupby(["replicate", *KEYS], sort=True)[metrics].mean()
     return means.reset_index()
 

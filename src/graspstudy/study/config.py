@@ -129,6 +129,8 @@ def completed(config: dict, schema_path) -> dict:
         check["models"] = [m for m in study["models"] if m in SOLVER_CHECKED]
     if study["replicate_models"] is None:  # the paper's two models
         study["replicate_models"] = [m for m in study["models"] if m in ("klr", "ssklr")]
+    if study["across_objects"] is None:
+        study["across_objects"] = list(study["offline"])
     engines = config["engines"]
     if engines["second"] is None:  # the engine the labels do not come from
         first = (config.get("simulation") or {}).get("engine", "sapien")
@@ -170,6 +172,7 @@ def _check_study(config: dict) -> None:
     study, dataset = config["study"], config["dataset"]
     for key, names in (
         ("study.offline", study["offline"]),
+        ("study.across_objects", study["across_objects"]),
         ("onpolicy.objects", config["onpolicy"]["objects"]),
         ("engines.objects", config["engines"]["objects"]),
     ):
@@ -243,7 +246,7 @@ def _check_study(config: dict) -> None:
             f"for, the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
             "dataset.unlabeled)"
         )
-    if not study["offline"]:
+    if not study["offline"] and not study["across_objects"]:
         return  # no offline study: its protocol does not constrain the data
     per_class, folds = dataset["per_class"], study["folds"]
     if per_class % folds:

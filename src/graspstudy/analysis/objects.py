@@ -1,0 +1,165 @@
+"""The headline comparisons across objects: per object over its replicates, pooled over the
+objects by a random-effects meta-analysis.
+
+Each object contributes one effect per comparison, metric and step: the mean over its
+independent replicates of the paired difference (SSKLR - KLR with the same strategy,
+uncertainty - random sampling with the same model; each replicate's realizations averaged
+first, ``analysis.replicates``), with its standard error and 95 % t interval over the
+replicates. The objects are then pooled with statsmodels' ``combine_effects`` (Paule-Mandel
+between-object variance tau^2, inverse-variance weights, a t interval on k - 1 degrees of
+freedom), which also gives Cochran's Q and I^2, the share of the spread between objects
+that is not sampling error. The independent unit is the replicate within an object, the
+object across them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from scipy.stats import chi2
+
+from ..base.names import CHECKPOINTS
+from .replicates import comparisons, paired_over_replicates
+from .summary import tested_at_initial_step
+
+# lower is better for the error, higher for the AUC: the differences keep their sign
+METRICS = ("test_balanced_error", "test_auc")
+POOLING = (
+    "random effects over objects (statsmodels combine_effects, Paule-Mandel tau^2, "
+    "t interval on k - 1 df); per object: mean over replicates, t interval"
+)
+POOLED = "pooled"
+# what objects-forest needs of a run's objects.csv
+EFFECT_COLUMNS = ("group", "object", "metric", "comparison", "added", "n", "diff", "se",
+                  "ci_low", "ci_high")
+
+
+def comparison_name(model, strategy, base_model, base_strategy) -> str:
+    """``ssklr - klr (uncertainty)`` or ``uncertainty - random (klr)``."""
+    if model != base_model:
+        return f"{model} - {base_model} ({strategy})"
+    return f"{strategy} - {base_strategy} ({model})"
+
+
+def object_effects(means: pd.DataFrame, groups: dict, steps=CHECKPOINTS) -> pd.DataFrame:
+    """One row per object, metric, comparison and step (of ``steps``) where at least two
+    replicates hold both curves: the mean paired difference over replicates, its standard
+    error and 95 % t interval. ``means``: each replicate's means (``replicate_means``);
+    ``groups``: each object's group (library, user mesh, pybullet_random)."""
+    rows = []
+    metrics = [m for m in METRICS if m in means.columns]
+    for obj, table in means.groupby("object", sort=True):
+        curves = sorted(set(zip(table["model"], table["strategy"])))
+        models = sorted({m for m, _ in curves})
+        strategies = sorted({s for _, s in curves})
+        for metric in metrics:
+            wide = table.pivot_table(
+                index=["step", "replicate"], columns=["model", "strategy"], values=metric
+            )
+            for this, other in comparisons(models, strategies):
+                if this not in wide.columns or other not in wide.columns:
+                    continue
+                for step in steps:
+                    if step not in wide.index.get_level_values("step"):
+                        continue
+                    if step == 0 and not tested_at_initial_step(this[1], other[1], strategies):
+                        continue
+                    pair = wide.xs(step, level="step")[[this, other]].dropna()
+                    if len(pair) < 2:
+                        continue
+                    difference = (pair[this] - pair[other]).to_numpy()
+                    test = paired_over_replicates(pair[this], pair[other])
+                    rows.append(
+                        {
+                            "group": groups.get(obj, "library"),
+                            "object": obj,
+                            "metric": metric,
+                            "comparison": comparison_name(*this, *other),
+                            "added": step,
+                            "n": test["replicates"],
+                            "diff": test["diff"],
+                            "se": float(difference.std(ddof=1) / np.sqrt(len(difference))),
+                            "ci_low": test["ci_low"],
+                            "ci_high": test["ci_high"],
+                            "p": test["p_vs_baseline"],
+                        }
+                    )
+    if not rows:
+        raise ValueError("no object has two replicates with both curves of a comparison")
+    return pd.DataFrame(rows)
+
+
+def pool(effects: pd.DataFrame) -> dict:
+    """The random-effects estimate over the objects of ``effects`` (one comparison, metric
+    and step): estimate, 95 % interval, tau^2, I^2, Q and its p-value, objects pooled.
+    Objects whose replicates agree exactly (standard error 0) have no weight to give and
+    are left out, counted in ``zero_variance``."""
+    from statsmodels.stats.meta_analysis import combine_effects
+
+    usable = effects[effects["se"] > 0]
+    k = len(usable)
+    row = {"n": k, "zero_variance": int(len(effects) - k)}
+    if k < 2:
+        return {**row, "diff": np.nan, "ci_low": np.nan, "ci_high": np.nan, "tau2": np.nan,
+                "i2": np.nan, "q": np.nan, "p_q": np.nan}
+    result = combine_effects(
+        usable["diff"].to_numpy(float),
+        usable["se"].to_numpy(float) ** 2,
+        method_re="iterated",
+        use_t=True,
+    )
+    frame = result.summary_frame()
+    pooled = frame.loc["random effect"]
+    q, df = float(result.q), k - 1
+    return {
+        **row,
+        "diff": float(pooled["eff"]),
+        "ci_low": float(pooled["ci_low"]),
+        "ci_high": float(pooled["ci_upp"]),
+        "se": float(pooled["sd_eff"]),
+        "tau2": float(result.tau2),
+        # statsmodels gives (Q - df) / Q, negative where Q < df; I^2 is truncated at 0
+        "i2": float(max(0.0, result.i2)),
+        "q": q,
+        "p_q": float(chi2.sf(q, df)),
+    }
+
+
+def objects_table(effects: pd.DataFrame) -> pd.DataFrame:
+    """The per-object effects and, per group (and over all groups where there are
+    several), the pooled random-effects rows (``object`` = "pooled")."""
+    keys = ["metric", "comparison", "added"]
+    pooled = []
+    groups = sorted(effects["group"].unique())
+    scopes = [(g, effects[effects["group"] == g]) for g in groups]
+    if len(groups) > 1:
+        scopes.append(("all", effects))
+    for group, table in scopes:
+        for key, rows in table.groupby(keys, sort=True):
+            pooled.append({"group": group, "object": POOLED, **dict(zip(keys, key)),
+                           **pool(rows)})
+    table = pd.concat([effects, pd.DataFrame(pooled)], ignore_index=True)
+    table["method"] = POOLING
+    columns = ["group", "object", *keys, "n", "diff", "se", "ci_low", "ci_high", "p", "tau2",
+               "i2", "q", "p_q", "zero_variance", "method"]
+    return table[[c for c in columns if c in table.columns]]
+
+
+def pooled_sentences(table: pd.DataFrame, metric="test_balanced_error", steps=(10,)) -> list[str]:
+    """The findings' lines: "across N objects, SSKLR minus KLR is ... [interval], I^2 ..."
+    for each comparison at ``steps`` added, per group."""
+    lines = []
+    pooled = table[(table["object"] == POOLED) & (table["metric"] == metric)
+                   & table["added"].isin(steps)]
+    for _, row in pooled.sort_values(["group", "comparison", "added"]).iterrows():
+        if not np.isfinite(row["diff"]):
+            continue
+        group = "" if row["group"] == "all" else f" {row['group']}"
+        lines.append(
+            f"across {int(row['n'])}{group} objects, {row['comparison']} of the "
+            f"{metric.replace('_', ' ')} at {int(row['added'])} added is {row['diff']:+.3f} "
+            f"[{row['ci_low']:+.3f}, {row['ci_high']:+.3f}] (random effects), tau^2 "
+            f"{row['tau2']:.2g}, I^2 {100 * row['i2']:.0f} % (Q {row['q']:.1f}, p "
+            f"{row['p_q']:.2g})"
+        )
+    return lines

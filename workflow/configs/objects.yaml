@@ -1,0 +1,50 @@
+# The paper's offline study on every library object the protocol can learn (at least 100
+# held of 6000 hypotheses: workflow/configs/all_objects.yaml lists them with their counts),
+# each over 3 independent replicates, and the headline comparisons per object and pooled
+# across them (results/objects/objects.csv, figures/objects_forest.png):
+#   snakemake --cores 2 --configfile workflow/configs/objects.yaml
+#   snakemake --configfile workflow/configs/objects.yaml --workflow-profile workflow/profiles/slurm
+# The paper's content only: KLR and SSKLR with random and uncertainty sampling on the paper's
+# grid, 20 realizations of 50 added per curve; none of the analyses beyond it (on-policy
+# test, robust labels, second engine, wider grid, ablations). `python
+# benchmarks/cost_model.py --predict workflow/configs/objects.yaml REFERENCE_RUN` predicts
+# its cost; docs/speed.md names the run and its time.
+seed: 0
+results: results/objects
+
+objects:
+  table_tennis_paddle: {}
+  watering_can: {}
+  hammer: {}
+  pot: {}
+  cylinder: {}
+  mug: {}
+  cup: {}
+  bowl: {}
+  bottle: {}
+
+recordings: none
+
+study:
+  offline: [table_tennis_paddle, watering_can, hammer, pot, cylinder, mug, cup, bowl, bottle]
+  models: [klr, ssklr]
+  strategies: [random, uncertainty]
+  replicates: 3
+  replicate_models: [klr, ssklr]
+  query_strategies: []
+  batch_size: 1
+  nested_selection: []
+  kernel_comparison: []
+  unlabeled_sizes: []
+  soft_label_noise: []
+  soft_label_variants: []
+  wide_grid: {models: []}
+
+onpolicy:
+  objects: []
+
+solver_check:
+  models: []
+
+engines:
+  objects: []
