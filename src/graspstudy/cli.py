@@ -1289,6 +1289,36 @@ def _objects_forest(args) -> None:
 
 
 @command(
+    "learnability",
+    "which objects the hypotheses and the hand can learn on: learnability.csv and its figure",
+    arg("output", type=Path, help="learnability.csv"),
+    arg("figure", type=Path, help="learnability.png (and .pdf)"),
+    arg("objects", type=Path, nargs="+", help="results/{object} folders (descriptors, "
+        "hypotheses and labels)"),
+    arg("--per-class", type=int, required=True, help="the labeled grasps per class"),
+    arg("--study-hypotheses", type=int, required=True,
+        help="the hypotheses per object of the study the shares are judged for"),
+    arg("--groups", type=_json, default={}, help="JSON: each object's group"),
+)
+def _learnability(args) -> None:
+    from .analysis.learnability import learnability_row, learnability_table
+    from .base.io import read_table, write_csv
+    from .plots.learnability import plot_learnability
+
+    rows = []
+    for folder in args.objects:
+        rows.append(learnability_row(
+            folder.name, args.groups.get(folder.name, "library"),
+            read_table(folder / "descriptors.parquet"), read_table(folder / "hypotheses.parquet"),
+            read_table(folder / "labels.parquet", ("success", "outcome")), args.per_class,
+            args.study_hypotheses))
+    table = learnability_table(rows)
+    write_csv(table, args.output)
+    plot_learnability(table, args.per_class, args.figure)
+    print(table.to_string(index=False))
+
+
+@command(
     "findings",
     "the headline written from the result files: the report's landing page (rst)",
     arg("output", type=Path, help="findings.rst"),

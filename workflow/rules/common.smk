@@ -289,7 +289,8 @@ def all_targets():
     per_object = expand(["<results>/{object}/hypotheses.png", "<results>/{object}/outcomes.png",
                          "<results>/{object}/recordings", "<results>/{object}/labels.parquet",
                          "<results>/{object}/dataset.json"], object=OBJECTS) + \
-        ["<results>/epsilon.csv", "<results>/figures/epsilon.png"]
+        ["<results>/epsilon.csv", "<results>/figures/epsilon.png",
+         *rules.learnability.output]
     affordance = expand(["<results>/{object}/affordance.png"], object=OFFLINE) \
         if "ssklr" in STUDY["models"] else []
     offline = affordance + expand(["<results>/{object}/gram.npz",
@@ -363,10 +364,12 @@ ACROSS = STUDY["across_objects"]
 ACROSS_SUMMARY = len(ACROSS) > 1 and REPLICATES > 1 and bool(REPLICATE_MODELS)
 
 
+def object_group(spec):
+    """An object's group: its source (pybullet_random), a user mesh, or the library."""
+    spec = spec or {}
+    return spec.get("source") or ("user mesh" if "mesh" in spec else "library")
+
+
 def object_groups():
-    """Each compared object's group as JSON: its source (pybullet_random), a user mesh, or
-    the library."""
-    def group(spec):
-        spec = spec or {}
-        return spec.get("source") or ("user mesh" if "mesh" in spec else "library")
-    return json.dumps({o: group(config["objects"][o]) for o in ACROSS}, sort_keys=True)
+    """Each compared object's group as JSON."""
+    return json.dumps({o: object_group(config["objects"][o]) for o in ACROSS}, sort_keys=True)

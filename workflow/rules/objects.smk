@@ -95,3 +95,36 @@ rule hypotheses_overview:
     shell:
         "graspstudy overview {input.object:q} {input.descriptors:q} {input.hypotheses:q} "
         "--figure {output.figure:q} --recording {output.recording:q} > {log:q} 2>&1"
+
+
+# Which objects the hypotheses and the hand can learn on (graspstudy.analysis.learnability).
+rule learnability:
+    input:
+        objects=expand("<results>/{object}/object.json", object=OBJECTS),
+        descriptors=expand("<results>/{object}/descriptors.parquet", object=OBJECTS),
+        hypotheses=expand("<results>/{object}/hypotheses.parquet", object=OBJECTS),
+        labels=expand("<results>/{object}/labels.parquet", object=OBJECTS),
+    output:
+        table=report("<results>/learnability.csv", caption="../report/learnability.rst",
+                     category="Labels"),
+        **figure_files("learnability", "../report/learnability.rst", "Labels"),
+    params:
+        folders=lambda w, input: [os.path.dirname(p) for p in input.objects],
+        per_class=config["dataset"]["per_class"],
+        study=config["learnability"]["hypotheses"] or config["hypotheses"]["count"],
+        groups=json.dumps({o: object_group(config["objects"][o]) for o in OBJECTS},
+                          sort_keys=True),
+    log:
+        "<results>/logs/learnability.log",
+    benchmark:
+        "<results>/benchmarks/learnability.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy learnability {output.table:q} {output.figures[0]:q} {params.folders:q} "
+        "--per-class {params.per_class:q} --study-hypotheses {params.study:q} "
+        "--groups {params.groups:q} > {log:q} 2>&1"

@@ -33,6 +33,20 @@ properties:
         friction: {type: number, exclusiveMinimum: 0}
         parts: {type: array, items: {type: string}}
         unit: {enum: [m, mm, cm]}
+        source:
+          type: string
+          description: >
+            objects no one here made: pybullet_random, pybullet's 1000 random objects (the
+            optional extra '.[objects]'); with count (and seed, learnable_in) a seeded sample
+            of them, one object per member (pybullet_random_NNN), or with index one of them
+        count: {type: integer, minimum: 1, description: "with source: the sample's size"}
+        seed: {type: integer, minimum: 0, description: "with source: the sample's seed"}
+        index: {type: integer, minimum: 0, description: "with source: one object of the set"}
+        learnable_in:
+          type: string
+          description: >
+            with source and count: draw only from the objects this learnability table (a
+            survey's learnability.csv) marks learnable
   descriptors:
     type: object
     additionalProperties: false
@@ -80,6 +94,20 @@ properties:
               the label-stability sweep (default [0, 0.5, 1, 2]): the labeled grasps again at
               simulation.noise times each scale (1 is the main robust labels; 0 runs each
               grasp once, the nominal execution, which must repeat its label)
+  learnability:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      which objects the hypotheses and the hand can learn on (results/learnability.csv)
+    properties:
+      hypotheses:
+        type: [integer, "null"]
+        minimum: 2
+        default: null
+        description: >
+          the hypotheses per object of the study the held shares are judged for (a survey
+          labels fewer); null: hypotheses.count
   engines:
     type: object
     additionalProperties: false

@@ -14,6 +14,8 @@ object across them.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pandas as pd
 from scipy.stats import chi2
@@ -102,13 +104,17 @@ def pool(effects: pd.DataFrame) -> dict:
     if k < 2:
         return {**row, "diff": np.nan, "ci_low": np.nan, "ci_high": np.nan, "tau2": np.nan,
                 "i2": np.nan, "q": np.nan, "p_q": np.nan}
-    result = combine_effects(
-        usable["diff"].to_numpy(float),
-        usable["se"].to_numpy(float) ** 2,
-        method_re="iterated",
-        use_t=True,
-    )
-    frame = result.summary_frame()
+    with warnings.catch_warnings():
+        # use_t without each object's sample size: the per-object intervals (unused) fall
+        # back to the normal; Q = 0 (identical effects) divides by zero in its H^2
+        warnings.simplefilter("ignore")
+        result = combine_effects(
+            usable["diff"].to_numpy(float),
+            usable["se"].to_numpy(float) ** 2,
+            method_re="iterated",
+            use_t=True,
+        )
+        frame = result.summary_frame()
     pooled = frame.loc["random effect"]
     q, df = float(result.q), k - 1
     return {

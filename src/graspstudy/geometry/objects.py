@@ -638,6 +638,10 @@ def object_from_spec(name: str, spec: dict) -> GraspObject:
     """An object from its config entry: ``{"mesh": path, ...}`` for a user mesh, otherwise a
     library object (``type``, default the entry's name) with parameter overrides."""
     spec = dict(spec or {})
+    if "source" in spec:
+        from .random_objects import random_object
+
+        return random_object(name, spec["index"])
     if "mesh" in spec:
         path = spec.pop("mesh")
         return load_object(path, name=name, **spec)
@@ -651,6 +655,14 @@ def check_spec(name: str, spec: dict) -> None:
     """Refuse an unknown object type, an unknown or out-of-range parameter, or a mesh file
     that is not there, before any work, naming it."""
     spec = dict(spec or {})
+    if "source" in spec:
+        from .random_objects import check_index, random_urdf_root
+
+        if set(spec) != {"source", "index"}:  # a sample is expanded first (study.config)
+            raise ValueError(f"objects.{name}: a {spec['source']} entry names an index")
+        check_index(spec["index"], f"objects.{name}")
+        random_urdf_root()
+        return
     if "mesh" in spec:
         check_mesh_spec(name, spec)
         spec.pop("mesh")

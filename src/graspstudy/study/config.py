@@ -15,6 +15,7 @@ import yaml
 
 from ..base.names import SOLVER_CHECKED, onpolicy_strategies
 from ..geometry.objects import check_spec
+from ..geometry.random_objects import expand_samples
 from ..sim.trial import check_sim_params
 
 # keys that were renamed: the old name stops the run with the new one
@@ -151,6 +152,7 @@ def checked_config(config: dict, schema_path) -> dict:
     errors = schema_errors(config, schema_path)
     if errors:
         raise ValueError(errors[0])
+    config = with_samples_expanded(config)
     for name, spec in config["objects"].items():
         check_spec(name, spec or {})
     try:
@@ -159,6 +161,22 @@ def checked_config(config: dict, schema_path) -> dict:
         raise ValueError(f"simulation: {error}") from None
     config = completed(config, schema_path)
     _check_study(config)
+    return config
+
+
+def with_samples_expanded(config: dict) -> dict:
+    """A copy of ``config`` whose object samples (``source: pybullet_random, count``) are one
+    object per member, and whose object lists name the members where they named the sample."""
+    objects, members = expand_samples(config["objects"])
+    if not members and objects == config["objects"]:
+        return config
+    config = copy.deepcopy(config)
+    config["objects"] = objects
+    for section, key in (("study", "offline"), ("study", "across_objects"),
+                         ("onpolicy", "objects"), ("engines", "objects")):
+        names = (config.get(section) or {}).get(key)
+        if names:
+            config[section][key] = [m for n in names for m in members.get(n, [n])]
     return config
 
 

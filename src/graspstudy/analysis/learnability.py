@@ -1,0 +1,46 @@
+"""Which objects the paper's edge hypotheses and the simulated hand can learn on: per object,
+its descriptors, hypotheses and labels' outcomes, its held share with a Wilson interval, and
+whether the protocol's balanced labeled set can be drawn from it at the study's size.
+
+The protocol draws ``per_class`` held and ``per_class`` failed grasps for its labeled set
+(``study.dataset``), so an object is learnable at H hypotheses where its held share times H,
+and its failed share times H, reach ``per_class``. A survey labels fewer hypotheses than a
+study (``learnability.hypotheses`` names the study's H): its share stands for the study's.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from statsmodels.stats.proportion import proportion_confint
+
+from ..sim.outcomes import OUTCOMES
+
+
+def learnability_row(name, group, descriptors, hypotheses, labels, per_class, target) -> dict:
+    """One object's row: counts, the held share and its 95 % Wilson interval, the held
+    grasps expected among ``target`` hypotheses, and ``learnable``."""
+    n, held = len(labels), int(labels["success"].sum())
+    low, high = proportion_confint(held, n, alpha=0.05, method="wilson") if n else (np.nan,) * 2
+    share = held / n if n else np.nan
+    counts = labels["outcome"].value_counts()
+    return {
+        "object": name,
+        "group": group,
+        "descriptors": int(len(descriptors)),
+        "hypotheses": int(len(hypotheses)),
+        "labeled": n,
+        "held": held,
+        "held_share": share,
+        "held_share_low": float(low),
+        "held_share_high": float(high),
+        **{outcome: int(counts.get(outcome, 0)) for outcome in OUTCOMES},
+        "study_hypotheses": int(target),
+        "expected_held": share * target,
+        "learnable": bool(share * target >= per_class and (1 - share) * target >= per_class),
+    }
+
+
+def learnability_table(rows) -> pd.DataFrame:
+    table = pd.DataFrame(rows)
+    return table.sort_values(["group", "object"], kind="stable").reset_index(drop=True)
