@@ -286,11 +286,14 @@ def gram_summaries():
 def all_targets():
     """Every output of the study, intermediates included: deleting any of them reruns it
     and, through its newer timestamp, only what depends on it."""
+    # the datasets (labeled, unlabeled and test sets), their recordings and closure of every
+    # object something learns on; a survey labels only
     per_object = expand(["<results>/{object}/hypotheses.png", "<results>/{object}/outcomes.png",
-                         "<results>/{object}/recordings", "<results>/{object}/labels.parquet",
-                         "<results>/{object}/dataset.json"], object=OBJECTS) + \
-        ["<results>/epsilon.csv", "<results>/figures/epsilon.png",
-         *rules.learnability.output]
+                         "<results>/{object}/labels.parquet"], object=OBJECTS) + \
+        expand(["<results>/{object}/dataset.json", "<results>/{object}/recordings"],
+               object=LEARNED) + \
+        (["<results>/epsilon.csv", "<results>/figures/epsilon.png"] if LEARNED else []) + \
+        [*rules.learnability.output]
     affordance = expand(["<results>/{object}/affordance.png"], object=OFFLINE) \
         if "ssklr" in STUDY["models"] else []
     offline = affordance + expand(["<results>/{object}/gram.npz",
@@ -361,6 +364,8 @@ def replicate_curves(objects=OFFLINE):
 
 # the comparison across objects (workflow/rules/replicates.smk): its objects and their groups
 ACROSS = STUDY["across_objects"]
+# the objects something learns on (the others, as in a survey, are only labeled)
+LEARNED = [o for o in OBJECTS if o in set(OFFLINE) | set(ONPOLICY["objects"]) | set(ACROSS)]
 ACROSS_SUMMARY = len(ACROSS) > 1 and REPLICATES > 1 and bool(REPLICATE_MODELS)
 
 

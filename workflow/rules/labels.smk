@@ -202,8 +202,8 @@ rule label_stability:
 # grasp (a column of the labels) against its simulated outcome, per object.
 rule epsilon:
     input:
-        labels=expand("<results>/{object}/labels.parquet", object=OBJECTS),
-        datasets=expand("<results>/{object}/dataset.json", object=OBJECTS),
+        labels=expand("<results>/{object}/labels.parquet", object=LEARNED),
+        datasets=expand("<results>/{object}/dataset.json", object=LEARNED),
     output:
         table=report("<results>/epsilon.csv", caption="../report/epsilon.rst", category="Labels"),
         disagreements="<results>/epsilon_disagreements.csv",

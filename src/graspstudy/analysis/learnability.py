@@ -3,9 +3,10 @@ its descriptors, hypotheses and labels' outcomes, its held share with a Wilson i
 whether the protocol's balanced labeled set can be drawn from it at the study's size.
 
 The protocol draws ``per_class`` held and ``per_class`` failed grasps for its labeled set
-(``study.dataset``), so an object is learnable at H hypotheses where its held share times H,
-and its failed share times H, reach ``per_class``. A survey labels fewer hypotheses than a
-study (``learnability.hypotheses`` names the study's H): its share stands for the study's.
+(``study.dataset``), so an object is learnable at H hypotheses where the lower end of its held
+share's interval times H, and the lower end of its failed share's, reach ``per_class``. A
+survey labels fewer hypotheses than a study (``learnability.hypotheses`` names the study's
+H): its share, with its interval, stands for the study's.
 """
 
 from __future__ import annotations
@@ -37,7 +38,9 @@ def learnability_row(name, group, descriptors, hypotheses, labels, per_class, ta
         **{outcome: int(counts.get(outcome, 0)) for outcome in OUTCOMES},
         "study_hypotheses": int(target),
         "expected_held": share * target,
-        "learnable": bool(share * target >= per_class and (1 - share) * target >= per_class),
+        # judged on the interval, not the estimate: a survey's object should not fall short
+        # in the study
+        "learnable": bool(low * target >= per_class and (1 - high) * target >= per_class),
     }
 
 

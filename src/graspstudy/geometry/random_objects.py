@@ -25,7 +25,6 @@ from pathlib import Path
 import numpy as np
 
 SOURCE = "pybullet_random"
-SET_SIZE = 1000
 PREFIX = "pybullet_random_"
 INSTALL = "pip install '.[objects]' (pybullet, for its random_urdfs)"
 
@@ -40,6 +39,11 @@ def random_urdf_root() -> Path:
     if not root.is_dir():
         raise ValueError(f"{root}: not found; pybullet_data without its random_urdfs ({INSTALL})")
     return root
+
+
+def set_size() -> int:
+    """How many objects the installed set holds (pybullet 3.2.7: 1000, 000 .. 999)."""
+    return sum(1 for p in random_urdf_root().iterdir() if p.name.isdigit())
 
 
 def urdf_properties(index: int) -> dict:
@@ -82,10 +86,11 @@ def random_object(name: str, index: int):
 
 
 def check_index(index, where) -> None:
+    size = set_size()
     if not isinstance(index, (int, np.integer)) or isinstance(index, bool) \
-            or not 0 <= index < SET_SIZE:
+            or not 0 <= index < size:
         raise ValueError(f"{where}.index: {index!r} is not an object of pybullet's random set "
-                         f"(0 .. {SET_SIZE - 1})")
+                         f"(0 .. {size - 1})")
 
 
 def learnable_indices(path, where) -> list[int]:
@@ -112,8 +117,8 @@ def sample(entry: dict, where: str) -> list[int]:
     count, seed = entry.get("count"), entry.get("seed", 0)
     if not isinstance(count, int) or isinstance(count, bool) or count < 1:
         raise ValueError(f"{where}.count: {count!r}; give the number of objects to draw (>= 1)")
-    pool = list(range(SET_SIZE))
-    source = f"pybullet's random set holds {SET_SIZE}"
+    pool = list(range(set_size()))
+    source = f"pybullet's random set holds {len(pool)}"
     if entry.get("learnable_in") is not None:
         pool = learnable_indices(entry["learnable_in"], where)
         source = f"{entry['learnable_in']} marks {len(pool)} of its objects learnable"
