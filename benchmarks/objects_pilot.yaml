@@ -17,6 +17,9 @@ study:
   strategies: [random, uncertainty]
   replicates: 3
   replicate_models: [klr, ssklr]
+  # 4 folds x 2 initial sets: 8 realizations per replicate, 24 per object (the default
+  # study's one dataset has 20); the replicate, not the realization, is the unit here
+  train_sets: 2
   query_strategies: []
   batch_size: 1
   nested_selection: []

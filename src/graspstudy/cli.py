@@ -1269,12 +1269,13 @@ def _objects_summary(args) -> None:
     arg("figure", type=Path, help="the forest plot (.png, and .pdf beside it)"),
     arg("tables", type=Path, nargs="+", help="objects.csv of each run"),
     arg("--output", type=Path, help="also write the merged table here"),
+    arg("--markdown", type=Path, help="also write the tables as a Markdown page here"),
 )
 def _objects_forest(args) -> None:
     import pandas as pd
 
-    from .analysis.objects import EFFECT_COLUMNS, POOLED, objects_table
-    from .base.io import read_table, write_csv
+    from .analysis.objects import EFFECT_COLUMNS, POOLED, objects_markdown, objects_table
+    from .base.io import atomic_output, read_table, write_csv
     from .plots.objects import plot_objects_forest
 
     tables = [read_table(path, EFFECT_COLUMNS) for path in args.tables]
@@ -1285,6 +1286,9 @@ def _objects_forest(args) -> None:
     table = objects_table(effects)
     if args.output:
         write_csv(table, args.output)
+    if args.markdown:
+        with atomic_output(args.markdown) as tmp:
+            tmp.write_text(objects_markdown(table, [str(p) for p in args.tables]))
     plot_objects_forest(table, args.figure)
 
 

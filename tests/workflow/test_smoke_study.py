@@ -118,8 +118,9 @@ def test_every_output_exists_and_is_well_formed(study):
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
-    # epsilon, strategies, stopping, the wider grid, the engines' agreement
-    assert len(figures) == 16 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # epsilon, strategies, stopping, the wider grid, the engines' agreement, learnability,
+    # the forest across objects
+    assert len(figures) == 18 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
@@ -249,6 +250,30 @@ def test_replicates_draw_their_own_data_and_are_the_unit_of_the_headline_tests(s
     intervals = claims[claims["ci_low"].notna()]
     assert len(intervals) and set(intervals["unit"]) == {"replicate means (t interval, 95 %)"}
     assert (results / "claims_replicates.md").read_text().startswith("# The paper's claims")
+
+
+def test_the_comparisons_across_objects_are_per_object_and_pooled(study):
+    results = study / "results"
+    # the watering can (on-policy only) runs the replicate models' curves for the comparison
+    can = results / "watering_can"
+    assert (can / "replicates" / "1" / "curves" / "ssklr_uncertainty.parquet").is_file()
+    table = pd.read_csv(results / "objects.csv")
+    objects = table[table["object"] != "pooled"]
+    assert set(objects["object"]) == {"table_tennis_paddle", "watering_can"}
+    assert set(objects["group"]) == {"library"} and (objects["n"] == 2).all()
+    # 4 added in the smoke study: the initial step is the only checkpoint, SSKLR - KLR once
+    assert set(table["added"]) == {0} and set(table["comparison"]) == {"ssklr - klr (random)"}
+    assert set(table["metric"]) == {"test_balanced_error", "test_auc"}
+    pooled = table[table["object"] == "pooled"]
+    assert len(pooled) == 2 and (pooled["n"] <= 2).all()
+    assert ((pooled["ci_low"] <= pooled["diff"]) & (pooled["diff"] <= pooled["ci_high"])).all()
+    assert pooled["i2"].between(0, 1).all() and (pooled["tau2"] >= 0).all()
+    assert (results / "figures" / "objects_forest.png").read_bytes()[:8] == PNG
+    assert "across 2 objects, ssklr - klr (random)" in (results / "findings.rst").read_text()
+    learnability = pd.read_csv(results / "learnability.csv")
+    assert list(learnability["object"]) == ["table_tennis_paddle", "watering_can"]
+    assert (learnability["labeled"] == 600).all()
+    assert (learnability["held_share"] * 600).round().eq(learnability["held"]).all()
 
 
 def test_the_wider_grid_chooses_again_and_every_claim_is_judged_under_both(study):

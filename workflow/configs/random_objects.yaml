@@ -6,9 +6,9 @@
 # pip install -e '.[objects]'
 #   snakemake --cores 2 --configfile workflow/configs/random_objects.yaml
 # At a smaller scale than the library objects' (workflow/configs/objects.yaml), to fit 2
-# cores: 2000 hypotheses per object (not 6000) and 1000 unlabeled grasps (not 4000); the
-# balanced labeled set of 200, the folds, initial sets, 50 added and the paper's grid are
-# the protocol's. `graspstudy objects-forest` draws both runs' objects in one forest plot.
+# cores: 2000 hypotheses per object (not 6000), 1000 unlabeled grasps (not 4000) and 8
+# realizations per replicate (not 20); the balanced labeled set of 200, the 4 folds, the
+# initial sets of 10, 50 added and the paper's grid are the protocol's. `graspstudy objects-forest` draws both runs' objects in one forest plot.
 seed: 0
 results: results/random_objects
 
@@ -32,6 +32,7 @@ study:
   strategies: [random, uncertainty]
   replicates: 3
   replicate_models: [klr, ssklr]
+  train_sets: 2               # 8 realizations per replicate, as workflow/configs/objects.yaml
   query_strategies: []
   batch_size: 1
   nested_selection: []

@@ -169,3 +169,42 @@ def pooled_sentences(table: pd.DataFrame, metric="test_balanced_error", steps=(1
             f"{row['p_q']:.2g})"
         )
     return lines
+
+
+def objects_markdown(table: pd.DataFrame, sources, metric="test_balanced_error") -> str:
+    """A page of ``objects.csv`` (``sources``: the runs it comes from): the pooled estimates
+    per group, then every object's differences, for ``metric``."""
+    rows = table[table["metric"] == metric]
+    pooled = rows[rows["object"] == POOLED].sort_values(["comparison", "added", "group"])
+    lines = [
+        "# The headline across objects",
+        "",
+        f"From {', '.join(sources)} (`graspstudy objects-forest`). Each object: the mean over "
+        "its independent replicates of the paired difference of the "
+        f"{metric.replace('_', ' ')} (below 0: the first is lower), 95 % t interval; pooled: "
+        f"{POOLING}.",
+        "",
+        "## Pooled",
+        "",
+        "| comparison | added | group | objects | difference [95 %] | tau^2 | I^2 | Q (p) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in pooled.iterrows():
+        if not np.isfinite(r["diff"]):
+            continue
+        lines.append(
+            f"| {r['comparison']} | {int(r['added'])} | {r['group']} | {int(r['n'])} | "
+            f"{r['diff']:+.3f} [{r['ci_low']:+.3f}, {r['ci_high']:+.3f}] | {r['tau2']:.2g} | "
+            f"{100 * r['i2']:.0f} % | {r['q']:.1f} ({r['p_q']:.2g}) |"
+        )
+    objects = rows[rows["object"] != POOLED].sort_values(["comparison", "added", "group",
+                                                           "object"])
+    lines += ["", "## Per object", "",
+              "| comparison | added | group | object | replicates | difference [95 %] |",
+              "|---|---|---|---|---|---|"]
+    for _, r in objects.iterrows():
+        lines.append(
+            f"| {r['comparison']} | {int(r['added'])} | {r['group']} | {r['object']} | "
+            f"{int(r['n'])} | {r['diff']:+.3f} [{r['ci_low']:+.3f}, {r['ci_high']:+.3f}] |"
+        )
+    return "\n".join(lines) + "\n"
