@@ -52,6 +52,11 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
     )
     y = {key: -i for i, key in enumerate(order)}
     for i, comparison in enumerate(comparisons):
+        # one x scale per comparison, so that its steps read against each other
+        shown = table[table["comparison"] == comparison]
+        left = min(0.0, float(np.nanmin(shown["ci_low"])))
+        right = max(0.0, float(np.nanmax(shown["ci_high"])))
+        pad = 0.08 * (right - left or 1.0)
         for j, step in enumerate(steps):
             ax = axes[i, j]
             rows = table[(table["comparison"] == comparison) & (table["added"] == step)]
@@ -68,12 +73,14 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
                     x, low, high = row["diff"], row["ci_low"], row["ci_high"]
                     ax.fill([low, x, high, x], [y[key], y[key] + 0.3, y[key], y[key] - 0.3],
                             color=color, alpha=0.85)
-                    ax.text(1.0, y[key], f" I²{100 * row['i2']:.0f}%", transform=ax.get_yaxis_transform(),
-                            fontsize=6, va="center", ha="left", color=color)
+                    ax.text(0.99, y[key], f"I² {100 * row['i2']:.0f} %",
+                            transform=ax.get_yaxis_transform(), fontsize=6, va="center",
+                            ha="right", color=color)
                 else:
                     ax.errorbar(row["diff"], y[key],
                                 xerr=[[row["diff"] - row["ci_low"]], [row["ci_high"] - row["diff"]]],
                                 fmt="o", color=color, markersize=3, linewidth=0.9, capsize=1.5)
+            ax.set_xlim(left - pad, right + 3 * pad)  # room for I^2 on the right
             ax.grid(axis="x", alpha=0.3)
             ax.tick_params(labelsize=7)
             if i == 0:
@@ -88,10 +95,10 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
         ax.set_xlabel(f"difference of the {metric.replace('_', ' ')}", fontsize=8)
     n = int(table[table["object"] != POOLED]["n"].max())
     fig.suptitle(
-        f"Across objects: mean difference over up to {n} replicates per object, 95 % t "
-        "interval; diamonds: random-effects pooled estimate (95 % interval), I² of its "
-        "heterogeneity (below 0: the first is lower)",
+        f"Across objects: each object's mean difference over its {n} replicates (95 % t "
+        "interval); diamonds: the random-effects pooled estimate (95 % interval) and the I² "
+        "of its heterogeneity\nbelow 0: the first is lower (for the AUC see objects.csv)",
         fontsize=9,
     )
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.5 / fig.get_figheight()))
     return save_figure(fig, path)
