@@ -32,4 +32,4 @@ def plot_learnability(table, per_class, path):
     ax.legend(fontsize=7, loc="lower right")
     ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()
-    return save_figure(fig, path)
+    return save_figure(fig, path, (".png", ".pdf"))

@@ -101,4 +101,4 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
         fontsize=9,
     )
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.5 / fig.get_figheight()))
-    return save_figure(fig, path)
+    return save_figure(fig, path, (".png", ".pdf"))
