@@ -139,3 +139,18 @@ def test_the_real_set_reads_as_the_docs_state():
     obj = random_object("pybullet_random_017", 17)
     assert obj.mass == pytest.approx(0.1, rel=1e-6)
     assert 0.05 < float(np.max(obj.extents)) < 0.15
+
+
+def test_a_survey_judged_for_a_larger_protocol_is_refused(fake_pybullet_data, tmp_path):
+    path = tmp_path / "learnability.csv"
+    pd.DataFrame({"object": ["pybullet_random_000", "pybullet_random_001"],
+                  "learnable": [True, True], "study_hypotheses": [2000, 2000],
+                  "per_class": [100, 100]}).to_csv(path, index=False)
+    config = {"objects": {"random": {"source": "pybullet_random", "count": 2,
+                                     "learnable_in": str(path)}},
+              "hypotheses": {"count": 1000}, "dataset": {"per_class": 100, "unlabeled": 500},
+              "study": {"offline": ["random"]}, "onpolicy": {"objects": []}}
+    with pytest.raises(ValueError, match=r"objects.random.learnable_in: .* judged its objects "
+                                         r"learnable for 2000 hypotheses and 100 labeled per "
+                                         r"class; this study has 1000"):
+        checked_config(config, SCHEMA)

@@ -171,6 +171,26 @@ def test_a_missing_mesh_stops_the_run_before_any_job(tmp_path):
 
 
 @pytest.mark.workflow
+@pytest.mark.parametrize(
+    "entry, message",
+    [
+        ("{source: thingiverse, count: 3}", "objects.random.source: unknown source 'thingiverse'"),
+        ("{source: pybullet_random, count: 3, learnable_in: survey.csv}",
+         "objects.random.learnable_in: no such file: survey.csv"),
+    ],
+)
+def test_a_bad_object_sample_stops_the_run_before_any_job(tmp_path, entry, message):
+    config = tmp_path / "random.yaml"
+    config.write_text(f"objects:\n  random: {entry}\nstudy:\n  offline: [random]\n")
+    run = snakemake(tmp_path, "--configfile", str(config))
+    assert run.returncode != 0
+    output = run.stdout + run.stderr
+    # without pybullet installed the extra is named first
+    assert f"config: {message}" in output or "needs pybullet: pip install '.[objects]'" in output
+    assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.workflow
 def test_a_mesh_path_with_a_space_and_an_apostrophe_works(tmp_path):
     folder = tmp_path / "Bob's meshes"
     folder.mkdir()

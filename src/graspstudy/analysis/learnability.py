@@ -37,6 +37,7 @@ def learnability_row(name, group, descriptors, hypotheses, labels, per_class, ta
         "held_share_high": float(high),
         **{outcome: int(counts.get(outcome, 0)) for outcome in OUTCOMES},
         "study_hypotheses": int(target),
+        "per_class": int(per_class),
         "expected_held": share * target,
         # judged on the interval, not the estimate: a survey's object should not fall short
         # in the study

@@ -156,3 +156,20 @@ def expand_samples(objects: dict) -> tuple[dict, dict]:
             expanded[member] = {"source": SOURCE, "index": int(member[len(PREFIX):])}
         members[name] = names
     return expanded, members
+
+
+def check_survey_fits(name, entry, hypotheses, per_class) -> None:
+    """A sample drawn from a survey's learnable objects must be studied at no fewer
+    hypotheses, and no more labeled grasps per class, than the survey judged them for."""
+    import pandas as pd
+
+    table = pd.read_csv(entry["learnable_in"])
+    if not {"study_hypotheses", "per_class"} <= set(table.columns):
+        return
+    judged, judged_per_class = int(table["study_hypotheses"].max()), int(table["per_class"].max())
+    if hypotheses < judged or per_class > judged_per_class:
+        raise ValueError(
+            f"objects.{name}.learnable_in: {entry['learnable_in']} judged its objects learnable "
+            f"for {judged} hypotheses and {judged_per_class} labeled per class; this study has "
+            f"{hypotheses} (hypotheses.count) and {per_class} (dataset.per_class)"
+        )

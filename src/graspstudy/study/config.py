@@ -15,7 +15,7 @@ import yaml
 
 from ..base.names import SOLVER_CHECKED, onpolicy_strategies
 from ..geometry.objects import check_spec
-from ..geometry.random_objects import expand_samples
+from ..geometry.random_objects import check_survey_fits, expand_samples
 from ..sim.trial import check_sim_params
 
 # keys that were renamed: the old name stops the run with the new one
@@ -152,6 +152,7 @@ def checked_config(config: dict, schema_path) -> dict:
     errors = schema_errors(config, schema_path)
     if errors:
         raise ValueError(errors[0])
+    original = config["objects"]
     config = with_samples_expanded(config)
     for name, spec in config["objects"].items():
         check_spec(name, spec or {})
@@ -159,7 +160,11 @@ def checked_config(config: dict, schema_path) -> dict:
         check_sim_params(config.get("simulation") or {})
     except ValueError as error:
         raise ValueError(f"simulation: {error}") from None
+    samples = {n: e for n, e in original.items() if (e or {}).get("learnable_in")}
     config = completed(config, schema_path)
+    for name, entry in samples.items():
+        check_survey_fits(name, entry, config["hypotheses"]["count"],
+                          config["dataset"]["per_class"])
     _check_study(config)
     return config
 
