@@ -1270,6 +1270,8 @@ def _objects_summary(args) -> None:
     arg("tables", type=Path, nargs="+", help="objects.csv of each run"),
     arg("--output", type=Path, help="also write the merged table here"),
     arg("--markdown", type=Path, help="also write the tables as a Markdown page here"),
+    arg("--learnability", type=Path, nargs="*", default=[],
+        help="learnability.csv of surveys, appended to the page"),
 )
 def _objects_forest(args) -> None:
     import pandas as pd
@@ -1287,8 +1289,14 @@ def _objects_forest(args) -> None:
     if args.output:
         write_csv(table, args.output)
     if args.markdown:
+        from .analysis.learnability import learnability_markdown
+
+        page = objects_markdown(table, [str(p) for p in args.tables])
+        for path in args.learnability:
+            page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")),
+                                                  str(path))
         with atomic_output(args.markdown) as tmp:
-            tmp.write_text(objects_markdown(table, [str(p) for p in args.tables]))
+            tmp.write_text(page)
     plot_objects_forest(table, args.figure)
 
 

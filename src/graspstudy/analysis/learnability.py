@@ -48,3 +48,30 @@ def learnability_row(name, group, descriptors, hypotheses, labels, per_class, ta
 def learnability_table(rows) -> pd.DataFrame:
     table = pd.DataFrame(rows)
     return table.sort_values(["group", "object"], kind="stable").reset_index(drop=True)
+
+
+def learnability_markdown(table: pd.DataFrame, source: str) -> str:
+    """A Markdown section of a learnability table: how many are learnable, the held shares,
+    each object's row."""
+    learnable = table[table["learnable"]]
+    target, per_class = int(table["study_hypotheses"].max()), int(table["per_class"].max())
+    shares = table["held_share"]
+    lines = [
+        f"## Which objects the hand can learn on ({source})",
+        "",
+        f"{len(learnable)} of {len(table)} objects learnable: {per_class} held and {per_class} "
+        f"failed labeled grasps drawable at {target} hypotheses, judged at the lower ends of "
+        f"the 95 % Wilson intervals. Held share over the objects: median "
+        f"{100 * shares.median():.1f} %, range {100 * shares.min():.1f}-{100 * shares.max():.1f}"
+        f" %; descriptors median {int(table['descriptors'].median())}.",
+        "",
+        "| object | descriptors | labeled | held | held share [95 %] | learnable |",
+        "|---|---|---|---|---|---|",
+    ]
+    for _, r in table.iterrows():
+        lines.append(
+            f"| {r['object']} | {int(r['descriptors'])} | {int(r['labeled'])} | {int(r['held'])}"
+            f" | {100 * r['held_share']:.1f} % [{100 * r['held_share_low']:.1f}, "
+            f"{100 * r['held_share_high']:.1f}] | {'yes' if r['learnable'] else 'no'} |"
+        )
+    return "\n".join(lines) + "\n"
