@@ -112,8 +112,9 @@ def dag(config: Path, workdir: Path, forceall=False) -> pd.DataFrame:
     """The jobs of ``config``'s DAG in ``workdir`` (``snakemake --dry-run``): rule, the key of
     what it computes (rule and non-instance wildcards) and its benchmark file."""
     command = ["snakemake", "--dry-run", "--cores", "1", "--configfile", str(config)]
-    run = subprocess.run(command + (["--forceall"] if forceall else []), cwd=workdir,
-                         capture_output=True, text=True)
+    run = subprocess.run(
+        command + (["--forceall"] if forceall else []), cwd=workdir, capture_output=True, text=True
+    )
     if run.returncode:
         raise SystemExit(f"snakemake --dry-run of {config} failed:\n{run.stderr[-2000:]}")
     jobs, job = [], None
@@ -130,8 +131,8 @@ def dag(config: Path, workdir: Path, forceall=False) -> pd.DataFrame:
     rows = [
         {
             "rule": j["rule"],
-            "key": j["rule"] + "".join(f" {k}={v}" for k, v in sorted(j["wildcards"].items())
-                                       if k not in INSTANCE),
+            "key": j["rule"]
+            + "".join(f" {k}={v}" for k, v in sorted(j["wildcards"].items()) if k not in INSTANCE),
             "object": j["wildcards"].get("object"),
             "benchmark": j["benchmark"],
         }
@@ -147,7 +148,8 @@ def predict(config: Path, reference: Path, reference_config: Path, cores: int) -
     done = done[done["benchmark"].notna()].copy()
     done["seconds"] = [
         float(pd.read_csv(reference / path, sep="\t")["s"].sum())
-        if (reference / path).is_file() else np.nan
+        if (reference / path).is_file()
+        else np.nan
         for path in done["benchmark"]
     ]
     done = done.dropna(subset=["seconds"])
@@ -171,8 +173,9 @@ def predict(config: Path, reference: Path, reference_config: Path, cores: int) -
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--predict", type=Path, help="a configuration to predict job by job")
-    parser.add_argument("--reference-config", type=Path,
-                        help="with --predict: the configuration RUN ran")
+    parser.add_argument(
+        "--reference-config", type=Path, help="with --predict: the configuration RUN ran"
+    )
     parser.add_argument("runs", type=Path, nargs="+")
     parser.add_argument("--objects", type=int, default=2)
     parser.add_argument("--hypotheses", type=int, default=6000)

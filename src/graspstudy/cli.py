@@ -1246,8 +1246,13 @@ def _replicates(args) -> None:
         help="results/{object}/curves/*.parquet (replicate 0) and "
         "results/{object}/replicates/{k}/curves/*.parquet",
     ),
-    arg("--groups", type=_json, default={}, help='JSON: each object\'s group, e.g. '
-        '{"mug": "library", "pybullet_random_017": "pybullet_random"} (default library)'),
+    arg(
+        "--groups",
+        type=_json,
+        default={},
+        help="JSON: each object's group, e.g. "
+        '{"mug": "library", "pybullet_random_017": "pybullet_random"} (default library)',
+    ),
 )
 def _objects_summary(args) -> None:
     from .analysis.objects import METRICS, object_effects, objects_table
@@ -1270,8 +1275,13 @@ def _objects_summary(args) -> None:
     arg("tables", type=Path, nargs="+", help="objects.csv of each run"),
     arg("--output", type=Path, help="also write the merged table here"),
     arg("--markdown", type=Path, help="also write the tables as a Markdown page here"),
-    arg("--learnability", type=Path, nargs="*", default=[],
-        help="learnability.csv of surveys, appended to the page"),
+    arg(
+        "--learnability",
+        type=Path,
+        nargs="*",
+        default=[],
+        help="learnability.csv of surveys, appended to the page",
+    ),
 )
 def _objects_forest(args) -> None:
     import pandas as pd
@@ -1293,8 +1303,9 @@ def _objects_forest(args) -> None:
 
         page = objects_markdown(table, [str(p) for p in args.tables])
         for path in args.learnability:
-            page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")),
-                                                  str(path))
+            page += "\n" + learnability_markdown(
+                read_table(path, ("object", "learnable")), str(path)
+            )
         with atomic_output(args.markdown) as tmp:
             tmp.write_text(page)
     plot_objects_forest(table, args.figure)
@@ -1305,11 +1316,19 @@ def _objects_forest(args) -> None:
     "which objects the hypotheses and the hand can learn on: learnability.csv and its figure",
     arg("output", type=Path, help="learnability.csv"),
     arg("figure", type=Path, help="learnability.png (and .pdf)"),
-    arg("objects", type=Path, nargs="+", help="results/{object} folders (descriptors, "
-        "hypotheses and labels)"),
+    arg(
+        "objects",
+        type=Path,
+        nargs="+",
+        help="results/{object} folders (descriptors, hypotheses and labels)",
+    ),
     arg("--per-class", type=int, required=True, help="the labeled grasps per class"),
-    arg("--study-hypotheses", type=int, required=True,
-        help="the hypotheses per object of the study the shares are judged for"),
+    arg(
+        "--study-hypotheses",
+        type=int,
+        required=True,
+        help="the hypotheses per object of the study the shares are judged for",
+    ),
     arg("--groups", type=_json, default={}, help="JSON: each object's group"),
 )
 def _learnability(args) -> None:
@@ -1319,11 +1338,17 @@ def _learnability(args) -> None:
 
     rows = []
     for folder in args.objects:
-        rows.append(learnability_row(
-            folder.name, args.groups.get(folder.name, "library"),
-            read_table(folder / "descriptors.parquet"), read_table(folder / "hypotheses.parquet"),
-            read_table(folder / "labels.parquet", ("success", "outcome")), args.per_class,
-            args.study_hypotheses))
+        rows.append(
+            learnability_row(
+                folder.name,
+                args.groups.get(folder.name, "library"),
+                read_table(folder / "descriptors.parquet"),
+                read_table(folder / "hypotheses.parquet"),
+                read_table(folder / "labels.parquet", ("success", "outcome")),
+                args.per_class,
+                args.study_hypotheses,
+            )
+        )
     table = learnability_table(rows)
     write_csv(table, args.output)
     plot_learnability(table, args.per_class, args.figure)

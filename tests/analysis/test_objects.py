@@ -28,26 +28,42 @@ def _means(effects, replicates=4, seed=0):
                 for strategy, active in (("random", 0.0), ("uncertainty", -0.02)):
                     for step in (0, 10, 25, 50):
                         error = level + shift + (active if step else 0.0)
-                        rows.append({"object": f"object{number}", "replicate": replicate,
-                                     "model": model, "strategy": strategy, "step": step,
-                                     "test_balanced_error": error, "test_auc": 1 - error})
+                        rows.append(
+                            {
+                                "object": f"object{number}",
+                                "replicate": replicate,
+                                "model": model,
+                                "strategy": strategy,
+                                "step": step,
+                                "test_balanced_error": error,
+                                "test_auc": 1 - error,
+                            }
+                        )
     return pd.DataFrame(rows)
 
 
 def test_each_object_is_its_mean_difference_over_replicates():
     means = _means([0.05, 0.02])
     effects = object_effects(means, {"object1": "pybullet_random"})
-    row = effects[(effects["object"] == "object0") & (effects["metric"] == "test_balanced_error")
-                  & (effects["comparison"] == "ssklr - klr (random)") & (effects["added"] == 10)]
-    one = means[(means["object"] == "object0") & (means["step"] == 10)
-                & (means["strategy"] == "random")]
-    difference = (one[one["model"] == "ssklr"]["test_balanced_error"].to_numpy()
-                  - one[one["model"] == "klr"]["test_balanced_error"].to_numpy())
+    row = effects[
+        (effects["object"] == "object0")
+        & (effects["metric"] == "test_balanced_error")
+        & (effects["comparison"] == "ssklr - klr (random)")
+        & (effects["added"] == 10)
+    ]
+    one = means[
+        (means["object"] == "object0") & (means["step"] == 10) & (means["strategy"] == "random")
+    ]
+    difference = (
+        one[one["model"] == "ssklr"]["test_balanced_error"].to_numpy()
+        - one[one["model"] == "klr"]["test_balanced_error"].to_numpy()
+    )
     se = difference.std(ddof=1) / np.sqrt(len(difference))
     assert row["diff"].item() == pytest.approx(difference.mean(), abs=1e-6)
     assert row["se"].item() == pytest.approx(se)
-    assert row["ci_high"].item() == pytest.approx(difference.mean() + t.ppf(0.975, 3) * se,
-                                                  abs=1e-6)
+    assert row["ci_high"].item() == pytest.approx(
+        difference.mean() + t.ppf(0.975, 3) * se, abs=1e-6
+    )
     assert set(effects["group"]) == {"library", "pybullet_random"}
     # uncertainty and random sampling start from the same models: not compared at 0 added
     active = effects[effects["comparison"].str.startswith("uncertainty")]
@@ -85,10 +101,13 @@ def test_table_pools_each_group_and_all_of_them():
     means = _means([0.05, 0.04, 0.06, 0.0])
     groups = {"object2": "pybullet_random", "object3": "pybullet_random"}
     table = objects_table(object_effects(means, groups))
-    pooled = table[(table["object"] == POOLED) & (table["metric"] == "test_balanced_error")
-                   & (table["comparison"] == "ssklr - klr (random)") & (table["added"] == 10)]
-    assert dict(zip(pooled["group"], pooled["n"])) == {"library": 2, "pybullet_random": 2,
-                                                       "all": 4}
+    pooled = table[
+        (table["object"] == POOLED)
+        & (table["metric"] == "test_balanced_error")
+        & (table["comparison"] == "ssklr - klr (random)")
+        & (table["added"] == 10)
+    ]
+    assert dict(zip(pooled["group"], pooled["n"])) == {"library": 2, "pybullet_random": 2, "all": 4}
     lines = pooled_sentences(table)
     assert any(line.startswith("across 4 objects, ssklr - klr (random)") for line in lines)
     assert all("I^2" in line for line in lines)

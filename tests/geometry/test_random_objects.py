@@ -59,7 +59,8 @@ def test_an_object_is_its_convex_pieces_with_the_urdfs_mass_and_friction(fake_py
     assert obj.mass == pytest.approx(0.1, rel=1e-6)
     assert obj.extents == pytest.approx([0.05, 0.06, 0.02], abs=1e-6)
     assert object_from_spec("x", {"source": "pybullet_random", "index": 4}).mass == pytest.approx(
-        0.1, rel=1e-6)
+        0.1, rel=1e-6
+    )
 
 
 def test_a_sample_is_seeded_and_expands_into_named_members(fake_pybullet_data):
@@ -67,17 +68,28 @@ def test_a_sample_is_seeded_and_expands_into_named_members(fake_pybullet_data):
     objects, members = expand_samples({"random": entry, "mug": {}})
     assert objects == expand_samples({"random": entry, "mug": {}})[0]
     assert len(members["random"]) == 5 and "mug" in objects and "random" not in objects
-    assert all(objects[m] == {"source": "pybullet_random", "index": int(m[-3:])}
-               for m in members["random"])
+    assert all(
+        objects[m] == {"source": "pybullet_random", "index": int(m[-3:])} for m in members["random"]
+    )
     assert sample({**entry, "seed": 4}, "objects.random") != sample(entry, "objects.random")
 
 
 def test_the_config_names_the_members_where_it_named_the_sample(fake_pybullet_data):
-    config = {"objects": {"random": {"source": "pybullet_random", "count": 3, "seed": 0}},
-              "study": {"offline": ["random"], "models": ["klr"], "kernel_comparison": [],
-                        "folds": 3, "train_sets": 2, "initial": 4, "added": 4},
-              "hypotheses": {"count": 600}, "dataset": {"per_class": 12, "unlabeled": 300},
-              "onpolicy": {"objects": []}}
+    config = {
+        "objects": {"random": {"source": "pybullet_random", "count": 3, "seed": 0}},
+        "study": {
+            "offline": ["random"],
+            "models": ["klr"],
+            "kernel_comparison": [],
+            "folds": 3,
+            "train_sets": 2,
+            "initial": 4,
+            "added": 4,
+        },
+        "hypotheses": {"count": 600},
+        "dataset": {"per_class": 12, "unlabeled": 300},
+        "onpolicy": {"objects": []},
+    }
     checked = checked_config(config, SCHEMA)
     names = list(checked["objects"])
     assert len(names) == 3 and all(n.startswith("pybullet_random_") for n in names)
@@ -85,8 +97,12 @@ def test_the_config_names_the_members_where_it_named_the_sample(fake_pybullet_da
 
 
 def _learnability(path, learnable):
-    pd.DataFrame({"object": [f"pybullet_random_{i:03d}" for i in range(len(learnable))],
-                  "learnable": learnable}).to_csv(path, index=False)
+    pd.DataFrame(
+        {
+            "object": [f"pybullet_random_{i:03d}" for i in range(len(learnable))],
+            "learnable": learnable,
+        }
+    ).to_csv(path, index=False)
     return str(path)
 
 
@@ -100,13 +116,19 @@ def test_a_sample_from_a_survey_draws_only_its_learnable_objects(fake_pybullet_d
     "entry, message",
     [
         ({"source": "shapenet", "count": 2}, "objects.random.source: unknown source 'shapenet'"),
-        ({"source": "pybullet_random", "count": 13},
-         "objects.random.count: 13 objects asked for, pybullet's random set holds 12"),
+        (
+            {"source": "pybullet_random", "count": 13},
+            "objects.random.count: 13 objects asked for, pybullet's random set holds 12",
+        ),
         ({"source": "pybullet_random", "index": 12}, "objects.random.index: 12 is not an object"),
-        ({"source": "pybullet_random", "count": 2, "scale": 2},
-         "objects.random.scale: not a key of a pybullet_random entry"),
-        ({"source": "pybullet_random", "count": 2, "learnable_in": "nowhere.csv"},
-         "objects.random.learnable_in: no such file: nowhere.csv"),
+        (
+            {"source": "pybullet_random", "count": 2, "scale": 2},
+            "objects.random.scale: not a key of a pybullet_random entry",
+        ),
+        (
+            {"source": "pybullet_random", "count": 2, "learnable_in": "nowhere.csv"},
+            "objects.random.learnable_in: no such file: nowhere.csv",
+        ),
     ],
 )
 def test_a_bad_sample_is_named(fake_pybullet_data, entry, message):
@@ -116,10 +138,12 @@ def test_a_bad_sample_is_named(fake_pybullet_data, entry, message):
 
 def test_too_few_learnable_objects_for_the_sample_are_named(fake_pybullet_data, tmp_path):
     table = _learnability(tmp_path / "learnability.csv", [True, False, True])
-    with pytest.raises(ValueError, match=r"objects.random.count: 5 objects asked for, .*"
-                                         r"learnability.csv marks 2 of its objects learnable"):
-        expand_samples({"random": {"source": "pybullet_random", "count": 5,
-                                   "learnable_in": table}})
+    with pytest.raises(
+        ValueError,
+        match=r"objects.random.count: 5 objects asked for, .*"
+        r"learnability.csv marks 2 of its objects learnable",
+    ):
+        expand_samples({"random": {"source": "pybullet_random", "count": 5, "learnable_in": table}})
 
 
 def test_without_pybullet_the_error_names_the_extra(monkeypatch):
@@ -130,8 +154,10 @@ def test_without_pybullet_the_error_names_the_extra(monkeypatch):
         checked_config(config, SCHEMA)
 
 
-@pytest.mark.skipif(importlib.util.find_spec("pybullet_data") is None,
-                    reason="pybullet (the extra '.[objects]') is not installed")
+@pytest.mark.skipif(
+    importlib.util.find_spec("pybullet_data") is None,
+    reason="pybullet (the extra '.[objects]') is not installed",
+)
 def test_the_real_set_reads_as_the_docs_state():
     assert random_objects.set_size() == 1000
     info = random_objects.urdf_properties(17)
@@ -143,14 +169,25 @@ def test_the_real_set_reads_as_the_docs_state():
 
 def test_a_survey_judged_for_a_larger_protocol_is_refused(fake_pybullet_data, tmp_path):
     path = tmp_path / "learnability.csv"
-    pd.DataFrame({"object": ["pybullet_random_000", "pybullet_random_001"],
-                  "learnable": [True, True], "study_hypotheses": [2000, 2000],
-                  "per_class": [100, 100]}).to_csv(path, index=False)
-    config = {"objects": {"random": {"source": "pybullet_random", "count": 2,
-                                     "learnable_in": str(path)}},
-              "hypotheses": {"count": 1000}, "dataset": {"per_class": 100, "unlabeled": 500},
-              "study": {"offline": ["random"]}, "onpolicy": {"objects": []}}
-    with pytest.raises(ValueError, match=r"objects.random.learnable_in: .* judged its objects "
-                                         r"learnable for 2000 hypotheses and 100 labeled per "
-                                         r"class; this study has 1000"):
+    pd.DataFrame(
+        {
+            "object": ["pybullet_random_000", "pybullet_random_001"],
+            "learnable": [True, True],
+            "study_hypotheses": [2000, 2000],
+            "per_class": [100, 100],
+        }
+    ).to_csv(path, index=False)
+    config = {
+        "objects": {"random": {"source": "pybullet_random", "count": 2, "learnable_in": str(path)}},
+        "hypotheses": {"count": 1000},
+        "dataset": {"per_class": 100, "unlabeled": 500},
+        "study": {"offline": ["random"]},
+        "onpolicy": {"objects": []},
+    }
+    with pytest.raises(
+        ValueError,
+        match=r"objects.random.learnable_in: .* judged its objects "
+        r"learnable for 2000 hypotheses and 100 labeled per "
+        r"class; this study has 1000",
+    ):
         checked_config(config, SCHEMA)

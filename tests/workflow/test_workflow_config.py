@@ -175,8 +175,10 @@ def test_a_missing_mesh_stops_the_run_before_any_job(tmp_path):
     "entry, message",
     [
         ("{source: thingiverse, count: 3}", "objects.random.source: unknown source 'thingiverse'"),
-        ("{source: pybullet_random, count: 3, learnable_in: survey.csv}",
-         "objects.random.learnable_in: no such file: survey.csv"),
+        (
+            "{source: pybullet_random, count: 3, learnable_in: survey.csv}",
+            "objects.random.learnable_in: no such file: survey.csv",
+        ),
     ],
 )
 def test_a_bad_object_sample_stops_the_run_before_any_job(tmp_path, entry, message):

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import chi2
 
-from ..base.names import CHECKPOINTS
+from ..base.names import CHECKPOINTS, POOLED
 from .replicates import comparisons, paired_over_replicates
 from .summary import tested_at_initial_step
 
@@ -30,10 +30,19 @@ POOLING = (
     "random effects over objects (statsmodels combine_effects, Paule-Mandel tau^2, "
     "t interval on k - 1 df); per object: mean over replicates, t interval"
 )
-POOLED = "pooled"
 # what objects-forest needs of a run's objects.csv
-EFFECT_COLUMNS = ("group", "object", "metric", "comparison", "added", "n", "diff", "se",
-                  "ci_low", "ci_high")
+EFFECT_COLUMNS = (
+    "group",
+    "object",
+    "metric",
+    "comparison",
+    "added",
+    "n",
+    "diff",
+    "se",
+    "ci_low",
+    "ci_high",
+)
 
 
 def comparison_name(model, strategy, base_model, base_strategy) -> str:
@@ -102,8 +111,16 @@ def pool(effects: pd.DataFrame) -> dict:
     k = len(usable)
     row = {"n": k, "zero_variance": int(len(effects) - k)}
     if k < 2:
-        return {**row, "diff": np.nan, "ci_low": np.nan, "ci_high": np.nan, "tau2": np.nan,
-                "i2": np.nan, "q": np.nan, "p_q": np.nan}
+        return {
+            **row,
+            "diff": np.nan,
+            "ci_low": np.nan,
+            "ci_high": np.nan,
+            "tau2": np.nan,
+            "i2": np.nan,
+            "q": np.nan,
+            "p_q": np.nan,
+        }
     with warnings.catch_warnings():
         # use_t without each object's sample size: the per-object intervals (unused) fall
         # back to the normal; Q = 0 (identical effects) divides by zero in its H^2
@@ -142,12 +159,26 @@ def objects_table(effects: pd.DataFrame) -> pd.DataFrame:
         scopes.append(("all", effects))
     for group, table in scopes:
         for key, rows in table.groupby(keys, sort=True):
-            pooled.append({"group": group, "object": POOLED, **dict(zip(keys, key)),
-                           **pool(rows)})
+            pooled.append({"group": group, "object": POOLED, **dict(zip(keys, key)), **pool(rows)})
     table = pd.concat([effects, pd.DataFrame(pooled)], ignore_index=True)
     table["method"] = POOLING
-    columns = ["group", "object", *keys, "n", "diff", "se", "ci_low", "ci_high", "p", "tau2",
-               "i2", "q", "p_q", "zero_variance", "method"]
+    columns = [
+        "group",
+        "object",
+        *keys,
+        "n",
+        "diff",
+        "se",
+        "ci_low",
+        "ci_high",
+        "p",
+        "tau2",
+        "i2",
+        "q",
+        "p_q",
+        "zero_variance",
+        "method",
+    ]
     return table[[c for c in columns if c in table.columns]]
 
 
@@ -155,8 +186,9 @@ def pooled_sentences(table: pd.DataFrame, metric="test_balanced_error", steps=(1
     """The findings' lines: "across N objects, SSKLR minus KLR is ... [interval], I^2 ..."
     for each comparison at ``steps`` added, per group."""
     lines = []
-    pooled = table[(table["object"] == POOLED) & (table["metric"] == metric)
-                   & table["added"].isin(steps)]
+    pooled = table[
+        (table["object"] == POOLED) & (table["metric"] == metric) & table["added"].isin(steps)
+    ]
     for _, row in pooled.sort_values(["group", "comparison", "added"]).iterrows():
         if not np.isfinite(row["diff"]):
             continue
@@ -197,11 +229,14 @@ def objects_markdown(table: pd.DataFrame, sources, metric="test_balanced_error")
             f"{r['diff']:+.3f} [{r['ci_low']:+.3f}, {r['ci_high']:+.3f}] | {r['tau2']:.2g} | "
             f"{100 * r['i2']:.0f} % | {r['q']:.1f} ({r['p_q']:.2g}) |"
         )
-    objects = rows[rows["object"] != POOLED].sort_values(["comparison", "added", "group",
-                                                           "object"])
-    lines += ["", "## Per object", "",
-              "| comparison | added | group | object | replicates | difference [95 %] |",
-              "|---|---|---|---|---|---|"]
+    objects = rows[rows["object"] != POOLED].sort_values(["comparison", "added", "group", "object"])
+    lines += [
+        "",
+        "## Per object",
+        "",
+        "| comparison | added | group | object | replicates | difference [95 %] |",
+        "|---|---|---|---|---|---|",
+    ]
     for _, r in objects.iterrows():
         lines.append(
             f"| {r['comparison']} | {int(r['added'])} | {r['group']} | {r['object']} | "

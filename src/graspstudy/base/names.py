@@ -30,6 +30,7 @@ PAPER_STRATEGY_MODELS = ("gaussian_process",)
 # the headline models, whose hyperparameters are chosen again on the wider grid
 WIDE_GRID_MODELS = ("klr", "ssklr")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
+POOLED = "pooled"  # objects.csv: the object of a row pooled across objects
 # the models of eq. (3), in every reading, that the solver check solves by both solvers
 # (self-training is a sequence of KLR fits)
 SOLVER_CHECKED = ("klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum")

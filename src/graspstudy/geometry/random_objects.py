@@ -81,16 +81,15 @@ def random_object(name: str, index: int):
     union = _union(parts, name)
     density = info["mass"] / union.volume
     params = {"source": SOURCE, "index": int(index), "mass": info["mass"]}
-    return GraspObject(name, union, parts, [float(density)] * len(parts), info["friction"],
-                       params)
+    return GraspObject(name, union, parts, [float(density)] * len(parts), info["friction"], params)
 
 
 def check_index(index, where) -> None:
     size = set_size()
-    if not isinstance(index, (int, np.integer)) or isinstance(index, bool) \
-            or not 0 <= index < size:
-        raise ValueError(f"{where}.index: {index!r} is not an object of pybullet's random set "
-                         f"(0 .. {size - 1})")
+    if not isinstance(index, (int, np.integer)) or isinstance(index, bool) or not 0 <= index < size:
+        raise ValueError(
+            f"{where}.index: {index!r} is not an object of pybullet's random set (0 .. {size - 1})"
+        )
 
 
 def learnable_indices(path, where) -> list[int]:
@@ -109,7 +108,7 @@ def learnable_indices(path, where) -> list[int]:
     if missing:
         raise ValueError(f"{path}: no column {sorted(missing)[0]!r} (a learnability table?)")
     names = table[table["learnable"].astype(bool)]["object"]
-    return [int(n[len(PREFIX):]) for n in names if re.fullmatch(rf"{PREFIX}\d{{3}}", n)]
+    return [int(n[len(PREFIX) :]) for n in names if re.fullmatch(rf"{PREFIX}\d{{3}}", n)]
 
 
 def sample(entry: dict, where: str) -> list[int]:
@@ -142,8 +141,10 @@ def expand_samples(objects: dict) -> tuple[dict, dict]:
             raise ValueError(f"objects.{name}.source: unknown source {source!r}; known: {SOURCE}")
         keys = set(spec) - {"source", "count", "seed", "learnable_in", "index"}
         if keys:
-            raise ValueError(f"objects.{name}.{sorted(keys)[0]}: not a key of a {SOURCE} entry "
-                             "(source, count, seed, learnable_in; or index)")
+            raise ValueError(
+                f"objects.{name}.{sorted(keys)[0]}: not a key of a {SOURCE} entry "
+                "(source, count, seed, learnable_in; or index)"
+            )
         random_urdf_root()  # installed?
         if "index" in spec:
             check_index(spec["index"], f"objects.{name}")
@@ -153,7 +154,7 @@ def expand_samples(objects: dict) -> tuple[dict, dict]:
         for member in names:
             if member in objects or member in expanded:
                 raise ValueError(f"objects.{name}: {member} is configured twice")
-            expanded[member] = {"source": SOURCE, "index": int(member[len(PREFIX):])}
+            expanded[member] = {"source": SOURCE, "index": int(member[len(PREFIX) :])}
         members[name] = names
     return expanded, members
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..analysis.objects import POOLED
+from ..base.names import POOLED
 from .figures import model_label, save_figure
 
 GROUP_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"]
@@ -28,8 +28,9 @@ def _rows(table):
     order = []
     groups = [g for g in dict.fromkeys(table["group"]) if g != "all"]
     for group in groups:
-        names = sorted(table[(table["group"] == group) & (table["object"] != POOLED)]["object"]
-                       .unique())
+        names = sorted(
+            table[(table["group"] == group) & (table["object"] != POOLED)]["object"].unique()
+        )
         order += [(group, name) for name in names] + [(group, POOLED)]
     if "all" in set(table["group"]):
         order.append(("all", POOLED))
@@ -47,8 +48,11 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
     colors["all"] = "0.15"
     height = 0.9 + 0.22 * len(order)
     fig, axes = plt.subplots(
-        len(comparisons), len(steps), figsize=(3.3 * len(steps) + 1.6, height * len(comparisons)),
-        squeeze=False, sharey=True,
+        len(comparisons),
+        len(steps),
+        figsize=(3.3 * len(steps) + 1.6, height * len(comparisons)),
+        squeeze=False,
+        sharey=True,
     )
     y = {key: -i for i, key in enumerate(order)}
     for i, comparison in enumerate(comparisons):
@@ -62,8 +66,16 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
             rows = table[(table["comparison"] == comparison) & (table["added"] == step)]
             ax.axvline(0.0, color="0.4", linewidth=0.8)
             if rows.empty:
-                ax.text(0.5, 0.5, "the same model at 0 added", transform=ax.transAxes,
-                        ha="center", va="center", fontsize=7, color="0.4")
+                ax.text(
+                    0.5,
+                    0.5,
+                    "the same model at 0 added",
+                    transform=ax.transAxes,
+                    ha="center",
+                    va="center",
+                    fontsize=7,
+                    color="0.4",
+                )
             for _, row in rows.iterrows():
                 key = (row["group"], row["object"])
                 if key not in y or not np.isfinite(row["diff"]):
@@ -71,15 +83,33 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
                 color = colors[row["group"]]
                 if row["object"] == POOLED:
                     x, low, high = row["diff"], row["ci_low"], row["ci_high"]
-                    ax.fill([low, x, high, x], [y[key], y[key] + 0.3, y[key], y[key] - 0.3],
-                            color=color, alpha=0.85)
-                    ax.text(0.99, y[key], f"I² {100 * row['i2']:.0f} %",
-                            transform=ax.get_yaxis_transform(), fontsize=6, va="center",
-                            ha="right", color=color)
+                    ax.fill(
+                        [low, x, high, x],
+                        [y[key], y[key] + 0.3, y[key], y[key] - 0.3],
+                        color=color,
+                        alpha=0.85,
+                    )
+                    ax.text(
+                        0.99,
+                        y[key],
+                        f"I² {100 * row['i2']:.0f} %",
+                        transform=ax.get_yaxis_transform(),
+                        fontsize=6,
+                        va="center",
+                        ha="right",
+                        color=color,
+                    )
                 else:
-                    ax.errorbar(row["diff"], y[key],
-                                xerr=[[row["diff"] - row["ci_low"]], [row["ci_high"] - row["diff"]]],
-                                fmt="o", color=color, markersize=3, linewidth=0.9, capsize=1.5)
+                    ax.errorbar(
+                        row["diff"],
+                        y[key],
+                        xerr=[[row["diff"] - row["ci_low"]], [row["ci_high"] - row["diff"]]],
+                        fmt="o",
+                        color=color,
+                        markersize=3,
+                        linewidth=0.9,
+                        capsize=1.5,
+                    )
             ax.set_xlim(left - pad, right + 3 * pad)  # room for I^2 on the right
             ax.grid(axis="x", alpha=0.3)
             ax.tick_params(labelsize=7)

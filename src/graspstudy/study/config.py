@@ -163,8 +163,9 @@ def checked_config(config: dict, schema_path) -> dict:
     samples = {n: e for n, e in original.items() if (e or {}).get("learnable_in")}
     config = completed(config, schema_path)
     for name, entry in samples.items():
-        check_survey_fits(name, entry, config["hypotheses"]["count"],
-                          config["dataset"]["per_class"])
+        check_survey_fits(
+            name, entry, config["hypotheses"]["count"], config["dataset"]["per_class"]
+        )
     _check_study(config)
     return config
 
@@ -177,8 +178,12 @@ def with_samples_expanded(config: dict) -> dict:
         return config
     config = copy.deepcopy(config)
     config["objects"] = objects
-    for section, key in (("study", "offline"), ("study", "across_objects"),
-                         ("onpolicy", "objects"), ("engines", "objects")):
+    for section, key in (
+        ("study", "offline"),
+        ("study", "across_objects"),
+        ("onpolicy", "objects"),
+        ("engines", "objects"),
+    ):
         names = (config.get(section) or {}).get(key)
         if names:
             config[section][key] = [m for n in names for m in members.get(n, [n])]
