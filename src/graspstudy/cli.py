@@ -1282,11 +1282,24 @@ def _objects_summary(args) -> None:
         default=[],
         help="learnability.csv of surveys, appended to the page",
     ),
+    arg(
+        "--summaries",
+        type=Path,
+        nargs="*",
+        default=[],
+        help="summary.csv of the runs: each object's headline metrics on the page",
+    ),
 )
 def _objects_forest(args) -> None:
     import pandas as pd
 
-    from .analysis.objects import EFFECT_COLUMNS, POOLED, objects_markdown, objects_table
+    from .analysis.objects import (
+        EFFECT_COLUMNS,
+        POOLED,
+        headline_markdown,
+        objects_markdown,
+        objects_table,
+    )
     from .base.io import atomic_output, read_table, write_csv
     from .plots.objects import plot_objects_forest
 
@@ -1302,6 +1315,8 @@ def _objects_forest(args) -> None:
         from .analysis.learnability import learnability_markdown
 
         page = objects_markdown(table, [str(p) for p in args.tables])
+        for path in args.summaries:
+            page += "\n" + headline_markdown(read_table(path, ("object", "model")), str(path))
         for path in args.learnability:
             page += "\n" + learnability_markdown(
                 read_table(path, ("object", "learnable")), str(path)

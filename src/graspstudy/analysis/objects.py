@@ -243,3 +243,35 @@ def objects_markdown(table: pd.DataFrame, sources, metric="test_balanced_error")
             f"{int(r['n'])} | {r['diff']:+.3f} [{r['ci_low']:+.3f}, {r['ci_high']:+.3f}] |"
         )
     return "\n".join(lines) + "\n"
+
+
+HEADLINE = (
+    ("error_mean", "validation error"),
+    ("test_balanced_error_mean", "test balanced error"),
+    ("test_auc_mean", "test AUC"),
+)
+
+
+def headline_markdown(summary: pd.DataFrame, source: str, added=50) -> str:
+    """Each object's headline metrics after ``added`` labels (``summary.csv``): the paper's
+    validation error beside the balanced error and the AUC on the test set, per model and
+    strategy of the main study (replicate 0)."""
+    rows = summary[
+        summary["strategy"].isin(["random", "uncertainty"])
+        & summary["model"].isin(["klr", "ssklr"])
+    ]
+    if "kernel" in rows.columns:
+        rows = rows[rows["kernel"] == "geodesic"]
+    header = " | ".join(label for _, label in HEADLINE)
+    lines = [
+        f"## Each object's headline after {added} added ({source})",
+        "",
+        "The main study's curves (replicate 0), means over its realizations.",
+        "",
+        f"| object | model | strategy | {header} |",
+        "|---|---|---|---|---|---|",
+    ]
+    for _, r in rows.sort_values(["object", "model", "strategy"]).iterrows():
+        values = " | ".join(f"{r[f'{column}@{added}']:.3f}" for column, _ in HEADLINE)
+        lines.append(f"| {r['object']} | {r['model']} | {r['strategy']} | {values} |")
+    return "\n".join(lines) + "\n"
