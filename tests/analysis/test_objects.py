@@ -60,7 +60,7 @@ def test_each_object_is_its_mean_difference_over_replicates():
     )
     se = difference.std(ddof=1) / np.sqrt(len(difference))
     assert row["diff"].item() == pytest.approx(difference.mean(), abs=1e-6)
-    assert row["se"].item() == pytest.approx(se)
+    assert row["se"].item() == pytest.approx(se, rel=1e-3)  # from the 6-decimal interval
     assert row["ci_high"].item() == pytest.approx(
         difference.mean() + t.ppf(0.975, 3) * se, abs=1e-6
     )

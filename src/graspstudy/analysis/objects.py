@@ -18,11 +18,10 @@ import warnings
 
 import numpy as np
 import pandas as pd
-from scipy.stats import chi2
+from scipy.stats import chi2, t
 
 from ..base.names import CHECKPOINTS, POOLED
-from .replicates import comparisons, paired_over_replicates
-from .summary import tested_at_initial_step
+from .replicates import replicate_tests
 
 # lower is better for the error, higher for the AUC: the differences keep their sign
 METRICS = ("test_balanced_error", "test_auc")
@@ -54,50 +53,36 @@ def comparison_name(model, strategy, base_model, base_strategy) -> str:
 
 def object_effects(means: pd.DataFrame, groups: dict, steps=CHECKPOINTS) -> pd.DataFrame:
     """One row per object, metric, comparison and step (of ``steps``) where at least two
-    replicates hold both curves: the mean paired difference over replicates, its standard
-    error and 95 % t interval. ``means``: each replicate's means (``replicate_means``);
-    ``groups``: each object's group (library, user mesh, pybullet_random)."""
-    rows = []
-    metrics = [m for m in METRICS if m in means.columns]
-    for obj, table in means.groupby("object", sort=True):
-        curves = sorted(set(zip(table["model"], table["strategy"])))
-        models = sorted({m for m, _ in curves})
-        strategies = sorted({s for _, s in curves})
-        for metric in metrics:
-            wide = table.pivot_table(
-                index=["step", "replicate"], columns=["model", "strategy"], values=metric
-            )
-            for this, other in comparisons(models, strategies):
-                if this not in wide.columns or other not in wide.columns:
-                    continue
-                for step in steps:
-                    if step not in wide.index.get_level_values("step"):
-                        continue
-                    if step == 0 and not tested_at_initial_step(this[1], other[1], strategies):
-                        continue
-                    pair = wide.xs(step, level="step")[[this, other]].dropna()
-                    if len(pair) < 2:
-                        continue
-                    difference = (pair[this] - pair[other]).to_numpy()
-                    test = paired_over_replicates(pair[this], pair[other])
-                    rows.append(
-                        {
-                            "group": groups.get(obj, "library"),
-                            "object": obj,
-                            "metric": metric,
-                            "comparison": comparison_name(*this, *other),
-                            "added": step,
-                            "n": test["replicates"],
-                            "diff": test["diff"],
-                            "se": float(difference.std(ddof=1) / np.sqrt(len(difference))),
-                            "ci_low": test["ci_low"],
-                            "ci_high": test["ci_high"],
-                            "p": test["p_vs_baseline"],
-                        }
-                    )
-    if not rows:
-        raise ValueError("no object has two replicates with both curves of a comparison")
-    return pd.DataFrame(rows)
+    replicates hold both curves: the mean paired difference over replicates with its 95 %
+    t interval and p (``replicate_tests``), and its standard error. ``means``: each
+    replicate's means (``replicate_means``); ``groups``: each object's group (library, user
+    mesh, pybullet_random)."""
+    tests = replicate_tests(means, steps, METRICS)
+    half = tests["ci_high"] - tests["diff"]
+    return pd.DataFrame(
+        {
+            "group": [groups.get(o, "library") for o in tests["object"]],
+            "object": tests["object"],
+            "metric": tests["metric"],
+            "comparison": [
+                comparison_name(*row)
+                for row in zip(
+                    tests["model"],
+                    tests["strategy"],
+                    tests["baseline_model"],
+                    tests["baseline_strategy"],
+                )
+            ],
+            "added": tests["added"],
+            "n": tests["replicates"],
+            "diff": tests["diff"],
+            # the t interval's half-width over its quantile: the mean's standard error
+            "se": half / t.ppf(0.975, tests["replicates"] - 1),
+            "ci_low": tests["ci_low"],
+            "ci_high": tests["ci_high"],
+            "p": tests["p_vs_baseline"],
+        }
+    )
 
 
 def pool(effects: pd.DataFrame) -> dict:

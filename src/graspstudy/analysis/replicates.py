@@ -99,11 +99,11 @@ def paired_over_replicates(a, b) -> dict:
     }
 
 
-def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS) -> pd.DataFrame:
-    """The headline comparisons at ``steps`` added samples, per object and metric, paired
-    over the replicates that have both curves; ``p_holm_vs_baseline`` is Holm's correction
-    over every test of the table (one family)."""
-    metrics = [m for m in METRICS if m in means.columns]
+def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS, metrics=METRICS) -> pd.DataFrame:
+    """The headline comparisons at ``steps`` added samples, per object and metric (of
+    ``metrics``), paired over the replicates that have both curves; ``p_holm_vs_baseline``
+    is Holm's correction over every test of the table (one family)."""
+    metrics = [m for m in metrics if m in means.columns]
     rows = []
     for obj, table in means.groupby("object", sort=True):
         curves = sorted(set(zip(table["model"], table["strategy"])))
