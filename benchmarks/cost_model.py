@@ -23,7 +23,7 @@ its wall time the job-seconds over C cores.
 For any other configuration at the reference's sizes (more objects, replicates, fewer
 analyses), job by job from the DAG:
 
-    python benchmarks/cost_model.py --predict CONFIG RUN --reference-config RUN_CONFIG
+    python benchmarks/cost_model.py --predict CONFIG RUN --reference-config RUN_CONFIG [--measured]
 
 lists the jobs of CONFIG's DAG (``snakemake --dry-run``) and gives each the mean seconds of
 the reference run's jobs of the same rule and wildcards other than the object, replicate,
@@ -142,32 +142,53 @@ def dag(config: Path, workdir: Path, forceall=False) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def predict(config: Path, reference: Path, reference_config: Path, cores: int) -> None:
-    """Job-seconds of ``config``'s DAG from the reference run's jobs (module docstring)."""
+def benchmarked(jobs: pd.DataFrame, folder: Path) -> pd.Series:
+    """Each job's seconds from its benchmark file under ``folder`` (NaN where none)."""
+    return pd.Series(
+        [
+            float(pd.read_csv(folder / path, sep="\t")["s"].sum())
+            if isinstance(path, str) and (folder / path).is_file()
+            else np.nan
+            for path in jobs["benchmark"]
+        ],
+        index=jobs.index,
+    )
+
+
+def predict(config: Path, reference: Path, reference_config: Path, cores: int, measured=False):
+    """Job-seconds of ``config``'s DAG from the reference run's jobs (module docstring);
+    with ``measured``, beside what the run in the working directory took."""
     done = dag(reference_config.resolve(), reference, forceall=True)
-    done = done[done["benchmark"].notna()].copy()
-    done["seconds"] = [
-        float(pd.read_csv(reference / path, sep="\t")["s"].sum())
-        if (reference / path).is_file()
-        else np.nan
-        for path in done["benchmark"]
-    ]
+    done["seconds"] = benchmarked(done, reference)
     done = done.dropna(subset=["seconds"])
     by_key = done.groupby("key")["seconds"].mean()
     by_rule = done.groupby("rule")["seconds"].mean()
     todo = dag(config.resolve(), Path.cwd(), forceall=True)
     todo["seconds"] = todo["key"].map(by_key).fillna(todo["rule"].map(by_rule))
     unknown = sorted(todo[todo["seconds"].isna()]["rule"].unique())
-    per_rule = todo.groupby("rule").agg(jobs=("rule", "size"), seconds=("seconds", "sum"))
-    per_object = todo.dropna(subset=["object"]).groupby("object")["seconds"].sum()
+    columns = {"jobs": ("rule", "size"), "seconds": ("seconds", "sum")}
+    shown = ["seconds"]
+    if measured:
+        todo["measured"] = benchmarked(todo, Path.cwd())
+        columns["measured"] = ("measured", "sum")
+        shown.append("measured")
+    per_rule = todo.groupby("rule").agg(**columns)
+    per_object = todo.dropna(subset=["object"]).groupby("object")[shown].sum()
     total = float(todo["seconds"].sum())
     print(per_rule.sort_values("seconds", ascending=False).round(0).to_string())
-    print("\nper object (job-seconds):", ", ".join(f"{o} {s:.0f}" for o, s in per_object.items()))
+    print("\nper object (job-seconds):")
+    print(per_object.round(0).to_string())
     print(
         f"\n{config}: {len(todo)} jobs, about {total:.0f} job-seconds, {total / cores / 60:.0f} "
         f"min on {cores} cores (from {reference}'s {len(done)} benchmarked jobs)"
         + (f"; no reference for {', '.join(unknown)}" if unknown else "")
     )
+    if measured:
+        actual = float(todo["measured"].sum())
+        print(
+            f"measured: {actual:.0f} job-seconds ({actual / total:.2f} of the prediction), "
+            f"{int(todo['measured'].notna().sum())} of {len(todo)} jobs benchmarked"
+        )
 
 
 def main():
@@ -175,6 +196,11 @@ def main():
     parser.add_argument("--predict", type=Path, help="a configuration to predict job by job")
     parser.add_argument(
         "--reference-config", type=Path, help="with --predict: the configuration RUN ran"
+    )
+    parser.add_argument(
+        "--measured",
+        action="store_true",
+        help="with --predict, run where CONFIG has run: its own job-seconds beside",
     )
     parser.add_argument("runs", type=Path, nargs="+")
     parser.add_argument("--objects", type=int, default=2)
@@ -186,7 +212,7 @@ def main():
     if args.predict:
         if len(args.runs) != 1 or args.reference_config is None:
             parser.error("--predict takes one RUN and --reference-config")
-        predict(args.predict, args.runs[0], args.reference_config, args.cores)
+        predict(args.predict, args.runs[0], args.reference_config, args.cores, args.measured)
         return
     table = pd.concat([jobs(folder) for folder in args.runs], ignore_index=True)
     model = fit(table)
