@@ -1,7 +1,7 @@
 # Which of pybullet's random objects (pybullet_data/random_urdfs: Bousmalis et al. 2018;
 # pybullet's KukaDiverseObjectEnv, Quillen et al. 2018) the paper's edge hypotheses and the
 # simulated Barrett hand can learn on: a seeded sample of 50, each with its descriptors,
-# 400 hypotheses labeled in the simulation, and results/random_survey/learnability.csv (and
+# 200 hypotheses labeled in the simulation, and results/random_survey/learnability.csv (and
 # figures/learnability.png): the held share with its Wilson interval, judged for the
 # cross-object study's 2000 hypotheses per object (workflow/configs/random_objects.yaml
 # draws its objects from the learnable ones). Needs the extra: pip install -e '.[objects]'
@@ -15,7 +15,7 @@ objects:
   random: {source: pybullet_random, count: 50, seed: 0}
 
 hypotheses:
-  count: 400
+  count: 200
 labels:
   chunks: 1
 recordings: none
