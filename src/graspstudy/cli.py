@@ -1283,6 +1283,13 @@ def _objects_summary(args) -> None:
         help="learnability.csv of surveys, appended to the page",
     ),
     arg(
+        "--runs",
+        nargs="*",
+        default=[],
+        help="how the page names each table's run (its summary's too, in the same order), "
+        "then each survey's, e.g. 'workflow/configs/objects.yaml at 318f62c'; default the paths",
+    ),
+    arg(
         "--summaries",
         type=Path,
         nargs="*",
@@ -1314,13 +1321,17 @@ def _objects_forest(args) -> None:
     if args.markdown:
         from .analysis.learnability import learnability_markdown
 
-        page = objects_markdown(table, [str(p) for p in args.tables])
-        for path in args.summaries:
-            page += "\n" + headline_markdown(read_table(path, ("object", "model")), str(path))
-        for path in args.learnability:
-            page += "\n" + learnability_markdown(
-                read_table(path, ("object", "learnable")), str(path)
-            )
+        def named(paths, offset=0):
+            return [
+                args.runs[offset + k] if offset + k < len(args.runs) else str(p)
+                for k, p in enumerate(paths)
+            ]
+
+        page = objects_markdown(table, named(args.tables))
+        for path, name in zip(args.summaries, named(args.summaries)):
+            page += "\n" + headline_markdown(read_table(path, ("object", "model")), name)
+        for path, name in zip(args.learnability, named(args.learnability, len(args.tables))):
+            page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")), name)
         with atomic_output(args.markdown) as tmp:
             tmp.write_text(page)
     plot_objects_forest(table, args.figure)
