@@ -216,6 +216,17 @@ def _label(args) -> None:
     print(f"{obj.name}: {len(labels)} grasps, " + ", ".join(f"{k} {v}" for k, v in counts.items()))
 
 
+def _fixed_grasp_inputs(args):
+    """(object, hypotheses, dataset) of the stages that execute the labeled and test grasps."""
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_json, read_table
+    from .geometry.objects import GraspObject
+
+    data = read_json(args.dataset, ("labeled", "test"))
+    hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
+    return GraspObject.load(args.object), hypotheses, data
+
+
 @command(
     "robust-labels",
     "execute the labeled and a sample of the test hypotheses many times under execution noise",
@@ -235,17 +246,6 @@ def _label(args) -> None:
     SIM_PARAMS,
     PROGRESS,
 )
-def _fixed_grasp_inputs(args):
-    """(object, hypotheses, dataset) of the stages that execute the labeled and test grasps."""
-    from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_json, read_table
-    from .geometry.objects import GraspObject
-
-    data = read_json(args.dataset, ("labeled", "test"))
-    hypotheses = read_table(args.hypotheses, ("id", *GRASP_COLUMNS))
-    return GraspObject.load(args.object), hypotheses, data
-
-
 def _robust_labels(args) -> None:
     from .base.io import write_parquet
     from .sim.labeling import robust_labels

@@ -120,3 +120,12 @@ def test_realization_ranges_of_jobs_cover_every_realization_once():
     assert list(realization_numbers(20)) == list(range(20))
     with pytest.raises(ValueError, match="part 4 is outside 0..3"):
         realization_numbers(20, 4, 6)
+
+
+def test_every_command_runs_its_own_handler():
+    """A helper placed between a command's declaration and its handler would be registered
+    in the handler's place: each command runs the function named after it."""
+    from graspstudy.cli import COMMANDS
+
+    for name, _, _, _, handler in COMMANDS:
+        assert handler.__name__ == "_" + name.replace("-", "_"), name
