@@ -21,6 +21,7 @@ labels:
 recordings: none
 learnability:
   hypotheses: 2000
+  survey: true                # labels only: no datasets of 100 held per object needed
 
 study:
   offline: []

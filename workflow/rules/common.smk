@@ -364,8 +364,10 @@ def replicate_curves(objects=OFFLINE):
 
 # the comparison across objects (workflow/rules/replicates.smk): its objects and their groups
 ACROSS = STUDY["across_objects"]
-# the objects something learns on (the others, as in a survey, are only labeled)
-LEARNED = [o for o in OBJECTS if o in set(OFFLINE) | set(ONPOLICY["objects"]) | set(ACROSS)]
+# the objects with a dataset (and its recordings and closure table): every object, but in a
+# survey (learnability.survey) only those something learns on
+LEARNED = [o for o in OBJECTS if not config["learnability"]["survey"]
+           or o in set(OFFLINE) | set(ONPOLICY["objects"]) | set(ACROSS)]
 ACROSS_SUMMARY = len(ACROSS) > 1 and REPLICATES > 1 and bool(REPLICATE_MODELS)
 
 

@@ -108,6 +108,12 @@ properties:
         description: >
           the hypotheses per object of the study the held shares are judged for (a survey
           labels fewer); null: hypotheses.count
+      survey:
+        type: boolean
+        default: false
+        description: >
+          a survey labels its objects only: no datasets, recordings or closure table for the
+          objects nothing learns on (they need not hold the protocol's labeled set)
   engines:
     type: object
     additionalProperties: false
