@@ -191,3 +191,21 @@ def test_a_survey_judged_for_a_larger_protocol_is_refused(fake_pybullet_data, tm
         r"class; this study has 1000",
     ):
         checked_config(config, SCHEMA)
+
+
+def test_a_member_shipped_broken_is_replaced_and_named(fake_pybullet_data):
+    obj = fake_pybullet_data / "random_urdfs" / "003" / "003.obj"
+    obj.write_text(
+        "\n".join(
+            "v nan nan nan" if line.startswith("v ") else line
+            for line in obj.read_text().splitlines()
+        )
+    )
+    drawn = [sample({"count": 11, "seed": s}, "objects.random") for s in range(5)]
+    assert all(len(d) == 11 and 3 not in d for d in drawn)
+    with pytest.raises(
+        ValueError, match="objects.random.count: 12 objects asked for, .*1 of them are broken"
+    ):
+        sample({"count": 12, "seed": 0}, "objects.random")
+    with pytest.raises(ValueError, match="objects.one.index: 3: its OBJ's vertices are not"):
+        expand_samples({"one": {"source": "pybullet_random", "index": 3}})

@@ -124,7 +124,30 @@ def sample(entry: dict, where: str) -> list[int]:
     if count > len(pool):
         raise ValueError(f"{where}.count: {count} objects asked for, {source}")
     rng = np.random.default_rng(seed)
-    return sorted(int(i) for i in rng.choice(pool, size=count, replace=False))
+    drawn = [int(i) for i in rng.choice(pool, size=count, replace=False)]
+    # a member pybullet ships broken is replaced by a further draw from the rest
+    while broken := [i for i in drawn if not usable(i)]:
+        rest = [i for i in pool if i not in drawn]
+        if len(rest) < len(broken):
+            raise ValueError(
+                f"{where}.count: {count} objects asked for, {source}, and "
+                f"{len(broken)} of them are broken ({broken[0]:03d}: {BROKEN})"
+            )
+        kept = [i for i in drawn if i not in broken]
+        drawn = kept + [int(i) for i in rng.choice(rest, size=len(broken), replace=False)]
+        pool = [i for i in pool if i not in broken]
+    return sorted(drawn)
+
+
+BROKEN = "its OBJ's vertices are not finite"
+
+
+def usable(index: int) -> bool:
+    """Whether object ``index``'s OBJ has only finite vertices (pybullet 3.2.7 ships 168
+    with every vertex NaN)."""
+    path = random_urdf_root() / f"{index:03d}" / f"{index:03d}.obj"
+    rows = [line.split()[1:4] for line in path.read_text().splitlines() if line.startswith("v ")]
+    return bool(rows) and bool(np.isfinite(np.array(rows, dtype=float)).all())
 
 
 def expand_samples(objects: dict) -> tuple[dict, dict]:
@@ -148,6 +171,8 @@ def expand_samples(objects: dict) -> tuple[dict, dict]:
         random_urdf_root()  # installed?
         if "index" in spec:
             check_index(spec["index"], f"objects.{name}")
+            if not usable(spec["index"]):
+                raise ValueError(f"objects.{name}.index: {spec['index']}: {BROKEN}")
             expanded[name] = {"source": SOURCE, "index": spec["index"]}
             continue
         names = [f"{PREFIX}{i:03d}" for i in sample(spec, f"objects.{name}")]
