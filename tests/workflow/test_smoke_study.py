@@ -269,7 +269,8 @@ def test_the_comparisons_across_objects_are_per_object_and_pooled(study):
     assert ((pooled["ci_low"] <= pooled["diff"]) & (pooled["diff"] <= pooled["ci_high"])).all()
     assert pooled["i2"].between(0, 1).all() and (pooled["tau2"] >= 0).all()
     assert (results / "figures" / "objects_forest.png").read_bytes()[:8] == PNG
-    assert "across 2 objects, ssklr - klr (random)" in (results / "findings.rst").read_text()
+    findings = (results / "findings.rst").read_text()
+    assert "across 2 library objects, ssklr - klr (random)" in findings
     learnability = pd.read_csv(results / "learnability.csv")
     assert list(learnability["object"]) == ["table_tennis_paddle", "watering_can"]
     assert (learnability["labeled"] == 600).all()
@@ -443,14 +444,15 @@ def test_the_summary_is_a_function_of_its_curves(study, tmp_path):
 
     results = study / "results"
     # the curves of the summary: all but the unlabeled-size ones (``_u{size}``) and the
-    # wider grid's (``summary_wide.csv``)
+    # wider grid's (``summary_wide.csv``), of the offline object (the watering can's are the
+    # comparison across objects')
+    offline = results / "table_tennis_paddle"
     curves = sorted(
         str(p)
-        for p in results.glob("*/curves/*.parquet")
+        for p in offline.glob("curves/*.parquet")
         if not re.search(r"_u\d+$", p.stem) and "_wide_" not in p.stem
     )
-    selections = sorted(str(p) for p in results.glob("*/selection/*.json"))
-    offline = results / "table_tennis_paddle"
+    selections = sorted(str(p) for p in offline.glob("selection/*.json"))
     out = tmp_path / "summary.csv"
     argv = ["aggregate", str(tmp_path / "stats.parquet"), str(out), *curves]
     argv += [
