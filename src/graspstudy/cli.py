@@ -1200,18 +1200,22 @@ def _unlabeled_size(args) -> None:
     print(table.to_string(index=False))
 
 
+# the curves of independent replicates (replicates, objects-summary)
+REPLICATE_CURVES = arg(
+    "curves",
+    type=Path,
+    nargs="+",
+    help="results/{object}/curves/*.parquet (replicate 0) and "
+    "results/{object}/replicates/{k}/curves/*.parquet",
+)
+
+
 @command(
     "replicates",
     "the headline comparisons paired over independent replicates: table and figures",
     arg("output", type=Path, help="replicates.csv"),
     arg("figures", type=Path, help="folder for {object}_replicates.png/pdf"),
-    arg(
-        "curves",
-        type=Path,
-        nargs="+",
-        help="results/{object}/curves/*.parquet (replicate 0) and "
-        "results/{object}/replicates/{k}/curves/*.parquet",
-    ),
+    REPLICATE_CURVES,
 )
 def _replicates(args) -> None:
     from .analysis.replicates import (
@@ -1239,13 +1243,7 @@ def _replicates(args) -> None:
     "(random effects): objects.csv and the forest plot",
     arg("output", type=Path, help="objects.csv"),
     arg("figure", type=Path, help="the forest plot, objects_forest.png (and .pdf)"),
-    arg(
-        "curves",
-        type=Path,
-        nargs="+",
-        help="results/{object}/curves/*.parquet (replicate 0) and "
-        "results/{object}/replicates/{k}/curves/*.parquet",
-    ),
+    REPLICATE_CURVES,
     arg(
         "--groups",
         type=_json,
