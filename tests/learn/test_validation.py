@@ -14,7 +14,7 @@ def _labeled(n=10):
 @pytest.mark.parametrize(
     "bad, message",
     [
-        (np.zeros((5, 6)), r"shape \(n, 7\).*got shape \(5, 6\)"),
+        (np.zeros((5, 6)), r"got 6 feature\(s\) \(shape \(5, 6\)\); grasp rows have 7: x, y"),
         (np.zeros(7), r"got shape \(7,\)"),
     ],
 )
@@ -46,9 +46,11 @@ def test_quaternion_off_unit_norm_names_the_row():
 @pytest.mark.parametrize(
     "labels, message",
     [
-        ([1, 0, 1, -1, 1, -1, 1, -1, 1, -1], "row 1 has label 0"),
-        (["yes", "no"] * 5, "row 0 has label 'yes'"),
-        ([1] * 10, "both classes"),
+        ([1, 0, 1, -1, 1, -1, 1, -1, 1, -1], r"3 classes \(-1, 0, 1\); a grasp model needs two"),
+        (["yes"] * 10, r"one class only \('yes'\)"),
+        ([1] * 10, r"one class only \(1\)"),
+        (np.array([1, "no"] * 5, dtype=object), "labels of mixed types do not order"),
+        ([1.0, np.inf] * 5, "row 1 has label inf"),
         ([1, -1], "expected 10 labels"),
     ],
 )

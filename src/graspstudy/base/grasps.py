@@ -1,6 +1,7 @@
 """Grasp rows ``x, y, z, qw, qx, qy, qz`` (object frame, metres, unit quaternion scalar first).
 
-Validation lives here, at the boundary, so the numerical core can assume clean input.
+Validation lives here, at the boundary, so the numerical core can assume clean input: rows
+come as arrays in that column order or as frames read by their column names.
 """
 
 from __future__ import annotations
@@ -12,10 +13,18 @@ QUATERNION_TOLERANCE = 1e-3
 ARROW_LENGTH = 0.03  # m: approach arrows (figures, recordings) end at the grasp position
 
 
-def as_grasp_rows(X, name: str = "X") -> np.ndarray:
-    """Return ``X`` as a float (n, 7) array, or raise ``ValueError`` naming the bad row."""
+def as_grasp_rows(X, name: str = "X", other_columns=()) -> np.ndarray:
+    """Return ``X`` as a float (n, 7) array, or raise ``ValueError`` naming the bad row.
+
+    A frame (anything with ``columns``: pandas, polars) is read by its column names, so a
+    scalar-last one (``qx, qy, qz, qw``: scipy's and ROS's order) is reordered; columns
+    neither of the seven nor among ``other_columns`` (a caller's known extras, ignored) are
+    refused, as are missing ones.
+    """
+    if hasattr(X, "columns"):
+        X = _frame_rows(X, name, other_columns)
     X = np.asarray(X, dtype=float)
-    if X.ndim != 2 or X.shape[1] != 7:
+    if X.ndim != 2:
         raise ValueError(
             f"{name}: expected grasp rows of shape (n, 7) with columns "
             f"{', '.join(GRASP_COLUMNS)}; got shape {X.shape}"
@@ -23,7 +32,14 @@ def as_grasp_rows(X, name: str = "X") -> np.ndarray:
     bad = ~np.isfinite(X).all(axis=1)
     if bad.any():
         row = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"{name}: row {row} has a non-finite value: {X[row].tolist()}")
+        raise ValueError(
+            f"{name}: row {row} has a non-finite value (NaN or inf): {X[row].tolist()}"
+        )
+    if X.shape[1] != 7:
+        raise ValueError(
+            f"{name}: got {X.shape[1]} feature(s) (shape {X.shape}); grasp rows have 7: "
+            f"{', '.join(GRASP_COLUMNS)}"
+        )
     norms = np.linalg.norm(X[:, 3:], axis=1)
     off = np.abs(norms - 1.0) > QUATERNION_TOLERANCE
     if off.any():
@@ -33,6 +49,21 @@ def as_grasp_rows(X, name: str = "X") -> np.ndarray:
             f"unit quaternions (qw, qx, qy, qz) must be within {QUATERNION_TOLERANCE} of norm 1"
         )
     return X
+
+
+def _frame_rows(frame, name, other_columns) -> np.ndarray:
+    columns = [str(column) for column in frame.columns]
+    repeated = sorted({column for column in columns if columns.count(column) > 1})
+    if repeated:
+        raise ValueError(f"{name}: column {repeated[0]!r} appears more than once")
+    expected = f"expected columns {', '.join(GRASP_COLUMNS)} (in any order)"
+    missing = [column for column in GRASP_COLUMNS if column not in columns]
+    if missing:
+        raise ValueError(f"{name}: no column {', '.join(missing)}; {expected}")
+    unknown = [c for c in columns if c not in GRASP_COLUMNS and c not in other_columns]
+    if unknown:
+        raise ValueError(f"{name}: unknown column {', '.join(map(repr, unknown))}; {expected}")
+    return np.column_stack([np.asarray(frame[column], dtype=float) for column in GRASP_COLUMNS])
 
 
 def as_labels(y, n: int, name: str = "y", both_classes: bool = True) -> np.ndarray:

@@ -11,16 +11,16 @@ from scipy.special import expit
 from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils.validation import check_is_fitted
 
-from ..base.grasps import as_grasp_rows, as_labels
+from ..base.grasps import as_grasp_rows
 from ..base.names import MODEL_NAMES, ROTATIONS, SOLVERS
 from .gaussian_process import JointGaussianProcess
+from .inputs import CLASSES, encode_labels, record_input, split_labeled
 from .kernels import ProjectedGram, bandwidths, joint_kernel
 from .lowrank import LowRankGram, solve_low_rank
 from .soft_labels import soft_labels
 from .solvers import DIRECT_SIZE, newton_steps, solve
 from .spreading import JointLabelSpreading
 
-CLASSES = np.array([-1, 1])
 MARGINALS = ("paper", "consistent")  # SSKLR's readings of p_m in eq. (3)
 LIKELIHOODS = ("mean", "sum")  # the labeled log-likelihood: averaged (MaxEnt) or eq. (1)'s sum
 
@@ -56,11 +56,12 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
     # --- the two entry points ------------------------------------------------------------
 
     def fit(self, X, y, X_unlabeled=None):
-        """Fit on grasp rows ``X`` with labels ``y`` (-1/+1; NaN marks an unlabeled row) and
-        optional unlabeled rows ``X_unlabeled``; bandwidths default to those of all rows
-        the model uses."""
+        """Fit on grasp rows ``X`` (an array, or a frame by its column names) with labels
+        ``y`` (any two classes, the second the success; a missing label, NaN or None, marks
+        an unlabeled row) and optional unlabeled rows ``X_unlabeled``; bandwidths default to
+        those of all rows the model uses."""
         self._check_params()
-        X_l, y_l, X_u = _split_labeled(X, y, X_unlabeled)
+        classes, X_l, y_l, X_u = split_labeled(X, y, X_unlabeled)
         if not self.uses_unlabeled:
             X_u = X_u[:0]
         rows = np.vstack([X_l, X_u])
@@ -79,17 +80,21 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             )
         self._fit_on_indices = False
         self._fit_gram(gram, labeled, y_l, unlabeled, None)
+        self.classes_ = classes
+        record_input(self, X)
         return self._keep_for_prediction(gram)
 
     def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
         """Fit on rows of a precomputed ``ProjectedGram`` (or ``LowRankGram``): ``labeled``
         with labels ``y``, and ``unlabeled`` (ignored by models without unlabeled data).
         No eigendecomposition per fit; ``warm_start``: a model fit on the same Gram."""
-        labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
+        labeled, (classes, y), unlabeled = self._check_gram(gram, labeled, y, unlabeled)
         self._fit_on_indices = True
-        return self._fit_gram(
+        self._fit_gram(
             gram, labeled, y, unlabeled if self.uses_unlabeled else unlabeled[:0], warm_start
         )
+        self.classes_ = classes
+        return self
 
     def _fit_gram(self, gram, labeled, y, unlabeled, warm_start):
         raise NotImplementedError
@@ -131,7 +136,7 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
             raise ValueError("labeled and unlabeled indices overlap")
         if len(np.unique(labeled)) != len(labeled) or len(np.unique(unlabeled)) != len(unlabeled):
             raise ValueError("indices must not repeat")
-        return labeled, as_labels(y, len(labeled)), unlabeled
+        return labeled, encode_labels(y, len(labeled)), unlabeled
 
     def _in_scale(self, c, weights, n_labeled):
         """(c, marginal weights) of the problem as solved: as given for the mean
@@ -219,11 +224,12 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
     def decision_function(self, X) -> np.ndarray:
         """The score s(x) = sum_i alpha_i k(x_i, x).
 
-        ``X``: grasp rows (m, 7) for a model fit on rows, or integer indices into the
-        Gram for a model fit with ``fit_indices`` (then the projected kernel is used).
+        ``X``: grasp rows (m, 7) or a frame with their columns for a model fit on rows, or
+        integer indices into the Gram for a model fit with ``fit_indices`` (then the
+        projected kernel is used).
         """
         check_is_fitted(self, "alpha_")
-        X = np.asarray(X)
+        X = as_grasp_rows(X) if hasattr(X, "columns") else np.asarray(X)
         gram = self.gram_
         low_rank = isinstance(gram, LowRankGram)
         if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
@@ -242,7 +248,8 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         return K @ self.alpha_
 
     def predict_proba(self, X) -> np.ndarray:
-        """p(y | x), columns for ``classes_ = [-1, +1]``: p(+1|x) = e^s / (e^s + e^-s)."""
+        """p(y | x), columns for ``classes_`` (the second, +1 in eq. (3), is the success):
+        p(+1|x) = e^s / (e^s + e^-s)."""
         p = expit(2 * self.decision_function(X))
         return np.column_stack([1 - p, p])
 
@@ -370,7 +377,7 @@ class SSKLR(_KernelLogisticRegression):
         :func:`graspstudy.learn.solvers.newton_steps`, to run beside other fits').
         ``soft_kernel(unlabeled, labeled, k)``: (the raw kernel between them, their ``k``
         nearest unlabeled rows ranked or None), from a block shared by the fits."""
-        labeled, y, unlabeled = self._check_gram(gram, labeled, y, unlabeled)
+        labeled, (_, y), unlabeled = self._check_gram(gram, labeled, y, unlabeled)
         K_ul = neighbours = None
         if soft_kernel is not None:
             K_ul, neighbours = soft_kernel(
@@ -527,20 +534,6 @@ class _RowGrams:
 
 
 _ROW_GRAMS = _RowGrams()
-
-
-def _split_labeled(X, y, X_unlabeled):
-    """(labeled rows, their labels, unlabeled rows) from rows ``X`` with labels ``y``, where
-    NaN marks an unlabeled row (scikit-activeml's convention), and ``X_unlabeled``."""
-    X = as_grasp_rows(X, "X")
-    y = np.asarray(y)
-    if y.ndim != 1 or len(y) != len(X):
-        raise ValueError(f"y: expected {len(X)} labels, got shape {y.shape}")
-    missing = np.isnan(y) if y.dtype.kind == "f" else np.zeros(len(y), dtype=bool)
-    X_u = X[missing]
-    if X_unlabeled is not None:
-        X_u = np.vstack([X_u, as_grasp_rows(X_unlabeled, "X_unlabeled")])
-    return X[~missing], as_labels(y[~missing], int((~missing).sum())), X_u
 
 
 def _as_indices(index, size, name) -> np.ndarray:

@@ -18,11 +18,10 @@ from sklearn.gaussian_process import GaussianProcessClassifier
 from sklearn.gaussian_process.kernels import ConstantKernel, Kernel
 from sklearn.utils.validation import check_is_fitted
 
-from ..base.grasps import as_grasp_rows, as_labels
 from ..base.names import ROTATIONS
+from .inputs import CLASSES, encode_labels, record_input, split_labeled
 from .kernels import bandwidths, joint_kernel, prediction_samples
 
-CLASSES = np.array([-1, 1])
 AMPLITUDES = (1.0, 3.0, 10.0, 30.0, 100.0)  # the selection grid of the prior variance
 
 
@@ -94,22 +93,26 @@ class JointGaussianProcess(ClassifierMixin, BaseEstimator):
             raise ValueError(f"amplitude must be positive, got {self.amplitude!r}")
         if self.rotation not in ROTATIONS:
             raise ValueError(f"rotation must be one of {ROTATIONS}, got {self.rotation!r}")
-        labels = as_labels(y, len(samples))
+        classes, labels = encode_labels(y, len(samples))
         covariance = ConstantKernel(self.amplitude, "fixed") * kernel
         self.gp_ = GaussianProcessClassifier(covariance, optimizer=None).fit(samples, labels)
-        self.classes_ = CLASSES.copy()
+        self.classes_ = classes
         self.n_features_in_ = 7
         return self
 
     def fit(self, X, y, X_unlabeled=None):
-        """Fit on grasp rows ``X`` with labels ``y`` (-1/+1); ``X_unlabeled`` is not used."""
-        X = as_grasp_rows(X, "X")
+        """Fit on grasp rows ``X`` with labels ``y`` (any two classes; rows with a missing
+        label, and ``X_unlabeled``, are not used)."""
+        classes, rows, y, _ = split_labeled(X, y, X_unlabeled)
         if self.sigma_s is None or self.sigma_r is None:
-            sigma_s, sigma_r = bandwidths(X, self.rotation)
+            sigma_s, sigma_r = bandwidths(rows, self.rotation)
         else:
             sigma_s, sigma_r = self.sigma_s, self.sigma_r
         self.gram_ = None
-        return self._fit(JointKernel(sigma_s, sigma_r, self.rotation), X, y)
+        self._fit(JointKernel(sigma_s, sigma_r, self.rotation), rows, y)
+        self.classes_ = classes  # the user's: the fit saw them as -1/+1
+        record_input(self, X)
+        return self
 
     def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
         """Fit on the grasps ``labeled`` of a ``ProjectedGram`` (its projected kernel)."""
@@ -122,16 +125,15 @@ class JointGaussianProcess(ClassifierMixin, BaseEstimator):
         return self._fit(GramKernel(gram), index, y)
 
     def predict_proba(self, X) -> np.ndarray:
-        """p(y | x), columns for ``classes_ = [-1, +1]``; ``X``: grasp rows, or integer
-        indices into the Gram for a model fit with ``fit_indices``."""
+        """p(y | x), columns for ``classes_``; ``X``: grasp rows (or a frame of them), or
+        integer indices into the Gram for a model fit with ``fit_indices``."""
         check_is_fitted(self, "gp_")
-        X = np.asarray(X)
         samples = prediction_samples(X, self.gram_ is not None)
         proba = self.gp_.predict_proba(samples)  # columns in the order of gp_.classes_
-        out = np.zeros((len(X), 2))
+        out = np.zeros((len(samples), 2))
         out[:, np.searchsorted(CLASSES, self.gp_.classes_)] = proba
         return out
 
     def predict(self, X) -> np.ndarray:
         proba = self.predict_proba(X)
-        return np.where(proba[:, 1] > proba[:, 0], 1, -1)
+        return self.classes_[(proba[:, 1] > proba[:, 0]).astype(int)]

@@ -157,9 +157,11 @@ def _appends(old, new) -> bool:
 def prediction_samples(X, on_gram: bool) -> np.ndarray:
     """The samples a model whose scikit-learn estimator sees Gram indices (one float column)
     when fit on a Gram, or grasp rows otherwise, predicts on: integer indices ``X`` for the
-    first, grasp rows for the second; the other kind is refused with a clear error."""
-    X = np.asarray(X)
-    if X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
+    first, grasp rows (or a frame of them) for the second; the other kind is refused with
+    a clear error."""
+    if not hasattr(X, "columns"):
+        X = np.asarray(X)
+    if not hasattr(X, "columns") and X.ndim == 1 and np.issubdtype(X.dtype, np.integer):
         if not on_gram:
             raise ValueError("this model was fit on grasp rows: pass rows, not indices")
         return X.astype(float)[:, None]

@@ -9,11 +9,9 @@ from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.semi_supervised import LabelSpreading
 from sklearn.utils.validation import check_is_fitted
 
-from ..base.grasps import as_grasp_rows, as_labels
 from ..base.names import ROTATIONS
+from .inputs import encode_labels, record_input, split_labeled
 from .kernels import bandwidths, joint_kernel, prediction_samples
-
-CLASSES = np.array([-1, 1])
 
 
 class JointLabelSpreading(ClassifierMixin, BaseEstimator):
@@ -73,26 +71,31 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
 
     def _fit_rows(self, samples, y_l, n_labeled):
         self._check_params()
+        classes, labels = encode_labels(y_l, n_labeled)
         targets = np.full(len(samples), -1)  # scikit-learn's mark of an unlabeled sample
-        targets[:n_labeled] = (as_labels(y_l, n_labeled) == 1).astype(int)
+        targets[:n_labeled] = (labels == 1).astype(int)
         self.spreading_ = LabelSpreading(
             kernel=self._affinity, alpha=self.alpha, max_iter=self.max_iter, tol=self.tol
         ).fit(samples, targets)
-        self.classes_ = CLASSES.copy()
+        self.classes_ = classes
         self.n_features_in_ = 7
         return self
 
     def fit(self, X, y, X_unlabeled=None):
-        """Fit on grasp rows ``X`` with labels ``y`` (-1/+1) and unlabeled rows."""
-        X_l = as_grasp_rows(X, "X")
-        X_u = np.zeros((0, 7)) if X_unlabeled is None else as_grasp_rows(X_unlabeled, "X_unlabeled")
+        """Fit on grasp rows ``X`` with labels ``y`` (any two classes; a missing label marks
+        an unlabeled row) and unlabeled rows ``X_unlabeled``."""
+        self._check_params()
+        classes, X_l, y, X_u = split_labeled(X, y, X_unlabeled)
         rows = np.vstack([X_l, X_u])
         if self.sigma_s is None or self.sigma_r is None:
             self.sigma_s_, self.sigma_r_ = bandwidths(rows, self.rotation)
         else:
             self.sigma_s_, self.sigma_r_ = self.sigma_s, self.sigma_r
         self.gram_ = None
-        return self._fit_rows(rows, y, len(X_l))
+        self._fit_rows(rows, y, len(X_l))
+        self.classes_ = classes  # the user's: the fit saw them as -1/+1
+        record_input(self, X)
+        return self
 
     def fit_indices(self, gram, labeled, y, unlabeled=(), warm_start=None):
         """Fit on the grasps of a ``ProjectedGram`` (its points and bandwidths; the raw
@@ -111,19 +114,19 @@ class JointLabelSpreading(ClassifierMixin, BaseEstimator):
         return self._fit_rows(index, y, len(labeled))
 
     def predict_proba(self, X) -> np.ndarray:
-        """p(y | x), columns for ``classes_ = [-1, +1]``; ``X``: grasp rows, or integer
-        indices into the Gram for a model fit with ``fit_indices``."""
+        """p(y | x), columns for ``classes_``; ``X``: grasp rows (or a frame of them), or
+        integer indices into the Gram for a model fit with ``fit_indices``."""
         check_is_fitted(self, "spreading_")
-        X = np.asarray(X)
         samples = prediction_samples(X, self.gram_ is not None)
         with np.errstate(invalid="ignore", divide="ignore"):
             proba = self.spreading_.predict_proba(samples)
         # classes 0 (failure) and 1 (success); a class spreading never reached stays 0
-        out = np.zeros((len(X), 2))
+        out = np.zeros((len(samples), 2))
         out[:, self.spreading_.classes_.astype(int)] = proba
         # a grasp whose kernel to every training grasp underflows to 0 gets no label: 1/2
         out[~np.isfinite(out).all(axis=1)] = 0.5
         return out
 
     def predict(self, X) -> np.ndarray:
-        return self.classes_[(self.predict_proba(X)[:, 1] > 0.5).astype(int)]
+        success = self.predict_proba(X)[:, 1] > 0.5
+        return self.classes_[success.astype(int)]
