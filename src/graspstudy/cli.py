@@ -137,21 +137,34 @@ def _descriptors(args) -> None:
 
 @command(
     "hypotheses",
-    "grasp hypotheses from co-planar descriptor pairs",
+    "grasp hypotheses from co-planar descriptor pairs, or from a file of another sampler's",
     OBJECT,
     DESCRIPTORS,
     arg("output", type=Path, help="hypotheses.parquet"),
     arg("--count", type=int, default=6000),
     SEED,
     arg("--params", type=_json, default={}, help="hypothesis parameters as JSON"),
+    arg(
+        "--file",
+        type=Path,
+        default=None,
+        help="take the hypotheses from this Parquet or CSV file of poses (x, y, z, qw, qx, "
+        "qy, qz in the object frame; a seeded sample of --count rows) instead of the pairs",
+    ),
 )
 def _hypotheses(args) -> None:
     from .base.io import read_table, write_parquet
     from .geometry.descriptors import DESCRIPTOR_COLUMNS
+    from .geometry.grasp_files import hypotheses_from_file
     from .geometry.hypotheses import generate_hypotheses
     from .geometry.objects import GraspObject
 
     obj = GraspObject.load(args.object)
+    if args.file is not None:
+        table = hypotheses_from_file(args.file, args.count, seed=args.seed)
+        write_parquet(table, args.output)
+        print(f"{obj.name}: {len(table)} hypotheses from {args.file}")
+        return
     descriptors = read_table(args.descriptors, DESCRIPTOR_COLUMNS)
     table = generate_hypotheses(obj, descriptors, n=args.count, seed=args.seed, **args.params)
     write_parquet(table, args.output)

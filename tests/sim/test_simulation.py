@@ -128,6 +128,19 @@ def test_labels_are_deterministic_and_independent_of_batching(box, engine):
     assert set(together["outcome"]) <= set(OUTCOMES)
 
 
+def test_a_hypotheses_frame_is_executed_by_column_name_and_its_ids(box):
+    import pandas as pd
+
+    poses = np.array([_grasp([0, 0, 0]), _grasp([0.3, 0, 0])])
+    frame = pd.DataFrame(poses, columns=["x", "y", "z", "qw", "qx", "qy", "qz"])
+    frame = frame[["qx", "qy", "qz", "qw", "x", "y", "z"]].assign(id=[7, 9], side=[1, -1])
+    assert simulate_grasps(box, frame, seed=3).equals(
+        simulate_grasps(box, poses, seed=3, ids=[7, 9])
+    )
+    with pytest.raises(ValueError, match="poses: unknown column 'score'"):
+        simulate_grasps(box, frame.assign(score=1.0))
+
+
 def test_bad_simulation_parameters_are_refused():
     with pytest.raises(ValueError, match="unknown simulation parameter 'spred'"):
         check_sim_params({"spred": 1.0})

@@ -160,6 +160,46 @@ def test_a_config_of_one_user_mesh_plans_the_whole_study(tmp_path):
     assert "onpolicy" not in dry.stdout.split("Job stats:")[1]
 
 
+def _grasp_file(path, n):
+    import pandas as pd
+    from conftest import random_grasps
+
+    pd.DataFrame(random_grasps(n), columns=["x", "y", "z", "qw", "qx", "qy", "qz"]).to_csv(
+        path, index=False
+    )
+
+
+@pytest.mark.workflow
+def test_hypotheses_from_a_file_go_through_labeling_and_learning(tmp_path):
+    _mesh(tmp_path / "mug.stl")
+    _grasp_file(tmp_path / "mine_grasps.csv", 6000)
+    config = tmp_path / "mine.yaml"
+    config.write_text(
+        "objects:\n  mine: {mesh: mug.stl}\nhypotheses: {file: '{object}_grasps.csv'}\n"
+    )
+    dry = snakemake(tmp_path, "--configfile", str(config), "-n", "-p")
+    assert dry.returncode == 0, (dry.stdout + dry.stderr)[-3000:]
+    assert "--file mine_grasps.csv" in dry.stdout
+    assert "results/mine/curves/ssklr_uncertainty.parquet" in dry.stdout
+
+
+@pytest.mark.workflow
+def test_a_short_grasp_file_stops_the_run_before_any_job(tmp_path):
+    _mesh(tmp_path / "mug.stl")
+    _grasp_file(tmp_path / "mine_grasps.csv", 100)
+    config = tmp_path / "mine.yaml"
+    config.write_text(
+        "objects:\n  mine: {mesh: mug.stl}\nhypotheses: {file: '{object}_grasps.csv'}\n"
+    )
+    run = snakemake(tmp_path, "--configfile", str(config))
+    assert run.returncode != 0
+    assert (
+        "config: hypotheses.file: mine_grasps.csv: 100 grasps, hypotheses.count asks for 6000"
+        in run.stdout + run.stderr
+    )
+    assert not (tmp_path / "results").exists()
+
+
 @pytest.mark.workflow
 def test_a_missing_mesh_stops_the_run_before_any_job(tmp_path):
     config = tmp_path / "mine.yaml"

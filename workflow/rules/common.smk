@@ -2,10 +2,11 @@
 # (The config is checked and completed in the Snakefile, by graspstudy.study.config.)
 import json
 import os
+import shlex
 
 from graspstudy.base.names import CHECKPOINT_MODELS, MODEL_NAMES, PAPER_FIGURES, PAPER_STRATEGY_MODELS
 from graspstudy.base.seeds import derive_seed
-from graspstudy.study.config import job_memory_mb
+from graspstudy.study.config import grasp_file_of, job_memory_mb
 from graspstudy.study.dataset import realization_jobs
 
 OBJECTS = list(config["objects"])
@@ -37,6 +38,11 @@ def stage_params(section, exclude=()):
     keys sorted, so that the order a config file lists them in does not rerun the stage."""
     return json.dumps({k: v for k, v in config.get(section, {}).items() if k not in exclude},
                       sort_keys=True)
+
+
+def grasp_file(name):
+    """Object ``name``'s file of hypotheses (hypotheses.file, {object} its name), or None."""
+    return grasp_file_of(config, name)
 
 
 def label_chunks(wildcards):

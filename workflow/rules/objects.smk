@@ -52,12 +52,14 @@ rule hypotheses:
     input:
         object=rules.object.output.json,
         descriptors=rules.descriptors.output,
+        file=lambda w: grasp_file(w.object) or [],
     output:
         "<results>/{object}/hypotheses.parquet",
     params:
         seed=stage_seed("hypotheses"),
         n=config["hypotheses"]["count"],
-        config=stage_params("hypotheses", exclude=("count",)),
+        config=stage_params("hypotheses", exclude=("count", "file")),
+        file=lambda w, input: f"--file {shlex.quote(str(input.file))}" if input.file else "",
     log:
         "<results>/logs/hypotheses/{object}.log",
     benchmark:
@@ -70,7 +72,8 @@ rule hypotheses:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy hypotheses {input.object:q} {input.descriptors:q} {output:q} "
-        "--count {params.n:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
+        "--count {params.n:q} --seed {params.seed:q} --params {params.config:q} {params.file} "
+        "> {log:q} 2>&1"
 
 
 rule hypotheses_overview:

@@ -435,6 +435,15 @@ properties:
     default: {}
     properties:
       count: {type: integer, minimum: 2, default: 6000}
+      file:
+        type: [string, "null"]
+        default: null
+        description: >
+          hypotheses from another sampler instead of the paper's ECV pairs: a Parquet or CSV
+          file of poses per object ({object} its name) with columns x, y, z, qw, qx, qy, qz
+          (object frame, metres, scalar-first unit quaternion; a scalar-last file is
+          reordered by name), optionally id and the pair columns; a seeded sample of count
+          rows is taken. The pair parameters below then do not apply
       coplanarity_tolerance_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90,
                                   default: 10.0}
       min_distance: {type: number, exclusiveMinimum: 0, default: 0.01}

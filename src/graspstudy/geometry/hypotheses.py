@@ -88,6 +88,12 @@ def grasp_frames(positions, edge_directions, approach) -> np.ndarray:
     return np.column_stack([positions, q])
 
 
+# the ECV pair a hypothesis comes from: written by generate_hypotheses, optional downstream
+PAIR_COLUMNS = ("descriptor_a", "descriptor_b", "coplanarity_residual", "side")
+# a hypotheses table's columns beside the seven grasp columns (source_id: a grasp file's own id)
+HYPOTHESIS_EXTRAS = ("id", "source_id", *PAIR_COLUMNS)
+
+
 def generate_hypotheses(obj, descriptors: pd.DataFrame, n=6000, seed=0, **params) -> pd.DataFrame:
     """``n`` grasp hypotheses of ``obj`` from its descriptors: ``id, x, y, z, qw, qx, qy, qz``,
     the pair's ``descriptor_a`` (the grasp position) and ``descriptor_b``, the pair's

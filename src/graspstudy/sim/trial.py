@@ -37,6 +37,7 @@ import numpy as np
 
 from ..base.grasps import as_grasp_rows
 from ..base.params import with_defaults
+from ..geometry.hypotheses import HYPOTHESIS_EXTRAS
 from .hand import (
     DISTAL_JOINTS,
     DISTAL_LIMIT,
@@ -380,7 +381,9 @@ def simulate_grasps(
     noisy execution under ``noise`` (its draws from ``seed``, the grasp's id and k), the
     same shaking phases as the nominal one (its ``epsilon`` is not computed: NaN).
     """
-    poses = as_grasp_rows(poses, "poses")
+    if ids is None and hasattr(poses, "columns") and "id" in poses.columns:
+        ids = poses["id"]  # a hypotheses table names its own grasps
+    poses = as_grasp_rows(poses, "poses", other_columns=HYPOTHESIS_EXTRAS)
     p = check_sim_params(params)
     ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
     if len(ids) != len(poses):
@@ -435,7 +438,9 @@ def robust_success(obj, poses, trials: int, seed=0, ids=None, progress=False, **
     so ``p_success`` is the nominal label (0 or 1)."""
     if not (isinstance(trials, (int, np.integer)) and not isinstance(trials, bool) and trials >= 1):
         raise ValueError(f"trials must be a positive integer, got {trials!r}")
-    poses = as_grasp_rows(poses, "poses")
+    if ids is None and hasattr(poses, "columns") and "id" in poses.columns:
+        ids = poses["id"]
+    poses = as_grasp_rows(poses, "poses", other_columns=HYPOTHESIS_EXTRAS)
     successes = np.zeros(len(poses), dtype=int)
     for execution in range(1, trials + 1):
         table = simulate_grasps(

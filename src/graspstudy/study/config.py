@@ -166,8 +166,30 @@ def checked_config(config: dict, schema_path) -> dict:
         check_survey_fits(
             name, entry, config["hypotheses"]["count"], config["dataset"]["per_class"]
         )
+    _check_grasp_files(config)
     _check_study(config)
     return config
+
+
+def grasp_file_of(config: dict, name: str) -> str | None:
+    """Object ``name``'s file of hypotheses (``hypotheses.file`` with ``{object}`` its
+    name), or None for the paper's ECV pairs."""
+    pattern = config["hypotheses"].get("file")
+    return pattern.replace("{object}", name) if pattern else None
+
+
+def _check_grasp_files(config: dict) -> None:
+    """Each object's grasp file is read and checked now, before any job."""
+    from ..geometry.grasp_files import hypotheses_from_file
+
+    for name in config["objects"]:
+        path = grasp_file_of(config, name)
+        if path is None:
+            return
+        try:
+            hypotheses_from_file(path, config["hypotheses"]["count"])
+        except ValueError as error:
+            raise ValueError(f"hypotheses.file: {error}") from None
 
 
 def with_samples_expanded(config: dict) -> dict:
