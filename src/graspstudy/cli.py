@@ -630,8 +630,9 @@ def _merge(args) -> None:
 )
 def _record(args) -> None:
     from .base.grasps import GRASP_COLUMNS
-    from .base.io import read_table
+    from .base.io import read_table, write_csv
     from .geometry.objects import GraspObject
+    from .sim.recording import recordings_index
     from .sim.trial import check_sim_params, simulate_grasps
 
     check_sim_params(args.params)
@@ -643,7 +644,7 @@ def _record(args) -> None:
         raise ValueError(f"{args.ids}: id {missing[0]} is not a hypothesis of {obj.name}")
     chosen = hypotheses.loc[ids]
     args.output.mkdir(parents=True, exist_ok=True)
-    simulate_grasps(
+    results = simulate_grasps(
         obj,
         chosen[list(GRASP_COLUMNS)].to_numpy(),
         seed=args.seed,
@@ -652,7 +653,8 @@ def _record(args) -> None:
         progress=args.progress,
         **args.params,
     )
-    print(f"{obj.name}: {len(ids)} recordings in {args.output}")
+    write_csv(recordings_index(ids, results), args.output / "index.csv")
+    print(f"{obj.name}: {len(ids)} recordings in {args.output} (index.csv)")
 
 
 def _read_ids(path):

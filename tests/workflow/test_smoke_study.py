@@ -401,6 +401,16 @@ def test_recordings_verify(study):
     )
 
 
+def test_a_recordings_folder_has_an_index_of_its_grasps(study):
+    folder = study / "results" / "table_tennis_paddle" / "recordings"
+    index = pd.read_csv(folder / "index.csv")
+    assert sorted(index["file"]) == sorted(path.name for path in folder.glob("*.rrd"))
+    labels = pd.read_parquet(folder.parent / "labels.parquet").set_index("id")
+    # the recordings re-run the labeled grasps: the same outcomes as their labels
+    assert (index["outcome"].to_numpy() == labels.loc[index["id"], "outcome"].to_numpy()).all()
+    assert {"success", "displacement", "time_held", "epsilon"} <= set(index.columns)
+
+
 def test_every_recording_of_the_study_has_its_own_id(study):
     from rerun.chunk import RrdReader
 
@@ -416,9 +426,13 @@ def test_the_outcomes_overview_has_a_legend_and_labeled_arrows(study):
     path = study / "results" / "table_tennis_paddle" / "outcomes.rrd"
     chunks = {c.entity_path: c for c in RrdReader(path).stream().to_chunks()}
     legend = chunks["/legend"].to_record_batch().column("TextDocument:text").to_pylist()
-    assert "held (" in legend[0][0]
-    labels = chunks["/hypotheses/failure"].to_record_batch().column("Arrows3D:labels")
-    assert all(label.startswith("id ") and ": " in label for label in labels.to_pylist()[0])
+    labels = pd.read_parquet(study / "results" / "table_tennis_paddle" / "labels.parquet")
+    for outcome, count in labels["outcome"].value_counts().items():
+        assert f"- {outcome} (#" in legend[0][0] and f"): {count}\n" in legend[0][0]
+        # an entity per outcome class, each arrow labeled with its id and class
+        arrows = chunks[f"/hypotheses/{outcome}"].to_record_batch().column("Arrows3D:labels")
+        assert len(arrows.to_pylist()[0]) == count
+        assert all(label.endswith(f": {outcome}") for label in arrows.to_pylist()[0])
     assert RrdReader(path).blueprints()  # the oblique view beside the legend
 
 

@@ -83,7 +83,8 @@ def plot_hypotheses(obj, descriptors, hypotheses, path, max_arrows=400, seed=0):
     arrows, over two views."""
     rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
     rng = np.random.default_rng(seed)
-    shown = rows[np.sort(rng.choice(len(rows), min(max_arrows, len(rows)), replace=False))]
+    chosen, sampled = _shown(np.arange(len(rows)), max_arrows, rng)
+    shown = rows[chosen]
     positions = descriptors[["px", "py", "pz"]].to_numpy()
     directions = descriptors[["dx", "dy", "dz"]].to_numpy()
     half = 0.0035
@@ -102,35 +103,53 @@ def plot_hypotheses(obj, descriptors, hypotheses, path, max_arrows=400, seed=0):
     fig.axes[0].legend(loc="upper left", fontsize=8)
     fig.suptitle(
         f"{obj.name}: {len(descriptors)} edge descriptors, {len(rows)} grasp "
-        f"hypotheses ({len(shown)} shown)"
+        f"hypotheses ({sampled or 'all shown'})"
     )
     return save_figure(fig, path)
 
 
+def _shown(chosen, max_arrows, rng):
+    """(a sample of at most ``max_arrows`` of the indices ``chosen``, what a title says of
+    it: "300 of 1305 shown", or "" when all are drawn)."""
+    if len(chosen) <= max_arrows:
+        return chosen, ""
+    sample = np.sort(rng.choice(chosen, max_arrows, replace=False))
+    return sample, f"{max_arrows} of {len(chosen)} shown"
+
+
 def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
-    """Fig. 2(a, b): successful and unsuccessful hypotheses on the object, side by side."""
+    """Fig. 2(a, b): successful and unsuccessful hypotheses on the object, side by side,
+    each arrow coloured by its outcome class, the legend counting each class."""
+    from matplotlib.lines import Line2D
+
+    from ..sim.outcomes import OUTCOME_COLORS, OUTCOMES
+
     rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
     success = labels["success"].to_numpy(dtype=bool)
+    outcome = labels["outcome"].to_numpy(dtype=str)
     rng = np.random.default_rng(seed)
-    fig = plt.figure(figsize=(11, 5.2))
-    for k, (mask, name, color) in enumerate(
-        ((success, "successful", COLORS["success"]), (~success, "unsuccessful", COLORS["failure"]))
-    ):
+    fig = plt.figure(figsize=(11, 5.6))
+    for k, (mask, name) in enumerate(((success, "successful"), (~success, "unsuccessful"))):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
         draw_object(ax, obj.mesh)
-        chosen = np.flatnonzero(mask)
-        if len(chosen) > max_arrows:
-            chosen = np.sort(rng.choice(chosen, max_arrows, replace=False))
-        if len(chosen):
-            draw_grasps(ax, rows[chosen], color)
-        ax.set_title(f"{name}: {int(mask.sum())} of {len(rows)}")
-    counts = labels["outcome"].value_counts()
-    fig.suptitle(
-        f"{obj.name}: simulated outcomes ("
-        + ", ".join(f"{k} {v}" for k, v in counts.items())
-        + ")",
-        fontsize=10,
+        chosen, note = _shown(np.flatnonzero(mask), max_arrows, rng)
+        for kind in OUTCOMES:
+            drawn = chosen[outcome[chosen] == kind]
+            if len(drawn):
+                draw_grasps(ax, rows[drawn], OUTCOME_COLORS[kind])
+        note = f"\n({note})" if note else ""
+        ax.set_title(f"{name}: {int(mask.sum())} of {len(rows)}{note}", fontsize=10)
+    counts = {kind: int((outcome == kind).sum()) for kind in OUTCOMES}
+    handles = [Line2D([], [], color=OUTCOME_COLORS[kind], lw=2) for kind in OUTCOMES]
+    fig.legend(
+        handles,
+        [f"{kind.replace('_', ' ')} ({n})" for kind, n in counts.items()],
+        loc="lower center",
+        ncol=len(OUTCOMES),
+        fontsize=9,
+        frameon=False,
     )
+    fig.suptitle(f"{obj.name}: simulated outcomes of {len(rows)} hypotheses", fontsize=11)
     return save_figure(fig, path)
 
 

@@ -132,11 +132,25 @@ def _swatch(name):
     return "#{:02x}{:02x}{:02x}".format(*RGB[name])
 
 
+def _rgb(hex_colour):
+    return tuple(int(hex_colour[k : k + 2], 16) for k in (1, 3, 5))
+
+
+def recordings_index(ids, results):
+    """A recordings folder's ``index.csv``: one row per recording, ``id``, its outcome and
+    measures (``simulate_grasps``'s columns) and ``file`` (``{id}.rrd``, in the folder)."""
+
+    index = results.reset_index(drop=True).copy()
+    index.insert(0, "id", np.asarray(ids))
+    index["file"] = [f"{i}.rrd" for i in index["id"]]
+    return index
+
+
 def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None):
     """The object, its descriptors, and every hypothesis as an approach arrow (coloured by
     outcome when ``outcomes``, one outcome name per hypothesis, is given), labeled with its
     id (and outcome)."""
-    from .outcomes import OUTCOMES
+    from .outcomes import OUTCOME_COLORS, OUTCOMES
 
     rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
     ids = hypotheses["id"].to_numpy()
@@ -157,11 +171,10 @@ def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None
             raise ValueError(f"outcomes: {unknown[0]!r} is not one of {OUTCOMES}")
         counts = {o: int((outcomes == o).sum()) for o in OUTCOMES}
         legend = (
-            f"# {obj.name}: simulated outcomes\n\n{arrows}:\n\n- green "
-            f"({_swatch('success')}): held ({counts['held']})\n- red "
-            f"({_swatch('failure')}): failed ("
-            + ", ".join(f"{o} {n}" for o, n in counts.items() if o != "held" and n)
-            + ")\n\nHover an arrow for its id and outcome."
+            f"# {obj.name}: simulated outcomes\n\n{arrows}, coloured by its outcome:\n\n"
+            + "\n".join(f"- {o} ({OUTCOME_COLORS[o]}): {n}" for o, n in counts.items())
+            + "\n\nHover an arrow for its id and outcome; each class is an entity of its own "
+            "(hide one in the blueprint panel)."
         )
     title = "hypotheses" if outcomes is None else "outcomes"
     with recording(path, obj.name) as rec:
@@ -174,15 +187,16 @@ def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None
         if outcomes is None:
             log_grasps(rec, "hypotheses", rows, RGB["hypothesis"], labels=[f"id {i}" for i in ids])
         else:
-            held = outcomes == "held"
-            for name, mask in (("success", held), ("failure", ~held)):
-                log_grasps(
-                    rec,
-                    f"hypotheses/{name}",
-                    rows[mask],
-                    RGB[name],
-                    labels=[f"id {i}: {o}" for i, o in zip(ids[mask], outcomes[mask])],
-                )
+            for name in OUTCOMES:
+                mask = outcomes == name
+                if mask.any():
+                    log_grasps(
+                        rec,
+                        f"hypotheses/{name}",
+                        rows[mask],
+                        _rgb(OUTCOME_COLORS[name]),
+                        labels=[f"id {i}: {name}" for i in ids[mask]],
+                    )
 
 
 @lru_cache(maxsize=1)
