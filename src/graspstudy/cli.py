@@ -1115,6 +1115,85 @@ def _onpolicy(args) -> None:
     print(json.dumps({k: v for k, v in summary.items() if k != "params"}))
 
 
+@command(
+    "suggest",
+    "the next grasps to try, from the labels executed so far (a person or a robot the oracle)",
+    arg("hypotheses", type=Path, help="hypotheses.parquet or a grasp file (id, x, y, z, qw, ...)"),
+    arg(
+        "labels",
+        type=Path,
+        help="CSV or Parquet of the grasps executed so far, in the order executed: id (or the "
+        "pose x, y, z, qw, qx, qy, qz) and success or outcome (success/failure, 1/0, true/false)",
+    ),
+    arg("output", type=Path, help="suggestions.csv: rank, id, pose, p_success, round"),
+    arg("--model", choices=MODEL_NAMES, default="ssklr"),
+    arg(
+        "--strategy",
+        default="uncertainty",
+        help="random, uncertainty, density or a batch (random|uncertainty|diverse)_b<size>",
+    ),
+    arg("--gram", type=Path, help="the hypotheses' gram.npz (default: computed here)"),
+    arg("--pool", type=Path, help="dataset.json (its unlabeled set) or a JSON list of ids"),
+    arg("--params", type=_json, default={}, help="the model's parameters as JSON"),
+    arg("--beta", type=float, default=0.25, help="the density strategy's power"),
+    arg("--state", type=Path, help="the loop's state (default: OUTPUT with .state.json)"),
+    arg("--position-tolerance", type=float, default=1e-3, help="m, to match label poses"),
+    arg("--rotation-tolerance", type=float, default=0.01, help="rad, to match label poses"),
+    SEED,
+)
+def _suggest(args) -> None:
+    from .base.grasps import GRASP_COLUMNS
+    from .base.io import read_json, read_table, write_csv, write_json
+    from .base.names import batch_strategy
+    from .learn.kernels import ProjectedGram
+    from .learn.stopping import stop_round
+    from .study.suggest import suggest
+
+    batch_strategy(args.strategy)  # before any work
+    stop_round([])
+    hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
+    if "id" not in hypotheses.columns:
+        hypotheses.insert(0, "id", np.arange(len(hypotheses)))
+    labels = read_table(args.labels)
+    state_path = args.state or args.output.with_suffix(".state.json")
+    state = read_json(state_path) if state_path.exists() else None
+    pool = None
+    if args.pool is not None:
+        data = read_json(args.pool)
+        pool = data["unlabeled"] if isinstance(data, dict) and "unlabeled" in data else data
+        if not isinstance(pool, list):
+            raise ValueError(f"{args.pool}: expected a list of ids or a dataset.json")
+    if args.gram is not None:
+        gram = ProjectedGram.load(args.gram)
+        if len(gram.points) != len(hypotheses):
+            raise ValueError(
+                f"{args.gram}: a Gram of {len(gram.points)} grasps, {args.hypotheses} holds "
+                f"{len(hypotheses)}"
+            )
+    else:
+        print(f"computing the Gram of {len(hypotheses)} hypotheses (--gram reuses one)")
+        rows = hypotheses[list(GRASP_COLUMNS)]
+        gram = ProjectedGram.of_hypotheses(rows, name=str(args.hypotheses))
+    result = suggest(
+        hypotheses, labels, gram, args.model, args.strategy, args.seed, pool, state,
+        args.params, args.beta, source=str(args.labels),
+        position_tolerance=args.position_tolerance, rotation_tolerance=args.rotation_tolerance,
+    )  # fmt: skip
+    write_csv(result.table, args.output, float_format="%.9g")
+    write_json(result.state, state_path)
+    round_ = int(result.table["round"].iloc[0])
+    print(f"round {round_}: try {len(result.table)} grasp(s) ({args.model}, {args.strategy})")
+    print(result.table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
+    if np.isnan(result.kappa):
+        reading = "no kappa yet (the first round)"
+    else:
+        reading = f"kappa with the last round {result.kappa:.3f}"
+    verdict = "continue" if result.stop_round is None else f"stop (since round {result.stop_round})"
+    print(f"stopping rule (stabilizing predictions, mean kappa >= 0.99 over 3 rounds): "
+          f"{reading}; {verdict}")  # fmt: skip
+    print(f"wrote {args.output} and {state_path}; add the outcomes to {args.labels} and rerun")
+
+
 # --- the whole study ----------------------------------------------------------------------
 
 

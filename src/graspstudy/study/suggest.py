@@ -1,0 +1,253 @@
+"""The next grasps to try, with a person or a real robot as the oracle: the on-policy loop
+of Sec. V-C one round at a time.
+
+Given an object's hypotheses and the labels executed so far, a model is fit on them (the
+pool's grasps as its unlabeled set), a strategy picks the next round's grasps from the pool
+(the hypotheses not yet labeled), and the stopping rule's state is updated. A state file
+carries what a round needs from the last one (the initial set, each round's labels, the
+random draws, the previous predictions of the stopping rule), so that run again with the
+new labels the loop continues where it was: with the study's Gram, pool and seed it
+queries exactly what the study's on-policy loop queries.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from ..base.grasps import GRASP_COLUMNS, as_grasp_rows
+from ..base.names import batch_strategy
+from ..learn.estimators import STUDY_MODELS
+from ..learn.query import QueryPool, representativeness
+from ..learn.stopping import agreement, stop_round
+
+POSITION_TOLERANCE = 1e-3  # m: a pose matches a hypothesis within 1 mm ...
+ROTATION_TOLERANCE = 0.01  # rad: ... and 0.01 rad (0.57 deg)
+SUCCESS_WORDS = {"success", "succeeded", "1", "true", "yes", "held"}
+FAILURE_WORDS = {"failure", "failed", "fail", "0", "false", "no"}
+FAILURE_WORDS |= {"slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable"}
+
+
+@dataclass
+class Suggestion:
+    """One round's suggestion: ``table`` (rank, id, the pose, p(success)), the ``state``
+    to carry to the next round, and the stopping rule's reading (``kappa`` of this
+    round's predictions of the pool against the last round's, NaN on the first round;
+    ``stop_round``, the round the rule says stop at, or None)."""
+
+    table: pd.DataFrame
+    state: dict
+    kappa: float
+    stop_round: int | None
+
+
+def read_outcomes(labels: pd.DataFrame, source="labels") -> np.ndarray:
+    """Each row's outcome as a bool, from a ``success`` or ``outcome`` column as a person
+    writes it (success/failure, 1/0, true/false, yes/no, or an outcome class: held is
+    the success); anything else raises ``ValueError`` naming the row."""
+    column = next((c for c in ("success", "outcome") if c in labels.columns), None)
+    if column is None:
+        raise ValueError(f"{source}: no column success or outcome")
+    words = labels[column].astype(str).str.strip().str.lower()
+    words = words.replace({"1.0": "1", "0.0": "0"})
+    success, failure = words.isin(SUCCESS_WORDS), words.isin(FAILURE_WORDS)
+    unknown = ~(success | failure)
+    if unknown.any():
+        row = int(np.flatnonzero(unknown)[0])
+        raise ValueError(
+            f"{source}: row {row} has {column} {str(labels[column].iloc[row])!r}; write "
+            "success/failure, 1/0, true/false or an outcome class"
+        )
+    return success.to_numpy()
+
+
+def match_ids(
+    labels: pd.DataFrame,
+    hypotheses: pd.DataFrame,
+    source="labels",
+    position_tolerance=POSITION_TOLERANCE,
+    rotation_tolerance=ROTATION_TOLERANCE,
+):
+    """The hypothesis id of each label row: its ``id`` column (each one a hypothesis), or
+    its pose (the grasp columns) matched to the nearest hypothesis within the tolerances."""
+    known = hypotheses["id"].to_numpy()
+    if "id" in labels.columns:
+        ids = labels["id"].to_numpy()
+        unknown = ~np.isin(ids, known)
+        if unknown.any():
+            row = int(np.flatnonzero(unknown)[0])
+            raise ValueError(f"{source}: row {row} has id {ids[row].item()!r}, not a hypothesis id")
+        return ids.astype(int)
+    from scipy.spatial import cKDTree
+
+    poses = as_grasp_rows(labels[list(GRASP_COLUMNS)], source)
+    rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
+    tree = cKDTree(rows[:, :3])
+    ids = np.empty(len(poses), dtype=int)
+    for row, pose in enumerate(poses):
+        near = tree.query_ball_point(pose[:3], position_tolerance)
+        if near:
+            angles = 2 * np.arccos(np.clip(np.abs(rows[near, 3:] @ pose[3:]), 0, 1))
+            best = int(np.argmin(angles))
+            if angles[best] <= rotation_tolerance:
+                ids[row] = known[near[best]]
+                continue
+        raise ValueError(
+            f"{source}: row {row}'s pose matches no hypothesis within {position_tolerance} m "
+            f"and {rotation_tolerance} rad"
+        )
+    return ids
+
+
+def labeled_so_far(labels: pd.DataFrame, hypotheses: pd.DataFrame, source="labels", **tolerances):
+    """(hypothesis ids in the order first executed, their outcomes as -1/+1) of a labels
+    table; the same id twice with one outcome counts once, with two is refused."""
+    ids = match_ids(labels, hypotheses, source, **tolerances)
+    success = read_outcomes(labels, source)
+    first = {}
+    for row, (grasp, outcome) in enumerate(zip(ids.tolist(), success.tolist())):
+        if grasp in first and first[grasp][1] != outcome:
+            raise ValueError(
+                f"{source}: hypothesis {grasp} is labeled twice with different outcomes "
+                f"(rows {first[grasp][0]} and {row})"
+            )
+        first.setdefault(grasp, (row, outcome))
+    y = np.array([1 if outcome else -1 for _, outcome in first.values()], dtype=int)
+    if len(y) and (y == y[0]).all():
+        raise ValueError(
+            f"{source}: every label is a {'success' if y[0] == 1 else 'failure'}; "
+            "the model needs both classes"
+        )
+    return np.array(list(first), dtype=int), y
+
+
+def suggest(
+    hypotheses,
+    labels,
+    gram,
+    model="ssklr",
+    strategy="uncertainty",
+    seed=0,
+    pool=None,
+    state=None,
+    model_params=None,
+    beta=0.25,
+    stop_threshold=0.99,
+    stop_window=3,
+    source="labels",
+    **tolerances,
+) -> Suggestion:
+    """The next round's grasps to try (see the module's docstring).
+
+    ``hypotheses``: the object's table (``id`` and the grasp columns, ``id`` the Gram's
+    row order); ``labels``: the labels executed so far; ``gram``: the hypotheses'
+    ``ProjectedGram``; ``pool``: the ids the strategy may pick from (default every
+    hypothesis); ``state``: the last round's (None on the first). A state from another
+    model, strategy, seed or pool is refused.
+    """
+    name, size = batch_strategy(strategy)
+    if model not in STUDY_MODELS:
+        raise ValueError(f"model must be one of {', '.join(STUDY_MODELS)}, got {model!r}")
+    ids, y = labeled_so_far(labels, hypotheses, source, **tolerances)
+    if len(y) == 0:
+        raise ValueError(f"{source}: no labels yet; execute a few grasps of each class first")
+    position = pd.Series(np.arange(len(hypotheses)), index=hypotheses["id"].to_numpy())
+    pool = hypotheses["id"].to_numpy() if pool is None else np.asarray(pool, dtype=int)
+    settings = {
+        "model": model,
+        "strategy": strategy,
+        "seed": int(seed),
+        "model_params": model_params or {},
+    }
+    state = _continued(state, settings, ids, source)
+    if state["initial"] is None:
+        state["initial"] = ids.tolist()
+        labeled = set(ids.tolist())
+        state["pool"] = [int(i) for i in pool if i not in labeled]
+    elif state["pending"] is not None and not _new(ids, state):
+        return _repeated(hypotheses, state)  # nothing executed since: the same suggestion
+    else:
+        state["rounds"].append([int(i) for i in ids if i not in _seen(state)])
+    original = position.loc[state["pool"]].to_numpy()
+    labeled = set(ids.tolist())
+    left = np.array([i not in labeled for i in state["pool"]], dtype=bool)
+    # the model of the labels so far, the pool left as its unlabeled set
+    estimator, options = STUDY_MODELS[model]
+    fitted = estimator(**{**options, **(model_params or {})}, rotation=gram.rotation)
+    fitted.fit_indices(gram, position.loc[ids].to_numpy(), y, original[left])
+    density = None
+    if name == "density":
+        density = representativeness(gram.matrix[np.ix_(original, original)])[left]
+    rng = np.random.default_rng([int(seed), 1])  # the on-policy loop's draws
+    if state["rng"] is not None:
+        rng.bit_generator.state = state["rng"]
+    candidates = QueryPool(original[left], name, size, rng, gram.matrix, density, beta)
+    picked = candidates.take(candidates.pick(fitted.predict_proba))
+    state["rng"] = copy.deepcopy(rng.bit_generator.state)
+    # the stopping rule: this round's predictions of the whole pool against the last's
+    calls = np.where(fitted.predict_proba(original)[:, 1] > 0.5, 1, -1)
+    kappa = np.nan
+    if state["predictions"] is not None:
+        kappa = agreement(np.array([1 if c == "+" else -1 for c in state["predictions"]]), calls)
+        state["kappas"].append(float(kappa))
+    state["predictions"] = "".join("+" if c == 1 else "-" for c in calls)
+    stopped = stop_round(state["kappas"], stop_threshold, stop_window)
+    chosen = np.array([int(hypotheses["id"].iloc[g]) for g in picked])
+    state["pending"] = chosen.tolist()
+    state["proba"] = fitted.predict_proba(position.loc[chosen].to_numpy())[:, 1].tolist()
+    state["stop_round"] = stopped
+    return Suggestion(_table(hypotheses, state), state, kappa, stopped)
+
+
+def _continued(state, settings, ids, source) -> dict:
+    if state is None:
+        return {
+            **settings,
+            "initial": None,
+            "pool": None,
+            "rounds": [],
+            "rng": None,
+            "predictions": None,
+            "kappas": [],
+            "pending": None,
+            "proba": None,
+            "stop_round": None,
+        }
+    for key, value in settings.items():
+        if state.get(key) != value:
+            raise ValueError(
+                f"the state is of {key} {state.get(key)!r}, not {value!r}: continue with the "
+                "same settings, or start over without the state file"
+            )
+    missing = sorted(set(_seen(state)) - set(ids.tolist()))
+    if missing:
+        raise ValueError(
+            f"{source}: hypothesis {missing[0]} was labeled before and is missing now: "
+            "keep every label executed so far"
+        )
+    return copy.deepcopy(state)
+
+
+def _seen(state) -> list:
+    return state["initial"] + [i for batch in state["rounds"] for i in batch]
+
+
+def _new(ids, state) -> bool:
+    return bool(set(ids.tolist()) - set(_seen(state)))
+
+
+def _repeated(hypotheses, state) -> Suggestion:
+    kappa = state["kappas"][-1] if state["kappas"] else np.nan
+    return Suggestion(_table(hypotheses, state), state, kappa, state["stop_round"])
+
+
+def _table(hypotheses, state) -> pd.DataFrame:
+    rows = hypotheses.set_index("id").loc[state["pending"], list(GRASP_COLUMNS)]
+    table = rows.reset_index()
+    table.insert(0, "rank", np.arange(1, len(table) + 1))
+    table["p_success"] = state["proba"]
+    table["round"] = len(state["rounds"]) + 1
+    return table

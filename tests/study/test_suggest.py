@@ -1,0 +1,155 @@
+"""The next grasps to try with a person or a robot as the oracle: driven with the simulation
+standing in for the robot, the loop queries exactly what the study's on-policy loop queries;
+labels as people write them; bad input named in one line."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from graspstudy import GRASP_COLUMNS, make_object, simulate_grasps
+from graspstudy.base.seeds import derive_seed
+from graspstudy.cli import main
+from graspstudy.geometry.descriptors import extract_descriptors
+from graspstudy.geometry.hypotheses import generate_hypotheses
+from graspstudy.learn.kernels import ProjectedGram
+from graspstudy.study import onpolicy
+from graspstudy.study.suggest import suggest
+
+SEED = 5
+
+
+@pytest.fixture(scope="module")
+def loop():
+    """A box, 150 edge hypotheses, their simulated labels, their Gram and a pool of 100."""
+    obj = make_object("box", extents=(0.06, 0.04, 0.1))
+    hypotheses = generate_hypotheses(obj, extract_descriptors(obj, seed=0), n=150, seed=0)
+    labels = simulate_grasps(obj, hypotheses, seed=0)
+    labels.insert(0, "id", hypotheses["id"])
+    gram = ProjectedGram.of_hypotheses(hypotheses[list(GRASP_COLUMNS)])
+    pool = np.sort(np.random.default_rng(1).choice(150, 100, replace=False))
+    return obj, hypotheses, labels, gram, pool
+
+
+def _robot(obj, hypotheses, ids, seed):
+    """The simulation standing in for the robot: the grasps executed, outcomes as words."""
+    executed = simulate_grasps(obj, hypotheses.set_index("id").loc[ids].reset_index(), seed=seed)
+    return pd.DataFrame({"id": ids, "success": np.where(executed["success"], "success", "failure")})
+
+
+@pytest.mark.parametrize("strategy", ["uncertainty", "random", "diverse_b2", "density"])
+def test_suggest_queries_what_the_on_policy_loop_queries(loop, strategy):
+    obj, hypotheses, labels, gram, pool = loop
+    challenger = None if strategy in ("random", "uncertainty") else strategy
+    params = {"initial_per_class": 3, "queries": 4, "disagreements": 2, "seeds": 1,
+              "challenger": challenger}  # fmt: skip
+    run = onpolicy.run(obj, hypotheses, labels, gram, pool, SEED, params, {})
+    expected = run.queries.loc[run.queries["strategy"] == strategy, "id"].tolist()
+    initial, initial_y = run.initial
+    seed = derive_seed(SEED, "onpolicy", 0)  # the repetition's seed
+    executed = pd.DataFrame({"id": initial, "success": np.where(initial_y == 1, 1, 0)})
+    state, suggested = None, []
+    while len(suggested) < len(expected):
+        step = suggest(hypotheses, executed, gram, "ssklr", strategy, seed, pool, state)
+        state = json.loads(json.dumps(step.state))  # as the state file carries it
+        ids = step.table["id"].tolist()
+        suggested += ids
+        executed = pd.concat([executed, _robot(obj, hypotheses, ids, seed)], ignore_index=True)
+    assert suggested == expected
+    assert len(state["kappas"]) == len(state["rounds"])  # one kappa a round after the first
+
+
+def test_a_rerun_without_new_labels_repeats_the_suggestion(loop):
+    obj, hypotheses, labels, gram, pool = loop
+    executed = pd.concat([labels[labels["success"]].iloc[:6], labels[~labels["success"]].iloc[:6]])
+    executed = executed[["id", "success"]]
+    first = suggest(hypotheses, executed, gram, "klr", "random_b3", 0, pool, None)
+    again = suggest(hypotheses, executed, gram, "klr", "random_b3", 0, pool, first.state)
+    assert again.table.equals(first.table) and again.state == first.state
+    with pytest.raises(ValueError, match="the state is of strategy 'random_b3', not 'uncertainty'"):
+        suggest(hypotheses, executed, gram, "klr", "uncertainty", 0, pool, first.state)
+    missing = executed["id"].iloc[0]
+    with pytest.raises(ValueError, match=f"hypothesis {missing} was labeled before and is missing"):
+        suggest(hypotheses, executed.iloc[1:], gram, "klr", "random_b3", 0, pool, first.state)
+
+
+@pytest.mark.parametrize(
+    "written",
+    [("success", "failure"), (1, 0), ("true", "false"), (True, False), ("held", "dropped")],
+)
+def test_outcomes_as_people_write_them(loop, written):
+    _, hypotheses, labels, gram, pool = loop
+    ids = labels["id"].iloc[:40].to_numpy()
+    success = labels["success"].iloc[:40].to_numpy()
+    reference = pd.DataFrame({"id": ids, "success": success})
+    mine = pd.DataFrame({"id": ids, "outcome": np.where(success, *written)})
+    expected = suggest(hypotheses, reference, gram, "klr", "uncertainty", 0, pool)
+    assert suggest(hypotheses, mine, gram, "klr", "uncertainty", 0, pool).table.equals(
+        expected.table
+    )
+
+
+def test_poses_are_matched_to_hypotheses_within_the_tolerance(loop):
+    _, hypotheses, labels, gram, pool = loop
+    chosen = labels.iloc[:40]
+    poses = hypotheses.set_index("id").loc[chosen["id"], list(GRASP_COLUMNS)].reset_index(drop=True)
+    poses["x"] += 2e-4  # 0.2 mm off: within 1 mm
+    scalar_last = poses[["x", "y", "z", "qx", "qy", "qz", "qw"]].assign(
+        success=chosen["success"].to_numpy()
+    )
+    by_id = chosen[["id", "success"]]
+    expected = suggest(hypotheses, by_id, gram, "klr", "uncertainty", 0, pool)
+    assert suggest(hypotheses, scalar_last, gram, "klr", "uncertainty", 0, pool).table.equals(
+        expected.table
+    )
+    scalar_last.loc[3, "x"] += 0.005
+    with pytest.raises(
+        ValueError, match="row 3's pose matches no hypothesis within 0.001 m and 0.01 rad"
+    ):
+        suggest(hypotheses, scalar_last, gram, "klr", "uncertainty", 0, pool)
+
+
+@pytest.mark.parametrize(
+    "rows, message",
+    [
+        (
+            {"id": [0, 1, 999], "success": [1, 0, 1]},
+            "labels: row 2 has id 999, not a hypothesis id",
+        ),
+        (
+            {"id": [3, 4, 3], "success": [1, 0, 0]},
+            "hypothesis 3 is labeled twice with different outcomes \\(rows 0 and 2\\)",
+        ),
+        (
+            {"id": [3, 4], "success": [1, 1]},
+            "every label is a success; the model needs both classes",
+        ),
+        ({"id": [3, 4], "outcome": ["success", "maybe"]}, "row 1 has outcome 'maybe'"),
+        ({"id": [3, 4], "result": [1, 0]}, "labels: no column success or outcome"),
+    ],
+)
+def test_bad_labels_are_named_in_one_line(loop, rows, message):
+    _, hypotheses, _, gram, pool = loop
+    with pytest.raises(ValueError, match=message):
+        suggest(hypotheses, pd.DataFrame(rows), gram, "klr", "uncertainty", 0, pool)
+
+
+def test_the_command_writes_the_suggestion_and_continues(loop, tmp_path, capsys):
+    _, hypotheses, labels, _, _ = loop
+    hypotheses.to_parquet(tmp_path / "hypotheses.parquet")
+    executed = labels[["id", "success"]].iloc[:30]
+    executed.to_csv(tmp_path / "labels.csv", index=False)
+    files = [tmp_path / name for name in ("hypotheses.parquet", "labels.csv", "next.csv")]
+    command = ["suggest", *map(str, files), "--model", "klr", "--strategy", "uncertainty_b2"]
+    main(command)
+    first = pd.read_csv(tmp_path / "next.csv")
+    assert list(first.columns) == ["rank", "id", *GRASP_COLUMNS, "p_success", "round"]
+    assert len(first) == 2 and (first["round"] == 1).all()
+    assert "no kappa yet (the first round); continue" in capsys.readouterr().out
+    more = labels.set_index("id").loc[first["id"], ["success"]].reset_index()
+    pd.concat([executed, more]).to_csv(tmp_path / "labels.csv", index=False)
+    main(command)
+    second = pd.read_csv(tmp_path / "next.csv")
+    assert (second["round"] == 2).all() and not set(second["id"]) & set(first["id"])
+    assert "kappa with the last round" in capsys.readouterr().out
