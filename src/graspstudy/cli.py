@@ -1388,6 +1388,13 @@ def _objects_summary(args) -> None:
         default=[],
         help="summary.csv of the runs: each object's headline metrics on the page",
     ),
+    arg(
+        "--soft-labels",
+        type=Path,
+        nargs="*",
+        default=[],
+        help="soft_labels.csv of the runs: the soft labels' mass against SSKLR - KLR per object",
+    ),
 )
 def _objects_forest(args) -> None:
     import pandas as pd
@@ -1422,6 +1429,15 @@ def _objects_forest(args) -> None:
         page = objects_markdown(table, named(args.tables))
         for path, name in zip(args.summaries, named(args.summaries)):
             page += "\n" + headline_markdown(read_table(path, ("object", "model")), name)
+        if args.soft_labels:
+            from .analysis.objects import soft_label_markdown, soft_label_mass
+
+            soft = pd.concat(
+                [read_table(path, ("object", "step", "mass_ratio")) for path in args.soft_labels]
+            )
+            page += "\n" + soft_label_markdown(
+                soft_label_mass(soft, table), named(args.soft_labels)
+            )
         for path, name in zip(args.learnability, named(args.learnability, len(args.tables))):
             page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")), name)
         with atomic_output(args.markdown) as tmp:

@@ -260,3 +260,68 @@ def headline_markdown(summary: pd.DataFrame, source: str, added=50) -> str:
         values = " | ".join(f"{r[f'{column}@{added}']:.3f}" for column, _ in HEADLINE)
         lines.append(f"| {r['object']} | {r['model']} | {r['strategy']} | {values} |")
     return "\n".join(lines) + "\n"
+
+
+SOFT_LABEL_K = 30  # SSKLR's default K: one neighbourhood size for every object
+
+
+def soft_label_mass(soft_labels: pd.DataFrame, table: pd.DataFrame) -> pd.DataFrame:
+    """Per object, what eq. (2)'s soft labels give SSKLR at the initial step with random
+    sampling and K = ``SOFT_LABEL_K`` (``soft_labels.csv``, mean over realizations): the
+    unlabeled set's size, the soft-label mass over the labeled mass (``mass_ratio``), the
+    soft labels' accuracy, beside the object's SSKLR - KLR of the test balanced error at 0
+    and 10 added (``objects.csv``)."""
+    rows = soft_labels[
+        (soft_labels["step"] == 0)
+        & (soft_labels["n_neighbors"] == SOFT_LABEL_K)
+        & (soft_labels["strategy"] == "random")
+    ]
+    mass = rows.groupby("object")[["n_unlabeled", "mass_ratio", "accuracy"]].mean()
+    effects = table[
+        (table["metric"] == "test_balanced_error")
+        & (table["comparison"] == comparison_name("ssklr", "random", "klr", "random"))
+        & (table["object"] != POOLED)
+    ]
+    for added in (0, 10):
+        mass[f"ssklr_minus_klr_{added}"] = effects[effects["added"] == added].set_index("object")[
+            "diff"
+        ]
+    mass["group"] = effects.drop_duplicates("object").set_index("object")["group"]
+    return mass.reset_index()
+
+
+def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
+    """The soft labels' mass and accuracy per group and object, and how SSKLR - KLR at the
+    initial step goes with the mass ratio (Spearman's rank correlation over objects, over
+    all and within each group)."""
+    from scipy.stats import spearmanr
+
+    lines = [
+        f"## Why the groups differ at small l: the soft labels' mass ({', '.join(sources)})",
+        "",
+        f"Eq. (2)'s soft labels at the initial step (10 labels, random sampling, K = "
+        f"{SOFT_LABEL_K}; `soft_labels.csv`, mean over realizations): the soft-label mass over "
+        "the labeled mass, the share of soft-labeled grasps given their true label, and the "
+        "object's SSKLR - KLR of the test balanced error (`objects.csv`). The unit of the "
+        "correlation is the object (Spearman's rank correlation with its p-value).",
+        "",
+        "| group | objects | unlabeled | mass ratio | soft-label accuracy | SSKLR - KLR at 0 | "
+        "at 10 | Spearman (mass ratio, SSKLR - KLR at 0) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for group, rows in [*mass.groupby("group"), ("all", mass)]:
+        rho, p = spearmanr(rows["mass_ratio"], rows["ssklr_minus_klr_0"])
+        unlabeled = "/".join(str(int(u)) for u in sorted(rows["n_unlabeled"].unique()))
+        lines.append(
+            f"| {group} | {len(rows)} | {unlabeled} | {rows['mass_ratio'].mean():.1f} | "
+            f"{rows['accuracy'].mean():.3f} | {rows['ssklr_minus_klr_0'].mean():+.3f} | "
+            f"{rows['ssklr_minus_klr_10'].mean():+.3f} | {rho:+.2f} (p {p:.2g}) |"
+        )
+    lines += ["", "| group | object | unlabeled | mass ratio | soft-label accuracy | "
+              "SSKLR - KLR at 0 | at 10 |", "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for _, r in mass.sort_values(["group", "object"]).iterrows():
+        lines.append(
+            f"| {r['group']} | {r['object']} | {int(r['n_unlabeled'])} | {r['mass_ratio']:.1f} | "
+            f"{r['accuracy']:.3f} | {r['ssklr_minus_klr_0']:+.3f} | {r['ssklr_minus_klr_10']:+.3f} |"
+        )
+    return "\n".join(lines) + "\n"
