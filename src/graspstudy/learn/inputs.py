@@ -18,12 +18,15 @@ from ..base.grasps import GRASP_COLUMNS, as_grasp_rows
 CLASSES = np.array([-1, 1])  # the labels of the paper's equations, whatever the user's
 
 
-def grasp_rows(X, name="X") -> np.ndarray:
+def grasp_rows(X, name="X", min_samples=1) -> np.ndarray:
     """``X`` as validated grasp rows: a frame by its column names; sparse, complex and empty
-    input refused with scikit-learn's messages; then the rows' own checks (the bad row named)."""
+    input (fewer than ``min_samples`` rows) refused with scikit-learn's messages; then the
+    rows' own checks (the bad row named)."""
     if hasattr(X, "columns"):
         return as_grasp_rows(X, name)
-    X = check_array(X, dtype=None, ensure_all_finite=False, input_name=name)
+    X = check_array(
+        X, dtype=None, ensure_all_finite=False, ensure_min_samples=min_samples, input_name=name
+    )
     return as_grasp_rows(X, name)
 
 
@@ -86,6 +89,6 @@ def split_labeled(X, y, X_unlabeled):
     missing = missing_labels(y)
     X_u = X[missing]
     if X_unlabeled is not None:
-        X_u = np.vstack([X_u, grasp_rows(X_unlabeled, "X_unlabeled")])
+        X_u = np.vstack([X_u, grasp_rows(X_unlabeled, "X_unlabeled", min_samples=0)])
     classes, labels = encode_labels(y[~missing], int((~missing).sum()))
     return classes, X[~missing], labels, X_u
