@@ -297,7 +297,7 @@ def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
     from scipy.stats import spearmanr
 
     lines = [
-        f"## Why the groups differ at small l: the soft labels' mass ({', '.join(sources)})",
+        f"## The soft labels' mass against SSKLR - KLR at small l ({', '.join(sources)})",
         "",
         f"Eq. (2)'s soft labels at the initial step (10 labels, random sampling, K = "
         f"{SOFT_LABEL_K}; `soft_labels.csv`, mean over realizations): the soft-label mass over "
@@ -320,8 +320,9 @@ def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
     lines += ["", "| group | object | unlabeled | mass ratio | soft-label accuracy | "
               "SSKLR - KLR at 0 | at 10 |", "|---|---|---|---|---|---|---|"]  # fmt: skip
     for _, r in mass.sort_values(["group", "object"]).iterrows():
+        gaps = f"{r['ssklr_minus_klr_0']:+.3f} | {r['ssklr_minus_klr_10']:+.3f}"
         lines.append(
             f"| {r['group']} | {r['object']} | {int(r['n_unlabeled'])} | {r['mass_ratio']:.1f} | "
-            f"{r['accuracy']:.3f} | {r['ssklr_minus_klr_0']:+.3f} | {r['ssklr_minus_klr_10']:+.3f} |"
+            f"{r['accuracy']:.3f} | {gaps} |"
         )
     return "\n".join(lines) + "\n"
