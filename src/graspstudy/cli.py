@@ -657,13 +657,14 @@ def _record(args) -> None:
     print(f"{obj.name}: {len(ids)} recordings in {args.output} (index.csv)")
 
 
-def _read_ids(path):
+def _read_ids(path, key="recorded"):
+    """A JSON list of ids, or the list under ``key`` of a JSON object."""
     from .base.io import read_json
 
     data = read_json(path)
-    ids = data.get("recorded") if isinstance(data, dict) else data
+    ids = data.get(key) if isinstance(data, dict) else data
     if not isinstance(ids, list):
-        raise ValueError(f"{path}: expected a list of ids or an object with 'recorded'")
+        raise ValueError(f"{path}: expected a list of ids or an object with {key!r}")
     return np.asarray(ids, dtype=int)
 
 
@@ -1157,12 +1158,7 @@ def _suggest(args) -> None:
     labels = read_table(args.labels)
     state_path = args.state or args.output.with_suffix(".state.json")
     state = read_json(state_path) if state_path.exists() else None
-    pool = None
-    if args.pool is not None:
-        data = read_json(args.pool)
-        pool = data["unlabeled"] if isinstance(data, dict) and "unlabeled" in data else data
-        if not isinstance(pool, list):
-            raise ValueError(f"{args.pool}: expected a list of ids or a dataset.json")
+    pool = None if args.pool is None else _read_ids(args.pool, "unlabeled")
     if args.gram is not None:
         gram = ProjectedGram.load(args.gram)
         if len(gram.points) != len(hypotheses):

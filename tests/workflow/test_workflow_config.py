@@ -160,23 +160,24 @@ def test_a_config_of_one_user_mesh_plans_the_whole_study(tmp_path):
     assert "onpolicy" not in dry.stdout.split("Job stats:")[1]
 
 
-def _grasp_file(path, n):
+def _mesh_with_grasp_file(tmp_path, n):
+    """A config of one user mesh whose hypotheses are a CSV of ``n`` grasps."""
     import pandas as pd
     from conftest import random_grasps
 
-    pd.DataFrame(random_grasps(n), columns=["x", "y", "z", "qw", "qx", "qy", "qz"]).to_csv(
-        path, index=False
-    )
-
-
-@pytest.mark.workflow
-def test_hypotheses_from_a_file_go_through_labeling_and_learning(tmp_path):
     _mesh(tmp_path / "mug.stl")
-    _grasp_file(tmp_path / "mine_grasps.csv", 6000)
+    grasps = pd.DataFrame(random_grasps(n), columns=["x", "y", "z", "qw", "qx", "qy", "qz"])
+    grasps.to_csv(tmp_path / "mine_grasps.csv", index=False)
     config = tmp_path / "mine.yaml"
     config.write_text(
         "objects:\n  mine: {mesh: mug.stl}\nhypotheses: {file: '{object}_grasps.csv'}\n"
     )
+    return config
+
+
+@pytest.mark.workflow
+def test_hypotheses_from_a_file_go_through_labeling_and_learning(tmp_path):
+    config = _mesh_with_grasp_file(tmp_path, 6000)
     dry = snakemake(tmp_path, "--configfile", str(config), "-n", "-p")
     assert dry.returncode == 0, (dry.stdout + dry.stderr)[-3000:]
     assert "--file mine_grasps.csv" in dry.stdout
@@ -185,12 +186,7 @@ def test_hypotheses_from_a_file_go_through_labeling_and_learning(tmp_path):
 
 @pytest.mark.workflow
 def test_a_short_grasp_file_stops_the_run_before_any_job(tmp_path):
-    _mesh(tmp_path / "mug.stl")
-    _grasp_file(tmp_path / "mine_grasps.csv", 100)
-    config = tmp_path / "mine.yaml"
-    config.write_text(
-        "objects:\n  mine: {mesh: mug.stl}\nhypotheses: {file: '{object}_grasps.csv'}\n"
-    )
+    config = _mesh_with_grasp_file(tmp_path, 100)
     run = snakemake(tmp_path, "--configfile", str(config))
     assert run.returncode != 0
     assert (

@@ -366,6 +366,18 @@ class GraspTrial:
         return True
 
 
+def _poses_and_ids(poses, ids):
+    """(grasp rows, their ids): a hypotheses table is read by column name and names its own
+    grasps (its ``id``); otherwise the ids default to the row numbers."""
+    if ids is None and hasattr(poses, "columns") and "id" in poses.columns:
+        ids = poses["id"]
+    poses = as_grasp_rows(poses, "poses", other_columns=HYPOTHESIS_EXTRAS)
+    ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
+    if len(ids) != len(poses):
+        raise ValueError(f"ids: {len(ids)} given for {len(poses)} poses")
+    return poses, ids
+
+
 def simulate_grasps(
     obj, poses, seed=0, record_dir=None, ids=None, progress=False, execution=0, **params
 ) -> pd.DataFrame:
@@ -381,13 +393,8 @@ def simulate_grasps(
     noisy execution under ``noise`` (its draws from ``seed``, the grasp's id and k), the
     same shaking phases as the nominal one (its ``epsilon`` is not computed: NaN).
     """
-    if ids is None and hasattr(poses, "columns") and "id" in poses.columns:
-        ids = poses["id"]  # a hypotheses table names its own grasps
-    poses = as_grasp_rows(poses, "poses", other_columns=HYPOTHESIS_EXTRAS)
+    poses, ids = _poses_and_ids(poses, ids)
     p = check_sim_params(params)
-    ids = np.arange(len(poses)) if ids is None else np.asarray(ids)
-    if len(ids) != len(poses):
-        raise ValueError(f"ids: {len(ids)} given for {len(poses)} poses")
     configure_engine(p)
     rows = []
     iterator = range(len(poses))
@@ -438,9 +445,7 @@ def robust_success(obj, poses, trials: int, seed=0, ids=None, progress=False, **
     so ``p_success`` is the nominal label (0 or 1)."""
     if not (isinstance(trials, (int, np.integer)) and not isinstance(trials, bool) and trials >= 1):
         raise ValueError(f"trials must be a positive integer, got {trials!r}")
-    if ids is None and hasattr(poses, "columns") and "id" in poses.columns:
-        ids = poses["id"]
-    poses = as_grasp_rows(poses, "poses", other_columns=HYPOTHESIS_EXTRAS)
+    poses, ids = _poses_and_ids(poses, ids)
     successes = np.zeros(len(poses), dtype=int)
     for execution in range(1, trials + 1):
         table = simulate_grasps(

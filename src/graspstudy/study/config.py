@@ -182,10 +182,10 @@ def _check_grasp_files(config: dict) -> None:
     """Each object's grasp file is read and checked now, before any job."""
     from ..geometry.grasp_files import hypotheses_from_file
 
+    if not config["hypotheses"].get("file"):
+        return
     for name in config["objects"]:
         path = grasp_file_of(config, name)
-        if path is None:
-            return
         try:
             hypotheses_from_file(path, config["hypotheses"]["count"])
         except ValueError as error:

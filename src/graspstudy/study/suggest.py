@@ -145,8 +145,8 @@ def suggest(
     ``hypotheses``: the object's table (``id`` and the grasp columns, ``id`` the Gram's
     row order); ``labels``: the labels executed so far; ``gram``: the hypotheses'
     ``ProjectedGram``; ``pool``: the ids the strategy may pick from (default every
-    hypothesis); ``state``: the last round's (None on the first). A state from another
-    model, strategy, seed or pool is refused.
+    hypothesis; read on the first round, the state's from then on); ``state``: the last
+    round's (None on the first). A state from another model, strategy or seed is refused.
     """
     name, size = batch_strategy(strategy)
     if model not in STUDY_MODELS:
@@ -188,7 +188,8 @@ def suggest(
     picked = candidates.take(candidates.pick(fitted.predict_proba))
     state["rng"] = copy.deepcopy(rng.bit_generator.state)
     # the stopping rule: this round's predictions of the whole pool against the last's
-    calls = np.where(fitted.predict_proba(original)[:, 1] > 0.5, 1, -1)
+    p_pool = fitted.predict_proba(original)[:, 1]
+    calls = np.where(p_pool > 0.5, 1, -1)
     kappa = np.nan
     if state["predictions"] is not None:
         kappa = agreement(np.array([1 if c == "+" else -1 for c in state["predictions"]]), calls)
@@ -197,7 +198,8 @@ def suggest(
     stopped = stop_round(state["kappas"], stop_threshold, stop_window)
     chosen = np.array([int(hypotheses["id"].iloc[g]) for g in picked])
     state["pending"] = chosen.tolist()
-    state["proba"] = fitted.predict_proba(position.loc[chosen].to_numpy())[:, 1].tolist()
+    at = pd.Series(np.arange(len(original)), index=original)
+    state["proba"] = p_pool[at.loc[list(picked)].to_numpy()].tolist()  # the picks are in the pool
     state["stop_round"] = stopped
     return Suggestion(_table(hypotheses, state), state, kappa, stopped)
 
