@@ -6,10 +6,10 @@
 #   snakemake --configfile workflow/configs/objects.yaml --workflow-profile workflow/profiles/slurm
 # The paper's content only: KLR and SSKLR with random and uncertainty sampling on the paper's
 # grid, 50 added per curve; none of the analyses beyond it (on-policy test, robust labels,
-# second engine, wider grid, ablations). To fit 2 cores in 90 minutes each replicate has 8
-# realizations (4 folds x 2 initial sets), not the paper's 20: its SSKLR curves and
-# selections cost 2.5 times less, and 3 replicates of 8 give more independent evidence than
-# one dataset's 20. `python
+# second engine, wider grid, ablations). To fit 2 cores in 90 minutes each replicate has 4
+# realizations (4 folds x 1 initial set), not the paper's 20: its SSKLR curves cost 5 times
+# less, and 3 independent replicates give more independent evidence than one dataset's 20
+# realizations, which share their labels. `python
 # benchmarks/cost_model.py --predict workflow/configs/objects.yaml REFERENCE_RUN` predicts
 # its cost; docs/speed.md names the run and its time.
 seed: 0
@@ -38,9 +38,9 @@ study:
   strategies: [random, uncertainty]
   replicates: 3
   replicate_models: [klr, ssklr]
-  # 4 folds x 2 initial sets: 8 realizations per replicate, 24 per object (the default
+  # 4 folds x 1 initial set: 4 realizations per replicate, 12 per object (the default
   # study's one dataset has 20); the replicate, not the realization, is the unit here
-  train_sets: 2
+  train_sets: 1
   query_strategies: []
   batch_size: 1
   nested_selection: []

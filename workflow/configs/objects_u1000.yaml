@@ -33,9 +33,9 @@ study:
   strategies: [random, uncertainty]
   replicates: 3
   replicate_models: [klr, ssklr]
-  # 4 folds x 2 initial sets: 8 realizations per replicate, 24 per object (the default
+  # 4 folds x 1 initial set: 4 realizations per replicate, 12 per object (the default
   # study's one dataset has 20); the replicate, not the realization, is the unit here
-  train_sets: 2
+  train_sets: 1
   query_strategies: []
   batch_size: 1
   nested_selection: []

@@ -32,7 +32,7 @@ study:
   strategies: [random, uncertainty]
   replicates: 3
   replicate_models: [klr, ssklr]
-  train_sets: 2               # 8 realizations per replicate, as workflow/configs/objects.yaml
+  train_sets: 2               # 8 realizations per replicate (objects.yaml has 4)
   query_strategies: []
   batch_size: 1
   nested_selection: []
