@@ -29,9 +29,7 @@ lists the jobs of CONFIG's DAG (``snakemake --dry-run``) and gives each the mean
 the reference run's jobs of the same rule and wildcards other than the object, replicate,
 chunk and part (e.g. every ``curves_part_replicate`` job of SSKLR with uncertainty sampling),
 or else of the same rule; RUN is a finished run (a clone with its results), RUN_CONFIG the
-configuration it ran, e.g. a pilot of CONFIG on one object. The curve and selection jobs,
-which fit every realization, are scaled by CONFIG's realizations (folds x train sets) over
-RUN_CONFIG's.
+configuration it ran, e.g. a pilot of CONFIG on one object.
 """
 
 import argparse
@@ -108,15 +106,6 @@ def fit(table: pd.DataFrame) -> dict:
 
 # wildcards that name one instance of a job, not what it computes
 INSTANCE = {"object", "replicate", "chunk", "part"}
-# rules whose jobs fit every realization of a dataset: their seconds scale with the count
-PER_REALIZATION = {"curves_part", "curves_part_replicate", "select", "select_replicate"}
-
-
-def realizations(config: Path, workdir: Path) -> int:
-    """Folds x train sets of ``config`` given after ``workdir``'s config.yaml."""
-    study = yaml.safe_load((workdir / "config.yaml").read_text())["study"]
-    study.update(yaml.safe_load(config.read_text()).get("study", {}))
-    return int(study["folds"]) * int(study["train_sets"])
 
 
 def dag(config: Path, workdir: Path, forceall=False) -> pd.DataFrame:
@@ -176,8 +165,6 @@ def predict(config: Path, reference: Path, reference_config: Path, cores: int, m
     by_rule = done.groupby("rule")["seconds"].mean()
     todo = dag(config.resolve(), Path.cwd(), forceall=True)
     todo["seconds"] = todo["key"].map(by_key).fillna(todo["rule"].map(by_rule))
-    ratio = realizations(config, Path.cwd()) / realizations(reference_config, reference)
-    todo.loc[todo["rule"].isin(PER_REALIZATION), "seconds"] *= ratio
     unknown = sorted(todo[todo["seconds"].isna()]["rule"].unique())
     columns = {"jobs": ("rule", "size"), "seconds": ("seconds", "sum")}
     shown = ["seconds"]
