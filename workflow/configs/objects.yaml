@@ -7,8 +7,8 @@
 # The paper's content only: KLR and SSKLR with random and uncertainty sampling on the paper's
 # grid, 50 added per curve; none of the analyses beyond it (on-policy test, robust labels,
 # second engine, wider grid, ablations). To fit 2 cores in 90 minutes each replicate has 4
-# realizations (4 folds x 1 initial set), not the paper's 20: its SSKLR curves cost 5 times
-# less, and 3 independent replicates give more independent evidence than one dataset's 20
+# realizations (4 folds x 1 initial set), not the paper's 20, and the trials compute no
+# epsilon; 3 independent replicates give more independent evidence than one dataset's 20
 # realizations, which share their labels. `python
 # benchmarks/cost_model.py --predict workflow/configs/objects.yaml REFERENCE_RUN` predicts
 # its cost; docs/speed.md names the run and its time.
