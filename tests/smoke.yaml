@@ -27,6 +27,7 @@ study:
   random_at_checkpoints: [ssklr_consistent]
   query_strategies: [density]
   batch_size: 2                  # two rounds of two
+  batch_strategies: [diverse]    # the on-policy challenger's (random and top-b: unit tests)
   stopping: {thresholds: [0.9], window: 1}
   unlabeled_sizes: [100]        # beside the 300 of the main curves
   soft_label_noise: [0, 30]

@@ -142,7 +142,7 @@ def test_new_strategies_run_for_every_model_that_queries_and_are_summarized(stud
     results = study / "results"
     summary = pd.read_csv(results / "summary.csv")
     querying = {"klr", "ssklr", "selftraining", "ssklr_consistent", "klr_sum"}
-    new = {"density", "random_b2", "uncertainty_b2", "diverse_b2"}
+    new = {"density", "diverse_b2"}  # study.query_strategies, study.batch_strategies
     pairs = set(zip(summary["model"], summary["strategy"]))
     assert {(m, s) for m in querying for s in new} <= pairs
     batch = pd.read_parquet(results / "table_tennis_paddle" / "curves" / "ssklr_diverse_b2.parquet")
@@ -372,7 +372,7 @@ def test_calibration_scores_every_main_curve_against_p_success(study):
     folder = study / "results" / "table_tennis_paddle"
     rows = pd.read_csv(folder / "calibration.csv")
     assert {"klr", "ssklr", "ssklr_consistent", "selftraining"} <= set(rows["model"])
-    new = {"density", "random_b2", "uncertainty_b2", "diverse_b2"}
+    new = {"density", "diverse_b2"}  # study.query_strategies, study.batch_strategies
     assert set(rows["strategy"]) == {"random", "uncertainty"} | new
     assert (rows["grasps"] == 10).all()  # the robust test grasps
     assert rows["ece"].between(0, 1).all() and rows["brier_to_p"].between(-0.5, 1).all()
