@@ -69,6 +69,9 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     cluster_config.write_text(yaml.safe_dump(config))
     run = snakemake(
         tmp_path,
+        # what is compared and what it needs, not the whole study (each SLURM job costs its
+        # start); the targets go first: --groups takes every value after it
+        *(f"results/{relative}" for relative in COMPARED),
         "--configfile",
         str(cluster_config),
         "--workflow-profile",
@@ -84,9 +87,6 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
         "2",
         "--groups",
         *(f"{rule}={group}" for group, rules in GROUPS.items() for rule in rules),
-        # what is compared and what it needs, not the whole study: every other job of the
-        # smoke study runs locally beside this test, and each SLURM job costs its start
-        *(f"results/{relative}" for relative in COMPARED),
         env=cluster,
         timeout=1500,
     )

@@ -70,10 +70,10 @@ def test_every_output_exists_and_is_well_formed(study):
     )
     assert set(consistent["step"]) == {0}  # study.random_at_checkpoints
     summary = pd.read_csv(results / "summary.csv")
-    # 5 models x 2 strategies and 4 new ones, the summed SSKLR's and LabelSpreading's 3
-    # (random), the GP's 2, 2 chordal (random), the ablation at 0 and 30 % and its variant
-    # (random), and the 2 constant predictors
-    assert len(summary) == 5 * (2 + 4) + 3 + 2 + 2 + 2 + 1 + 2
+    # 5 models x 2 strategies and 2 new ones (density, diverse_b2), the summed SSKLR's and
+    # LabelSpreading's 3 (random), the GP's 2, 2 chordal (random), the ablation at 0 and 30 %
+    # and its variant (random), and the 2 constant predictors
+    assert len(summary) == 5 * (2 + 2) + 3 + 2 + 2 + 2 + 1 + 2
     models = ~summary["model"].str.startswith("constant_")
     assert summary.loc[models, "error_mean@0"].between(0, 1).all()
     constant = summary[summary["model"] == "constant_test_prior"].iloc[0]
