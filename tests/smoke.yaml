@@ -1,5 +1,5 @@
-# A small configuration that runs every stage of the workflow in about 3 minutes on 2 cores
-# (docs/speed.md names the run):
+# A small configuration that runs every stage of the workflow (docs/speed.md names its runs
+# and their times on 2 cores):
 #   snakemake --cores 2 --configfile tests/smoke.yaml
 seed: 0
 objects:

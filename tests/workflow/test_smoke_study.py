@@ -18,6 +18,8 @@ pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("smoke_study")]
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
 PNG = b"\x89PNG\r\n\x1a\n"
+# the smoke config's strategies beyond the paper: study.query_strategies, study.batch_strategies
+NEW_STRATEGIES = {"density", "diverse_b2"}
 
 
 @pytest.fixture
@@ -142,9 +144,8 @@ def test_new_strategies_run_for_every_model_that_queries_and_are_summarized(stud
     results = study / "results"
     summary = pd.read_csv(results / "summary.csv")
     querying = {"klr", "ssklr", "selftraining", "ssklr_consistent", "klr_sum"}
-    new = {"density", "diverse_b2"}  # study.query_strategies, study.batch_strategies
     pairs = set(zip(summary["model"], summary["strategy"]))
-    assert {(m, s) for m in querying for s in new} <= pairs
+    assert {(m, s) for m in querying for s in NEW_STRATEGIES} <= pairs
     batch = pd.read_parquet(results / "table_tennis_paddle" / "curves" / "ssklr_diverse_b2.parquet")
     assert batch["step"].tolist()[:3] == [0, 2, 4] and batch["round"].tolist()[:3] == [0, 1, 2]
     strategies = pd.read_csv(results / "strategies.csv")
@@ -372,8 +373,7 @@ def test_calibration_scores_every_main_curve_against_p_success(study):
     folder = study / "results" / "table_tennis_paddle"
     rows = pd.read_csv(folder / "calibration.csv")
     assert {"klr", "ssklr", "ssklr_consistent", "selftraining"} <= set(rows["model"])
-    new = {"density", "diverse_b2"}  # study.query_strategies, study.batch_strategies
-    assert set(rows["strategy"]) == {"random", "uncertainty"} | new
+    assert set(rows["strategy"]) == {"random", "uncertainty"} | NEW_STRATEGIES
     assert (rows["grasps"] == 10).all()  # the robust test grasps
     assert rows["ece"].between(0, 1).all() and rows["brier_to_p"].between(-0.5, 1).all()
     assert rows["ece_prior_shifted"].between(0, 1).all()
