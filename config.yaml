@@ -103,18 +103,8 @@ study:
   # real soft label is a success, a failure, or either, at the real soft labels' error rate
   # there; and the real soft labels corrected for the unlabeled set's class prior
   soft_label_variants: [success_flips, failure_flips, class_flips, prior_corrected]
-  # beyond the paper: KLR and SSKLR chosen again by the same protocol on a grid past both of
-  # the paper's edges (epsilon 1e-5 .. 1e3, SSKLR's 1e-3 .. 1e3; K 1 .. 100; lambda, the
-  # weight of the soft-labeled term, 0.03 .. 3), at 0.125 to 2 times both bandwidths; their
-  # curves run with that choice, and every claim is judged under both grids
-  wide_grid:
-    models: [klr, ssklr]
-    bandwidth_scale: [0.125, 0.25, 0.5, 1.0, 2.0]
-    klr: {epsilon: [1000.0, 100.0, 10.0, 1.0, 0.1, 0.01, 0.001, 0.0001, 0.00001]}
-    ssklr:
-      epsilon: [1000.0, 100.0, 10.0, 1.0, 0.1, 0.01, 0.001]
-      n_neighbors: [1, 3, 10, 30, 50, 100]
-      unlabeled_weight: [0.03, 0.1, 0.3, 1.0, 3.0]
+  # the wider grid (KLR and SSKLR chosen again past both of the paper's edges, at 0.125 to
+  # 2 times both bandwidths) is its own study: workflow/configs/wide_grid.yaml
   # beyond the paper: these models' curves again with the chordal kernel (positive
   # semidefinite) in place of the geodesic one, with the same hyperparameters (random
   # sampling, at 0/10/25/50 added: the same queries, so the kernel is the only difference)

@@ -2,6 +2,20 @@
 whether every queried grasp is the same and how far the numbers moved.
 
     python benchmarks/compare_results.py BEFORE/results AFTER/results
+    python benchmarks/compare_results.py BEFORE/results AFTER/results --contract [--report R.md]
+
+``--contract`` checks the tolerance contract of a change that may move results within the
+solver's precision (docs/speed.md, "Equality across a change") and prints its report:
+
+- labels: per object, the share of grasps whose success and outcome are identical (at least
+  99.5 %), every changed grasp, and the held share after within the Wilson 95 % interval of
+  before's;
+- selections: every chosen hyperparameter identical, or the tie shown (the grid's mean
+  errors of both choices);
+- curves: every curve's mean at each checkpoint within one standard error (over
+  realizations) of before's, for every measure the curve has;
+- claims.csv: every verdict identical; summary.csv: every ``_mean`` within its standard error
+  (``_std`` over the root of ``realizations``) of before's.
 
 Tables (Parquet, CSV) that differ are compared column by column: integer and text columns
 must be equal, float columns are reported by their largest absolute difference. JSON files
@@ -71,12 +85,215 @@ def json_difference(a, b, at="") -> tuple[float, list[str]]:
     return max([0.0] + [p[0] for p in parts]), [c for p in parts for c in p[1]]
 
 
+LABEL_SHARE = 0.995  # of each object's grasps whose success and outcome must be identical
+CHECKPOINTS = (0, 10, 25, 50)
+# curve columns that are measures (their mean over realizations is what the contract holds)
+NOT_MEASURES = {"realization", "fold", "step", "round", "n_labeled", "queried", "unlabeled"}
+
+
+def wilson(successes: int, n: int) -> tuple[float, float]:
+    from scipy.stats import binomtest
+
+    interval = binomtest(int(successes), int(n)).proportion_ci(0.95, method="wilson")
+    return interval.low, interval.high
+
+
+def label_contract(before: Path, after: Path, path: Path) -> tuple[list[str], list[str]]:
+    """(report lines, failures) for one object's labels."""
+    a, b = pd.read_parquet(before / path), pd.read_parquet(after / path)
+    both = a.merge(b, on="id", suffixes=("_before", "_after"))
+    if len(both) != len(a) or len(both) != len(b):
+        return [], [f"{path}: not the same grasps"]
+    same = (both["success_before"] == both["success_after"]) & (
+        both["outcome_before"] == both["outcome_after"]
+    )
+    share = float(same.mean())
+    held_a, held_b = int(a["success"].sum()), int(b["success"].sum())
+    low, high = wilson(held_a, len(a))
+    inside = low <= held_b / len(b) <= high
+    lines = [
+        f"| {path.parent} | {len(a)} | {int(same.sum())} ({share:.2%}) | {held_a / len(a):.4f} "
+        f"[{low:.4f}, {high:.4f}] | {held_b / len(b):.4f} |"
+    ]
+    changed = both[~same]
+    failures = []
+    if share < LABEL_SHARE:
+        failures.append(f"{path}: {share:.2%} of labels identical, under {LABEL_SHARE:.1%}")
+    if not inside:
+        failures.append(f"{path}: held share {held_b / len(b):.4f} outside [{low:.4f}, {high:.4f}]")
+    details = [
+        f"  - {path.parent} grasp {row.id}: {row.outcome_before} -> {row.outcome_after}"
+        for row in changed.itertuples()
+    ]
+    return lines + details, failures
+
+
+def selection_contract(before: Path, after: Path, path: Path) -> tuple[list[str], list[str]]:
+    a, b = json.loads((before / path).read_text()), json.loads((after / path).read_text())
+    lines, failures = [], []
+    for grid in ("paper", "wide"):
+        if grid not in a:
+            continue
+        if a[grid] == b.get(grid):
+            lines.append(f"| {path} | {grid} | {a[grid]} | identical |")
+            continue
+        errors = {}
+        for name, doc in (("before", a), ("after", b)):
+            table = pd.DataFrame(doc.get("grid", []))
+            for label, choice in (("chosen before", a[grid]), ("chosen after", b.get(grid))):
+                if choice is None or table.empty:
+                    continue
+                keys = [k for k in choice if k in table.columns]
+                match = table.loc[(table[keys] == pd.Series(choice)[keys]).all(axis=1)]
+                if len(match):
+                    errors[(name, label)] = float(match["mean_error"].iloc[0])
+        tie = errors.get(("after", "chosen before")) == errors.get(("after", "chosen after"))
+        lines.append(
+            f"| {path} | {grid} | {a[grid]} -> {b.get(grid)} | "
+            + ("a tie: " if tie else "")
+            + ", ".join(f"{n} run's error at {lab}: {e:.6f}" for (n, lab), e in errors.items())
+            + " |"
+        )
+        if not tie:
+            failures.append(f"{path}: {grid} choice {a[grid]} -> {b.get(grid)}, not a tie")
+    return lines, failures
+
+
+def curve_contract(before: Path, after: Path, path: Path) -> tuple[int, int, list[str]]:
+    """(checks, held, failures): each measure's mean at each checkpoint within one standard
+    error of before's."""
+    a, b = pd.read_parquet(before / path), pd.read_parquet(after / path)
+    measures = [
+        c for c in a.columns if c not in NOT_MEASURES and a[c].dtype.kind == "f" and c in b.columns
+    ]
+    checks, held, failures = 0, 0, []
+    for step in CHECKPOINTS:
+        x, y = a[a["step"] == step], b[b["step"] == step]
+        if x.empty:
+            continue
+        if len(x) != len(y):
+            failures.append(f"{path}: step {step} has {len(x)} rows before, {len(y)} after")
+            continue
+        for column in measures:
+            mean_a, mean_b = x[column].mean(), y[column].mean()
+            if np.isnan(mean_a) and np.isnan(mean_b):
+                continue
+            se = x[column].std() / np.sqrt(x[column].count())
+            checks += 1
+            if abs(mean_b - mean_a) <= max(se, 1e-12) or (np.isnan(se) and mean_a == mean_b):
+                held += 1
+            else:
+                failures.append(
+                    f"{path}: {column} at {step} moved {mean_b - mean_a:+.4g} (SE {se:.3g})"
+                )
+    return checks, held, failures
+
+
+def summary_contract(before: Path, after: Path) -> tuple[int, int, list[str]]:
+    a, b = pd.read_csv(before / "summary.csv"), pd.read_csv(after / "summary.csv")
+    keys = [c for c in ("object", "kernel", "model", "strategy", "step") if c in a.columns]
+    both = a.merge(b, on=keys, suffixes=("", "_after"), how="left", indicator=True)
+    failures = [f"summary.csv: {len(both[both['_merge'] != 'both'])} rows missing after"] * (
+        (both["_merge"] != "both").any()
+    )
+    checks, held = 0, 0
+    for column in a.columns:
+        if not column.endswith("_mean") or f"{column[:-5]}_std" not in a.columns:
+            continue
+        se = both[f"{column[:-5]}_std"] / np.sqrt(both["realizations"])
+        moved = (both[f"{column}_after"] - both[column]).abs()
+        ok = (moved <= np.maximum(se.fillna(0), 1e-12)) | (
+            both[column].isna() & both[f"{column}_after"].isna()
+        )
+        checks += len(ok)
+        held += int(ok.sum())
+        for row in both[~ok].itertuples():
+            key = ", ".join(str(getattr(row, k)) for k in keys)
+            failures.append(f"summary.csv: {column} of ({key}) moved beyond its SE")
+    return checks, held, failures
+
+
+def claims_contract(before: Path, after: Path) -> tuple[int, list[str]]:
+    a, b = pd.read_csv(before / "claims.csv"), pd.read_csv(after / "claims.csv")
+    keys = [c for c in ("object", "grid", "claim", "measure", "setting") if c in a.columns]
+    both = a.merge(b, on=keys, suffixes=("", "_after"), how="outer", indicator=True)
+    failures = [
+        f"claims.csv: ({', '.join(str(getattr(r, k)) for k in keys)}) {r.verdict} -> "
+        f"{r.verdict_after}"
+        for r in both.itertuples()
+        if r._asdict()["_merge"] != "both" or r.verdict != r.verdict_after
+    ]
+    return len(both), failures
+
+
+def contract(before: Path, after: Path) -> tuple[list[str], list[str]]:
+    """The tolerance contract's report (markdown lines) and its failures."""
+    lines, failures = [
+        "## Labels",
+        "",
+        "| object | grasps | identical | held before [Wilson 95 %] | held after |",
+        "|---|---|---|---|---|",
+    ]
+    details = []
+    for path in sorted(p.relative_to(before) for p in before.glob("*/labels.parquet")):
+        rows, failed = label_contract(before, after, path)
+        lines.append(rows[0])
+        details += rows[1:]
+        failures += failed
+    lines += ["", "Changed labels:" if details else "No label changed.", *details]
+    lines += ["", "## Selections", "", "| file | grid | choice | |", "|---|---|---|---|"]
+    for path in sorted(p.relative_to(before) for p in before.glob("*/selection/*.json")):
+        if (after / path).exists():
+            rows, failed = selection_contract(before, after, path)
+            lines += rows
+            failures += failed
+    checks = held = 0
+    curve_files = sorted(p.relative_to(before) for p in before.glob("*/curves/*.parquet"))
+    curve_files = [p for p in curve_files if not p.name.endswith("_test.parquet")]
+    for path in curve_files:
+        if not (after / path).exists():
+            failures.append(f"{path}: missing after")
+            continue
+        c, h, failed = curve_contract(before, after, path)
+        checks, held, failures = checks + c, held + h, failures + failed
+    lines += [
+        "",
+        "## Curves",
+        "",
+        f"{held} of {checks} checkpoint means (every measure of "
+        f"{len(curve_files)} curves) within one standard error of before's.",
+    ]
+    c, h, failed = summary_contract(before, after)
+    failures += failed
+    n, failed_claims = claims_contract(before, after)
+    failures += failed_claims
+    lines += [
+        "",
+        "## Summary and claims",
+        "",
+        f"summary.csv: {h} of {c} estimates within their standard error of before's.",
+        f"claims.csv: {n - len(failed_claims)} of {n} verdicts identical.",
+    ]
+    return lines, failures
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("before", type=Path)
     parser.add_argument("after", type=Path)
     parser.add_argument("--tolerance", type=float, default=1e-9)
+    parser.add_argument("--contract", action="store_true", help="check the tolerance contract")
+    parser.add_argument("--report", type=Path, help="write the contract's report here too")
     args = parser.parse_args()
+    if args.contract:
+        lines, failures = contract(args.before, args.after)
+        lines += ["", "## Failures" if failures else "The contract holds.", ""]
+        lines += [f"- {f}" for f in failures]
+        text = "\n".join(lines) + "\n"
+        print(text, end="")
+        if args.report is not None:
+            args.report.write_text(text)
+        sys.exit(1 if failures else 0)
     before, after = outputs(args.before), outputs(args.after)
     missing = sorted(set(before) ^ set(after))
     identical, moved, failed = 0, [], [f"{m}: in one run only" for m in missing]

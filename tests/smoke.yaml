@@ -33,6 +33,7 @@ study:
   soft_label_noise: [0, 30]
   soft_label_variants: [success_flips]
   wide_grid:                     # a grid past the paper's, at two bandwidths
+    models: [klr, ssklr]
     bandwidth_scale: [1.0, 2.0]
     klr: {epsilon: [10.0, 0.1, 0.001]}
     ssklr: {epsilon: [10.0, 0.1], n_neighbors: [1, 10], unlabeled_weight: [0.3, 1.0]}

@@ -64,6 +64,24 @@ def test_a_heavy_slippery_object_slips_out(engine):
     assert result["outcome"].item() in ("slipped", "dropped")
 
 
+def test_a_success_only_trial_stops_once_the_grasp_fails_with_the_same_success(box, engine):
+    # the robust labels count successes only: a grasp that moved too far in the shake fails
+    # whatever the hold test does, so the trial stops there; the others run as before
+    heavy = make_object("box", extents=(0.05, 0.05, 0.05), density=8000.0, friction=0.05)
+    for obj, pose in (
+        (heavy, _grasp([0, 0, 0])),
+        (box, _grasp([0, 0, 0])),
+        (box, _grasp([0.3, 0, 0])),
+    ):
+        full = simulate_grasps(obj, [pose], seed=3, engine=engine)
+        short = simulate_grasps(obj, [pose], seed=3, engine=engine, success_only=True)
+        assert short["success"].item() == full["success"].item()
+        if full["outcome"].item() == "slipped" and full["displacement"].item() > 0.03:
+            assert short["time_held"].item() < full["time_held"].item()  # no hold test
+        else:
+            assert short.equals(full)
+
+
 def test_an_object_resting_on_an_upturned_hand_is_dropped(engine):
     # a 12 cm ball on the hand held up from below: the fingertips touch it but cannot close
     # around it, so it falls off once gravity turns with the hand
@@ -253,3 +271,11 @@ def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_
         relative = turn.inv() * R.from_quat(child[3:], scalar_first=True)
         np.testing.assert_allclose(translation, turn.inv().apply(child[:3] - parent[:3]), atol=1e-5)
         assert abs(abs(xyzw @ relative.as_quat()) - 1) < 1e-6
+
+
+def test_progress_in_a_log_is_one_line_per_update_with_its_rate(box, capsys):
+    simulate_grasps(box, [_grasp([0.3, 0, 0])] * 2, progress=True)
+    err = capsys.readouterr().err
+    assert "\r" not in err and err.endswith("\n")
+    last = err.strip().splitlines()[-1]
+    assert "grasping box" in last and "2/2" in last and "grasp/s" in last

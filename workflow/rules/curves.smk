@@ -33,7 +33,7 @@ rule curves_part:
         "{output.curves:q} --model {wildcards.model:q} --strategy {wildcards.strategy:q} "
         "--part {params.part:q} --per-job {params.per_job:q} --added {params.added:q} "
         "--seed {params.seed:q} {params.protocol:q} {params.extra:q} --solver {params.solver:q} "
-        "> {log:q} 2>&1"
+        "--progress > {log:q} 2>&1"
 
 
 # Beyond the paper: SSKLR with smaller unlabeled sets (nested subsets of the study's), the

@@ -30,7 +30,7 @@ rule engine_labels:
     shell:
         "graspstudy engine-labels {input.object:q} {input.hypotheses:q} {input.dataset:q} "
         "{output:q} --engine {params.engine:q} --test-subset {params.test_subset:q} "
-        "--seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
+        "--seed {params.seed:q} --params {params.config:q} --progress > {log:q} 2>&1"
 
 
 rule engine_agreement:

@@ -24,7 +24,7 @@ rule label_chunk:
     shell:
         "graspstudy label {input.object:q} {input.hypotheses:q} {output:q} "
         "--chunk {wildcards.chunk:q} --chunks {params.chunks:q} --seed {params.seed:q} "
-        "--params {params.config:q} > {log:q} 2>&1"
+        "--params {params.config:q} --progress > {log:q} 2>&1"
 
 
 rule labels:
@@ -120,7 +120,8 @@ rule recordings:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy record {input.object:q} {input.hypotheses:q} {output:q} "
-        "--ids {input.dataset:q} --seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
+        "--ids {input.dataset:q} --seed {params.seed:q} --params {params.config:q} --progress "
+        "> {log:q} 2>&1"
 
 
 # Beyond the paper: robust labels (labels.robust), the labeled grasps and a fixed sample of
@@ -153,7 +154,7 @@ rule robust_labels:
         "graspstudy robust-labels {input.object:q} {input.hypotheses:q} "
         "{input.dataset:q} {output:q} --trials {params.trials:q} "
         "--test-subset {params.test_subset:q} --noise-scale {params.scale:q} "
-        "--seed {params.seed:q} --params {params.config:q} > {log:q} 2>&1"
+        "--seed {params.seed:q} --params {params.config:q} --progress > {log:q} 2>&1"
 
 
 # The label-stability sweep: the labeled grasps again under simulation.noise scaled by each

@@ -343,8 +343,10 @@ properties:
             type: array
             items: {enum: [klr, ssklr]}
             uniqueItems: true
-            default: [klr, ssklr]
-            description: models chosen again on the wider grid (those under study.models); [] skips it
+            default: []
+            description: >
+              models chosen again on the wider grid (those under study.models); [] skips it
+              (workflow/configs/wide_grid.yaml runs it)
           bandwidth_scale:
             type: array
             items: {type: number, exclusiveMinimum: 0}

@@ -225,7 +225,10 @@ class ProjectedGram:
     @classmethod
     def from_matrix(cls, points, K, sigma_s, sigma_r, rotation, head_size=1500):
         """Project the kernel matrix ``K`` of ``points`` (overwritten) onto the PSD cone."""
-        W, V = scipy.linalg.eigh(K, overwrite_a=True, check_finite=False)
+        # divide and conquer (LAPACK's syevd): 0.87 of the default driver's time at 6000
+        # points on one core, the same eigenpairs to rounding; no subset of them is cheaper
+        # (the tridiagonal reduction, 0.4 of the whole, is paid either way)
+        W, V = scipy.linalg.eigh(K, overwrite_a=True, check_finite=False, driver="evd")
         kept = W > PROJECTION_RTOL * W[-1]
         Vk = V[:, kept]
         matrix = (Vk * W[kept]) @ Vk.T

@@ -148,11 +148,16 @@ class GraspTrial:
     """One grasp of ``obj`` at ``pose`` (a grasp row in the object frame), in its own scene:
     the controller's phases. ``run()`` returns the result row; ``trace`` holds what the
     trial observed (with frames when ``record`` is set); ``quality``: compute the contacts'
-    epsilon after closing (noisy executions, which count successes only, skip it)."""
+    epsilon after closing (noisy executions, which count successes only, skip it).
+    ``success_only``: stop once the trial cannot succeed, although its outcome could still
+    change between the failures (an object that moved too far in the shake fails whether
+    the hold test then drops it or not): the success is the same, the other columns
+    describe the trial up to where it stopped."""
 
-    def __init__(self, obj, pose, params, rng, record=False, quality=True):
+    def __init__(self, obj, pose, params, rng, record=False, quality=True, success_only=False):
         self.p = params
         self.quality = quality
+        self.success_only = success_only
         self.obj = obj
         self.rng = rng
         self.record = record
@@ -364,7 +369,8 @@ class GraspTrial:
                 monitor=dropped,
             )
         motion = scene.object_motion(reference)  # after lift and shake
-        if ok:
+        moved_too_far = motion[0] > p["max_displacement"] or motion[1] > p["max_rotation"]
+        if ok and not (self.success_only and moved_too_far):  # else a failure: slipped
             self._phase("hold")
             ok = self._hold(lift, dropped)
         trace.completed = ok
@@ -412,7 +418,15 @@ def _poses_and_ids(poses, ids):
 
 
 def simulate_grasps(
-    obj, poses, seed=0, record_dir=None, ids=None, progress=False, execution=0, **params
+    obj,
+    poses,
+    seed=0,
+    record_dir=None,
+    ids=None,
+    progress=False,
+    execution=0,
+    success_only=False,
+    **params,
 ) -> pd.DataFrame:
     """Execute each grasp row of ``poses`` (object frame) in SAPIEN; one result row each, in
     order: ``success``, ``outcome``, ``displacement`` and ``rotation`` of the object relative
@@ -425,6 +439,8 @@ def simulate_grasps(
     ``execution``: 0 executes each pose as planned (the nominal label); k >= 1 is the k-th
     noisy execution under ``noise`` (its draws from ``seed``, the grasp's id and k), the
     same shaking phases as the nominal one (its ``epsilon`` is not computed: NaN).
+    ``success_only``: each trial stops once it cannot succeed (``GraspTrial``); ``success``
+    is the same, the outcome may name another failure.
     """
     poses, ids = _poses_and_ids(poses, ids)
     p = check_sim_params(params)
@@ -432,9 +448,9 @@ def simulate_grasps(
     rows = []
     iterator = range(len(poses))
     if progress:
-        from tqdm import tqdm
+        from ..base.progress import progress_bar
 
-        iterator = tqdm(iterator, desc=f"grasping {obj.name}", unit="grasp")
+        iterator = progress_bar(iterator, desc=f"grasping {obj.name}", unit="grasp")
     recorder = None
     if record_dir is not None:
         from .recording import GraspRecorder, recording_id
@@ -460,6 +476,7 @@ def simulate_grasps(
             rng,
             record=recorder is not None,
             quality=p["ferrari_canny"] and not execution,
+            success_only=success_only,
         )
         result = trial.run()
         rows.append(result)
@@ -487,7 +504,14 @@ def robust_success(obj, poses, trials: int, seed=0, ids=None, progress=False, **
     successes = np.zeros(len(poses), dtype=int)
     for execution in range(1, trials + 1):
         table = simulate_grasps(
-            obj, poses, seed=seed, ids=ids, progress=progress, execution=execution, **params
+            obj,
+            poses,
+            seed=seed,
+            ids=ids,
+            progress=progress,
+            execution=execution,
+            success_only=True,  # only the successes are counted
+            **params,
         )
         successes += table["success"].to_numpy(dtype=int)
     share = successes / trials

@@ -311,11 +311,11 @@ def run_curves(
     shared = data.shared_for(make(**params))
     bar = None
     if progress:
-        from tqdm import tqdm
+        from ..base.progress import progress_bar
 
         rounds = len(range(0, protocol["added"] + 1, size))
         fits = len(numbers) * (rounds if record_steps is None else len(record_steps))
-        bar = tqdm(total=fits, desc=f"{model} {strategy}", unit="fit")
+        bar = progress_bar(total=fits, desc=f"{model} {strategy}", unit="fit")
     frames = learning_curves(
         lambda: make(**params),
         data.gram,
