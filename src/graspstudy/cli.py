@@ -1678,6 +1678,47 @@ def _spectra(args) -> None:
     print(table.to_string(index=False))
 
 
+def _argument_lists(text: str) -> list:
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise argparse.ArgumentTypeError(f"not JSON: {error}") from None
+    if not (
+        isinstance(value, list)
+        and value
+        and all(isinstance(a, list) and a and all(isinstance(w, str) for w in a) for a in value)
+    ):
+        raise argparse.ArgumentTypeError("expected a JSON list of argument lists (strings)")
+    return value
+
+
+@command(
+    "batch",
+    "run several subcommands in one process (one start and one set of imports for many "
+    "small steps: the workflow's families of curves); every one is parsed before the first runs",
+    arg(
+        "commands",
+        type=_argument_lists,
+        help='a JSON list of argument lists, e.g. [["curves", ...], ["curves", ...]]',
+    ),
+)
+def _batch(args) -> None:
+    parser = build_parser()
+    steps = []
+    for k, argv in enumerate(args.commands):
+        if argv[0] == "batch":
+            raise ValueError(f"command {k}: a batch runs no batch")
+        try:
+            steps.append(parser.parse_args(argv))
+        except SystemExit:  # argparse has printed what is wrong with it
+            raise ValueError(f"command {k} ({argv[0]}): bad arguments") from None
+    for step in steps:
+        try:
+            step.run(step)
+        except (ValueError, FileNotFoundError) as error:
+            raise ValueError(f"{step.command}: {error}") from None
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="graspstudy",

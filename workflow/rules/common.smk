@@ -3,6 +3,7 @@
 import json
 import os
 import shlex
+from types import SimpleNamespace
 
 from graspstudy.base.names import CHECKPOINT_MODELS, MODEL_NAMES, PAPER_FIGURES, PAPER_STRATEGY_MODELS
 from graspstudy.base.seeds import derive_seed
@@ -205,6 +206,30 @@ def model_strategies():
             and (m not in PAPER_STRATEGY_MODELS or s in STUDY["strategies"])]
 
 
+def family_strategies(model):
+    """The main curves' strategies of ``model``, in the order of ``model_strategies``."""
+    return [s for m, s in model_strategies() if m == model]
+
+
+def family_commands(model, strategies):
+    """`graspstudy batch`'s argument lists for the main curves of ``model`` with these
+    ``strategies`` (one curve job's command each, as `curves_part` runs it): one process,
+    one start, for the family."""
+    def commands(wildcards, input, output):
+        argv = []
+        for k, strategy in enumerate(strategies):
+            w = SimpleNamespace(object=wildcards.object, model=model, strategy=strategy)
+            argv.append(["curves", input.gram, input.dataset, input.labels, input.selection,
+                         output.curves[k], "--model", model, "--strategy", strategy,
+                         "--part", "0", "--per-job", STUDY["realizations_per_job"],
+                         "--added", STUDY["added"], "--seed", stage_seed("protocol")(w),
+                         *protocol_args(), *main_curve_options(w),
+                         "--predictions", output.predictions[k], "--solver", STUDY["solver"],
+                         "--progress"])
+        return json.dumps([[str(word) for word in words] for words in argv])
+    return commands
+
+
 def stopping_curves():
     """The main curves evaluated at every round (the stopping rule's)."""
     return [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
@@ -392,6 +417,16 @@ def replicate_curves(objects=OFFLINE):
 
 # the comparison across objects (workflow/rules/replicates.smk): its objects and their groups
 ACROSS = STUDY["across_objects"]
+
+
+def curve_families():
+    """(name, objects, model, strategies) of each family job of main curves (where a curve is
+    one job): every model's main curves on the offline objects, and the replicate models'
+    paper curves on the other objects compared across objects."""
+    families = [(m, OFFLINE, m, family_strategies(m)) for m in (STUDY["models"] if OFFLINE else [])]
+    others = [o for o in ACROSS if o not in OFFLINE]
+    return families + [(f"{m}_paper", others, m, STUDY["strategies"])
+                       for m in (REPLICATE_MODELS if others else [])]
 # the objects with a dataset (and its recordings and closure table): every object, but in a
 # survey (learnability.survey) only those something learns on
 LEARNED = [o for o in OBJECTS if not config["learnability"]["survey"]

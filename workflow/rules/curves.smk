@@ -11,17 +11,19 @@ rule curves_part:
         labels=rules.labels.output,
         selection=rules.select.output,
     output:
-        curves=curve_job(
-            "<results>/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
-            whole=True),
+        curves="<results>/{object}/curves/parts/{model}_{strategy}_{part}.parquet",
         # the test grasps' success probabilities at the checkpoints, for the calibration
-        predictions=curve_job("<results>/{object}/curves/parts/{model}_{strategy}_{part}_test.parquet"),
+        predictions="<results>/{object}/curves/parts/{model}_{strategy}_{part}_test.parquet",
+    # where a curve is one job (CURVE_JOBS 1), the main curves come from their model's family
+    # job (below): this rule's own files are never asked for, its variants name their own
+    wildcard_constraints:
+        part=r"\d+" if CURVE_JOBS > 1 else "(?!)",
     params:
         **curve_params(extra=main_curve_options_and_predictions),
     log:
-        curve_job("<results>/logs/curves/{object}_{model}_{strategy}_{part}.log"),
+        "<results>/logs/curves/{object}_{model}_{strategy}_{part}.log",
     benchmark:
-        curve_job("<results>/benchmarks/curves/{object}_{model}_{strategy}_{part}.tsv")
+        "<results>/benchmarks/curves/{object}_{model}_{strategy}_{part}.tsv"
     threads: 1
     resources:
         mem_mb=gram_memory(2),
@@ -34,6 +36,42 @@ rule curves_part:
         "--part {params.part:q} --per-job {params.per_job:q} --added {params.added:q} "
         "--seed {params.seed:q} {params.protocol:q} {params.extra:q} --solver {params.solver:q} "
         "--progress > {log:q} 2>&1"
+
+
+# Where a curve is one job: one job per model and object for all of the model's main curves
+# (`graspstudy batch`: one process start for the family, each curve computed as its own job
+# would, byte for byte).
+if CURVE_JOBS == 1:
+    for name, objects, model, strategies in curve_families():
+
+        rule:
+            name:
+                f"curves_{name}"
+            input:
+                gram=rules.gram.output.gram,
+                dataset=rules.dataset.output,
+                labels=rules.labels.output,
+                selection=f"<results>/{{object}}/selection/{model}.json",
+            output:
+                curves=[f"<results>/{{object}}/curves/{model}_{s}.parquet" for s in strategies],
+                predictions=[f"<results>/{{object}}/curves/parts/{model}_{s}_0_test.parquet"
+                             for s in strategies],
+            wildcard_constraints:
+                object="|".join(objects),
+            params:
+                commands=family_commands(model, strategies),
+            log:
+                f"<results>/logs/curves/{{object}}_{name}_family.log",
+            benchmark:
+                f"<results>/benchmarks/curves/{{object}}_{name}_family.tsv"
+            threads: 1
+            resources:
+                mem_mb=gram_memory(2),
+                runtime=60 * len(strategies),
+            conda:
+                "../envs/graspstudy.yaml"
+            shell:
+                "graspstudy batch {params.commands:q} > {log:q} 2>&1"
 
 
 # Beyond the paper: SSKLR with smaller unlabeled sets (nested subsets of the study's), the
