@@ -25,6 +25,7 @@ text column, or a queried grasp differs, or a number moved by more than --tolera
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -167,6 +168,7 @@ def curve_contract(before: Path, after: Path, path: Path) -> tuple[int, int, lis
         c for c in a.columns if c not in NOT_MEASURES and a[c].dtype.kind == "f" and c in b.columns
     ]
     checks, held, failures = 0, 0, []
+    a, b = a.replace([np.inf, -np.inf], np.nan), b.replace([np.inf, -np.inf], np.nan)
     for step in CHECKPOINTS:
         x, y = a[a["step"] == step], b[b["step"] == step]
         if x.empty:
@@ -190,23 +192,26 @@ def curve_contract(before: Path, after: Path, path: Path) -> tuple[int, int, lis
 
 
 def summary_contract(before: Path, after: Path) -> tuple[int, int, list[str]]:
+    """summary.csv's paired estimates (``diff_...@k``, one model or strategy against
+    another) within their standard error of before's, the half-width of before's 95 %
+    interval over 1.96; its means are the curves' (checked there)."""
     a, b = pd.read_csv(before / "summary.csv"), pd.read_csv(after / "summary.csv")
-    keys = [c for c in ("object", "kernel", "model", "strategy", "step") if c in a.columns]
+    keys = [c for c in ("object", "kernel", "model", "strategy") if c in a.columns]
     both = a.merge(b, on=keys, suffixes=("", "_after"), how="left", indicator=True)
-    failures = [f"summary.csv: {len(both[both['_merge'] != 'both'])} rows missing after"] * (
-        (both["_merge"] != "both").any()
-    )
-    checks, held = 0, 0
+    missing = int((both["_merge"] != "both").sum())
+    failures = [f"summary.csv: {missing} rows missing after"] if missing else []
+    checks = held = 0
     for column in a.columns:
-        if not column.endswith("_mean") or f"{column[:-5]}_std" not in a.columns:
+        estimate = re.fullmatch(r"diff_(.*)@(\d+)", column)
+        if not estimate:
             continue
-        se = both[f"{column[:-5]}_std"] / np.sqrt(both["realizations"])
+        rest, step = estimate.groups()
+        se = (both[f"ci_high_{rest}@{step}"] - both[f"ci_low_{rest}@{step}"]) / (2 * 1.96)
         moved = (both[f"{column}_after"] - both[column]).abs()
-        ok = (moved <= np.maximum(se.fillna(0), 1e-12)) | (
-            both[column].isna() & both[f"{column}_after"].isna()
-        )
-        checks += len(ok)
-        held += int(ok.sum())
+        absent = both[column].isna() & both[f"{column}_after"].isna()
+        ok = absent | (moved <= np.maximum(se.fillna(0), 1e-12))
+        checks += int((~absent).sum())
+        held += int((ok & ~absent).sum())
         for row in both[~ok].itertuples():
             key = ", ".join(str(getattr(row, k)) for k in keys)
             failures.append(f"summary.csv: {column} of ({key}) moved beyond its SE")
@@ -216,25 +221,25 @@ def summary_contract(before: Path, after: Path) -> tuple[int, int, list[str]]:
 def claims_contract(before: Path, after: Path) -> tuple[int, list[str]]:
     a, b = pd.read_csv(before / "claims.csv"), pd.read_csv(after / "claims.csv")
     keys = [c for c in ("object", "grid", "claim", "measure", "setting") if c in a.columns]
-    both = a.merge(b, on=keys, suffixes=("", "_after"), how="outer", indicator=True)
+    both = a.merge(b, on=keys, suffixes=("", "_after"), how="outer", indicator="found")
+    changed = both[(both["found"] != "both") | (both["verdict"] != both["verdict_after"])]
     failures = [
-        f"claims.csv: ({', '.join(str(getattr(r, k)) for k in keys)}) {r.verdict} -> "
-        f"{r.verdict_after}"
-        for r in both.itertuples()
-        if r._asdict()["_merge"] != "both" or r.verdict != r.verdict_after
+        f"claims.csv: ({', '.join(str(row[k]) for k in keys)}) {row['verdict']} -> "
+        f"{row['verdict_after']}"
+        for _, row in changed.iterrows()
     ]
     return len(both), failures
 
 
 def contract(before: Path, after: Path) -> tuple[list[str], list[str]]:
     """The tolerance contract's report (markdown lines) and its failures."""
-    lines, failures = [
+    lines = [
         "## Labels",
         "",
         "| object | grasps | identical | held before [Wilson 95 %] | held after |",
         "|---|---|---|---|---|",
     ]
-    details = []
+    failures, details = [], []
     for path in sorted(p.relative_to(before) for p in before.glob("*/labels.parquet")):
         rows, failed = label_contract(before, after, path)
         lines.append(rows[0])

@@ -4,7 +4,8 @@ benchmark files, optionally beside an earlier run's (with the ratio of their job
     python benchmarks/profile_study.py [results/benchmarks] [--before OTHER/results/benchmarks]
 
 A stage is a rule's benchmark folder (or file); the curve jobs are split into the main
-curves, the unlabeled-size curves (``_u<size>``), the kernel comparison (``_chordal``) and
+curves (one family job per model, or one job per curve where a run has no families), the
+unlabeled-size curves (``_u<size>``), the kernel comparison (``_chordal``) and
 the merges of their parts. Job-seconds are wall seconds summed over a stage's jobs; on C
 cores the study's wall time is roughly their total over C (plus the DAG's serial tail).
 """
@@ -25,6 +26,8 @@ def stage(path: Path, root: Path) -> str:
         return path.stem
     if parts[0] != "curves":
         return parts[0]
+    if path.stem.endswith("_family"):  # one job for a model's main curves
+        return "curves"
     if not CURVE_PART.search(path.stem):
         return "curves (merge)"
     if re.search(r"_u\d+_\d+$", path.stem):

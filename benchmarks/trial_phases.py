@@ -12,9 +12,11 @@ labels, and how each changed label moved (outcome before -> after). The plain ro
 agree with the run on every grasp: it is the check that the benchmark executes what the
 label stage did.
 
-The default variants shorten one phase each (the shake to one cycle, the hold test to 0.1 s
-an axis, the lift, the drop watch) and stop a trial once it cannot succeed
-(``success_only``, what the robust labels' noisy executions do).
+The default variants move the start by 0.1 micrometre (the simulation's own sensitivity: a
+trial is a chaotic system, and every change of its path moves labels at least that much),
+shorten one phase each (the approach, the shake to one cycle, the hold test to 0.1 s an
+axis, the lift, the drop watch) and stop a trial once it cannot succeed (``success_only``,
+what the robust labels' noisy executions do: its path is the same up to there).
 """
 
 import os
@@ -36,6 +38,10 @@ from graspstudy.sim.sapien_scene import SapienScene  # noqa: E402
 from graspstudy.sim.trial import simulate_grasps  # noqa: E402
 
 VARIANTS = {
+    # the same trial with its start moved by 0.1 micrometre (the hand starts that much
+    # farther back): how far the labels move when nothing but rounding changes
+    "start 0.1 um back": {"hand": {"pregrasp_distance": 0.1000001}},
+    "approach 0.45 m/s": {"approach_speed": 0.45},
     "shake one cycle": {"shake_time": 0.5},
     "hold 0.1 s an axis": {"hold_time": 0.1},
     "lift 0.25 s": {"lift_time": 0.25},

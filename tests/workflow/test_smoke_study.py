@@ -491,10 +491,12 @@ def _planned_rules(workdir):
 
 def test_removing_an_intermediate_reruns_only_what_depends_on_it(study):
     assert _planned_rules(study) == set()
-    # one model's selection: its curve (one job, no merge) and what reads the summary
+    # one model's selection: its curves (its family's one job, no merge) and what reads the
+    # summary
     (study / "results" / "table_tennis_paddle" / "selection" / "labelspreading_knn.json").unlink()
     planned = _planned_rules(study)
-    assert {"select", "curves_part", "aggregate", "paper_figures"} <= planned
+    assert {"select", "curves_labelspreading_knn", "aggregate", "paper_figures"} <= planned
+    assert not planned & {"curves_klr", "curves_ssklr", "curves_part"}
     assert not planned & {"label_chunk", "gram", "hypotheses", "descriptors", "dataset", "curves"}
     assert snakemake(study, "--configfile", SMOKE).returncode == 0
     assert _planned_rules(study) == set()

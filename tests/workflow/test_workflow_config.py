@@ -1,5 +1,7 @@
 """A bad config stops the workflow before any job, with one line naming the key."""
 
+import re
+
 import pytest
 import yaml
 from runner import ROOT, snakemake
@@ -302,22 +304,43 @@ def _job_counts(dry) -> dict:
     return {row[0]: int(row[1]) for row in rows}
 
 
+def _outputs(dry_run: str, rules) -> set:
+    """The curve tables (not their parts) that the dry run's jobs of ``rules`` write."""
+    files, rule = set(), None
+    for line in dry_run.splitlines():
+        head = re.match(r"^(?:local)?rule (\w+):$", line)
+        if head:
+            rule = head.group(1)
+        elif rule in rules and line.strip().startswith("output:"):
+            outputs = line.split(":", 1)[1].split(", ")
+            files |= {f.strip() for f in outputs if "/parts/" not in f}
+    return files
+
+
 @pytest.mark.workflow
 def test_a_curve_is_one_job_or_its_parts_and_their_merge(tmp_path):
     smoke = yaml.safe_load((ROOT / "tests" / "smoke.yaml").read_text())
     one = snakemake(tmp_path, "--configfile", str(ROOT / "tests" / "smoke.yaml"), "-n")
     assert one.returncode == 0, (one.stdout + one.stderr)[-3000:]
     whole = _job_counts(one)
-    assert "curves" not in whole  # the one job per curve writes the curve itself
-    assert "results/table_tennis_paddle/curves/ssklr_uncertainty.parquet" in one.stdout
+    # one job per model (its family of main curves) writes the curves themselves: no merge,
+    # no job per main curve
+    assert "curves" not in whole and "curves_part" not in whole
+    families = {rule: n for rule, n in whole.items() if re.fullmatch(r"curves_(?!part)\w+", rule)}
+    # the paddle's models, and the can's replicate models (compared across objects)
+    paper = {f"curves_{m}_paper" for m in smoke["study"].get("replicate_models", ["klr", "ssklr"])}
+    assert set(families) == {f"curves_{m}" for m in smoke["study"]["models"]} | paper
+    main = _outputs(one.stdout, families)
+    assert "results/table_tennis_paddle/curves/ssklr_uncertainty.parquet" in main
     smoke["study"]["realizations_per_job"] = 3  # 6 realizations: two parts a curve
     config = tmp_path / "parts.yaml"
     config.write_text(yaml.safe_dump(smoke))
     two = snakemake(tmp_path, "--configfile", str(config), "-n")
     assert two.returncode == 0, (two.stdout + two.stderr)[-3000:]
     parts = _job_counts(two)
-    assert parts["curves_part"] == 2 * whole["curves_part"]
-    assert parts["curves"] == whole["curves_part"]
+    assert not set(parts) & set(families)  # parts and their merges instead of families
+    assert parts["curves"] == len(main)
+    assert parts["curves_part"] == 2 * parts["curves"]
     assert parts["curves_replicate"] == whole["curves_part_replicate"]
     assert "results/table_tennis_paddle/curves/parts/ssklr_uncertainty_1.parquet" in two.stdout
 
