@@ -326,7 +326,9 @@ def test_a_curve_is_one_job_or_its_parts_and_their_merge(tmp_path):
     # one job per model (its family of main curves) writes the curves themselves: no merge,
     # no job per main curve
     assert "curves" not in whole and "curves_part" not in whole
-    families = {rule: n for rule, n in whole.items() if re.fullmatch(r"curves_(?!part)\w+", rule)}
+    families = {
+        rule: n for rule, n in whole.items() if re.fullmatch(r"curves_(?!part|replicate)\w+", rule)
+    }
     # the paddle's models, and the can's replicate models (compared across objects)
     paper = {f"curves_{m}_paper" for m in smoke["study"].get("replicate_models", ["klr", "ssklr"])}
     assert set(families) == {f"curves_{m}" for m in smoke["study"]["models"]} | paper
@@ -341,7 +343,10 @@ def test_a_curve_is_one_job_or_its_parts_and_their_merge(tmp_path):
     assert not set(parts) & set(families)  # parts and their merges instead of families
     assert parts["curves"] == len(main)
     assert parts["curves_part"] == 2 * parts["curves"]
-    assert parts["curves_replicate"] == whole["curves_part_replicate"]
+    # a replicate's family holds one curve per strategy
+    strategies = len(smoke["study"].get("strategies", ["random", "uncertainty"]))
+    assert "curves_part_replicate" not in whole
+    assert parts["curves_replicate"] == strategies * whole["curves_replicate_family"]
     assert "results/table_tennis_paddle/curves/parts/ssklr_uncertainty_1.parquet" in two.stdout
 
 

@@ -211,20 +211,25 @@ def family_strategies(model):
     return [s for m, s in model_strategies() if m == model]
 
 
-def family_commands(model, strategies):
-    """`graspstudy batch`'s argument lists for the main curves of ``model`` with these
-    ``strategies`` (one curve job's command each, as `curves_part` runs it): one process,
-    one start, for the family."""
+def family_commands(strategies, model=None, seed=None, predictions=True):
+    """`graspstudy batch`'s argument lists for one family of curves: ``model``'s (default the
+    rule's ``{model}``) with these ``strategies``, one curve job's command each, as
+    `curves_part` runs it, with ``seed`` (default the protocol stage's) and the test
+    predictions of the main curves: one process, one start, for the family."""
+    seed = seed or stage_seed("protocol")
+
     def commands(wildcards, input, output):
+        name = model or wildcards.model
         argv = []
         for k, strategy in enumerate(strategies):
-            w = SimpleNamespace(object=wildcards.object, model=model, strategy=strategy)
+            w = SimpleNamespace(**dict(wildcards.items()), strategy=strategy)
+            w.model = name
+            written = ["--predictions", output.predictions[k]] if predictions else []
             argv.append(["curves", input.gram, input.dataset, input.labels, input.selection,
-                         output.curves[k], "--model", model, "--strategy", strategy,
+                         output.curves[k], "--model", name, "--strategy", strategy,
                          "--part", "0", "--per-job", STUDY["realizations_per_job"],
-                         "--added", STUDY["added"], "--seed", stage_seed("protocol")(w),
-                         *protocol_args(), *main_curve_options(w),
-                         "--predictions", output.predictions[k], "--solver", STUDY["solver"],
+                         "--added", STUDY["added"], "--seed", seed(w), *protocol_args(),
+                         *main_curve_options(w), *written, "--solver", STUDY["solver"],
                          "--progress"])
         return json.dumps([[str(word) for word in words] for words in argv])
     return commands

@@ -59,7 +59,7 @@ if CURVE_JOBS == 1:
             wildcard_constraints:
                 object="|".join(objects),
             params:
-                commands=family_commands(model, strategies),
+                commands=family_commands(strategies, model),
             log:
                 f"<results>/logs/curves/{{object}}_{name}_family.log",
             benchmark:

@@ -57,6 +57,39 @@ use rule curves_part as curves_part_replicate with:
         curve_job("<results>/benchmarks/curves/{object}_{model}_{strategy}_replicate{replicate}_{part}.tsv")
 
 
+# Where a curve is one job: one job per replicate and model for its curves (`graspstudy
+# batch`, as the main curves' families).
+rule curves_replicate_family:
+    input:
+        gram=rules.gram.output.gram,
+        dataset=rules.dataset_replicate.output,
+        labels=rules.labels.output,
+        selection=rules.select_replicate.output,
+    output:
+        curves=[f"<results>/{{object}}/replicates/{{replicate}}/curves/{{model}}_{s}.parquet"
+                for s in STUDY["strategies"]],
+    wildcard_constraints:
+        replicate=r"[1-9]\d*" if CURVE_JOBS == 1 else "(?!)",
+    params:
+        commands=family_commands(STUDY["strategies"], seed=replicate_seed("protocol"),
+                                 predictions=False),
+    log:
+        "<results>/logs/curves/{object}_{model}_replicate{replicate}_family.log",
+    benchmark:
+        "<results>/benchmarks/curves/{object}_{model}_replicate{replicate}_family.tsv"
+    threads: 1
+    resources:
+        mem_mb=gram_memory(2),
+        runtime=60 * len(STUDY["strategies"]),
+    conda:
+        "../envs/graspstudy.yaml"
+    shell:
+        "graspstudy batch {params.commands:q} > {log:q} 2>&1"
+
+
+ruleorder: curves_replicate_family > curves_part_replicate
+
+
 if CURVE_JOBS > 1:
 
     localrules:
