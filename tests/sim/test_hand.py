@@ -159,4 +159,12 @@ def test_a_users_description_is_read_and_its_mistakes_named(tmp_path):
         hand_of({"file": str(tmp_path / "absent.yaml")})
 
 
+def test_a_hand_name_is_a_name_never_a_path(tmp_path):
+    # the engines write the hand's collision copy under its name: a path would write anywhere
+    for name in ("../mine", "/tmp/mine", "sub/mine", ".mine", "", 7):
+        with pytest.raises(ValueError, match=r"mine.yaml: name: .* is not a name"):
+            hand_of({"file": _description(tmp_path, name=name)})
+    assert hand_of({"file": _description(tmp_path, name="my-hand_2")}).name == "my-hand_2"
+
+
 FRANKA_CLOSE = yaml.safe_load(open(FRANKA.urdf.with_suffix(".yaml")))["close"]

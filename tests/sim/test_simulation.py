@@ -279,3 +279,24 @@ def test_progress_in_a_log_is_one_line_per_update_with_its_rate(box, capsys):
     assert "\r" not in err and err.endswith("\n")
     last = err.strip().splitlines()[-1]
     assert "grasping box" in last and "2/2" in last and "grasp/s" in last
+
+
+def test_simulating_leaves_no_file_in_the_temporary_or_working_folder(tmp_path):
+    # each engine's copy of the hand lives in the process's own temporary folder, removed at
+    # its end; MuJoCo's warnings of an unstable trial go to the log, not to MUJOCO_LOG.TXT
+    scratch, work = tmp_path / "tmp", tmp_path / "work"
+    scratch.mkdir()
+    work.mkdir()
+    code = (
+        "import numpy as np\n"
+        "from graspstudy import make_object, simulate_grasps\n"
+        "box = make_object('box', extents=(0.05, 0.05, 0.05))\n"
+        "for engine in ('sapien', 'mujoco'):\n"
+        "    simulate_grasps(box, [np.array([0, 0, 0, 1.0, 0, 0, 0])], engine=engine,\n"
+        "                    gravity=1e39, max_speed=1e150)\n"
+    )
+    env = {**os.environ, "TMPDIR": str(scratch)}
+    run = subprocess.run([sys.executable, "-c", code], cwd=work, env=env, capture_output=True)
+    assert run.returncode == 0, run.stderr.decode()[-2000:]
+    assert "MuJoCo:" in run.stderr.decode()  # the warning reached the log
+    assert list(scratch.iterdir()) == [] and list(work.iterdir()) == []

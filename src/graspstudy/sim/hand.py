@@ -22,10 +22,14 @@ revolute joints from a fixed root at the grasp pose, which stand in for the robo
 
 from __future__ import annotations
 
+import atexit
+import re
+import shutil
+import tempfile
 import warnings
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache, lru_cache
 from importlib import resources
 from pathlib import Path
 
@@ -33,6 +37,9 @@ HANDS = ("barrett_bh8_282", "franka_hand")
 DEFAULT_HAND = "barrett_bh8_282"
 WRIST_JOINTS = ("wrist_x", "wrist_y", "wrist_z", "wrist_roll", "wrist_pitch", "wrist_yaw")
 ON_STALL = ("breakaway", "press")
+# a hand's name names files of the run's own: letters, digits, _ and - (never a path)
+HAND_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
+
 # what the config's hand block may set beside name or file: the description's key for each
 OVERRIDES = {
     "grasp_depth": ("grasp_depth",),
@@ -259,8 +266,11 @@ def _parse(raw, path) -> Hand:
         if joint not in joints:
             raise ValueError(f"{path}: {joint!r} is not a moving joint of {urdf.name}")
     axes = _tool_axes(raw.get("tool_axes") or {}, path)
+    name = need(raw, "name")
+    if not (isinstance(name, str) and HAND_NAME.fullmatch(name)):
+        raise ValueError(f"{path}: name: {name!r} is not a name (letters, digits, _ and -)")
     hand = Hand(
-        name=str(need(raw, "name")),
+        name=name,
         urdf=urdf,
         palm=palm,
         parts=pairs,
@@ -349,6 +359,23 @@ def _inertial(link, mass=0.01, inertia=1e-5):
         ixz="0",
         iyz="0",
     )
+
+
+@cache
+def scratch_folder() -> Path:
+    """This process's own temporary folder, removed when the process ends: the engines'
+    copies of hand descriptions live there, never beside a user's files."""
+    folder = Path(tempfile.mkdtemp(prefix="graspstudy-"))
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
+    return folder
+
+
+@lru_cache(maxsize=4)
+def collision_urdf(hand: Hand) -> str:
+    """``hand``'s collision-only URDF with its virtual wrist (:func:`simulation_urdf`),
+    written once per process and hand into a folder of its own in :func:`scratch_folder`."""
+    folder = Path(tempfile.mkdtemp(prefix=f"{hand.name}-", dir=scratch_folder()))
+    return str(simulation_urdf(hand, folder / f"{hand.name}_collision.urdf"))
 
 
 def simulation_urdf(hand: Hand, path, depth=None) -> Path:

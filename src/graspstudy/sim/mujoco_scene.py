@@ -24,14 +24,13 @@ velocity after every step (PhysX's kinematic body, at the resolution of a step).
 from __future__ import annotations
 
 import math
-import tempfile
-from functools import lru_cache, partial
-from pathlib import Path
+import warnings
+from functools import partial
 
 import numpy as np
 
 from ..base.params import with_defaults
-from .hand import WRIST_JOINTS, simulation_urdf
+from .hand import WRIST_JOINTS, collision_urdf
 from .sapien_scene import WRIST_GAINS
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
@@ -97,12 +96,6 @@ def _solimp(s):
     return [*s["solimp"], 0.5, 2.0]
 
 
-@lru_cache(maxsize=4)
-def _hand_urdf(hand) -> str:
-    folder = Path(tempfile.mkdtemp(prefix="graspstudy-mujoco-hand-"))
-    return str(simulation_urdf(hand, folder / f"{hand.name}_collision.urdf"))
-
-
 def _drive(hand, name):
     """(kp, kv, force limit) of joint ``name``, as SAPIEN drives it."""
     if name in WRIST_JOINTS:
@@ -111,12 +104,24 @@ def _drive(hand, name):
     return drive.stiffness, drive.damping, drive.effort
 
 
+def configure_mujoco() -> None:
+    """MuJoCo's warnings (a diverging state, too many contacts) go to Python's warnings, that
+    is the job's log, not to a MUJOCO_LOG.TXT that MuJoCo grows in the working directory."""
+    import mujoco
+
+    mujoco.set_mju_user_warning(_warn)
+
+
+def _warn(message: str) -> None:
+    warnings.warn(f"MuJoCo: {message}", RuntimeWarning, stacklevel=2)
+
+
 def build_model(obj, params):
     """The compiled MuJoCo model of ``obj`` and the hand for ``params``."""
     import mujoco
 
     s, hand = params["mujoco"], params["hand"]
-    spec = mujoco.MjSpec.from_file(_hand_urdf(hand))
+    spec = mujoco.MjSpec.from_file(collision_urdf(hand))
     spec.compiler.fusestatic = False  # keep the palm a body of its own
     option = spec.option
     option.timestep = s["timestep"]

@@ -4,26 +4,18 @@ of ``scene.GraspScene``)."""
 
 from __future__ import annotations
 
-import tempfile
 import warnings
 from functools import lru_cache
 from operator import itemgetter
-from pathlib import Path
 
 import numpy as np
 
-from .hand import WRIST_JOINTS, simulation_urdf
+from .hand import WRIST_JOINTS, collision_urdf
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
 # the virtual arm's drives (stiffness, damping, force limit); the hand's come with its description
 WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
 ZERO_TORQUE = np.zeros(3, dtype=np.float32)
-
-
-@lru_cache(maxsize=4)
-def _hand_urdf(hand) -> str:
-    folder = Path(tempfile.mkdtemp(prefix="graspstudy-hand-"))
-    return str(simulation_urdf(hand, folder / f"{hand.name}_collision.urdf"))
 
 
 @lru_cache(maxsize=4)
@@ -37,7 +29,7 @@ def _hand_builder(hand):
     scene = sapien.Scene([physx.PhysxCpuSystem()])
     loader = scene.create_urdf_loader()
     loader.fix_root_link = True
-    builder = loader.load_file_as_articulation_builder(_hand_urdf(hand))
+    builder = loader.load_file_as_articulation_builder(collision_urdf(hand))
     pad = physx.PhysxMaterial(1.0, 1.0, 0.0)
     for link in builder.link_builders:
         link.collision_groups[2] = 1  # the hand's links never collide with each other

@@ -106,6 +106,10 @@ def configure_engine(p) -> None:
         from .sapien_scene import configure_physx
 
         configure_physx(p)
+    elif p["engine"] == "mujoco":
+        from .mujoco_scene import configure_mujoco
+
+        configure_mujoco()
 
 
 def open_scene(obj, pose, params) -> GraspScene:
