@@ -55,3 +55,13 @@ def test_the_benchmarks_import_names_the_library_has():
                     if not hasattr(module, a.name)
                 ]
     assert not missing
+
+
+def test_the_config_check_knows_the_projects_own_paths():
+    # a results folder is never one of them: the list the config check refuses is git's
+    from graspstudy.study.config import PROJECT_PATHS
+
+    tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
+    assert tracked.returncode == 0, tracked.stderr
+    tops = {line.split("/")[0] for line in tracked.stdout.splitlines()}
+    assert tops <= set(PROJECT_PATHS), sorted(tops - set(PROJECT_PATHS))

@@ -1116,6 +1116,19 @@ def _onpolicy(args) -> None:
     print(json.dumps({k: v for k, v in summary.items() if k != "params"}))
 
 
+def _outputs_apart(outputs: dict, inputs: dict) -> None:
+    """Each output a file of its own: never an input, never another output, never a folder
+    (checked before any work, so nothing a user keeps is written over)."""
+    taken = {Path(path).resolve(): name for name, path in inputs.items() if path is not None}
+    for name, path in outputs.items():
+        if Path(path).is_dir():
+            raise ValueError(f"{name}: {path} is a folder, not a file")
+        key = Path(path).resolve()
+        if key in taken:
+            raise ValueError(f"{name}: {path} is {taken[key]} too: an output never replaces it")
+        taken[key] = name
+
+
 @command(
     "suggest",
     "the next grasps to try, from the labels executed so far (a person or a robot the oracle)",
@@ -1152,11 +1165,16 @@ def _suggest(args) -> None:
 
     batch_strategy(args.strategy)  # before any work
     stop_round([])
+    state_path = args.state or args.output.with_suffix(".state.json")
+    _outputs_apart(
+        {"OUTPUT": args.output, "--state": state_path},
+        {"HYPOTHESES": args.hypotheses, "LABELS": args.labels, "--gram": args.gram,
+         "--pool": args.pool},
+    )  # fmt: skip
     hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
     if "id" not in hypotheses.columns:
         hypotheses.insert(0, "id", np.arange(len(hypotheses)))
     labels = read_table(args.labels)
-    state_path = args.state or args.output.with_suffix(".state.json")
     state = read_json(state_path) if state_path.exists() else None
     pool = None if args.pool is None else _read_ids(args.pool, "unlabeled")
     if args.gram is not None:

@@ -3,6 +3,7 @@ standing in for the robot, the loop queries exactly what the study's on-policy l
 labels as people write them; bad input named in one line."""
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -153,3 +154,24 @@ def test_the_command_writes_the_suggestion_and_continues(loop, tmp_path, capsys)
     second = pd.read_csv(tmp_path / "next.csv")
     assert (second["round"] == 2).all() and not set(second["id"]) & set(first["id"])
     assert "kappa with the last round" in capsys.readouterr().out
+
+
+def test_the_command_never_writes_over_its_inputs_or_into_a_folder(loop, tmp_path, capsys):
+    _, hypotheses, labels, _, _ = loop
+    hypotheses.to_parquet(tmp_path / "hypotheses.parquet")
+    labels[["id", "success"]].iloc[:30].to_csv(tmp_path / "labels.csv", index=False)
+    kept = {p: p.read_bytes() for p in tmp_path.iterdir()}
+    inputs = [str(tmp_path / "hypotheses.parquet"), str(tmp_path / "labels.csv")]
+    cases = {
+        "OUTPUT: .*labels.csv is LABELS too": [*inputs, inputs[1]],
+        "OUTPUT: .*hypotheses.parquet is HYPOTHESES too": [*inputs, inputs[0]],
+        "--state: .*next.csv is OUTPUT too": [*inputs, str(tmp_path / "next.csv"), "--state",
+                                             str(tmp_path / "next.csv")],
+        "OUTPUT: .* is a folder": [*inputs, str(tmp_path)],
+    }  # fmt: skip
+    for message, argv in cases.items():
+        capsys.readouterr()
+        assert main(["suggest", *argv, "--model", "klr"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and re.search(message, err), err
+    assert {p: p.read_bytes() for p in tmp_path.iterdir()} == kept  # nothing written

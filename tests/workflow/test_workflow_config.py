@@ -6,7 +6,7 @@ import pytest
 import yaml
 from runner import ROOT, snakemake
 
-from graspstudy.study.config import check_config, schema_errors
+from graspstudy.study.config import check_config, checked_config, schema_errors
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -364,3 +364,39 @@ def test_the_hand_block_reaches_every_simulating_job(tmp_path):
     labels = [line for line in dry.stdout.splitlines() if "graspstudy label " in line]
     assert labels and all('"hand": {"name": "franka_hand"}' in line for line in labels)
     assert "results/parallel_jaw/table_tennis_paddle/curves" in dry.stdout
+
+
+@pytest.mark.parametrize(
+    "results, message",
+    [
+        ("/", "is the working directory or holds it"),
+        (".", "is the working directory or holds it"),
+        ("..", "leaves the working directory"),
+        ("../../tmp/x", "leaves the working directory"),
+        ("results/../..", "leaves the working directory"),
+        ("docs", "inside the project's docs: its files are tracked"),
+        ("src/graspstudy", "inside the project's src"),
+        ("workflow", "inside the project's workflow"),
+        ("--help", "reads as an option"),
+    ],
+)
+def test_a_results_folder_is_a_folder_of_outputs_only(results, message):
+    with pytest.raises(ValueError, match=f"results: .*{re.escape(message)}"):
+        checked_config({**_default(), "results": results}, SCHEMA)
+
+
+def test_a_results_folder_elsewhere_or_of_its_own_is_taken(tmp_path):
+    for results in ("results", "results/mug", str(tmp_path / "out")):
+        assert checked_config({**_default(), "results": results}, SCHEMA)["results"] == results
+
+
+def test_no_object_is_named_like_a_folder_of_its_results():
+    from graspstudy.study.config import check_results_folder
+
+    for name, whose in (("logs", "own"), ("figures", "own"), ("wide_grid", "other configuration")):
+        config = {"results": "results", "objects": {name: {}}}
+        with pytest.raises(
+            ValueError, match=f"objects: '{name}' is also a folder of results .*{whose}"
+        ):
+            check_results_folder(config, ROOT, ROOT)
+    check_results_folder({"results": "results", "objects": {"mug": {}}}, ROOT, ROOT)

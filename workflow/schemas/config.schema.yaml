@@ -15,7 +15,10 @@ properties:
     default: results
     description: >
       the folder every output of this configuration goes to (relative to the working
-      directory), so that the results of another configuration do not overwrite these
+      directory, inside it, or an absolute path), so that the results of another
+      configuration do not overwrite these; never the working directory, the project or one
+      of its tracked folders (docs, src, workflow, ...), and no object is named like one of
+      its subfolders (logs, benchmarks, figures, another configuration's folder in it)
   objects:
     type: object
     minProperties: 1

@@ -8,6 +8,7 @@ on a copy), and the checks that relate sections to each other read the completed
 from __future__ import annotations
 
 import copy
+import os
 from pathlib import Path
 
 import jsonschema
@@ -173,7 +174,59 @@ def checked_config(config: dict, schema_path) -> dict:
         )
     _check_grasp_files(config)
     _check_study(config)
+    check_results_folder(config, Path(schema_path).resolve().parents[2], Path.cwd())
     return config
+
+
+# the project's own top-level files and folders (what git tracks, tests/test_structure.py
+# holds it so): a results folder is never one of them, nor inside one
+PROJECT_PATHS = (
+    ".ci", ".gitignore", "CITATION.cff", "LICENSE", "Makefile", "README.md", "Snakefile",
+    "benchmarks", "config.yaml", "docs", "pyproject.toml", "requirements.lock", "src",
+    "tests", "workflow", ".git",
+)  # fmt: skip
+# a results folder's own subfolders, which no object may be named
+RESULTS_SUBFOLDERS = ("logs", "benchmarks", "figures")
+
+
+def check_results_folder(config: dict, project: Path, workdir: Path) -> None:
+    """``results`` is a folder of outputs only: no option-like string, never the working
+    directory, the project or a folder above them, never a tracked path of the project (or
+    inside one), not outside the working directory unless given as an absolute path; no
+    object is named like one of its own subfolders or another configuration's folder in it."""
+    given = str(config["results"])
+    if given.startswith("-"):
+        raise ValueError(f"results: {given!r} reads as an option, not a folder")
+    if not os.path.isabs(given) and os.path.normpath(given).split(os.sep)[0] == "..":
+        raise ValueError(f"results: {given!r} leaves the working directory (give an absolute path)")
+    folder = (workdir / given).resolve()
+    project, workdir = project.resolve(), workdir.resolve()
+    for place, what in ((workdir, "the working directory"), (project, "the project")):
+        if folder == place or place.is_relative_to(folder):
+            raise ValueError(f"results: {given!r} is {what} or holds it: give a folder of its own")
+    if folder.is_relative_to(project):
+        top = folder.relative_to(project).parts[0]
+        if top in PROJECT_PATHS:
+            raise ValueError(
+                f"results: {given!r} is inside the project's {top}: its files are tracked"
+            )
+    others = {Path(p).name for p in _other_results(project, given)}
+    for name in config["objects"]:
+        if name in RESULTS_SUBFOLDERS or name in others:
+            raise ValueError(
+                f"objects: {name!r} is also a folder of results {given!r} (its "
+                f"{'own' if name in RESULTS_SUBFOLDERS else 'other configuration'}'s): rename it"
+            )
+
+
+def _other_results(project: Path, results: str) -> list[str]:
+    """The results folders of the configurations in workflow/configs that lie in ``results``."""
+    found = []
+    for path in sorted((project / "workflow" / "configs").glob("*.yaml")):
+        other = str((yaml.safe_load(path.read_text()) or {}).get("results", ""))
+        if os.path.dirname(os.path.normpath(other)) == os.path.normpath(results):
+            found.append(other)
+    return found
 
 
 def grasp_file_of(config: dict, name: str) -> str | None:
