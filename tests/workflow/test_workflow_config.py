@@ -116,8 +116,8 @@ def test_workflow_stops_before_any_job(tmp_path):
             "engines.objects: the engine comparison splits by force closure",
         ),
         ({"hand": {"name": "robotiq"}}, "hand.name: 'robotiq' is not one of"),
-        ({"hand": {"file": "no_hand.yaml"}}, "config: hand.file: no_hand.yaml: no such file"),
-        ({"hand": {"preshape": 9.0}}, "config: .*preshape.value must be in"),
+        ({"hand": {"file": "no_hand.yaml"}}, "^hand.file: no_hand.yaml: no such file"),
+        ({"hand": {"preshape": 9.0}}, "preshape.value must be in"),
     ],
 )
 def test_bad_protocol_in_config_is_named(change, message):
@@ -400,3 +400,13 @@ def test_no_object_is_named_like_a_folder_of_its_results():
         ):
             check_results_folder(config, ROOT, ROOT)
     check_results_folder({"results": "results", "objects": {"mug": {}}}, ROOT, ROOT)
+
+
+def test_a_bad_hand_stops_the_run_with_one_config_prefix():
+    from snakemake.exceptions import WorkflowError
+
+    from graspstudy.study.config import checked_config_or_stop
+
+    with pytest.raises(WorkflowError) as stop:
+        checked_config_or_stop({**_default(), "hand": {"file": "no_hand.yaml"}}, SCHEMA)
+    assert str(stop.value).startswith("config: hand.file: no_hand.yaml: no such file")

@@ -162,10 +162,7 @@ def checked_config(config: dict, schema_path) -> dict:
         check_sim_params(config.get("simulation") or {})
     except ValueError as error:
         raise ValueError(f"simulation: {error}") from None
-    try:
-        hand_of(config.get("hand"))
-    except ValueError as error:
-        raise ValueError(f"config: {error}") from None
+    hand_of(config.get("hand"))  # its messages name the key or the description's file
     samples = {n: e for n, e in original.items() if (e or {}).get("learnable_in")}
     config = completed(config, schema_path)
     for name, entry in samples.items():
