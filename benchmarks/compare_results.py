@@ -14,8 +14,8 @@ solver's precision (docs/speed.md, "Equality across a change") and prints its re
   errors of both choices);
 - curves: every curve's mean at each checkpoint within one standard error (over
   realizations) of before's, for every measure the curve has;
-- claims.csv: every verdict identical; summary.csv: every ``_mean`` within its standard error
-  (``_std`` over the root of ``realizations``) of before's.
+- claims.csv: every verdict identical; summary.csv: every paired estimate (``diff_...``)
+  within its standard error (its 95 % interval's half-width over 1.96) of before's.
 
 Tables (Parquet, CSV) that differ are compared column by column: integer and text columns
 must be equal, float columns are reported by their largest absolute difference. JSON files
@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+
+from graspstudy.base.names import CHECKPOINTS
 
 SKIP = ("logs", "benchmarks", "parts")  # parts: how curves were cut into jobs
 
@@ -87,7 +89,6 @@ def json_difference(a, b, at="") -> tuple[float, list[str]]:
 
 
 LABEL_SHARE = 0.995  # of each object's grasps whose success and outcome must be identical
-CHECKPOINTS = (0, 10, 25, 50)
 # curve columns that are measures (their mean over realizations is what the contract holds)
 NOT_MEASURES = {"realization", "fold", "step", "round", "n_labeled", "queried", "unlabeled"}
 

@@ -214,23 +214,21 @@ def family_strategies(model):
 def family_commands(strategies, model=None, seed=None, predictions=True):
     """`graspstudy batch`'s argument lists for one family of curves: ``model``'s (default the
     rule's ``{model}``) with these ``strategies``, one curve job's command each, as
-    `curves_part` runs it, with ``seed`` (default the protocol stage's) and the test
-    predictions of the main curves: one process, one start, for the family."""
-    seed = seed or stage_seed("protocol")
+    `curves_part` runs it (its `curve_params`, ``seed`` the protocol stage's by default), with
+    the test predictions of the main curves: one process, one start, for the family."""
+    p = curve_params(seed=seed)
 
     def commands(wildcards, input, output):
-        name = model or wildcards.model
         argv = []
         for k, strategy in enumerate(strategies):
-            w = SimpleNamespace(**dict(wildcards.items()), strategy=strategy)
-            w.model = name
+            w = SimpleNamespace(**{**dict(wildcards.items()), "model": model or wildcards.model,
+                                   "strategy": strategy})
             written = ["--predictions", output.predictions[k]] if predictions else []
             argv.append(["curves", input.gram, input.dataset, input.labels, input.selection,
-                         output.curves[k], "--model", name, "--strategy", strategy,
-                         "--part", "0", "--per-job", STUDY["realizations_per_job"],
-                         "--added", STUDY["added"], "--seed", seed(w), *protocol_args(),
-                         *main_curve_options(w), *written, "--solver", STUDY["solver"],
-                         "--progress"])
+                         output.curves[k], "--model", w.model, "--strategy", strategy,
+                         "--part", 0, "--per-job", p["per_job"], "--added", p["added"],
+                         "--seed", p["seed"](w), *p["protocol"], *main_curve_options(w),
+                         *written, "--solver", p["solver"], "--progress"])
         return json.dumps([[str(word) for word in words] for words in argv])
     return commands
 
@@ -432,6 +430,8 @@ def curve_families():
     others = [o for o in ACROSS if o not in OFFLINE]
     return families + [(f"{m}_paper", others, m, STUDY["strategies"])
                        for m in (REPLICATE_MODELS if others else [])]
+
+
 # the objects with a dataset (and its recordings and closure table): every object, but in a
 # survey (learnability.survey) only those something learns on
 LEARNED = [o for o in OBJECTS if not config["learnability"]["survey"]
