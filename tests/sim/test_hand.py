@@ -1,4 +1,5 @@
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -140,7 +141,25 @@ def test_a_users_description_is_read_and_its_mistakes_named(tmp_path):
     cases = {
         "is not a link of franka_hand.urdf": {"pads": ["left_finger", "glove"]},
         "close.on_stall must be one of": {"close": {**FRANKA_CLOSE, "on_stall": "squeeze"}},
-        "grasp_depth must be positive": {"grasp_depth": -0.1},
+        r"grasp_depth must be a number in \[0.001, 0.5\] m, got -0.1": {"grasp_depth": -0.1},
+        r"pregrasp_distance must be a number in .* got 1000000.0": {"pregrasp_distance": 1e6},
+        "close.drive.stiffness must be a number in": {
+            "close": {**FRANKA_CLOSE, "drive": {**FRANKA_CLOSE["drive"], "stiffness": np.inf}}
+        },
+        "close.backdrivable must be true or false, got 'no'": {
+            "close": {**FRANKA_CLOSE, "backdrivable": "no"}
+        },
+        "tool_axes must be a mapping": {"tool_axes": [[0, 0, 1], [0, 1, 0]]},
+        "tool_axes.approach must be a unit vector": {"tool_axes": {"approach": [np.nan] * 3}},
+        r"palm must be a name, got \['hand'\]": {"palm": ["hand"]},
+        "preshape must be a mapping": {"preshape": ["joints"]},
+        "fingers: each finger is a part of its own": {"fingers": [FRANKA_FINGERS[0]] * 2},
+        "joint 'left_finger_joint' is driven twice": {
+            "fingers": [FRANKA_FINGERS[0], {**FRANKA_FINGERS[1], "joint": "left_finger_joint"}]
+        },
+        "urdf: '../franka_hand.urdf' lies outside the hand's folder": {
+            "urdf": "../franka_hand.urdf"
+        },
         "fingers\\[0\\].contact_link: 'thumb' is no link": {"fingers": fingers},
         "urdf: .*nowhere.urdf: no such file": {"urdf": "nowhere.urdf"},
         "pads must be a list of names, got 'left_finger'": {"pads": "left_finger"},
@@ -162,9 +181,81 @@ def test_a_users_description_is_read_and_its_mistakes_named(tmp_path):
 def test_a_hand_name_is_a_name_never_a_path(tmp_path):
     # the engines write the hand's collision copy under its name: a path would write anywhere
     for name in ("../mine", "/tmp/mine", "sub/mine", ".mine", "", 7):
-        with pytest.raises(ValueError, match=r"mine.yaml: name: .* is not a name"):
+        with pytest.raises(ValueError, match=r"mine.yaml: name(:| must be a name)"):
             hand_of({"file": _description(tmp_path, name=name)})
     assert hand_of({"file": _description(tmp_path, name="my-hand_2")}).name == "my-hand_2"
 
 
 FRANKA_CLOSE = yaml.safe_load(open(FRANKA.urdf.with_suffix(".yaml")))["close"]
+FRANKA_FINGERS = yaml.safe_load(open(FRANKA.urdf.with_suffix(".yaml")))["fingers"]
+
+
+def test_a_description_that_is_no_yaml_or_urdf_is_named_in_one_line(tmp_path):
+    path = Path(_description(tmp_path))
+    path.write_text("name: [franka\nurdf: x.urdf\n")
+    with pytest.raises(ValueError, match=r"mine.yaml: not valid YAML at line \d"):
+        hand_of({"file": str(path)})
+    path.write_bytes(b"\xff\xfe\x00\x01" * 100)
+    with pytest.raises(ValueError, match="mine.yaml: not a text file"):
+        hand_of({"file": str(path)})
+    path = Path(_description(tmp_path))
+    (tmp_path / "franka_hand.urdf").write_text("<robot><link name='hand'></robot>")
+    with pytest.raises(ValueError, match="franka_hand.urdf: not valid XML: mismatched tag"):
+        hand_of({"file": str(path)})
+
+
+def test_an_override_the_hand_has_no_joint_for_is_refused():
+    with pytest.raises(ValueError, match="hand.preshape: franka_hand has no preshape joints"):
+        hand_of({"name": "franka_hand", "preshape": 0.5})
+    with pytest.raises(ValueError, match="hand.follower_effort: franka_hand's fingers have no"):
+        hand_of({"name": "franka_hand", "follower_effort": 1.0})
+    with pytest.raises(ValueError, match=r"hand.file must be a path, got \['x.yaml'\]"):
+        hand_of({"file": ["x.yaml"]})
+
+
+def _with_mesh(tmp_path, filename, content=None):
+    """The Franka's description in tmp_path, its left finger's first collision box replaced
+    by a mesh ``filename`` (``content`` written there, relative to tmp_path)."""
+    path = _description(tmp_path)
+    urdf = tmp_path / "franka_hand.urdf"
+    tree = ET.parse(urdf)
+    geometry = next(
+        link for link in tree.getroot().iter("link") if link.get("name") == "left_finger"
+    ).find("collision/geometry")
+    geometry.remove(geometry.find("box"))
+    ET.SubElement(geometry, "mesh", filename=filename)
+    tree.write(urdf)
+    if content is not None:
+        (tmp_path / filename).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / filename).write_bytes(content)
+    return {"file": path}
+
+
+def test_hand_meshes_lie_beside_the_description_and_are_meshes(tmp_path, monkeypatch):
+    import trimesh
+
+    from graspstudy.sim import hand as hand_module
+
+    box = trimesh.creation.box(extents=(0.02, 0.015, 0.02)).export(file_type="stl")
+    hand = hand_of(_with_mesh(tmp_path, "meshes/finger.stl", box))
+    assert hand.meshes == ((tmp_path / "meshes/finger.stl").resolve(),)
+    assert hand.files == (tmp_path / "mine.yaml", hand.urdf, *hand.meshes)
+    cases = {
+        "URLs .package://. are not resolved": ("package://franka/finger.stl", None),
+        "'../finger.stl' lies outside the hand's folder": ("../finger.stl", box),
+        "/etc/hostname' lies outside the hand's folder": ("/etc/hostname", None),
+        r"meshes/absent.stl: no such file": ("meshes/absent.stl", None),
+        r"notes.txt: not a mesh file \(.stl, .obj\)": ("notes.txt", b"hello"),
+        r"broken.stl: not a mesh \(no faces could be read\)": ("broken.stl", b"solid x\n"),
+    }
+    for i, (message, (filename, content)) in enumerate(cases.items()):
+        folder = tmp_path / f"case{i}"
+        folder.mkdir()
+        with pytest.raises(ValueError, match=f"link 'left_finger' collision mesh: .*{message}"):
+            hand_of(_with_mesh(folder, filename, content))
+    monkeypatch.setattr(hand_module, "MAX_MESH_FACES", 4)
+    hand_module._check_mesh.cache_clear()
+    folder = tmp_path / "large"
+    folder.mkdir()
+    with pytest.raises(ValueError, match="finger.stl: 12 faces, more than 4; simplify"):
+        hand_of(_with_mesh(folder, "finger.stl", box))

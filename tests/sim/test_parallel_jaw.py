@@ -151,3 +151,66 @@ def test_tool_axes_must_be_perpendicular_unit_vectors(tmp_path):
         hand_of(_turned_franka(tmp_path, {"approach": [0, 0, 2]}))
     with pytest.raises(ValueError, match="must be perpendicular"):
         hand_of(_turned_franka(tmp_path, {"approach": [0, 1, 0], "closing": [0, 1, 0]}))
+
+
+def _meshed_franka(folder):
+    """The Franka with each finger's boxes (collision and visual) as STL files in
+    ``folder``/meshes, referred to relative to its URDF there."""
+    import xml.etree.ElementTree as ET
+
+    import trimesh
+    import yaml
+
+    franka = hand_of(FRANKA["hand"])
+    (folder / "meshes").mkdir(parents=True)
+    tree = ET.parse(franka.urdf)
+    for link in tree.getroot().iter("link"):
+        if not link.get("name").endswith("_finger"):
+            continue
+        for kind in ("collision", "visual"):
+            for i, element in enumerate(link.findall(kind)):
+                origin, geometry = element.find("origin"), element.find("geometry")
+                box = geometry.find("box")
+                mesh = trimesh.creation.box(extents=[float(v) for v in box.get("size").split()])
+                turn = np.eye(4)
+                turn[:3, :3] = Rotation.from_euler(
+                    "xyz", [float(v) for v in (origin.get("rpy") or "0 0 0").split()]
+                ).as_matrix()
+                turn[:3, 3] = [float(v) for v in origin.get("xyz").split()]
+                name = f"meshes/{link.get('name')}_{kind}_{i}.stl"
+                mesh.apply_transform(turn).export(folder / name)
+                element.remove(origin)
+                geometry.remove(box)
+                ET.SubElement(geometry, "mesh", filename=name)
+    tree.write(folder / "meshed.urdf")
+    raw = yaml.safe_load(franka.description.read_text())
+    (folder / "meshed.yaml").write_text(
+        yaml.safe_dump({**raw, "name": "meshed", "urdf": "meshed.urdf"})
+    )
+    return {"file": str(folder / "meshed.yaml")}
+
+
+def test_a_hand_whose_meshes_sit_beside_it_labels_as_its_boxes_in_both_engines(
+    box, engine, tmp_path, monkeypatch
+):
+    meshed = _meshed_franka(tmp_path / "hand")
+    monkeypatch.chdir(tmp_path)  # the meshes resolve against the URDF's folder, not here
+    poses = [[0, 0, 0, *FROM_BELOW], [0.012, 0.004, 0, *FROM_ABOVE], [0.3, 0, 0, *FROM_BELOW]]
+    boxes = simulate_grasps(box, poses, engine=engine, **FRANKA)
+    meshes = simulate_grasps(box, poses, engine=engine, hand=meshed)
+    assert meshes["outcome"].tolist() == boxes["outcome"].tolist() == ["held", "held", "no_contact"]
+    simulate_grasps(box, poses[:1], record_dir=tmp_path, ids=[0], engine=engine, hand=meshed)
+    rerun = Path(sys.executable).parent / "rerun"
+    subprocess.run([str(rerun), "rrd", "verify", str(tmp_path / "0.rrd")], check=True)
+    printed = subprocess.run(
+        [str(rerun), "rrd", "print", str(tmp_path / "0.rrd")], capture_output=True, text=True
+    ).stdout
+    # the visual meshes, read beside the URDF, are in the recording
+    assert "visual_geometries/left_finger/visual_0 - data columns: [Asset3D" in printed
+
+
+def test_an_engine_that_cannot_load_a_hand_mesh_stops(box, engine, tmp_path):
+    meshed = hand_of(_meshed_franka(tmp_path))
+    (tmp_path / "meshes" / "left_finger_collision_1.stl").unlink()  # after the config check
+    with pytest.raises(ValueError, match="(collision shapes of link 'left_finger'|Error opening)"):
+        simulate_grasps(box, [[0, 0, 0, *FROM_BELOW]], engine=engine, hand=meshed)

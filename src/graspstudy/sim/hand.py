@@ -33,12 +33,37 @@ from functools import cache, lru_cache
 from importlib import resources
 from pathlib import Path
 
+from ..base.params import Range, shown
+
 HANDS = ("barrett_bh8_282", "franka_hand")
 DEFAULT_HAND = "barrett_bh8_282"
 WRIST_JOINTS = ("wrist_x", "wrist_y", "wrist_z", "wrist_roll", "wrist_pitch", "wrist_yaw")
 ON_STALL = ("breakaway", "press")
 # a hand's name names files of the run's own: letters, digits, _ and - (never a path)
 HAND_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
+
+# a hand's files: bounded, so that a wrong file is refused rather than read for minutes
+MAX_DESCRIPTION_BYTES = 1_000_000
+MAX_URDF_BYTES = 10_000_000
+MAX_MESH_BYTES = 50_000_000
+MAX_MESH_FACES = 200_000  # a 1.3 M-face mesh takes 1.7 GB in a labeling job
+# mesh formats SAPIEN, MuJoCo and rerun's URDF loader all read
+MESH_SUFFIXES = (".stl", ".obj")
+# the plausible values of a description's numbers (the config's overrides among them): a
+# pre-grasp distance of 1 km hangs the approach, an infinite stiffness makes every trial
+# unstable. Lengths in m, angles in rad; a joint's stroke and speed in its own unit.
+RANGES = {
+    "grasp_depth": Range(0.001, 0.5, "m"),
+    "pregrasp_distance": Range(0.001, 0.5, "m"),
+    "preshape": Range(-6.3, 6.3, "rad or m"),
+    "closed": Range(1e-4, 6.3, "rad or m"),
+    "follower_closed": Range(1e-4, 6.3, "rad or m"),
+    "speed": Range(1e-3, 20.0, "rad/s or m/s"),
+    "stiffness": Range(1e-3, 1e7, "N m/rad or N/m"),
+    "damping": Range(0.0, 1e5, "N m s/rad or N s/m"),
+    "effort": Range(1e-4, 1e4, "N m or N"),
+    "stall_velocity": Range(1e-5, 10.0, "rad/s or m/s"),
+}
 
 # what the config's hand block may set beside name or file: the description's key for each
 OVERRIDES = {
@@ -79,7 +104,9 @@ class Hand:
     """A hand description (module docstring); hashable, so engines cache per hand."""
 
     name: str
+    description: Path  # the YAML file
     urdf: Path
+    meshes: tuple  # the URDF's mesh files (collision and visual), resolved
     palm: str
     parts: tuple  # (link, part) pairs
     pads: tuple
@@ -98,6 +125,12 @@ class Hand:
     stall_velocity: float
     on_stall: str
     backdrivable: bool
+
+    @property
+    def files(self) -> tuple:
+        """Every file the hand is read from (the description, its URDF and meshes): what a
+        simulating job depends on, so that editing any of them relabels."""
+        return (self.description, self.urdf, *self.meshes)
 
     @property
     def part_of(self) -> dict:
@@ -147,26 +180,36 @@ def hand_of(block=None) -> Hand:
     if isinstance(block, Hand):
         return block
     if not isinstance(block, (dict, type(None))):
-        raise ValueError(f"hand must be a mapping, got {block!r}")
+        raise ValueError(f"hand must be a mapping, got {shown(block)}")
     block = dict(block or {})
     unknown = sorted(set(block) - {"name", "file", *OVERRIDES})
     if unknown:
         raise ValueError(
-            f"unknown hand parameter {unknown[0]!r}; known: name, file, {', '.join(OVERRIDES)}"
+            f"unknown hand parameter {shown(unknown[0])}; known: name, file, {', '.join(OVERRIDES)}"
         )
     if "name" in block and "file" in block:
         raise ValueError("hand: give name (a built-in hand) or file (a description), not both")
     if "file" in block:
+        if not isinstance(block["file"], str):
+            raise ValueError(f"hand.file must be a path, got {shown(block['file'])}")
         path = Path(block["file"])
     else:
         name = block.get("name", DEFAULT_HAND)
         if name not in HANDS:
-            raise ValueError(f"hand.name must be one of {HANDS}, got {name!r}")
+            raise ValueError(f"hand.name must be one of {HANDS}, got {shown(name)}")
         path = description_path(name)
     if not path.is_file():
         raise ValueError(f"hand.file: {path}: no such file")
+    if path.stat().st_size > MAX_DESCRIPTION_BYTES:
+        raise ValueError(
+            f"hand.file: {path}: over {MAX_DESCRIPTION_BYTES} bytes, not a description"
+        )
+    try:
+        text = path.read_text()
+    except UnicodeDecodeError:
+        raise ValueError(f"hand.file: {path}: not a text file (a description is YAML)") from None
     overrides = {key: block[key] for key in OVERRIDES if key in block}
-    return _load(str(path), path.read_text(), tuple(sorted(overrides.items())))
+    return _load(str(path), text, tuple(sorted(overrides.items())))
 
 
 @lru_cache(maxsize=8)
@@ -176,7 +219,13 @@ def _load(path, text, overrides) -> Hand:
     import yaml
 
     path = Path(path)
-    raw = yaml.safe_load(text)
+    try:
+        raw = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark else ""
+        problem = getattr(error, "problem", None) or "unreadable"
+        raise ValueError(f"{path}: not valid YAML{where}: {problem}") from None
     if not isinstance(raw, dict):
         raise ValueError(f"{path}: a hand description is a mapping")
     for key, value in overrides:
@@ -184,94 +233,143 @@ def _load(path, text, overrides) -> Hand:
         node = raw
         for name in outer:
             node = node.setdefault(name, {})
+            if not isinstance(node, dict):
+                raise ValueError(f"{path}: {'.'.join(outer)} must be a mapping")
         node[last] = value
-    return _parse(raw, path)
+    hand = _parse(raw, path)
+    if "preshape" in dict(overrides) and not hand.preshape_joints:
+        raise ValueError(f"hand.preshape: {hand.name} has no preshape joints")
+    if "follower_effort" in dict(overrides) and not hand.follower_joints:
+        raise ValueError(f"hand.follower_effort: {hand.name}'s fingers have no followers")
+    return hand
 
 
 def _parse(raw, path) -> Hand:
+    """The ``Hand`` of a parsed description ``raw`` (read from ``path``): every key's type,
+    range and reference to the URDF checked, each mistake one ``ValueError`` naming it."""
+
     def need(node, key, where=""):
-        if not isinstance(node, dict) or key not in node:
+        if key not in node:
             raise ValueError(f"{path}: {where}{key} is missing")
         return node[key]
 
-    def number(node, key, where="", positive=True):
+    def mapping(node, key, where=""):
         value = need(node, key, where)
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ValueError(f"{path}: {where}{key} must be a number, got {value!r}")
-        if positive and not value > 0:
-            raise ValueError(f"{path}: {where}{key} must be positive, got {value!r}")
-        return float(value)
+        if not isinstance(value, dict):
+            raise ValueError(f"{path}: {where}{key} must be a mapping, got {shown(value)}")
+        return value
+
+    def name(node, key, where=""):
+        value = need(node, key, where)
+        if not isinstance(value, str):
+            raise ValueError(f"{path}: {where}{key} must be a name, got {shown(value)}")
+        return value
+
+    def number(node, key, where=""):
+        return RANGES[key].check(need(node, key, where), f"{path}: {where}{key}")
 
     def names(value, where):
         if not (isinstance(value, list) and all(isinstance(v, str) for v in value)):
-            raise ValueError(f"{path}: {where} must be a list of names, got {value!r}")
+            raise ValueError(f"{path}: {where} must be a list of names, got {shown(value)}")
         return tuple(value)
 
-    def drive(node, where):
-        return Drive(*(number(node, k, where) for k in ("stiffness", "damping", "effort")))
+    def drive(node, key, where):
+        node = mapping(node, key, where)
+        return Drive(
+            *(number(node, k, f"{where}{key}.") for k in ("stiffness", "damping", "effort"))
+        )
 
-    urdf = path.parent / str(need(raw, "urdf"))
-    if not urdf.is_file():
-        raise ValueError(f"{path}: urdf: {urdf}: no such file")
-    links, joints = _urdf_names(str(urdf), urdf.stat().st_mtime_ns)
-    palm = need(raw, "palm")
-    parts = need(raw, "parts")
-    if not isinstance(parts, dict) or "palm" not in parts:
+    hand_name = name(raw, "name")
+    if not HAND_NAME.fullmatch(hand_name):
+        raise ValueError(
+            f"{path}: name: {shown(hand_name)} is not a name (letters, digits, _ and -)"
+        )
+    folder = path.parent.resolve()
+    urdf = _inside(folder, name(raw, "urdf"), f"{path}: urdf")
+    links, joints, meshes = _urdf_contents(str(urdf), urdf.stat().st_mtime_ns, str(folder))
+    palm = name(raw, "palm")
+    parts = mapping(raw, "parts")
+    if "palm" not in parts:
         raise ValueError(f"{path}: parts must map hand parts to links, the palm among them")
     pairs = tuple(
         (link, part) for part, links in parts.items() for link in names(links, f"parts.{part}")
     )
     pads = names(need(raw, "pads"), "pads")
-    for where, name in (
+    for where, link in (
         [("palm", palm)] + [("parts", p) for p, _ in pairs] + [("pads", p) for p in pads]
     ):
-        if name not in links:
-            raise ValueError(f"{path}: {where}: {name!r} is not a link of {urdf.name}")
-    preshape = need(raw, "preshape")
+        if link not in links:
+            raise ValueError(f"{path}: {where}: {shown(link)} is not a link of {urdf.name}")
+    preshape = mapping(raw, "preshape")
     preshape_joints = names(need(preshape, "joints", "preshape."), "preshape.joints")
-    close = need(raw, "close")
+    close = mapping(raw, "close")
     on_stall = need(close, "on_stall", "close.")
     if on_stall not in ON_STALL:
-        raise ValueError(f"{path}: close.on_stall must be one of {ON_STALL}, got {on_stall!r}")
-    fingers = []
+        raise ValueError(f"{path}: close.on_stall must be one of {ON_STALL}, got {shown(on_stall)}")
+    backdrivable = need(close, "backdrivable", "close.")
+    if not isinstance(backdrivable, bool):
+        raise ValueError(
+            f"{path}: close.backdrivable must be true or false, got {shown(backdrivable)}"
+        )
     specs = need(raw, "fingers")
     if not isinstance(specs, list):
-        raise ValueError(f"{path}: fingers must be a list, got {specs!r}")
+        raise ValueError(f"{path}: fingers must be a list, got {shown(specs)}")
+    fingers = []
     for i, spec in enumerate(specs):
         where = f"fingers[{i}]."
+        if not isinstance(spec, dict):
+            raise ValueError(f"{path}: fingers[{i}] must be a mapping, got {shown(spec)}")
+        follower = name(spec, "follower", where) if "follower" in spec else None
         finger = Finger(
-            part=need(spec, "part", where),
-            joint=need(spec, "joint", where),
+            part=name(spec, "part", where),
+            joint=name(spec, "joint", where),
             closed=number(spec, "closed", where),
-            contact_link=need(spec, "contact_link", where),
-            follower=spec.get("follower"),
-            follower_closed=number(spec, "follower_closed", where) if "follower" in spec else None,
+            contact_link=name(spec, "contact_link", where),
+            follower=follower,
+            follower_closed=number(spec, "follower_closed", where) if follower else None,
         )
         if finger.part not in parts:
-            raise ValueError(f"{path}: {where}part: {finger.part!r} is not one of parts")
+            raise ValueError(f"{path}: {where}part: {shown(finger.part)} is not one of parts")
         if finger.contact_link not in links:
-            raise ValueError(f"{path}: {where}contact_link: {finger.contact_link!r} is no link")
+            raise ValueError(
+                f"{path}: {where}contact_link: {shown(finger.contact_link)} is no link"
+            )
         fingers.append(finger)
     if len(fingers) < 2:
         raise ValueError(f"{path}: fingers: a hand needs at least two fingers")
+    if len({f.part for f in fingers}) < len(fingers):
+        raise ValueError(f"{path}: fingers: each finger is a part of its own")
     if len({f.follower is None for f in fingers}) > 1 or (
         fingers[0].follower and len({f.follower_closed / f.closed for f in fingers}) > 1
     ):
         raise ValueError(f"{path}: fingers: every finger has a follower or none, at one ratio")
-    for joint in (
+    driven = (
         preshape_joints
         + tuple(f.joint for f in fingers)
         + tuple(f.follower for f in fingers if f.follower)
-    ):
+    )
+    for joint in driven:
         if joint not in joints:
-            raise ValueError(f"{path}: {joint!r} is not a moving joint of {urdf.name}")
-    axes = _tool_axes(raw.get("tool_axes") or {}, path)
-    name = need(raw, "name")
-    if not (isinstance(name, str) and HAND_NAME.fullmatch(name)):
-        raise ValueError(f"{path}: name: {name!r} is not a name (letters, digits, _ and -)")
-    hand = Hand(
-        name=name,
+            raise ValueError(f"{path}: {shown(joint)} is not a moving joint of {urdf.name}")
+        if driven.count(joint) > 1:
+            raise ValueError(f"{path}: joint {joint!r} is driven twice (one role per joint)")
+    axes = _tool_axes(raw.get("tool_axes", {}), path)
+    if preshape_joints:
+        low, high = _preshape_range(preshape.get("range", [0.0, 0.0]), path)
+        value = RANGES["preshape"].check(
+            need(preshape, "value", "preshape."), f"{path}: preshape.value"
+        )
+        if not low <= value <= high:
+            raise ValueError(f"{path}: preshape.value must be in [{low}, {high}], got {value}")
+        preshape_drive = drive(preshape, "drive", "preshape.")
+    else:
+        low = high = value = 0.0
+        preshape_drive = None
+    return Hand(
+        name=hand_name,
+        description=path,
         urdf=urdf,
+        meshes=meshes,
         palm=palm,
         parts=pairs,
         pads=pads,
@@ -280,25 +378,26 @@ def _parse(raw, path) -> Hand:
         closing_axis=axes[1],
         pregrasp_distance=number(raw, "pregrasp_distance"),
         preshape_joints=preshape_joints,
-        preshape=number(preshape, "value", "preshape.", positive=False) if preshape_joints else 0.0,
-        preshape_range=tuple(preshape.get("range", (0.0, 0.0))),
-        preshape_drive=drive(need(preshape, "drive", "preshape."), "preshape.drive.")
-        if preshape_joints
-        else None,
+        preshape=value,
+        preshape_range=(low, high),
+        preshape_drive=preshape_drive,
         fingers=tuple(fingers),
         close_speed=number(close, "speed", "close."),
-        drive=drive(need(close, "drive", "close."), "close.drive."),
-        follower_drive=drive(need(close, "follower_drive", "close."), "close.follower_drive.")
-        if fingers[0].follower
-        else None,
+        drive=drive(close, "drive", "close."),
+        follower_drive=drive(close, "follower_drive", "close.") if fingers[0].follower else None,
         stall_velocity=number(close, "stall_velocity", "close."),
         on_stall=on_stall,
-        backdrivable=bool(need(close, "backdrivable", "close.")),
+        backdrivable=backdrivable,
     )
-    low, high = hand.preshape_range
-    if preshape_joints and not low <= hand.preshape <= high:
-        raise ValueError(f"{path}: preshape.value must be in [{low}, {high}], got {hand.preshape}")
-    return hand
+
+
+def _preshape_range(value, path) -> tuple:
+    if not (isinstance(value, list) and len(value) == 2):
+        raise ValueError(f"{path}: preshape.range must be [low, high], got {shown(value)}")
+    low, high = (RANGES["preshape"].check(v, f"{path}: preshape.range") for v in value)
+    if low > high:
+        raise ValueError(f"{path}: preshape.range must be [low, high], got {shown(value)}")
+    return low, high
 
 
 def _tool_axes(spec, path) -> tuple:
@@ -306,18 +405,41 @@ def _tool_axes(spec, path) -> tuple:
     perpendicular unit vectors."""
     import numpy as np
 
+    if not isinstance(spec, dict):
+        raise ValueError(
+            f"{path}: tool_axes must be a mapping (approach, closing), got {shown(spec)}"
+        )
     axes = []
     for key, default in (("approach", (0.0, 0.0, 1.0)), ("closing", (0.0, 1.0, 0.0))):
         axis = spec.get(key, default)
-        vector = np.asarray(axis, dtype=float) if isinstance(axis, (list, tuple)) else None
-        if vector is None or vector.shape != (3,) or abs(np.linalg.norm(vector) - 1) > 1e-6:
+        numbers = isinstance(axis, (list, tuple)) and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) for v in axis
+        )
+        vector = np.asarray(axis, dtype=float) if numbers else None
+        if vector is None or vector.shape != (3,) or not abs(np.linalg.norm(vector) - 1) <= 1e-6:
             raise ValueError(
-                f"{path}: tool_axes.{key} must be a unit vector [x, y, z], got {axis!r}"
+                f"{path}: tool_axes.{key} must be a unit vector [x, y, z], got {shown(axis)}"
             )
         axes.append(tuple(float(v) for v in vector))
     if abs(np.dot(*axes)) > 1e-6:
         raise ValueError(f"{path}: tool_axes: approach and closing must be perpendicular")
     return tuple(axes)
+
+
+def _inside(folder: Path, name: str, where: str) -> Path:
+    """``name`` (relative to ``folder``, the hand's folder) as a path, if it is a file
+    inside that folder; else ``ValueError`` saying which rule it breaks."""
+    if "://" in name:
+        raise ValueError(
+            f"{where}: {shown(name)}: URLs (package://) are not resolved; give a path "
+            "relative to the description's folder"
+        )
+    path = (folder / name).resolve()
+    if not path.is_relative_to(folder):
+        raise ValueError(f"{where}: {shown(name)} lies outside the hand's folder {folder}")
+    if not path.is_file():
+        raise ValueError(f"{where}: {path}: no such file")
+    return path
 
 
 def _mount_rpy(hand) -> str | None:
@@ -338,12 +460,55 @@ def _mount_rpy(hand) -> str | None:
 
 
 @lru_cache(maxsize=8)
-def _urdf_names(urdf, modified) -> tuple:
-    """(link names, names of the joints that move) of a URDF."""
-    root = ET.parse(urdf).getroot()
+def _urdf_contents(urdf, modified, folder) -> tuple:
+    """(link names, names of the joints that move, the meshes' resolved paths) of a URDF in
+    the hand's ``folder``: every mesh, collision or visual, a file inside that folder in a
+    format both engines and rerun read (:data:`MESH_SUFFIXES`), of at most
+    :data:`MAX_MESH_FACES` faces."""
+    folder = Path(folder)
+    if Path(urdf).stat().st_size > MAX_URDF_BYTES:
+        raise ValueError(f"{urdf}: over {MAX_URDF_BYTES} bytes, not a hand's URDF")
+    try:
+        root = ET.parse(urdf).getroot()
+    except ET.ParseError as error:
+        raise ValueError(f"{urdf}: not valid XML: {error}") from None
+    except UnicodeDecodeError:
+        raise ValueError(f"{urdf}: not a text file (a URDF is XML)") from None
+    if root.tag != "robot":
+        raise ValueError(f"{urdf}: a URDF's root element is <robot>, got <{root.tag}>")
     links = {link.get("name") for link in root.iter("link")}
     joints = {j.get("name") for j in root.iter("joint") if j.get("type") != "fixed"}
-    return links, joints
+    meshes = []
+    for link in root.iter("link"):
+        for kind in ("collision", "visual"):
+            for mesh in link.findall(f"{kind}/geometry/mesh"):
+                where = f"{urdf}: link {link.get('name')!r} {kind} mesh"
+                path = _inside(folder, mesh.get("filename") or "", where)
+                _check_mesh(str(path), path.stat().st_mtime_ns, where)
+                meshes.append(path)
+    return links, joints, tuple(dict.fromkeys(meshes))
+
+
+@lru_cache(maxsize=64)
+def _check_mesh(path, modified, where) -> None:
+    """Refuse a hand mesh the engines could not load, or one too large for a job's memory."""
+    import trimesh
+
+    if Path(path).suffix.lower() not in MESH_SUFFIXES:
+        raise ValueError(f"{where}: {path}: not a mesh file ({', '.join(MESH_SUFFIXES)})")
+    if Path(path).stat().st_size > MAX_MESH_BYTES:
+        raise ValueError(f"{where}: {path}: over {MAX_MESH_BYTES} bytes; simplify the mesh")
+    try:
+        mesh = trimesh.load(path, force="mesh", process=False)
+        faces = len(mesh.faces)
+    except Exception:  # trimesh raises many kinds of errors for a file it cannot read
+        faces = 0
+    if faces == 0:
+        raise ValueError(f"{where}: {path}: not a mesh (no faces could be read)")
+    if faces > MAX_MESH_FACES:
+        raise ValueError(
+            f"{where}: {path}: {faces} faces, more than {MAX_MESH_FACES}; simplify the mesh"
+        )
 
 
 def _inertial(link, mass=0.01, inertia=1e-5):
@@ -370,6 +535,18 @@ def scratch_folder() -> Path:
     return folder
 
 
+def check_loaded(hand: Hand, loaded: dict, engine: str) -> None:
+    """Stop where ``engine`` loaded fewer collision shapes on a link (``loaded``: link name ->
+    shapes) than the URDF gives it: a part it could not load would label without it."""
+    for link in ET.parse(hand.urdf).getroot().iter("link"):
+        expected = len(link.findall("collision"))
+        if loaded.get(link.get("name"), 0) < expected:
+            raise ValueError(
+                f"{hand.urdf}: {engine} loaded {loaded.get(link.get('name'), 0)} of the "
+                f"{expected} collision shapes of link {link.get('name')!r}"
+            )
+
+
 @lru_cache(maxsize=4)
 def collision_urdf(hand: Hand) -> str:
     """``hand``'s collision-only URDF with its virtual wrist (:func:`simulation_urdf`),
@@ -391,6 +568,11 @@ def simulation_urdf(hand: Hand, path, depth=None) -> Path:
     for link in robot.iter("link"):
         for visual in link.findall("visual"):
             link.remove(visual)
+        for mesh in link.findall("collision/geometry/mesh"):  # resolved where the URDF is,
+            mesh.set("filename", str((hand.urdf.parent / mesh.get("filename")).resolve()))
+    # the copy lives elsewhere: its meshes' paths are absolute, and MuJoCo keeps them whole
+    # (its URDF reader strips a mesh's folder by default)
+    ET.SubElement(ET.SubElement(robot, "mujoco"), "compiler", strippath="false")
     parent = "wrist_root"
     root = ET.Element("link", name=parent)
     _inertial(root)

@@ -23,14 +23,13 @@ velocity after every step (PhysX's kinematic body, at the resolution of a step).
 
 from __future__ import annotations
 
-import math
 import warnings
 from functools import partial
 
 import numpy as np
 
-from ..base.params import with_defaults
-from .hand import WRIST_JOINTS, collision_urdf
+from ..base.params import Range, shown, with_defaults
+from .hand import WRIST_JOINTS, check_loaded, collision_urdf
 from .sapien_scene import WRIST_GAINS
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
@@ -54,6 +53,22 @@ CONDIMS = (1, 3, 4, 6)
 # SAPIEN's palm carries PhysX's default material (0.3), the finger links the pads'
 PALM_FRICTION = 0.3
 OBJECT_NAME = "object"
+# the plausible values of each setting (the schema states them too; a test holds them equal)
+MUJOCO_RANGES = {
+    "timestep": Range(1e-5, 0.01, "s"),
+    "impratio": Range(1.0, 1000.0),
+    "torsional_friction": Range(0.0, 0.1, "m"),
+    "iterations": Range(1, 10_000, integer=True),
+    "noslip_iterations": Range(0, 1000, integer=True),
+}
+# solref: MuJoCo takes a negative number there for another law and replaces what it cannot
+# use without a word, so only the time constant-damping ratio form with positive values
+SOLREF_RANGES = {"time constant": Range(2e-5, 1.0, "s"), "damping ratio": Range(0.1, 10.0)}
+SOLIMP_RANGES = {
+    "dmin": Range(1e-4, 0.9999),
+    "dmax": Range(1e-4, 0.9999),
+    "width": Range(1e-6, 0.1, "m"),
+}
 
 
 def check_mujoco(settings) -> dict:
@@ -66,28 +81,25 @@ def check_mujoco(settings) -> dict:
     for key, allowed in choices.items():
         if s[key] not in allowed:
             raise ValueError(f"simulation.mujoco.{key} must be one of {allowed}, got {s[key]!r}")
-    for key in ("timestep", "impratio", "torsional_friction", "iterations"):
+    for key, bounds in MUJOCO_RANGES.items():
+        s[key] = bounds.check(s[key], f"simulation.mujoco.{key}")
+    for key, parts in (("solref", SOLREF_RANGES), ("solimp", SOLIMP_RANGES)):
         value = s[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-            raise ValueError(f"simulation.mujoco.{key} must be positive, got {value!r}")
-    value = s["noslip_iterations"]
-    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-        raise ValueError(
-            f"simulation.mujoco.noslip_iterations must be an integer >= 0, got {value!r}"
-        )
-    for key, size in (("solref", 2), ("solimp", 3)):
-        value = s[key]
-        if not (isinstance(value, (list, tuple)) and len(value) == size):
-            raise ValueError(f"simulation.mujoco.{key} must be {size} numbers, got {value!r}")
-        if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in value):
-            raise ValueError(f"simulation.mujoco.{key} must be {size} numbers, got {value!r}")
+        if not (isinstance(value, (list, tuple)) and len(value) == len(parts)):
+            raise ValueError(
+                f"simulation.mujoco.{key} must be {len(parts)} numbers, got {shown(value)}"
+            )
+        s[key] = [
+            bounds.check(v, f"simulation.mujoco.{key}[{i}] ({what})")
+            for i, (v, (what, bounds)) in enumerate(zip(value, parts.items()))
+        ]
     if s["solref"][0] < 2 * s["timestep"]:
         raise ValueError(
             f"simulation.mujoco.solref's time constant {s['solref'][0]} is below two timesteps "
             f"({2 * s['timestep']}): MuJoCo's contacts would be unstable"
         )
-    if not 0 < s["solimp"][0] <= s["solimp"][1] < 1:
-        raise ValueError(f"simulation.mujoco.solimp needs 0 < d0 <= d_width < 1, got {s['solimp']}")
+    if not s["solimp"][0] <= s["solimp"][1]:
+        raise ValueError(f"simulation.mujoco.solimp needs dmin <= dmax, got {s['solimp']}")
     return s
 
 
@@ -123,6 +135,7 @@ def build_model(obj, params):
     s, hand = params["mujoco"], params["hand"]
     spec = mujoco.MjSpec.from_file(collision_urdf(hand))
     spec.compiler.fusestatic = False  # keep the palm a body of its own
+    check_loaded(hand, {body.name: len(body.geoms) for body in spec.bodies}, "MuJoCo")
     option = spec.option
     option.timestep = s["timestep"]
     option.gravity = [0.0, 0.0, 0.0]  # applied to the object by hand, as in SAPIEN

@@ -13,9 +13,14 @@ import math
 
 import numpy as np
 
-from ..base.params import with_defaults
+from ..base.params import Range, with_defaults
 
 NOISE_DEFAULTS = {"position_sigma": 0.0, "rotation_sigma": 0.0, "friction_sigma": 0.0}
+NOISE_RANGES = {
+    "position_sigma": Range(0.0, 0.1, "m"),
+    "rotation_sigma": Range(0.0, math.pi, "rad"),
+    "friction_sigma": Range(0.0, 2.0, "(log-sd)"),
+}
 
 
 def check_noise(noise) -> dict:
@@ -23,16 +28,9 @@ def check_noise(noise) -> dict:
     if not isinstance(noise, dict):
         raise ValueError(f"simulation parameter noise must be a mapping, got {noise!r}")
     n = with_defaults(noise, NOISE_DEFAULTS, "simulation.noise")
-    for key, value in n.items():
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value >= 0:
-            raise ValueError(f"simulation.noise.{key} must be a number >= 0, got {value!r}")
-        if not math.isfinite(value):
-            raise ValueError(f"simulation.noise.{key} must be finite, got {value!r}")
-    if n["rotation_sigma"] > math.pi:
-        raise ValueError(
-            f"simulation.noise.rotation_sigma must be at most pi rad, got {n['rotation_sigma']}"
-        )
-    return n
+    return {
+        key: NOISE_RANGES[key].check(value, f"simulation.noise.{key}") for key, value in n.items()
+    }
 
 
 def is_exact(noise) -> bool:

@@ -10,7 +10,7 @@ from operator import itemgetter
 
 import numpy as np
 
-from .hand import WRIST_JOINTS, collision_urdf
+from .hand import WRIST_JOINTS, check_loaded, collision_urdf
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
 # the virtual arm's drives (stiffness, damping, force limit); the hand's come with its description
@@ -30,6 +30,11 @@ def _hand_builder(hand):
     loader = scene.create_urdf_loader()
     loader.fix_root_link = True
     builder = loader.load_file_as_articulation_builder(collision_urdf(hand))
+    if hand.meshes:  # SAPIEN logs a mesh it cannot read as it builds, and goes on without it
+        built = builder.build(fix_root_link=True)
+        check_loaded(
+            hand, {link.name: len(link.collision_shapes) for link in built.links}, "SAPIEN"
+        )
     pad = physx.PhysxMaterial(1.0, 1.0, 0.0)
     for link in builder.link_builders:
         link.collision_groups[2] = 1  # the hand's links never collide with each other

@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..base.grasps import as_grasp_rows
-from ..base.params import with_defaults
+from ..base.params import Range, with_defaults
 from ..geometry.hypotheses import HYPOTHESIS_EXTRAS
 from .hand import WRIST_JOINTS, hand_of
 from .mujoco_scene import MUJOCO_DEFAULTS, check_mujoco
@@ -93,12 +93,43 @@ DEFAULTS = {
     # a third of an object's labeling: benchmarks/epsilon_share.py)
     "ferrari_canny": True,
     "record_every": 8,  # steps per recorded frame (30 frames/s at 1/240 s)
+    # steps a trial may plan at most (pre-grasp approach to the end of the hold test, at the
+    # engine's timestep): a setting that plans more is refused before any job runs
+    "max_steps": 20_000,
     # the noisy executions' model (graspstudy.sim.noise): wrist position (m) and rotation (rad)
     # standard deviations, the log-sd of the finger friction; the nominal label is exact
     "noise": dict(NOISE_DEFAULTS),
     # MuJoCo's own settings (its timestep, contact model and solver), used when engine is
     # mujoco; timestep, solver iterations and contact_offset above are SAPIEN's
     "mujoco": dict(MUJOCO_DEFAULTS),
+}
+
+# the plausible values of each numeric setting (the schema states them too; a test holds
+# them equal): a timestep of 1e-9 or an approach at 1 nm/s would hang a trial, infinite
+# values make it explode
+RANGES = {
+    "timestep": Range(1e-4, 0.02, "s"),
+    "solver_position_iterations": Range(1, 255, integer=True),
+    "solver_velocity_iterations": Range(1, 255, integer=True),
+    "contact_offset": Range(1e-4, 0.05, "m"),
+    "gravity": Range(0.1, 100.0, "m/s^2"),
+    "finger_friction": Range(0.01, 10.0),
+    "approach_speed": Range(0.01, 5.0, "m/s"),
+    "close_time": Range(0.05, 10.0, "s"),
+    "stall_time": Range(0.001, 1.0, "s"),
+    "lift_height": Range(0.001, 1.0, "m"),
+    "lift_time": Range(0.01, 10.0, "s"),
+    "shake_time": Range(0.01, 10.0, "s"),
+    "shake_amplitude": Range(1e-4, 0.2, "m"),
+    "shake_angle": Range(1e-4, 1.5, "rad"),
+    "shake_frequency": Range(0.1, 20.0, "Hz"),
+    "hold_time": Range(0.01, 5.0, "s"),
+    "max_displacement": Range(1e-4, 1.0, "m"),
+    "max_rotation": Range(1e-3, 3.15, "rad"),
+    "lost_time": Range(0.001, 5.0, "s"),
+    "max_speed": Range(0.1, 1000.0, "m/s"),
+    "record_every": Range(1, 1000, "steps", integer=True),
+    "max_steps": Range(100, 1_000_000, "steps", integer=True),
 }
 
 BACKLASH = 0.01  # rad a stalled finger can still be pushed back
@@ -139,9 +170,29 @@ def check_sim_params(params) -> dict:
         elif key == "engine":
             if value not in ENGINES:
                 raise ValueError(f"simulation.engine must be one of {ENGINES}, got {value!r}")
-        elif not (isinstance(value, (int, float)) and value > 0):
-            raise ValueError(f"simulation parameter {key} must be positive, got {value!r}")
+        else:
+            p[key] = RANGES[key].check(value, f"simulation.{key}")
+    steps = planned_steps(p)
+    if steps > p["max_steps"]:
+        raise ValueError(
+            f"simulation: a trial would take {steps} steps, above simulation.max_steps "
+            f"({p['max_steps']}): a longer phase or a smaller timestep needs a larger budget"
+        )
     return p
+
+
+def planned_steps(p) -> int:
+    """The steps of a trial that runs every phase to its end at checked parameters ``p``:
+    the approach from the pre-grasp distance, the close, lift, shake and six holds."""
+    dt = p["mujoco"]["timestep"] if p["engine"] == "mujoco" else p["timestep"]
+    seconds = (
+        p["hand"].pregrasp_distance / p["approach_speed"]
+        + p["close_time"]
+        + p["lift_time"]
+        + p["shake_time"]
+        + 6 * p["hold_time"]
+    )
+    return int(np.ceil(seconds / dt)) + 1
 
 
 class GraspTrial:

@@ -15,6 +15,7 @@ import jsonschema
 import yaml
 
 from ..base.names import SOLVER_CHECKED, onpolicy_strategies
+from ..base.params import SHOWN, shown
 from ..geometry.objects import check_spec
 from ..geometry.random_objects import check_survey_fits, expand_samples
 from ..sim.hand import hand_of
@@ -36,18 +37,6 @@ def _where(path) -> str:
 # A config holds some hundred values; far more under one key is a mistake (or a YAML alias
 # bomb, a few hundred bytes that expand to billions of values), stopped before validation.
 MAX_VALUES = 100_000
-SHOWN = 80  # characters of an offending value shown in a message
-
-
-def shown(value) -> str:
-    """``value`` as a message shows it: its repr, cut to ``SHOWN`` characters."""
-    import reprlib
-
-    short = reprlib.Repr()
-    short.maxlevel, short.maxlist, short.maxdict = 3, 6, 6
-    short.maxstring = short.maxother = SHOWN
-    text = short.repr(value)
-    return text if len(text) <= SHOWN else text[: SHOWN - 3] + "..."
 
 
 def oversized_key(config: dict, limit=MAX_VALUES) -> str | None:
