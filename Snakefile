@@ -3,7 +3,9 @@ import os
 
 from snakemake.utils import min_version
 
+from graspstudy.base.io import lock_folder
 from graspstudy.study.config import checked_config_or_stop
+from snakemake.exceptions import WorkflowError
 
 min_version("9.0")
 
@@ -21,6 +23,16 @@ DECLARED = workflow.resource_settings.resources.get("mem_mb")
 config.update(
     checked_config_or_stop(config, SCHEMA, DECLARED.value if DECLARED is not None else None)
 )
+
+
+# one run at a time writes a results folder, whatever its working directory (Snakemake locks
+# only that): the lock is held until this process ends; --nolock takes neither
+onstart:
+    if workflow.execution_settings.lock:
+        try:
+            lock_folder(config["results"])
+        except ValueError as error:
+            raise WorkflowError(str(error)) from None
 
 
 # the report opens on the headline written from the results (the findings rule), or on the

@@ -73,3 +73,27 @@ def test_the_library_defaults_are_the_schema_defaults(module, section):
     assert shared, f"{module}.DEFAULTS and the schema's {section} share no key"
     as_lists = json.loads(json.dumps({k: defaults[k] for k in shared}))  # tuples as lists
     assert as_lists == {k: schema[k] for k in shared}
+
+
+def _ranges():
+    from graspstudy.sim.hand import OVERRIDES
+    from graspstudy.sim.hand import RANGES as HAND
+    from graspstudy.sim.mujoco_scene import MUJOCO_RANGES
+    from graspstudy.sim.noise import NOISE_RANGES
+    from graspstudy.sim.trial import RANGES
+
+    yield from ((f"simulation.{k}", r) for k, r in RANGES.items())
+    yield from ((f"simulation.noise.{k}", r) for k, r in NOISE_RANGES.items())
+    yield from ((f"simulation.mujoco.{k}", r) for k, r in MUJOCO_RANGES.items())
+    # the hand block's overrides: the description's key each one sets
+    for key, where in OVERRIDES.items():
+        yield f"hand.{key}", HAND[where[-1] if where[-1] != "value" else "preshape"]
+
+
+@pytest.mark.parametrize("key, bounds", list(_ranges()), ids=lambda v: str(v))
+def test_every_numeric_setting_states_the_range_the_library_checks(key, bounds):
+    node = yaml.safe_load(SCHEMA.read_text())
+    for part in key.split("."):
+        node = node["properties"][part]
+    assert (node["minimum"], node["maximum"]) == (bounds.low, bounds.high)
+    assert node["type"] == ("integer" if bounds.integer else "number")

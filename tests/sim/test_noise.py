@@ -42,9 +42,18 @@ def test_the_executed_pose_scatters_with_the_given_sigmas():
 @pytest.mark.parametrize(
     "noise, message",
     [
-        ({"position_sigma": -0.001}, "simulation.noise.position_sigma must be a number >= 0"),
-        ({"rotation_sigma": 4.0}, "simulation.noise.rotation_sigma must be at most pi"),
-        ({"friction_sigma": float("inf")}, "simulation.noise.friction_sigma must be finite"),
+        (
+            {"position_sigma": -0.001},
+            r"simulation.noise.position_sigma must be a number in \[0, 0.1\] m",
+        ),
+        (
+            {"rotation_sigma": 4.0},
+            r"simulation.noise.rotation_sigma must be a number in \[0, 3.14159\] rad",
+        ),
+        (
+            {"friction_sigma": float("inf")},
+            r"simulation.noise.friction_sigma must be a number in \[0, 2\] \(log-sd\), got inf",
+        ),
         ({"position_sgima": 0.1}, "unknown simulation.noise parameter 'position_sgima'"),
     ],
 )

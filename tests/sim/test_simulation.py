@@ -94,9 +94,24 @@ def test_an_object_resting_on_an_upturned_hand_is_dropped(engine):
     assert outcome.item() == "dropped"
 
 
-def test_a_non_finite_state_is_labeled_sim_unstable(box, engine):
-    # a weight beyond float32's range turns the object's state into NaN (and an exploding
-    # speed is allowed, so only the non-finite state can catch it)
+# a physics fault a plausible setting can still meet, provoked by settings the config check
+# refuses: a weight beyond float32's range turns the object's state into NaN
+FAULTY = "from graspstudy.base.params import Range\nfrom graspstudy.sim.trial import RANGES\n" + (
+    "RANGES.update(gravity=Range(0.1, 1e40), max_speed=Range(1e-9, 1e200))\n"
+)
+
+
+@pytest.fixture
+def faults_allowed(monkeypatch):
+    from graspstudy.base.params import Range
+    from graspstudy.sim import trial
+
+    monkeypatch.setitem(trial.RANGES, "gravity", Range(0.1, 1e40))
+    monkeypatch.setitem(trial.RANGES, "max_speed", Range(1e-9, 1e200))
+
+
+def test_a_non_finite_state_is_labeled_sim_unstable(box, engine, faults_allowed):
+    # (an exploding speed is allowed, so only the non-finite state can catch it)
     result = simulate_grasps(box, [_grasp([0, 0, 0])], engine=engine, gravity=1e39, max_speed=1e150)
     assert result["outcome"].item() == "sim_unstable" and not result["success"].item()
 
@@ -177,7 +192,9 @@ def test_bad_simulation_parameters_are_refused():
         check_sim_params({"spread": 0.0})
     with pytest.raises(ValueError, match=r"preshape.value must be in \[0.0, 3.1416\], got 4.0"):
         check_sim_params({"hand": {"preshape": 4.0}})
-    with pytest.raises(ValueError, match="timestep must be positive"):
+    with pytest.raises(
+        ValueError, match=r"simulation.timestep must be a number in \[0.0001, 0.02\] s, got -1"
+    ):
         check_sim_params({"timestep": -1})
     with pytest.raises(ValueError, match="simulation.engine must be one of"):
         check_sim_params({"engine": "bullet"})
@@ -189,7 +206,7 @@ def test_bad_simulation_parameters_are_refused():
         check_sim_params({"mujoco": {"solref": [0.001, 1.0]}})
 
 
-def test_an_exploding_simulation_is_labeled_not_raised(box, engine):
+def test_an_exploding_simulation_is_labeled_not_raised(box, engine, faults_allowed):
     result = simulate_grasps(box, [_grasp([0, 0, 0])], max_speed=1e-6, engine=engine)
     assert result["outcome"].item() == "sim_unstable"
 
@@ -287,7 +304,7 @@ def test_simulating_leaves_no_file_in_the_temporary_or_working_folder(tmp_path):
     scratch, work = tmp_path / "tmp", tmp_path / "work"
     scratch.mkdir()
     work.mkdir()
-    code = (
+    code = FAULTY + (
         "import numpy as np\n"
         "from graspstudy import make_object, simulate_grasps\n"
         "box = make_object('box', extents=(0.05, 0.05, 0.05))\n"

@@ -81,7 +81,7 @@ def test_workflow_stops_before_any_job(tmp_path):
         ),
         (
             {"simulation": {"noise": {"position_sigma": -0.001}}},
-            "simulation.noise.position_sigma must be a number >= 0",
+            "simulation.noise.position_sigma: -0.001 is less than the minimum of 0",
         ),
         (
             {
@@ -117,7 +117,31 @@ def test_workflow_stops_before_any_job(tmp_path):
         ),
         ({"hand": {"name": "robotiq"}}, "hand.name: 'robotiq' is not one of"),
         ({"hand": {"file": "no_hand.yaml"}}, "^hand.file: no_hand.yaml: no such file"),
-        ({"hand": {"preshape": 9.0}}, "preshape.value must be in"),
+        ({"hand": {"preshape": 3.5}}, "preshape.value must be in"),
+        # runaway values: each would hang the label jobs or crash them
+        ({"hand": {"pregrasp_distance": 1e6}}, "hand.pregrasp_distance: .* maximum of 0.5"),
+        ({"simulation": {"timestep": 1e-9}}, "simulation.timestep: .* minimum of 0.0001"),
+        ({"simulation": {"approach_speed": 1e-9}}, "simulation.approach_speed: .* minimum"),
+        ({"simulation": {"timestep": True}}, "simulation.timestep: expected number, got True"),
+        ({"simulation": {"timestep": float("inf")}}, "simulation.timestep: inf is greater"),
+        ({"simulation": {"timestep": float("nan")}}, r"simulation.timestep must be a number in"),
+        ({"simulation": {"mujoco": {"timestep": 1e-9}}}, "simulation.mujoco.timestep: .* minimum"),
+        ({"simulation": {"mujoco": {"iterations": 1e12}}}, "mujoco.iterations: .* the maximum"),
+        ({"simulation": {"mujoco": {"iterations": 2.5}}}, "mujoco.iterations: expected integer"),
+        ({"simulation": {"mujoco": {"impratio": float("inf")}}}, "mujoco.impratio: inf is greater"),
+        (
+            {"simulation": {"mujoco": {"solref": [0.002, -1.0]}}},
+            r"simulation.mujoco.solref\[1\] \(damping ratio\) must be a number in \[0.1, 10\]",
+        ),
+        (
+            {"simulation": {"mujoco": {"solimp": [0.95, 0.99, -0.001]}}},
+            r"simulation.mujoco.solimp\[2\] \(width\) must be a number in .* m, got -0.001",
+        ),
+        (
+            {"simulation": {"engine": "mujoco", "mujoco": {"timestep": 0.0001}}},
+            "max_steps: a trial would take 338[0-9]{2} steps, above the budget of 20000",
+        ),
+        ({"simulation": {"shake_time": 10, "max_steps": 100}}, "above the budget of 100"),
     ],
 )
 def test_bad_protocol_in_config_is_named(change, message):

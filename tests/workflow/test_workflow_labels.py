@@ -54,3 +54,41 @@ def test_label_stage_in_chunks(tmp_path):
     )
     assert (folder / "outcomes.png").stat().st_size > 10000
     assert (folder / "outcomes.rrd").exists()
+
+
+def test_an_edited_hand_file_replans_its_labels(tmp_path):
+    import shutil
+
+    import yaml
+
+    from graspstudy.sim.hand import hand_of
+
+    franka = hand_of({"name": "franka_hand"})
+    hand = tmp_path / "hand"
+    hand.mkdir()
+    shutil.copy(franka.urdf, hand / franka.urdf.name)
+    shutil.copy(franka.description, hand / "mine.yaml")
+    config = tmp_path / "hand.yaml"
+    config.write_text(
+        "objects:\n  small_box: {type: box, extents: [0.05, 0.04, 0.04]}\n"
+        "hypotheses: {count: 12}\nlabels: {chunks: 1}\nstudy: {offline: []}\n"
+        f"onpolicy: {{objects: []}}\nhand: {{file: {hand / 'mine.yaml'}}}\n"
+    )
+    target = "results/small_box/labels/chunk_0.parquet"
+
+    def planned():
+        run = snakemake(tmp_path, target, "--configfile", str(config), "-n", "--quiet", "rules")
+        assert run.returncode == 0, run.stderr[-3000:]
+        return "label_chunk" in run.stdout
+
+    run = snakemake(tmp_path, target, "--configfile", str(config))
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert not planned()
+    raw = yaml.safe_load((hand / "mine.yaml").read_text())
+    raw["close"]["drive"]["effort"] = 7.0
+    (hand / "mine.yaml").write_text(yaml.safe_dump(raw))
+    assert planned()  # the description is an input of the simulating rules
+    run = snakemake(tmp_path, target, "--configfile", str(config))
+    assert run.returncode == 0 and not planned()
+    (hand / franka.urdf.name).write_text((hand / franka.urdf.name).read_text() + "\n")
+    assert planned()  # and so is its URDF

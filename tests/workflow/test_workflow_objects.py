@@ -38,3 +38,43 @@ def test_stages_write_their_outputs(tmp_path):
     np.testing.assert_allclose(
         GraspObject.load(tmp_path / "results" / "small_box").extents, (0.05, 0.04, 0.03)
     )
+
+
+def test_a_results_folder_in_use_by_another_run_stops_a_second_one(tmp_path):
+    import subprocess
+    import sys
+    import time
+
+    results = tmp_path / "shared_results"
+    config = tmp_path / "box.yaml"
+    config.write_text(
+        f"results: {results}\nobjects:\n  small_box: {{type: box, extents: [0.05, 0.04, 0.03]}}\n"
+        "study: {offline: []}\nonpolicy: {objects: []}\n"
+    )
+    # a run from another working directory holds the folder (as a Snakemake run's onstart does)
+    holder = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            "import sys, time\nfrom graspstudy.base.io import lock_folder\n"
+            f"lock_folder({str(results)!r})\nprint('held', flush=True)\ntime.sleep(120)\n",
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        second = tmp_path / "second"
+        second.mkdir()
+        target = f"{results}/small_box/object.json"
+        run = snakemake(second, target, "--configfile", str(config))
+        assert run.returncode != 0
+        assert f"results: {results} is in use by process {holder.pid}" in run.stderr
+        assert not (results / "small_box").exists()  # no job ran
+    finally:
+        holder.kill()
+        holder.wait()
+    time.sleep(0.1)
+    run = snakemake(second, target, "--configfile", str(config))  # the lock went with it
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert (results / "small_box" / "object.json").exists()

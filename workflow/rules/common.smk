@@ -7,6 +7,7 @@ from types import SimpleNamespace
 
 from graspstudy.base.names import CHECKPOINT_MODELS, MODEL_NAMES, PAPER_FIGURES, PAPER_STRATEGY_MODELS
 from graspstudy.base.seeds import derive_seed
+from graspstudy.sim.hand import hand_of
 from graspstudy.study.config import grasp_file_of, job_memory_mb
 from graspstudy.study.dataset import realization_jobs
 
@@ -48,6 +49,11 @@ def sim_params(exclude=()):
     if config.get("hand"):
         section["hand"] = config["hand"]
     return json.dumps(section, sort_keys=True)
+
+
+# every file the hand is read from (its description, URDF and meshes): an input of every
+# simulating rule, so that an edited hand relabels
+HAND_FILES = [str(path) for path in hand_of(config.get("hand")).files]
 
 
 def engine_label_tables():

@@ -10,6 +10,7 @@ rule engine_labels:
         object=rules.object.output.json,
         hypotheses=rules.hypotheses.output,
         dataset=rules.dataset.output,
+        hand=HAND_FILES,
     output:
         "<results>/{object}/engine_labels.parquet",
     params:
@@ -37,6 +38,7 @@ rule engine_agreement:
     input:
         labels=expand("<results>/{object}/labels.parquet", object=ENGINES["objects"]),
         engine_labels=engine_label_tables(),
+        hand=HAND_FILES,
     output:
         table=report("<results>/engine_agreement.csv", caption="../report/engine_agreement.rst",
                      category="Labels"),
@@ -72,6 +74,7 @@ rule engine_replays:
         hypotheses=rules.hypotheses.output,
         labels="<results>/{object}/labels.parquet",
         engine_labels="<results>/{object}/engine_labels.parquet",
+        hand=HAND_FILES,
     output:
         directory("<results>/{object}/engine_replays"),
     params:

@@ -5,6 +5,7 @@ rule label_chunk:
     input:
         object=rules.object.output.json,
         hypotheses=rules.hypotheses.output,
+        hand=HAND_FILES,
     output:
         "<results>/{object}/labels/chunk_{chunk}.parquet",
     params:
@@ -103,6 +104,7 @@ rule recordings:
         object=rules.object.output.json,
         hypotheses=rules.hypotheses.output,
         dataset=rules.dataset.output,
+        hand=HAND_FILES,
     output:
         directory("<results>/{object}/recordings"),
     params:
@@ -132,6 +134,7 @@ rule robust_labels:
         object=rules.object.output.json,
         hypotheses=rules.hypotheses.output,
         dataset=rules.dataset.output,
+        hand=HAND_FILES,
     output:
         "<results>/{object}/robust_labels.parquet",
     params:

@@ -8,6 +8,7 @@ rule onpolicy:
         labels=rules.labels.output,
         gram=rules.gram.output.gram,
         dataset=rules.dataset.output,
+        hand=HAND_FILES,
     output:
         table="<results>/{object}/onpolicy.csv",
         summary="<results>/{object}/onpolicy.json",

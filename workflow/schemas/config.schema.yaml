@@ -77,19 +77,60 @@ properties:
     properties:
       name: {type: string, enum: [barrett_bh8_282, franka_hand]}
       file: {type: string, description: a hand description (YAML) beside its URDF}
-      preshape: {type: number, description: "the preshape joints' value (the Barrett's spread, rad)"}
-      grasp_depth: {type: number, exclusiveMinimum: 0, description: m in front of the root link where the tool frame lies}
-      pregrasp_distance: {type: number, exclusiveMinimum: 0, description: m behind the grasp pose the hand starts}
-      close_speed: {type: number, exclusiveMinimum: 0, description: "the closing command's speed (rad/s or m/s)"}
-      effort: {type: number, exclusiveMinimum: 0, description: "the closing joints' effort limit (N m or N)"}
-      follower_effort: {type: number, exclusiveMinimum: 0, description: "the follower joints' effort limit"}
-      stall_velocity: {type: number, exclusiveMinimum: 0, description: finger joints slower than this are stalled}
+      preshape: {type: number, minimum: -6.3, maximum: 6.3, description: "the preshape joints' value (the Barrett's spread, rad)"}
+      grasp_depth: {type: number, minimum: 0.001, maximum: 0.5, description: m in front of the root link where the tool frame lies}
+      pregrasp_distance: {type: number, minimum: 0.001, maximum: 0.5, description: m behind the grasp pose the hand starts}
+      close_speed: {type: number, minimum: 0.001, maximum: 20, description: "the closing command's speed (rad/s or m/s)"}
+      effort: {type: number, minimum: 0.0001, maximum: 10000, description: "the closing joints' effort limit (N m or N)"}
+      follower_effort: {type: number, minimum: 0.0001, maximum: 10000, description: "the follower joints' effort limit (N m or N)"}
+      stall_velocity: {type: number, minimum: 0.00001, maximum: 10, description: "finger joints slower than this are stalled (rad/s or m/s)"}
   simulation:
     type: object
     default: {}
     description: >
-      physics and grasp-trial parameters overriding graspstudy.simulation.DEFAULTS (each key
-      is checked there, with its unit)
+      physics and grasp-trial parameters overriding graspstudy.sim.trial.DEFAULTS (each key
+      is checked there too); every number has a plausible range, in the unit given
+    properties:
+      timestep: {type: number, minimum: 0.0001, maximum: 0.02, description: "SAPIEN's step, s"}
+      solver_position_iterations: {type: integer, minimum: 1, maximum: 255, description: PhysX TGS position iterations}
+      solver_velocity_iterations: {type: integer, minimum: 1, maximum: 255, description: PhysX TGS velocity iterations}
+      contact_offset: {type: number, minimum: 0.0001, maximum: 0.05, description: "PhysX contact generation distance, m"}
+      gravity: {type: number, minimum: 0.1, maximum: 100, description: "m/s^2"}
+      finger_friction: {type: number, minimum: 0.01, maximum: 10, description: the finger pads' friction coefficient}
+      approach_speed: {type: number, minimum: 0.01, maximum: 5, description: "the guarded approach's speed, m/s"}
+      close_time: {type: number, minimum: 0.05, maximum: 10, description: "s at most to close"}
+      stall_time: {type: number, minimum: 0.001, maximum: 1, description: "s the fingers stay below the hand's stall velocity: stalled"}
+      lift_height: {type: number, minimum: 0.001, maximum: 1, description: "m, straight up"}
+      lift_time: {type: number, minimum: 0.01, maximum: 10, description: s}
+      shake_time: {type: number, minimum: 0.01, maximum: 10, description: s}
+      shake_amplitude: {type: number, minimum: 0.0001, maximum: 0.2, description: "m of oscillating translation"}
+      shake_angle: {type: number, minimum: 0.0001, maximum: 1.5, description: "rad of oscillating rotation"}
+      shake_frequency: {type: number, minimum: 0.1, maximum: 20, description: Hz}
+      hold_time: {type: number, minimum: 0.01, maximum: 5, description: "s with gravity along each of the six hand axes"}
+      max_displacement: {type: number, minimum: 0.0001, maximum: 1, description: "m the object may move relative to the hand and still hold"}
+      max_rotation: {type: number, minimum: 0.001, maximum: 3.15, description: "rad the object may turn relative to the hand and still hold"}
+      lost_time: {type: number, minimum: 0.001, maximum: 5, description: "s without any contact: dropped"}
+      max_speed: {type: number, minimum: 0.1, maximum: 1000, description: "m/s: faster means the simulation exploded"}
+      record_every: {type: integer, minimum: 1, maximum: 1000, description: steps per recorded frame}
+      max_steps: {type: integer, minimum: 100, maximum: 1000000, description: "steps a trial may plan at most (approach to the end of the hold test, at the engine's timestep)"}
+      noise:
+        type: object
+        description: the noisy executions' standard deviations
+        properties:
+          position_sigma: {type: number, minimum: 0, maximum: 0.1, description: "wrist position, m"}
+          rotation_sigma: {type: number, minimum: 0, maximum: 3.141592653589793, description: "wrist rotation, rad"}
+          friction_sigma: {type: number, minimum: 0, maximum: 2, description: "log-sd of the pads' friction"}
+      mujoco:
+        type: object
+        description: MuJoCo's own settings (docs/robot.md, "The second engine")
+        properties:
+          timestep: {type: number, minimum: 0.00001, maximum: 0.01, description: "MuJoCo's step, s"}
+          impratio: {type: number, minimum: 1, maximum: 1000, description: frictional-to-normal impedance ratio}
+          torsional_friction: {type: number, minimum: 0, maximum: 0.1, description: "m, torsional coefficient"}
+          iterations: {type: integer, minimum: 1, maximum: 10000, description: constraint solver iterations}
+          noslip_iterations: {type: integer, minimum: 0, maximum: 1000, description: "MuJoCo's no-slip post-pass iterations"}
+          solref: {type: array, description: "[time constant (s, 2e-5 to 1, at least two timesteps), damping ratio (0.1 to 10)]"}
+          solimp: {type: array, description: "[dmin, dmax (1e-4 to 0.9999, dmin <= dmax), width (m, 1e-6 to 0.1)]"}
   labels:
     type: object
     additionalProperties: false

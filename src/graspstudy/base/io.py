@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import socket
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -108,3 +109,33 @@ def merge_tables(tables: dict, keys) -> pd.DataFrame:  # noqa: F821
     if table.duplicated(list(keys)).any():
         raise ValueError(f"chunks overlap: a row's {', '.join(keys)} appears twice")
     return table
+
+
+FOLDER_LOCK = ".graspstudy.lock"
+_HELD = []  # the locks this process holds: open files, closed (and released) at its end
+
+
+def lock_folder(folder) -> None:
+    """Hold an exclusive lock on ``folder`` (a run's results folder) for the rest of this
+    process's life, however it ends, so that a second run writing there, from another
+    working directory, stops instead of mixing its outputs with this one's. ``ValueError``
+    naming the holder where another process holds it."""
+    import fcntl
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    handle = open(folder / FOLDER_LOCK, "a+")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.seek(0)
+        holder = handle.read().strip() or "another run"
+        handle.close()
+        raise ValueError(
+            f"results: {folder} is in use by {holder}: wait for it to end, or give another folder"
+        ) from None
+    handle.seek(0)
+    handle.truncate()
+    handle.write(f"process {os.getpid()} on {socket.gethostname()} in {os.getcwd()}\n")
+    handle.flush()
+    _HELD.append(handle)

@@ -28,12 +28,13 @@ class Range:
         """``value`` as a float (an int for an integer setting); else ``ValueError`` naming
         ``name``, the range and its unit."""
         number = (int,) if self.integer else (int, float)
-        if isinstance(value, bool) or not isinstance(value, number) or not (
-            self.low <= value <= self.high
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, number)
+            or not (self.low <= value <= self.high)
         ):
             raise ValueError(f"{name} must be {self!r}, got {shown(value)}")
         return int(value) if self.integer else float(value)
-
 
 
 SHOWN = 80  # characters of an offending value shown in a message

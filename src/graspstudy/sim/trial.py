@@ -175,8 +175,8 @@ def check_sim_params(params) -> dict:
     steps = planned_steps(p)
     if steps > p["max_steps"]:
         raise ValueError(
-            f"simulation: a trial would take {steps} steps, above simulation.max_steps "
-            f"({p['max_steps']}): a longer phase or a smaller timestep needs a larger budget"
+            f"simulation.max_steps: a trial would take {steps} steps, above the budget of "
+            f"{p['max_steps']}: a longer phase or a smaller timestep needs a larger one"
         )
     return p
 

@@ -147,11 +147,11 @@ def checked_config(config: dict, schema_path) -> dict:
     config = with_samples_expanded(config)
     for name, spec in config["objects"].items():
         check_spec(name, spec or {})
-    try:
-        check_sim_params(config.get("simulation") or {})
+    hand = hand_of(config.get("hand"))  # its messages name the key or the description's file
+    try:  # with the hand: a trial's steps depend on its pre-grasp distance
+        check_sim_params({**(config.get("simulation") or {}), "hand": hand})
     except ValueError as error:
         raise ValueError(f"simulation: {error}") from None
-    hand_of(config.get("hand"))  # its messages name the key or the description's file
     samples = {n: e for n, e in original.items() if (e or {}).get("learnable_in")}
     config = completed(config, schema_path)
     for name, entry in samples.items():
