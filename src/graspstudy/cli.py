@@ -1161,10 +1161,21 @@ def _suggest(args) -> None:
     from .base.names import batch_strategy
     from .learn.kernels import ProjectedGram
     from .learn.stopping import stop_round
-    from .study.suggest import suggest
+    from .study.suggest import (
+        check_hypotheses,
+        check_model_params,
+        check_state,
+        labeled_so_far,
+        suggest,
+    )
 
-    batch_strategy(args.strategy)  # before any work
+    tolerances = {
+        "position_tolerance": args.position_tolerance,
+        "rotation_tolerance": args.rotation_tolerance,
+    }
+    batch_strategy(args.strategy)  # everything checked before any work
     stop_round([])
+    check_model_params(args.model, args.params)
     state_path = args.state or args.output.with_suffix(".state.json")
     _outputs_apart(
         {"OUTPUT": args.output, "--state": state_path},
@@ -1174,15 +1185,22 @@ def _suggest(args) -> None:
     hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
     if "id" not in hypotheses.columns:
         hypotheses.insert(0, "id", np.arange(len(hypotheses)))
+    check_hypotheses(hypotheses, str(args.hypotheses))
     labels = read_table(args.labels)
+    labeled_so_far(labels, hypotheses, str(args.labels), **tolerances)
     state = read_json(state_path) if state_path.exists() else None
+    if state is not None:
+        check_state(state, str(state_path))
     pool = None if args.pool is None else _read_ids(args.pool, "unlabeled")
+    if pool is not None and not np.isin(pool, hypotheses["id"]).all():
+        unknown = pool[~np.isin(pool, hypotheses["id"])][0]
+        raise ValueError(f"--pool: {args.pool}: id {unknown} is not a hypothesis id")
     if args.gram is not None:
         gram = ProjectedGram.load(args.gram)
-        if len(gram.points) != len(hypotheses):
+        if not gram.is_of(hypotheses[list(GRASP_COLUMNS)]):
             raise ValueError(
-                f"{args.gram}: a Gram of {len(gram.points)} grasps, {args.hypotheses} holds "
-                f"{len(hypotheses)}"
+                f"--gram: {args.gram} is the Gram of other grasps than {args.hypotheses}'s "
+                f"({len(gram.points)} grasps, {len(hypotheses)} hypotheses)"
             )
     else:
         print(f"computing the Gram of {len(hypotheses)} hypotheses (--gram reuses one)")
@@ -1190,8 +1208,7 @@ def _suggest(args) -> None:
         gram = ProjectedGram.of_hypotheses(rows, name=str(args.hypotheses))
     result = suggest(
         hypotheses, labels, gram, args.model, args.strategy, args.seed, pool, state,
-        args.params, args.beta, source=str(args.labels),
-        position_tolerance=args.position_tolerance, rotation_tolerance=args.rotation_tolerance,
+        args.params, args.beta, source=str(args.labels), **tolerances,
     )  # fmt: skip
     write_csv(result.table, args.output, float_format="%.9g")
     write_json(result.state, state_path)

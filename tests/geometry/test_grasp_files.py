@@ -68,6 +68,17 @@ def test_a_larger_file_gives_a_seeded_sample_in_file_order(tmp_path):
             lambda g: g.assign(x=g["x"].where(g.index != 2, np.nan)),
             r"g.parquet: row 2 has a non-finite value",
         ),
+        # silent wrong answers once: a far position standardized to 0, an id that wraps
+        (
+            lambda g: g.assign(x=g["x"].where(g.index != 3, 1e300)),
+            r"g.parquet: row 3's position .* lies over 10 m from the object's origin",
+        ),
+        (
+            lambda g: g.assign(id=np.arange(20, dtype=np.uint64) + np.uint64(2**63 - 10)),
+            r"g.parquet: row 10 has id 9223372036854775808, above 2\^63 - 1",
+        ),
+        (lambda g: g.assign(y=["0.0"] * 5 + ["abc"] * 15), r"g.parquet: row 5 has y 'abc', not a"),
+        (lambda g: g.assign(**{"c" * 100_000: 1.0}), r"g.parquet: unknown column '[c.]{78}'; "),
     ],
 )
 def test_a_bad_file_is_named_with_its_column_or_row(tmp_path, change, message):
@@ -84,3 +95,16 @@ def test_too_few_grasps_a_missing_file_or_another_format_are_named(tmp_path):
         read_grasp_file(tmp_path / "none.parquet")
     with pytest.raises(ValueError, match=r"g.json: a grasp file is .parquet or .csv"):
         read_grasp_file(tmp_path / "g.json")
+
+
+def test_a_file_of_more_grasps_than_a_run_can_check_is_refused_unread(tmp_path, monkeypatch):
+    from graspstudy.geometry import grasp_files
+
+    monkeypatch.setattr(grasp_files, "MAX_GRASPS", 15)
+    monkeypatch.setattr(grasp_files, "read_table", None)  # never read
+    for suffix in (".parquet", ".csv"):
+        path = tmp_path / f"g{suffix}"
+        grasps = _grasps(20)
+        grasps.to_parquet(path) if suffix == ".parquet" else grasps.to_csv(path, index=False)
+        with pytest.raises(ValueError, match=f"g{suffix}: 20 grasps, more than 15: give a sample"):
+            read_grasp_file(path)

@@ -128,6 +128,12 @@ def test_poses_are_matched_to_hypotheses_within_the_tolerance(loop):
         ),
         ({"id": [3, 4], "outcome": ["success", "maybe"]}, "row 1 has outcome 'maybe'"),
         ({"id": [3, 4], "result": [1, 0]}, "labels: no column success or outcome"),
+        ({"grasp": [3, 4], "success": [1, 0]}, "labels: no column id and no pose columns"),
+        ({"id": ["a", "b"], "success": [1, 0]}, "labels: row 0 has id 'a', not an integer"),
+        (
+            {"id": [3, 4], "success": [1, 0], "outcome": ["held", "held"]},
+            "labels: row 1 has success 0 but outcome 'held': they disagree",
+        ),
     ],
 )
 def test_bad_labels_are_named_in_one_line(loop, rows, message):
@@ -175,3 +181,56 @@ def test_the_command_never_writes_over_its_inputs_or_into_a_folder(loop, tmp_pat
         err = capsys.readouterr().err.strip()
         assert len(err.splitlines()) == 1 and re.search(message, err), err
     assert {p: p.read_bytes() for p in tmp_path.iterdir()} == kept  # nothing written
+
+
+def test_a_labels_row_whose_id_and_pose_disagree_is_refused(loop):
+    _, hypotheses, labels, gram, pool = loop
+    rows = labels[["id", "success"]].iloc[:30].reset_index(drop=True)
+    poses = hypotheses.set_index("id").loc[rows["id"], list(GRASP_COLUMNS)].reset_index(drop=True)
+    both = pd.concat([rows, poses], axis=1)
+    agreed = suggest(hypotheses, both, gram, "klr", "uncertainty", 0, pool)
+    assert agreed.table.equals(suggest(hypotheses, rows, gram, "klr", "uncertainty", 0, pool).table)
+    both.loc[4, list(GRASP_COLUMNS)] = poses.loc[5].to_numpy()  # row 4 names 4, shows 5's pose
+    with pytest.raises(ValueError, match=r"labels: row 4's id \d+ and its pose disagree"):
+        suggest(hypotheses, both, gram, "klr", "uncertainty", 0, pool)
+
+
+def test_the_commands_bad_inputs_are_named_in_one_line_before_any_work(
+    loop, tmp_path, capsys, monkeypatch
+):
+    _, hypotheses, labels, gram, _ = loop
+    hypotheses.to_parquet(tmp_path / "hypotheses.parquet")
+    labels[["id", "success"]].iloc[:30].to_csv(tmp_path / "labels.csv", index=False)
+    gram.save(tmp_path / "gram.npz")
+    other = hypotheses.assign(x=hypotheses["x"][::-1].to_numpy())  # the same size, other grasps
+    ProjectedGram.of_hypotheses(other[list(GRASP_COLUMNS)]).save(tmp_path / "other.npz")
+    (tmp_path / "corrupt.npz").write_bytes((tmp_path / "gram.npz").read_bytes()[:5000])
+    hypotheses.assign(id=[0, *hypotheses["id"][:-1]]).to_parquet(tmp_path / "twice.parquet")
+    (tmp_path / "pool.json").write_text("[1, 2, 9999]")
+    (tmp_path / "list.state.json").write_text("[1, 2]")
+    (tmp_path / "partial.state.json").write_text('{"model": "klr"}')
+    files = [str(tmp_path / n) for n in ("hypotheses.parquet", "labels.csv", "next.csv")]
+    gram_args = ["--gram", str(tmp_path / "gram.npz")]
+    cases = {
+        "--gram: .*other.npz is the Gram of other grasps": ["--gram", str(tmp_path / "other.npz")],
+        "corrupt.npz: not a Gram": ["--gram", str(tmp_path / "corrupt.npz")],
+        "twice.parquet: id 0 appears more than once": ["HYPOTHESES=twice.parquet", *gram_args],
+        "--pool: .*pool.json: id 9999 is not a hypothesis id": [
+            "--pool", str(tmp_path / "pool.json"), *gram_args],
+        r"list.state.json: not a suggest state \(a JSON object\)": [
+            "--state", str(tmp_path / "list.state.json"), *gram_args],
+        "partial.state.json: not a suggest state, no key 'strategy'": [
+            "--state", str(tmp_path / "partial.state.json"), *gram_args],
+        "--params: 'bandwidth' is no parameter of klr; known: ": ["--params", '{"bandwidth": 1}'],
+    }  # fmt: skip
+    # none of them may compute a Gram first
+    monkeypatch.setattr(ProjectedGram, "of_hypotheses", None)
+    for message, extra in cases.items():
+        argv = list(files)
+        if extra[0].startswith("HYPOTHESES="):
+            argv[0] = str(tmp_path / extra.pop(0).split("=")[1])
+        capsys.readouterr()
+        assert main(["suggest", *argv, "--model", "klr", *extra]) == 2, message
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and re.search(message, err), err
+    assert not (tmp_path / "next.csv").exists()

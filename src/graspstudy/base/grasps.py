@@ -8,8 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from .params import shown
+
 GRASP_COLUMNS = ("x", "y", "z", "qw", "qx", "qy", "qz")
 QUATERNION_TOLERANCE = 1e-3
+# m from the object's origin: a grasp farther away is a unit or frame mistake (positions
+# of 1e300 would standardize to 0 and pass for the object's centre)
+MAX_POSITION = 10.0
 ARROW_LENGTH = 0.03  # m: approach arrows (figures, recordings) end at the grasp position
 
 
@@ -55,15 +60,41 @@ def _frame_rows(frame, name, other_columns) -> np.ndarray:
     columns = [str(column) for column in frame.columns]
     repeated = sorted({column for column in columns if columns.count(column) > 1})
     if repeated:
-        raise ValueError(f"{name}: column {repeated[0]!r} appears more than once")
+        raise ValueError(f"{name}: column {shown(repeated[0])} appears more than once")
     expected = f"expected columns {', '.join(GRASP_COLUMNS)} (in any order)"
     missing = [column for column in GRASP_COLUMNS if column not in columns]
     if missing:
         raise ValueError(f"{name}: no column {', '.join(missing)}; {expected}")
     unknown = [c for c in columns if c not in GRASP_COLUMNS and c not in other_columns]
     if unknown:
-        raise ValueError(f"{name}: unknown column {', '.join(map(repr, unknown))}; {expected}")
-    return np.column_stack([np.asarray(frame[column], dtype=float) for column in GRASP_COLUMNS])
+        raise ValueError(f"{name}: unknown column {shown(unknown[0])}; {expected}")
+    return np.column_stack([_numbers(frame[column], column, name) for column in GRASP_COLUMNS])
+
+
+def _numbers(values, column, name) -> np.ndarray:
+    """A column as floats; a value that is no number raises ``ValueError`` naming its row."""
+    try:
+        return np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        import pandas as pd
+
+        bad = pd.to_numeric(pd.Series(values), errors="coerce").isna() & pd.Series(values).notna()
+        row = int(np.flatnonzero(bad.to_numpy())[0])
+        raise ValueError(
+            f"{name}: row {row} has {column} {shown(pd.Series(values).iloc[row])}, not a number"
+        ) from None
+
+
+def check_positions(rows: np.ndarray, name: str) -> None:
+    """Refuse a grasp row whose position lies over :data:`MAX_POSITION` m from the origin
+    along an axis."""
+    far = np.abs(rows[:, :3]).max(axis=1) > MAX_POSITION
+    if far.any():
+        row = int(np.flatnonzero(far)[0])
+        raise ValueError(
+            f"{name}: row {row}'s position {rows[row, :3].tolist()} lies over {MAX_POSITION:g} m "
+            "from the object's origin: positions are in m, in the object frame"
+        )
 
 
 def as_labels(y, n: int, name: str = "y", both_classes: bool = True) -> np.ndarray:
@@ -105,3 +136,18 @@ def approach_arrows(rows, length=ARROW_LENGTH):
     rows = np.asarray(rows, dtype=float)
     z = Rotation.from_quat(rows[:, 3:], scalar_first=True).as_matrix()[:, :, 2]
     return rows[:, :3] - length * z, length * z
+
+
+def check_ids(ids, name: str) -> None:
+    """A column of grasp ids: 64-bit integers (a larger one would wrap negative), each once."""
+    import pandas as pd
+
+    if not pd.api.types.is_integer_dtype(ids):
+        raise ValueError(f"{name}: column id holds {ids.dtype} values, not integers")
+    out = ids > np.iinfo(np.int64).max
+    if out.any():
+        row = int(np.flatnonzero(out.to_numpy())[0])
+        raise ValueError(f"{name}: row {row} has id {ids.iloc[row]}, above 2^63 - 1 (a 64-bit id)")
+    repeated = ids[ids.duplicated()]
+    if len(repeated):
+        raise ValueError(f"{name}: id {repeated.iloc[0]} appears more than once")

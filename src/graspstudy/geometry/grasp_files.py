@@ -10,11 +10,29 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..base.grasps import GRASP_COLUMNS, as_grasp_rows
+from ..base.grasps import GRASP_COLUMNS, as_grasp_rows, check_ids, check_positions
 from ..base.io import read_table
 from .hypotheses import PAIR_COLUMNS
 
 KNOWN_COLUMNS = ("id", *PAIR_COLUMNS)  # beside the grasp columns; anything else is refused
+# a file's grasps are checked by every Snakemake invocation and held by the hypotheses job:
+# a million is some hundred times a study's hypotheses, and checked in seconds
+MAX_GRASPS = 1_000_000
+
+
+def _row_count(path) -> int:
+    """The rows of a grasp file, counted without reading it (a CSV's lines, less its header)."""
+    if path.suffix == ".parquet":
+        import pyarrow.parquet as pq
+
+        try:
+            return pq.ParquetFile(path).metadata.num_rows
+        except Exception:  # not Parquet: read_table names it
+            return 0
+    with open(path, "rb") as handle:
+        return max(
+            0, sum(block.count(b"\n") for block in iter(lambda: handle.read(1 << 20), b"")) - 1
+        )
 
 
 def read_grasp_file(path) -> pd.DataFrame:
@@ -25,19 +43,19 @@ def read_grasp_file(path) -> pd.DataFrame:
     path = Path(path)
     if path.suffix not in (".parquet", ".csv"):
         raise ValueError(f"{path}: a grasp file is .parquet or .csv, not {path.suffix or 'none'!r}")
+    rows = _row_count(path)
+    if rows > MAX_GRASPS:
+        raise ValueError(f"{path}: {rows} grasps, more than {MAX_GRASPS}: give a sample of them")
     table = read_table(path)
     rows = as_grasp_rows(table, str(path), other_columns=KNOWN_COLUMNS)
+    check_positions(rows, str(path))
     if len(rows) < 2:
         raise ValueError(f"{path}: {len(rows)} grasps, need at least 2")
     rows[rows[:, 3] < 0, 3:] *= -1  # q and -q are one rotation: the canonical sign qw >= 0
     grasps = pd.DataFrame(rows, columns=list(GRASP_COLUMNS))
     if "id" in table.columns:
         ids = table["id"]
-        if not pd.api.types.is_integer_dtype(ids):
-            raise ValueError(f"{path}: column id holds {ids.dtype} values, not integers")
-        repeated = ids[ids.duplicated()]
-        if len(repeated):
-            raise ValueError(f"{path}: id {repeated.iloc[0]} appears more than once")
+        check_ids(ids, str(path))
         grasps.insert(0, "source_id", ids.to_numpy(dtype=np.int64))
     else:
         grasps.insert(0, "source_id", np.arange(len(rows), dtype=np.int64))

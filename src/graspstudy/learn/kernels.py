@@ -321,25 +321,40 @@ class ProjectedGram:
         path = Path(path)
         if not path.is_file():
             raise ValueError(f"{path}: no such file")
+        import zipfile
+
         try:
             f = np.load(path, allow_pickle=False)
-        except (OSError, ValueError):
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile):
             raise ValueError(f"{path}: not a Gram (.npz) file") from None
         with f:
             missing = [k for k in GRAM_KEYS if k not in f.files]
             if missing:
                 raise ValueError(f"{path}: not a Gram file, no {missing[0]!r}")
-            return cls(
-                points=f["points"],
-                sigma_s=float(f["bandwidths"][0]),
-                sigma_r=float(f["bandwidths"][1]),
-                rotation=str(f["rotation"]),
-                matrix=f["matrix"],
-                head_values=f["head_values"],
-                head_vectors=f["head_vectors"],
-                negative_mass=float(f["negative_mass"]),
-                rank=int(f["rank"]),
-            )
+            try:
+                return cls._of_file(f)
+            except (OSError, ValueError, EOFError, KeyError, IndexError, zipfile.BadZipFile):
+                raise ValueError(f"{path}: not a Gram (.npz) file: a part is unreadable") from None
+
+    @classmethod
+    def _of_file(cls, f):
+        return cls(
+            points=f["points"],
+            sigma_s=float(f["bandwidths"][0]),
+            sigma_r=float(f["bandwidths"][1]),
+            rotation=str(f["rotation"]),
+            matrix=f["matrix"],
+            head_values=f["head_values"],
+            head_vectors=f["head_vectors"],
+            negative_mass=float(f["negative_mass"]),
+            rank=int(f["rank"]),
+        )
+
+    def is_of(self, rows) -> bool:
+        """Whether this is the Gram of the grasp rows ``rows`` (its points are theirs,
+        standardized as :meth:`of_hypotheses` does): the same number of grasps is not enough."""
+        points = standardize_positions(as_grasp_rows(rows, "rows"))
+        return points.shape == self.points.shape and np.allclose(points, self.points, atol=1e-9)
 
 
 class RawKernel:

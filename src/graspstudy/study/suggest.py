@@ -18,8 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..base.grasps import GRASP_COLUMNS, as_grasp_rows
+from ..base.grasps import GRASP_COLUMNS, as_grasp_rows, check_ids, check_positions
 from ..base.names import batch_strategy
+from ..base.params import shown
 from ..learn.estimators import STUDY_MODELS
 from ..learn.query import QueryPool, representativeness
 from ..learn.stopping import agreement, stop_round
@@ -29,6 +30,9 @@ ROTATION_TOLERANCE = 0.01  # rad: ... and 0.01 rad (0.57 deg)
 SUCCESS_WORDS = {"success", "succeeded", "1", "true", "yes", "held"}
 FAILURE_WORDS = {"failure", "failed", "fail", "0", "false", "no"}
 FAILURE_WORDS |= {"slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable"}
+# what a state file holds (written by suggest, read back the next round)
+STATE_KEYS = ("model", "strategy", "seed", "model_params", "initial", "pool", "rounds", "rng")
+STATE_KEYS += ("predictions", "kappas", "pending", "proba", "stop_round")
 
 
 @dataclass
@@ -47,10 +51,22 @@ class Suggestion:
 def read_outcomes(labels: pd.DataFrame, source="labels") -> np.ndarray:
     """Each row's outcome as a bool, from a ``success`` or ``outcome`` column as a person
     writes it (success/failure, 1/0, true/false, yes/no, or an outcome class: held is
-    the success); anything else raises ``ValueError`` naming the row."""
-    column = next((c for c in ("success", "outcome") if c in labels.columns), None)
-    if column is None:
+    the success); anything else raises ``ValueError`` naming the row, as does a row whose
+    ``success`` and ``outcome`` (both given) disagree."""
+    columns = [c for c in ("success", "outcome") if c in labels.columns]
+    if not columns:
         raise ValueError(f"{source}: no column success or outcome")
+    readings = [_outcomes(labels, column, source) for column in columns]
+    if len(readings) == 2 and (readings[0] != readings[1]).any():
+        row = int(np.flatnonzero(readings[0] != readings[1])[0])
+        raise ValueError(
+            f"{source}: row {row} has success {shown(labels['success'].tolist()[row])} but "
+            f"outcome {shown(labels['outcome'].tolist()[row])}: they disagree"
+        )
+    return readings[0]
+
+
+def _outcomes(labels, column, source) -> np.ndarray:
     words = labels[column].astype(str).str.strip().str.lower()
     words = words.replace({"1.0": "1", "0.0": "0"})
     success, failure = words.isin(SUCCESS_WORDS), words.isin(FAILURE_WORDS)
@@ -58,31 +74,42 @@ def read_outcomes(labels: pd.DataFrame, source="labels") -> np.ndarray:
     if unknown.any():
         row = int(np.flatnonzero(unknown)[0])
         raise ValueError(
-            f"{source}: row {row} has {column} {str(labels[column].iloc[row])!r}; write "
+            f"{source}: row {row} has {column} {shown(str(labels[column].iloc[row]))}; write "
             "success/failure, 1/0, true/false or an outcome class"
         )
     return success.to_numpy()
 
 
-def match_ids(
-    labels: pd.DataFrame,
-    hypotheses: pd.DataFrame,
-    source="labels",
-    position_tolerance=POSITION_TOLERANCE,
-    rotation_tolerance=ROTATION_TOLERANCE,
-):
+def match_ids(labels: pd.DataFrame, hypotheses: pd.DataFrame, source="labels", **tolerances):
     """The hypothesis id of each label row: its ``id`` column (each one a hypothesis), or
     its pose (the grasp columns) matched to the nearest hypothesis within the tolerances."""
     known = hypotheses["id"].to_numpy()
+    has_pose = all(column in labels.columns for column in GRASP_COLUMNS)
+    if "id" not in labels.columns and not has_pose:
+        raise ValueError(
+            f"{source}: no column id and no pose columns ({', '.join(GRASP_COLUMNS)}): each "
+            "row names its grasp by one of them"
+        )
     if "id" in labels.columns:
-        ids = labels["id"].to_numpy()
+        ids = labels["id"]
+        if not pd.api.types.is_integer_dtype(ids):
+            whole = pd.to_numeric(ids, errors="coerce")
+            row = int(np.flatnonzero((whole.isna() | (whole % 1 != 0)).to_numpy())[0])
+            raise ValueError(
+                f"{source}: row {row} has id {shown(ids.tolist()[row])}, not an integer"
+            )
+        ids = ids.to_numpy()
         unknown = ~np.isin(ids, known)
         if unknown.any():
             row = int(np.flatnonzero(unknown)[0])
             raise ValueError(f"{source}: row {row} has id {ids[row].item()!r}, not a hypothesis id")
+        if has_pose:  # both name the grasp: they must name the same one
+            _same_poses(labels, hypotheses.set_index("id").loc[ids], source, **tolerances)
         return ids.astype(int)
     from scipy.spatial import cKDTree
 
+    position_tolerance = tolerances.get("position_tolerance", POSITION_TOLERANCE)
+    rotation_tolerance = tolerances.get("rotation_tolerance", ROTATION_TOLERANCE)
     poses = as_grasp_rows(labels[list(GRASP_COLUMNS)], source)
     rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
     tree = cKDTree(rows[:, :3])
@@ -100,6 +127,60 @@ def match_ids(
             f"and {rotation_tolerance} rad"
         )
     return ids
+
+
+def _same_poses(
+    labels,
+    named,
+    source,
+    position_tolerance=POSITION_TOLERANCE,
+    rotation_tolerance=ROTATION_TOLERANCE,
+) -> None:
+    """Refuse a labels row whose pose is not the pose of the hypothesis its id names."""
+    poses = as_grasp_rows(labels[list(GRASP_COLUMNS)], source)
+    rows = named[list(GRASP_COLUMNS)].to_numpy()
+    apart = np.linalg.norm(poses[:, :3] - rows[:, :3], axis=1)
+    angles = 2 * np.arccos(np.clip(np.abs(np.sum(poses[:, 3:] * rows[:, 3:], axis=1)), 0, 1))
+    off = (apart > position_tolerance) | (angles > rotation_tolerance)
+    if off.any():
+        row = int(np.flatnonzero(off)[0])
+        raise ValueError(
+            f"{source}: row {row}'s id {int(named.index[row])} and its pose disagree "
+            f"({apart[row]:.4g} m and {angles[row]:.4g} rad apart)"
+        )
+
+
+def check_hypotheses(hypotheses: pd.DataFrame, source="hypotheses") -> None:
+    """Refuse a hypotheses table the Gram and the labels cannot rest on: ids that are not
+    distinct 64-bit integers, a pose that is not a grasp row or lies far off the object."""
+    check_ids(hypotheses["id"], source)
+    check_positions(as_grasp_rows(hypotheses[list(GRASP_COLUMNS)], source), source)
+
+
+def check_model_params(model: str, params: dict) -> None:
+    """Refuse a model name or a parameter its estimator does not take, before any work."""
+    import inspect
+
+    if model not in STUDY_MODELS:
+        raise ValueError(f"model must be one of {', '.join(STUDY_MODELS)}, got {shown(model)}")
+    if not isinstance(params, dict):
+        raise ValueError(f"--params: a JSON object of the model's parameters, got {shown(params)}")
+    estimator = STUDY_MODELS[model][0]
+    known = sorted(set(inspect.signature(estimator).parameters) - {"rotation"})
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise ValueError(
+            f"--params: {shown(unknown[0])} is no parameter of {model}; known: {', '.join(known)}"
+        )
+
+
+def check_state(state, source="state") -> None:
+    """Refuse a state file that is not the one :func:`suggest` writes."""
+    if not isinstance(state, dict):
+        raise ValueError(f"{source}: not a suggest state (a JSON object), got {shown(state)}")
+    missing = [key for key in STATE_KEYS if key not in state]
+    if missing:
+        raise ValueError(f"{source}: not a suggest state, no key {missing[0]!r}")
 
 
 def labeled_so_far(labels: pd.DataFrame, hypotheses: pd.DataFrame, source="labels", **tolerances):
@@ -149,13 +230,17 @@ def suggest(
     round's (None on the first). A state from another model, strategy or seed is refused.
     """
     name, size = batch_strategy(strategy)
-    if model not in STUDY_MODELS:
-        raise ValueError(f"model must be one of {', '.join(STUDY_MODELS)}, got {model!r}")
+    check_model_params(model, model_params or {})
+    if state is not None:
+        check_state(state)
     ids, y = labeled_so_far(labels, hypotheses, source, **tolerances)
     if len(y) == 0:
         raise ValueError(f"{source}: no labels yet; execute a few grasps of each class first")
     position = pd.Series(np.arange(len(hypotheses)), index=hypotheses["id"].to_numpy())
     pool = hypotheses["id"].to_numpy() if pool is None else np.asarray(pool, dtype=int)
+    unknown = ~np.isin(pool, hypotheses["id"].to_numpy())
+    if unknown.any():
+        raise ValueError(f"pool: id {int(pool[np.flatnonzero(unknown)[0]])} is not a hypothesis id")
     settings = {
         "model": model,
         "strategy": strategy,
