@@ -259,3 +259,16 @@ def test_hand_meshes_lie_beside_the_description_and_are_meshes(tmp_path, monkeyp
     folder.mkdir()
     with pytest.raises(ValueError, match="finger.stl: 12 faces, more than 4; simplify"):
         hand_of(_with_mesh(folder, "finger.stl", box))
+
+
+def test_a_preshape_range_is_two_numbers_low_to_high(tmp_path):
+    raw = yaml.safe_load(BARRETT.description.read_text())
+    (tmp_path / BARRETT.urdf.name).write_text(BARRETT.urdf.read_text())
+    for value, message in (("ab", r"preshape.range must be \[low, high\], got 'ab'"),
+                           ([1.0, 0.0], r"preshape.range must be \[low, high\]"),
+                           ([0.0, "pi"], r"preshape.range must be a number in")):  # fmt: skip
+        (tmp_path / "b.yaml").write_text(
+            yaml.safe_dump({**raw, "preshape": {**raw["preshape"], "range": value}})
+        )
+        with pytest.raises(ValueError, match=message):
+            hand_of({"file": str(tmp_path / "b.yaml")})
