@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .base.names import MODEL_NAMES, RECORDINGS, ROTATIONS, SOFT_LABEL_VARIANTS, SOLVERS
+from .base.names import RECORDINGS, ROTATIONS, SOFT_LABEL_VARIANTS, SOLVERS
+from .learn.models import MODELS
 
 COMMANDS = []  # (name, help, arguments, handler), in the order of --help
 
@@ -65,7 +66,7 @@ PROTOCOL = (
     arg("--train-sets", type=int, default=5),
     arg("--initial", type=int, default=10),
 )
-MODEL = arg("--model", choices=MODEL_NAMES, required=True)
+MODEL = arg("--model", choices=MODELS, required=True)  # the registry: read when parsing
 
 
 def _protocol(args) -> dict:
@@ -1140,7 +1141,7 @@ def _outputs_apart(outputs: dict, inputs: dict) -> None:
         "pose x, y, z, qw, qx, qy, qz) and success or outcome (success/failure, 1/0, true/false)",
     ),
     arg("output", type=Path, help="suggestions.csv: rank, id, pose, p_success, round"),
-    arg("--model", choices=MODEL_NAMES, default="ssklr"),
+    arg("--model", choices=MODELS, default="ssklr"),
     arg(
         "--strategy",
         default="uncertainty",

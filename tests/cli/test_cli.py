@@ -75,7 +75,7 @@ def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
 
     from graspstudy.base.names import STRATEGIES
     from graspstudy.cli import build_parser
-    from graspstudy.learn.estimators import MODELS
+    from graspstudy.learn.models import MODELS
 
     curves = build_parser()._subparsers._group_actions[0].choices["curves"]
     options = {a.dest: a for a in curves._actions}

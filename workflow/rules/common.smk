@@ -5,7 +5,8 @@ import os
 import shlex
 from types import SimpleNamespace
 
-from graspstudy.base.names import CHECKPOINT_MODELS, MODEL_NAMES, PAPER_FIGURES, PAPER_STRATEGY_MODELS
+from graspstudy.base.names import PAPER_FIGURES
+from graspstudy.learn.models import MODELS
 from graspstudy.base.seeds import derive_seed
 from graspstudy.sim.hand import hand_of
 from graspstudy.study.config import grasp_file_of, job_memory_mb
@@ -16,7 +17,7 @@ OBJECTS = list(config["objects"])
 wildcard_constraints:
     object="|".join(OBJECTS),
     replicate=r"[1-9]\d*",
-    model="|".join(sorted(MODEL_NAMES, key=len, reverse=True)),
+    model="|".join(sorted(MODELS, key=len, reverse=True)),
     strategy=r"random|uncertainty|density|(random|uncertainty|diverse)_b\d+",
     chunk=r"\d+",
     part=r"\d+",
@@ -204,12 +205,12 @@ NEW_STRATEGIES = STUDY["query_strategies"] + (
 
 
 def model_strategies():
-    """(model, strategy) of the main curves: LabelSpreading's and the summed SSKLR's with
-    random sampling only (graspstudy.protocol.CHECKPOINT_MODELS); the new strategies for
-    the others."""
+    """(model, strategy) of the main curves: random sampling only for the models whose spec
+    says checkpoints_only, the paper's strategies only where it says paper_strategies_only
+    (graspstudy.learn.models); the new strategies for the others."""
     return [(m, s) for m in STUDY["models"] for s in STUDY["strategies"] + NEW_STRATEGIES
-            if (m not in CHECKPOINT_MODELS or s == "random")
-            and (m not in PAPER_STRATEGY_MODELS or s in STUDY["strategies"])]
+            if (not MODELS[m].checkpoints_only or s == "random")
+            and (not MODELS[m].paper_strategies_only or s in STUDY["strategies"])]
 
 
 def family_strategies(model):
@@ -243,7 +244,7 @@ def stopping_curves():
     """The main curves evaluated at every round (the stopping rule's)."""
     return [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
             for m, s in model_strategies()
-            if not (s == "random" and (m in CHECKPOINT_MODELS
+            if not (s == "random" and (MODELS[m].checkpoints_only
                                        or m in STUDY["random_at_checkpoints"]))]
 
 

@@ -6,7 +6,8 @@ import math
 
 import pandas as pd
 
-from ..base.names import MAIN_KERNEL, MODEL_LABELS
+from ..base.names import MAIN_KERNEL
+from ..learn.models import model_label
 from .claims import estimate_text
 from .summary import TESTED_METRICS
 
@@ -110,7 +111,7 @@ def _selections(summary, obj, prefix="") -> str:
                 else ""
             )
             at_edge = f" (at the grid's edge: {edge}{lead})"
-        parts.append(f"{MODEL_LABELS.get(model, model)} {row[f'{prefix}selected']}{at_edge}")
+        parts.append(f"{model_label(model)} {row[f'{prefix}selected']}{at_edge}")
     return "; ".join(parts)
 
 
@@ -142,7 +143,7 @@ def headline_lines(summary: pd.DataFrame, onpolicy: dict | None = None) -> list[
             if text and last:
                 lines.append(
                     f"**{obj}**, uncertainty against random sampling for "
-                    f"{MODEL_LABELS[model]} after {last} added labels: {text}."
+                    f"{model_label(model)} after {last} added labels: {text}."
                 )
         chosen = _selections(summary, obj)
         if chosen:

@@ -1,58 +1,17 @@
-"""The registry of the study's names: models, strategies, solvers, kernels, recordings,
-figures. Every layer reads them from here, so that a name means one thing everywhere and a
-workflow can build its DAG without importing the code that uses them."""
+"""The registry of the study's names: strategies, solvers, kernels, recordings, figures
+(the models' are in graspstudy.learn.models). Every layer reads them from here, so that a
+name means one thing everywhere."""
 
 from __future__ import annotations
 
-# the study's models (graspstudy.learn.estimators.STUDY_MODELS builds them)
-MODEL_NAMES = (
-    "klr",
-    "ssklr",
-    "selftraining",
-    "ssklr_consistent",
-    "klr_sum",
-    "ssklr_sum",
-    "labelspreading",
-    "labelspreading_knn",
-    "gaussian_process",
-)
-# scikit-learn's LabelSpreading on the joint kernel: its curves use random sampling and are
-# evaluated at the summary's checkpoints only (random queries do not need the model in
-# between); no nested selection
-GRAPH_MODELS = ("labelspreading", "labelspreading_knn")
-# models whose curves use random sampling, evaluated at the checkpoints only: LabelSpreading,
-# and SSKLR with eq. (1)'s sum, whose selected epsilon / l makes each Newton solve at
-# u = 4000 slow (docs/speed.md gives the costs)
-CHECKPOINT_MODELS = (*GRAPH_MODELS, "ssklr_sum")
-# models that run the paper's two strategies only: GP classification, the probabilistic
-# baseline (graspstudy.learn.gaussian_process)
-PAPER_STRATEGY_MODELS = ("gaussian_process",)
-# the headline models, whose hyperparameters are chosen again on the wider grid
-WIDE_GRID_MODELS = ("klr", "ssklr")
 CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
 POOLED = "pooled"  # objects.csv: the object of a row pooled across objects
-# the models of eq. (3), in every reading, that the solver check solves by both solvers
-# (self-training is a sequence of KLR fits)
-SOLVER_CHECKED = ("klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum")
 STRATEGIES = ("random", "uncertainty")
 # beyond the paper: information density (Settles and Craven 2008) and a diverse batch
 QUERY_STRATEGIES = (*STRATEGIES, "density", "diverse")
 STUDY_STRATEGIES = (*STRATEGIES, "density")  # one grasp a round
 BATCH_STRATEGIES = ("random", "uncertainty", "diverse")  # the batch family's (b > 1)
 RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
-
-# how figures and tables name them
-MODEL_LABELS = {
-    "klr": "KLR",
-    "ssklr": "SSKLR",
-    "selftraining": "self-training KLR",
-    "ssklr_consistent": "SSKLR, consistent p_m",
-    "klr_sum": "KLR, summed eq. (1)",
-    "ssklr_sum": "SSKLR at epsilon / l (data term x l)",
-    "labelspreading": "LabelSpreading (joint kernel)",
-    "labelspreading_knn": "LabelSpreading (kNN of the joint kernel)",
-    "gaussian_process": "GP classification (joint kernel)",
-}
 
 SOLVERS = ("newton", "clarabel")  # the certified Newton solver and cvxpy/Clarabel
 ROTATIONS = ("geodesic", "chordal")  # the joint kernel's rotation distance

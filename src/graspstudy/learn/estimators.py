@@ -12,14 +12,12 @@ from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils.validation import check_is_fitted
 
 from ..base.grasps import as_grasp_rows
-from ..base.names import MODEL_NAMES, ROTATIONS, SOLVERS
-from .gaussian_process import JointGaussianProcess
+from ..base.names import ROTATIONS, SOLVERS
 from .inputs import CLASSES, encode_labels, record_input, split_labeled
 from .kernels import ProjectedGram, bandwidths, joint_kernel
 from .lowrank import LowRankGram, solve_low_rank
 from .soft_labels import soft_labels
 from .solvers import DIRECT_SIZE, newton_steps, solve
-from .spreading import JointLabelSpreading
 
 MARGINALS = ("paper", "consistent")  # SSKLR's readings of p_m in eq. (3)
 LIKELIHOODS = ("mean", "sum")  # the labeled log-likelihood: averaged (MaxEnt) or eq. (1)'s sum
@@ -483,23 +481,6 @@ class SelfTrainingKLR(_KernelLogisticRegression):
             self._fit(gram, train, targets / len(targets), self)
         self.pseudo_labeled_ = len(train) - len(labeled)
         return self
-
-
-# The study's models: name -> (estimator, the options that make it that model). The
-# variants are the readings of the paper's equations that it leaves open.
-STUDY_MODELS = {
-    "klr": (KLR, {}),
-    "ssklr": (SSKLR, {}),  # eq. (3) as printed: p_m = 1/n
-    "selftraining": (SelfTrainingKLR, {}),
-    "ssklr_consistent": (SSKLR, {"marginal": "consistent"}),  # p_m the marginal of p_j
-    "klr_sum": (KLR, {"likelihood": "sum"}),  # eq. (1) as printed: the summed likelihood
-    "ssklr_sum": (SSKLR, {"likelihood": "sum"}),  # SSKLR at epsilon / l (not eq. (1)'s sum)
-    "labelspreading": (JointLabelSpreading, {}),  # the off-the-shelf baseline
-    "labelspreading_knn": (JointLabelSpreading, {"n_neighbors": 10}),  # k selected
-    "gaussian_process": (JointGaussianProcess, {}),  # the probabilistic baseline
-}
-assert tuple(STUDY_MODELS) == MODEL_NAMES
-MODELS = {name: estimator for name, (estimator, _) in STUDY_MODELS.items()}
 
 
 class _RowGrams:

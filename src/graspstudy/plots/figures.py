@@ -17,10 +17,10 @@ from ..base.io import atomic_output  # noqa: E402
 from ..base.names import (  # noqa: E402
     CONSTANT_PREDICTORS,
     MAIN_KERNEL,
-    MODEL_LABELS,
     PAPER_FIGURES,
     SOFT_LABEL_VARIANTS,
 )
+from ..learn.models import curve_style, model_label  # noqa: E402
 
 COLORS = {
     "success": "#2ca02c",
@@ -155,38 +155,30 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
 
 PAPER_MODELS = ("klr", "ssklr", "selftraining")  # Fig. 3-7 (the readings have their own)
 READINGS = ("klr", "klr_sum", "ssklr", "ssklr_consistent", "ssklr_sum")
-STYLES = {
-    ("labelspreading", "random"): ("#8c564b", "o-"),
-    ("labelspreading_knn", "random"): ("#bcbd22", "s-"),
-    ("gaussian_process", "random"): ("#7f7f7f", "-"),
+# the soft-label ablation's curves (the models' own styles are their specs':
+# graspstudy.learn.models)
+VARIANT_STYLES = {
     ("ssklr_success_flips", "random"): ("#ff7f0e", "o:"),
     ("ssklr_failure_flips", "random"): ("#2ca02c", "s:"),
     ("ssklr_class_flips", "random"): ("#9edae5", "o-."),
     ("ssklr_prior_corrected", "random"): ("#e377c2", "s-."),
-    ("gaussian_process", "uncertainty"): ("#7f7f7f", "--"),
-    ("klr_sum", "random"): ("#17becf", "-"),
-    ("klr_sum", "uncertainty"): ("#17becf", "--"),
-    ("ssklr_consistent", "random"): ("#9467bd", "-"),
-    ("ssklr_consistent", "uncertainty"): ("#9467bd", "--"),
-    ("ssklr_sum", "random"): ("#e377c2", "o-"),  # checkpoints only
-    ("ssklr_sum", "uncertainty"): ("#e377c2", "--"),
-    ("klr", "random"): ("#1f77b4", "-"),
-    ("ssklr", "random"): ("#d62728", "-"),
-    ("klr", "uncertainty"): ("#1f77b4", "--"),
-    ("ssklr", "uncertainty"): ("#d62728", "--"),
-    ("selftraining", "random"): ("#2ca02c", "-"),
-    ("selftraining", "uncertainty"): ("#2ca02c", "--"),
 }
 
 
-def model_label(model: str) -> str:
+def style_of(curve: str, strategy: str, default=("0.3", "-")) -> tuple:
+    """(colour, line format) of a curve: a model's (its spec's) or an ablation variant's."""
+    return VARIANT_STYLES.get((curve, strategy)) or curve_style(curve, strategy, default)
+
+
+def curve_label(model: str) -> str:
+    """How a figure names a curve: a model (its spec's label) or a soft-label ablation's."""
     if model.startswith("ssklr_noise"):
         noise = int(model.removeprefix("ssklr_noise"))
         return "SSKLR, simulated soft labels" + (f", {noise}% flipped" if noise else "")
     variant = model.removeprefix("ssklr_")
     if variant in SOFT_LABEL_VARIANTS:
         return SOFT_LABEL_VARIANT_LABELS[variant]
-    return MODEL_LABELS.get(model, model)
+    return model_label(model)
 
 
 SOFT_LABEL_VARIANT_LABELS = {
@@ -208,12 +200,12 @@ def plot_curves(
     for (model, strategy), group in rows.groupby(["model", "strategy"], sort=True):
         if strategy not in strategies:
             continue
-        color, line = STYLES.get((model, strategy), ("0.3", "-"))
+        color, line = style_of(model, strategy)
         mean, std = group[f"{metric}_mean"].to_numpy(), group[f"{metric}_std"].to_numpy()
         label = (
-            model_label(model)
+            curve_label(model)
             if len(strategies) == 1
-            else f"{'active ' if strategy == 'uncertainty' else ''}{model_label(model)}"
+            else f"{'active ' if strategy == 'uncertainty' else ''}{curve_label(model)}"
         )
         ax.plot(group["step"], mean, line, color=color, label=label, linewidth=1.8)
         if len(strategies) == 1:
@@ -279,7 +271,7 @@ def _mean_line(ax, group, metric, model, style, width):
         line,
         color=color,
         linewidth=width,
-        label=model_label(model),
+        label=curve_label(model),
     )
 
 
@@ -307,7 +299,7 @@ def plot_readings(stats, obj, path, kernel=MAIN_KERNEL):
     axes = np.atleast_1d(axes).ravel()
     for ax, (metric, strategy) in zip(axes, panels):
         for model, group in rows[rows["strategy"] == strategy].groupby("model", sort=False):
-            _mean_line(ax, group, metric, model, STYLES.get((model, "random"), ("0.3", "-")), 1.5)
+            _mean_line(ax, group, metric, model, style_of(model, "random"), 1.5)
         _constant_references(ax, stats, obj, metric)
         ax.set_title(
             f"{METRIC_LABELS.get(metric, metric)}\n"
@@ -389,7 +381,7 @@ def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERN
             group = curves[curves["model"] == model]
             if not len(group) or f"{metric}_mean" not in group.columns:
                 continue
-            style = STYLES.get((model, "random"), (str(greys.get(model, 0.3)), "-."))
+            style = style_of(model, "random", (str(greys.get(model, 0.3)), "-."))
             _mean_line(ax, group, metric, model, style, 1.4)
         _constant_references(ax, stats, obj, metric)
         ax.set_xlabel("labeled samples added (random)")
@@ -426,14 +418,14 @@ def plot_objects(stats, path, metric="error"):
         for (model, strategy), group in rows[rows["object"] == obj].groupby(
             ["model", "strategy"], sort=True
         ):
-            color, line = STYLES.get((model, strategy), ("0.3", "-"))
+            color, line = style_of(model, strategy)
             ax.plot(
                 group["step"],
                 group[f"{metric}_mean"],
                 line,
                 color=color,
                 linewidth=1.5,
-                label=f"{'active ' if strategy == 'uncertainty' else ''}{model_label(model)}",
+                label=f"{'active ' if strategy == 'uncertainty' else ''}{curve_label(model)}",
             )
         ax.set_title(obj, fontsize=9)
         ax.grid(alpha=0.3)
@@ -460,7 +452,7 @@ def plot_kernel_comparison(stats, obj, path, metric="error"):
     )
     for ax, strategy in zip(axes[0], strategies):
         for model in sorted(compared.loc[compared["strategy"] == strategy, "model"]):
-            color = STYLES.get((model, "random"), ("0.3", "-"))[0]
+            color = style_of(model, "random")[0]
             for kernel, line in zip(kernels, ("-", ":", "-.")):
                 group = rows[
                     (rows["kernel"] == kernel)
@@ -476,7 +468,7 @@ def plot_kernel_comparison(stats, obj, path, metric="error"):
                     line + ("o" if sparse else ""),
                     color=color,
                     linewidth=1.8,
-                    label=f"{model_label(model)}, {kernel}",
+                    label=f"{curve_label(model)}, {kernel}",
                 )
                 ax.fill_between(
                     group["step"], mean - std, mean + std, color=color, alpha=0.08, linewidth=0
@@ -549,7 +541,7 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
     fig, axes = plt.subplots(1, len(strategies) + 1, figsize=(4.4 * (len(strategies) + 1), 3.6))
     for ax, strategy in zip(axes, strategies):
         for model, group in curves[curves["strategy"] == strategy].groupby("model", sort=True):
-            color, line = STYLES.get((model, strategy), ("0.3", "-"))
+            color, line = style_of(model, strategy)
             for _, replicate in rows[
                 (rows["model"] == model) & (rows["strategy"] == strategy)
             ].groupby("replicate"):
@@ -567,7 +559,7 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
                 line,
                 color=color,
                 linewidth=1.8,
-                label=model_label(model),
+                label=curve_label(model),
             )
             _fill_t_band(ax, group, color)
         ax.set_title(f"{METRIC_LABELS.get(metric, metric)}\n{strategy} sampling", fontsize=9)
@@ -580,9 +572,9 @@ def plot_replicates(means, bands, obj, path, metric="test_error"):
     for number, (key, group) in enumerate(differences.groupby(keys, sort=True)):
         model, strategy, base_model, base_strategy = key
         label = (
-            f"{model_label(model)} - {model_label(base_model)}, {strategy}"
+            f"{curve_label(model)} - {curve_label(base_model)}, {strategy}"
             if model != base_model
-            else f"{model_label(model)}: {strategy} - {base_strategy}"
+            else f"{curve_label(model)}: {strategy} - {base_strategy}"
         )
         color = f"C{number}"
         ax.plot(group["step"], group["mean"], color=color, linewidth=1.6, label=label)
@@ -672,14 +664,14 @@ def plot_calibration(rows, diagram, path, title="", models=CALIBRATION_MODELS):
                 ]
                 if points.empty:
                     continue
-                color, _ = STYLES.get((model, strategy), ("0.3", "-"))
+                color, _ = style_of(model, strategy)
                 ax.plot(
                     points["mean_proba"],
                     points["mean_p_success"],
                     "-",
                     color=color,
                     linewidth=1.2,
-                    label=model_label(model),
+                    label=curve_label(model),
                 )
                 ax.scatter(
                     points["mean_proba"],
@@ -702,8 +694,8 @@ def plot_calibration(rows, diagram, path, title="", models=CALIBRATION_MODELS):
             if group.empty:
                 continue
             mean = group.groupby("step")[["ece", "ece_prior_shifted"]].mean()
-            color, _ = STYLES.get((model, strategy), ("0.3", "-"))
-            ax.plot(mean.index, mean["ece"], "o-", color=color, label=model_label(model))
+            color, _ = style_of(model, strategy)
+            ax.plot(mean.index, mean["ece"], "o-", color=color, label=curve_label(model))
             ax.plot(mean.index, mean["ece_prior_shifted"], "o:", color=color, markersize=3)
         ax.set_title(
             f"expected calibration error, {strategy} sampling\n"

@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..base.names import POOLED
-from .figures import model_label, save_figure
+from .figures import curve_label, save_figure
 
 GROUP_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"]
 
@@ -18,8 +18,8 @@ def _label(comparison: str) -> str:
     first, _, second = head.partition(" - ")
     strategy = strategy.rstrip(")")
     if first in ("random", "uncertainty"):
-        return f"{first} - {second}, {model_label(strategy)}"
-    return f"{model_label(first)} - {model_label(second)}, {strategy}"
+        return f"{first} - {second}, {curve_label(strategy)}"
+    return f"{curve_label(first)} - {curve_label(second)}, {strategy}"
 
 
 def _rows(table):

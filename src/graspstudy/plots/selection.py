@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.ticker import NullLocator
 
-from ..base.names import MODEL_LABELS
+from ..learn.models import curve_style, model_label
 from .figures import plt, save_figure
 
 AXES = (
@@ -14,7 +14,6 @@ AXES = (
     ("n_neighbors", "K (soft-labeled neighbours)"),
     ("unlabeled_weight", "lambda (weight of the soft-labeled term)"),
 )
-COLORS = {"klr": "#1f77b4", "ssklr": "#d62728"}
 
 
 def profile(grid: list[dict], axis: str, realizations: int):
@@ -43,8 +42,8 @@ def plot_wide_grid(wide: dict, paper: dict, obj: str, path) -> None:
             if not len(values):
                 continue
             ticks |= set(values.tolist())
-            color = COLORS.get(model, "0.3")
-            name = MODEL_LABELS.get(model, model)
+            color, _ = curve_style(model, "random")
+            name = model_label(model)
             ax.errorbar(values, best, yerr=se, color=color, marker="o", ms=4, capsize=2,
                         label=name)  # fmt: skip
             chosen = document["wide"].get(axis)

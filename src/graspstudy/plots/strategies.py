@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..base.names import batch_strategy
-from .figures import model_label, plt, save_figure
+from .figures import curve_label, plt, save_figure
 
 FIGURE_MODELS = ("klr", "ssklr")
 # one colour per query strategy, solid for one grasp a round, dashed for batches
@@ -63,7 +63,7 @@ def plot_strategies(curves, obj, path, metric="test_error", models=FIGURE_MODELS
                 bottom.plot(
                     median.index, median["pool_kernel"], color=style["color"], lw=0.8, ls=":"
                 )
-        top.set_title(f"{model_label(model)}: {obj}", fontsize=10)
+        top.set_title(f"{curve_label(model)}: {obj}", fontsize=10)
         top.set_xlabel("labels added")
         middle.set_xlabel("rounds (robot sessions)")
         # the batches' rounds and as many of the single-grasp ones (their first 20 at most)
@@ -110,7 +110,7 @@ def plot_stopping(curves, summary, obj, path, metric="test_error", models=FIGURE
         threshold = float(mine["threshold"].iloc[0]) if len(mine) else np.nan
         bottom.axhline(threshold, color="k", lw=0.8, ls=":", label=f"threshold {threshold:g}")
         top.set_title(
-            f"{model_label(model)}: {obj}\nstop (filled), oracle stop at its error (open)",
+            f"{curve_label(model)}: {obj}\nstop (filled), oracle stop at its error (open)",
             fontsize=9,
         )
         top.set_ylabel("test error (mean over realizations)")

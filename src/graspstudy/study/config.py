@@ -14,10 +14,11 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from ..base.names import SOLVER_CHECKED, onpolicy_strategies
+from ..base.names import onpolicy_strategies
 from ..base.params import SHOWN, shown
 from ..geometry.objects import check_spec
 from ..geometry.random_objects import check_survey_fits, expand_samples
+from ..learn.models import models_where
 from ..sim.hand import hand_of
 from ..sim.trial import check_sim_params
 
@@ -118,7 +119,8 @@ def completed(config: dict, schema_path) -> dict:
         study["nested_selection"] = [m for m in study["models"] if m in NESTED_BY_DEFAULT]
     check = config.setdefault("solver_check", {})
     if check.get("models") is None:  # every model of eq. (3) in the study
-        check["models"] = [m for m in study["models"] if m in SOLVER_CHECKED]
+        checked = models_where(solver_checked=True)
+        check["models"] = [m for m in study["models"] if m in checked]
     if study["replicate_models"] is None:  # the paper's two models
         study["replicate_models"] = [m for m in study["models"] if m in ("klr", "ssklr")]
     if study["across_objects"] is None:

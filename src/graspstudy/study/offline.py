@@ -12,19 +12,12 @@ import numpy as np
 import pandas as pd
 
 from ..base.io import read_json, read_table
-from ..base.names import (
-    CHECKPOINT_MODELS,
-    CHECKPOINTS,
-    GRAPH_MODELS,
-    SOLVER_CHECKED,
-    WIDE_GRID_MODELS,
-    batch_strategy,
-)
+from ..base.names import CHECKPOINTS, batch_strategy
 from ..learn.ablation import OracleSoftLabelSSKLR, flips
-from ..learn.estimators import MODELS, STUDY_MODELS
 from ..learn.gaussian_process import AMPLITUDES
 from ..learn.kernels import ProjectedGram, joint_kernel
 from ..learn.lockstep import SharedUnlabeled, in_lockstep
+from ..learn.models import model_spec, models_where
 from ..learn.query import representativeness
 from ..learn.soft_labels import soft_label_quality
 from .curves import learning_curves
@@ -102,29 +95,23 @@ def model_factory(name: str, gram: ProjectedGram, solver="newton", wide=None):
     """``make(**params)`` for a study model on ``gram``'s kernel; returns (factory, the
     paper's grid for it, or with ``wide`` (the wider grid's axes) the wider grid at
     ``gram``'s bandwidths, whether it uses unlabeled data)."""
-    if name not in MODELS:
-        raise ValueError(f"model must be one of {tuple(MODELS)}, got {name!r}")
-    model, options = STUDY_MODELS[name]
-    if name in GRAPH_MODELS:
-        grid = spreading_grid("n_neighbors" in options)
-        fixed = {"rotation": gram.rotation, **options}
-    elif name == "gaussian_process":
+    spec = model_spec(name)
+    if spec.grid in ("spreading", "spreading_knn"):
+        grid = spreading_grid(spec.grid == "spreading_knn")
+        fixed = {"rotation": gram.rotation}
+    elif spec.grid == "amplitude":
         grid = [{"amplitude": a} for a in AMPLITUDES]
-        fixed = {"rotation": gram.rotation, **options}
-    else:
-        semi_supervised = "n_neighbors" in model().get_params()
-        grid = paper_grid(semi_supervised) if wide is None else wide_grid(semi_supervised, wide)
-        fixed = {"rotation": gram.rotation, "solver": solver, **options}
-    if wide is not None and name not in WIDE_GRID_MODELS:
+        fixed = {"rotation": gram.rotation}
+    else:  # the paper's grid: KLR's, or SSKLR's with lambda and the soft labels' neighbours
+        soft = spec.grid == "ssklr"
+        grid = paper_grid(soft) if wide is None else wide_grid(soft, wide)
+        fixed = {"rotation": gram.rotation, "solver": solver}
+    if wide is not None and not spec.wide_grid:
         raise ValueError(
-            f"the wider grid is for {', '.join(WIDE_GRID_MODELS)} (KLR's and SSKLR's "
-            f"axes), not {name!r}"
+            f"the wider grid is for {', '.join(models_where(wide_grid=True))} (KLR's and "
+            f"SSKLR's axes), not {name!r}"
         )
-    return (
-        lambda **p: model(**{**fixed, **p}),
-        grid,
-        model.uses_unlabeled,
-    )
+    return lambda **p: spec.make(**{**fixed, **p}), grid, spec.uses_unlabeled
 
 
 def realizations(data: StudyData, protocol: dict, seed: int):
@@ -210,7 +197,7 @@ def clarabel_estimate(n: int, fits: int) -> float:
 
 def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) -> str:
     """What solving ``curves`` learning curves with cvxpy/Clarabel will cost, in words."""
-    semi = MODELS[model].uses_unlabeled
+    semi = model_spec(model).uses_unlabeled
     n = protocol["initial"] + protocol["added"] + (len(data.unlabeled) if semi else 0)
     fits = curves * (protocol["added"] + 1)
     seconds = clarabel_estimate(n, fits)
@@ -277,13 +264,14 @@ def run_curves(
     soft labels (model name ``ssklr_noise{percent}`` in the table); ``soft_label_variant``
     (one of ``SOFT_LABEL_VARIANTS``, model name ``ssklr_{variant}``): its variants;
     ``checkpoints_only``
-    (random sampling): evaluate at ``CHECKPOINTS`` only, as ``CHECKPOINT_MODELS`` always are
+    (random sampling): evaluate at ``CHECKPOINTS`` only, as a model whose spec says
+    ``checkpoints_only`` always is
     (the same queries and, at those steps, the same rows as the full curve).
     ``predictions``: a list that receives the test predictions at the checkpoints."""
     make, _, semi = model_factory(model, data.gram, solver)
     record_steps = None
     ablation = soft_label_noise is not None or soft_label_variant is not None
-    if checkpoints_only or model in CHECKPOINT_MODELS or ablation:
+    if checkpoints_only or model_spec(model).checkpoints_only or ablation:
         # evaluated at the checkpoints only: random queries do not need the model between
         if strategy != "random":
             raise ValueError(f"{model} runs with random sampling only")
@@ -422,7 +410,8 @@ def solver_check(
     unlabeled: int,
     realizations_checked=None,
 ) -> pd.DataFrame:
-    """Solve each realization's initial models of eq. (3) (``SOLVER_CHECKED``, every reading)
+    """Solve each realization's initial models of eq. (3) (every reading: the specs that say
+    ``solver_checked``)
     with both solvers and compare:
     |dR| and the largest difference of p(success) over all hypotheses, on
     ``realizations_checked`` realizations spread over the folds (None: all). SSKLR uses a
@@ -436,7 +425,7 @@ def solver_check(
     rows = []
     for number in numbers:
         r = every[number]
-        for model in [m for m in SOLVER_CHECKED if m in selections]:
+        for model in [m for m in models_where(solver_checked=True) if m in selections]:
             fits = {}
             for solver in ("newton", "clarabel"):
                 make, _, _ = model_factory(model, data.gram, solver)
@@ -448,7 +437,7 @@ def solver_check(
                 {
                     "realization": number,
                     "model": model,
-                    "unlabeled": len(subset) if MODELS[model].uses_unlabeled else 0,
+                    "unlabeled": len(subset) if model_spec(model).uses_unlabeled else 0,
                     "objective": R,
                     "objective_difference": abs(R - fits["clarabel"].objective_),
                     "max_probability_difference": float(

@@ -21,7 +21,7 @@ import pandas as pd
 from ..base.grasps import GRASP_COLUMNS, as_grasp_rows, check_ids, check_positions
 from ..base.names import batch_strategy
 from ..base.params import shown
-from ..learn.estimators import STUDY_MODELS
+from ..learn.models import MODELS, model_spec
 from ..learn.query import QueryPool, representativeness
 from ..learn.stopping import agreement, stop_round
 
@@ -161,11 +161,11 @@ def check_model_params(model: str, params: dict) -> None:
     """Refuse a model name or a parameter its estimator does not take, before any work."""
     import inspect
 
-    if model not in STUDY_MODELS:
-        raise ValueError(f"model must be one of {', '.join(STUDY_MODELS)}, got {shown(model)}")
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {', '.join(MODELS)}, got {shown(model)}")
     if not isinstance(params, dict):
         raise ValueError(f"--params: a JSON object of the model's parameters, got {shown(params)}")
-    estimator = STUDY_MODELS[model][0]
+    estimator = MODELS[model].estimator_class
     known = sorted(set(inspect.signature(estimator).parameters) - {"rotation"})
     unknown = sorted(set(params) - set(known))
     if unknown:
@@ -260,8 +260,7 @@ def suggest(
     labeled = set(ids.tolist())
     left = np.array([i not in labeled for i in state["pool"]], dtype=bool)
     # the model of the labels so far, the pool left as its unlabeled set
-    estimator, options = STUDY_MODELS[model]
-    fitted = estimator(**{**options, **(model_params or {})}, rotation=gram.rotation)
+    fitted = model_spec(model).make(**(model_params or {}), rotation=gram.rotation)
     fitted.fit_indices(gram, position.loc[ids].to_numpy(), y, original[left])
     density = None
     if name == "density":
