@@ -26,7 +26,7 @@ hypotheses:
   max_distance: 0.12
   min_spread_deg: 20.0
 
-# The labeling oracle: a SAPIEN simulation of the Barrett hand (graspstudy.simulation.DEFAULTS
+# The labeling oracle: a SAPIEN simulation of the Barrett hand (graspstudy.sim.trial.DEFAULTS
 # lists every parameter with its unit; any of them can be set here).
 # the hand (docs/robot.md, "Hands"): none named, the paper's BarrettHand BH8-282
 # (barrett_bh8_282, fingers 1 and 2 at spread 0); name: franka_hand, a parallel-jaw gripper;

@@ -864,7 +864,7 @@ def _wide_grid_figure(args) -> None:
 
 def _strategy(name: str) -> str:
     """A curve's strategy name, checked (argparse shows the message)."""
-    from .base.names import batch_strategy
+    from .learn.query import batch_strategy
 
     try:
         batch_strategy(name)
@@ -1159,8 +1159,8 @@ def _outputs_apart(outputs: dict, inputs: dict) -> None:
 def _suggest(args) -> None:
     from .base.grasps import GRASP_COLUMNS
     from .base.io import read_json, read_table, write_csv, write_json
-    from .base.names import batch_strategy
     from .learn.kernels import ProjectedGram
+    from .learn.query import batch_strategy
     from .learn.stopping import stop_round
     from .study.suggest import (
         check_hypotheses,

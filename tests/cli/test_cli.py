@@ -73,9 +73,9 @@ def test_choices_come_from_the_library_and_contradictions_are_refused(capsys):
 
     import pytest
 
-    from graspstudy.base.names import STRATEGIES
     from graspstudy.cli import build_parser
     from graspstudy.learn.models import MODELS
+    from graspstudy.learn.query import PAPER_STRATEGIES as STRATEGIES
 
     curves = build_parser()._subparsers._group_actions[0].choices["curves"]
     options = {a.dest: a for a in curves._actions}

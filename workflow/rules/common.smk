@@ -5,8 +5,9 @@ import os
 import shlex
 from types import SimpleNamespace
 
-from graspstudy.base.names import PAPER_FIGURES
+from graspstudy.base.names import PAPER_FIGURES, noise_curve
 from graspstudy.learn.models import MODELS
+from graspstudy.learn.query import batch_name, strategy_pattern
 from graspstudy.base.seeds import derive_seed
 from graspstudy.sim.hand import hand_of
 from graspstudy.study.config import grasp_file_of, job_memory_mb
@@ -18,7 +19,7 @@ wildcard_constraints:
     object="|".join(OBJECTS),
     replicate=r"[1-9]\d*",
     model="|".join(sorted(MODELS, key=len, reverse=True)),
-    strategy=r"random|uncertainty|density|(random|uncertainty|diverse)_b\d+",
+    strategy=strategy_pattern(),
     chunk=r"\d+",
     part=r"\d+",
     size=r"\d+",
@@ -201,7 +202,7 @@ READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_s
 # query by their model
 BATCH_SIZE = STUDY["batch_size"]
 NEW_STRATEGIES = STUDY["query_strategies"] + (
-    [f"{s}_b{BATCH_SIZE}" for s in STUDY["batch_strategies"]] if BATCH_SIZE > 1 else [])
+    [batch_name(s, BATCH_SIZE) for s in STUDY["batch_strategies"]] if BATCH_SIZE > 1 else [])
 
 
 def model_strategies():
@@ -278,8 +279,8 @@ def study_curves():
             for m, s in model_strategies()] + \
         expand("<results>/{object}/curves/{model}_random_chordal.parquet", object=OFFLINE,
                model=KERNEL_MODELS) + \
-        expand("<results>/{object}/curves/ssklr_noise{noise}_random.parquet", object=OFFLINE,
-               noise=SOFT_LABEL_NOISE) + \
+        [f"<results>/{o}/curves/{noise_curve(n)}_random.parquet" for o in OFFLINE
+         for n in SOFT_LABEL_NOISE] + \
         expand("<results>/{object}/curves/ssklr_{variant}_random.parquet", object=OFFLINE,
                variant=SOFT_LABEL_VARIANTS)
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..base.names import batch_strategy
+from ..learn.query import batch_name, batch_strategy
 from ..learn.stopping import stop_round
 from .summary import KEYS, mean_difference_interval, mean_interval, paired_p_value, with_holm
 
@@ -142,8 +142,8 @@ def strategy_table(curves: pd.DataFrame, metric="test_error") -> pd.DataFrame:
             ]
             if size > 1:  # batches of the same size: random and top-b
                 references += [
-                    ("random_batch", f"random_b{size}", ("labels", f"{metric}_final")),
-                    ("top_batch", f"uncertainty_b{size}", ("labels", f"{metric}_final")),
+                    ("random_batch", batch_name("random", size), ("labels", f"{metric}_final")),
+                    ("top_batch", batch_name("uncertainty", size), ("labels", f"{metric}_final")),
                 ]
             for label, other, columns in references:
                 if other == strategy or other not in by:

@@ -11,7 +11,8 @@ from scipy.stats import bootstrap, t, ttest_1samp, wilcoxon
 from statsmodels.stats.multitest import multipletests
 
 from ..base.io import read_json, read_table
-from ..base.names import CHECKPOINTS, CONSTANT_PREDICTORS, MAIN_KERNEL, STRATEGIES
+from ..base.names import CHECKPOINTS, CONSTANT_PREDICTORS, MAIN_KERNEL
+from ..learn.query import PAPER_STRATEGIES
 
 METRICS = (
     "n_labeled",
@@ -190,7 +191,7 @@ def paired_tests(curves: pd.DataFrame, baseline_model="klr", baseline_strategy="
         return table
     # the paper's strategies are one family of tests, the strategies beyond it another: the
     # extension does not dilute the paper's comparisons
-    table["holm_family"] = np.where(table["strategy"].isin(STRATEGIES), "paper", "strategies")
+    table["holm_family"] = np.where(table["strategy"].isin(PAPER_STRATEGIES), "paper", "strategies")
     return with_holm(table, table["holm_family"])
 
 

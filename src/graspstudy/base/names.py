@@ -1,16 +1,11 @@
-"""The registry of the study's names: strategies, solvers, kernels, recordings, figures
-(the models' are in graspstudy.learn.models). Every layer reads them from here, so that a
-name means one thing everywhere."""
+"""The registry of the study's names: solvers, kernels, recordings, figures, curve names
+(the models' are in graspstudy.learn.models, the strategies' in graspstudy.learn.query).
+Every layer reads them from here, so that a name means one thing everywhere."""
 
 from __future__ import annotations
 
 CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
 POOLED = "pooled"  # objects.csv: the object of a row pooled across objects
-STRATEGIES = ("random", "uncertainty")
-# beyond the paper: information density (Settles and Craven 2008) and a diverse batch
-QUERY_STRATEGIES = (*STRATEGIES, "density", "diverse")
-STUDY_STRATEGIES = (*STRATEGIES, "density")  # one grasp a round
-BATCH_STRATEGIES = ("random", "uncertainty", "diverse")  # the batch family's (b > 1)
 RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
 
 SOLVERS = ("newton", "clarabel")  # the certified Newton solver and cvxpy/Clarabel
@@ -37,37 +32,15 @@ PAPER_FIGURES = {
 }
 
 
-def batch_strategy(strategy: str) -> tuple[str, int]:
-    """(query strategy, batch size) of a curve's strategy name: "uncertainty" is (the
-    paper's) one grasp a round, "diverse_b5" a batch of 5 a round."""
-    name, _, size = strategy.rpartition("_b")
-    if name and size.isdigit() and int(size) > 1 and name in BATCH_STRATEGIES:
-        return name, int(size)
-    if strategy not in QUERY_STRATEGIES or strategy == "diverse":
-        raise ValueError(
-            f"strategy must be one of {STUDY_STRATEGIES} or a batch strategy "
-            f"({'|'.join(BATCH_STRATEGIES)})_b<size>, got {strategy!r}"
-        )
-    return strategy, 1
+NOISE_CURVES = "ssklr_noise"  # SSKLR on simulated soft labels: ssklr_noise{percent}
 
 
-ONPOLICY_ORDER = ("random", "uncertainty")  # RS and AS, in the order of the on-policy output
+def noise_curve(percent: int) -> str:
+    """The curves' model name of SSKLR with simulated soft labels, ``percent`` flipped."""
+    return f"{NOISE_CURVES}{int(percent)}"
 
 
-def onpolicy_strategies(challenger, queries: int) -> tuple:
-    """RS, AS and the on-policy ``challenger``, if any: a strategy name of
-    :func:`batch_strategy` other than those two whose rounds fit ``queries`` (each failure
-    raises ``ValueError`` naming ``challenger``)."""
-    if challenger is None:
-        return ONPOLICY_ORDER
-    try:
-        _, size = batch_strategy(challenger)
-    except ValueError as error:
-        raise ValueError(f"challenger: {error}") from None
-    if queries % size:
-        raise ValueError(
-            f"challenger: {queries} queries (queries) are not whole rounds of {size} ({challenger})"
-        )
-    if challenger in ONPOLICY_ORDER:
-        raise ValueError(f"challenger: {challenger} is already one of {ONPOLICY_ORDER}")
-    return (*ONPOLICY_ORDER, challenger)
+def noise_of(name: str) -> int | None:
+    """The flipped percentage of a :func:`noise_curve` name; None for any other name."""
+    rest = name.removeprefix(NOISE_CURVES)
+    return int(rest) if rest != name and rest.isdigit() else None

@@ -1,6 +1,11 @@
-"""Query strategies (Sec. III-D): small pure functions ``(model, X_pool) -> index``."""
+"""Query strategies (Sec. III-D) and beyond: small pure functions ``(model, X_pool) ->
+index``, and the registry of the strategies a curve or the on-policy loop queries by
+(:data:`STRATEGIES`, one :class:`StrategySpec` each: the one place a strategy is added)."""
 
 from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -87,27 +92,12 @@ def diverse_batch(proba, K_candidates, size, top=None) -> np.ndarray:
 
 
 def query_positions(strategy, size, n, proba=None, rng=None, density=None, beta=1.0, kernel=None):
-    """The positions among ``n`` candidates of one round's ``size`` queries.
-
-    ``strategy``: ``random`` (``size`` uniform draws without replacement with ``rng``, one
-    after another: a round of b is b single queries), ``uncertainty`` (the most uncertain,
-    top-b), ``density`` (information density with one ``density`` per candidate to the power
-    ``beta``, top-b) or ``diverse`` (:func:`diverse_batch`). ``proba()`` gives the model's
-    probabilities of every candidate (not asked for random queries); ``kernel(positions)``
-    the kernel among those candidates (for ``diverse``)."""
-    if strategy == "random":
-        remaining = list(range(n))
-        return [remaining.pop(random_sampling(rng, remaining)) for _ in range(size)]
-    p = proba()
-    if strategy == "uncertainty":
-        return top_batch(binary_entropy(p), size).tolist()
-    if strategy == "density":
-        return top_batch(density_weighted_entropy(p, density, beta), size).tolist()
-    if strategy == "diverse":
-        # the k-center search looks at the 10 b most uncertain only: their kernel is enough
-        top = top_batch(binary_entropy(p), min(n, 10 * size))
-        return top[diverse_batch(p[top], kernel(top), size, top=len(top))].tolist()
-    raise ValueError(f"unknown query strategy {strategy!r}")
+    """The positions among ``n`` candidates of one round's ``size`` queries by ``strategy``
+    (a name of :data:`STRATEGIES`). ``proba()`` gives the model's probabilities of every
+    candidate (not asked for where the strategy needs no model); ``density`` one per
+    candidate, to the power ``beta``; ``kernel(positions)`` the kernel among those
+    candidates."""
+    return strategy_spec(strategy).pick(size, n, proba, rng, density, beta, kernel)
 
 
 class QueryPool:
@@ -161,3 +151,127 @@ class QueryPool:
         if self.density is not None:
             self.density = self.density[keep]
         return chosen
+
+
+def _random(size, n, proba, rng, density, beta, kernel):
+    # size uniform draws without replacement, one after another: a round of b is b queries
+    remaining = list(range(n))
+    return [remaining.pop(random_sampling(rng, remaining)) for _ in range(size)]
+
+
+def _uncertainty(size, n, proba, rng, density, beta, kernel):
+    return top_batch(binary_entropy(proba()), size).tolist()
+
+
+def _density(size, n, proba, rng, density, beta, kernel):
+    return top_batch(density_weighted_entropy(proba(), density, beta), size).tolist()
+
+
+def _diverse(size, n, proba, rng, density, beta, kernel):
+    # the k-center search looks at the 10 b most uncertain only: their kernel is enough
+    p = proba()
+    top = top_batch(binary_entropy(p), min(n, 10 * size))
+    return top[diverse_batch(p[top], kernel(top), size, top=len(top))].tolist()
+
+
+@dataclass(frozen=True)
+class StrategySpec:
+    """A query strategy: how it picks a round's ``size`` of ``n`` candidates
+    (``pick(size, n, proba, rng, density, beta, kernel)``, as :func:`query_positions`
+    passes them) and what it needs (the model's probabilities, the candidates' density, the
+    kernel among them); ``single``: it runs one grasp a round (a main curve); ``batch``: it
+    runs as a batch family (``{name}_b{size}``, b > 1); ``paper``: one of the paper's two."""
+
+    name: str
+    pick: Callable
+    description: str
+    needs_model: bool = True
+    needs_density: bool = False
+    needs_kernel: bool = False
+    single: bool = True
+    batch: bool = True
+    paper: bool = False
+
+
+STRATEGIES: dict[str, StrategySpec] = {}
+
+
+def register_strategy(spec: StrategySpec, registry: dict | None = None) -> StrategySpec:
+    """Add ``spec`` to ``registry`` (default :data:`STRATEGIES`); a name taken is refused."""
+    registry = STRATEGIES if registry is None else registry
+    if spec.name in registry or "_b" in spec.name:
+        raise ValueError(f"a strategy {spec.name!r} is registered already or reads as a batch")
+    registry[spec.name] = spec
+    return spec
+
+
+for _spec in (
+    StrategySpec("random", _random, "uniform draws", needs_model=False, paper=True),
+    StrategySpec("uncertainty", _uncertainty, "the most uncertain (top-b)", paper=True),
+    # Settles and Craven (2008): uncertainty times representativeness to the power beta
+    StrategySpec("density", _density, "information density", needs_density=True, batch=False),
+    # a kernel k-center batch among the 10 b most uncertain: a batch only
+    StrategySpec("diverse", _diverse, "diverse batch", needs_kernel=True, single=False),
+):
+    register_strategy(_spec)
+
+
+def strategy_spec(name: str) -> StrategySpec:
+    if name not in STRATEGIES:
+        raise ValueError(f"unknown query strategy {name!r}")
+    return STRATEGIES[name]
+
+
+def strategies_where(**flags) -> tuple:
+    """The names of the strategies whose spec has each of ``flags``, in registration order."""
+    return tuple(
+        n for n, s in STRATEGIES.items() if all(getattr(s, k) == v for k, v in flags.items())
+    )
+
+
+def batch_name(strategy: str, size: int) -> str:
+    """A curve's strategy name: ``strategy`` one grasp a round, or a batch of ``size``."""
+    return strategy if size == 1 else f"{strategy}_b{size}"
+
+
+def batch_strategy(strategy: str) -> tuple[str, int]:
+    """(query strategy, batch size) of a curve's strategy name (:func:`batch_name`'s):
+    "uncertainty" is (the paper's) one grasp a round, "diverse_b5" a batch of 5 a round."""
+    name, _, size = strategy.rpartition("_b")
+    if name in STRATEGIES and STRATEGIES[name].batch and size.isdigit() and int(size) > 1:
+        return name, int(size)
+    if strategy not in strategies_where(single=True):
+        raise ValueError(
+            f"strategy must be one of {strategies_where(single=True)} or a batch strategy "
+            f"({'|'.join(strategies_where(batch=True))})_b<size>, got {strategy!r}"
+        )
+    return strategy, 1
+
+
+def strategy_pattern() -> str:
+    """A regular expression of every curve strategy name (the workflow's wildcard)."""
+    singles, batches = strategies_where(single=True), strategies_where(batch=True)
+    return f"{'|'.join(singles)}|({'|'.join(batches)})_b\\d+"
+
+
+PAPER_STRATEGIES = strategies_where(paper=True)  # random and uncertainty sampling (Sec. III-D)
+ONPOLICY_ORDER = PAPER_STRATEGIES  # RS and AS, in the order of the on-policy output
+
+
+def onpolicy_strategies(challenger, queries: int) -> tuple:
+    """RS, AS and the on-policy ``challenger``, if any: a strategy name of
+    :func:`batch_strategy` other than those two whose rounds fit ``queries`` (each failure
+    raises ``ValueError`` naming ``challenger``)."""
+    if challenger is None:
+        return ONPOLICY_ORDER
+    try:
+        _, size = batch_strategy(challenger)
+    except ValueError as error:
+        raise ValueError(f"challenger: {error}") from None
+    if queries % size:
+        raise ValueError(
+            f"challenger: {queries} queries (queries) are not whole rounds of {size} ({challenger})"
+        )
+    if challenger in ONPOLICY_ORDER:
+        raise ValueError(f"challenger: {challenger} is already one of {ONPOLICY_ORDER}")
+    return (*ONPOLICY_ORDER, challenger)

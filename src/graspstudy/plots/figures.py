@@ -19,6 +19,7 @@ from ..base.names import (  # noqa: E402
     MAIN_KERNEL,
     PAPER_FIGURES,
     SOFT_LABEL_VARIANTS,
+    noise_of,
 )
 from ..learn.models import curve_style, model_label  # noqa: E402
 
@@ -172,8 +173,8 @@ def style_of(curve: str, strategy: str, default=("0.3", "-")) -> tuple:
 
 def curve_label(model: str) -> str:
     """How a figure names a curve: a model (its spec's label) or a soft-label ablation's."""
-    if model.startswith("ssklr_noise"):
-        noise = int(model.removeprefix("ssklr_noise"))
+    noise = noise_of(model)
+    if noise is not None:
         return "SSKLR, simulated soft labels" + (f", {noise}% flipped" if noise else "")
     variant = model.removeprefix("ssklr_")
     if variant in SOFT_LABEL_VARIANTS:
@@ -371,8 +372,8 @@ def plot_soft_labels(quality, stats, obj, path, n_neighbors=30, kernel=MAIN_KERN
     curves = stats[(stats["object"] == obj) & (stats["kernel"] == kernel)]
     curves = curves[curves["strategy"] == "random"]
     ablation = sorted(
-        (m for m in curves["model"].unique() if m.startswith("ssklr_noise")),
-        key=lambda m: int(m.removeprefix("ssklr_noise")),
+        (m for m in curves["model"].unique() if noise_of(m) is not None),
+        key=noise_of,
     )
     greys = dict(zip(ablation, np.linspace(0.1, 0.75, max(len(ablation), 1))))
     for ax, metric in zip(axes[2:], ("error", "test_error")):

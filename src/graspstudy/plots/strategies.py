@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..base.names import batch_strategy
+from ..learn.query import batch_strategy
 from .figures import curve_label, plt, save_figure
 
 FIGURE_MODELS = ("klr", "ssklr")

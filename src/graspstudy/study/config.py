@@ -14,11 +14,11 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from ..base.names import onpolicy_strategies
 from ..base.params import SHOWN, shown
 from ..geometry.objects import check_spec
 from ..geometry.random_objects import check_survey_fits, expand_samples
 from ..learn.models import models_where
+from ..learn.query import onpolicy_strategies
 from ..sim.hand import hand_of
 from ..sim.trial import check_sim_params
 

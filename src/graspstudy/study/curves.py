@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import as_labels
-from ..base.names import CHECKPOINTS, QUERY_STRATEGIES
+from ..base.names import CHECKPOINTS
 from ..learn.lockstep import fit_all, fit_groups, predictors
 from ..learn.metrics import (
     balanced_error,
@@ -20,7 +20,7 @@ from ..learn.metrics import (
     perplexity,
     roc_auc,
 )
-from ..learn.query import QueryPool
+from ..learn.query import QueryPool, strategy_spec
 from ..learn.stopping import agreement
 from .dataset import Realization
 
@@ -71,12 +71,11 @@ class Curve:
         kernel=None,
         stop=None,
     ):
-        if strategy not in QUERY_STRATEGIES:
-            raise ValueError(f"strategy must be one of {QUERY_STRATEGIES}, got {strategy!r}")
-        if strategy == "density" and (density is None or len(density) != len(labeled)):
-            raise ValueError("the density strategy needs one density per labeled grasp")
-        if strategy == "diverse" and kernel is None:
-            raise ValueError("the diverse strategy needs the kernel matrix")
+        spec = strategy_spec(strategy)
+        if spec.needs_density and (density is None or len(density) != len(labeled)):
+            raise ValueError(f"the {strategy} strategy needs one density per labeled grasp")
+        if spec.needs_kernel and kernel is None:
+            raise ValueError(f"the {strategy} strategy needs the kernel matrix")
         if not (isinstance(batch_size, (int, np.integer)) and batch_size >= 1):
             raise ValueError(f"batch_size must be a positive integer, got {batch_size!r}")
         if n_added % batch_size:

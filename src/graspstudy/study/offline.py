@@ -12,13 +12,13 @@ import numpy as np
 import pandas as pd
 
 from ..base.io import read_json, read_table
-from ..base.names import CHECKPOINTS, batch_strategy
+from ..base.names import CHECKPOINTS, noise_curve
 from ..learn.ablation import OracleSoftLabelSSKLR, flips
 from ..learn.gaussian_process import AMPLITUDES
 from ..learn.kernels import ProjectedGram, joint_kernel
 from ..learn.lockstep import SharedUnlabeled, in_lockstep
 from ..learn.models import model_spec, models_where
-from ..learn.query import representativeness
+from ..learn.query import batch_strategy, representativeness, strategy_spec
 from ..learn.soft_labels import soft_label_quality
 from .curves import learning_curves
 from .dataset import make_realizations
@@ -215,11 +215,6 @@ def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) ->
     )
 
 
-def ablation_name(noise_percent: int) -> str:
-    """The curves' model name of SSKLR with simulated soft labels, that share flipped."""
-    return f"ssklr_noise{int(noise_percent)}"
-
-
 def oracle_factory(data: StudyData, noise_percent: int, seed: int, solver="newton", variant=None):
     """``make(**params)`` for SSKLR whose soft labels are the simulated labels with
     ``noise_percent`` % of them flipped (the same grasps at every step and strategy, and
@@ -258,7 +253,7 @@ def run_curves(
     beta=1.0,
 ) -> pd.DataFrame:
     """Learning curves of ``model`` with ``strategy`` for the given realization numbers
-    (a name of :func:`graspstudy.base.names.batch_strategy`: "density" with ``beta``,
+    (a name of :func:`graspstudy.learn.query.batch_strategy`: "density" with ``beta``,
     "diverse_b5", ...);
     ``soft_label_noise`` (a percentage, for ``model="ssklr"``): the ablation with simulated
     soft labels (model name ``ssklr_noise{percent}`` in the table); ``soft_label_variant``
@@ -284,12 +279,12 @@ def run_curves(
             model = f"ssklr_{soft_label_variant}"
         else:
             make = oracle_factory(data, soft_label_noise, seed, solver)
-            model = ablation_name(soft_label_noise)
+            model = noise_curve(soft_label_noise)
     query, size = batch_strategy(strategy)
     every = realizations(data, protocol, seed)
     test = (data.test, data.test_labels) if len(data.test) else None
     options = {"batch_size": size, "kernel": data.gram.matrix, "beta": beta}
-    if query == "density":
+    if strategy_spec(query).needs_density:
         # against the unlabeled set (the object's hypotheses at their natural success rate),
         # not the balanced pool the queries come from: how typical a grasp is of the object
         options["density"] = representativeness(data.gram.block(data.labeled, data.unlabeled))

@@ -17,12 +17,17 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import GRASP_COLUMNS
-from ..base.names import batch_strategy, onpolicy_strategies
 from ..base.params import with_defaults
 from ..learn.estimators import SSKLR
 from ..learn.kernels import joint_kernel
 from ..learn.lockstep import fit_all, predictors, shared_for
-from ..learn.query import QueryPool, representativeness
+from ..learn.query import (
+    QueryPool,
+    batch_strategy,
+    onpolicy_strategies,
+    representativeness,
+    strategy_spec,
+)
 from ..sim.trial import simulate_grasps
 
 DEFAULTS = {
@@ -32,7 +37,7 @@ DEFAULTS = {
     "seeds": 10,
     "n_neighbors": 30,
     "epsilon": 1e-3,
-    "challenger": None,  # a strategy name of base.names.batch_strategy, tested against RS
+    "challenger": None,  # a strategy name of learn.query.batch_strategy, tested against RS
     "beta": 0.25,  # the challenger's density power, if it is "density" (the study's beta)
 }
 
@@ -89,7 +94,10 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
         for k in range(p["seeds"])
     ]
     density = None
-    if p["challenger"] is not None and batch_strategy(p["challenger"])[0] == "density":
+    if (
+        p["challenger"] is not None
+        and strategy_spec(batch_strategy(p["challenger"])[0]).needs_density
+    ):
         density = representativeness(gram.matrix[np.ix_(unlabeled, unlabeled)])
     learners = [_Learner(r, strategy, p, gram, density) for r in repetitions for strategy in order]
     initial = np.concatenate([r.initial for r in repetitions])
@@ -152,7 +160,7 @@ class OnPolicyRun:
 
 
 def strategy_order(p) -> tuple:
-    """RS, AS and the challenger, if any (:func:`graspstudy.base.names.onpolicy_strategies`)."""
+    """RS, AS and the challenger, if any (:func:`graspstudy.learn.query.onpolicy_strategies`)."""
     return onpolicy_strategies(p["challenger"], p["queries"])
 
 

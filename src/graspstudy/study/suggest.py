@@ -19,10 +19,9 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import GRASP_COLUMNS, as_grasp_rows, check_ids, check_positions
-from ..base.names import batch_strategy
 from ..base.params import shown
 from ..learn.models import MODELS, model_spec
-from ..learn.query import QueryPool, representativeness
+from ..learn.query import QueryPool, batch_strategy, representativeness, strategy_spec
 from ..learn.stopping import agreement, stop_round
 
 POSITION_TOLERANCE = 1e-3  # m: a pose matches a hypothesis within 1 mm ...
@@ -263,7 +262,7 @@ def suggest(
     fitted = model_spec(model).make(**(model_params or {}), rotation=gram.rotation)
     fitted.fit_indices(gram, position.loc[ids].to_numpy(), y, original[left])
     density = None
-    if name == "density":
+    if strategy_spec(name).needs_density:
         density = representativeness(gram.matrix[np.ix_(original, original)])[left]
     rng = np.random.default_rng([int(seed), 1])  # the on-policy loop's draws
     if state["rng"] is not None:

@@ -1,6 +1,8 @@
-"""The model registry: one spec a model, read by everything that lists models; a new model is
-one registration, then runs through the curves and the CLI with no other file edited."""
+"""The registries of models and query strategies: one spec each, read by everything that
+lists them; a new model or strategy is one registration, then runs through the curves (and
+the CLI) with no other file edited."""
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -9,8 +11,10 @@ import yaml
 from conftest import random_grasps, smooth_labels
 
 from graspstudy import ProjectedGram, bandwidths
-from graspstudy.learn import models
+from graspstudy.base.names import noise_curve, noise_of
+from graspstudy.learn import models, query
 from graspstudy.learn.estimators import KLR
+from graspstudy.learn.metrics import binary_entropy
 from graspstudy.learn.models import MODELS, ModelSpec, model_spec, models_where, register
 
 SCHEMA = Path(__file__).parents[2] / "workflow" / "schemas" / "config.schema.yaml"
@@ -98,3 +102,66 @@ def test_a_registered_toy_model_runs_through_the_curves_and_the_cli(monkeypatch)
         ["curves", "g", "d", "l", "s", "o", "--model", "toy", "--strategy", "random"]
     )
     assert args.model == "toy"
+
+
+@pytest.mark.parametrize(
+    "path, expected",
+    [
+        (("study", "strategies"), query.PAPER_STRATEGIES),
+        (
+            ("study", "query_strategies"),
+            tuple(
+                n for n in query.strategies_where(single=True) if n not in query.PAPER_STRATEGIES
+            ),
+        ),
+        (("study", "batch_strategies"), query.strategies_where(batch=True)),
+    ],
+    ids=lambda v: ".".join(v) if isinstance(v, tuple) and v and v[0] == "study" else "",
+)
+def test_the_schemas_strategy_lists_are_the_registrys(path, expected):
+    assert _enum(*path) == expected
+
+
+def test_composite_strategy_names_are_built_and_read_in_one_place():
+    assert (
+        query.batch_name("diverse", 4) == "diverse_b4"
+        and query.batch_name("density", 1) == "density"
+    )
+    assert query.batch_strategy("diverse_b4") == ("diverse", 4)
+    assert query.batch_strategy("uncertainty") == ("uncertainty", 1)
+    for name in ("density_b2", "diverse", "farthest", "random_b1"):
+        with pytest.raises(ValueError, match="strategy must be one of"):
+            query.batch_strategy(name)
+    assert re.fullmatch(query.strategy_pattern(), "uncertainty_b12")
+    assert not re.fullmatch(query.strategy_pattern(), "density_b2")
+    assert noise_of(noise_curve(30)) == 30 and noise_of("ssklr") is None
+
+
+def _least_uncertain(size, n, proba, rng, density, beta, kernel):
+    """A toy strategy: the most confident candidates first (exploitation's opposite of
+    uncertainty sampling)."""
+    return query.top_batch(-binary_entropy(proba()), size).tolist()
+
+
+def test_a_registered_toy_strategy_runs_through_the_curves(monkeypatch):
+    from graspstudy.study.offline import StudyData, run_curves
+
+    toy = query.StrategySpec("confident", _least_uncertain, "the least uncertain", batch=True)
+    registry = dict(query.STRATEGIES)  # a test-only registry
+    query.register_strategy(toy, registry)
+    monkeypatch.setattr(query, "STRATEGIES", registry)
+    X = random_grasps(70, seed=4, spread=0.6)
+    y = smooth_labels(X)
+    gram = ProjectedGram.compute(X, *bandwidths(X))
+    labeled = np.r_[np.flatnonzero(y == 1)[:8], np.flatnonzero(y == -1)[:8]]
+    empty = np.zeros(0, dtype=int)
+    data = StudyData(gram, labeled, y[labeled], empty, empty, empty)
+    protocol = {"folds": 2, "train_sets": 1, "initial": 4, "added": 4}
+    curve = {
+        s: run_curves(data, "klr", s, {"epsilon": 1e-2}, protocol, 0, [0])
+        for s in ("confident", "confident_b2", "uncertainty")
+    }
+    assert (curve["confident"]["queried"] != curve["uncertainty"]["queried"]).any()
+    assert curve["confident_b2"]["n_labeled"].tolist() == [4, 6, 8]  # batches of 2
+    with pytest.raises(ValueError, match="a strategy 'random' is registered already"):
+        query.register_strategy(query.StrategySpec("random", _least_uncertain, "again"))
