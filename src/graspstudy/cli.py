@@ -18,6 +18,7 @@ import numpy as np
 from . import __version__
 from .base.names import RECORDINGS, ROTATIONS, SOFT_LABEL_VARIANTS, SOLVERS
 from .learn.models import MODELS
+from .sim.engines import ENGINES
 
 COMMANDS = []  # (name, help, arguments, handler), in the order of --help
 
@@ -291,7 +292,7 @@ def _robust_labels(args) -> None:
     HYPOTHESES,
     arg("dataset", type=Path, help="dataset.json (its labeled and test sets)"),
     arg("output", type=Path, help="the second engine's labels (parquet)"),
-    arg("--engine", required=True, help="the engine to label in: sapien or mujoco"),
+    arg("--engine", choices=ENGINES, required=True, help="the engine to label in"),
     arg("--test-subset", type=int, default=0, help="test hypotheses to execute (fixed seed)"),
     SEED,
     SIM_PARAMS,
@@ -1528,7 +1529,7 @@ def _learnability(args) -> None:
     arg("summary", type=Path, help="summary.csv"),
     arg("--onpolicy", type=Path, nargs="*", default=[], help="results/{object}/onpolicy.json"),
     arg("--claims", type=Path, help="claims.csv: the paper's claims and their verdicts"),
-    arg("--engine", choices=("sapien", "mujoco"), default="sapien", help="the labels' engine"),
+    arg("--engine", choices=ENGINES, default="sapien", help="the labels' engine"),
     arg("--objects", type=Path, help="objects.csv: the comparisons pooled across objects"),
 )
 def _findings(args) -> None:

@@ -12,7 +12,7 @@ from graspstudy.sim.barrett import (
     finger_tip,
     grasp_centre_depth,
 )
-from graspstudy.sim.hand import HANDS, hand_of, simulation_urdf
+from graspstudy.sim.hand import built_in_hands, hand_of, simulation_urdf
 
 BARRETT = hand_of()
 FRANKA = hand_of({"name": "franka_hand"})
@@ -90,7 +90,7 @@ def test_the_barretts_description_is_its_urdfs_numbers_and_the_trials_defaults()
 
 def test_the_franka_hand_has_its_published_stroke_force_tcp_and_masses():
     joints = _joints(FRANKA.urdf)
-    assert HANDS == ("barrett_bh8_282", "franka_hand")
+    assert built_in_hands() == ("barrett_bh8_282", "franka_hand")  # the folders of assets/hands
     for finger in FRANKA.fingers:
         joint = joints[finger.joint]
         assert joint.get("type") == "prismatic"

@@ -10,8 +10,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
+from graspstudy.sim.engines import ENGINES, configure_engine, open_scene
 from graspstudy.sim.hand import WRIST_JOINTS, hand_of
-from graspstudy.sim.scene import ENGINES, configure_engine, open_scene
 from graspstudy.sim.trial import check_sim_params, robust_success
 
 FRANKA = {"hand": {"name": "franka_hand"}}
@@ -24,7 +24,7 @@ def box():
     return make_object("box", extents=(0.04, 0.04, 0.04))  # fits the 80 mm opening
 
 
-@pytest.fixture(params=ENGINES)
+@pytest.fixture(params=list(ENGINES))
 def engine(request):
     return request.param
 

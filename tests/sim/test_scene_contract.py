@@ -6,15 +6,15 @@ from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object
 from graspstudy.sim.barrett import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS
+from graspstudy.sim.engines import ENGINES, configure_engine, open_scene
 from graspstudy.sim.hand import WRIST_JOINTS
-from graspstudy.sim.scene import ENGINES, configure_engine, open_scene
 from graspstudy.sim.trial import check_sim_params
 
 JOINTS = set(WRIST_JOINTS + SPREAD_JOINTS + PROXIMAL_JOINTS + DISTAL_JOINTS)
 TURNED = Rotation.from_euler("xyz", [0.3, -0.2, 0.5]).as_quat(scalar_first=True)
 
 
-@pytest.fixture(params=ENGINES)
+@pytest.fixture(params=list(ENGINES))
 def params(request):
     p = check_sim_params({"engine": request.param})
     configure_engine(p)
@@ -109,3 +109,37 @@ def test_closing_on_the_box_senses_the_fingers_pushing_into_it(box, params):
     for _ in range(round(0.3 / scene.dt)):
         scene.step()
     assert scene.qpos()[scene.index[name]] > value - 0.02
+
+
+def test_the_schemas_engines_are_the_registrys():
+    from pathlib import Path
+
+    import yaml
+
+    schema = Path(__file__).parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+    node = yaml.safe_load(schema.read_text())["properties"]["engines"]["properties"]["second"]
+    assert node["enum"] == [*ENGINES, None]
+
+
+def test_a_registered_engine_runs_the_trial_with_no_other_file_edited(box, monkeypatch):
+    from graspstudy import simulate_grasps
+    from graspstudy.sim import engines
+    from graspstudy.sim.sapien_scene import SapienScene, configure_physx
+
+    opened = []
+
+    class CountedScene(SapienScene):  # a toy engine: SAPIEN's scene, counted
+        def __init__(self, *args):
+            opened.append(1)
+            super().__init__(*args)
+
+    toy = engines.EngineSpec("counted", CountedScene, configure_physx, lambda p: p["timestep"])
+    registry = dict(ENGINES)  # a test-only registry
+    engines.register_engine(toy, registry)
+    monkeypatch.setattr(engines, "ENGINES", registry)
+    poses = [[0, 0, 0, 1.0, 0, 0, 0], [0.3, 0, 0, 1.0, 0, 0, 0]]
+    counted = simulate_grasps(box, poses, engine="counted")
+    assert len(opened) == 2
+    assert counted.equals(simulate_grasps(box, poses, engine="sapien"))
+    with pytest.raises(ValueError, match="simulation.engine must be one of .*'counted'.*, got 'x'"):
+        check_sim_params({"engine": "x"})

@@ -11,8 +11,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object, simulate_grasps
-from graspstudy.sim.hand import HANDS
-from graspstudy.sim.scene import ENGINES, configure_engine
+from graspstudy.sim.engines import ENGINES, configure_engine
+from graspstudy.sim.hand import built_in_hands
 from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS, GraspTrial, check_sim_params
 
 FROM_BELOW = [1.0, 0.0, 0.0, 0.0]  # approach +z: the hand comes up from below
@@ -27,7 +27,7 @@ def box():
     return make_object("box", extents=(0.05, 0.05, 0.05))
 
 
-@pytest.fixture(params=ENGINES)
+@pytest.fixture(params=list(ENGINES))
 def engine(request):
     return request.param
 
@@ -245,7 +245,7 @@ def test_recording_many_grasps_leaves_no_threads_behind(box, tmp_path):
     assert threads() <= before + 1, threading.enumerate()
 
 
-@pytest.mark.parametrize("hand", HANDS)
+@pytest.mark.parametrize("hand", built_in_hands())
 def test_recorded_finger_joint_transforms_are_the_simulated_link_poses(box, tmp_path, engine, hand):
     """Recordings keep joint values and let rerun's URDF kinematics place the links: the
     transforms in the file are the link poses the simulation had, for either hand."""

@@ -115,7 +115,10 @@ def test_workflow_stops_before_any_job(tmp_path):
             {"simulation": {"ferrari_canny": False}},
             "engines.objects: the engine comparison splits by force closure",
         ),
-        ({"hand": {"name": "robotiq"}}, "hand.name: 'robotiq' is not one of"),
+        (
+            {"hand": {"name": "robotiq"}},
+            "hand.name must be one of .*'franka_hand'.*, got 'robotiq'",
+        ),
         ({"hand": {"file": "no_hand.yaml"}}, "^hand.file: no_hand.yaml: no such file"),
         ({"hand": {"preshape": 3.5}}, "preshape.value must be in"),
         # runaway values: each would hang the label jobs or crash them

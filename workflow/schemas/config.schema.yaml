@@ -75,7 +75,7 @@ properties:
       built-in one by name or a user's description file (default the BarrettHand BH8-282),
       and numbers of its description to override
     properties:
-      name: {type: string, enum: [barrett_bh8_282, franka_hand]}
+      name: {type: string, description: "a built-in hand: the name of a folder of src/graspstudy/assets/hands"}
       file: {type: string, description: a hand description (YAML) beside its URDF}
       preshape: {type: number, minimum: -6.3, maximum: 6.3, description: "the preshape joints' value (the Barrett's spread, rad)"}
       grasp_depth: {type: number, minimum: 0.001, maximum: 0.5, description: m in front of the root link where the tool frame lies}

@@ -1,6 +1,6 @@
 """The BarrettHand BH8-282's kinematics: where its fingertips are, and where the closing
 hand's fingertips meet (the grasp centre of docs/contracts.md). Its URDF and its description
-(``assets/barrett_bh8_282.*``) are what the trial simulates; these numbers are the URDF's."""
+(``assets/hands/barrett_bh8_282/``) are what the trial simulates; these numbers are the URDF's."""
 
 from __future__ import annotations
 

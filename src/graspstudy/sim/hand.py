@@ -1,8 +1,9 @@
 """Hand descriptions: a hand is its URDF (collision geometry, joints, masses, each number with
 its source) and a description of how the trial drives it, a YAML file beside the URDF.
 
-Built in: the BarrettHand BH8-282 (``barrett_bh8_282``, the paper's hand and the default)
-and the Franka Emika Hand (``franka_hand``, a parallel-jaw gripper). The config's ``hand:``
+Built in (``assets/hands/NAME/``, found there): the BarrettHand BH8-282 (``barrett_bh8_282``,
+the paper's hand and the default) and the Franka Emika Hand (``franka_hand``, a parallel-jaw
+gripper). The config's ``hand:``
 block names one (``name``) or a user's description (``file``), and may override the numbers
 a study varies (:data:`OVERRIDES`); docs/robot.md, "Hands", describes the format.
 
@@ -35,9 +36,11 @@ from pathlib import Path
 
 from ..base.params import Range, shown
 
-HANDS = ("barrett_bh8_282", "franka_hand")
 DEFAULT_HAND = "barrett_bh8_282"
 WRIST_JOINTS = ("wrist_x", "wrist_y", "wrist_z", "wrist_roll", "wrist_pitch", "wrist_yaw")
+# the virtual arm's drives (stiffness, damping, force limit) in either engine; the hand's
+# own come with its description
+WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
 ON_STALL = ("breakaway", "press")
 # a hand's name names files of the run's own: letters, digits, _ and - (never a path)
 HAND_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
@@ -170,8 +173,22 @@ class Hand:
         return self.drive if name in self.closing_joints else self.follower_drive
 
 
+def hands_folder() -> Path:
+    """The built-in hands: one folder each, ``NAME/`` holding ``NAME.yaml`` (the
+    description), its URDF and a README with the numbers' sources and licences."""
+    return Path(str(resources.files("graspstudy") / "assets" / "hands"))
+
+
+def built_in_hands() -> tuple:
+    """The names of the built-in hands: the folders of :func:`hands_folder` with a
+    description (a new hand is a new folder)."""
+    return tuple(
+        sorted(p.name for p in hands_folder().iterdir() if (p / f"{p.name}.yaml").is_file())
+    )
+
+
 def description_path(name) -> Path:
-    return Path(str(resources.files("graspstudy") / "assets" / f"{name}.yaml"))
+    return hands_folder() / name / f"{name}.yaml"
 
 
 def hand_of(block=None) -> Hand:
@@ -195,8 +212,8 @@ def hand_of(block=None) -> Hand:
         path = Path(block["file"])
     else:
         name = block.get("name", DEFAULT_HAND)
-        if name not in HANDS:
-            raise ValueError(f"hand.name must be one of {HANDS}, got {shown(name)}")
+        if name not in built_in_hands():
+            raise ValueError(f"hand.name must be one of {built_in_hands()}, got {shown(name)}")
         path = description_path(name)
     if not path.is_file():
         raise ValueError(f"hand.file: {path}: no such file")

@@ -29,8 +29,7 @@ from functools import partial
 import numpy as np
 
 from ..base.params import Range, shown, with_defaults
-from .hand import WRIST_JOINTS, check_loaded, collision_urdf
-from .sapien_scene import WRIST_GAINS
+from .hand import WRIST_GAINS, WRIST_JOINTS, check_loaded, collision_urdf
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
 # The `simulation.mujoco` block: MuJoCo's own settings (docs/robot.md, "The second engine: MuJoCo").

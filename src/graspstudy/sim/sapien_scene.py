@@ -10,11 +10,9 @@ from operator import itemgetter
 
 import numpy as np
 
-from .hand import WRIST_JOINTS, check_loaded, collision_urdf
+from .hand import WRIST_GAINS, WRIST_JOINTS, check_loaded, collision_urdf
 from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
 
-# the virtual arm's drives (stiffness, damping, force limit); the hand's come with its description
-WRIST_GAINS = {"prismatic": (5000.0, 150.0, 200.0), "revolute": (50.0, 2.0, 30.0)}
 ZERO_TORQUE = np.zeros(3, dtype=np.float32)
 
 

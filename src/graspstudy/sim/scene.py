@@ -3,11 +3,8 @@
 A scene holds one trial: the object (held still until ``release``, in its own frame, which
 is the world frame) and the hand on its virtual wrist with its tool frame at the grasp pose.
 The trial (``graspstudy.sim.trial``) runs the controller's phases against this contract
-alone; only building, stepping and sensing are per engine:
-
-- ``sapien``: ``sapien_scene.SapienScene`` (PhysX, CPU), the study's default;
-- ``mujoco``: ``mujoco_scene.MujocoScene`` (MuJoCo), its contact model set in the
-  ``simulation.mujoco`` block (docs/robot.md, "The second engine: MuJoCo").
+alone; only building, stepping and sensing are per engine (``sapien_scene.SapienScene``,
+``mujoco_scene.MujocoScene``; ``engines`` holds the list and opens a scene of either).
 
 Gravity acts on the object only, as an applied force, so its direction can turn with the
 hand (the hold test); the hand itself is carried by its (virtual) arm and feels none.
@@ -19,7 +16,6 @@ from typing import Protocol
 
 import numpy as np
 
-ENGINES = ("sapien", "mujoco")
 STABILITY_PERIOD = 8  # steps between checks for a NaN or exploding state
 CONTACT_SEPARATION = 1e-3  # m: contact points closer than this touch
 
@@ -98,26 +94,3 @@ class GraspScene(Protocol):
 
 def pose_row(position, quaternion) -> np.ndarray:
     return np.concatenate([position, quaternion])  # x, y, z, qw, qx, qy, qz
-
-
-def configure_engine(p) -> None:
-    """The engine's process-wide settings for the trials of parameters ``p``."""
-    if p["engine"] == "sapien":
-        from .sapien_scene import configure_physx
-
-        configure_physx(p)
-    elif p["engine"] == "mujoco":
-        from .mujoco_scene import configure_mujoco
-
-        configure_mujoco()
-
-
-def open_scene(obj, pose, params) -> GraspScene:
-    """A fresh scene of ``params["engine"]`` with ``obj`` and the hand at ``pose``."""
-    if params["engine"] == "mujoco":
-        from .mujoco_scene import MujocoScene
-
-        return MujocoScene(obj, pose, params)
-    from .sapien_scene import SapienScene
-
-    return SapienScene(obj, pose, params)

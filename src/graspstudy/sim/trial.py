@@ -40,12 +40,12 @@ import numpy as np
 from ..base.grasps import as_grasp_rows
 from ..base.params import Range, with_defaults
 from ..geometry.hypotheses import HYPOTHESIS_EXTRAS
+from .engines import configure_engine, engine_settings, engine_spec, open_scene
 from .hand import WRIST_JOINTS, hand_of
-from .mujoco_scene import MUJOCO_DEFAULTS, check_mujoco
 from .noise import NOISE_DEFAULTS, check_noise, noisy_execution
 from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
 from .quality import ferrari_canny
-from .scene import ENGINES, Unstable, configure_engine, open_scene
+from .scene import Unstable
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -62,7 +62,7 @@ __all__ = [
 
 # Every physics and trial parameter, with units; config.yaml's `simulation:` overrides them.
 DEFAULTS = {
-    "engine": "sapien",  # the physics engine behind the trial: sapien or mujoco
+    "engine": "sapien",  # the physics engine behind the trial (graspstudy.sim.engines)
     "timestep": 1 / 240,  # s
     "solver_position_iterations": 8,  # PhysX TGS iterations, hand and object
     "solver_velocity_iterations": 1,
@@ -99,9 +99,10 @@ DEFAULTS = {
     # the noisy executions' model (graspstudy.sim.noise): wrist position (m) and rotation (rad)
     # standard deviations, the log-sd of the finger friction; the nominal label is exact
     "noise": dict(NOISE_DEFAULTS),
-    # MuJoCo's own settings (its timestep, contact model and solver), used when engine is
-    # mujoco; timestep, solver iterations and contact_offset above are SAPIEN's
-    "mujoco": dict(MUJOCO_DEFAULTS),
+    # each other engine's own block of settings (MuJoCo's timestep, contact model and
+    # solver: mujoco), used when it is the engine; timestep, solver iterations and
+    # contact_offset above are SAPIEN's
+    **{key: dict(spec.defaults) for key, spec in engine_settings().items()},
 }
 
 # the plausible values of each numeric setting (the schema states them too; a test holds
@@ -158,8 +159,8 @@ def check_sim_params(params) -> dict:
     for key, value in p.items():
         if key == "noise":
             p["noise"] = check_noise(value)
-        elif key == "mujoco":
-            p["mujoco"] = check_mujoco(value)
+        elif key in engine_settings():
+            p[key] = engine_settings()[key].check(value)
         elif key == "hand":
             p["hand"] = hand_of(value)
         elif key == "ferrari_canny":
@@ -168,8 +169,7 @@ def check_sim_params(params) -> dict:
                     f"simulation parameter ferrari_canny must be true or false, got {value!r}"
                 )
         elif key == "engine":
-            if value not in ENGINES:
-                raise ValueError(f"simulation.engine must be one of {ENGINES}, got {value!r}")
+            engine_spec(value)  # a known engine
         else:
             p[key] = RANGES[key].check(value, f"simulation.{key}")
     steps = planned_steps(p)
@@ -184,7 +184,7 @@ def check_sim_params(params) -> dict:
 def planned_steps(p) -> int:
     """The steps of a trial that runs every phase to its end at checked parameters ``p``:
     the approach from the pre-grasp distance, the close, lift, shake and six holds."""
-    dt = p["mujoco"]["timestep"] if p["engine"] == "mujoco" else p["timestep"]
+    dt = engine_spec(p["engine"]).timestep(p)
     seconds = (
         p["hand"].pregrasp_distance / p["approach_speed"]
         + p["close_time"]
