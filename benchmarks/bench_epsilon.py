@@ -24,9 +24,10 @@ import pandas as pd  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
 from graspstudy.base.grasps import GRASP_COLUMNS  # noqa: E402
+from graspstudy.base.names import CONTACT_OUTCOMES  # noqa: E402
 from graspstudy.geometry.objects import GraspObject  # noqa: E402
 from graspstudy.sim import trial as trial_module  # noqa: E402
-from graspstudy.sim.quality import CONE_EDGES, CONTACT_OUTCOMES, ferrari_canny  # noqa: E402
+from graspstudy.sim.quality import CONE_EDGES, ferrari_canny  # noqa: E402
 
 EDGES = (4, 6, 8, 16, 32)
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from graspstudy.sim.outcomes import OUTCOMES
+from graspstudy.base.names import OUTCOMES
 
 NEEDED = 100  # held grasps the default balanced labeled set needs
 

@@ -170,15 +170,15 @@ def test_a_mesh_with_nan_vertices_is_named_as_such(tmp_path):
 
 
 def test_a_fine_non_convex_mesh_is_refused_before_its_decomposition(tmp_path, monkeypatch):
-    import graspstudy.geometry.objects as objects
+    import graspstudy.geometry.meshes as meshes
 
     path = tmp_path / "ring.stl"
     trimesh.creation.annulus(r_min=0.02, r_max=0.04, height=0.02, sections=64).export(path)
-    monkeypatch.setattr(objects, "MAX_FACES", 100)
+    monkeypatch.setattr(meshes, "MAX_FACES", 100)
     with pytest.raises(ValueError, match=r"objects.ring.mesh: .*faces, more than the 100"):
         check_spec("ring", {"mesh": str(path)})
     decomposed = []
-    monkeypatch.setattr(objects, "convex_decomposition", lambda *a: decomposed.append(a))
+    monkeypatch.setattr(meshes, "convex_decomposition", lambda *a: decomposed.append(a))
     with pytest.raises(ValueError, match="decimate"):
         load_object(path)
     assert not decomposed  # refused before any work

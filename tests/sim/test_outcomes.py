@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from graspstudy.sim.outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome, is_grasp
+from graspstudy.base.names import OUTCOMES
+from graspstudy.sim.outcomes import RESULT_COLUMNS, TrialTrace, classify_outcome, is_grasp
 
 LIMITS = {"max_displacement": 0.03, "max_rotation": 0.5}
 

@@ -13,8 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..sim.outcomes import OUTCOMES
-from ..sim.quality import CONTACT_OUTCOMES
+from ..base.names import CONTACT_OUTCOMES, OUTCOMES
 
 BOOTSTRAP = 2000
 LABEL_COLUMNS = ("id", "success", "outcome", "epsilon", "time_held")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..sim.quality import CONTACT_OUTCOMES
+from ..base.names import CONTACT_OUTCOMES
 
 
 def epsilon_agreement(labels, name="") -> dict:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..sim.outcomes import OUTCOMES
+from ..base.names import OUTCOMES
 from .engines import engine_agreement, wilson_interval
 
 # the chord of the object across the closing axis (m): upper bounds and names

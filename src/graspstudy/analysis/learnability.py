@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 from statsmodels.stats.proportion import proportion_confint
 
-from ..sim.outcomes import OUTCOMES
+from ..base.names import OUTCOMES
 
 
 def learnability_row(name, group, descriptors, hypotheses, labels, per_class, target) -> dict:

@@ -62,7 +62,7 @@ def constant_predictors(datasets, labels_paths, steps) -> pd.DataFrame:
     (the folder of its ``dataset.json``; its ``labels.parquet`` in ``labels_paths``), scored
     on the test set as the curves are, flat over ``steps``: strategy ``constant``, the main
     kernel, ``{metric}_mean`` columns and a ``share`` (the constant p(success))."""
-    from ..study.curves import scores
+    from ..learn.metrics import scores
 
     labels_of = {Path(path).parent.name: path for path in labels_paths}
     rows = []

@@ -6,6 +6,18 @@ from __future__ import annotations
 
 CHECKPOINTS = (0, 10, 25, 50)  # samples added: the summary's columns
 POOLED = "pooled"  # objects.csv: the object of a row pooled across objects
+# a trial's outcome classes (graspstudy.sim.outcomes classifies them), held the success
+OUTCOMES = ("held", "slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable")
+# one colour per outcome class, in figures and recordings alike (held the successes' green)
+OUTCOME_COLORS = {
+    "held": "#2ca02c",
+    "slipped": "#ff7f0e",
+    "dropped": "#d62728",
+    "no_contact": "#7f7f7f",
+    "collision_at_pregrasp": "#9467bd",
+    "sim_unstable": "#000000",
+}
+CONTACT_OUTCOMES = ("held", "slipped", "dropped")  # the hand closed on the object
 RECORDINGS = ("all", "labeled", "none")  # which executed grasps get a rerun recording
 
 SOLVERS = ("newton", "clarabel")  # the certified Newton solver and cvxpy/Clarabel

@@ -68,7 +68,7 @@ def random_object(name: str, index: int):
     their union the mesh, the URDF's friction and a density giving the URDF's mass."""
     import trimesh
 
-    from .objects import GraspObject, _union
+    from .body import GraspObject, _union
 
     check_index(index, name)
     info = urdf_properties(index)

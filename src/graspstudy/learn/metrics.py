@@ -132,3 +132,16 @@ def cohen_kappa(a, b) -> float:
     if denominator == 0:
         return np.nan
     return float(1 - np.sum(weights * confusion) / denominator)
+
+
+def scores(prefix, proba, y) -> dict:
+    """The measures of one model on one set (``prefix`` before each name)."""
+    return {
+        f"{prefix}error": error_rate(y, proba),
+        f"{prefix}perplexity": perplexity(proba),
+        f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba),
+        f"{prefix}balanced_error": balanced_error(y, proba),
+        f"{prefix}brier": brier_score(y, proba),
+        f"{prefix}log_loss": log_loss(y, proba),
+        f"{prefix}auc": roc_auc(y, proba),
+    }

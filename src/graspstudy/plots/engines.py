@@ -7,7 +7,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..sim.outcomes import OUTCOMES
+from ..base.names import OUTCOMES
 from .figures import save_figure
 
 SHORT = {

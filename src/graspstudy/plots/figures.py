@@ -123,7 +123,7 @@ def plot_outcomes(obj, hypotheses, labels, path, max_arrows=300, seed=0):
     each arrow coloured by its outcome class, the legend counting each class."""
     from matplotlib.lines import Line2D
 
-    from ..sim.outcomes import OUTCOME_COLORS, OUTCOMES
+    from ..base.names import OUTCOME_COLORS, OUTCOMES
 
     rows = hypotheses[["x", "y", "z", "qw", "qx", "qy", "qz"]].to_numpy()
     success = labels["success"].to_numpy(dtype=bool)
@@ -717,7 +717,7 @@ def plot_epsilon(tables, summary, path):
     closed hand touched, per object. Right: epsilon by outcome (held, slipped, dropped)."""
     from sklearn.metrics import roc_curve
 
-    from ..sim.quality import CONTACT_OUTCOMES
+    from ..base.names import CONTACT_OUTCOMES
 
     fig, (roc, box) = plt.subplots(1, 2, figsize=(11, 4.4))
     auc = summary.set_index("object")["auc_touched"]

@@ -11,16 +11,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-OUTCOMES = ("held", "slipped", "dropped", "no_contact", "collision_at_pregrasp", "sim_unstable")
-# one colour per outcome class, in figures and recordings alike (held the successes' green)
-OUTCOME_COLORS = {
-    "held": "#2ca02c",
-    "slipped": "#ff7f0e",
-    "dropped": "#d62728",
-    "no_contact": "#7f7f7f",
-    "collision_at_pregrasp": "#9467bd",
-    "sim_unstable": "#000000",
-}
 RESULT_COLUMNS = (
     "success",
     "outcome",

@@ -121,6 +121,3 @@ def ferrari_canny(points, normals, mu, centre, scale, edges=CONE_EDGES) -> float
         np.asarray(normals, dtype=float).reshape(-1, 3),
     )
     return epsilon_quality(primitive_wrenches(points, normals, mu, centre, scale, edges))
-
-
-CONTACT_OUTCOMES = ("held", "slipped", "dropped")  # the hand closed on the object

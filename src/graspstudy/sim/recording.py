@@ -150,7 +150,7 @@ def write_hypotheses_recording(obj, descriptors, hypotheses, path, outcomes=None
     """The object, its descriptors, and every hypothesis as an approach arrow (coloured by
     outcome when ``outcomes``, one outcome name per hypothesis, is given), labeled with its
     id (and outcome)."""
-    from .outcomes import OUTCOME_COLORS, OUTCOMES
+    from ..base.names import OUTCOME_COLORS, OUTCOMES
 
     rows = hypotheses[list(GRASP_COLUMNS)].to_numpy()
     ids = hypotheses["id"].to_numpy()

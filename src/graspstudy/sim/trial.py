@@ -38,12 +38,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..base.grasps import as_grasp_rows
+from ..base.names import OUTCOMES
 from ..base.params import Range, with_defaults
 from ..geometry.hypotheses import HYPOTHESIS_EXTRAS
 from .engines import configure_engine, engine_settings, engine_spec, open_scene
 from .hand import WRIST_JOINTS, hand_of
 from .noise import NOISE_DEFAULTS, check_noise, noisy_execution
-from .outcomes import OUTCOMES, RESULT_COLUMNS, TrialTrace, classify_outcome
+from .outcomes import RESULT_COLUMNS, TrialTrace, classify_outcome
 from .quality import ferrari_canny
 from .scene import Unstable
 

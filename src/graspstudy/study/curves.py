@@ -11,31 +11,10 @@ import pandas as pd
 from ..base.grasps import as_labels
 from ..base.names import CHECKPOINTS
 from ..learn.lockstep import fit_all, fit_groups, predictors
-from ..learn.metrics import (
-    balanced_error,
-    brier_score,
-    cross_entropy_perplexity,
-    error_rate,
-    log_loss,
-    perplexity,
-    roc_auc,
-)
+from ..learn.metrics import scores
 from ..learn.query import QueryPool, strategy_spec
 from ..learn.stopping import agreement
 from .dataset import Realization
-
-
-def scores(prefix, proba, y) -> dict:
-    """The measures of one model on one set (``prefix`` before each name)."""
-    return {
-        f"{prefix}error": error_rate(y, proba),
-        f"{prefix}perplexity": perplexity(proba),
-        f"{prefix}cross_entropy_perplexity": cross_entropy_perplexity(y, proba),
-        f"{prefix}balanced_error": balanced_error(y, proba),
-        f"{prefix}brier": brier_score(y, proba),
-        f"{prefix}log_loss": log_loss(y, proba),
-        f"{prefix}auc": roc_auc(y, proba),
-    }
 
 
 class Curve:
