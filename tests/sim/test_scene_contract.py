@@ -143,3 +143,18 @@ def test_a_registered_engine_runs_the_trial_with_no_other_file_edited(box, monke
     assert counted.equals(simulate_grasps(box, poses, engine="sapien"))
     with pytest.raises(ValueError, match="simulation.engine must be one of .*'counted'.*, got 'x'"):
         check_sim_params({"engine": "x"})
+
+
+def test_a_frames_contact_points_are_in_one_order_whatever_the_engine_reports(box, params):
+    from graspstudy.sim.scene import frame_points
+    from graspstudy.sim.trial import GraspTrial
+
+    points = np.random.default_rng(0).normal(size=(6, 3))
+    assert frame_points(points).tobytes() == frame_points(points[::-1]).tobytes()
+    pose, rng = np.array([0, 0, 0, 1.0, 0, 0, 0]), np.random.default_rng(0)
+    trial = GraspTrial(box, pose, params, rng, record=True)
+    trial.run()
+    touching = [c for c in trial.trace.contacts if len(c) > 1]
+    assert touching  # the hand closed on the box
+    for c in touching:
+        assert c.dtype == np.float32 and (c == frame_points(c)).all()

@@ -234,3 +234,15 @@ def test_the_commands_bad_inputs_are_named_in_one_line_before_any_work(
         err = capsys.readouterr().err.strip()
         assert len(err.splitlines()) == 1 and re.search(message, err), err
     assert not (tmp_path / "next.csv").exists()
+
+
+def test_the_on_policy_recordings_folder_has_an_index_of_its_files(loop, tmp_path):
+    obj, hypotheses, labels, gram, pool = loop
+    params = {"initial_per_class": 3, "queries": 2, "disagreements": 2, "seeds": 1}
+    run = onpolicy.run(obj, hypotheses, labels, gram, pool, SEED, params, {}, tmp_path)
+    index = pd.read_csv(tmp_path / "repetition_0" / "index.csv")
+    assert sorted(index["file"]) == sorted(
+        p.name for p in (tmp_path / "repetition_0").glob("*.rrd")
+    )
+    executed = set(run.table["id"])  # every query and test, each recorded once
+    assert set(index["id"]) == executed and index["id"].is_unique

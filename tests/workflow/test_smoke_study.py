@@ -129,6 +129,12 @@ def test_every_output_exists_and_is_well_formed(study):
     assert check["agree"].all() and set(check["model"]) == readings
     onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
     assert onpolicy["tests"] == 8 and 0 <= onpolicy["active_share"] <= 1
+    # every on-policy recordings folder has its index, one row a file, as the others have
+    for folder in sorted((results / "watering_can" / "onpolicy_recordings").iterdir()):
+        index = pd.read_csv(folder / "index.csv")
+        assert sorted(index["file"]) == sorted(p.name for p in folder.glob("*.rrd"))
+        tests = {"disagreement", "balanced_disagreement"}
+        assert all(p.startswith("query_") or p in tests for p in index["purpose"])
     assert (results / "table_tennis_paddle" / "affordance.png").read_bytes()[:8] == PNG
     html = (results / "report.html").read_text(errors="ignore")
     # the landing page: the headline written from this run's summary (findings.rst)

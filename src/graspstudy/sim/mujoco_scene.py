@@ -30,7 +30,7 @@ import numpy as np
 
 from ..base.params import Range, shown, with_defaults
 from .hand import WRIST_GAINS, WRIST_JOINTS, check_loaded, collision_urdf
-from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
+from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, frame_points, pose_row
 
 # The `simulation.mujoco` block: MuJoCo's own settings (docs/robot.md, "The second engine: MuJoCo").
 MUJOCO_DEFAULTS = {
@@ -422,5 +422,5 @@ class MujocoScene:
             self.link_pose(self.hand.palm),
             tuple(float(qpos[self.index[n]]) for n in self.finger_joint_names),
             pose_row(d.xpos[self.object_body], d.xquat[self.object_body]),
-            np.array(self.contacts()[1], dtype=np.float32).reshape(-1, 3),
+            frame_points(self.contacts()[1]),
         )

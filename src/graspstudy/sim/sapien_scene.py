@@ -11,7 +11,7 @@ from operator import itemgetter
 import numpy as np
 
 from .hand import WRIST_GAINS, WRIST_JOINTS, check_loaded, collision_urdf
-from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, pose_row
+from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, frame_points, pose_row
 
 ZERO_TORQUE = np.zeros(3, dtype=np.float32)
 
@@ -267,5 +267,5 @@ class SapienScene:
             _row(self.links[self.palm].entity_pose),
             self._finger_values(self.hand.qpos.tolist()),
             _row(self.body.entity_pose),
-            np.array(self.contacts()[1], dtype=np.float32).reshape(-1, 3),
+            frame_points(self.contacts()[1]),
         )

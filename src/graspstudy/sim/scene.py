@@ -94,3 +94,11 @@ class GraspScene(Protocol):
 
 def pose_row(position, quaternion) -> np.ndarray:
     return np.concatenate([position, quaternion])  # x, y, z, qw, qx, qy, qz
+
+
+def frame_points(points) -> np.ndarray:
+    """Contact points as a frame records them: float32 rows (x, y, z) in lexicographic
+    order. An engine reports a step's contacts in an order of its own (PhysX's varies from
+    run to run with its memory layout), so a recording is the same in every run."""
+    rows = np.array(points, dtype=np.float32).reshape(-1, 3)
+    return rows[np.lexsort(rows.T[::-1])]

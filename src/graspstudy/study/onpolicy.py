@@ -12,6 +12,7 @@ initial set, and the same test pits it against RS.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -65,6 +66,19 @@ class Oracle:
         self.executed.append(result)
         return np.where(result["success"].to_numpy(), 1, -1)
 
+    def write_index(self) -> None:
+        """The recordings folder's ``index.csv``, as every recordings folder has: one row per
+        recording (a grasp executed twice is one trial, one file), its first purpose, its
+        outcome and measures, and its file."""
+        from ..base.io import write_csv
+        from ..sim.recording import recordings_index
+
+        if self.record_dir is None or not self.executed:
+            return
+        done = pd.concat(self.executed, ignore_index=True).drop_duplicates("id")
+        index = recordings_index(done["id"], done.drop(columns="id"))
+        write_csv(index, Path(self.record_dir) / "index.csv")
+
 
 def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, record_dir=None):
     """The whole evaluation: ``params["seeds"]`` repetitions, each with a seed derived from
@@ -74,8 +88,6 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
     as it is asked for) the models of every repetition and strategy are refit together,
     in lockstep over the Gram block of the unlabeled set that they share.
     """
-    from pathlib import Path
-
     from ..base.seeds import derive_seed
 
     p = check_onpolicy_params(params)
@@ -130,6 +142,8 @@ def run(obj, hypotheses, labels, gram, unlabeled, seed, params, sim_params, reco
             test, score = repetition.test(p_random, p_challenger, seen)
             tests.append(test.assign(repetition=k, strategy=strategy))
             scores.setdefault(strategy, []).append(score)
+    for repetition in repetitions:
+        repetition.oracle.write_index()
     tests = pd.concat(tests, ignore_index=True)
     queries = pd.concat(queries, ignore_index=True)
     table = pd.concat(
