@@ -16,6 +16,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
 import json  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -31,7 +32,9 @@ from graspstudy import (  # noqa: E402
     standardize_positions,
 )
 from graspstudy.base.io import write_json  # noqa: E402
-from graspstudy.learn.synthetic import paddle_like_hypotheses  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the tests' data
+from helpers import paddle_like_hypotheses  # noqa: E402
 
 EXACT_LIMIT = 4000  # above this the projected Gram (and its eigendecomposition) is too big
 

@@ -18,6 +18,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core, before numpy loa
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -33,7 +34,10 @@ from graspstudy import (  # noqa: E402
 )
 from graspstudy.base.io import write_json  # noqa: E402
 from graspstudy.learn.solvers import ClarabelProblem  # noqa: E402
-from graspstudy.learn.synthetic import paddle_like_hypotheses  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the tests' data
+from helpers import paddle_like_hypotheses  # noqa: E402
+
 from graspstudy.study.curves import learning_curve  # noqa: E402
 from graspstudy.study.dataset import make_realizations
 

@@ -19,8 +19,8 @@ import yaml
 from graspstudy.base.grasps import GRASP_COLUMNS
 from graspstudy.base.seeds import derive_seed
 from graspstudy.geometry.objects import GraspObject
+from graspstudy.sim.engines import configure_engine
 from graspstudy.sim.quality import ferrari_canny
-from graspstudy.sim.scene import configure_engine
 from graspstudy.sim.trial import GraspTrial, check_sim_params
 
 

@@ -17,9 +17,11 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object
-from graspstudy.sim.barrett import PROXIMAL_JOINTS
-from graspstudy.sim.scene import ENGINES, configure_engine
+from graspstudy.sim.engines import ENGINES, configure_engine
+from graspstudy.sim.hand import hand_of
 from graspstudy.sim.trial import GraspTrial, check_sim_params
+
+PROXIMAL_JOINTS = hand_of().closing_joints  # the Barrett's flexion joints
 
 DOWN = Rotation.from_matrix(np.array([[0, 1, 0], [1, 0, 0], [0, 0, -1]], float))
 QUATERNION = DOWN.as_quat(scalar_first=True)  # columns: grasp x, y (closing), z (approach)

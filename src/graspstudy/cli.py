@@ -292,7 +292,8 @@ def _robust_labels(args) -> None:
     HYPOTHESES,
     arg("dataset", type=Path, help="dataset.json (its labeled and test sets)"),
     arg("output", type=Path, help="the second engine's labels (parquet)"),
-    arg("--engine", choices=ENGINES, required=True, help="the engine to label in"),
+    # checked with the simulation's parameters: an unknown engine is one line, as theirs are
+    arg("--engine", required=True, help=f"the engine to label in: {', '.join(ENGINES)}"),
     arg("--test-subset", type=int, default=0, help="test hypotheses to execute (fixed seed)"),
     SEED,
     SIM_PARAMS,

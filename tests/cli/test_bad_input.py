@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import random_grasps
+from helpers import random_grasps
 
 from graspstudy.cli import main
 

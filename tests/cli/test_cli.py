@@ -4,7 +4,7 @@ import sys
 
 import numpy as np
 import pandas as pd
-from conftest import random_grasps
+from helpers import random_grasps
 
 from graspstudy import ProjectedGram
 from graspstudy.cli import main

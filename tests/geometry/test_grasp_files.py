@@ -4,7 +4,7 @@ row, sampled with a seed."""
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import random_grasps
+from helpers import random_grasps
 
 from graspstudy import GRASP_COLUMNS
 from graspstudy.geometry.grasp_files import hypotheses_from_file, read_grasp_file

@@ -4,7 +4,7 @@ and scikit-learn's own estimator checks."""
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 from sklearn.base import clone
 from sklearn.utils.estimator_checks import parametrize_with_checks
 

@@ -4,7 +4,7 @@ import pickle
 
 import numpy as np
 import pytest
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 from sklearn.base import clone
 from sklearn.model_selection import GridSearchCV, cross_val_score
 

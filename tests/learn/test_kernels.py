@@ -2,7 +2,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import random_grasps
+from helpers import random_grasps
 
 from graspstudy import ProjectedGram, bandwidths, joint_kernel, rotation_distance
 from graspstudy.learn.kernels import BANDWIDTH_SUBSAMPLE

@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 
 from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths, joint_kernel, soft_labels
 from graspstudy.learn import solvers

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths
 from graspstudy.learn import solvers

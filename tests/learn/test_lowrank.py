@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from helpers import paddle_like_hypotheses
 
 from graspstudy import (
     KLR,
@@ -13,7 +14,6 @@ from graspstudy import (
     make_realizations,
     standardize_positions,
 )
-from graspstudy.learn.synthetic import paddle_like_hypotheses
 
 
 @pytest.fixture(scope="module")

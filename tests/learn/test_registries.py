@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 
 from graspstudy import ProjectedGram, bandwidths
 from graspstudy.base.names import noise_curve, noise_of

@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths
 from graspstudy.learn.ablation import OracleSoftLabelSSKLR, flips

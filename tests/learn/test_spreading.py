@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 import scipy.sparse
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 from sklearn.base import clone
 
 from graspstudy import ProjectedGram, bandwidths, joint_kernel

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import random_grasps
+from helpers import random_grasps
 
 from graspstudy import KLR, SSKLR, ProjectedGram, joint_kernel
 

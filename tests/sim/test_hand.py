@@ -4,14 +4,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-
-from graspstudy.sim.barrett import (
+from barrett_numbers import (
     DISTAL_LIMIT,
     DISTAL_RATIO,
     PROXIMAL_LIMIT,
     finger_tip,
     grasp_centre_depth,
 )
+
 from graspstudy.sim.hand import built_in_hands, hand_of, simulation_urdf
 
 BARRETT = hand_of()

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from barrett_numbers import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object
-from graspstudy.sim.barrett import DISTAL_JOINTS, PROXIMAL_JOINTS, SPREAD_JOINTS
 from graspstudy.sim.engines import ENGINES, configure_engine, open_scene
 from graspstudy.sim.hand import WRIST_JOINTS
 from graspstudy.sim.trial import check_sim_params

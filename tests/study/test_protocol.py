@@ -1,7 +1,7 @@
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 
 from graspstudy import KLR, SSKLR, ProjectedGram, bandwidths
 from graspstudy.learn.metrics import (
@@ -251,7 +251,7 @@ def test_smaller_unlabeled_sets_are_nested_and_change_nothing_else():
 
 def test_curves_on_clarabel_match_the_fast_solver():
     """`study.solver: clarabel` runs every step on cvxpy/Clarabel: the same curves."""
-    from conftest import random_grasps, smooth_labels
+    from helpers import random_grasps, smooth_labels
 
     from graspstudy import ProjectedGram, bandwidths
     from graspstudy.study.offline import StudyData, clarabel_estimate, run_curves

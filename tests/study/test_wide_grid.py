@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import random_grasps, smooth_labels
+from helpers import random_grasps, smooth_labels
 
 from graspstudy import SSKLR, ProjectedGram, bandwidths
 from graspstudy.analysis.summary import edge_gap, grid_edges

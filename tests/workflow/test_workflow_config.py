@@ -6,7 +6,7 @@ import pytest
 import yaml
 from runner import ROOT, snakemake
 
-from graspstudy.study.config import check_config, checked_config, schema_errors
+from graspstudy.study.config import checked_config, schema_errors
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
@@ -17,7 +17,7 @@ def _default():
 
 def test_default_and_smoke_configs_are_valid():
     assert schema_errors(_default(), SCHEMA) == []
-    check_config(yaml.safe_load((ROOT / "tests" / "smoke.yaml").read_text()), SCHEMA)
+    checked_config(yaml.safe_load((ROOT / "tests" / "smoke.yaml").read_text()), SCHEMA)
 
 
 @pytest.mark.parametrize(
@@ -35,7 +35,7 @@ def test_default_and_smoke_configs_are_valid():
 def test_bad_config_is_named(change, message):
     config = {**_default(), **change}
     with pytest.raises(ValueError, match=message):
-        check_config(config, SCHEMA)
+        checked_config(config, SCHEMA)
 
 
 @pytest.mark.workflow
@@ -150,14 +150,14 @@ def test_workflow_stops_before_any_job(tmp_path):
 def test_bad_protocol_in_config_is_named(change, message):
     config = {**_default(), **change}
     with pytest.raises(ValueError, match=message):
-        check_config(config, SCHEMA)
+        checked_config(config, SCHEMA)
 
 
 def test_a_renamed_key_names_its_new_name():
     config = {**_default(), "study": {**_default()["study"], "chunk": 5}}
     del config["study"]["realizations_per_job"]
     with pytest.raises(ValueError, match="study.chunk: renamed to study.realizations_per_job"):
-        check_config(config, SCHEMA)
+        checked_config(config, SCHEMA)
 
 
 def test_the_study_objects_follow_the_configured_ones():
@@ -201,7 +201,7 @@ def test_a_config_of_one_user_mesh_plans_the_whole_study(tmp_path):
 def _mesh_with_grasp_file(tmp_path, n):
     """A config of one user mesh whose hypotheses are a CSV of ``n`` grasps."""
     import pandas as pd
-    from conftest import random_grasps
+    from helpers import random_grasps
 
     _mesh(tmp_path / "mug.stl")
     grasps = pd.DataFrame(random_grasps(n), columns=["x", "y", "z", "qw", "qx", "qy", "qz"])
@@ -293,7 +293,7 @@ def test_sizes_beyond_the_memory_stop_the_run_naming_the_key():
 def test_an_onpolicy_challenger_that_is_no_strategy_names_its_key():
     config = {**_default(), "onpolicy": {"params": {"challenger": "diverse_b0"}}}
     with pytest.raises(ValueError, match="onpolicy.params.challenger: strategy must be"):
-        check_config(config, SCHEMA)
+        checked_config(config, SCHEMA)
 
 
 @pytest.mark.workflow

@@ -26,9 +26,6 @@ def flips(n: int, seed: int) -> np.ndarray:
     return np.random.default_rng(seed).random(n)
 
 
-VARIANTS = SOFT_LABEL_VARIANTS
-
-
 class OracleSoftLabelSSKLR(SSKLR):
     """SSKLR whose soft labels are the simulated ones, a share ``noise`` of them flipped.
 
@@ -37,7 +34,7 @@ class OracleSoftLabelSSKLR(SSKLR):
     label of the unlabeled grasp (``truth``: -1/+1 for every Gram index), flipped where
     ``flip_draws`` (one uniform number per Gram index, see :func:`flips`) is below
     ``noise``. At ``noise=0`` these are oracle soft labels. A ``variant`` (one of
-    ``VARIANTS``, see the module) replaces the uniform ``noise``.
+    ``SOFT_LABEL_VARIANTS``, see the module) replaces the uniform ``noise``.
     """
 
     def __init__(
@@ -84,8 +81,10 @@ class OracleSoftLabelSSKLR(SSKLR):
             raise ValueError("OracleSoftLabelSSKLR needs truth: the label of every grasp")
         if not 0 <= self.noise <= 1:
             raise ValueError(f"noise must be a rate in [0, 1], got {self.noise!r}")
-        if self.variant is not None and self.variant not in VARIANTS:
-            raise ValueError(f"variant must be one of {', '.join(VARIANTS)}, got {self.variant!r}")
+        if self.variant is not None and self.variant not in SOFT_LABEL_VARIANTS:
+            raise ValueError(
+                f"variant must be one of {', '.join(SOFT_LABEL_VARIANTS)}, got {self.variant!r}"
+            )
         flipping = self.noise > 0 or (self.variant or "").endswith("_flips")
         if flipping and self.flip_draws is None:
             raise ValueError("flips need flip_draws (graspstudy.learn.ablation.flips)")

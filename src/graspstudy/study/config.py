@@ -258,11 +258,6 @@ def with_samples_expanded(config: dict) -> dict:
     return config
 
 
-def check_config(config: dict, schema_path) -> None:
-    """Raise ``ValueError`` with the first problem of ``config``."""
-    checked_config(config, schema_path)
-
-
 def _check_study(config: dict) -> None:
     """The protocol must fit the data: folds divide each class, the pool is big enough."""
     study, dataset = config["study"], config["dataset"]

@@ -20,7 +20,7 @@ pads: [f1_knuckle, f1_proximal_link, f1_distal_link, f2_knuckle, f2_proximal_lin
        f2_distal_link, f3_knuckle, f3_proximal_link, f3_distal_link]
 # the tool frame: the grasp centre this far in front of the palm on its axis, deep enough that
 # the fingers envelop an edge rather than pinch it with their tips (the fingertips of the
-# closing hand meet 0.135 m in front: graspstudy.sim.barrett.grasp_centre_depth)
+# closing hand meet 0.135 m in front: tests/sim/barrett_numbers.py, grasp_centre_depth)
 grasp_depth: 0.09
 pregrasp_distance: 0.10  # the hand starts this far behind the grasp pose, along -z
 # the preshape: fingers 1 and 2 turn about the palm normal (coupled), 0 .. pi

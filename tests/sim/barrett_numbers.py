@@ -1,6 +1,7 @@
-"""The BarrettHand BH8-282's kinematics: where its fingertips are, and where the closing
-hand's fingertips meet (the grasp centre of docs/contracts.md). Its URDF and its description
-(``assets/hands/barrett_bh8_282/``) are what the trial simulates; these numbers are the URDF's."""
+"""The BarrettHand BH8-282's kinematics for the tests: where its fingertips are, and where the
+closing hand's fingertips meet (the grasp centre of docs/contracts.md). Its URDF and its
+description (``src/graspstudy/assets/hands/barrett_bh8_282/``) are what the trial simulates;
+these numbers are the URDF's, typed again so that the tests hold the URDF to them."""
 
 from __future__ import annotations
 
