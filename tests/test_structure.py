@@ -25,7 +25,7 @@ def test_the_contract_names_every_subpackage():
     named = {name.strip() for layer in layers for name in layer.split("|")}
     package = ROOT / "src" / "graspstudy"
     subpackages = {f"graspstudy.{p.parent.name}" for p in package.glob("*/__init__.py")}
-    assert subpackages | {"graspstudy.cli"} == named
+    assert subpackages == named
 
 
 def test_importing_the_package_or_the_config_loads_no_heavy_library():

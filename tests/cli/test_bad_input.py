@@ -112,7 +112,7 @@ def test_a_corrupt_object_json_names_it(tmp_path, capsys):
 
 
 def test_record_ids_without_recorded_name_the_file(tmp_path, capsys):
-    from graspstudy.cli import _read_ids
+    from graspstudy.cli.registry import _read_ids
 
     path = tmp_path / "ids.json"
     path.write_text(json.dumps({"labeled": [1, 2]}))

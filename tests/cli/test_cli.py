@@ -12,7 +12,7 @@ from graspstudy.cli import main
 
 def test_help_runs_as_a_command():
     out = subprocess.run(
-        [sys.executable, "-m", "graspstudy.cli", "--help"],
+        [sys.executable, "-m", "graspstudy", "--help"],
         capture_output=True,
         text=True,
         check=True,
@@ -129,3 +129,10 @@ def test_every_command_runs_its_own_handler():
 
     for name, _, _, _, handler in COMMANDS:
         assert handler.__name__ == "_" + name.replace("-", "_"), name
+
+
+def test_help_lists_the_subcommands_section_by_section():
+    from graspstudy.cli.registry import SECTIONS, ordered_commands
+
+    sections = [handler.__module__.rpartition(".")[2] for *_, handler in ordered_commands()]
+    assert sections == sorted(sections, key=SECTIONS.index) and set(sections) == set(SECTIONS)
