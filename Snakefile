@@ -1,10 +1,11 @@
 # graspstudy: the study as a Snakemake workflow. Stages live in workflow/rules/*.smk.
 import os
+import sys
 
 from snakemake.utils import min_version
 
 from graspstudy.base.io import lock_folder
-from graspstudy.study.config import checked_config_or_stop
+from graspstudy.study.config import analyses_on, checked_config_or_stop
 from snakemake.exceptions import WorkflowError
 
 min_version("9.0")
@@ -28,6 +29,7 @@ config.update(
 # one run at a time writes a results folder, whatever its working directory (Snakemake locks
 # only that): the lock is held until this process ends; --nolock takes neither
 onstart:
+    print(analyses_on(config), file=sys.stderr)  # a config of one's own: what it turned on
     if workflow.execution_settings.lock:
         try:
             lock_folder(config["results"])

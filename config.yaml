@@ -39,7 +39,7 @@ simulation:
   # about 0.005 mm (Barrett's WAM accuracy and repeatability study), so the error is where
   # the pose comes from, the stereo ECV descriptors (1.5 mm, 3 degrees above) and the hand-eye
   # calibration: 3 mm per axis, 0.05 rad (3 degrees) about each tool axis, a 10 % log-normal
-  # spread of the pads' friction (README, "Execution noise")
+  # spread of the pads' friction (docs/robot.md, "Execution noise")
   noise: {position_sigma: 0.003, rotation_sigma: 0.05, friction_sigma: 0.1}
 labels:
   chunks: 8                    # parallel labeling jobs per object
@@ -73,7 +73,7 @@ study:
   # beyond the paper, for every model that queries by its model (the main curves only):
   # information density, uncertainty x (mean kernel to the unlabeled set)^beta (beta 0.25:
   # the lowest mean validation error of KLR's density curves in a sweep over 0, 0.25, 0.5,
-  # 1, 2, 4 on the smoke scale and over 0 to 2 on this one; README "Query strategies"), and
+  # 1, 2, 4 on the smoke scale and over 0 to 2 on this one; docs/findings.md, "beta"), and
   # a family of 5 grasps a round (one robot session): random batches, the 5 most uncertain,
   # a diverse (kernel k-center) batch
   query_strategies: [density]
@@ -124,7 +124,7 @@ onpolicy:
     n_neighbors: 30            # K of the paper's Fig. 3
     epsilon: 0.001
     # beyond the paper: the new strategy that reaches random sampling's error in the fewest
-    # rounds offline (README "Query strategies"), 3 rounds of 5, tested against RS likewise
+    # rounds offline (docs/findings.md, the query strategies), 3 rounds of 5, tested against RS likewise
     challenger: diverse_b5
 
 # The initial models of 4 realizations (one per fold) solved by both solvers (newton and

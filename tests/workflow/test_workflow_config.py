@@ -437,3 +437,15 @@ def test_a_bad_hand_stops_the_run_with_one_config_prefix():
     with pytest.raises(WorkflowError) as stop:
         checked_config_or_stop({**_default(), "hand": {"file": "no_hand.yaml"}}, SCHEMA)
     assert str(stop.value).startswith("config: hand.file: no_hand.yaml: no such file")
+
+
+def test_a_run_says_which_analyses_its_config_turns_on():
+    from graspstudy.study.config import analyses_on
+
+    default = analyses_on(
+        checked_config(yaml.safe_load((ROOT / "config.yaml").read_text()), SCHEMA)
+    )
+    assert "robust labels x5" in default and "on-policy watering_can" in default
+    own = analyses_on(checked_config({"objects": {"mug": {}}}, SCHEMA))
+    assert own.startswith("graspstudy: 1 object;") and "robust labels off" in own
+    assert "models klr, ssklr, selftraining;" in own and "on-policy off" in own

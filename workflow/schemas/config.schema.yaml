@@ -249,7 +249,7 @@ properties:
           beyond the paper, main curves only, for every model that queries by its model (not
           ssklr_sum and LabelSpreading): density, uncertainty times representativeness (the
           mean kernel to the unlabeled set) to the power study.density_beta
-      density_beta: {type: number, minimum: 0, default: 0.25, description: "information density's power of representativeness (0: uncertainty sampling; 0.25 from the sweep in the README)"}
+      density_beta: {type: number, minimum: 0, default: 0.25, description: "information density's power of representativeness (0: uncertainty sampling; 0.25 from the sweep in docs/findings.md, \"beta\")"}
       batch_size:
         type: integer
         minimum: 1

@@ -415,3 +415,26 @@ def checked_config_or_stop(config: dict, schema_path, memory_mb: int | None = No
         return config
     except ValueError as error:
         raise WorkflowError(f"config: {error}") from None
+
+
+def analyses_on(config: dict) -> str:
+    """Which of the study's analyses a completed ``config`` runs, in one line: what a run
+    says as it starts (a config of one's own runs the schema's defaults for every key it
+    does not set, a smaller study than config.yaml's)."""
+    study, labels, engines = config["study"], config["labels"], config["engines"]
+    robust = labels.get("robust")
+    parts = [
+        f"offline {', '.join(study['offline']) or 'none'}",
+        f"models {', '.join(study['models'])}",
+        f"strategies {', '.join(study['strategies'] + study['query_strategies'])}"
+        + (f", batches of {study['batch_size']}" if study["batch_size"] > 1 else ""),
+        f"robust labels {'x' + str(robust['trials']) if robust else 'off'}",
+        f"second engine {', '.join(engines['objects']) or 'off'}",
+        f"on-policy {', '.join(config['onpolicy']['objects']) or 'off'}",
+        f"replicates {study['replicates']}",
+        f"wider grid {', '.join(study['wide_grid']['models']) or 'off'}",
+        f"unlabeled sizes {', '.join(map(str, study['unlabeled_sizes'])) or 'off'}",
+        f"soft-label noise {', '.join(map(str, study['soft_label_noise'])) or 'off'}",
+    ]
+    n = len(config["objects"])
+    return f"graspstudy: {n} object{'s' * (n != 1)}; " + "; ".join(parts)
