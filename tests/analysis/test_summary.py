@@ -199,3 +199,35 @@ def test_a_choice_at_the_grids_edge_is_flagged():
     assert grid_edges({"n_neighbors": 20, "epsilon": 1e-4}, grid) == "epsilon=low"
     assert grid_edges({"n_neighbors": 20, "epsilon": 1e-3}, grid) == ""
     assert grid_edges({"epsilon": 1e-3}, [{"epsilon": 1e-3}]) == ""  # one value: no edge
+
+
+def test_the_long_summary_holds_every_stepped_value_once():
+    from graspstudy.analysis.summary import summary_long
+
+    wide = pd.DataFrame(
+        {
+            "object": ["paddle", "paddle"],
+            "kernel": ["geodesic", "geodesic"],
+            "model": ["klr", "ssklr"],
+            "strategy": ["random", "random"],
+            "error_mean@0": [0.4, 0.3],
+            "error_mean@50": [0.2, 0.25],
+            "diff_vs_klr@0": [np.nan, -0.1],
+            "samples_to_10%_error": [12.0, np.nan],  # no step: the wide table's alone
+        }
+    )
+    long = summary_long(wide)
+    assert list(long.columns) == [
+        "object",
+        "kernel",
+        "model",
+        "strategy",
+        "quantity",
+        "step",
+        "value",
+    ]
+    assert len(long) == 5  # the NaN comparison of KLR with itself is no row
+    row = long[(long["model"] == "ssklr") & (long["quantity"] == "diff_vs_klr")]
+    assert row["step"].tolist() == [0] and row["value"].tolist() == [-0.1]
+    back = long.pivot_table(index="model", columns=["quantity", "step"], values="value")
+    assert back.loc["klr", ("error_mean", 50)] == 0.2

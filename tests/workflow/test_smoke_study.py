@@ -124,6 +124,9 @@ def test_every_output_exists_and_is_well_formed(study):
     # the forest across objects
     assert len(figures) == 18 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
+    summary, long = (pd.read_csv(results / f"{name}.csv") for name in ("summary", "summary_long"))
+    stepped = summary[[c for c in summary.columns if "@" in c]]
+    assert len(long) == stepped.notna().sum().sum()  # every value of the wide table once
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
     assert check["agree"].all() and set(check["model"]) == readings

@@ -24,6 +24,7 @@ rule aggregate:
         statistics="<results>/curve_statistics.parquet",
         summary=report("<results>/summary.csv", caption="../report/summary.rst",
                        category="Summary"),
+        long="<results>/summary_long.csv",
     log:
         "<results>/logs/aggregate.log",
     benchmark:
@@ -37,7 +38,7 @@ rule aggregate:
     shell:
         "graspstudy aggregate {output.statistics:q} {output.summary:q} {input.curves:q} "
         "--selections {input.selections:q} --datasets {input.datasets:q} "
-        "--labels {input.labels:q} > {log:q} 2>&1"
+        "--labels {input.labels:q} --long {output.long:q} > {log:q} 2>&1"
 
 
 rule soft_label_quality:

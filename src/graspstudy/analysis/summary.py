@@ -439,3 +439,16 @@ def stack_objects(tables: dict) -> pd.DataFrame:
     )
     table.insert(0, "object", table.pop("object"))
     return table
+
+
+def summary_long(summary: pd.DataFrame) -> pd.DataFrame:
+    """``summary``'s values at the checkpoints as a tidy table: one row per row of the
+    summary (its object, kernel, model, strategy), quantity (a column of the summary less its
+    ``@step``, e.g. ``diff_test_auc_vs_klr``) and step, beside the wide table."""
+    keys = [c for c in ("object", "kernel", "model", "strategy") if c in summary.columns]
+    stepped = [c for c in summary.columns if "@" in c]
+    long = summary.melt(id_vars=keys, value_vars=stepped, var_name="column")
+    long = long.dropna(subset=["value"])
+    long[["quantity", "step"]] = long["column"].str.rsplit("@", n=1, expand=True)
+    long["step"] = long["step"].astype(int)
+    return long[[*keys, "quantity", "step", "value"]].reset_index(drop=True)

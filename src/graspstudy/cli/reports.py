@@ -188,6 +188,7 @@ def _soft_label_figures(args) -> None:
         help="each object's dataset.json: the constant predictors' reference rows",
     ),
     arg("--labels", type=Path, nargs="*", default=[], help="each object's labels.parquet"),
+    arg("--long", type=Path, help="summary_long.csv: the summary as one row a value and step"),
 )
 def _aggregate(args) -> None:
     import pandas as pd
@@ -197,6 +198,7 @@ def _aggregate(args) -> None:
         constant_predictors,
         curve_statistics,
         read_curves,
+        summary_long,
         summary_table,
     )
     from ..base.io import write_csv, write_parquet
@@ -208,7 +210,10 @@ def _aggregate(args) -> None:
         constants = constant_predictors(args.datasets, args.labels, steps)
         stats = pd.concat([stats, constants], ignore_index=True)
     write_parquet(stats, args.statistics)
-    write_csv(add_selections(summary_table(stats, curves), args.selections), args.summary)
+    summary = add_selections(summary_table(stats, curves), args.selections)
+    write_csv(summary, args.summary)
+    if args.long:
+        write_csv(summary_long(summary), args.long)
     print(f"{len(curves)} curve rows from {len(args.curves)} files")
 
 
