@@ -102,3 +102,43 @@ def hands_markdown(agreement: pd.DataFrame, shares: pd.DataFrame, title: str) ->
             )
         lines.append("")
     return "\n".join(lines)
+
+
+def compare_hands(names, folders, objects, seed, title):
+    """(agreement, confusions, the page) of two runs' labels of the same grasps of
+    ``objects``, one run per hand (``names``, their results ``folders``): each grasp's
+    approach and chord class from the object, the pairs of labels, their agreement, the
+    outcome shares and the confusion of outcomes. Runs whose hypotheses differ are refused."""
+    from ..base.grasps import GRASP_COLUMNS
+    from ..base.io import read_table
+    from ..geometry.approach import approach_class, closing_thickness
+    from ..geometry.objects import GraspObject
+    from .engines import engine_confusion
+
+    (first, second), (first_dir, second_dir) = names, folders
+    agreements, shares, confusions = [], [], []
+    for name in objects:
+        hypotheses = read_table(first_dir / name / "hypotheses.parquet", ("id", *GRASP_COLUMNS))
+        other = read_table(second_dir / name / "hypotheses.parquet", ("id", *GRASP_COLUMNS))
+        if not hypotheses[["id", *GRASP_COLUMNS]].equals(other[["id", *GRASP_COLUMNS]]):
+            raise ValueError(f"{name}: the two runs' hypotheses differ: not the same grasps")
+        mesh = GraspObject.load(first_dir / name / "object.json").mesh
+        poses = hypotheses[list(GRASP_COLUMNS)]
+        kinds = pd.DataFrame(
+            {
+                "id": hypotheses["id"],
+                "approach": approach_class(mesh, poses),
+                "chord": chord_class(closing_thickness(mesh, poses)),
+            }
+        )
+        pairs = paired_hands(
+            read_table(first_dir / name / "labels.parquet", ("id", "success", "outcome")),
+            read_table(second_dir / name / "labels.parquet", ("id", "success", "outcome")),
+            kinds,
+        )
+        agreements.append(hand_agreement(pairs, name, (first, second), seed))
+        shares.append(outcome_shares(pairs, name, (first, second)))
+        confusions.append(engine_confusion(pairs, name))
+    agreement = pd.concat(agreements, ignore_index=True)
+    page = hands_markdown(agreement, pd.concat(shares, ignore_index=True), title)
+    return agreement, pd.concat(confusions, ignore_index=True), page

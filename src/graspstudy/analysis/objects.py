@@ -326,3 +326,35 @@ def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
             f"{r['accuracy']:.3f} | {gaps} |"
         )
     return "\n".join(lines) + "\n"
+
+
+def objects_forest(tables, runs, summaries=(), soft_labels=(), learnability=()):
+    """(the across-objects table, its page) of several runs' ``objects.csv`` tables: their
+    objects' effects (each object in one run only), the page of their comparisons, and
+    under it each run's headline (``summaries``: summary.csv), soft-label mass
+    (``soft_labels``) and learnability (``learnability``: learnability.csv). ``runs``: a
+    name for each table (then each learnability table), else its path."""
+    from ..base.io import read_table
+    from .learnability import learnability_markdown
+
+    frames = [read_table(path, EFFECT_COLUMNS) for path in tables]
+    effects = pd.concat([t[t["object"] != POOLED] for t in frames], ignore_index=True)
+    duplicated = effects.duplicated(["object", "metric", "comparison", "added"])
+    if duplicated.any():
+        raise ValueError(f"object {effects['object'][duplicated].iloc[0]!r} is in two tables")
+    table = objects_table(effects)
+
+    def named(paths, offset=0):
+        return [runs[offset + k] if offset + k < len(runs) else str(p) for k, p in enumerate(paths)]
+
+    page = objects_markdown(table, named(tables))
+    for path, name in zip(summaries, named(summaries)):
+        page += "\n" + headline_markdown(read_table(path, ("object", "model")), name)
+    if soft_labels:
+        soft = pd.concat(
+            [read_table(path, ("object", "step", "mass_ratio")) for path in soft_labels]
+        )
+        page += "\n" + soft_label_markdown(soft_label_mass(soft, table), named(soft_labels))
+    for path, name in zip(learnability, named(learnability, len(tables))):
+        page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")), name)
+    return table, page

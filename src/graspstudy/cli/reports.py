@@ -372,49 +372,16 @@ def _objects_summary(args) -> None:
     ),
 )
 def _objects_forest(args) -> None:
-    import pandas as pd
-
-    from ..analysis.objects import (
-        EFFECT_COLUMNS,
-        POOLED,
-        headline_markdown,
-        objects_markdown,
-        objects_table,
-    )
-    from ..base.io import atomic_output, read_table, write_csv
+    from ..analysis.objects import objects_forest
+    from ..base.io import atomic_output, write_csv
     from ..plots.objects import plot_objects_forest
 
-    tables = [read_table(path, EFFECT_COLUMNS) for path in args.tables]
-    effects = pd.concat([t[t["object"] != POOLED] for t in tables], ignore_index=True)
-    duplicated = effects.duplicated(["object", "metric", "comparison", "added"])
-    if duplicated.any():
-        raise ValueError(f"object {effects['object'][duplicated].iloc[0]!r} is in two tables")
-    table = objects_table(effects)
+    table, page = objects_forest(
+        args.tables, args.runs, args.summaries, args.soft_labels, args.learnability
+    )
     if args.output:
         write_csv(table, args.output)
     if args.markdown:
-        from ..analysis.learnability import learnability_markdown
-
-        def named(paths, offset=0):
-            return [
-                args.runs[offset + k] if offset + k < len(args.runs) else str(p)
-                for k, p in enumerate(paths)
-            ]
-
-        page = objects_markdown(table, named(args.tables))
-        for path, name in zip(args.summaries, named(args.summaries)):
-            page += "\n" + headline_markdown(read_table(path, ("object", "model")), name)
-        if args.soft_labels:
-            from ..analysis.objects import soft_label_markdown, soft_label_mass
-
-            soft = pd.concat(
-                [read_table(path, ("object", "step", "mass_ratio")) for path in args.soft_labels]
-            )
-            page += "\n" + soft_label_markdown(
-                soft_label_mass(soft, table), named(args.soft_labels)
-            )
-        for path, name in zip(args.learnability, named(args.learnability, len(args.tables))):
-            page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")), name)
         with atomic_output(args.markdown) as tmp:
             tmp.write_text(page)
     plot_objects_forest(table, args.figure)
@@ -588,55 +555,19 @@ def _claims_compare(args) -> None:
     arg("--title", default="Two hands on the same hypotheses"),
 )
 def _hands_compare(args) -> None:
-    import pandas as pd
-
-    from ..analysis.engines import engine_confusion
-    from ..analysis.hands import (
-        chord_class,
-        hand_agreement,
-        hands_markdown,
-        outcome_shares,
-        paired_hands,
-    )
-    from ..base.grasps import GRASP_COLUMNS
-    from ..base.io import atomic_output, read_table, write_csv
-    from ..geometry.approach import approach_class, closing_thickness
-    from ..geometry.objects import GraspObject
+    from ..analysis.hands import compare_hands
+    from ..base.io import atomic_output, write_csv
 
     (first, first_dir), (second, second_dir) = args.runs
-    agreements, shares, confusions = [], [], []
-    for name in args.objects:
-        hypotheses = read_table(first_dir / name / "hypotheses.parquet", ("id", *GRASP_COLUMNS))
-        other = read_table(second_dir / name / "hypotheses.parquet", ("id", *GRASP_COLUMNS))
-        if not hypotheses[["id", *GRASP_COLUMNS]].equals(other[["id", *GRASP_COLUMNS]]):
-            raise ValueError(f"{name}: the two runs' hypotheses differ: not the same grasps")
-        mesh = GraspObject.load(first_dir / name / "object.json").mesh
-        poses = hypotheses[list(GRASP_COLUMNS)]
-        kinds = pd.DataFrame(
-            {
-                "id": hypotheses["id"],
-                "approach": approach_class(mesh, poses),
-                "chord": chord_class(closing_thickness(mesh, poses)),
-            }
-        )
-        pairs = paired_hands(
-            read_table(first_dir / name / "labels.parquet", ("id", "success", "outcome")),
-            read_table(second_dir / name / "labels.parquet", ("id", "success", "outcome")),
-            kinds,
-        )
-        agreements.append(hand_agreement(pairs, name, (first, second), args.seed))
-        shares.append(outcome_shares(pairs, name, (first, second)))
-        confusions.append(engine_confusion(pairs, name))
-    agreement = pd.concat(agreements, ignore_index=True)
-    page = hands_markdown(agreement, pd.concat(shares, ignore_index=True), args.title)
+    agreement, confusions, page = compare_hands(
+        (first, second), (first_dir, second_dir), args.objects, args.seed, args.title
+    )
     if args.table:
         write_csv(agreement, args.table)
     if args.figure:
         from ..plots.engines import plot_engine_agreement
 
-        plot_engine_agreement(
-            agreement, pd.concat(confusions, ignore_index=True), args.figure, labelers="hand"
-        )
+        plot_engine_agreement(agreement, confusions, args.figure, labelers="hand")
     with atomic_output(args.output) as tmp:
         tmp.write_text(page)
     print(f"{first} and {second} on {len(args.objects)} objects in {args.output}")
