@@ -10,7 +10,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from runner import ROOT, snakemake
+
+from graspstudy.study.config import checked_config
+from graspstudy.study.plan import StudyPlan
 
 # Snakemake runs: not in `make test-fast`. One worker runs these tests (they change the
 # shared study: one removes an intermediate and reruns); the SLURM test runs on another.
@@ -72,10 +76,11 @@ def test_every_output_exists_and_is_well_formed(study):
     )
     assert set(consistent["step"]) == {0}  # study.random_at_checkpoints
     summary = pd.read_csv(results / "summary.csv")
-    # 5 models x 2 strategies and 2 new ones (density, diverse_b2), the summed SSKLR's and
-    # LabelSpreading's 3 (random), the GP's 2, 2 chordal (random), the ablation at 0 and 30 %
-    # and its variant (random), and the 2 constant predictors
-    assert len(summary) == 5 * (2 + 2) + 3 + 2 + 2 + 2 + 1 + 2
+    # a row per curve the plan runs (main, chordal, the soft-label ablation), and the two
+    # constant predictors of each offline object
+    schema = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+    plan = StudyPlan(checked_config(yaml.safe_load(Path(SMOKE).read_text()), schema))
+    assert len(summary) == len(plan.study_curves()) + 2 * len(plan.offline)
     models = ~summary["model"].str.startswith("constant_")
     assert summary.loc[models, "error_mean@0"].between(0, 1).all()
     constant = summary[summary["model"] == "constant_test_prior"].iloc[0]

@@ -5,13 +5,14 @@ import os
 import shlex
 from types import SimpleNamespace
 
-from graspstudy.base.names import PAPER_FIGURES, noise_curve
+from graspstudy.base.names import PAPER_FIGURES
 from graspstudy.learn.models import MODELS
-from graspstudy.learn.query import batch_name, strategy_pattern
+from graspstudy.learn.query import strategy_pattern
 from graspstudy.base.seeds import derive_seed
 from graspstudy.sim.hand import hand_of
 from graspstudy.study.config import grasp_file_of, job_memory_mb
 from graspstudy.study.dataset import realization_jobs
+from graspstudy.study.plan import StudyPlan
 
 OBJECTS = list(config["objects"])
 
@@ -104,6 +105,13 @@ def figure_files(name, caption, category, **wildcards):
 STUDY = config["study"]
 ONPOLICY = config["onpolicy"]
 OFFLINE = STUDY["offline"]
+
+# which model runs which strategy, the curve files, the family jobs: graspstudy.study.plan
+PLAN = StudyPlan(config)
+model_strategies = PLAN.model_strategies
+family_strategies = PLAN.family_strategies
+study_curves = PLAN.study_curves
+curve_families = PLAN.curve_families
 PAPER_FIGURE_NAMES = list(PAPER_FIGURES)
 
 
@@ -186,37 +194,13 @@ def curve_params(extra=main_curve_options, seed=None):
 # models whose curves are also run with the chordal kernel (the kernel comparison), with
 # random sampling: its queries do not depend on the kernel, so the kernel is the only
 # difference (uncertainty sampling would query other grasps with the other kernel)
-KERNEL_MODELS = STUDY.get("kernel_comparison", [])
-
-
-# the soft-label ablation's noise rates (percent); its curves use random sampling
-SOFT_LABEL_NOISE = STUDY.get("soft_label_noise", []) if "ssklr" in STUDY["models"] else []
-# and its variants that flip one anchored class, or correct the class prior
-SOFT_LABEL_VARIANTS = (STUDY.get("soft_label_variants", []) if "ssklr" in STUDY["models"]
-                       else [])
+KERNEL_MODELS = PLAN.kernel_models
+# the soft-label ablation's noise rates (percent) and variants (one anchored class flipped,
+# or the class prior corrected); their curves use random sampling
+SOFT_LABEL_NOISE = PLAN.soft_label_noise
+SOFT_LABEL_VARIANTS = PLAN.soft_label_variants
 # models beyond KLR and SSKLR whose readings of eq. (1) and (3) get their own figure
 READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_sum", "ssklr_sum")]
-
-
-# beyond the paper: density and the batch family (study.batch_size), for the models that
-# query by their model
-BATCH_SIZE = STUDY["batch_size"]
-NEW_STRATEGIES = STUDY["query_strategies"] + (
-    [batch_name(s, BATCH_SIZE) for s in STUDY["batch_strategies"]] if BATCH_SIZE > 1 else [])
-
-
-def model_strategies():
-    """(model, strategy) of the main curves: random sampling only for the models whose spec
-    says checkpoints_only, the paper's strategies only where it says paper_strategies_only
-    (graspstudy.learn.models); the new strategies for the others."""
-    return [(m, s) for m in STUDY["models"] for s in STUDY["strategies"] + NEW_STRATEGIES
-            if (not MODELS[m].checkpoints_only or s == "random")
-            and (not MODELS[m].paper_strategies_only or s in STUDY["strategies"])]
-
-
-def family_strategies(model):
-    """The main curves' strategies of ``model``, in the order of ``model_strategies``."""
-    return [s for m, s in model_strategies() if m == model]
 
 
 def family_commands(strategies, model=None, seed=None, predictions=True):
@@ -272,17 +256,6 @@ def curve_predictions(wildcards):
 
 # models with the honest nested selection beside the paper's
 NESTED_MODELS = [m for m in STUDY["models"] if m in STUDY["nested_selection"]]
-
-
-def study_curves():
-    return [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
-            for m, s in model_strategies()] + \
-        expand("<results>/{object}/curves/{model}_random_chordal.parquet", object=OFFLINE,
-               model=KERNEL_MODELS) + \
-        [f"<results>/{o}/curves/{noise_curve(n)}_random.parquet" for o in OFFLINE
-         for n in SOFT_LABEL_NOISE] + \
-        expand("<results>/{object}/curves/ssklr_{variant}_random.parquet", object=OFFLINE,
-               variant=SOFT_LABEL_VARIANTS)
 
 
 # the wider grid (workflow/rules/wide_grid.smk): its models, its bandwidth multipliers (as
@@ -428,16 +401,6 @@ def replicate_curves(objects=OFFLINE):
 
 # the comparison across objects (workflow/rules/replicates.smk): its objects and their groups
 ACROSS = STUDY["across_objects"]
-
-
-def curve_families():
-    """(name, objects, model, strategies) of each family job of main curves (where a curve is
-    one job): every model's main curves on the offline objects, and the replicate models'
-    paper curves on the other objects compared across objects."""
-    families = [(m, OFFLINE, m, family_strategies(m)) for m in (STUDY["models"] if OFFLINE else [])]
-    others = [o for o in ACROSS if o not in OFFLINE]
-    return families + [(f"{m}_paper", others, m, STUDY["strategies"])
-                       for m in (REPLICATE_MODELS if others else [])]
 
 
 # the objects with a dataset (and its recordings and closure table): every object, but in a

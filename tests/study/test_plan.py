@@ -1,0 +1,46 @@
+"""The study's planning as Python: which model runs which strategy and which curve files the
+summary reads, asked without Snakemake; a registered model is planned with no file edited."""
+
+from pathlib import Path
+
+import yaml
+
+from graspstudy.learn import models
+from graspstudy.learn.estimators import KLR
+from graspstudy.study.config import checked_config
+from graspstudy.study.plan import StudyPlan
+
+ROOT = Path(__file__).parents[2]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def _smoke():
+    return checked_config(yaml.safe_load((ROOT / "tests" / "smoke.yaml").read_text()), SCHEMA)
+
+
+def test_the_smoke_plan_runs_each_model_with_the_strategies_its_spec_allows():
+    plan = StudyPlan(_smoke())
+    pairs = plan.model_strategies()
+    assert plan.family_strategies("klr") == ["random", "uncertainty", "density", "diverse_b2"]
+    for m in ("labelspreading", "labelspreading_knn", "ssklr_sum"):  # checkpoints only
+        assert plan.family_strategies(m) == ["random"]
+    assert plan.family_strategies("gaussian_process") == ["random", "uncertainty"]
+    assert len(pairs) == len(set(pairs)) == 5 * 4 + 3 + 2
+    curves = plan.study_curves()
+    assert "<results>/table_tennis_paddle/curves/ssklr_noise30_random.parquet" in curves
+    assert sum("_chordal" in c for c in curves) == 2
+    names = [name for name, *_ in plan.curve_families()]
+    assert names[: len(_smoke()["study"]["models"])] == _smoke()["study"]["models"]
+
+
+def test_a_registered_toy_model_is_planned_with_no_other_file_edited(monkeypatch):
+    toy = models.ModelSpec("toy", KLR, "toy KLR", "#000000", checkpoints_only=True)
+    registry = dict(models.MODELS)
+    models.register(toy, registry)
+    monkeypatch.setattr(models, "MODELS", registry)  # a test-only registry
+    config = _smoke()
+    config["study"]["models"] = [*config["study"]["models"], "toy"]
+    plan = StudyPlan(config)
+    assert plan.family_strategies("toy") == ["random"]  # its spec: checkpoints only
+    assert "<results>/table_tennis_paddle/curves/toy_random.parquet" in plan.study_curves()
+    assert ("toy", ["table_tennis_paddle"], "toy", ["random"]) in plan.curve_families()
