@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 from scipy.stats import t
 
-from graspstudy.analysis.objects import (
+from graspstudy.analysis.across_objects import (
     POOLED,
     object_effects,
     objects_table,

@@ -149,7 +149,7 @@ use rule claims as claims_replicates with:
 
 
 # Across objects: the headline comparisons per object over its replicates and pooled over the
-# objects of study.across_objects by random effects (graspstudy.analysis.objects).
+# objects of study.across_objects by random effects (graspstudy.analysis.across_objects).
 rule objects_summary:
     input:
         replicate_curves(ACROSS),

@@ -220,7 +220,7 @@ def headline_rst(
             "(``graspstudy.analysis.claims``):\n\n" + verdicts + "\n"
         )
     if objects is not None and len(objects):
-        from .objects import pooled_sentences
+        from .across_objects import pooled_sentences
 
         lines = "\n".join(f"- {line}." for line in pooled_sentences(objects, steps=(0, 10, 50)))
         text += (

@@ -131,7 +131,7 @@ def _stopping(args) -> None:
 )
 def _wide_grid_figure(args) -> None:
     from ..base.io import read_json
-    from ..plots.selection import plot_wide_grid
+    from ..plots.grid_profile import plot_wide_grid
 
     wide, paper = {}, {}
     for path in args.selections:
@@ -322,10 +322,10 @@ def _replicates(args) -> None:
     ),
 )
 def _objects_summary(args) -> None:
-    from ..analysis.objects import METRICS, object_effects, objects_table
+    from ..analysis.across_objects import METRICS, object_effects, objects_table
     from ..analysis.replicates import read_replicate_curves, replicate_means
     from ..base.io import write_csv
-    from ..plots.objects import plot_objects_forest
+    from ..plots.across_objects import plot_objects_forest
 
     means = replicate_means(read_replicate_curves(args.curves), METRICS)
     table = objects_table(object_effects(means, args.groups))
@@ -372,9 +372,9 @@ def _objects_summary(args) -> None:
     ),
 )
 def _objects_forest(args) -> None:
-    from ..analysis.objects import objects_forest
+    from ..analysis.across_objects import objects_forest
     from ..base.io import atomic_output, write_csv
-    from ..plots.objects import plot_objects_forest
+    from ..plots.across_objects import plot_objects_forest
 
     table, page = objects_forest(
         args.tables, args.runs, args.summaries, args.soft_labels, args.learnability

@@ -3,7 +3,6 @@ as scikit-learn estimators."""
 
 from __future__ import annotations
 
-import hashlib
 import warnings
 
 import numpy as np
@@ -14,8 +13,9 @@ from sklearn.utils.validation import check_is_fitted
 from ..base.grasps import as_grasp_rows
 from ..base.names import ROTATIONS, SOLVERS
 from .inputs import CLASSES, encode_labels, record_input, split_labeled
-from .kernels import ProjectedGram, bandwidths, joint_kernel
+from .kernels import bandwidths, joint_kernel
 from .lowrank import LowRankGram, solve_low_rank
+from .row_grams import ROW_GRAMS
 from .soft_labels import soft_labels
 from .solvers import DIRECT_SIZE, newton_steps, solve
 
@@ -67,7 +67,7 @@ class _KernelLogisticRegression(ClassifierMixin, BaseEstimator):
         if rank is None:
             # the projected Gram of the rows in a canonical order, cached: refits on the same
             # rows (a query loop, a grid search) skip the eigendecomposition
-            gram, position = _ROW_GRAMS.get(rows, self.sigma_s, self.sigma_r, self.rotation)
+            gram, position = ROW_GRAMS.get(rows, self.sigma_s, self.sigma_r, self.rotation)
             labeled, unlabeled = position[: len(X_l)], position[len(X_l) :]
         else:
             labeled, unlabeled = np.arange(len(X_l)), np.arange(len(X_l), len(rows))
@@ -481,40 +481,6 @@ class SelfTrainingKLR(_KernelLogisticRegression):
             self._fit(gram, train, targets / len(targets), self)
         self.pseudo_labeled_ = len(train) - len(labeled)
         return self
-
-
-class _RowGrams:
-    """The projected Gram of the last row set a model was fit on, for the next fit.
-
-    The rows are put in a canonical (lexicographic) order first, and the default bandwidths
-    are those of that order: a fit depends on the set of rows and which of them are
-    labeled, not on the order they come in, and a refit on the same rows in any order (an
-    active-learning loop passes the same pool every query, with one more label) reuses the
-    eigendecomposition instead of repeating it (seconds at a few thousand rows).
-    """
-
-    def __init__(self):
-        self.key, self.gram = None, None
-
-    def get(self, rows, sigma_s, sigma_r, rotation):
-        """(the Gram of ``rows`` in canonical order, each row's position in it)."""
-        order = np.lexsort(rows.T[::-1])
-        canonical = np.ascontiguousarray(rows[order])
-        position = np.empty(len(rows), dtype=int)
-        position[order] = np.arange(len(rows))
-        if sigma_s is None or sigma_r is None:
-            sigma_s, sigma_r = bandwidths(canonical, rotation)
-        digest = hashlib.sha256(canonical.tobytes()).hexdigest()
-        key = (digest, float(sigma_s), float(sigma_r), rotation)
-        if key != self.key:
-            self.key, self.gram = None, None  # one Gram at a time: it is n x n
-            K = joint_kernel(canonical, canonical, sigma_s, sigma_r, rotation)
-            self.gram = ProjectedGram.from_matrix(canonical, K, sigma_s, sigma_r, rotation, None)
-            self.key = key
-        return self.gram, position
-
-
-_ROW_GRAMS = _RowGrams()
 
 
 def _as_indices(index, size, name) -> np.ndarray:
