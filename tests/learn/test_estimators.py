@@ -116,3 +116,21 @@ def test_scikit_activeml_uncertainty_sampling_queries_our_grasp():
     clf = SklearnClassifier(SSKLR(1e-3, 20), classes=[-1, 1], include_unlabeled_samples=True)
     query = UncertaintySampling(method="entropy", random_state=0).query(rows, partial, clf)
     assert query.tolist() == [expected]
+
+
+@pytest.mark.parametrize("model", [KLR, SSKLR, SelfTrainingKLR])
+def test_the_docstring_documents_every_parameter_and_fitted_attribute(model):
+    import re
+
+    doc = model.__doc__
+    parameters = doc.split("Parameters\n    ----------")[1].split("Attributes\n")[0]
+    documented = set(re.findall(r"^    (\w+(?:, \w+)*)", parameters, re.M))
+    named = {name for line in documented for name in line.split(", ")}
+    assert named == set(model().get_params())
+    X, y = random_grasps(40, 3), None
+    y = smooth_labels(X)
+    fitted = model(epsilon=1e-2).fit(X, y, X_unlabeled=random_grasps(30, 4))
+    attributes = doc.split("Attributes\n    ----------")[1]
+    listed = {n for line in re.findall(r"^    (\w+_(?:, \w+_)*) :", attributes, re.M)
+              for n in line.split(", ")}  # fmt: skip
+    assert {a for a in vars(fitted) if a.endswith("_") and not a.startswith("_")} <= listed

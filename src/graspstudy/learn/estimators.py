@@ -268,6 +268,25 @@ class KLR(_KernelLogisticRegression):
     ``rank``: fit on rows with a Nyström factor of that rank instead of the exact kernel
     (``graspstudy.learn.lowrank``; its ``trace_error`` tells what it leaves out). Unlabeled rows
     given to ``fit`` or ``fit_indices`` are ignored.
+
+    Parameters
+    ----------
+    epsilon : float, default=1e-3
+        The regularizer's weight (eq. 1), chosen by the study's grid.
+    sigma_s, sigma_r : float or None, default=None
+        The joint kernel's position and rotation bandwidths (None: the training rows').
+    rotation : {"geodesic", "chordal"}, default="geodesic"
+        The kernel's rotation distance.
+    solver : {"newton", "clarabel"}, default="newton"
+        The certified Newton solver, or cvxpy/Clarabel.
+    tol : float, default=1e-13
+        The Newton solver's duality-gap tolerance.
+    max_iter : int, default=100
+        The Newton solver's iterations at most.
+    rank : int or None, default=None
+        A Nyström factor of this rank in place of the exact kernel (fits on rows).
+    likelihood : {"mean", "sum"}, default="mean"
+        The data term's form (above).
     """
 
     def __init__(
@@ -322,6 +341,17 @@ class SSKLR(_KernelLogisticRegression):
     ``unlabeled_weight`` (lambda): each soft-label mass of eq. (2) times lambda before the
     joint is normalized, the weight of the soft-labeled term against the labeled one
     (1 as printed; the wider grid's axis, ``graspstudy.study.selection.wide_grid``).
+
+    Parameters
+    ----------
+    epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter, rank, likelihood
+        As for :class:`KLR`.
+    n_neighbors : int, default=30
+        K, the unlabeled grasps each labeled grasp gives soft labels to (eq. 2).
+    marginal : {"paper", "consistent"}, default="paper"
+        The empirical marginal p_m of eq. (3) (above).
+    unlabeled_weight : float, default=1.0
+        lambda, the soft labels' weight against the labeled term.
     """
 
     uses_unlabeled = True
@@ -427,7 +457,17 @@ class SelfTrainingKLR(_KernelLogisticRegression):
     """Self-training KLR, the semi-supervised baseline of the paper's ref. [20]: fit KLR on
     the labeled grasps, then for ``rounds`` rounds add the ``per_round`` most confident
     unlabeled grasps of each class (with their predicted labels) and refit. The final model
-    is a KLR on labeled plus pseudo-labeled grasps (``pseudo_labeled_`` of them)."""
+    is a KLR on labeled plus pseudo-labeled grasps (``pseudo_labeled_`` of them).
+
+    Parameters
+    ----------
+    epsilon, sigma_s, sigma_r, rotation, solver, tol, max_iter
+        As for :class:`KLR`.
+    rounds : int, default=5
+        The self-training rounds at most.
+    per_round : int, default=10
+        The most confident unlabeled grasps of each class added a round.
+    """
 
     uses_unlabeled = True
 
@@ -497,3 +537,47 @@ def _as_indices(index, size, name) -> np.ndarray:
         row = int(np.flatnonzero(bad)[0])
         raise ValueError(f"{name}: index {index[row]} at position {row} is outside 0..{size - 1}")
     return index.astype(int)
+
+
+# what every fitted model of eq. (3) holds, in scikit-learn's style
+_FITTED = """
+    Attributes
+    ----------
+    classes_ : ndarray of shape (2,)
+        The labels, -1 (failure) and +1 (success).
+    alpha_ : ndarray or None
+        The dual weights of the training grasps (None for a low-rank fit: ``weights_``).
+    weights_ : ndarray
+        A low-rank fit's feature-space weights v, s(x) = phi(x) . v.
+    gram_ : ProjectedGram or LowRankGram
+        The Gram the model was fit on.
+    sigma_s_, sigma_r_ : float
+        The bandwidths used.
+    train_indices_ : ndarray
+        The Gram indices of the training grasps, labeled and unlabeled.
+    X_train_ : ndarray of shape (n, 7)
+        Those grasps' rows, for predictions on new rows (a fit on rows only).
+    c_ : ndarray
+        The data term's coefficients of those grasps.
+    objective_ : float
+        The maximized objective R of eq. (3).
+    duality_gap_ : float
+        The solution's duality gap, its certificate of optimality.
+    n_iter_ : int
+        The solver's iterations.
+    n_features_in_ : int
+        7: a grasp row's x, y, z, qw, qx, qy, qz.
+"""
+KLR.__doc__ += _FITTED
+SSKLR.__doc__ += (
+    _FITTED
+    + """    soft_joint_ : ndarray
+        The soft joint p_j of eq. (2) over the training grasps.
+"""
+)
+SelfTrainingKLR.__doc__ += (
+    _FITTED
+    + """    pseudo_labeled_ : int
+        The unlabeled grasps added with their predicted labels.
+"""
+)
