@@ -1,13 +1,7 @@
 import fcntl
 
 import pytest
-from helpers import random_grasps
 from runner import ROOT, snakemake
-
-
-@pytest.fixture
-def grasps():
-    return random_grasps
 
 
 @pytest.fixture(scope="session")

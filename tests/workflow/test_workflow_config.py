@@ -1,6 +1,7 @@
 """A bad config stops the workflow before any job, with one line naming the key."""
 
 import re
+import sys
 
 import pytest
 import yaml
@@ -256,13 +257,21 @@ def test_a_missing_mesh_stops_the_run_before_any_job(tmp_path):
     ],
 )
 def test_a_bad_object_sample_stops_the_run_before_any_job(tmp_path, entry, message):
+    import os
+
+    # a stand-in pybullet_data (the extra is not installed here): 12 random objects' folders
+    package = tmp_path / "standin" / "pybullet_data"
+    package.mkdir(parents=True)
+    data = tmp_path / "data"
+    for i in range(12):
+        (data / "random_urdfs" / f"{i:03d}").mkdir(parents=True)
+    (package / "__init__.py").write_text(f"def getDataPath():\n    return {str(data)!r}\n")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(package.parent), *sys.path])}
     config = tmp_path / "random.yaml"
     config.write_text(f"objects:\n  random: {entry}\nstudy:\n  offline: [random]\n")
-    run = snakemake(tmp_path, "--configfile", str(config))
+    run = snakemake(tmp_path, "--configfile", str(config), env=env)
     assert run.returncode != 0
-    output = run.stdout + run.stderr
-    # without pybullet installed the extra is named first
-    assert f"config: {message}" in output or "needs pybullet: pip install '.[objects]'" in output
+    assert f"config: {message}" in run.stdout + run.stderr
     assert not (tmp_path / "results").exists()
 
 
