@@ -3,6 +3,8 @@ whether every queried grasp is the same and how far the numbers moved.
 
     python benchmarks/compare_results.py BEFORE/results AFTER/results
     python benchmarks/compare_results.py BEFORE/results AFTER/results --contract [--report R.md]
+    python benchmarks/compare_results.py BEFORE/results AFTER/results \
+        --renamed-file epsilon=grasp_quality --renamed-column epsilon=ferrari_canny
 
 ``--contract`` checks the tolerance contract of a change that may move results within the
 solver's precision (docs/speed.md, "Equality across a change") and prints its report:
@@ -19,7 +21,10 @@ solver's precision (docs/speed.md, "Equality across a change") and prints its re
 
 Tables (Parquet, CSV) that differ are compared column by column: integer and text columns
 must be equal, float columns are reported by their largest absolute difference. JSON files
-are compared value by value the same way. Exit status 1 if a table's shape, an integer or
+are compared value by value the same way. A change that renames a file or a column says so
+(``--renamed-file``, ``--renamed-column OLD=NEW``: a part of before's file names, a part of
+before's column names between underscores); such a table counts as identical where its
+content is, once renamed. Exit status 1 if a table's shape, an integer or
 text column, or a queried grasp differs, or a number moved by more than --tolerance.
 """
 
@@ -283,6 +288,25 @@ def contract(before: Path, after: Path) -> tuple[list[str], list[str]]:
     return lines, failures
 
 
+def renaming(pairs: list[str]) -> list[tuple[str, str]]:
+    """``OLD=NEW`` pairs, each a whole part of a name (between ``_``, ``/`` or ``.``)."""
+    return [tuple(pair.split("=", 1)) for pair in pairs]
+
+
+def rename(name: str, renames) -> str:
+    for old, new in renames:
+        name = re.sub(rf"(?<![A-Za-z0-9]){re.escape(old)}(?![A-Za-z0-9])", new, name)
+    return name
+
+
+def read_renamed(path: Path, columns):
+    """A table or JSON document with its columns (keys) renamed."""
+    data = read(path)
+    if isinstance(data, pd.DataFrame):
+        return data.rename(columns=lambda c: rename(c, columns))
+    return data
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("before", type=Path)
@@ -290,7 +314,10 @@ def main():
     parser.add_argument("--tolerance", type=float, default=1e-9)
     parser.add_argument("--contract", action="store_true", help="check the tolerance contract")
     parser.add_argument("--report", type=Path, help="write the contract's report here too")
+    parser.add_argument("--renamed-file", action="append", default=[], metavar="OLD=NEW")
+    parser.add_argument("--renamed-column", action="append", default=[], metavar="OLD=NEW")
     args = parser.parse_args()
+    files, columns = renaming(args.renamed_file), renaming(args.renamed_column)
     if args.contract:
         lines, failures = contract(args.before, args.after)
         lines += ["", "## Failures" if failures else "The contract holds.", ""]
@@ -300,22 +327,32 @@ def main():
         if args.report is not None:
             args.report.write_text(text)
         sys.exit(1 if failures else 0)
-    before, after = outputs(args.before), outputs(args.after)
+    before = {Path(rename(str(p), files)): p for p in outputs(args.before)}
+    after = outputs(args.after)
     missing = sorted(set(before) ^ set(after))
     identical, moved, failed = 0, [], [f"{m}: in one run only" for m in missing]
+    renamed = []
     for relative in sorted(set(before) & set(after)):
-        a, b = args.before / relative, args.after / relative
+        a, b = args.before / before[relative], args.after / relative
         if a.read_bytes() == b.read_bytes():
             identical += 1
             continue
-        x, y = read(a), read(b)
+        x, y = read_renamed(a, columns), read(b)
+        same = x.equals(y) if isinstance(x, pd.DataFrame) else x == y
+        if same and (before[relative] != relative or columns):
+            identical += 1
+            renamed.append(f"  {before[relative]} -> {relative}: identical once renamed")
+            continue
         largest, other = (
             json_difference(x, y) if relative.suffix == ".json" else table_difference(x, y)
         )
         moved.append((str(relative), largest, other))
         if other or largest > args.tolerance:
             failed.append(f"{relative}: differs in {other or 'values'} (max |d| {largest:.2e})")
-    print(f"{identical} of {len(set(before) & set(after))} outputs byte-identical")
+    once = f" ({len(renamed)} of them once renamed)" if renamed else ""
+    print(f"{identical} of {len(set(before) & set(after))} outputs byte-identical{once}")
+    for line in renamed:
+        print(line)
     for name, largest, other in moved:
         note = f"; also {', '.join(other)}" if other else ""
         print(f"  {name}: every number within {largest:.2e}{note}")

@@ -1,5 +1,5 @@
 """What happens in the grasps where epsilon and the simulation disagree: each grasp of
-``results/epsilon_disagreements.csv`` replayed (the same trial as its label and its
+``results/grasp_quality_disagreements.csv`` replayed (the same trial as its label and its
 recording), printing, phase by phase, which hand parts touch the object.
 
     python benchmarks/explain_grasps.py [results] [config.yaml]
@@ -47,7 +47,7 @@ def line_spread(points) -> float:
 
 
 def explain(results: Path, config: dict) -> pd.DataFrame:
-    picks = pd.read_csv(results / "epsilon_disagreements.csv")
+    picks = pd.read_csv(results / "grasp_quality_disagreements.csv")
     params = check_sim_params(config.get("simulation") or {})
     configure_engine(params)  # as simulate_grasps does: the same trials as the labels
     rows = []
@@ -64,7 +64,7 @@ def explain(results: Path, config: dict) -> pd.DataFrame:
             # epsilon again at the end, where the object settled (its centre of mass moved)
             body = trial.scene.body
             centre = (body.entity_pose * body.cmass_local_pose).p
-            end_epsilon = ferrari_canny(
+            end_quality = ferrari_canny(
                 *trial.scene.contact_forces(), trial.mu, centre, obj.size_about_centre()
             )
             trace = trial.trace
@@ -86,13 +86,13 @@ def explain(results: Path, config: dict) -> pd.DataFrame:
                     "kind": pick.kind,
                     "id": pick.id,
                     "outcome": result["outcome"],
-                    "epsilon": round(result["epsilon"], 4),
+                    "ferrari_canny": round(result["ferrari_canny"], 4),
                     "after_close": "+".join(sorted(trace.after_close)),
                     "contacts": len(getattr(trial, "closing_points", [])),
                     "off_line_mm": round(
                         line_spread(getattr(trial, "closing_points", np.empty((0, 3)))), 2
                     ),
-                    "end_epsilon": round(end_epsilon, 4),
+                    "end_quality": round(end_quality, 4),
                     "time_held": round(result["time_held"], 2),
                     "phases": "; ".join(story),
                 }

@@ -17,7 +17,7 @@ _EXPORTS = {
     "geometry.descriptors": ("extract_descriptors",),
     "geometry.hypotheses": ("generate_hypotheses",),
     "geometry.objects": ("GraspObject", "load_object", "make_object", "object_names"),
-    "sim.quality": ("epsilon_quality", "ferrari_canny", "primitive_wrenches"),
+    "sim.quality": ("hull_ball_radius", "ferrari_canny", "primitive_wrenches"),
     "sim.trial": ("simulate_grasps", "robust_success"),
     "learn.ablation": ("OracleSoftLabelSSKLR",),
     "learn.estimators": ("KLR", "SSKLR", "SelfTrainingKLR"),

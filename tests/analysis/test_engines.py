@@ -18,14 +18,14 @@ PARAMS = {"lift_time": 0.35, "shake_time": 1.0}
 ENGINES = ("sapien", "mujoco")
 
 
-def _labels(outcomes, epsilon=None, time_held=None):
+def _labels(outcomes, quality=None, time_held=None):
     n = len(outcomes)
     return pd.DataFrame(
         {
             "id": np.arange(n),
             "success": [o == "held" for o in outcomes],
             "outcome": outcomes,
-            "epsilon": np.zeros(n) if epsilon is None else epsilon,
+            "ferrari_canny": np.zeros(n) if quality is None else quality,
             "time_held": np.full(n, 2.25) if time_held is None else time_held,
         }
     )
@@ -41,7 +41,7 @@ def _second(outcomes, **columns):
 
 
 def test_agreement_and_kappa_match_hand_counts():
-    first = _labels(["held"] * 6 + ["dropped"] * 4, epsilon=[0.1] * 5 + [0] * 5)
+    first = _labels(["held"] * 6 + ["dropped"] * 4, quality=[0.1] * 5 + [0] * 5)
     second = _second(["held"] * 4 + ["slipped"] * 2 + ["dropped"] * 3 + ["held"])
     pairs = paired_labels(first, second)
     table = engine_agreement(pairs, "box", ENGINES, seed=1)
@@ -79,10 +79,10 @@ def test_the_confusion_lists_every_outcome_pair():
 
 
 def test_mechanisms_follow_the_evidence_in_order():
-    first = _labels(["held", "held", "held", "held", "dropped"], epsilon=[0.2, 0.0, 0.2, 0.2, 0.2])
+    first = _labels(["held", "held", "held", "held", "dropped"], quality=[0.2, 0.0, 0.2, 0.2, 0.2])
     second = _second(
         ["no_contact", "dropped", "slipped", "dropped", "held"],
-        epsilon=[0, 0.1, 0.1, 0.1, 0.0],
+        quality=[0, 0.1, 0.1, 0.1, 0.0],
         time_held=[0, 0.5, 2.25, 0.2, 2.25],
     )
     pairs = paired_labels(first, second)

@@ -127,3 +127,51 @@ def test_small_p_values_keep_their_digits():
         3.5e-4
     )
     assert "Holm p = 3.5e-04." in headline_lines(table)[1]
+
+
+def claims():
+    row = {"object": "paddle", "measure": "validation error", "unit": "fold means"}
+    rows = [
+        {
+            **row,
+            "grid": "paper",
+            "paper": "SSKLR outperforms KLR at small l",
+            "setting": "0 added",
+            "estimate": 0.012,
+            "ci_low": -0.018,
+            "ci_high": 0.042,
+            "verdict": "inconclusive",
+            "evidence": "SSKLR - KLR over 20 realizations in 4 units",
+        },
+        {
+            **row,
+            "grid": "wide",
+            "paper": "SSKLR outperforms KLR at small l",
+            "setting": "0 added",
+            "estimate": -0.012,
+            "ci_low": -0.023,
+            "ci_high": -0.001,
+            "verdict": "confirmed",
+            "evidence": "SSKLR - KLR over 20 realizations in 4 units",
+        },
+    ]
+    return pd.DataFrame(rows)
+
+
+def test_the_landing_page_opens_on_the_verdicts_and_the_headline_figure(tmp_path):
+    from docutils.core import publish_parts
+
+    figure = tmp_path / "paddle_fig7_error_all.png"
+    figure.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(64))
+    text = headline_rst(summary(), claims=claims(), figure=figure)
+    titles = [line for k, line in enumerate(text.splitlines()[1:]) if set(line) == {"-"}]
+    assert len(titles) == 4  # verdicts, figure, headline, each claim with its evidence
+    assert text.index("Verdicts") < text.index("Headline figure") < text.index("\nHeadline\n")
+    assert "data:image/png;base64," in text
+    # one row per claim: the paper's grid's verdict and effect, the wider grid's verdict
+    table = text[text.index("Verdicts") : text.index("Headline figure")]
+    assert "**inconclusive**" in table and "+0.012 [-0.018, +0.042]" in table
+    assert "**confirmed**" in table and "-0.012" not in table
+    body = publish_parts(text, writer="html", settings_overrides={"halt_level": 2})["body"]
+    assert body.count("<table") == 2 and "<img" in body
+    assert "{{" not in text and "{%" not in text  # the report renders the page with Jinja

@@ -230,7 +230,7 @@ def test_engine_tables_of_another_object_or_count_are_refused(study_files, capsy
     (study_files / "can").mkdir()
     labels = pd.DataFrame(
         {"id": [0, 1], "success": [True, False], "outcome": ["held", "dropped"],
-         "epsilon": [0.1, 0.0], "time_held": [2.25, 0.5]}
+         "ferrari_canny": [0.1, 0.0], "time_held": [2.25, 0.5]}
     )  # fmt: skip
     labels.to_parquet(study_files / "paddle" / "labels.parquet")
     other = labels.assign(role="labeled", approach="top", engine="mujoco")

@@ -71,9 +71,9 @@ def test_a_noisy_execution_without_noise_is_the_nominal_label(box):
     poses = np.array([[0.0, 0, 0, 1, 0, 0, 0], [0.02, 0.01, 0, 1, 0, 0, 0]])
     nominal = simulate_grasps(box, poses, seed=2)
     noisy = simulate_grasps(box, poses, seed=2, execution=3)
-    # the same trial, bit for bit; only epsilon is left out of noisy executions
-    assert noisy.drop(columns="epsilon").equals(nominal.drop(columns="epsilon"))
-    assert noisy["epsilon"].isna().all()
+    # the same trial, bit for bit; only the Ferrari-Canny quality is left out of noisy executions
+    assert noisy.drop(columns="ferrari_canny").equals(nominal.drop(columns="ferrari_canny"))
+    assert noisy["ferrari_canny"].isna().all()
 
 
 def test_noisy_executions_differ_and_repeat(box):

@@ -53,7 +53,7 @@ def test_a_centred_grasp_on_a_small_box_holds_between_both_jaws(box, engine):
     )
     assert (result["outcome"] == "held").all()
     assert (result["contact_links"] == 2).all()  # the two jaws, not the hand's body
-    assert (result["epsilon"] > 0).all()  # two opposing pads with friction: force closure
+    assert (result["ferrari_canny"] > 0).all()  # two opposing pads with friction: force closure
     assert (result["displacement"] < 0.02).all()
 
 

@@ -1,4 +1,4 @@
-"""The Ferrari-Canny epsilon against hand computations and an independent optimisation."""
+"""The Ferrari-Canny quality against hand computations and an independent optimisation."""
 
 import numpy as np
 import pytest
@@ -9,22 +9,22 @@ from graspstudy import make_object, simulate_grasps
 from graspstudy.sim import trial as trial_module
 from graspstudy.sim.quality import (
     distinct_contacts,
-    epsilon_quality,
     ferrari_canny,
+    hull_ball_radius,
     primitive_wrenches,
     tangent_basis,
 )
 
 
-def test_epsilon_of_a_cross_polytope_and_a_cube():
+def test_quality_of_a_cross_polytope_and_a_cube():
     # the 12 points +-e_k: facets x . s = 1 with s in {-1, 1}^6, at 1 / sqrt(6) from 0
     cross = np.vstack([np.eye(6), -np.eye(6)])
-    assert epsilon_quality(cross) == pytest.approx(1 / np.sqrt(6))
+    assert hull_ball_radius(cross) == pytest.approx(1 / np.sqrt(6))
     # the cube [-1, 1]^6: facets at distance 1; shifted off the origin: 0.25 left
     cube = np.array(np.meshgrid(*[[-1.0, 1.0]] * 6)).reshape(6, -1).T
-    assert epsilon_quality(cube) == pytest.approx(1.0)
-    assert epsilon_quality(cube + [0.75, 0, 0, 0, 0, 0]) == pytest.approx(0.25)
-    assert epsilon_quality(cube + [1.5, 0, 0, 0, 0, 0]) == 0.0  # origin outside
+    assert hull_ball_radius(cube) == pytest.approx(1.0)
+    assert hull_ball_radius(cube + [0.75, 0, 0, 0, 0, 0]) == pytest.approx(0.25)
+    assert hull_ball_radius(cube + [1.5, 0, 0, 0, 0, 0]) == 0.0  # origin outside
 
 
 def test_primitive_wrenches_of_one_contact_by_hand():
@@ -82,14 +82,14 @@ def test_two_antipodal_point_contacts_have_no_force_closure():
     assert ferrari_canny(np.empty((0, 3)), np.empty((0, 3)), 1.0, np.zeros(3), 1.0) == 0.0
 
 
-def test_a_simulated_firm_grasp_has_a_positive_epsilon_and_a_miss_none():
+def test_a_simulated_firm_grasp_has_a_positive_quality_and_a_miss_none():
     box = make_object("box", extents=[0.05, 0.05, 0.05])
     from_above = Rotation.from_euler("x", np.pi).as_quat(scalar_first=True)
     result = simulate_grasps(box, np.array([[0, 0, 0, *from_above], [0.3, 0, 0, 1, 0, 0, 0]]))
     assert result["outcome"].tolist() == ["held", "no_contact"]
-    assert result["epsilon"][0] > 0.05 and result["epsilon"][1] == 0.0
+    assert result["ferrari_canny"][0] > 0.05 and result["ferrari_canny"][1] == 0.0
     noisy = simulate_grasps(box, np.array([[0, 0, 0, *from_above]]), execution=1)
-    assert np.isnan(noisy["epsilon"][0])  # noisy executions count successes only
+    assert np.isnan(noisy["ferrari_canny"][0])  # noisy executions count successes only
 
 
 def _moved(contacts, rotation, shift):
@@ -137,7 +137,7 @@ def test_repeated_contacts_count_once():
     assert len(distinct_contacts(points[:2], [[0, 0, 1.0], [1.0, 0, 0]])[0]) == 2
 
 
-def test_epsilon_does_not_depend_on_the_frame_of_synthetic_contacts():
+def test_quality_does_not_depend_on_the_frame_of_synthetic_contacts():
     """Sets whose world-axis pyramids gave frame-dependent epsilons: three fingers 120
     degrees apart, a two-finger pinch against the palm (2 + 1), and random contacts on a
     sphere about an off-centre centre of mass."""
@@ -155,7 +155,7 @@ def test_epsilon_does_not_depend_on_the_frame_of_synthetic_contacts():
     assert _assert_frame_invariant(sets) >= 5  # most of them close, so both cases are held
 
 
-def test_epsilon_does_not_depend_on_the_frame_of_simulated_contacts(monkeypatch):
+def test_quality_does_not_depend_on_the_frame_of_simulated_contacts(monkeypatch):
     """The contact sets of simulated grasps at the end of closing (PhysX's points, repeats
     included), moved rigidly."""
     contact_sets = []
@@ -175,23 +175,23 @@ def test_epsilon_does_not_depend_on_the_frame_of_simulated_contacts(monkeypatch)
     assert _assert_frame_invariant(contact_sets, rotations=10) >= 1
 
 
-def test_epsilon_agreement_counts_the_disagreements():
+def test_quality_agreement_counts_the_disagreements():
     import pandas as pd
 
-    from graspstudy.analysis.epsilon import epsilon_agreement
+    from graspstudy.analysis.grasp_quality import quality_agreement
 
     labels = pd.DataFrame(
         {
             "outcome": ["held", "held", "held", "dropped", "dropped", "no_contact"],
             "success": [True, True, True, False, False, False],
-            "epsilon": [0.0, 0.2, 0.4, 0.35, 0.0, 0.0],
+            "ferrari_canny": [0.0, 0.2, 0.4, 0.35, 0.0, 0.0],
         }
     )
-    row = epsilon_agreement(labels, "toy")
+    row = quality_agreement(labels, "toy")
     assert row["held_without_closure"] == pytest.approx(1 / 3)
-    assert row["large_epsilon"] == pytest.approx(0.3)  # median of the closed held: 0.2, 0.4
+    assert row["large_quality"] == pytest.approx(0.3)  # median of the closed held: 0.2, 0.4
     assert row["dropped_with_closure"] == pytest.approx(0.5)
-    assert row["dropped_with_large_epsilon"] == pytest.approx(0.5)  # 0.35 >= 0.3
+    assert row["dropped_with_large_quality"] == pytest.approx(0.5)  # 0.35 >= 0.3
     # AUC over the touched grasps (5): positives 0, .2, .4 against negatives .35, 0:
     # pairs won (ties 1/2): 0 vs .35 lost, 0 vs 0 half, .2 vs .35 lost, .2 vs 0 won,
     # .4 won twice -> 3.5 of 6

@@ -152,12 +152,12 @@ def test_the_outcome_panel_rounds_to_each_unit():
     assert "**rotation**: 0.123 rad (7.1 deg)" in text and "2.2500000" not in text
 
 
-def test_without_ferrari_canny_only_epsilon_changes(box):
+def test_without_ferrari_canny_only_its_column_changes(box):
     poses = np.array([_grasp([0, 0, 0]), _grasp([0.3, 0, 0]), _grasp([0.02, 0, 0.01])])
     full = simulate_grasps(box, poses, seed=3)
     bare = simulate_grasps(box, poses, seed=3, ferrari_canny=False)
-    assert bare.drop(columns="epsilon").equals(full.drop(columns="epsilon"))
-    assert full["epsilon"].iloc[0] > 0 and np.isnan(bare["epsilon"].iloc[0])
+    assert bare.drop(columns="ferrari_canny").equals(full.drop(columns="ferrari_canny"))
+    assert full["ferrari_canny"].iloc[0] > 0 and np.isnan(bare["ferrari_canny"].iloc[0])
 
 
 def test_labels_are_deterministic_and_independent_of_batching(box, engine):

@@ -3,6 +3,7 @@ summary reads, asked without Snakemake; a registered model is planned with no fi
 
 from pathlib import Path
 
+import pytest
 import yaml
 
 from graspstudy.learn import models
@@ -44,3 +45,23 @@ def test_a_registered_toy_model_is_planned_with_no_other_file_edited(monkeypatch
     assert plan.family_strategies("toy") == ["random"]  # its spec: checkpoints only
     assert "<results>/table_tennis_paddle/curves/toy_random.parquet" in plan.study_curves()
     assert ("toy", ["table_tennis_paddle"], "toy", ["random"]) in plan.curve_families()
+
+
+def test_the_report_lists_its_categories_in_reading_order():
+    import re
+
+    from graspstudy.study.plan import REPORT_CATEGORIES, report_category
+
+    rules = Path(__file__).parents[2] / "workflow" / "rules"
+    used = {
+        m
+        for f in rules.glob("*.smk")
+        for m in re.findall(r'report_category\("([^"]+)"\)', f.read_text())
+    }
+    assert used and used <= set(REPORT_CATEGORIES)
+    typed = [f.name for f in rules.glob("*.smk") if re.search(r'(?<!sub)category="', f.read_text())]
+    assert not typed  # every category goes through report_category
+    numbered = [report_category(name) for name in REPORT_CATEGORIES]
+    assert sorted(numbered) == numbered and numbered[0] == "01 Summary"
+    with pytest.raises(ValueError, match="not one of"):
+        report_category("Misc")

@@ -140,7 +140,7 @@ def test_the_edge_gap_says_how_much_an_edge_decides():
 
 
 def test_the_landscape_figure_profiles_each_axis():
-    from graspstudy.plots.selection import profile
+    from graspstudy.plots.grid_profile import profile
 
     grid = [
         {"bandwidth_scale": b, "epsilon": e, "mean_error": m, "std_error": 0.04}

@@ -125,7 +125,7 @@ def test_every_output_exists_and_is_well_formed(study):
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
-    # epsilon, strategies, stopping, the wider grid, the engines' agreement, learnability,
+    # the Ferrari-Canny quality, strategies, stopping, the wider grid, the engines' agreement, learnability,
     # the forest across objects
     assert len(figures) == 18 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
@@ -397,13 +397,13 @@ def test_calibration_scores_every_main_curve_against_p_success(study):
     assert (study / "results" / "figures" / "table_tennis_paddle_calibration.png").stat().st_size
 
 
-def test_epsilon_cross_check_per_object(study):
-    table = pd.read_csv(study / "results" / "epsilon.csv").set_index("object")
+def test_ferrari_canny_cross_check_per_object(study):
+    table = pd.read_csv(study / "results" / "grasp_quality.csv").set_index("object")
     assert set(table.index) == {"table_tennis_paddle", "watering_can"}
-    assert table["auc"].between(0.5, 1).all()  # epsilon says more than chance
+    assert table["auc"].between(0.5, 1).all()  # the quality says more than chance
     labels = pd.read_parquet(study / "results" / "table_tennis_paddle" / "labels.parquet")
-    assert (labels.loc[labels["outcome"] == "no_contact", "epsilon"] == 0).all()
-    assert (labels["epsilon"] >= 0).all()
+    assert (labels.loc[labels["outcome"] == "no_contact", "ferrari_canny"] == 0).all()
+    assert (labels["ferrari_canny"] >= 0).all()
 
 
 def test_recordings_verify(study):
@@ -422,7 +422,7 @@ def test_a_recordings_folder_has_an_index_of_its_grasps(study):
     labels = pd.read_parquet(folder.parent / "labels.parquet").set_index("id")
     # the recordings re-run the labeled grasps: the same outcomes as their labels
     assert (index["outcome"].to_numpy() == labels.loc[index["id"], "outcome"].to_numpy()).all()
-    assert {"success", "displacement", "time_held", "epsilon"} <= set(index.columns)
+    assert {"success", "displacement", "time_held", "ferrari_canny"} <= set(index.columns)
 
 
 def test_every_recording_of_the_study_has_its_own_id(study):

@@ -23,7 +23,7 @@ rule aggregate:
     output:
         statistics="<results>/curve_statistics.parquet",
         summary=report("<results>/summary.csv", caption="../report/summary.rst",
-                       category="Summary"),
+                       category=report_category("Summary")),
         long="<results>/summary_long.csv",
     log:
         "<results>/logs/aggregate.log",
@@ -79,7 +79,7 @@ rule solver_check:
                           model=config["solver_check"]["models"]),
     output:
         report("<results>/{object}/solver_check.csv", caption="../report/solver_check.rst",
-               category="Solver check"),
+               category=report_category("Solver check")),
     params:
         protocol=protocol_args(),
         seed=stage_seed("protocol"),
@@ -112,7 +112,7 @@ rule calibration:
         table="<results>/{object}/calibration.csv",
         reliability="<results>/{object}/reliability.csv",
         figure=report("<results>/figures/{object}_calibration.png",
-                      caption="../report/calibration.rst", category="Calibration",
+                      caption="../report/calibration.rst", category=report_category("Calibration"),
                       subcategory="{object}"),
     log:
         "<results>/logs/calibration/{object}.log",
@@ -137,8 +137,8 @@ rule query_strategies:
         [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE for m, s in model_strategies()],
     output:
         table=report("<results>/strategies.csv", caption="../report/strategies.rst",
-                     category="Query strategies"),
-        **figure_files("{object}_strategies", "../report/strategies.rst", "Query strategies", object=OFFLINE),
+                     category=report_category("Query strategies")),
+        **figure_files("{object}_strategies", "../report/strategies.rst", report_category("Query strategies"), object=OFFLINE),
     params:
         figures=figure_folder,
     log:
@@ -163,9 +163,9 @@ rule stopping:
         stopping_curves(),
     output:
         table=report("<results>/stopping.csv", caption="../report/stopping.rst",
-                     category="Query strategies"),
+                     category=report_category("Query strategies")),
         realizations="<results>/stopping_realizations.csv",
-        **figure_files("{object}_stopping", "../report/stopping.rst", "Query strategies", object=OFFLINE),
+        **figure_files("{object}_stopping", "../report/stopping.rst", report_category("Query strategies"), object=OFFLINE),
     params:
         figures=figure_folder,
         thresholds=STUDY["stopping"]["thresholds"],
@@ -198,7 +198,7 @@ rule claims:
         onpolicy=expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"]),
         wide=wide_curves(),
     output:
-        table=report("<results>/claims.csv", caption="../report/claims.rst", category="Summary"),
+        table=report("<results>/claims.csv", caption="../report/claims.rst", category=report_category("Summary")),
         page="<results>/claims.md",
     params:
         extra=[],
@@ -224,11 +224,13 @@ rule findings:
         onpolicy=expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"]),
         claims=rules.claims.output.table,
         objects=["<results>/objects.csv"] if ACROSS_SUMMARY else [],
+        figure=expand("<results>/figures/{object}_fig7_error_all.png", object=OFFLINE[:1]),
     output:
         "<results>/findings.rst",
     params:
         engine=(config.get("simulation") or {}).get("engine", "sapien"),
         objects=lambda w, input: ["--objects", *input.objects] if input.objects else [],
+        figure=lambda w, input: ["--figure", *input.figure] if input.figure else [],
     log:
         "<results>/logs/findings.log",
     benchmark:
@@ -241,4 +243,5 @@ rule findings:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy findings {output:q} {input.summary:q} --onpolicy {input.onpolicy:q} "
-        "--claims {input.claims:q} --engine {params.engine:q} {params.objects:q} > {log:q} 2>&1"
+        "--claims {input.claims:q} --engine {params.engine:q} {params.objects:q} "
+        "{params.figure:q} > {log:q} 2>&1"

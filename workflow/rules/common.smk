@@ -12,7 +12,7 @@ from graspstudy.base.seeds import derive_seed
 from graspstudy.sim.hand import hand_of
 from graspstudy.study.config import grasp_file_of, job_memory_mb
 from graspstudy.study.dataset import realization_jobs
-from graspstudy.study.plan import StudyPlan
+from graspstudy.study.plan import StudyPlan, report_category
 
 OBJECTS = list(config["objects"])
 
@@ -113,6 +113,21 @@ family_strategies = PLAN.family_strategies
 study_curves = PLAN.study_curves
 curve_families = PLAN.curve_families
 PAPER_FIGURE_NAMES = list(PAPER_FIGURES)
+
+
+def paper_figure_files():
+    """The paper's Fig. 3-7 of every offline object: each figure in the report under its own
+    caption (``workflow/report/fig3_error_random.rst``, ...) and label, the PDFs beside."""
+    pattern = "<results>/figures/{object}_%s"
+    files = {
+        name: report(expand(f"{pattern % name}.png", object=OFFLINE),
+                     caption=f"../report/{name}.rst", category=report_category("Curves"),
+                     labels={"figure": PAPER_FIGURES[name][2]})
+        for name in PAPER_FIGURE_NAMES
+    }
+    files["pdfs"] = expand("<results>/figures/{object}_{figure}.pdf", object=OFFLINE,
+                           figure=PAPER_FIGURE_NAMES)
+    return files
 
 
 def protocol_args():
@@ -328,7 +343,7 @@ def all_targets():
                          "<results>/{object}/labels.parquet"], object=OBJECTS) + \
         expand(["<results>/{object}/dataset.json", "<results>/{object}/recordings"],
                object=LEARNED) + \
-        (["<results>/epsilon.csv", "<results>/figures/epsilon.png"]
+        (["<results>/grasp_quality.csv", "<results>/figures/grasp_quality.png"]
          if LEARNED and config.get("simulation", {}).get("ferrari_canny", True) else []) + \
         [*rules.learnability.output]
     affordance = expand(["<results>/{object}/affordance.png"], object=OFFLINE) \

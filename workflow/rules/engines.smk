@@ -41,12 +41,12 @@ rule engine_agreement:
         hand=HAND_FILES,
     output:
         table=report("<results>/engine_agreement.csv", caption="../report/engine_agreement.rst",
-                     category="Labels"),
+                     category=report_category("Labels")),
         confusion="<results>/engine_confusion.csv",
         mechanisms=report("<results>/engine_disagreements.csv",
-                          caption="../report/engine_disagreements.rst", category="Labels"),
+                          caption="../report/engine_disagreements.rst", category=report_category("Labels")),
         figure=report("<results>/figures/engine_agreement.png",
-                      caption="../report/engine_agreement.rst", category="Labels"),
+                      caption="../report/engine_agreement.rst", category=report_category("Labels")),
         pdf="<results>/figures/engine_agreement.pdf",
     params:
         seed=lambda w: derive_seed(config["seed"], "engine_agreement"),

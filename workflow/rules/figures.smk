@@ -17,9 +17,9 @@ rule paper_figures:
     input:
         rules.aggregate.output.statistics,
     output:
-        **figure_files("{object}_{figure}", "../report/curves.rst", "Curves", object=OFFLINE, figure=PAPER_FIGURE_NAMES),
+        **paper_figure_files(),
     params:
-        figures=figure_folder,
+        figures=lambda w, output: os.path.dirname(output.pdfs[0]),
     log:
         "<results>/logs/paper_figures.log",
     benchmark:
@@ -38,7 +38,7 @@ rule kernel_figure:
     input:
         rules.aggregate.output.statistics,
     output:
-        **figure_files("{object}_kernels", "../report/kernels.rst", "Kernels", object=OFFLINE),
+        **figure_files("{object}_kernels", "../report/kernels.rst", report_category("Kernels"), object=OFFLINE),
     params:
         figures=figure_folder,
     log:
@@ -59,7 +59,7 @@ rule readings_figure:
     input:
         rules.aggregate.output.statistics,
     output:
-        **figure_files("{object}_readings", "../report/readings.rst", "Curves", object=OFFLINE),
+        **figure_files("{object}_readings", "../report/readings.rst", report_category("Curves"), object=OFFLINE),
     params:
         figures=figure_folder,
     log:
@@ -80,7 +80,7 @@ rule objects_figure:
     input:
         rules.aggregate.output.statistics,
     output:
-        **figure_files("objects", "../report/objects.rst", "Objects"),
+        **figure_files("objects", "../report/objects.rst", report_category("Objects")),
     params:
         figures=figure_folder,
     log:
@@ -103,8 +103,8 @@ rule soft_label_figures:
         tables=expand("<results>/{object}/soft_labels.parquet", object=OFFLINE),
     output:
         table=report("<results>/soft_labels.csv", caption="../report/soft_labels.rst",
-                     category="Soft labels"),
-        **figure_files("{object}_soft_labels", "../report/soft_labels.rst", "Soft labels", object=OFFLINE),
+                     category=report_category("Soft labels")),
+        **figure_files("{object}_soft_labels", "../report/soft_labels.rst", report_category("Soft labels"), object=OFFLINE),
     params:
         figures=figure_folder,
     log:
@@ -127,8 +127,8 @@ rule unlabeled_size:
         unlabeled_size_curves(),
     output:
         table=report("<results>/unlabeled_size.csv", caption="../report/unlabeled_size.rst",
-                     category="Unlabeled data"),
-        **figure_files("{object}_unlabeled_size", "../report/unlabeled_size.rst", "Unlabeled data", object=OFFLINE),
+                     category=report_category("Unlabeled data")),
+        **figure_files("{object}_unlabeled_size", "../report/unlabeled_size.rst", report_category("Unlabeled data"), object=OFFLINE),
     params:
         figures=figure_folder,
     log:
@@ -155,7 +155,7 @@ rule affordance:
         hypotheses=rules.hypotheses.output,
     output:
         figure=report("<results>/{object}/affordance.png", caption="../report/affordance.rst",
-                      category="Affordance", subcategory="{object}"),
+                      category=report_category("Affordance"), subcategory="{object}"),
         recording="<results>/{object}/affordance.rrd",
     log:
         "<results>/logs/affordance/{object}.log",

@@ -52,7 +52,7 @@ rule spectra:
     input:
         gram_summaries(),
     output:
-        report("<results>/kernels.csv", caption="../report/spectra.rst", category="Kernels"),
+        report("<results>/kernels.csv", caption="../report/spectra.rst", category=report_category("Kernels")),
     log:
         "<results>/logs/spectra.log",
     benchmark:

@@ -55,7 +55,7 @@ rule outcomes:
         labels=rules.labels.output,
     output:
         figure=report("<results>/{object}/outcomes.png", caption="../report/outcomes.rst",
-                      category="Hypotheses", subcategory="{object}"),
+                      category=report_category("Hypotheses"), subcategory="{object}"),
         recording="<results>/{object}/outcomes.rrd",
     log:
         "<results>/logs/outcomes/{object}.log",
@@ -181,7 +181,7 @@ use rule robust_labels as robust_labels_scaled with:
 
 localrules:
     label_stability,
-    epsilon,
+    grasp_quality,
 
 
 rule label_stability:
@@ -190,7 +190,7 @@ rule label_stability:
         robust=lambda w: robust_tables(),
     output:
         report("<results>/label_stability.csv", caption="../report/label_stability.rst",
-               category="Labels"),
+               category=report_category("Labels")),
     log:
         "<results>/logs/label_stability.log",
     benchmark:
@@ -202,23 +202,24 @@ rule label_stability:
         "> {log:q} 2>&1"
 
 
-# Beyond the paper: the analytic cross-check, the Ferrari-Canny epsilon of every nominal
-# grasp (a column of the labels) against its simulated outcome, per object.
-rule epsilon:
+# Beyond the paper: the analytic cross-check, the Ferrari-Canny quality of every nominal
+# grasp (the labels' ferrari_canny column) against its simulated outcome, per object.
+rule grasp_quality:
     input:
         labels=expand("<results>/{object}/labels.parquet", object=LEARNED),
         datasets=expand("<results>/{object}/dataset.json", object=LEARNED),
     output:
-        table=report("<results>/epsilon.csv", caption="../report/epsilon.rst", category="Labels"),
-        disagreements="<results>/epsilon_disagreements.csv",
-        figure=report("<results>/figures/epsilon.png", caption="../report/epsilon.rst",
-                      category="Labels"),
+        table=report("<results>/grasp_quality.csv", caption="../report/grasp_quality.rst",
+                     category=report_category("Labels")),
+        disagreements="<results>/grasp_quality_disagreements.csv",
+        figure=report("<results>/figures/grasp_quality.png", caption="../report/grasp_quality.rst",
+                      category=report_category("Labels")),
     log:
-        "<results>/logs/epsilon.log",
+        "<results>/logs/grasp_quality.log",
     benchmark:
-        "<results>/benchmarks/epsilon.tsv"
+        "<results>/benchmarks/grasp_quality.tsv"
     conda:
         "../envs/graspstudy.yaml"
     shell:
-        "graspstudy epsilon {output.table:q} {output.disagreements:q} {input.labels:q} "
+        "graspstudy grasp-quality {output.table:q} {output.disagreements:q} {input.labels:q} "
         "--datasets {input.datasets:q} --figure {output.figure:q} > {log:q} 2>&1"

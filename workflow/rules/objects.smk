@@ -83,7 +83,7 @@ rule hypotheses_overview:
         hypotheses=rules.hypotheses.output,
     output:
         figure=report("<results>/{object}/hypotheses.png", caption="../report/hypotheses.rst",
-                      category="Hypotheses", subcategory="{object}"),
+                      category=report_category("Hypotheses"), subcategory="{object}"),
         recording="<results>/{object}/hypotheses.rrd",
     log:
         "<results>/logs/hypotheses_overview/{object}.log",
@@ -109,8 +109,8 @@ rule learnability:
         labels=expand("<results>/{object}/labels.parquet", object=OBJECTS),
     output:
         table=report("<results>/learnability.csv", caption="../report/learnability.rst",
-                     category="Labels"),
-        **figure_files("learnability", "../report/learnability.rst", "Labels"),
+                     category=report_category("Labels")),
+        **figure_files("learnability", "../report/learnability.rst", report_category("Labels")),
     params:
         folders=lambda w, input: [os.path.dirname(p) for p in input.objects],
         per_class=config["dataset"]["per_class"],

@@ -13,7 +13,7 @@ rule onpolicy:
         table="<results>/{object}/onpolicy.csv",
         summary="<results>/{object}/onpolicy.json",
         figure=report("<results>/{object}/onpolicy_initial.png",
-                      caption="../report/onpolicy.rst", category="On-policy",
+                      caption="../report/onpolicy.rst", category=report_category("On-policy"),
                       subcategory="{object}"),
         recordings=directory("<results>/{object}/onpolicy_recordings"),
     params:

@@ -111,8 +111,8 @@ rule replicates:
         replicate_curves(),
     output:
         table=report("<results>/replicates.csv", caption="../report/replicates.rst",
-                     category="Replicates"),
-        **figure_files("{object}_replicates", "../report/replicates.rst", "Replicates", object=OFFLINE),
+                     category=report_category("Replicates")),
+        **figure_files("{object}_replicates", "../report/replicates.rst", report_category("Replicates"), object=OFFLINE),
     params:
         figures=figure_folder,
     log:
@@ -138,7 +138,7 @@ use rule claims as claims_replicates with:
         wide=[],
     output:
         table=report("<results>/claims_replicates.csv", caption="../report/claims.rst",
-                     category="Replicates"),
+                     category=report_category("Replicates")),
         page="<results>/claims_replicates.md",
     params:
         extra=["--replicates"],
@@ -155,8 +155,8 @@ rule objects_summary:
         replicate_curves(ACROSS),
     output:
         table=report("<results>/objects.csv", caption="../report/objects_forest.rst",
-                     category="Across objects"),
-        **figure_files("objects_forest", "../report/objects_forest.rst", "Across objects"),
+                     category=report_category("Across objects")),
+        **figure_files("objects_forest", "../report/objects_forest.rst", report_category("Across objects")),
     params:
         groups=object_groups(),
     log:

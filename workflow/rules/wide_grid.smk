@@ -104,7 +104,7 @@ use rule aggregate as aggregate_wide with:
     output:
         statistics="<results>/curve_statistics_wide.parquet",
         summary=report("<results>/summary_wide.csv", caption="../report/summary_wide.rst",
-                       category="Summary"),
+                       category=report_category("Summary")),
     log:
         "<results>/logs/aggregate_wide.log",
     benchmark:
@@ -116,7 +116,7 @@ rule wide_grid_figure:
         wide_selections(),
         expand("<results>/{object}/selection/{model}.json", object=OFFLINE, model=WIDE_MODELS),
     output:
-        **figure_files("{object}_wide_grid", "../report/wide_grid.rst", "Selection",
+        **figure_files("{object}_wide_grid", "../report/wide_grid.rst", report_category("Selection"),
                        object=OFFLINE),
     params:
         figures=figure_folder,

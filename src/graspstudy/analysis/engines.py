@@ -16,13 +16,13 @@ import pandas as pd
 from ..base.names import CONTACT_OUTCOMES, OUTCOMES
 
 BOOTSTRAP = 2000
-LABEL_COLUMNS = ("id", "success", "outcome", "epsilon", "time_held")
+LABEL_COLUMNS = ("id", "success", "outcome", "ferrari_canny", "time_held")
 
 
 def paired_labels(first: pd.DataFrame, second: pd.DataFrame) -> pd.DataFrame:
     """One row per grasp of ``second`` (an engine_labels table) with both engines' columns:
     ``success_1``, ``outcome_1``, ... from ``first`` (the study's labels), ``_2`` from
-    ``second``; ``closure`` from the first engine's epsilon (with, without, no contact)."""
+    ``second``; ``closure`` from the first engine's quality (with, without, no contact)."""
     columns = list(LABEL_COLUMNS)
     missing = np.setdiff1d(second["id"], first["id"])
     if len(missing):
@@ -32,7 +32,9 @@ def paired_labels(first: pd.DataFrame, second: pd.DataFrame) -> pd.DataFrame:
     )
     touched = both["outcome_1"].isin(CONTACT_OUTCOMES)
     both["closure"] = np.where(
-        ~touched, "no contact", np.where(both["epsilon_1"] > 0, "with closure", "without closure")
+        ~touched,
+        "no contact",
+        np.where(both["ferrari_canny_1"] > 0, "with closure", "without closure"),
     )
     return both
 
@@ -133,7 +135,7 @@ def mechanism(row, engines, params) -> str:
     outcome = row[f"outcome_{loser}"]
     if outcome in ("no_contact", "collision_at_pregrasp", "sim_unstable"):
         return f"{lost_by}: {outcome}"
-    if row[f"epsilon_{holder}"] == 0:
+    if row[f"ferrari_canny_{holder}"] == 0:
         return f"{held_by} holds without force closure"
     if outcome == "slipped":
         return f"{lost_by}: slipped beyond the limits"

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import base64
 import math
+from pathlib import Path
 
 import pandas as pd
 
@@ -22,15 +24,17 @@ HEADLINE_METRICS = {
 INTRO = """This report is the **graspstudy** study of its configuration: a reproduction and
 extension of Erkan, Kroemer, Detry, Altun, Piater and Peters, *Learning Probabilistic
 Discriminative Models of Grasp Affordances under Limited Supervision* (IROS 2010), with a
-simulated Barrett hand in {engine} as the robot. The headline below is written from this run's
-result files (``summary.csv``: the paper's validation error, then the balanced error and
-the ROC AUC on the natural test set, where a constant predictor cannot win; each a mean
-over the realizations, the difference with its 95 % bootstrap interval over realizations
-and its Wilcoxon p-value after Holm's correction, then, with the fold as the unit (the
-realizations of one fold share its validation set), the t interval over the fold means and
-its Holm p; ``onpolicy.json``: seeds are the units). The tables and figures follow, then the
-workflow graph and the run's statistics.
+simulated Barrett hand in {engine} as the robot. Everything below is written from this run's
+result files. The categories on the left follow in reading order; each table and figure
+there says what it measures.
 """
+
+HEADLINE_NOTE = """Written from ``summary.csv`` (the paper's validation error, then the
+balanced error and the ROC AUC on the natural test set, where a constant predictor cannot
+win; each a mean over the realizations, the difference with its 95 % bootstrap interval over
+realizations and its Wilcoxon p-value after Holm's correction, then, with the fold as the
+unit (the realizations of one fold share its validation set), the t interval over the fold
+means and its Holm p) and ``onpolicy.json`` (the seed is the unit)."""
 
 
 def _number(value, digits=3) -> str:
@@ -183,19 +187,58 @@ def headline_lines(summary: pd.DataFrame, onpolicy: dict | None = None) -> list[
     return lines
 
 
-def claim_lines(claims: pd.DataFrame) -> list[str]:
-    """One line per judged claim (``claims.csv``): the paper's words, where, the verdict."""
-    lines = []
-    for _, row in claims.iterrows():
-        value = estimate_text(row, unit=True)
-        value = f" {value}" if value else ""
-        grid = row.get("grid")
-        where = f", {grid} grid" if isinstance(grid, str) and grid in ("paper", "wide") else ""
-        lines.append(
-            f'**{row["object"]}**, "{row["paper"]}" ({row["measure"]}, {row["setting"]}{where}):'
-            f" **{row['verdict']}**;{value} ({row['evidence']})."
-        )
+def _list_table(header, rows, widths=None) -> list[str]:
+    """An RST list-table (cells as given: plain text or inline markup)."""
+    lines = [".. list-table::", "   :header-rows: 1", ""]
+    if widths:
+        lines.insert(2, f"   :widths: {' '.join(map(str, widths))}")
+    for row in [header, *rows]:
+        cells = [str(cell) if str(cell) else "-" for cell in row]
+        lines += [f"   * - {cells[0]}", *(f"     - {cell}" for cell in cells[1:])]
     return lines
+
+
+def _verdict(text) -> str:
+    return f"**{text}**" if isinstance(text, str) and text else "-"
+
+
+def verdict_table(claims: pd.DataFrame) -> list[str]:
+    """The report's opening table: each claim of the paper with its verdict and effect
+    under the paper's grid (or the on-policy test's fixed hyperparameters), and its verdict
+    under the wider grid where the run has one (``claims.csv``)."""
+    keys = ["object", "paper", "measure", "setting"]
+    wide = claims[claims["grid"] == "wide"].set_index(keys)["verdict"]
+    rows = []
+    for _, row in claims[claims["grid"] != "wide"].iterrows():
+        key = tuple(row[k] for k in keys)
+        wider = _verdict(wide.get(key)) if len(wide) else None
+        cells = [row["paper"], row["object"], row["measure"], row["setting"]]
+        cells += [_verdict(row["verdict"]), estimate_text(row), row["unit"]]
+        rows.append(cells + ([wider] if wider is not None else []))
+    header = ["claim", "object", "measure", "setting", "verdict", "effect [95 % interval]"]
+    header += ["unit"] + (["wider grid"] if len(wide) else [])
+    return _list_table(header, rows)
+
+
+def claims_table(claims: pd.DataFrame) -> list[str]:
+    """Every judged claim of ``claims.csv`` with its rule's evidence: the claims page."""
+    rows = [
+        [row["object"], row["paper"], row["grid"], row["measure"], row["setting"]]
+        + [_verdict(row["verdict"]), estimate_text(row), row["unit"], row["evidence"]]
+        for _, row in claims.iterrows()
+    ]
+    header = ["object", "claim", "grid", "measure", "setting", "verdict"]
+    return _list_table(header + ["effect [95 % interval]", "unit", "evidence"], rows)
+
+
+def _section(title: str) -> list[str]:
+    return ["", title, "-" * len(title), ""]
+
+
+def _embedded_figure(path: Path, alt: str) -> list[str]:
+    """A PNG inside the page itself (a data URI: the report is one self-contained file)."""
+    data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
+    return [f".. image:: data:image/png;base64,{data}", f"   :alt: {alt}", "   :width: 720px"]
 
 
 ENGINE_NAMES = {"sapien": "SAPIEN", "mujoco": "MuJoCo"}
@@ -207,24 +250,40 @@ def headline_rst(
     claims: pd.DataFrame | None = None,
     engine: str = "sapien",
     objects: pd.DataFrame | None = None,
+    figure: Path | None = None,
 ) -> str:
-    """The report's landing page: what the study is (its labels from ``engine``), its
-    headline from the results, given ``claims.csv`` each of the paper's claims with its
-    verdict, and given ``objects.csv`` the comparisons pooled across objects."""
-    bullets = "\n".join(f"- {line}" for line in headline_lines(summary, onpolicy))
-    text = f"{INTRO.format(engine=ENGINE_NAMES[engine])}\n{bullets}\n"
-    if claims is not None and len(claims):
-        verdicts = "\n".join(f"- {line}" for line in claim_lines(claims))
-        text += (
-            "\nThe paper's claims, each judged by the rule in ``claims.csv`` "
-            "(``graspstudy.analysis.claims``):\n\n" + verdicts + "\n"
-        )
+    """The report's landing page: what the study is (its labels from ``engine``); given
+    ``claims.csv`` the verdict on each of the paper's claims; the headline ``figure`` (a
+    PNG); the headline from the summary and the on-policy tests; every claim with its
+    evidence; given ``objects.csv`` the comparisons pooled across objects."""
+    lines = [INTRO.format(engine=ENGINE_NAMES[engine])]
+    has_claims = claims is not None and len(claims)
+    if has_claims:
+        lines += _section("Verdicts")
+        lines += [
+            "The paper's claims, each judged by the rule stated in ``claims.csv`` "
+            "(``graspstudy.analysis.claims``): the effect is this minus that, with its 95 % "
+            "t interval over the unit named.",
+            "",
+            *verdict_table(claims),
+        ]
+    if figure is not None:
+        lines += _section("Headline figure")
+        lines += [*_embedded_figure(figure, Path(figure).stem), ""]
+        lines += [f"``{Path(figure).name}``, with the paper's other figures under *Curves*."]
+    lines += _section("Headline")
+    lines += [HEADLINE_NOTE, "", *(f"- {line}" for line in headline_lines(summary, onpolicy))]
+    if has_claims:
+        lines += _section("Each claim with its evidence")
+        lines += claims_table(claims)
     if objects is not None and len(objects):
         from .across_objects import pooled_sentences
 
-        lines = "\n".join(f"- {line}." for line in pooled_sentences(objects, steps=(0, 10, 50)))
-        text += (
-            "\nAcross objects (``objects.csv``: each object's mean over its replicates, "
-            "pooled by random effects; below 0 the first is lower):\n\n" + lines + "\n"
-        )
-    return text
+        lines += _section("Across objects")
+        lines += [
+            "``objects.csv``: each object's mean over its replicates, pooled by random "
+            "effects; below 0 the first is lower.",
+            "",
+            *(f"- {line}." for line in pooled_sentences(objects, steps=(0, 10, 50))),
+        ]
+    return "\n".join(lines) + "\n"

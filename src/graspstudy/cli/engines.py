@@ -163,7 +163,7 @@ def _engine_replays(args) -> None:
         simulate_grasps(
             obj, poses, args.seed, folder, sample["id"].to_numpy(), **{**params, "engine": engine}
         )
-    index = sample[["id", "role", "approach", "outcome_1", "outcome_2", "epsilon_1"]].copy()
+    index = sample[["id", "role", "approach", "outcome_1", "outcome_2", "ferrari_canny_1"]].copy()
     index["mechanism"] = [mechanism(row, engines, params) for _, row in sample.iterrows()]
     for k, engine in enumerate(engines, start=1):
         index[f"recording_{k}"] = [f"{engine}/{i}.rrd" for i in sample["id"]]

@@ -120,10 +120,10 @@ def _label_stability(args) -> None:
 
 
 @command(
-    "epsilon",
-    "how well the Ferrari-Canny epsilon predicts the simulated outcomes, per object",
-    arg("output", type=Path, help="epsilon.csv (one row per object)"),
-    arg("disagreements", type=Path, help="epsilon_disagreements.csv (recorded grasps)"),
+    "grasp-quality",
+    "how well the Ferrari-Canny quality predicts the simulated outcomes, per object",
+    arg("output", type=Path, help="grasp_quality.csv (one row per object)"),
+    arg("disagreements", type=Path, help="grasp_quality_disagreements.csv (recorded grasps)"),
     arg("labels", type=Path, nargs="+", help="each object's labels.parquet"),
     arg(
         "--datasets",
@@ -131,25 +131,25 @@ def _label_stability(args) -> None:
         nargs="+",
         help="each object's dataset.json: its recorded grasps come first among the disagreements",
     ),
-    arg("--figure", type=Path, help="ROC curves and epsilon by outcome (png)"),
+    arg("--figure", type=Path, help="ROC curves and the quality by outcome (png)"),
 )
-def _epsilon(args) -> None:
-    from ..analysis.epsilon import epsilon_tables
+def _grasp_quality(args) -> None:
+    from ..analysis.grasp_quality import quality_tables
     from ..base.io import read_json, read_table, write_csv
 
     if args.datasets and len(args.datasets) != len(args.labels):
         raise ValueError(f"{len(args.labels)} labels but {len(args.datasets)} datasets given")
-    columns = ("id", "success", "outcome", "epsilon", "contact_links")
+    columns = ("id", "success", "outcome", "ferrari_canny", "contact_links")
     labels = {p.parent.name: read_table(p, columns) for p in args.labels}
     recorded = {p.parent.name: read_json(p, ("recorded",))["recorded"] for p in args.datasets or []}
-    table, picks = epsilon_tables(labels, recorded)
+    table, picks = quality_tables(labels, recorded)
     write_csv(table, args.output)
     write_csv(picks, args.disagreements)
     if args.figure:
-        from ..plots.figures import plot_epsilon
+        from ..plots.figures import plot_grasp_quality
 
-        plot_epsilon(labels, table, args.figure)
-    shown = ["object", "auc", "auc_touched", "held_without_closure", "dropped_with_large_epsilon"]
+        plot_grasp_quality(labels, table, args.figure)
+    shown = ["object", "auc", "auc_touched", "held_without_closure", "dropped_with_large_quality"]
     print(table[shown].round(3).to_string(index=False))
 
 

@@ -440,6 +440,7 @@ def _learnability(args) -> None:
     arg("--claims", type=Path, help="claims.csv: the paper's claims and their verdicts"),
     arg("--engine", choices=ENGINES, default="sapien", help="the labels' engine"),
     arg("--objects", type=Path, help="objects.csv: the comparisons pooled across objects"),
+    arg("--figure", type=Path, help="the headline figure (PNG), shown inside the page"),
 )
 def _findings(args) -> None:
     import pandas as pd
@@ -447,13 +448,14 @@ def _findings(args) -> None:
     from ..analysis.headline import headline_rst
     from ..base.io import atomic_output, read_json, read_table
 
-    if not args.summary.is_file():
-        raise ValueError(f"{args.summary}: no such file")
+    for path in (args.summary, args.figure):
+        if path is not None and not path.is_file():
+            raise ValueError(f"{path}: no such file")
     summary = pd.read_csv(args.summary)
     onpolicy = {p.parent.name: read_json(p, ("tests",)) for p in args.onpolicy}
     claims = None if args.claims is None else read_table(args.claims, ("claim", "verdict"))
     objects = None if args.objects is None else read_table(args.objects, ("object", "i2"))
-    text = headline_rst(summary, onpolicy, claims, args.engine, objects)
+    text = headline_rst(summary, onpolicy, claims, args.engine, objects, args.figure)
     with atomic_output(args.output) as tmp:
         tmp.write_text(text)
     print(text)

@@ -18,7 +18,7 @@ RESULT_COLUMNS = (
     "rotation",
     "contact_links",
     "time_held",
-    "epsilon",
+    "ferrari_canny",
 )
 
 
@@ -29,7 +29,7 @@ class TrialTrace:
     ``after_close`` and ``at_end``, whether lift, shake and hold ``completed`` without
     losing the object, the object's ``displacement`` (m) and ``rotation`` (rad) relative to
     the hand since release, the ``time_held`` (s) from release, and the Ferrari-Canny
-    ``epsilon`` of the contacts at the end of closing (``graspstudy.sim.quality``; 0 without
+    ``ferrari_canny`` of the contacts at the end of closing (``graspstudy.sim.quality``; 0 without
     contact).
 
     Frames (recorded grasps only): ``times`` (s), the ``palm`` and ``object`` poses in the
@@ -47,7 +47,7 @@ class TrialTrace:
     displacement: float = np.nan
     rotation: float = np.nan
     time_held: float = 0.0
-    epsilon: float = 0.0
+    ferrari_canny: float = 0.0
     times: list = field(default_factory=list)
     palm: list = field(default_factory=list)
     joints: list = field(default_factory=list)
@@ -74,15 +74,15 @@ def classify_outcome(trace: TrialTrace, max_displacement: float, max_rotation: f
         return _row("collision_at_pregrasp")
     if not trace.after_close:
         return _row("no_contact")
-    links, epsilon = len(trace.at_end), trace.epsilon
+    links, quality = len(trace.at_end), trace.ferrari_canny
     if not trace.completed or not trace.at_end:
-        return _row("dropped", links=links, held=trace.time_held, epsilon=epsilon)
+        return _row("dropped", links=links, held=trace.time_held, quality=quality)
     steady = trace.displacement <= max_displacement and trace.rotation <= max_rotation
     outcome = "held" if is_grasp(trace.at_end) and steady else "slipped"
-    return _row(outcome, trace.displacement, trace.rotation, links, trace.time_held, epsilon)
+    return _row(outcome, trace.displacement, trace.rotation, links, trace.time_held, quality)
 
 
-def _row(outcome, displacement=np.nan, rotation=np.nan, links=0, held=0.0, epsilon=0.0) -> dict:
+def _row(outcome, displacement=np.nan, rotation=np.nan, links=0, held=0.0, quality=0.0) -> dict:
     return {
         "success": outcome == "held",
         "outcome": outcome,
@@ -90,5 +90,5 @@ def _row(outcome, displacement=np.nan, rotation=np.nan, links=0, held=0.0, epsil
         "rotation": float(rotation),
         "contact_links": int(links),
         "time_held": float(held),
-        "epsilon": float(epsilon),
+        "ferrari_canny": float(quality),
     }

@@ -1,17 +1,17 @@
 """The Ferrari-Canny grasp quality: an analytic cross-check of the simulated outcome.
 
-epsilon is the radius of the largest ball about the origin inside the convex hull of the
-contacts' primitive wrenches (Ferrari and Canny 1992, the L1 form that GraspIt! reports):
-each contact's friction cone is linearised by ``edges`` unit-normal forces (8, an
-octagonal pyramid; ``benchmarks/bench_epsilon.py`` compares 4 to 32)
-``f = n + mu (cos t u + sin t v)``, each with its torque about the centre of mass divided
-by the object's size (its largest distance from the centre of mass), so forces and torques
-are comparable. epsilon is 0 when the origin is not strictly inside the hull: no force
-closure.
+The Ferrari-Canny quality (epsilon in the grasping literature) is the radius of the largest
+ball about the origin inside the convex hull of the contacts' primitive wrenches (Ferrari
+and Canny 1992, the L1 form that GraspIt! reports): each contact's friction cone is
+linearised by ``edges`` unit-normal forces (8, an octagonal pyramid;
+``benchmarks/bench_ferrari_canny.py`` compares 4 to 32) ``f = n + mu (cos t u + sin t v)``,
+each with its torque about the centre of mass divided by the object's size (its largest
+distance from the centre of mass), so forces and torques are comparable. quality is 0 when
+the origin is not strictly inside the hull: no force closure.
 
 The tangents u, v come from the contact set itself (``tangent_basis``), so a rigid motion
 of the contacts and the centre moves the wrenches by a rotation of wrench space and leaves
-epsilon and the closure decision as they are: a basis from the world's axes would turn the
+quality and the closure decision as they are: a basis from the world's axes would turn the
 pyramid against the contacts and move both.
 """
 
@@ -90,7 +90,7 @@ def primitive_wrenches(points, normals, mu, centre, scale, edges=CONE_EDGES) -> 
     return np.concatenate([forces, torques], axis=2).reshape(-1, 6)
 
 
-def epsilon_quality(wrenches) -> float:
+def hull_ball_radius(wrenches) -> float:
     """The radius of the largest origin-centred ball inside the hull of ``wrenches``
     (k x 6); 0 if the hull does not contain the origin strictly (or spans less than 6-D)."""
     from scipy.spatial import ConvexHull, QhullError
@@ -113,11 +113,12 @@ def epsilon_quality(wrenches) -> float:
 
 
 def ferrari_canny(points, normals, mu, centre, scale, edges=CONE_EDGES) -> float:
-    """epsilon of point contacts with Coulomb friction ``mu`` (see the module docstring)."""
+    """The Ferrari-Canny quality of point contacts with Coulomb friction ``mu`` (see the
+    module docstring)."""
     if len(points) == 0:
         return 0.0
     points, normals = distinct_contacts(
         np.asarray(points, dtype=float).reshape(-1, 3),
         np.asarray(normals, dtype=float).reshape(-1, 3),
     )
-    return epsilon_quality(primitive_wrenches(points, normals, mu, centre, scale, edges))
+    return hull_ball_radius(primitive_wrenches(points, normals, mu, centre, scale, edges))

@@ -89,9 +89,9 @@ DEFAULTS = {
     "max_rotation": 0.5,  # rad
     "lost_time": 0.1,  # s without any contact: dropped
     "max_speed": 20.0,  # m/s: faster means the simulation exploded
-    # each nominal trial's Ferrari-Canny epsilon (graspstudy.sim.quality), the analytic
-    # cross-check; false: NaN, and a study that reads no epsilon saves its 6-D hulls (up to
-    # a third of an object's labeling: benchmarks/epsilon_share.py)
+    # each nominal trial's Ferrari-Canny quality (graspstudy.sim.quality), the analytic
+    # cross-check; false: NaN, and a study that reads no quality saves its 6-D hulls (up to
+    # a third of an object's labeling: benchmarks/ferrari_canny_share.py)
     "ferrari_canny": True,
     "record_every": 8,  # steps per recorded frame (30 frames/s at 1/240 s)
     # steps a trial may plan at most (pre-grasp approach to the end of the hold test, at the
@@ -200,7 +200,7 @@ class GraspTrial:
     """One grasp of ``obj`` at ``pose`` (a grasp row in the object frame), in its own scene:
     the controller's phases. ``run()`` returns the result row; ``trace`` holds what the
     trial observed (with frames when ``record`` is set); ``quality``: compute the contacts'
-    epsilon after closing (noisy executions, which count successes only, skip it).
+    Ferrari-Canny quality after closing (noisy executions, which count successes only, skip it).
     ``success_only``: stop once the trial cannot succeed, although its outcome could still
     change between the failures (an object that moved too far in the shake fails whether
     the hold test then drops it or not): the success is the same, the other columns
@@ -220,7 +220,7 @@ class GraspTrial:
         per_step = params["timestep"] / self.scene.dt
         self.record_every = max(1, round(int(params["record_every"]) * per_step))
         self.monitor_every = max(1, round(MONITOR_PERIOD * per_step))
-        # for epsilon: the friction PhysX applies, the mean of the two materials'
+        # for quality: the friction PhysX applies, the mean of the two materials'
         self.mu = (params["finger_friction"] + obj.friction) / 2
 
     def run(self) -> dict:
@@ -392,7 +392,7 @@ class GraspTrial:
         trace.after_close, _ = scene.contacts()
         if not trace.after_close:
             return
-        trace.epsilon = self._epsilon() if self.quality else np.nan
+        trace.ferrari_canny = self._ferrari_canny() if self.quality else np.nan
         reference = scene.relative_object_pose()
         scene.release()
         released = scene.time
@@ -431,9 +431,9 @@ class GraspTrial:
         if ok:
             trace.displacement, trace.rotation = motion
 
-    def _epsilon(self) -> float:
-        """epsilon of the contacts now; the object is still where it started, so world and
-        object frame agree (torques about its centre of mass over its size)."""
+    def _ferrari_canny(self) -> float:
+        """The Ferrari-Canny quality of the contacts now; the object is still where it started,
+        so world and object frame agree (torques about its centre of mass over its size)."""
         obj = self.obj
         centre = obj.principal_inertia()[1]
         return ferrari_canny(*self.scene.contact_forces(), self.mu, centre, obj.size_about_centre())
@@ -483,14 +483,14 @@ def simulate_grasps(
     """Execute each grasp row of ``poses`` (object frame) in SAPIEN; one result row each, in
     order: ``success``, ``outcome``, ``displacement`` and ``rotation`` of the object relative
     to the hand since release (m, rad), ``contact_links`` (hand parts touching it at the
-    end), ``time_held`` (s from release until lost or the end), ``epsilon`` (the
+    end), ``time_held`` (s from release until lost or the end), ``ferrari_canny`` (the
     Ferrari-Canny quality of the contacts at the end of closing, ``graspstudy.sim.quality``).
 
     ``record_dir``: write ``{id}.rrd`` there for each grasp (``ids`` name them; default the
     row numbers). ``seed`` varies the shaking phases; the same inputs give the same labels.
     ``execution``: 0 executes each pose as planned (the nominal label); k >= 1 is the k-th
     noisy execution under ``noise`` (its draws from ``seed``, the grasp's id and k), the
-    same shaking phases as the nominal one (its ``epsilon`` is not computed: NaN).
+    same shaking phases as the nominal one (its ``ferrari_canny`` is not computed: NaN).
     ``success_only``: each trial stops once it cannot succeed (``GraspTrial``); ``success``
     is the same, the outcome may name another failure.
     """

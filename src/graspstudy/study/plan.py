@@ -15,6 +15,35 @@ from ..learn.query import batch_name
 
 RESULTS = "<results>"  # the results folder, as the rules' paths name it
 
+# the report's categories in reading order: the verdicts, the paper's figures, where the
+# labels come from, then each question the study asks beyond the paper, the checks last
+REPORT_CATEGORIES = (
+    "Summary",
+    "Curves",
+    "On-policy",
+    "Hypotheses",
+    "Labels",
+    "Affordance",
+    "Selection",
+    "Soft labels",
+    "Unlabeled data",
+    "Kernels",
+    "Query strategies",
+    "Calibration",
+    "Replicates",
+    "Objects",
+    "Across objects",
+    "Solver check",
+)
+
+
+def report_category(name: str) -> str:
+    """A report category's name, numbered so the report (which sorts them by name) lists
+    them in reading order."""
+    if name not in REPORT_CATEGORIES:
+        raise ValueError(f"report category {name!r}: not one of {', '.join(REPORT_CATEGORIES)}")
+    return f"{REPORT_CATEGORIES.index(name) + 1:02d} {name}"
+
 
 class StudyPlan:
     """The curves of the study ``config`` (completed by ``study.config.checked_config``)."""

@@ -1,6 +1,6 @@
 """How much of the labeling the Ferrari-Canny epsilon costs, per object, on one core.
 
-    taskset -c 0 python benchmarks/epsilon_share.py [--grasps 60] [--objects ...]
+    taskset -c 0 python benchmarks/ferrari_canny_share.py [--grasps 60] [--objects ...]
 
 For each library object: every 100th of its 6000 ECV hypotheses (seed 0, the study's
 defaults) up to ``--grasps``, executed once as the label stage does, with the time spent in

@@ -1,6 +1,6 @@
 """The Ferrari-Canny epsilon's friction-cone linearisation on simulated contact sets.
 
-    python benchmarks/bench_epsilon.py RESULTS [--grasps 150] [--rotations 10]
+    python benchmarks/bench_ferrari_canny.py RESULTS [--grasps 150] [--rotations 10]
 
 For each object of a finished run (RESULTS/<object>/labels.parquet), the first ``--grasps``
 hypotheses whose hand closed on the object are simulated again and their contact sets at
@@ -69,7 +69,7 @@ def edges_table(sets: list) -> pd.DataFrame:
                 "ms_per_set": 1000 * seconds,
                 "closure": float((values[edges] > 0).mean()),
                 "closure_agrees_with_32": float(((values[edges] > 0) == closed).mean()),
-                "median_epsilon_over_32": float(np.median(values[edges][closed] / ref[closed])),
+                "median_quality_over_32": float(np.median(values[edges][closed] / ref[closed])),
             }
         )
     return pd.DataFrame(rows).sort_values("edges")
