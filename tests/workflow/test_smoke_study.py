@@ -125,7 +125,8 @@ def test_every_output_exists_and_is_well_formed(study):
     assert set(sizes["unlabeled"]) == {100, 300} and sizes["error_mean"].between(0, 1).all()
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
-    # the Ferrari-Canny quality, strategies, stopping, the wider grid, the engines' agreement, learnability,
+    # Ferrari-Canny quality, strategies, stopping, the wider grid, the engines' agreement,
+    # learnability,
     # the forest across objects
     assert len(figures) == 18 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
