@@ -56,9 +56,10 @@ bench: $(STAMP)
 profile: $(STAMP)
 	$(BIN)/python benchmarks/profile_study.py results/benchmarks $(if $(BEFORE),--before $(BEFORE))
 
-# the command reference, from graspstudy --help
+# README.md and docs/ rendered from the named runs (docs/runs) and graspstudy --help;
+# a run's tables in first: make docs SNAPSHOT="NAME RESULTS" CONFIG=its/config.yaml
 docs: $(STAMP)
-	$(BIN)/python -c 'from graspstudy.cli import command_reference; print(command_reference(), end="")' > docs/commands.md
+	$(BIN)/graspstudy docs $(if $(SNAPSHOT),--snapshot $(SNAPSHOT) --config $(CONFIG))
 
 clean:
 	rm -rf results .snakemake

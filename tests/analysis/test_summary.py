@@ -136,7 +136,7 @@ def test_checkpoint_curves_have_no_samples_to_reach():
 
 
 def test_the_objects_figure_puts_each_object_in_a_panel(tmp_path):
-    from graspstudy.plots.figures import plot_objects
+    from graspstudy.plots.curves import plot_objects
 
     rng = np.random.default_rng(2)
     curves = pd.concat(

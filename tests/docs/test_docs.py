@@ -1,5 +1,6 @@
 """The documents a newcomer reads hold what they show: every code block runs on its own,
-every link resolves, the command reference is the CLI's, the README fits a screenful or so."""
+every link resolves, every rendered document is its rendering (the command reference the
+CLI's, the numbers the named runs'), the README fits a screenful or so."""
 
 import re
 from pathlib import Path
@@ -44,10 +45,16 @@ def test_every_local_link_resolves():
     assert not missing
 
 
-def test_the_command_reference_is_generated_from_the_cli():
-    from graspstudy.cli import command_reference
+def test_every_rendered_document_is_its_rendering_from_the_named_runs():
+    """README.md and docs/ from their templates and docs/runs, the command reference from
+    the CLI: what is committed is what ``make docs`` writes."""
+    from pathlib import Path
 
-    assert (ROOT / "docs" / "commands.md").read_text() == command_reference(), "run make docs"
+    from graspstudy.cli import command_reference
+    from graspstudy.study.documents import stale_documents
+
+    extra = {Path("docs") / "commands.md": command_reference()}
+    assert stale_documents(ROOT, extra) == [], "run make docs"
 
 
 def test_the_readme_is_short_and_opens_on_what_the_study_does():

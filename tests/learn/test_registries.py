@@ -70,7 +70,7 @@ class NearestCentroidKLR(KLR):
 
 def test_a_registered_toy_model_runs_through_the_curves_and_the_cli(monkeypatch):
     from graspstudy.cli import build_parser
-    from graspstudy.plots.figures import curve_label, style_of
+    from graspstudy.plots.style import curve_label, style_of
     from graspstudy.study.offline import StudyData, model_factory, run_curves
 
     toy = ModelSpec("toy", NearestCentroidKLR, "toy KLR", "#000000", lines={"random": ":"})

@@ -10,7 +10,8 @@ from graspstudy.analysis.summary import curve_statistics
 from graspstudy.base.names import OUTCOMES, PAPER_FIGURES
 from graspstudy.geometry.descriptors import extract_descriptors
 from graspstudy.geometry.hypotheses import generate_hypotheses
-from graspstudy.plots.figures import plot_hypotheses, plot_outcomes, plot_statistics
+from graspstudy.plots.curves import plot_statistics
+from graspstudy.plots.grasps import plot_hypotheses, plot_outcomes
 from graspstudy.plots.learnability import plot_learnability
 
 PNG, PDF = b"\x89PNG\r\n\x1a\n", b"%PDF"

@@ -146,7 +146,7 @@ def _grasp_quality(args) -> None:
     write_csv(table, args.output)
     write_csv(picks, args.disagreements)
     if args.figure:
-        from ..plots.figures import plot_grasp_quality
+        from ..plots.grasp_quality import plot_grasp_quality
 
         plot_grasp_quality(labels, table, args.figure)
     shown = ["object", "auc", "auc_touched", "held_without_closure", "dropped_with_large_quality"]
@@ -228,7 +228,7 @@ def _outcomes(args) -> None:
     from ..base.io import read_table
     from ..geometry.descriptors import DESCRIPTOR_COLUMNS
     from ..geometry.objects import GraspObject
-    from ..plots.figures import plot_outcomes
+    from ..plots.grasps import plot_outcomes
     from ..sim.recording import write_hypotheses_recording
 
     obj = GraspObject.load(args.object)

@@ -315,7 +315,7 @@ def _affordance(args) -> None:
     from ..base.grasps import GRASP_COLUMNS
     from ..base.io import read_json, read_table
     from ..geometry.objects import GraspObject
-    from ..plots.figures import plot_affordance
+    from ..plots.grasps import plot_affordance
     from ..sim.recording import write_affordance_recording
     from ..study.offline import affordance
 
@@ -346,7 +346,7 @@ def _affordance(args) -> None:
 def _onpolicy(args) -> None:
     from ..analysis.onpolicy import summarize_run
     from ..base.io import write_csv, write_json
-    from ..plots.figures import plot_initial_set
+    from ..plots.grasps import plot_initial_set
     from ..sim.trial import check_sim_params
     from ..study.onpolicy import check_onpolicy_params, load_inputs, run
 

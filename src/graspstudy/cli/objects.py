@@ -104,7 +104,7 @@ def _overview(args) -> None:
     from ..base.io import read_table
     from ..geometry.descriptors import DESCRIPTOR_COLUMNS
     from ..geometry.objects import GraspObject
-    from ..plots.figures import plot_hypotheses
+    from ..plots.grasps import plot_hypotheses
     from ..sim.recording import write_hypotheses_recording
 
     obj = GraspObject.load(args.object)

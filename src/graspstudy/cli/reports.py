@@ -36,7 +36,7 @@ def _calibration(args) -> None:
     write_csv(rows, args.output)
     write_csv(diagram, args.reliability)
     if args.figure:
-        from ..plots.figures import plot_calibration
+        from ..plots.calibration import plot_calibration
 
         plot_calibration(rows, diagram, args.figure, title=args.robust.parent.name)
     summary = rows.groupby(["model", "strategy", "step"])[["brier_to_p", "ece"]].mean()
@@ -157,7 +157,7 @@ def _wide_grid_figure(args) -> None:
 def _soft_label_figures(args) -> None:
     from ..analysis.summary import stack_objects
     from ..base.io import read_table, write_csv
-    from ..plots.figures import plot_soft_labels
+    from ..plots.soft_labels import plot_soft_labels
 
     table = stack_objects({p.parent.name: read_table(p, ("accuracy",)) for p in args.tables})
     write_csv(table, args.output)
@@ -241,7 +241,7 @@ def _aggregate(args) -> None:
 )
 def _figures(args) -> None:
     from ..base.io import read_table
-    from ..plots.figures import plot_statistics
+    from ..plots.curves import plot_statistics
 
     kinds = {"objects": args.objects, "readings": args.readings, "kernels": args.kernels}
     kind = next((name for name, chosen in kinds.items() if chosen), "paper")
@@ -260,7 +260,7 @@ def _figures(args) -> None:
 def _unlabeled_size(args) -> None:
     from ..analysis.summary import read_curves, unlabeled_size_table
     from ..base.io import write_csv
-    from ..plots.figures import plot_unlabeled_size
+    from ..plots.curves import plot_unlabeled_size
 
     table = unlabeled_size_table(read_curves(args.curves))
     write_csv(table, args.output)
@@ -294,7 +294,7 @@ def _replicates(args) -> None:
         replicate_tests,
     )
     from ..base.io import write_csv
-    from ..plots.figures import plot_replicates
+    from ..plots.curves import plot_replicates
 
     means = replicate_means(read_replicate_curves(args.curves))
     table = replicate_tests(means)
@@ -573,3 +573,50 @@ def _hands_compare(args) -> None:
     with atomic_output(args.output) as tmp:
         tmp.write_text(page)
     print(f"{first} and {second} on {len(args.objects)} objects in {args.output}")
+
+
+@command(
+    "docs",
+    "render README.md and docs/ from the named runs under docs/runs (and the command "
+    "reference); with --snapshot, first copy a run's tables in as docs/runs/NAME",
+    arg("--root", type=Path, default=Path("."), help="the project's folder"),
+    arg("--check", action="store_true", help="write nothing; exit 1 if a document is stale"),
+    arg("--snapshot", nargs=2, metavar=("NAME", "RESULTS"), help="a run's name, its results"),
+    arg("--config", type=Path, help="with --snapshot: the run's config file"),
+    arg("--commit", help="with --snapshot: the commit it ran at (default: the root's HEAD)"),
+    arg("--wall", type=float, help="with --snapshot: the run's wall time, s"),
+    arg("--cpu", type=float, help="with --snapshot: the run's CPU time (user + system), s"),
+)
+def _docs(args) -> None:
+    import subprocess
+    import sys
+
+    from ..study.documents import snapshot_run, stale_documents, write_documents
+    from .reference import command_reference
+
+    extra = {Path("docs") / "commands.md": command_reference()}
+    if args.snapshot:
+        if args.config is None:
+            raise ValueError("--snapshot needs --config: the run's config file")
+        if not args.config.is_file():
+            raise ValueError(f"--config {args.config}: no such file")
+        commit = (
+            args.commit
+            or subprocess.run(
+                ["git", "-C", str(args.root), "rev-parse", "--short", "HEAD"],
+                capture_output=True,
+                text=True,
+                check=True,
+            ).stdout.strip()
+        )
+        cost = {k: round(v) for k, v in (("wall_s", args.wall), ("cpu_s", args.cpu)) if v}
+        name, results = args.snapshot
+        files = snapshot_run(name, Path(results), args.config, commit, args.root, cost)
+        print(f"docs/runs/{name}: {len(files)} files from {results} at {commit}")
+    if args.check:
+        stale = stale_documents(args.root, extra)
+        for path in stale:
+            print(f"{path}: differs from its rendering (make docs)")
+        sys.exit(1 if stale else 0)
+    for path in write_documents(args.root, extra):
+        print(f"wrote {path}")

@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..base.names import POOLED
-from .figures import curve_label, save_figure
+from .style import curve_label, save_figure
 
 GROUP_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"]
 

@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ..base.names import OUTCOMES
-from .figures import save_figure
+from .style import save_figure
 
 SHORT = {
     "held": "held",

@@ -6,7 +6,7 @@ import numpy as np
 from matplotlib.ticker import NullLocator
 
 from ..learn.models import curve_style, model_label
-from .figures import plt, save_figure
+from .style import plt, save_figure
 
 AXES = (
     ("bandwidth_scale", "bandwidth multiplier (both bandwidths)"),

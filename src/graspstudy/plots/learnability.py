@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
-from .figures import save_figure
+from .style import save_figure
 
 
 def plot_learnability(table, per_class, path):

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..learn.query import batch_strategy
-from .figures import curve_label, plt, save_figure
+from .style import curve_label, plt, save_figure
 
 FIGURE_MODELS = ("klr", "ssklr")
 # one colour per query strategy, solid for one grasp a round, dashed for batches

@@ -1,0 +1,333 @@
+"""The project's documents, rendered from named runs: a number in ``README.md`` or ``docs/``
+comes from a run's result tables, never typed.
+
+A named run keeps the tables its documents quote, small, under ``docs/runs/NAME/``, with
+``run.yaml``: the config and commit that made them and what the run cost. A template
+(``docs/templates/*.j2``, Jinja) quotes them through :class:`Run` and the filters below;
+:func:`render_documents` renders every template (``README.md.j2`` into ``README.md``, the
+others into ``docs/``) and the command reference, ``make docs`` writes them, and a test holds
+the committed documents equal to their rendering. :func:`snapshot_run` copies a run's tables
+into its folder; ``graspstudy docs --snapshot NAME RESULTS --config CONFIG`` does that and
+rerenders.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from ..analysis.summary import TESTED_METRICS
+from ..base.io import atomic_output
+from ..base.names import MAIN_KERNEL
+
+RUNS = Path("docs") / "runs"
+TEMPLATES = Path("docs") / "templates"
+RUN_FILE = "run.yaml"
+RUN_KEYS = ("config", "commit", "command")
+# the result files a snapshot keeps (those present): the tables the documents quote
+SNAPSHOT_FILES = (
+    "summary.csv",
+    "summary_wide.csv",
+    "claims.csv",
+    "claims_replicates.csv",
+    "soft_labels.csv",
+    "stopping.csv",
+    "strategies.csv",
+    "kernels.csv",
+    "calibration.csv",
+    "label_stability.csv",
+    "grasp_quality.csv",
+    "engine_agreement.csv",
+    "replicates.csv",
+    "objects.csv",
+    "learnability.csv",
+    "solver_check.csv",
+    "unlabeled_size.csv",
+)
+SNAPSHOT_PER_OBJECT = ("onpolicy.json", "selection/klr.json", "selection/ssklr.json")
+SNAPSHOT_LIMIT = 2_000_000  # bytes: a snapshot stays small enough to keep in the repository
+
+
+# -- numbers as the documents write them -------------------------------------------------
+
+
+def _missing(value) -> bool:
+    return value is None or (isinstance(value, float) and math.isnan(value))
+
+
+def number(value, digits: int = 3) -> str:
+    """``0.172``: a fixed number of decimals (n/a for a missing value)."""
+    return "n/a" if _missing(value) else f"{float(value):.{digits}f}"
+
+
+def signed(value, digits: int = 3) -> str:
+    """``+0.038``: a difference, with its sign."""
+    return "n/a" if _missing(value) else f"{float(value):+.{digits}f}"
+
+
+def percent(value, digits: int = 0) -> str:
+    """``18 %`` of a share in [0, 1]."""
+    return "n/a" if _missing(value) else f"{100 * float(value):.{digits}f} %"
+
+
+def p_value(value) -> str:
+    """Two decimals, or two significant digits below 0.01 (never "0.00")."""
+    if _missing(value):
+        return "n/a"
+    return f"{value:.2f}" if value >= 0.01 else f"{value:.1e}"
+
+
+def interval(low, high, digits: int = 3) -> str:
+    """``[+0.019, +0.058]``."""
+    return f"[{signed(low, digits)}, {signed(high, digits)}]"
+
+
+FILTERS = {"num": number, "signed": signed, "pct": percent, "p": p_value}
+
+
+# -- named runs --------------------------------------------------------------------------
+
+
+@dataclass
+class Run:
+    """A named run's snapshot (``docs/runs/NAME``): its ``run.yaml`` and its tables."""
+
+    name: str
+    folder: Path
+    _tables: dict = field(default_factory=dict, repr=False)
+
+    @cached_property
+    def info(self) -> dict:
+        path = self.folder / RUN_FILE
+        if not path.is_file():
+            raise ValueError(f"{path}: no such file (a named run states its config and commit)")
+        info = yaml.safe_load(path.read_text()) or {}
+        missing = [k for k in RUN_KEYS if k not in info]
+        if missing:
+            raise ValueError(f"{path}: missing {', '.join(missing)}")
+        return info
+
+    @property
+    def commit(self) -> str:
+        return str(self.info["commit"])
+
+    @property
+    def config(self) -> str:
+        return str(self.info["config"])
+
+    @property
+    def named(self) -> str:
+        """How a document names the run: its folder and its config."""
+        return f"`docs/runs/{self.name}` (`{self.config}`)"
+
+    def table(self, name: str) -> pd.DataFrame:
+        if name not in self._tables:
+            path = self.folder / name
+            if not path.is_file():
+                raise ValueError(f"{path}: not in the run's snapshot")
+            self._tables[name] = pd.read_csv(path)
+        return self._tables[name]
+
+    def json(self, name: str) -> dict:
+        path = self.folder / name
+        if not path.is_file():
+            raise ValueError(f"{path}: not in the run's snapshot")
+        return json.loads(path.read_text())
+
+    def row(self, name: str, **where) -> pd.Series:
+        """The one row of table ``name`` where every column equals its value."""
+        table = self.table(name)
+        mask = pd.Series(True, index=table.index)
+        for column, value in where.items():
+            if column not in table.columns:
+                raise ValueError(f"{self.folder / name}: no column {column!r}")
+            mask &= table[column] == value
+        rows = table[mask]
+        if len(rows) != 1:
+            raise ValueError(f"{self.folder / name}: {len(rows)} rows where {where}, not one")
+        return rows.iloc[0]
+
+    def value(self, name: str, column: str, **where):
+        row = self.row(name, **where)
+        if column not in row.index:
+            raise ValueError(f"{self.folder / name}: no column {column!r}")
+        return row[column]
+
+    def summary(self, obj: str, kernel: str = MAIN_KERNEL, table: str = "summary.csv"):
+        return SummaryView(self, table, obj, kernel)
+
+
+@dataclass
+class SummaryView:
+    """One object's rows of a run's ``summary.csv`` (the main kernel's), as the documents
+    quote them: a curve's mean at a checkpoint, a paired difference with its interval and
+    its p-value, each p named by its kind."""
+
+    run: Run
+    table: str
+    obj: str
+    kernel: str
+
+    def _row(self, model: str, strategy: str) -> pd.Series:
+        return self.run.row(
+            self.table, object=self.obj, kernel=self.kernel, model=model, strategy=strategy
+        )
+
+    def _get(self, model, strategy, column):
+        row = self._row(model, strategy)
+        if column not in row.index:
+            raise ValueError(f"{self.run.folder / self.table}: no column {column!r}")
+        return row[column]
+
+    def mean(self, model: str, strategy: str, added: int, metric: str = "error") -> float:
+        return self._get(model, strategy, f"{metric}_mean@{added}")
+
+    def _suffix(self, versus, added, metric, unit) -> str:
+        if unit not in ("realizations", "folds"):
+            raise ValueError(f"unit {unit!r}: realizations or folds")
+        folds = "folds_" if unit == "folds" else ""
+        return f"{folds}{TESTED_METRICS[metric]}vs_{versus}@{added}"
+
+    def diff(self, model, strategy, versus, added, metric="error", unit="realizations") -> str:
+        """``+0.038 [+0.019, +0.058]``: this minus ``versus`` (the model or the strategy it
+        was tested against) with its 95 % interval over ``unit``."""
+        plain = self._suffix(versus, added, metric, "realizations")
+        estimate = self._get(model, strategy, f"diff_{plain}")
+        suffix = self._suffix(versus, added, metric, unit)
+        low = self._get(model, strategy, f"ci_low_{suffix}")
+        high = self._get(model, strategy, f"ci_high_{suffix}")
+        return f"{signed(estimate)} {interval(low, high)}"
+
+    def p(self, model, strategy, versus, added, metric="error", unit="realizations") -> str:
+        """``Holm p = 0.20``: the p-value after Holm's correction over the summary's tests of
+        its kind (Wilcoxon over realizations, t over fold means), named as such."""
+        suffix = self._suffix(versus, added, metric, unit)
+        return f"Holm p = {p_value(self._get(model, strategy, f'p_holm_{suffix}'))}"
+
+    def value(self, model: str, strategy: str, column: str):
+        return self._get(model, strategy, column)
+
+
+class Runs(dict):
+    """The named runs under ``docs/runs``, each read at its first use."""
+
+    def __init__(self, root: Path):
+        super().__init__()
+        self.root = Path(root)
+
+    def __missing__(self, name: str) -> Run:
+        folder = self.root / RUNS / name
+        if not folder.is_dir():
+            raise ValueError(f"{folder}: no such named run")
+        self[name] = Run(name, folder)
+        return self[name]
+
+    def __getattr__(self, name: str) -> Run:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return self[name]
+
+
+# -- rendering ---------------------------------------------------------------------------
+
+
+def document_path(template: Path, root: Path) -> Path:
+    """``README.md.j2`` renders into the root, every other template into ``docs/``."""
+    name = template.name.removesuffix(".j2")
+    return root / name if name == "README.md" else root / "docs" / name
+
+
+def render_documents(root: Path, extra: dict | None = None) -> dict[Path, str]:
+    """Every template of ``docs/templates``, rendered from the named runs (its document's
+    path -> its text), and the ``extra`` documents given (path relative to ``root`` -> text:
+    the command reference)."""
+    import jinja2
+
+    root = Path(root)
+    environment = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(root / TEMPLATES),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        autoescape=False,  # noqa: S701 (Markdown, not HTML)
+    )
+    environment.filters.update(FILTERS)
+    environment.globals.update(runs=Runs(root), interval=interval, claims_page=_claims_page)
+    documents = {root / path: text for path, text in (extra or {}).items()}
+    for template in sorted((root / TEMPLATES).glob("*.j2")):
+        try:
+            text = environment.get_template(template.name).render()
+        except ValueError as error:
+            raise ValueError(f"{template.relative_to(root)}: {error}") from None
+        documents[document_path(template, root)] = text
+    return documents
+
+
+def _claims_page(run: Run, table: str = "claims.csv", title: str | None = None) -> str:
+    from ..analysis.claims import claims_markdown
+
+    title = title or f"The paper's claims, judged (the run {run.named})"
+    return claims_markdown(run.table(table), title=title)
+
+
+def stale_documents(root: Path, extra: dict | None = None) -> list[str]:
+    """The documents whose committed text is not their rendering."""
+    return [
+        str(path.relative_to(root))
+        for path, text in render_documents(root, extra).items()
+        if not path.is_file() or path.read_text() != text
+    ]
+
+
+def write_documents(root: Path, extra: dict | None = None) -> list[Path]:
+    """Write each document that differs from its rendering; the ones written."""
+    written = []
+    for path, text in render_documents(root, extra).items():
+        if not path.is_file() or path.read_text() != text:
+            with atomic_output(path) as tmp:
+                tmp.write_text(text)
+            written.append(path)
+    return written
+
+
+def snapshot_run(
+    name: str, results: Path, config: Path, commit: str, root: Path, cost: dict | None = None
+) -> list[Path]:
+    """Copy a run's quoted tables (:data:`SNAPSHOT_FILES`, and each object's
+    :data:`SNAPSHOT_PER_OBJECT`) from ``results`` into ``docs/runs/NAME`` with its
+    ``run.yaml`` (``cost``: what the run took, e.g. wall and CPU seconds); the folder is
+    replaced whole, so a table the run no longer writes goes."""
+    results, root = Path(results), Path(root)
+    if not results.is_dir():
+        raise ValueError(f"{results}: no such results folder")
+    if not name.isidentifier():
+        raise ValueError(f"run name {name!r}: letters, digits and _ only")
+    files = [results / f for f in SNAPSHOT_FILES if (results / f).is_file()]
+    for obj in sorted(p for p in results.iterdir() if p.is_dir()):
+        files += [obj / f for f in SNAPSHOT_PER_OBJECT if (obj / f).is_file()]
+    if not files:
+        raise ValueError(f"{results}: none of the tables a snapshot keeps")
+    size = sum(f.stat().st_size for f in files)
+    if size > SNAPSHOT_LIMIT:
+        raise ValueError(f"{results}: its tables take {size} bytes, over {SNAPSHOT_LIMIT}")
+    folder = root / RUNS / name
+    staging = folder.with_name(f".{name}.partial")
+    shutil.rmtree(staging, ignore_errors=True)
+    for source in files:
+        target = staging / source.relative_to(results)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(source, target)
+    info = {"config": str(config), "commit": commit, "command": "make study"}
+    if str(config) != "config.yaml":
+        info["command"] = f"snakemake --cores 2 --configfile {config}"
+    info.update(cost or {})
+    (staging / RUN_FILE).write_text(yaml.safe_dump(info, sort_keys=False))
+    shutil.rmtree(folder, ignore_errors=True)
+    staging.rename(folder)
+    return sorted(folder.rglob("*"))

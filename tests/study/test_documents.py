@@ -1,0 +1,133 @@
+"""Documents rendered from named runs: a template quotes a run's tables through the helpers,
+a lookup that does not find exactly one row fails with the file and the query, a p-value
+says which it is, and a snapshot copies a run's tables byte for byte with its run.yaml."""
+
+import pandas as pd
+import pytest
+import yaml
+
+from graspstudy.study.documents import (
+    RUN_FILE,
+    render_documents,
+    snapshot_run,
+    stale_documents,
+    write_documents,
+)
+
+
+def summary_table():
+    row = {"object": "paddle", "kernel": "geodesic", "strategy": "random"}
+    return pd.DataFrame(
+        [
+            {**row, "model": "klr", "error_mean@50": 0.172},
+            {
+                **row,
+                "model": "ssklr",
+                "error_mean@50": 0.21,
+                "diff_vs_klr@50": 0.038,
+                "ci_low_vs_klr@50": 0.019,
+                "ci_high_vs_klr@50": 0.058,
+                "p_holm_vs_klr@50": 0.0021,
+                "ci_low_folds_vs_klr@50": -0.013,
+                "ci_high_folds_vs_klr@50": 0.089,
+                "p_holm_folds_vs_klr@50": 0.2,
+            },
+            {**row, "model": "ssklr", "kernel": "chordal", "error_mean@50": 0.9},
+        ]
+    )
+
+
+@pytest.fixture
+def project(tmp_path):
+    run = tmp_path / "docs" / "runs" / "default"
+    run.mkdir(parents=True)
+    summary_table().to_csv(run / "summary.csv", index=False)
+    (run / RUN_FILE).write_text(
+        yaml.safe_dump({"config": "config.yaml", "commit": "abc1234", "command": "make study"})
+    )
+    (tmp_path / "docs" / "templates").mkdir()
+    return tmp_path
+
+
+def template(project, name, text):
+    (project / "docs" / "templates" / name).write_text(text)
+
+
+def test_a_template_quotes_a_runs_summary_with_labelled_p_values(project):
+    template(
+        project,
+        "findings.md.j2",
+        "{% set d = runs.default.summary('paddle') %}"
+        "SSKLR {{ d.mean('ssklr', 'random', 50) | num }} vs KLR "
+        "{{ d.mean('klr', 'random', 50) | num }}, {{ d.diff('ssklr', 'random', 'klr', 50) }}, "
+        "{{ d.p('ssklr', 'random', 'klr', 50) }}; fold means "
+        "{{ d.diff('ssklr', 'random', 'klr', 50, unit='folds') }}, "
+        "{{ d.p('ssklr', 'random', 'klr', 50, unit='folds') }} ({{ runs.default.named }})\n",
+    )
+    template(project, "README.md.j2", "at {{ runs.default.commit }}\n")
+    documents = render_documents(project)
+    assert documents[project / "docs" / "findings.md"] == (
+        "SSKLR 0.210 vs KLR 0.172, +0.038 [+0.019, +0.058], Holm p = 2.1e-03; fold means "
+        "+0.038 [-0.013, +0.089], Holm p = 0.20 (`docs/runs/default` (`config.yaml`))\n"
+    )
+    assert documents[project / "README.md"] == "at abc1234\n"
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("{{ runs.replicated.commit }}", "docs/runs/replicated: no such named run"),
+        ("{{ runs.default.value('summary.csv', 'error_mean@50', model='ssklr') }}", "2 rows"),
+        ("{{ runs.default.table('claims.csv') }}", "claims.csv: not in the run's snapshot"),
+        ("{{ runs.default.summary('paddle').mean('klr', 'random', 10) }}", "error_mean@10"),
+        ("{{ undefined_name }}", "undefined"),
+    ],
+)
+def test_a_quote_that_does_not_find_its_number_fails_naming_it(project, text, message):
+    template(project, "findings.md.j2", text)
+    with pytest.raises(Exception, match=message):
+        render_documents(project)
+
+
+def test_a_stale_document_is_found_and_rewritten(project):
+    template(project, "findings.md.j2", "{{ 0.1234 | num(2) }} {{ 0.18 | pct }}\n")
+    assert stale_documents(project) == ["docs/findings.md"]
+    assert write_documents(project) == [project / "docs" / "findings.md"]
+    assert (project / "docs" / "findings.md").read_text() == "0.12 18 %\n"
+    assert stale_documents(project) == [] and write_documents(project) == []
+
+
+def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
+    results = tmp_path / "results"
+    (results / "paddle" / "selection").mkdir(parents=True)
+    (results / "claims.csv").write_text("object,verdict\npaddle,refuted\n")
+    (results / "paddle" / "onpolicy.json").write_text('{"tests": 10}')
+    (results / "paddle" / "labels.parquet").write_bytes(b"large")  # not a quoted table
+    stale = project / "docs" / "runs" / "default" / "old.csv"
+    stale.write_text("x\n")
+    files = snapshot_run("default", results, "config.yaml", "def5678", project, {"wall_s": 60})
+    folder = project / "docs" / "runs" / "default"
+    assert {f.relative_to(folder).as_posix() for f in files if f.is_file()} == {
+        "claims.csv",
+        "paddle/onpolicy.json",
+        RUN_FILE,
+    }
+    assert (folder / "claims.csv").read_bytes() == (results / "claims.csv").read_bytes()
+    assert not stale.exists()  # the folder is the run's, whole
+    info = yaml.safe_load((folder / RUN_FILE).read_text())
+    assert info == {
+        "config": "config.yaml",
+        "commit": "def5678",
+        "command": "make study",
+        "wall_s": 60,
+    }
+
+
+def test_a_snapshot_refuses_what_is_not_a_run(project, tmp_path):
+    with pytest.raises(ValueError, match="no such results folder"):
+        snapshot_run("default", tmp_path / "none", "config.yaml", "x", project)
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="none of the tables"):
+        snapshot_run("default", tmp_path / "empty", "config.yaml", "x", project)
+    with pytest.raises(ValueError, match="letters, digits"):
+        snapshot_run("../x", tmp_path / "empty", "config.yaml", "x", project)
