@@ -23,7 +23,7 @@ from graspstudy import SSKLR  # noqa: E402
 from graspstudy.base.io import write_json  # noqa: E402
 from graspstudy.learn.lockstep import fit_many  # noqa: E402
 from graspstudy.study.dataset import make_realizations
-from graspstudy.study.offline import StudyData  # noqa: E402
+from graspstudy.study.object_data import StudyData  # noqa: E402
 from graspstudy.study.selection import PAPER_EPSILONS  # noqa: E402
 
 

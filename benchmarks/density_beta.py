@@ -19,7 +19,8 @@ import pandas as pd
 
 from graspstudy.analysis.strategies import labels_needed
 from graspstudy.base.seeds import derive_seed
-from graspstudy.study.offline import StudyData, run_curves
+from graspstudy.study.object_data import StudyData
+from graspstudy.study.offline import run_curves
 
 
 def sweep(folder: Path, betas, protocol, seed, models=("klr", "ssklr")) -> pd.DataFrame:

@@ -71,7 +71,9 @@ class NearestCentroidKLR(KLR):
 def test_a_registered_toy_model_runs_through_the_curves_and_the_cli(monkeypatch):
     from graspstudy.cli import build_parser
     from graspstudy.plots.style import curve_label, style_of
-    from graspstudy.study.offline import StudyData, model_factory, run_curves
+    from graspstudy.study.factories import model_factory
+    from graspstudy.study.object_data import StudyData
+    from graspstudy.study.offline import run_curves
 
     toy = ModelSpec("toy", NearestCentroidKLR, "toy KLR", "#000000", lines={"random": ":"})
     registry = dict(MODELS)  # a test-only registry: the study's own is left as it is
@@ -144,7 +146,8 @@ def _least_uncertain(size, n, proba, rng, density, beta, kernel):
 
 
 def test_a_registered_toy_strategy_runs_through_the_curves(monkeypatch):
-    from graspstudy.study.offline import StudyData, run_curves
+    from graspstudy.study.object_data import StudyData
+    from graspstudy.study.offline import run_curves
 
     toy = query.StrategySpec("confident", _least_uncertain, "the least uncertain", batch=True)
     registry = dict(query.STRATEGIES)  # a test-only registry

@@ -231,7 +231,7 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
 
 
 def test_smaller_unlabeled_sets_are_nested_and_change_nothing_else():
-    from graspstudy.study.offline import StudyData
+    from graspstudy.study.object_data import StudyData
 
     data = StudyData(
         gram=None,
@@ -254,7 +254,9 @@ def test_curves_on_clarabel_match_the_fast_solver():
     from helpers import random_grasps, smooth_labels
 
     from graspstudy import ProjectedGram, bandwidths
-    from graspstudy.study.offline import StudyData, clarabel_estimate, run_curves
+    from graspstudy.study.object_data import StudyData
+    from graspstudy.study.offline import run_curves
+    from graspstudy.study.solver_check import clarabel_estimate
 
     X = random_grasps(70, seed=4, spread=0.6)
     y = smooth_labels(X)

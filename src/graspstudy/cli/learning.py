@@ -206,8 +206,9 @@ def _strategy(name: str) -> str:
 def _curves(args) -> None:
     from ..base.io import read_json, write_parquet
     from ..study.dataset import realization_numbers
-    from ..study.offline import clarabel_notice, prediction_table, run_curves
+    from ..study.offline import prediction_table, run_curves
     from ..study.selection import chosen_params
+    from ..study.solver_check import clarabel_notice
 
     if (args.part is None) != (args.per_job is None):
         raise ValueError("--part and --per-job go together")
@@ -288,7 +289,7 @@ def _soft_labels(args) -> None:
 )
 def _solver_check(args) -> None:
     from ..base.io import read_json, write_csv
-    from ..study.offline import require_agreement, solver_check
+    from ..study.solver_check import require_agreement, solver_check
 
     documents = [read_json(p, ("model", "paper")) for p in args.selections]
     selections = {document["model"]: document["paper"] for document in documents}

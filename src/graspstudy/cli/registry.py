@@ -87,7 +87,7 @@ def _protocol(args) -> dict:
 
 def _study_data(args, unlabeled_size=None):
     """The object's study data; with ``unlabeled_size``, its nested unlabeled subset."""
-    from ..study.offline import StudyData
+    from ..study.object_data import StudyData
 
     data = StudyData.load(args.gram, args.dataset, args.labels)
     return data if unlabeled_size is None else data.with_unlabeled(unlabeled_size, args.seed)

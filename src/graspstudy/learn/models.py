@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from importlib import import_module
 from types import MappingProxyType
 
-# the hyperparameter grids a model can be chosen on (graspstudy.study.offline builds them):
+# the hyperparameter grids a model can be chosen on (graspstudy.study.factories builds them):
 # the paper's, of epsilon for KLR (klr) and of epsilon, lambda and the soft labels'
 # neighbours for SSKLR (ssklr), both with the solver as an option; LabelSpreading's alpha
 # (spreading), and k too (spreading_knn); the GP's kernel amplitude (amplitude)

@@ -1,123 +1,27 @@
-"""The offline study of Sec. V-B on one object: model selection and learning curves.
-
-Everything works on the object's projected Gram (all its hypotheses, computed once) and its
-``dataset.json`` (the balanced labeled set, the unlabeled set, the test set).
-"""
+"""The offline study of Sec. V-B on one object: model selection and learning curves, the
+predictions, the soft labels' quality and the learned affordance."""
 
 from __future__ import annotations
-
-from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
 
-from ..base.io import read_json, read_table
 from ..base.names import CHECKPOINTS, noise_curve
-from ..learn.ablation import OracleSoftLabelSSKLR, flips
-from ..learn.gaussian_process import AMPLITUDES
-from ..learn.kernels import ProjectedGram, joint_kernel
-from ..learn.lockstep import SharedUnlabeled, in_lockstep
-from ..learn.models import model_spec, models_where
+from ..learn.kernels import joint_kernel
+from ..learn.models import model_spec
 from ..learn.query import batch_strategy, representativeness, strategy_spec
 from ..learn.soft_labels import soft_label_quality
 from .curves import learning_curves
-from .dataset import make_realizations
+from .factories import model_factory, oracle_factory
+from .object_data import StudyData, realizations
 from .selection import (
     best_of_grid,
     best_over_bandwidths,
     fit_and_validate,
     grid_errors,
-    paper_grid,
     select_model,
     select_model_nested,
-    spreading_grid,
-    wide_grid,
 )
-
-
-@dataclass
-class StudyData:
-    """One object's inputs to learning: its Gram, labeled set, unlabeled set, test set."""
-
-    gram: ProjectedGram
-    labeled: np.ndarray
-    labels: np.ndarray
-    unlabeled: np.ndarray
-    test: np.ndarray
-    test_labels: np.ndarray
-    truth: np.ndarray | None = None  # the simulated label (-1/+1) of every hypothesis
-    _shared: SharedUnlabeled | None = field(default=None, repr=False, compare=False)
-
-    @classmethod
-    def load(cls, gram_path, dataset_path, labels_path):
-        gram = ProjectedGram.load(gram_path)
-        data = read_json(dataset_path, ("labeled", "labels", "unlabeled", "test"))
-        table = read_table(labels_path, ("id", "success")).set_index("id")
-        if len(table) != len(gram.points):
-            raise ValueError(
-                f"{labels_path}: {len(table)} labels for a Gram of {len(gram.points)} hypotheses"
-            )
-        test = np.asarray(data["test"], dtype=int)
-        success = table.loc[np.arange(len(gram.points)), "success"].to_numpy(dtype=bool)
-        truth = np.where(success, 1, -1)
-        return cls(
-            gram,
-            np.asarray(data["labeled"], dtype=int),
-            np.asarray(data["labels"], dtype=int),
-            np.asarray(data["unlabeled"], dtype=int),
-            test,
-            truth[test],
-            truth,
-        )
-
-    def shared(self) -> SharedUnlabeled:
-        """The Gram blocks that fits on the unlabeled set plus labeled grasps share
-        (computed once per data set)."""
-        if self._shared is None:
-            self._shared = SharedUnlabeled(self.gram, self.unlabeled, self.labeled, self.test)
-        return self._shared
-
-    def shared_for(self, model) -> SharedUnlabeled | None:
-        """The shared blocks where ``model``'s kind fits in lockstep on this unlabeled set,
-        else None (one fit at a time)."""
-        return self.shared() if in_lockstep(model, self.unlabeled) else None
-
-    def with_unlabeled(self, size: int, seed: int) -> StudyData:
-        """The same data with the first ``size`` unlabeled grasps of a fixed-seed shuffle:
-        the sets of different sizes are nested, and nothing else changes."""
-        if not 0 < size <= len(self.unlabeled):
-            raise ValueError(f"unlabeled size {size} is outside 1..{len(self.unlabeled)}")
-        order = np.random.default_rng(seed).permutation(self.unlabeled)
-        return replace(self, unlabeled=np.sort(order[:size]), _shared=None)
-
-
-def model_factory(name: str, gram: ProjectedGram, solver="newton", wide=None):
-    """``make(**params)`` for a study model on ``gram``'s kernel; returns (factory, the
-    paper's grid for it, or with ``wide`` (the wider grid's axes) the wider grid at
-    ``gram``'s bandwidths, whether it uses unlabeled data)."""
-    spec = model_spec(name)
-    if spec.grid in ("spreading", "spreading_knn"):
-        grid = spreading_grid(spec.grid == "spreading_knn")
-        fixed = {"rotation": gram.rotation}
-    elif spec.grid == "amplitude":
-        grid = [{"amplitude": a} for a in AMPLITUDES]
-        fixed = {"rotation": gram.rotation}
-    else:  # the paper's grid: KLR's, or SSKLR's with lambda and the soft labels' neighbours
-        soft = spec.grid == "ssklr"
-        grid = paper_grid(soft) if wide is None else wide_grid(soft, wide)
-        fixed = {"rotation": gram.rotation, "solver": solver}
-    if wide is not None and not spec.wide_grid:
-        raise ValueError(
-            f"the wider grid is for {', '.join(models_where(wide_grid=True))} (KLR's and "
-            f"SSKLR's axes), not {name!r}"
-        )
-    return lambda **p: spec.make(**{**fixed, **p}), grid, spec.uses_unlabeled
-
-
-def realizations(data: StudyData, protocol: dict, seed: int):
-    return make_realizations(
-        data.labels, protocol["folds"], protocol["train_sets"], protocol["initial"], seed
-    )
 
 
 def run_selection(
@@ -182,58 +86,6 @@ def run_selection(
         "mean_error": float(np.mean(errors)),
         "std_error": float(np.std(errors)),
     }
-
-
-# Clarabel's time for one SSKLR solve, measured on one core (benchmarks/bench_solvers.py):
-# 5.5 s at n = 1060 and 46 min at n = 4060 training points, about n^4.6 between them.
-CLARABEL_SECONDS = (1060, 5.5, 4.6)
-
-
-def clarabel_estimate(n: int, fits: int) -> float:
-    """Seconds that ``fits`` Clarabel solves of n training points take, by the law above."""
-    n0, seconds, power = CLARABEL_SECONDS
-    return fits * seconds * (n / n0) ** power
-
-
-def clarabel_notice(data: StudyData, model: str, protocol: dict, curves: int) -> str:
-    """What solving ``curves`` learning curves with cvxpy/Clarabel will cost, in words."""
-    semi = model_spec(model).uses_unlabeled
-    n = protocol["initial"] + protocol["added"] + (len(data.unlabeled) if semi else 0)
-    fits = curves * (protocol["added"] + 1)
-    seconds = clarabel_estimate(n, fits)
-    estimate = (
-        f"{seconds:.0f} s"
-        if seconds < 120
-        else f"{seconds / 60:.0f} min"
-        if seconds < 7200
-        else f"{seconds / 3600:.1f} h"
-    )
-    return (
-        f"solving every step with cvxpy/Clarabel: {fits} fits of up to {n} points, about "
-        f"{estimate} on one core (the default solver, newton, gives the same certified "
-        "answers in seconds)"
-    )
-
-
-def oracle_factory(data: StudyData, noise_percent: int, seed: int, solver="newton", variant=None):
-    """``make(**params)`` for SSKLR whose soft labels are the simulated labels with
-    ``noise_percent`` % of them flipped (the same grasps at every step and strategy, and
-    nested across rates: see :func:`graspstudy.learn.ablation.flips`), or of the ablation's
-    ``variant``."""
-    if data.truth is None:
-        raise ValueError("the soft-label ablation needs the simulated label of every grasp")
-    if not 0 <= noise_percent <= 100:
-        raise ValueError(f"soft-label noise must be a percentage, got {noise_percent}")
-    draws = flips(len(data.gram.points), seed)
-    return lambda **p: OracleSoftLabelSSKLR(
-        rotation=data.gram.rotation,
-        solver=solver,
-        truth=data.truth,
-        noise=noise_percent / 100,
-        flip_draws=draws,
-        variant=variant,
-        **p,
-    )
 
 
 def run_curves(
@@ -383,81 +235,3 @@ def affordance(data: StudyData, params: dict) -> np.ndarray:
     make, _, _ = model_factory("ssklr", data.gram)
     model = make(**params).fit_indices(data.gram, data.labeled, data.labels, data.unlabeled)
     return model.predict_proba(np.arange(len(data.gram.points)))[:, 1]
-
-
-OBJECTIVE_TOLERANCE = 1e-6  # relative to max(1, |R|)
-PROBABILITY_TOLERANCE = 1e-4
-
-
-def spread(total: int, count: int | None) -> list[int]:
-    """``count`` of the realization numbers 0..total-1, evenly spread (so that every fold
-    is checked when ``count`` is at least the number of folds); all of them for None."""
-    if count is None or count >= total:
-        return list(range(total))
-    return sorted({int(round(x)) for x in np.linspace(0, total - 1, count)})
-
-
-def solver_check(
-    data: StudyData,
-    selections: dict,
-    protocol: dict,
-    seed: int,
-    unlabeled: int,
-    realizations_checked=None,
-) -> pd.DataFrame:
-    """Solve each realization's initial models of eq. (3) (every reading: the specs that say
-    ``solver_checked``)
-    with both solvers and compare:
-    |dR| and the largest difference of p(success) over all hypotheses, on
-    ``realizations_checked`` realizations spread over the folds (None: all). SSKLR uses a
-    fixed-seed subsample of ``unlabeled`` points of the unlabeled set (Clarabel's cost
-    grows steeply with n: see ``clarabel_estimate``)."""
-    every = realizations(data, protocol, seed)
-    numbers = spread(len(every), realizations_checked)
-    rng = np.random.default_rng(seed)
-    subset = np.sort(rng.choice(data.unlabeled, min(unlabeled, len(data.unlabeled)), replace=False))
-    everything = np.arange(len(data.gram.points))
-    rows = []
-    for number in numbers:
-        r = every[number]
-        for model in [m for m in models_where(solver_checked=True) if m in selections]:
-            fits = {}
-            for solver in ("newton", "clarabel"):
-                make, _, _ = model_factory(model, data.gram, solver)
-                fits[solver] = make(**selections[model]).fit_indices(
-                    data.gram, data.labeled[r.initial], data.labels[r.initial], subset
-                )
-            R = fits["newton"].objective_
-            rows.append(
-                {
-                    "realization": number,
-                    "model": model,
-                    "unlabeled": len(subset) if model_spec(model).uses_unlabeled else 0,
-                    "objective": R,
-                    "objective_difference": abs(R - fits["clarabel"].objective_),
-                    "max_probability_difference": float(
-                        np.abs(
-                            fits["newton"].predict_proba(everything)[:, 1]
-                            - fits["clarabel"].predict_proba(everything)[:, 1]
-                        ).max()
-                    ),
-                }
-            )
-    table = pd.DataFrame(rows)
-    table["agree"] = (
-        table["objective_difference"]
-        <= OBJECTIVE_TOLERANCE * np.maximum(1, table["objective"].abs())
-    ) & (table["max_probability_difference"] <= PROBABILITY_TOLERANCE)
-    return table
-
-
-def require_agreement(table: pd.DataFrame) -> None:
-    """Raise ``ValueError`` naming the first realization where the solvers disagree."""
-    worst = table.loc[~table["agree"]]
-    if len(worst):
-        first = worst.iloc[0]
-        raise ValueError(
-            f"newton and clarabel disagree on realization {first.realization} "
-            f"({first.model}): |dR| = {first.objective_difference:.2e}, "
-            f"max |dp| = {first.max_probability_difference:.2e}"
-        )
