@@ -139,3 +139,16 @@ def lock_folder(folder) -> None:
     handle.write(f"process {os.getpid()} on {socket.gethostname()} in {os.getcwd()}\n")
     handle.flush()
     _HELD.append(handle)
+
+
+def outputs_apart(outputs: dict, inputs: dict) -> None:
+    """Each output a file of its own: never an input, never another output, never a folder
+    (checked before any work, so nothing a user keeps is written over)."""
+    taken = {Path(path).resolve(): name for name, path in inputs.items() if path is not None}
+    for name, path in outputs.items():
+        if Path(path).is_dir():
+            raise ValueError(f"{name}: {path} is a folder, not a file")
+        key = Path(path).resolve()
+        if key in taken:
+            raise ValueError(f"{name}: {path} is {taken[key]} too: an output never replaces it")
+        taken[key] = name

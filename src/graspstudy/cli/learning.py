@@ -8,8 +8,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from ..base.names import ROTATIONS, SOFT_LABEL_VARIANTS, SOLVERS
 from ..learn.models import MODELS
 from .registry import (
@@ -367,19 +365,6 @@ def _onpolicy(args) -> None:
     print(json.dumps({k: v for k, v in summary.items() if k != "params"}))
 
 
-def _outputs_apart(outputs: dict, inputs: dict) -> None:
-    """Each output a file of its own: never an input, never another output, never a folder
-    (checked before any work, so nothing a user keeps is written over)."""
-    taken = {Path(path).resolve(): name for name, path in inputs.items() if path is not None}
-    for name, path in outputs.items():
-        if Path(path).is_dir():
-            raise ValueError(f"{name}: {path} is a folder, not a file")
-        key = Path(path).resolve()
-        if key in taken:
-            raise ValueError(f"{name}: {path} is {taken[key]} too: an output never replaces it")
-        taken[key] = name
-
-
 @command(
     "suggest",
     "the next grasps to try, from the labels executed so far (a person or a robot the oracle)",
@@ -407,72 +392,19 @@ def _outputs_apart(outputs: dict, inputs: dict) -> None:
     SEED,
 )
 def _suggest(args) -> None:
-    from ..base.grasps import GRASP_COLUMNS
-    from ..base.io import read_json, read_table, write_csv, write_json
-    from ..learn.kernels import ProjectedGram
-    from ..learn.query import batch_strategy
-    from ..learn.stopping import stop_round
-    from ..study.suggest import (
-        check_hypotheses,
-        check_model_params,
-        check_state,
-        labeled_so_far,
-        suggest,
-    )
+    from ..study.suggest import stopping_text, suggest_round
 
-    tolerances = {
-        "position_tolerance": args.position_tolerance,
-        "rotation_tolerance": args.rotation_tolerance,
-    }
-    batch_strategy(args.strategy)  # everything checked before any work
-    stop_round([])
-    check_model_params(args.model, args.params)
-    state_path = args.state or args.output.with_suffix(".state.json")
-    _outputs_apart(
-        {"OUTPUT": args.output, "--state": state_path},
-        {"HYPOTHESES": args.hypotheses, "LABELS": args.labels, "--gram": args.gram,
-         "--pool": args.pool},
-    )  # fmt: skip
-    hypotheses = read_table(args.hypotheses, GRASP_COLUMNS)
-    if "id" not in hypotheses.columns:
-        hypotheses.insert(0, "id", np.arange(len(hypotheses)))
-    check_hypotheses(hypotheses, str(args.hypotheses))
-    labels = read_table(args.labels)
-    labeled_so_far(labels, hypotheses, str(args.labels), **tolerances)
-    state = read_json(state_path) if state_path.exists() else None
-    if state is not None:
-        check_state(state, str(state_path))
     pool = None if args.pool is None else _read_ids(args.pool, "unlabeled")
-    if pool is not None and not np.isin(pool, hypotheses["id"]).all():
-        unknown = pool[~np.isin(pool, hypotheses["id"])][0]
-        raise ValueError(f"--pool: {args.pool}: id {unknown} is not a hypothesis id")
-    if args.gram is not None:
-        gram = ProjectedGram.load(args.gram)
-        if not gram.is_of(hypotheses[list(GRASP_COLUMNS)]):
-            raise ValueError(
-                f"--gram: {args.gram} is the Gram of other grasps than {args.hypotheses}'s "
-                f"({len(gram.points)} grasps, {len(hypotheses)} hypotheses)"
-            )
-    else:
-        print(f"computing the Gram of {len(hypotheses)} hypotheses (--gram reuses one)")
-        rows = hypotheses[list(GRASP_COLUMNS)]
-        gram = ProjectedGram.of_hypotheses(rows, name=str(args.hypotheses))
-    result = suggest(
-        hypotheses, labels, gram, args.model, args.strategy, args.seed, pool, state,
-        args.params, args.beta, source=str(args.labels), **tolerances,
+    result, state_path = suggest_round(
+        args.hypotheses, args.labels, args.output, args.model, args.strategy, args.seed,
+        state_path=args.state, pool=pool, pool_source=args.pool, gram_path=args.gram,
+        params=args.params, beta=args.beta, position_tolerance=args.position_tolerance,
+        rotation_tolerance=args.rotation_tolerance,
     )  # fmt: skip
-    write_csv(result.table, args.output, float_format="%.9g")
-    write_json(result.state, state_path)
     round_ = int(result.table["round"].iloc[0])
     print(f"round {round_}: try {len(result.table)} grasp(s) ({args.model}, {args.strategy})")
     print(result.table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
-    if np.isnan(result.kappa):
-        reading = "no kappa yet (the first round)"
-    else:
-        reading = f"kappa with the last round {result.kappa:.3f}"
-    verdict = "continue" if result.stop_round is None else f"stop (since round {result.stop_round})"
-    print(f"stopping rule (stabilizing predictions, mean kappa >= 0.99 over 3 rounds): "
-          f"{reading}; {verdict}")  # fmt: skip
+    print(stopping_text(result))
     print(f"wrote {args.output} and {state_path}; add the outcomes to {args.labels} and rerun")
 
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -336,3 +337,87 @@ def _table(hypotheses, state) -> pd.DataFrame:
     table["p_success"] = state["proba"]
     table["round"] = len(state["rounds"]) + 1
     return table
+
+
+def suggest_round(
+    hypotheses_path: Path,
+    labels_path: Path,
+    output: Path,
+    model: str,
+    strategy: str,
+    seed: int,
+    state_path: Path | None = None,
+    pool=None,
+    pool_source=None,
+    gram_path: Path | None = None,
+    params: dict | None = None,
+    beta: float = 0.25,
+    position_tolerance: float = POSITION_TOLERANCE,
+    rotation_tolerance: float = ROTATION_TOLERANCE,
+) -> tuple[Suggestion, Path]:
+    """One round of the loop from files: every input checked before any work (the
+    hypotheses, the labels executed so far, the state, the ``pool`` ids read from
+    ``pool_source``, the Gram, which must be of these hypotheses), the suggestions written
+    to ``output`` and the state beside it (``state_path``, default OUTPUT with
+    ``.state.json``), atomically, neither ever over an input. Returns (the suggestion, the
+    state's path)."""
+    from ..base.io import outputs_apart, read_json, read_table, write_csv, write_json
+    from ..learn.kernels import ProjectedGram
+
+    params = params or {}
+    tolerances = {
+        "position_tolerance": position_tolerance,
+        "rotation_tolerance": rotation_tolerance,
+    }
+    batch_strategy(strategy)  # everything checked before any work
+    stop_round([])
+    check_model_params(model, params)
+    state_path = Path(state_path) if state_path else Path(output).with_suffix(".state.json")
+    outputs_apart(
+        {"OUTPUT": output, "--state": state_path},
+        {"HYPOTHESES": hypotheses_path, "LABELS": labels_path, "--gram": gram_path,
+         "--pool": pool_source},
+    )  # fmt: skip
+    hypotheses = read_table(hypotheses_path, GRASP_COLUMNS)
+    if "id" not in hypotheses.columns:
+        hypotheses.insert(0, "id", np.arange(len(hypotheses)))
+    check_hypotheses(hypotheses, str(hypotheses_path))
+    labels = read_table(labels_path)
+    labeled_so_far(labels, hypotheses, str(labels_path), **tolerances)
+    state = read_json(state_path) if state_path.exists() else None
+    if state is not None:
+        check_state(state, str(state_path))
+    if pool is not None and not np.isin(pool, hypotheses["id"]).all():
+        unknown = pool[~np.isin(pool, hypotheses["id"])][0]
+        raise ValueError(f"--pool: {pool_source}: id {unknown} is not a hypothesis id")
+    if gram_path is not None:
+        gram = ProjectedGram.load(gram_path)
+        if not gram.is_of(hypotheses[list(GRASP_COLUMNS)]):
+            raise ValueError(
+                f"--gram: {gram_path} is the Gram of other grasps than {hypotheses_path}'s "
+                f"({len(gram.points)} grasps, {len(hypotheses)} hypotheses)"
+            )
+    else:
+        print(f"computing the Gram of {len(hypotheses)} hypotheses (--gram reuses one)")
+        rows = hypotheses[list(GRASP_COLUMNS)]
+        gram = ProjectedGram.of_hypotheses(rows, name=str(hypotheses_path))
+    result = suggest(
+        hypotheses, labels, gram, model, strategy, seed, pool, state, params, beta,
+        source=str(labels_path), **tolerances,
+    )  # fmt: skip
+    write_csv(result.table, output, float_format="%.9g")
+    write_json(result.state, state_path)
+    return result, state_path
+
+
+def stopping_text(result: Suggestion) -> str:
+    """The stopping rule's reading after a round, in one line."""
+    if np.isnan(result.kappa):
+        reading = "no kappa yet (the first round)"
+    else:
+        reading = f"kappa with the last round {result.kappa:.3f}"
+    verdict = "continue" if result.stop_round is None else f"stop (since round {result.stop_round})"
+    return (
+        "stopping rule (stabilizing predictions, mean kappa >= 0.99 over 3 rounds): "
+        f"{reading}; {verdict}"
+    )
