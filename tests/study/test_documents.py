@@ -103,6 +103,13 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
     (results / "claims.csv").write_text("object,verdict\npaddle,refuted\n")
     (results / "paddle" / "onpolicy.json").write_text('{"tests": 10}')
     (results / "paddle" / "labels.parquet").write_bytes(b"large")  # not a quoted table
+    (results / "benchmarks" / "label").mkdir(parents=True)
+    for chunk, seconds in enumerate((30.0, 50.0)):
+        row = f"{seconds}\t0:00:30\t500\t0\t0\t0\t0\t0\t0\t{seconds - 1}\n"
+        header = (
+            "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+        )
+        (results / "benchmarks" / "label" / f"paddle_{chunk}.tsv").write_text(header + row)
     stale = project / "docs" / "runs" / "default" / "old.csv"
     stale.write_text("x\n")
     files = snapshot_run("default", results, "config.yaml", "def5678", project, {"wall_s": 60})
@@ -110,8 +117,11 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
     assert {f.relative_to(folder).as_posix() for f in files if f.is_file()} == {
         "claims.csv",
         "paddle/onpolicy.json",
+        "stages.csv",
         RUN_FILE,
     }
+    stages = pd.read_csv(folder / "stages.csv", index_col="stage")
+    assert stages.loc["label", "jobs"] == 2 and stages.loc["label", "seconds"] == 80
     assert (folder / "claims.csv").read_bytes() == (results / "claims.csv").read_bytes()
     assert not stale.exists()  # the folder is the run's, whole
     info = yaml.safe_load((folder / RUN_FILE).read_text())

@@ -52,6 +52,7 @@ SNAPSHOT_FILES = (
     "unlabeled_size.csv",
 )
 SNAPSHOT_PER_OBJECT = ("onpolicy.json", "selection/klr.json", "selection/ssklr.json")
+STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
 SNAPSHOT_LIMIT = 2_000_000  # bytes: a snapshot stays small enough to keep in the repository
 
 
@@ -301,8 +302,9 @@ def snapshot_run(
 ) -> list[Path]:
     """Copy a run's quoted tables (:data:`SNAPSHOT_FILES`, and each object's
     :data:`SNAPSHOT_PER_OBJECT`) from ``results`` into ``docs/runs/NAME`` with its
-    ``run.yaml`` (``cost``: what the run took, e.g. wall and CPU seconds); the folder is
-    replaced whole, so a table the run no longer writes goes."""
+    ``run.yaml`` and, from its benchmark files, its cost per stage (:data:`STAGES`)
+    (``cost``: what the run took, e.g. wall and CPU seconds); the folder is replaced
+    whole, so a table the run no longer writes goes."""
     results, root = Path(results), Path(root)
     if not results.is_dir():
         raise ValueError(f"{results}: no such results folder")
@@ -323,6 +325,10 @@ def snapshot_run(
         target = staging / source.relative_to(results)
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(source, target)
+    if (results / "benchmarks").is_dir():  # where its time went, per stage
+        from .costs import stages
+
+        stages(results / "benchmarks").to_csv(staging / STAGES, float_format="%.1f")
     info = {"config": str(config), "commit": commit, "command": "make study"}
     if str(config) != "config.yaml":
         info["command"] = f"snakemake --cores 2 --configfile {config}"
