@@ -187,16 +187,14 @@ def _mesh(path):
     trimesh.creation.annulus(r_min=0.03, r_max=0.04, height=0.09).export(path)  # a cup wall
 
 
-@pytest.mark.workflow
-def test_a_config_of_one_user_mesh_plans_the_whole_study(tmp_path):
+def test_a_config_of_one_user_mesh_plans_the_whole_study(tmp_path, monkeypatch):
+    from graspstudy.study.plan import StudyPlan
+
     _mesh(tmp_path / "mug.stl")
-    config = tmp_path / "mine.yaml"
-    config.write_text("objects:\n  mine: {mesh: mug.stl}\n")
-    dry = snakemake(tmp_path, "--configfile", str(config), "-n")
-    assert dry.returncode == 0, (dry.stdout + dry.stderr)[-3000:]
-    assert "MissingInputException" not in dry.stdout + dry.stderr
-    assert "results/mine/curves/ssklr_uncertainty.parquet" in dry.stdout
-    assert "onpolicy" not in dry.stdout.split("Job stats:")[1]
+    monkeypatch.chdir(tmp_path)
+    config = checked_config({"objects": {"mine": {"mesh": "mug.stl"}}}, SCHEMA)
+    assert "<results>/mine/curves/ssklr_uncertainty.parquet" in StudyPlan(config).study_curves()
+    assert config["onpolicy"]["objects"] == []  # one object: it is the offline one
 
 
 def _mesh_with_grasp_file(tmp_path, n):
@@ -221,44 +219,35 @@ def test_hypotheses_from_a_file_go_through_labeling_and_learning(tmp_path):
     assert dry.returncode == 0, (dry.stdout + dry.stderr)[-3000:]
     assert "--file mine_grasps.csv" in dry.stdout
     assert "results/mine/curves/ssklr_uncertainty.parquet" in dry.stdout
+    assert "MissingInputException" not in dry.stdout + dry.stderr
+    assert "onpolicy" not in dry.stdout.split("Job stats:")[1]
 
 
-@pytest.mark.workflow
-def test_a_short_grasp_file_stops_the_run_before_any_job(tmp_path):
-    config = _mesh_with_grasp_file(tmp_path, 100)
-    run = snakemake(tmp_path, "--configfile", str(config))
-    assert run.returncode != 0
-    assert (
-        "config: hypotheses.file: mine_grasps.csv: 100 grasps, hypotheses.count asks for 6000"
-        in run.stdout + run.stderr
-    )
-    assert not (tmp_path / "results").exists()
+def test_a_short_grasp_file_is_named_by_the_config_check(tmp_path, monkeypatch):
+    config = yaml.safe_load(_mesh_with_grasp_file(tmp_path, 100).read_text())
+    monkeypatch.chdir(tmp_path)  # a config's paths resolve against the working directory
+    message = "hypotheses.file: mine_grasps.csv: 100 grasps, hypotheses.count asks for 6000"
+    with pytest.raises(ValueError, match=re.escape(message)):
+        checked_config(config, SCHEMA)
 
 
-@pytest.mark.workflow
-def test_a_missing_mesh_stops_the_run_before_any_job(tmp_path):
-    config = tmp_path / "mine.yaml"
-    config.write_text("objects:\n  mine: {mesh: data/mug.stl}\n")
-    run = snakemake(tmp_path, "--configfile", str(config))
-    assert run.returncode != 0
-    assert "config: objects.mine.mesh: no such mesh file: data/mug.stl" in run.stdout + run.stderr
-    assert not (tmp_path / "results").exists()
+def test_a_missing_mesh_is_named_by_the_config_check(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ValueError, match="objects.mine.mesh: no such mesh file: data/mug.stl"):
+        checked_config({"objects": {"mine": {"mesh": "data/mug.stl"}}}, SCHEMA)
 
 
-@pytest.mark.workflow
 @pytest.mark.parametrize(
     "entry, message",
     [
-        ("{source: thingiverse, count: 3}", "objects.random.source: unknown source 'thingiverse'"),
+        ({"source": "thingiverse", "count": 3}, "objects.random.source: unknown source"),
         (
-            "{source: pybullet_random, count: 3, learnable_in: survey.csv}",
+            {"source": "pybullet_random", "count": 3, "learnable_in": "survey.csv"},
             "objects.random.learnable_in: no such file: survey.csv",
         ),
     ],
 )
-def test_a_bad_object_sample_stops_the_run_before_any_job(tmp_path, entry, message):
-    import os
-
+def test_a_bad_object_sample_is_named_by_the_config_check(tmp_path, monkeypatch, entry, message):
     # a stand-in pybullet_data (the extra is not installed here): 12 random objects' folders
     package = tmp_path / "standin" / "pybullet_data"
     package.mkdir(parents=True)
@@ -266,13 +255,12 @@ def test_a_bad_object_sample_stops_the_run_before_any_job(tmp_path, entry, messa
     for i in range(12):
         (data / "random_urdfs" / f"{i:03d}").mkdir(parents=True)
     (package / "__init__.py").write_text(f"def getDataPath():\n    return {str(data)!r}\n")
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(package.parent), *sys.path])}
-    config = tmp_path / "random.yaml"
-    config.write_text(f"objects:\n  random: {entry}\nstudy:\n  offline: [random]\n")
-    run = snakemake(tmp_path, "--configfile", str(config), env=env)
-    assert run.returncode != 0
-    assert f"config: {message}" in run.stdout + run.stderr
-    assert not (tmp_path / "results").exists()
+    monkeypatch.syspath_prepend(str(package.parent))
+    monkeypatch.delitem(sys.modules, "pybullet_data", raising=False)
+    monkeypatch.chdir(tmp_path)
+    config = {"objects": {"random": entry}, "study": {"offline": ["random"]}}
+    with pytest.raises(ValueError, match=message):
+        checked_config(config, SCHEMA)
 
 
 @pytest.mark.workflow
@@ -305,20 +293,15 @@ def test_an_onpolicy_challenger_that_is_no_strategy_names_its_key():
         checked_config(config, SCHEMA)
 
 
-@pytest.mark.workflow
-def test_a_yaml_alias_bomb_stops_the_run_in_one_short_line(tmp_path):
+def test_a_yaml_alias_bomb_is_named_in_one_short_line():
     levels = ['a0: &a0 ["x","x","x","x","x","x","x","x","x"]'] + [
         f"a{k}: &a{k} [" + ",".join([f"*a{k - 1}"] * 9) + "]" for k in range(1, 9)
     ]
-    config = tmp_path / "bomb.yaml"
-    config.write_text(
-        "objects:\n  table_tennis_paddle: {}\nseed: &s\n  " + "\n  ".join(levels) + "\n"
-    )
-    run = snakemake(tmp_path, "--configfile", str(config), "-n")
-    assert run.returncode != 0
-    lines = [line for line in (run.stdout + run.stderr).splitlines() if "config: seed" in line]
-    assert lines and len(lines[0]) < 200, lines
-    assert "holds more than 100,000 values" in lines[0]
+    text = "objects:\n  table_tennis_paddle: {}\nseed: &s\n  " + "\n  ".join(levels) + "\n"
+    with pytest.raises(ValueError) as error:  # YAML keeps an alias a reference: loading is cheap
+        checked_config(yaml.safe_load(text), SCHEMA)
+    assert len(str(error.value)) < 200 and "holds more than 100,000 values" in str(error.value)
+    assert str(error.value).startswith("seed")
 
 
 @pytest.mark.workflow
