@@ -112,12 +112,15 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
         (results / "benchmarks" / "label" / f"paddle_{chunk}.tsv").write_text(header + row)
     stale = project / "docs" / "runs" / "default" / "old.csv"
     stale.write_text("x\n")
-    files = snapshot_run("default", results, "config.yaml", "def5678", project, {"wall_s": 60})
+    config = tmp_path / "config.yaml"
+    config.write_text("study:\n  folds: 4\n")
+    files = snapshot_run("default", results, config, "def5678", project, {"wall_s": 60})
     folder = project / "docs" / "runs" / "default"
     assert {f.relative_to(folder).as_posix() for f in files if f.is_file()} == {
         "claims.csv",
         "paddle/onpolicy.json",
         "stages.csv",
+        "config.yaml",
         RUN_FILE,
     }
     stages = pd.read_csv(folder / "stages.csv", index_col="stage")
@@ -125,19 +128,20 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
     assert (folder / "claims.csv").read_bytes() == (results / "claims.csv").read_bytes()
     assert not stale.exists()  # the folder is the run's, whole
     info = yaml.safe_load((folder / RUN_FILE).read_text())
-    assert info == {
-        "config": "config.yaml",
-        "commit": "def5678",
-        "command": "make study",
-        "wall_s": 60,
-    }
+    assert info["commit"] == "def5678" and info["wall_s"] == 60
+    template(project, "findings.md.j2", "{{ runs.default.setting('study.folds') }} folds\n")
+    assert render_documents(project)[project / "docs" / "findings.md"] == "4 folds\n"
 
 
 def test_a_snapshot_refuses_what_is_not_a_run(project, tmp_path):
+    config = tmp_path / "config.yaml"
+    config.write_text("seed: 0\n")
     with pytest.raises(ValueError, match="no such results folder"):
-        snapshot_run("default", tmp_path / "none", "config.yaml", "x", project)
+        snapshot_run("default", tmp_path / "none", config, "x", project)
     (tmp_path / "empty").mkdir()
+    with pytest.raises(ValueError, match="no such config file"):
+        snapshot_run("default", tmp_path / "empty", tmp_path / "none.yaml", "x", project)
     with pytest.raises(ValueError, match="none of the tables"):
-        snapshot_run("default", tmp_path / "empty", "config.yaml", "x", project)
+        snapshot_run("default", tmp_path / "empty", config, "x", project)
     with pytest.raises(ValueError, match="letters, digits"):
-        snapshot_run("../x", tmp_path / "empty", "config.yaml", "x", project)
+        snapshot_run("../x", tmp_path / "empty", config, "x", project)

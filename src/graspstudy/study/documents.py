@@ -90,7 +90,17 @@ def interval(low, high, digits: int = 3) -> str:
     return f"[{signed(low, digits)}, {signed(high, digits)}]"
 
 
-FILTERS = {"num": number, "signed": signed, "pct": percent, "p": p_value}
+def duration(seconds) -> str:
+    """``26 min 19 s`` (or ``52 s``, ``1 h 4 min``) of a time in seconds."""
+    seconds = int(round(float(seconds)))
+    if seconds < 60:
+        return f"{seconds} s"
+    if seconds < 3600:
+        return f"{seconds // 60} min {seconds % 60} s"
+    return f"{seconds // 3600} h {seconds % 3600 // 60} min"
+
+
+FILTERS = {"num": number, "signed": signed, "pct": percent, "p": p_value, "duration": duration}
 
 
 # -- named runs --------------------------------------------------------------------------
@@ -128,6 +138,19 @@ class Run:
         """How a document names the run: its folder and its config."""
         return f"`docs/runs/{self.name}` (`{self.config}`)"
 
+    def setting(self, key: str):
+        """A value of the run's config (its copy, ``config.yaml``, beside its tables) by its
+        dotted key, e.g. ``study.folds``."""
+        path = self.folder / "config.yaml"
+        if not path.is_file():
+            raise ValueError(f"{path}: no such file (the snapshot keeps the run's config)")
+        value = yaml.safe_load(path.read_text()) or {}
+        for part in key.split("."):
+            if not isinstance(value, dict) or part not in value:
+                raise ValueError(f"{path}: no key {key!r}")
+            value = value[part]
+        return value
+
     def table(self, name: str) -> pd.DataFrame:
         if name not in self._tables:
             path = self.folder / name
@@ -154,6 +177,30 @@ class Run:
         if len(rows) != 1:
             raise ValueError(f"{self.folder / name}: {len(rows)} rows where {where}, not one")
         return rows.iloc[0]
+
+    def records(self, name: str, **where) -> list[dict]:
+        """The rows of table ``name`` where every column equals its value, in file order."""
+        table = self.table(name)
+        for column, value in where.items():
+            if column not in table.columns:
+                raise ValueError(f"{self.folder / name}: no column {column!r}")
+            table = table[table[column] == value]
+        return table.to_dict("records")
+
+    def stages(self) -> str:
+        """The run's cost per stage (``stages.csv``) as a Markdown table, the total last."""
+        table = self.table(STAGES).sort_values("seconds", ascending=False, kind="stable")
+        lines = ["| stage | jobs | job-seconds | CPU-seconds | peak MB |", "|---|---|---|---|---|"]
+        for row in table.itertuples():
+            lines.append(
+                f"| {row.stage} | {row.jobs} | {row.seconds:.0f} | {row.cpu:.0f} | "
+                f"{row.peak_mb:.0f} |"
+            )
+        lines.append(
+            f"| total | {table['jobs'].sum()} | {table['seconds'].sum():.0f} | "
+            f"{table['cpu'].sum():.0f} | {table['peak_mb'].max():.0f} |"
+        )
+        return "\n".join(lines)
 
     def value(self, name: str, column: str, **where):
         row = self.row(name, **where)
@@ -308,6 +355,8 @@ def snapshot_run(
     results, root = Path(results), Path(root)
     if not results.is_dir():
         raise ValueError(f"{results}: no such results folder")
+    if not Path(config).is_file():
+        raise ValueError(f"{config}: no such config file")
     if not name.isidentifier():
         raise ValueError(f"run name {name!r}: letters, digits and _ only")
     files = [results / f for f in SNAPSHOT_FILES if (results / f).is_file()]
@@ -334,6 +383,7 @@ def snapshot_run(
         info["command"] = f"snakemake --cores 2 --configfile {config}"
     info.update(cost or {})
     (staging / RUN_FILE).write_text(yaml.safe_dump(info, sort_keys=False))
+    shutil.copyfile(config, staging / "config.yaml")  # what the documents say it asked for
     shutil.rmtree(folder, ignore_errors=True)
     staging.rename(folder)
     return sorted(folder.rglob("*"))
