@@ -28,6 +28,7 @@ def summary_table():
                 "ci_low_vs_klr@50": 0.019,
                 "ci_high_vs_klr@50": 0.058,
                 "p_holm_vs_klr@50": 0.0021,
+                "p_vs_klr@50": 0.0001,
                 "ci_low_folds_vs_klr@50": -0.013,
                 "ci_high_folds_vs_klr@50": 0.089,
                 "p_holm_folds_vs_klr@50": 0.2,
@@ -62,13 +63,15 @@ def test_a_template_quotes_a_runs_summary_with_labelled_p_values(project):
         "{{ d.mean('klr', 'random', 50) | num }}, {{ d.diff('ssklr', 'random', 'klr', 50) }}, "
         "{{ d.p('ssklr', 'random', 'klr', 50) }}; fold means "
         "{{ d.diff('ssklr', 'random', 'klr', 50, unit='folds') }}, "
-        "{{ d.p('ssklr', 'random', 'klr', 50, unit='folds') }} ({{ runs.default.named }})\n",
+        "{{ d.p('ssklr', 'random', 'klr', 50, unit='folds') }} ({{ runs.default.named }}); "
+        "{{ d.p('ssklr', 'random', 'klr', 50, kind='raw') }}\n",
     )
     template(project, "README.md.j2", "at {{ runs.default.commit }}\n")
     documents = render_documents(project)
     assert documents[project / "docs" / "findings.md"] == (
         "SSKLR 0.210 vs KLR 0.172, +0.038 [+0.019, +0.058], Holm p = 2.1e-03; fold means "
-        "+0.038 [-0.013, +0.089], Holm p = 0.20 (`docs/runs/default` (`config.yaml`))\n"
+        "+0.038 [-0.013, +0.089], Holm p = 0.20 (`docs/runs/default` (`config.yaml`)); "
+        "raw p = 1.0e-04\n"
     )
     assert documents[project / "README.md"] == "at abc1234\n"
 
@@ -145,3 +148,30 @@ def test_a_snapshot_refuses_what_is_not_a_run(project, tmp_path):
         snapshot_run("default", tmp_path / "empty", config, "x", project)
     with pytest.raises(ValueError, match="letters, digits"):
         snapshot_run("../x", tmp_path / "empty", config, "x", project)
+
+
+def test_a_runs_cost_per_stage_keeps_the_large_stages_and_sums_the_rest(project):
+    folder = project / "docs" / "runs" / "default"
+    stages = pd.DataFrame(
+        {
+            "stage": ["label", "curves", "spectra", "claims"],
+            "jobs": [16, 18, 1, 1],
+            "seconds": [600.0, 390.0, 6.0, 4.0],
+            "cpu": [550.0, 380.0, 5.0, 3.0],
+            "peak_mb": [240.0, 1250.0, 170.0, 200.0],
+        }
+    )
+    stages.to_csv(folder / "stages.csv", index=False)
+    template(
+        project,
+        "speed.md.j2",
+        "{{ runs.default.stages(0.05) }}\n"
+        "{{ (runs.default.stage_seconds('label') / runs.default.stage_seconds()) | pct }}\n",
+    )
+    lines = render_documents(project)[project / "docs" / "speed.md"].splitlines()
+    assert lines[2].startswith("| label | 16 | 600 |")
+    assert lines[4] == "| the other 2 stages (tables, figures, checks) | 2 | 10 | 8 | 200 |"
+    assert lines[5] == "| total | 36 | 1000 | 938 | 1250 |" and lines[6] == "60 %"
+    template(project, "speed.md.j2", "{{ runs.default.stage_seconds('labels') }}")
+    with pytest.raises(ValueError, match="no stage labels"):
+        render_documents(project)

@@ -51,7 +51,12 @@ SNAPSHOT_FILES = (
     "solver_check.csv",
     "unlabeled_size.csv",
 )
-SNAPSHOT_PER_OBJECT = ("onpolicy.json", "selection/klr.json", "selection/ssklr.json")
+SNAPSHOT_PER_OBJECT = (
+    "onpolicy.json",
+    "calibration.csv",
+    "selection/klr.json",
+    "selection/ssklr.json",
+)
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
 SNAPSHOT_LIMIT = 2_000_000  # bytes: a snapshot stays small enough to keep in the repository
 
@@ -100,7 +105,14 @@ def duration(seconds) -> str:
     return f"{seconds // 3600} h {seconds % 3600 // 60} min"
 
 
-FILTERS = {"num": number, "signed": signed, "pct": percent, "p": p_value, "duration": duration}
+FILTERS = {
+    "num": number,
+    "signed": signed,
+    "pct": percent,
+    "p": p_value,
+    "duration": duration,
+    "fromjson": json.loads,
+}
 
 
 # -- named runs --------------------------------------------------------------------------
@@ -187,19 +199,45 @@ class Run:
             table = table[table[column] == value]
         return table.to_dict("records")
 
-    def stages(self) -> str:
-        """The run's cost per stage (``stages.csv``) as a Markdown table, the total last."""
+    def mean(self, name: str, column: str, **where) -> float:
+        """The mean of ``column`` over the rows of table ``name`` where every column equals
+        its value (e.g. over a checkpoint's realizations)."""
+        return self.means(name, column, None, **where)
+
+    def means(self, name: str, column: str, by: str | None, **where):
+        """As :meth:`mean`, per value of column ``by`` (a dict); no rows is an error."""
+        rows = pd.DataFrame(self.records(name, **where))
+        if rows.empty or column not in rows.columns:
+            raise ValueError(f"{self.folder / name}: no {column!r} where {where}")
+        if by is None:
+            return float(rows[column].mean())
+        return {k: float(v) for k, v in rows.groupby(by, sort=True)[column].mean().items()}
+
+    def stage_seconds(self, *names: str) -> float:
+        """Job-seconds of the named stages (all of them: none named), from ``stages.csv``."""
+        table = self.table(STAGES)
+        unknown = sorted(set(names) - set(table["stage"]))
+        if unknown:
+            raise ValueError(f"{self.folder / STAGES}: no stage {', '.join(unknown)}")
+        rows = table[table["stage"].isin(names)] if names else table
+        return float(rows["seconds"].sum())
+
+    def stages(self, min_share: float = 0.01) -> str:
+        """The run's cost per stage (``stages.csv``) as a Markdown table: the stages of at
+        least ``min_share`` of the job-seconds, the others summed, the total last."""
         table = self.table(STAGES).sort_values("seconds", ascending=False, kind="stable")
+        big = table["seconds"] >= min_share * table["seconds"].sum()
         lines = ["| stage | jobs | job-seconds | CPU-seconds | peak MB |", "|---|---|---|---|---|"]
-        for row in table.itertuples():
-            lines.append(
-                f"| {row.stage} | {row.jobs} | {row.seconds:.0f} | {row.cpu:.0f} | "
-                f"{row.peak_mb:.0f} |"
-            )
-        lines.append(
-            f"| total | {table['jobs'].sum()} | {table['seconds'].sum():.0f} | "
-            f"{table['cpu'].sum():.0f} | {table['peak_mb'].max():.0f} |"
-        )
+        rest = table[~big]
+        rows = [(r.stage, r.jobs, r.seconds, r.cpu, r.peak_mb) for r in table[big].itertuples()]
+        if len(rest):
+            name = f"the other {len(rest)} stages (tables, figures, checks)"
+            rows.append((name, rest["jobs"].sum(), *rest[["seconds", "cpu"]].sum(),
+                         rest["peak_mb"].max()))  # fmt: skip
+        rows.append(("total", table["jobs"].sum(), *table[["seconds", "cpu"]].sum(),
+                     table["peak_mb"].max()))  # fmt: skip
+        for stage, jobs, seconds, cpu, peak in rows:
+            lines.append(f"| {stage} | {jobs} | {seconds:.0f} | {cpu:.0f} | {peak:.0f} |")
         return "\n".join(lines)
 
     def value(self, name: str, column: str, **where):
@@ -253,11 +291,18 @@ class SummaryView:
         high = self._get(model, strategy, f"ci_high_{suffix}")
         return f"{signed(estimate)} {interval(low, high)}"
 
-    def p(self, model, strategy, versus, added, metric="error", unit="realizations") -> str:
-        """``Holm p = 0.20``: the p-value after Holm's correction over the summary's tests of
-        its kind (Wilcoxon over realizations, t over fold means), named as such."""
+    def p(
+        self, model, strategy, versus, added, metric="error", unit="realizations", kind="holm"
+    ) -> str:
+        """``Holm p = 0.20`` (``kind`` "holm": after Holm's correction over the summary's
+        tests of its kind) or ``raw p = 0.002`` (``kind`` "raw": before it): Wilcoxon over
+        realizations, t over fold means; every p says which it is."""
         suffix = self._suffix(versus, added, metric, unit)
-        return f"Holm p = {p_value(self._get(model, strategy, f'p_holm_{suffix}'))}"
+        if kind not in ("holm", "raw"):
+            raise ValueError(f"p-value kind {kind!r}: holm or raw")
+        column = f"p_holm_{suffix}" if kind == "holm" else f"p_{suffix}"
+        label = "Holm p" if kind == "holm" else "raw p"
+        return f"{label} = {p_value(self._get(model, strategy, column))}"
 
     def value(self, model: str, strategy: str, column: str):
         return self._get(model, strategy, column)
@@ -311,7 +356,7 @@ def render_documents(root: Path, extra: dict | None = None) -> dict[Path, str]:
     for template in sorted((root / TEMPLATES).glob("*.j2")):
         try:
             text = environment.get_template(template.name).render()
-        except ValueError as error:
+        except (ValueError, jinja2.UndefinedError) as error:
             raise ValueError(f"{template.relative_to(root)}: {error}") from None
         documents[document_path(template, root)] = text
     return documents
