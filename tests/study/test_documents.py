@@ -106,6 +106,9 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
     (results / "claims.csv").write_text("object,verdict\npaddle,refuted\n")
     (results / "paddle" / "onpolicy.json").write_text('{"tests": 10}')
     (results / "paddle" / "labels.parquet").write_bytes(b"large")  # not a quoted table
+    (results / "figures").mkdir()
+    (results / "figures" / "paddle_fig7_error_all.png").write_bytes(b"\x89PNG")
+    (results / "figures" / "paddle_fig3_error_random.png").write_bytes(b"\x89PNG")  # not shown
     (results / "benchmarks" / "label").mkdir(parents=True)
     for chunk, seconds in enumerate((30.0, 50.0)):
         row = f"{seconds}\t0:00:30\t500\t0\t0\t0\t0\t0\t0\t{seconds - 1}\n"
@@ -124,6 +127,7 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
         "paddle/onpolicy.json",
         "stages.csv",
         "config.yaml",
+        "figures/paddle_fig7_error_all.png",
         RUN_FILE,
     }
     stages = pd.read_csv(folder / "stages.csv", index_col="stage")

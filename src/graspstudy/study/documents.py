@@ -57,6 +57,22 @@ SNAPSHOT_PER_OBJECT = (
     "selection/klr.json",
     "selection/ssklr.json",
 )
+# the figures the documents show, per object (those present): a page shows the run's own
+SNAPSHOT_FIGURES = (
+    "figures/{object}_fig7_error_all.png",
+    "figures/{object}_kernels.png",
+    "figures/{object}_readings.png",
+    "figures/{object}_soft_labels.png",
+    "figures/{object}_calibration.png",
+    "figures/{object}_strategies.png",
+    "figures/{object}_stopping.png",
+    "figures/{object}_wide_grid.png",
+    "{object}/outcomes.png",
+    "{object}/affordance.png",
+    "{object}/onpolicy_initial.png",
+)
+SNAPSHOT_RUN_FIGURES = ("figures/engine_agreement.png",)
+FIGURES_LIMIT = 4_000_000  # bytes
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
 SNAPSHOT_LIMIT = 2_000_000  # bytes: a snapshot stays small enough to keep in the repository
 
@@ -412,6 +428,18 @@ def snapshot_run(
     size = sum(f.stat().st_size for f in files)
     if size > SNAPSHOT_LIMIT:
         raise ValueError(f"{results}: its tables take {size} bytes, over {SNAPSHOT_LIMIT}")
+    objects = sorted(p.name for p in results.iterdir() if p.is_dir())
+    figures = [results / f for f in SNAPSHOT_RUN_FIGURES if (results / f).is_file()]
+    figures += [
+        results / pattern.format(object=obj)
+        for obj in objects
+        for pattern in SNAPSHOT_FIGURES
+        if (results / pattern.format(object=obj)).is_file()
+    ]
+    size = sum(f.stat().st_size for f in figures)
+    if size > FIGURES_LIMIT:
+        raise ValueError(f"{results}: its figures take {size} bytes, over {FIGURES_LIMIT}")
+    files += figures
     folder = root / RUNS / name
     staging = folder.with_name(f".{name}.partial")
     shutil.rmtree(staging, ignore_errors=True)
