@@ -105,6 +105,7 @@ use rule aggregate as aggregate_wide with:
         statistics="<results>/curve_statistics_wide.parquet",
         summary=report("<results>/summary_wide.csv", caption="../report/summary_wide.rst",
                        category=report_category("Summary")),
+        long="<results>/summary_wide_long.csv",
     log:
         "<results>/logs/aggregate_wide.log",
     benchmark:
