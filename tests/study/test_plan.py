@@ -65,3 +65,36 @@ def test_the_report_lists_its_categories_in_reading_order():
     assert sorted(numbered) == numbered and numbered[0] == "01 Summary"
     with pytest.raises(ValueError, match="not one of"):
         report_category("Misc")
+
+
+def test_the_targets_follow_the_analyses_the_config_turns_on():
+    config = _smoke()
+    targets = StudyPlan(config).targets()
+    assert "rule:unlabeled_size" in targets and "rule:readings_figure" in targets
+    assert "<results>/table_tennis_paddle/selection/ssklr_wide.json" in targets
+    config["study"]["unlabeled_sizes"] = []
+    config["study"]["models"] = ["klr", "ssklr"]  # no other reading of eq. (1) or (3)
+    config["study"]["wide_grid"]["models"] = []
+    fewer = StudyPlan(config).targets()
+    assert "rule:unlabeled_size" not in fewer and "rule:readings_figure" not in fewer
+    assert not [t for t in fewer if "_wide" in t or "/gram_x" in t]
+
+
+def test_a_survey_learns_only_on_the_objects_something_learns_on():
+    config = _smoke()
+    config["objects"] = {**config["objects"], "spare_box": {}}
+    plan = StudyPlan(config)
+    assert "<results>/spare_box/dataset.json" in plan.targets()
+    config["learnability"]["survey"] = True
+    plan = StudyPlan(config)
+    assert "spare_box" not in plan.learned
+    assert "<results>/spare_box/labels.parquet" in plan.targets()  # a survey labels it
+    assert "<results>/spare_box/dataset.json" not in plan.targets()
+
+
+def test_without_offline_objects_nothing_is_summarized():
+    config = _smoke()
+    config["study"]["offline"] = []
+    targets = StudyPlan(config).targets()
+    assert not [t for t in targets if t.endswith("summary.csv") or t == "rule:paper_figures"]
+    assert "<results>/watering_can/onpolicy.json" in targets

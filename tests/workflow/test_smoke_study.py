@@ -81,6 +81,13 @@ def test_every_output_exists_and_is_well_formed(study):
     schema = ROOT / "workflow" / "schemas" / "config.schema.yaml"
     plan = StudyPlan(checked_config(yaml.safe_load(Path(SMOKE).read_text()), schema))
     assert len(summary) == len(plan.study_curves()) + 2 * len(plan.offline)
+    # every file the plan names as a target is what the run made
+    missing = [
+        t
+        for t in plan.targets()
+        if not t.startswith("rule:") and not (results / t.removeprefix("<results>/")).exists()
+    ]
+    assert not missing
     models = ~summary["model"].str.startswith("constant_")
     assert summary.loc[models, "error_mean@0"].between(0, 1).all()
     constant = summary[summary["model"] == "constant_test_prior"].iloc[0]

@@ -59,18 +59,6 @@ def sim_params(exclude=()):
 HAND_FILES = [str(path) for path in hand_of(config.get("hand")).files]
 
 
-def engine_label_tables():
-    return expand("<results>/{object}/engine_labels.parquet", object=config["engines"]["objects"])
-
-
-def engine_targets():
-    objects = config["engines"]["objects"]
-    if not objects:
-        return []
-    return [*rules.engine_agreement.output, *engine_label_tables(),
-            *expand("<results>/{object}/engine_replays", object=objects)]
-
-
 def grasp_file(name):
     """Object ``name``'s file of hypotheses (hypotheses.file, {object} its name), or None."""
     return grasp_file_of(config, name)
@@ -112,6 +100,15 @@ model_strategies = PLAN.model_strategies
 family_strategies = PLAN.family_strategies
 study_curves = PLAN.study_curves
 curve_families = PLAN.curve_families
+# the path lists the rules read
+stopping_curves = PLAN.stopping_curves
+robust_tables = PLAN.robust_tables
+wide_selections = PLAN.wide_selections
+wide_curves = PLAN.wide_curves
+unlabeled_size_curves = PLAN.unlabeled_size_curves
+gram_summaries = PLAN.gram_summaries
+replicate_curves = PLAN.replicate_curves
+engine_label_tables = PLAN.engine_label_tables
 PAPER_FIGURE_NAMES = list(PAPER_FIGURES)
 
 
@@ -214,8 +211,6 @@ KERNEL_MODELS = PLAN.kernel_models
 # or the class prior corrected); their curves use random sampling
 SOFT_LABEL_NOISE = PLAN.soft_label_noise
 SOFT_LABEL_VARIANTS = PLAN.soft_label_variants
-# models beyond KLR and SSKLR whose readings of eq. (1) and (3) get their own figure
-READING_MODELS = [m for m in STUDY["models"] if m in ("ssklr_consistent", "klr_sum", "ssklr_sum")]
 
 
 def family_commands(strategies, model=None, seed=None, predictions=True):
@@ -240,26 +235,9 @@ def family_commands(strategies, model=None, seed=None, predictions=True):
     return commands
 
 
-def stopping_curves():
-    """The main curves evaluated at every round (the stopping rule's)."""
-    return [f"<results>/{o}/curves/{m}_{s}.parquet" for o in OFFLINE
-            for m, s in model_strategies()
-            if not (s == "random" and (MODELS[m].checkpoints_only
-                                       or m in STUDY["random_at_checkpoints"]))]
-
-
 # robust labels (labels.robust): the offline objects' labeled and test grasps at the noise
 # of simulation.noise, and their labeled grasps at each scale of the sweep
-ROBUST = config["labels"]["robust"]
-
-
-NOISE_SCALES = (0, 0.5, 1, 2)  # the label-stability sweep's default
-
-
-def robust_tables():
-    scales = [s for s in ROBUST.get("noise_scales", NOISE_SCALES) if s != 1]
-    return expand("<results>/{object}/robust_labels.parquet", object=OFFLINE) + \
-        expand("<results>/{object}/robust_labels_x{scale}.parquet", object=OFFLINE, scale=scales)
+ROBUST = PLAN.robust
 
 
 def curve_predictions(wildcards):
@@ -270,14 +248,14 @@ def curve_predictions(wildcards):
 
 
 # models with the honest nested selection beside the paper's
-NESTED_MODELS = [m for m in STUDY["models"] if m in STUDY["nested_selection"]]
+NESTED_MODELS = PLAN.nested_models
 
 
 # the wider grid (workflow/rules/wide_grid.smk): its models, its bandwidth multipliers (as
 # the Gram files name them: 0.5, 1, 2) and each model's axes
 WIDE = STUDY["wide_grid"]
-WIDE_MODELS = [m for m in WIDE["models"] if m in STUDY["models"]] if OFFLINE else []
-WIDE_SCALES = [f"{float(s):g}" for s in WIDE["bandwidth_scale"]]
+WIDE_MODELS = PLAN.wide_models
+WIDE_SCALES = PLAN.wide_scales
 
 
 def scaled_gram(obj, scale):
@@ -300,94 +278,21 @@ def wide_choice_gram(wildcards):
     return scaled_gram(wildcards.object, scale)
 
 
-def wide_selections():
-    return expand("<results>/{object}/selection/{model}_wide.json", object=OFFLINE,
-                  model=WIDE_MODELS)
-
-
-def wide_curves():
-    """The wider grid's curves: its models with the paper's strategies."""
-    return expand("<results>/{object}/curves/{model}_wide_{strategy}.parquet", object=OFFLINE,
-                  model=WIDE_MODELS, strategy=STUDY["strategies"])
-
-
 # smaller unlabeled sets for SSKLR (the study's full set is the main curves)
-UNLABELED_SIZES = STUDY.get("unlabeled_sizes", [])
-
-
-def unlabeled_size_curves():
-    """SSKLR's curves at each unlabeled-set size, the full size (the main curves) included."""
-    return expand("<results>/{object}/curves/ssklr_{strategy}_u{size}.parquet", object=OFFLINE,
-                  strategy=STUDY["strategies"], size=UNLABELED_SIZES) + \
-        expand("<results>/{object}/curves/ssklr_{strategy}.parquet", object=OFFLINE,
-               strategy=STUDY["strategies"])
-
-
-def gram_summaries():
-    """The Gram summaries the study computes: every offline and on-policy object's, and the
-    chordal kernel's where it is compared."""
-    grams = expand("<results>/{object}/gram.json", object=sorted(set(OFFLINE)
-                                                                | set(ONPOLICY["objects"])))
-    scaled = [s for s in WIDE_SCALES if float(s) != 1] if WIDE_MODELS else []
-    return grams + (expand("<results>/{object}/gram_chordal.json", object=OFFLINE)
-                    if KERNEL_MODELS else []) + \
-        expand("<results>/{object}/gram_x{scale}.json", object=OFFLINE, scale=scaled)
+UNLABELED_SIZES = PLAN.unlabeled_sizes
 
 
 def all_targets():
-    """Every output of the study, intermediates included: deleting any of them reruns it
-    and, through its newer timestamp, only what depends on it."""
-    # the datasets (labeled, unlabeled and test sets), their recordings and closure of every
-    # object something learns on; a survey labels only
-    per_object = expand(["<results>/{object}/hypotheses.png", "<results>/{object}/outcomes.png",
-                         "<results>/{object}/labels.parquet"], object=OBJECTS) + \
-        expand(["<results>/{object}/dataset.json", "<results>/{object}/recordings"],
-               object=LEARNED) + \
-        (["<results>/grasp_quality.csv", "<results>/figures/grasp_quality.png"]
-         if LEARNED and config.get("simulation", {}).get("ferrari_canny", True) else []) + \
-        [*rules.learnability.output]
-    affordance = expand(["<results>/{object}/affordance.png"], object=OFFLINE) \
-        if "ssklr" in STUDY["models"] else []
-    offline = affordance + expand(["<results>/{object}/gram.npz",
-                                   "<results>/{object}/selection/{model}.json"],
-                                  object=OFFLINE, model=STUDY["models"]) + \
-        expand("<results>/{object}/selection/{model}_nested.json", object=OFFLINE,
-               model=NESTED_MODELS)
-    if ROBUST is not None and OFFLINE:
-        offline += ["<results>/label_stability.csv"] + expand(
-            ["<results>/{object}/calibration.csv", "<results>/figures/{object}_calibration.png"],
-            object=OFFLINE)
-    onpolicy = expand("<results>/{object}/onpolicy.json", object=ONPOLICY["objects"])
-    if config["solver_check"]["models"]:
-        onpolicy += expand("<results>/{object}/solver_check.csv", object=OFFLINE)
-    summary = ["<results>/summary.csv", "<results>/findings.rst", "<results>/claims.csv",
-               *rules.paper_figures.output] if OFFLINE else []
-    if OFFLINE:
-        summary += [*rules.query_strategies.output, *rules.stopping.output]
-    if OFFLINE and KERNEL_MODELS:
-        summary += rules.kernel_figure.output
-    if len(OFFLINE) > 1:
-        summary += rules.objects_figure.output
-    if OFFLINE and UNLABELED_SIZES:
-        summary += rules.unlabeled_size.output
-    if OFFLINE and "ssklr" in STUDY["models"]:
-        summary += rules.soft_label_figures.output
-    if OFFLINE and READING_MODELS:
-        summary += rules.readings_figure.output
-    if OFFLINE and STUDY["replicates"] > 1:
-        summary += [*rules.replicates.output, *rules.claims_replicates.output]
-    if ACROSS_SUMMARY:
-        summary += rules.objects_summary.output
-    if WIDE_MODELS:
-        summary += ["<results>/summary_wide.csv", *wide_selections(),
-                    *rules.wide_grid_figure.output]
-    spectra = ["<results>/kernels.csv"] if gram_summaries() else []
-    return per_object + offline + onpolicy + study_curves() + summary + spectra + engine_targets()
+    """Every output of the study (graspstudy.study.plan's targets), ``rule:NAME`` expanded
+    to the outputs of the rule NAME."""
+    return [path for target in PLAN.targets()
+            for path in (getattr(rules, target[5:]).output if target.startswith("rule:")
+                         else [target])]
 
 
 # Beyond the paper: independent replicates of the offline study (workflow/rules/replicates.smk)
-REPLICATES = STUDY["replicates"]
-REPLICATE_MODELS = STUDY["replicate_models"]
+REPLICATES = PLAN.replicates
+REPLICATE_MODELS = PLAN.replicate_models
 
 
 def replicate_seed(stage):
@@ -403,26 +308,14 @@ def replicate_curve_parts(wildcards):
         part=range(CURVE_JOBS))
 
 
-def replicate_curves(objects=OFFLINE):
-    """Every replicate's curves of the replicate models on ``objects`` (default the offline
-    ones), replicate 0 being the main ones."""
-    main = expand("<results>/{object}/curves/{model}_{strategy}.parquet", object=objects,
-                  model=REPLICATE_MODELS, strategy=STUDY["strategies"])
-    return main + expand(
-        "<results>/{object}/replicates/{replicate}/curves/{model}_{strategy}.parquet",
-        object=objects, replicate=range(1, REPLICATES), model=REPLICATE_MODELS,
-        strategy=STUDY["strategies"])
-
-
 # the comparison across objects (workflow/rules/replicates.smk): its objects and their groups
 ACROSS = STUDY["across_objects"]
 
 
 # the objects with a dataset (and its recordings and closure table): every object, but in a
 # survey (learnability.survey) only those something learns on
-LEARNED = [o for o in OBJECTS if not config["learnability"]["survey"]
-           or o in set(OFFLINE) | set(ONPOLICY["objects"]) | set(ACROSS)]
-ACROSS_SUMMARY = len(ACROSS) > 1 and REPLICATES > 1 and bool(REPLICATE_MODELS)
+LEARNED = PLAN.learned
+ACROSS_SUMMARY = PLAN.across_summary
 
 
 def object_group(spec):

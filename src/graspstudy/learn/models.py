@@ -42,6 +42,9 @@ class ModelSpec:
     paper_strategies_only: bool = False  # the paper's two strategies, no others
     solver_checked: bool = False  # eq. (3) in some reading: solved by both solvers
     wide_grid: bool = False  # its hyperparameters chosen again on the wider grid
+    # another reading of eq. (1) or (3) than the printed one: the readings figure draws it
+    # beside KLR and SSKLR
+    reading: bool = False
     # strategy -> matplotlib line format
     lines: MappingProxyType = field(default_factory=lambda: PAPER_LINES)
 
@@ -98,6 +101,7 @@ for _spec in (
         "ssklr",
         options={"marginal": "consistent"},
         solver_checked=True,
+        reading=True,
     ),
     # eq. (1) as printed: the summed likelihood
     ModelSpec(
@@ -107,6 +111,7 @@ for _spec in (
         "#17becf",
         options={"likelihood": "sum"},
         solver_checked=True,
+        reading=True,
     ),
     # SSKLR at epsilon / l (not eq. (1)'s sum): its selected epsilon / l makes each Newton
     # solve at u = 4000 slow (docs/speed.md gives the costs), so its curves are random
@@ -120,6 +125,7 @@ for _spec in (
         options={"likelihood": "sum"},
         checkpoints_only=True,
         solver_checked=True,
+        reading=True,
         lines={"random": "o-", "uncertainty": "--"},
     ),
     # scikit-learn's LabelSpreading on the joint kernel, the off-the-shelf baseline: random

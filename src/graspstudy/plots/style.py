@@ -15,7 +15,7 @@ from ..base.names import (  # noqa: E402
     SOFT_LABEL_VARIANTS,
     noise_of,
 )
-from ..learn.models import curve_style, model_label  # noqa: E402
+from ..learn.models import MODELS, curve_style, model_label  # noqa: E402
 
 COLORS = {
     "success": "#2ca02c",
@@ -50,7 +50,8 @@ def _metadata(suffix):
 
 
 PAPER_MODELS = ("klr", "ssklr", "selftraining")  # Fig. 3-7 (the readings have their own)
-READINGS = ("klr", "klr_sum", "ssklr", "ssklr_consistent", "ssklr_sum")
+# the readings figure: the printed eq. (1) and (3) beside their other readings
+READINGS = ("klr", "ssklr", *(name for name, spec in MODELS.items() if spec.reading))
 # the soft-label ablation's curves (the models' own styles are their specs':
 # graspstudy.learn.models)
 VARIANT_STYLES = {
