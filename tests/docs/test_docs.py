@@ -61,7 +61,7 @@ def test_the_readme_is_short_and_opens_on_what_the_study_does():
     text = (ROOT / "README.md").read_text()
     assert len(text.splitlines()) <= 200
     first_screen = "\n".join(text.splitlines()[:40])
-    for needle in ("make study", "make test", "Erkan", "SSKLR", "docs/figures/"):
+    for needle in ("make study", "make test", "Erkan", "SSKLR", "docs/runs/default/figures/"):
         assert needle in first_screen
 
 

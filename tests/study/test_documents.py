@@ -8,6 +8,7 @@ import yaml
 
 from graspstudy.study.documents import (
     RUN_FILE,
+    Runs,
     render_documents,
     snapshot_run,
     stale_documents,
@@ -120,6 +121,10 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
     stale.write_text("x\n")
     config = tmp_path / "config.yaml"
     config.write_text("study:\n  folds: 4\n")
+    # the figures a document shows are kept (a figure no template names is not)
+    template(
+        project, "README.md.j2", "![Fig. 7](docs/runs/default/figures/paddle_fig7_error_all.png)\n"
+    )
     files = snapshot_run("default", results, config, "def5678", project, {"wall_s": 60})
     folder = project / "docs" / "runs" / "default"
     assert {f.relative_to(folder).as_posix() for f in files if f.is_file()} == {
@@ -138,6 +143,21 @@ def test_a_snapshot_copies_the_quoted_tables_byte_for_byte(project, tmp_path):
     assert info["commit"] == "def5678" and info["wall_s"] == 60
     template(project, "findings.md.j2", "{{ runs.default.setting('study.folds') }} folds\n")
     assert render_documents(project)[project / "docs" / "findings.md"] == "4 folds\n"
+
+
+def test_a_snapshot_of_layered_configs_keeps_them_merged_as_snakemake_does(project, tmp_path):
+    results = tmp_path / "results"
+    results.mkdir()
+    (results / "claims.csv").write_text("object,verdict\npaddle,refuted\n")
+    base, wide = tmp_path / "config.yaml", tmp_path / "wide.yaml"
+    base.write_text("seed: 3\nstudy:\n  folds: 4\n  models: [klr, ssklr, selftraining]\n")
+    wide.write_text("study:\n  models: [klr, ssklr]\n")
+    snapshot_run("wide", results, [base, wide], "abc", project, {"note": "beside a test"})
+    run = Runs(project).wide
+    assert run.setting("study.folds") == 4 and run.setting("seed") == 3  # kept from the base
+    assert run.setting("study.models") == ["klr", "ssklr"]  # the later file's
+    assert run.info["command"] == f"snakemake --cores 2 --configfile {base} {wide}"
+    assert run.info["note"] == "beside a test"
 
 
 def test_a_snapshot_refuses_what_is_not_a_run(project, tmp_path):

@@ -582,10 +582,16 @@ def _hands_compare(args) -> None:
     arg("--root", type=Path, default=Path("."), help="the project's folder"),
     arg("--check", action="store_true", help="write nothing; exit 1 if a document is stale"),
     arg("--snapshot", nargs=2, metavar=("NAME", "RESULTS"), help="a run's name, its results"),
-    arg("--config", type=Path, help="with --snapshot: the run's config file"),
+    arg(
+        "--config",
+        type=Path,
+        nargs="+",
+        help="with --snapshot: the run's config file (or files, in the order it was given them)",
+    ),
     arg("--commit", help="with --snapshot: the commit it ran at (default: the root's HEAD)"),
     arg("--wall", type=float, help="with --snapshot: the run's wall time, s"),
     arg("--cpu", type=float, help="with --snapshot: the run's CPU time (user + system), s"),
+    arg("--note", help="with --snapshot: how it was timed, if not alone on a fresh clone"),
 )
 def _docs(args) -> None:
     import subprocess
@@ -598,8 +604,9 @@ def _docs(args) -> None:
     if args.snapshot:
         if args.config is None:
             raise ValueError("--snapshot needs --config: the run's config file")
-        if not args.config.is_file():
-            raise ValueError(f"--config {args.config}: no such file")
+        for path in args.config:
+            if not path.is_file():
+                raise ValueError(f"--config {path}: no such file")
         commit = (
             args.commit
             or subprocess.run(
@@ -610,6 +617,7 @@ def _docs(args) -> None:
             ).stdout.strip()
         )
         cost = {k: round(v) for k, v in (("wall_s", args.wall), ("cpu_s", args.cpu)) if v}
+        cost.update({"note": args.note} if args.note else {})
         name, results = args.snapshot
         files = snapshot_run(name, Path(results), args.config, commit, args.root, cost)
         print(f"docs/runs/{name}: {len(files)} files from {results} at {commit}")

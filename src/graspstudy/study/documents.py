@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import shutil
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -56,8 +57,11 @@ SNAPSHOT_PER_OBJECT = (
     "calibration.csv",
     "selection/klr.json",
     "selection/ssklr.json",
+    "selection/klr_wide.json",
+    "selection/ssklr_wide.json",
 )
-# the figures the documents show, per object (those present): a page shows the run's own
+# the figures a snapshot may keep, per object: those present that a template shows
+# (``runs/NAME/...png``), so that a page shows its run's own
 SNAPSHOT_FIGURES = (
     "figures/{object}_fig7_error_all.png",
     "figures/{object}_kernels.png",
@@ -405,19 +409,45 @@ def write_documents(root: Path, extra: dict | None = None) -> list[Path]:
     return written
 
 
+def _shown_figures(root: Path, name: str) -> set[str]:
+    """The figures of run ``name`` that a document template shows, relative to its folder."""
+    pattern = re.compile(rf"runs/{re.escape(name)}/([^\s)\]]+\.png)")
+    templates = sorted((Path(root) / TEMPLATES).glob("*.j2"))
+    return {m for t in templates for m in pattern.findall(t.read_text())}
+
+
+def _layer(config: dict, over: dict) -> None:
+    """``over`` over ``config``, in place, key by key into nested mappings (as Snakemake
+    layers its --configfile files)."""
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(config.get(key), dict):
+            _layer(config[key], value)
+        else:
+            config[key] = value
+
+
 def snapshot_run(
-    name: str, results: Path, config: Path, commit: str, root: Path, cost: dict | None = None
+    name: str,
+    results: Path,
+    config: Path | list[Path],
+    commit: str,
+    root: Path,
+    cost: dict | None = None,
 ) -> list[Path]:
     """Copy a run's quoted tables (:data:`SNAPSHOT_FILES`, and each object's
     :data:`SNAPSHOT_PER_OBJECT`) from ``results`` into ``docs/runs/NAME`` with its
     ``run.yaml`` and, from its benchmark files, its cost per stage (:data:`STAGES`)
-    (``cost``: what the run took, e.g. wall and CPU seconds); the folder is replaced
-    whole, so a table the run no longer writes goes."""
+    (``cost``: what the run took, e.g. wall and CPU seconds, and a note on how it was
+    timed); ``config``: its config file, or the files it was given in order, each over the
+    one before as Snakemake layers them; the folder is replaced whole, so a table the run
+    no longer writes goes."""
     results, root = Path(results), Path(root)
+    configs = [Path(c) for c in (config if isinstance(config, (list, tuple)) else [config])]
     if not results.is_dir():
         raise ValueError(f"{results}: no such results folder")
-    if not Path(config).is_file():
-        raise ValueError(f"{config}: no such config file")
+    for path in configs:
+        if not path.is_file():
+            raise ValueError(f"{path}: no such config file")
     if not name.isidentifier():
         raise ValueError(f"run name {name!r}: letters, digits and _ only")
     files = [results / f for f in SNAPSHOT_FILES if (results / f).is_file()]
@@ -436,6 +466,8 @@ def snapshot_run(
         for pattern in SNAPSHOT_FIGURES
         if (results / pattern.format(object=obj)).is_file()
     ]
+    shown = _shown_figures(root, name)
+    figures = [f for f in figures if f.relative_to(results).as_posix() in shown]
     size = sum(f.stat().st_size for f in figures)
     if size > FIGURES_LIMIT:
         raise ValueError(f"{results}: its figures take {size} bytes, over {FIGURES_LIMIT}")
@@ -451,12 +483,20 @@ def snapshot_run(
         from .costs import stages
 
         stages(results / "benchmarks").to_csv(staging / STAGES, float_format="%.1f")
-    info = {"config": str(config), "commit": commit, "command": "make study"}
-    if str(config) != "config.yaml":
-        info["command"] = f"snakemake --cores 2 --configfile {config}"
+    given = " ".join(str(c) for c in configs)
+    info = {"config": given, "commit": commit, "command": "make study"}
+    if given != "config.yaml":
+        info["command"] = f"snakemake --cores 2 --configfile {given}"
     info.update(cost or {})
     (staging / RUN_FILE).write_text(yaml.safe_dump(info, sort_keys=False))
-    shutil.copyfile(config, staging / "config.yaml")  # what the documents say it asked for
+    # what the documents say it asked for: its config, or the layered configs merged
+    if len(configs) == 1:
+        shutil.copyfile(configs[0], staging / "config.yaml")
+    else:
+        merged = {}
+        for path in configs:
+            _layer(merged, yaml.safe_load(path.read_text()) or {})
+        (staging / "config.yaml").write_text(yaml.safe_dump(merged, sort_keys=False))
     shutil.rmtree(folder, ignore_errors=True)
     staging.rename(folder)
     return sorted(folder.rglob("*"))

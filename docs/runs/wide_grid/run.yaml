@@ -1,0 +1,6 @@
+config: config.yaml workflow/configs/wide_grid.yaml
+commit: 8791ac0
+command: snakemake --cores 2 --configfile config.yaml workflow/configs/wide_grid.yaml
+wall_s: 1006
+cpu_s: 1874
+note: a fresh clone on the 2-core machine, alone
