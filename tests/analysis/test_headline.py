@@ -162,7 +162,8 @@ def test_the_landing_page_opens_on_the_verdicts_and_the_headline_figure(tmp_path
     from docutils.core import publish_parts
 
     figure = tmp_path / "paddle_fig7_error_all.png"
-    figure.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(64))
+    # a real figure's size: its data URI longer than the 10,000 characters docutils takes a line
+    figure.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(20_000))
     text = headline_rst(summary(), claims=claims(), figure=figure)
     titles = [line for k, line in enumerate(text.splitlines()[1:]) if set(line) == {"-"}]
     assert len(titles) == 4  # verdicts, figure, headline, each claim with its evidence

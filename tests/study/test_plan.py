@@ -1,6 +1,8 @@
 """The study's planning as Python: which model runs which strategy and which curve files the
 summary reads, asked without Snakemake; a registered model is planned with no file edited."""
 
+import copy
+import functools
 from pathlib import Path
 
 import pytest
@@ -15,8 +17,14 @@ ROOT = Path(__file__).parents[2]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 
 
-def _smoke():
+@functools.cache
+def _checked_smoke():
     return checked_config(yaml.safe_load((ROOT / "tests" / "smoke.yaml").read_text()), SCHEMA)
+
+
+def _smoke():
+    """The smoke config, checked once (the check reads the objects), a copy per test."""
+    return copy.deepcopy(_checked_smoke())
 
 
 def test_the_smoke_plan_runs_each_model_with_the_strategies_its_spec_allows():

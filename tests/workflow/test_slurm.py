@@ -51,7 +51,7 @@ def cluster(tmp_path_factory):
         pytest.skip(str(error))
 
 
-def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_path):
+def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, request, tmp_path):
     # fewer, longer labeling jobs than the local run (one per object): how the grasps are
     # cut into jobs must not change any label (the curve jobs stay as they are: the fits
     # of one job are solved in lockstep, and which fits share a job moves the rounding)
@@ -92,6 +92,8 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, smoke_study, tmp_
     )
     assert run.returncode == 0, run.stderr[-4000:]
     assert "slurm" in run.stderr.lower()
+    # the local run asked for only now: the cluster's run goes on beside it, not after it
+    smoke_study = request.getfixturevalue("smoke_study")
     for relative in COMPARED:
         assert (tmp_path / "results" / relative).read_bytes() == (
             smoke_study / "results" / relative

@@ -146,7 +146,8 @@ def test_every_output_exists_and_is_well_formed(study):
     onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
     assert onpolicy["tests"] == 8 and 0 <= onpolicy["active_share"] <= 1
     # every on-policy recordings folder has its index, one row a file, as the others have
-    for folder in sorted((results / "watering_can" / "onpolicy_recordings").iterdir()):
+    folders = (results / "watering_can" / "onpolicy_recordings").iterdir()
+    for folder in sorted(f for f in folders if f.is_dir()):  # not Snakemake's timestamp
         index = pd.read_csv(folder / "index.csv")
         assert sorted(index["file"]) == sorted(p.name for p in folder.glob("*.rrd"))
         tests = {"disagreement", "balanced_disagreement"}
@@ -156,7 +157,8 @@ def test_every_output_exists_and_is_well_formed(study):
     # the landing page: the headline written from this run's summary (findings.rst)
     findings = (results / "findings.rst").read_text()
     assert "SSKLR against KLR with random sampling after 0 added labels" in findings
-    assert "The headline below is written from" in html and "SSKLR against KLR with random" in html
+    assert "Everything below is written from" in html and "SSKLR against KLR with random" in html
+    assert "System Message" not in html  # every page the report renders is valid rst
     assert "summary.csv" in html and "fig3_error_random" in html
     assert "label_stability.csv" in html and "table_tennis_paddle_calibration" in html
     assert "strategies.csv" in html and "table_tennis_paddle_stopping" in html

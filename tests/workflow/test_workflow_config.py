@@ -220,7 +220,8 @@ def test_hypotheses_from_a_file_go_through_labeling_and_learning(tmp_path):
     assert "--file mine_grasps.csv" in dry.stdout
     assert "results/mine/curves/ssklr_uncertainty.parquet" in dry.stdout
     assert "MissingInputException" not in dry.stdout + dry.stderr
-    assert "onpolicy" not in dry.stdout.split("Job stats:")[1]
+    stats = dry.stdout.split("Job stats:")[1].split("\n\n")[0]  # the table of jobs only
+    assert "total" in stats and not re.search(r"^onpolicy", stats, re.MULTILINE)
 
 
 def test_a_short_grasp_file_is_named_by_the_config_check(tmp_path, monkeypatch):

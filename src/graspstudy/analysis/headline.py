@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import math
+import textwrap
 from pathlib import Path
 
 import pandas as pd
@@ -236,9 +237,12 @@ def _section(title: str) -> list[str]:
 
 
 def _embedded_figure(path: Path, alt: str) -> list[str]:
-    """A PNG inside the page itself (a data URI: the report is one self-contained file)."""
+    """A PNG inside the page itself (a data URI: the report is one self-contained file),
+    its base64 cut into lines: docutils, which renders the page, refuses a line over 10,000
+    characters and joins the URI's lines again."""
     data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
-    return [f".. image:: data:image/png;base64,{data}", f"   :alt: {alt}", "   :width: 720px"]
+    lines = textwrap.wrap(f"data:image/png;base64,{data}", 76, break_on_hyphens=False)
+    return [".. image::", *(f"   {line}" for line in lines), f"   :alt: {alt}", "   :width: 720px"]
 
 
 ENGINE_NAMES = {"sapien": "SAPIEN", "mujoco": "MuJoCo"}
