@@ -57,9 +57,10 @@ profile: $(STAMP)
 	$(BIN)/python benchmarks/profile_study.py results/benchmarks $(if $(BEFORE),--before $(BEFORE))
 
 # README.md and docs/ rendered from the named runs (docs/runs) and graspstudy --help;
-# a run's tables in first: make docs SNAPSHOT="NAME RESULTS" CONFIG=its/config.yaml
+# a run's tables in first: make docs SNAPSHOT="NAME RESULTS" CONFIG="its config files"
+# COST="--wall S --cpu S" (docs/contributing.md)
 docs: $(STAMP)
-	$(BIN)/graspstudy docs $(if $(SNAPSHOT),--snapshot $(SNAPSHOT) --config $(CONFIG))
+	$(BIN)/graspstudy docs $(if $(SNAPSHOT),--snapshot $(SNAPSHOT) --config $(CONFIG) $(COST))
 
 clean:
 	rm -rf results .snakemake
