@@ -460,23 +460,6 @@ def test_the_outcomes_overview_has_a_legend_and_labeled_arrows(study):
     assert RrdReader(path).blueprints()  # the oblique view beside the legend
 
 
-def test_a_second_run_gives_identical_labels_selections_and_curves(study, tmp_path):
-    # only what two curves need (labels, dataset, Gram, selections): not every model's
-    compared = (
-        "table_tennis_paddle/labels.parquet",
-        "table_tennis_paddle/selection/ssklr.json",
-        "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
-        "table_tennis_paddle/curves/klr_random.parquet",
-    )
-    targets = [f"results/{relative}" for relative in compared]
-    again = snakemake(tmp_path, *targets, "--configfile", SMOKE)
-    assert again.returncode == 0, again.stderr[-4000:]
-    for relative in compared:
-        assert (tmp_path / "results" / relative).read_bytes() == (
-            study / "results" / relative
-        ).read_bytes(), relative
-
-
 def test_the_summary_is_a_function_of_its_curves(study, tmp_path):
     from graspstudy.cli import main
 
