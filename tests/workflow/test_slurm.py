@@ -1,7 +1,10 @@
-"""Scale-out: the smoke study through snakemake-executor-plugin-slurm on a real one-node
-SLURM cluster (started here, see slurm_cluster.py) gives the same labels, selections, curves
-and on-policy test as a local run."""
+"""Scale-out and determinism: a second run of the smoke study, from nothing, through
+snakemake-executor-plugin-slurm on a real one-node SLURM cluster (started here, see
+slurm_cluster.py; where none can start, locally) gives the same labels, selections, curves
+and on-policy test as the local run."""
 
+import contextlib
+import warnings
 from pathlib import Path
 
 import pytest
@@ -44,17 +47,25 @@ COMPARED = (
 
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
-    try:
-        with one_node_cluster(tmp_path_factory.mktemp("slurm")) as env:
-            yield env
-    except SlurmUnavailable as error:
-        pytest.skip(str(error))
+    """A one-node SLURM cluster's environment, or None where none can start here: the second
+    run then runs locally, so that determinism is checked either way."""
+    with contextlib.ExitStack() as stack:
+        try:
+            env = stack.enter_context(one_node_cluster(tmp_path_factory.mktemp("slurm")))
+        except SlurmUnavailable as error:
+            warnings.warn(
+                f"no SLURM cluster here ({error}): the second run runs locally", stacklevel=2
+            )
+            env = None
+        yield env
 
 
-def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, request, tmp_path):
-    # fewer, longer labeling jobs than the local run (one per object): how the grasps are
-    # cut into jobs must not change any label (the curve jobs stay as they are: the fits
-    # of one job are solved in lockstep, and which fits share a job moves the rounding)
+def test_a_second_run_on_slurm_and_in_other_jobs_gives_the_same_results(cluster, request, tmp_path):
+    # a second run from nothing, on SLURM where a one-node cluster starts here, with fewer,
+    # longer labeling jobs than the local run (one per object): neither where a job runs nor
+    # how the grasps are cut into jobs may change any label, selection, curve or on-policy
+    # test (the curve jobs stay as they are: the fits of one job are solved in lockstep, and
+    # which fits share a job moves the rounding)
     config = yaml.safe_load(Path(SMOKE).read_text())
     config["labels"] |= {"chunks": 1, "robust": None}
     config["study"] |= {
@@ -67,13 +78,10 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, request, tmp_path
     }
     cluster_config = tmp_path / "smoke_slurm.yaml"
     cluster_config.write_text(yaml.safe_dump(config))
-    run = snakemake(
-        tmp_path,
-        # what is compared and what it needs, not the whole study (each SLURM job costs its
-        # start); the targets go first: --groups takes every value after it
-        *(f"results/{relative}" for relative in COMPARED),
-        "--configfile",
-        str(cluster_config),
+    # what is compared and what it needs, not the whole study (each SLURM job costs its
+    # start); the targets go first: --groups takes every value after it
+    targets = [f"results/{relative}" for relative in COMPARED]
+    on_slurm = [
         "--workflow-profile",
         str(ROOT / "workflow" / "profiles" / "slurm"),
         # no accounting database on the test cluster: no account, no sacct
@@ -87,11 +95,18 @@ def test_the_smoke_study_on_slurm_matches_a_local_run(cluster, request, tmp_path
         "2",
         "--groups",
         *(f"{rule}={group}" for group, rules in GROUPS.items() for rule in rules),
+    ]
+    run = snakemake(
+        tmp_path,
+        *targets,
+        "--configfile",
+        str(cluster_config),
+        *(on_slurm if cluster is not None else []),
         env=cluster,
         timeout=1500,
     )
     assert run.returncode == 0, run.stderr[-4000:]
-    assert "slurm" in run.stderr.lower()
+    assert cluster is None or "slurm" in run.stderr.lower()
     # the local run asked for only now: the cluster's run goes on beside it, not after it
     smoke_study = request.getfixturevalue("smoke_study")
     for relative in COMPARED:
