@@ -199,3 +199,18 @@ def test_a_runs_cost_per_stage_keeps_the_large_stages_and_sums_the_rest(project)
     template(project, "speed.md.j2", "{{ runs.default.stage_seconds('labels') }}")
     with pytest.raises(ValueError, match="no stage labels"):
         render_documents(project)
+
+
+def test_a_tables_rows_are_found_by_their_key_columns(project):
+    folder = project / "docs" / "runs" / "default"
+    pd.DataFrame(
+        {"model": ["klr", "klr", "ssklr"], "strategy": ["random", "uncertainty", "random"],
+         "labels": [37.6, 20.9, 38.9]}
+    ).to_csv(folder / "strategies.csv", index=False)  # fmt: skip
+    rows = Runs(project).default.by("strategies.csv", "model", "strategy")
+    assert list(rows) == ["klr/random", "klr/uncertainty", "ssklr/random"]
+    assert rows["klr/uncertainty"]["labels"] == 20.9
+    assert list(Runs(project).default.by("strategies.csv", "strategy", model="klr")) == [
+        "random",
+        "uncertainty",
+    ]

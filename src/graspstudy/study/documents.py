@@ -197,27 +197,32 @@ class Run:
             raise ValueError(f"{path}: not in the run's snapshot")
         return json.loads(path.read_text())
 
-    def row(self, name: str, **where) -> pd.Series:
-        """The one row of table ``name`` where every column equals its value."""
-        table = self.table(name)
-        mask = pd.Series(True, index=table.index)
-        for column, value in where.items():
-            if column not in table.columns:
-                raise ValueError(f"{self.folder / name}: no column {column!r}")
-            mask &= table[column] == value
-        rows = table[mask]
-        if len(rows) != 1:
-            raise ValueError(f"{self.folder / name}: {len(rows)} rows where {where}, not one")
-        return rows.iloc[0]
-
-    def records(self, name: str, **where) -> list[dict]:
+    def _where(self, name: str, **where) -> pd.DataFrame:
         """The rows of table ``name`` where every column equals its value, in file order."""
         table = self.table(name)
         for column, value in where.items():
             if column not in table.columns:
                 raise ValueError(f"{self.folder / name}: no column {column!r}")
             table = table[table[column] == value]
-        return table.to_dict("records")
+        return table
+
+    def row(self, name: str, **where) -> pd.Series:
+        """The one row of table ``name`` where every column equals its value."""
+        rows = self._where(name, **where)
+        if len(rows) != 1:
+            raise ValueError(f"{self.folder / name}: {len(rows)} rows where {where}, not one")
+        return rows.iloc[0]
+
+    def records(self, name: str, **where) -> list[dict]:
+        """The rows of table ``name`` where every column equals its value, in file order."""
+        return self._where(name, **where).to_dict("records")
+
+    def by(self, name: str, *keys: str, **where) -> dict:
+        """As :meth:`records`, each row under its ``keys`` columns' values joined by "/"
+        (``run.by("strategies.csv", "model", "strategy")["klr/random"]``)."""
+        return {
+            "/".join(str(record[k]) for k in keys): record for record in self.records(name, **where)
+        }
 
     def mean(self, name: str, column: str, **where) -> float:
         """The mean of ``column`` over the rows of table ``name`` where every column equals
@@ -226,7 +231,7 @@ class Run:
 
     def means(self, name: str, column: str, by: str | None, **where):
         """As :meth:`mean`, per value of column ``by`` (a dict); no rows is an error."""
-        rows = pd.DataFrame(self.records(name, **where))
+        rows = self._where(name, **where)
         if rows.empty or column not in rows.columns:
             raise ValueError(f"{self.folder / name}: no {column!r} where {where}")
         if by is None:
@@ -450,15 +455,15 @@ def snapshot_run(
             raise ValueError(f"{path}: no such config file")
     if not name.isidentifier():
         raise ValueError(f"run name {name!r}: letters, digits and _ only")
+    objects = sorted(p.name for p in results.iterdir() if p.is_dir())
     files = [results / f for f in SNAPSHOT_FILES if (results / f).is_file()]
-    for obj in sorted(p for p in results.iterdir() if p.is_dir()):
-        files += [obj / f for f in SNAPSHOT_PER_OBJECT if (obj / f).is_file()]
+    files += [results / o / f for o in objects for f in SNAPSHOT_PER_OBJECT
+              if (results / o / f).is_file()]  # fmt: skip
     if not files:
         raise ValueError(f"{results}: none of the tables a snapshot keeps")
     size = sum(f.stat().st_size for f in files)
     if size > SNAPSHOT_LIMIT:
         raise ValueError(f"{results}: its tables take {size} bytes, over {SNAPSHOT_LIMIT}")
-    objects = sorted(p.name for p in results.iterdir() if p.is_dir())
     figures = [results / f for f in SNAPSHOT_RUN_FIGURES if (results / f).is_file()]
     figures += [
         results / pattern.format(object=obj)
