@@ -24,7 +24,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from ..analysis.summary import TESTED_METRICS
+from ..analysis.summary import TESTED_METRICS, mean_difference_interval
 from ..base.io import atomic_output
 from ..base.names import MAIN_KERNEL
 
@@ -46,6 +46,8 @@ SNAPSHOT_FILES = (
     "label_stability.csv",
     "grasp_quality.csv",
     "engine_agreement.csv",
+    "engine_disagreements.csv",
+    "engine_confusion.csv",
     "replicates.csv",
     "objects.csv",
     "learnability.csv",
@@ -125,8 +127,25 @@ def duration(seconds) -> str:
     return f"{seconds // 3600} h {seconds % 3600 // 60} min"
 
 
+def span(values, digits: int = 2) -> str:
+    """``0.29-0.32``: the lowest and the highest of some values (one value if they agree)."""
+    values = [float(v) for v in values]
+    low, high = number(min(values), digits), number(max(values), digits)
+    return low if low == high else f"{low}-{high}"
+
+
+def pick(mapping: dict, keys) -> list:
+    """The values of ``mapping`` under ``keys``, in their order."""
+    missing = [k for k in keys if k not in mapping]
+    if missing:
+        raise ValueError(f"no {', '.join(map(str, missing))} among {sorted(mapping)}")
+    return [mapping[k] for k in keys]
+
+
 FILTERS = {
     "num": number,
+    "span": span,
+    "pick": pick,
     "signed": signed,
     "pct": percent,
     "p": p_value,
@@ -183,6 +202,18 @@ class Run:
             value = value[part]
         return value
 
+    def simulation(self, key: str):
+        """A simulation setting of the run: its config's ``simulation.KEY``, else the
+        simulator's default (``graspstudy.sim.trial.DEFAULTS``)."""
+        from ..sim.trial import DEFAULTS
+
+        config = self.setting("simulation") or {}
+        if key in config:
+            return config[key]
+        if key not in DEFAULTS:
+            raise ValueError(f"simulation setting {key!r}: no such setting")
+        return DEFAULTS[key]
+
     def table(self, name: str) -> pd.DataFrame:
         if name not in self._tables:
             path = self.folder / name
@@ -237,6 +268,26 @@ class Run:
         if by is None:
             return float(rows[column].mean())
         return {k: float(v) for k, v in rows.groupby(by, sort=True)[column].mean().items()}
+
+    def paired(self, name: str, column: str, this: dict, that: dict, on: str = "realization",
+               **where) -> dict:  # fmt: skip
+        """``this`` minus ``that`` in ``column`` of table ``name``, the rows paired on column
+        ``on`` (each side's rows selected by its dict and ``where``): ``diff`` (the mean) with
+        its 95 % percentile-bootstrap interval over the pairs (``low``, ``high``, as the
+        summary's), ``pairs``, ``higher`` (the pairs where this is higher) and ``text``
+        (``+0.131 [+0.120, +0.142]``)."""
+        sides = []
+        for side in (this, that):
+            rows = self._where(name, **where, **side)
+            if rows.empty or rows[on].duplicated().any():
+                raise ValueError(f"{self.folder / name}: no rows, or {on} repeats, where {side}")
+            sides.append(rows.set_index(on)[column].sort_index())
+        a, b = sides
+        if not a.index.equals(b.index):
+            raise ValueError(f"{self.folder / name}: {this} and {that} differ in their {on}s")
+        diff, low, high = mean_difference_interval(a.to_numpy(), b.to_numpy())
+        return {"diff": diff, "low": low, "high": high, "pairs": len(a),
+                "higher": int((a > b).sum()), "text": f"{signed(diff)} {interval(low, high)}"}  # fmt: skip
 
     def stage_seconds(self, *names: str) -> float:
         """Job-seconds of the named stages (all of them: none named), from ``stages.csv``."""
