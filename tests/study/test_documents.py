@@ -214,3 +214,71 @@ def test_a_tables_rows_are_found_by_their_key_columns(project):
         "random",
         "uncertainty",
     ]
+
+
+def test_a_paired_difference_pairs_rows_by_realization_and_counts_the_higher(project):
+    folder = project / "docs" / "runs" / "default"
+    pd.DataFrame(
+        {"model": ["klr"] * 4 + ["ssklr"] * 4, "realization": [0, 1, 2, 3, 3, 2, 1, 0],
+         "ece": [0.10, 0.20, 0.30, 0.40, 0.45, 0.38, 0.21, 0.05]}
+    ).to_csv(folder / "calibration.csv", index=False)  # fmt: skip
+    run = Runs(project).default
+    paired = run.paired("calibration.csv", "ece", {"model": "ssklr"}, {"model": "klr"})
+    # paired by realization, not by row order: -0.05, +0.01, +0.08, +0.05
+    assert paired["diff"] == pytest.approx((-0.05 + 0.01 + 0.08 + 0.05) / 4)
+    assert paired["pairs"] == 4 and paired["higher"] == 3
+    assert paired["low"] <= paired["diff"] <= paired["high"]
+    assert paired["text"].startswith("+0.022 [")
+    with pytest.raises(ValueError, match="no rows"):
+        run.paired("calibration.csv", "ece", {"model": "gp"}, {"model": "klr"})
+
+
+def test_a_runs_simulation_setting_falls_back_to_the_simulators_default(project):
+    folder = project / "docs" / "runs" / "default"
+    (folder / "config.yaml").write_text(yaml.safe_dump({"simulation": {"timestep": 0.002}}))
+    run = Runs(project).default
+    assert run.simulation("timestep") == 0.002
+    assert run.simulation("max_rotation") == 0.5
+    with pytest.raises(ValueError, match="no such setting"):
+        run.simulation("warp_speed")
+
+
+def test_ranges_and_picks_render_as_the_documents_write_them(project):
+    template(
+        project,
+        "page.md.j2",
+        '{{ {"a": 0.291, "b": 0.318, "c": 9} | pick(["a", "b"]) | span }}; {{ [0.5, 0.5] | span }}',
+    )
+    assert render_documents(project)[project / "docs" / "page.md"] == "0.29-0.32; 0.50"
+    template(project, "page.md.j2", '{{ {"a": 1} | pick(["z"]) }}')
+    with pytest.raises(ValueError, match="no z among"):
+        render_documents(project)
+
+
+def claims_rows(verdicts):
+    keys = {"grid": "paper", "paper": "p", "measure": "error", "estimate": 0.1, "ci_low": 0.0,
+            "ci_high": 0.2, "unit": "folds", "rule": "r", "evidence": "e"}  # fmt: skip
+    return pd.DataFrame(
+        [{"object": "paddle", "claim": f"c{k}", "setting": "0 added", "verdict": v, **keys}
+         for k, v in enumerate(verdicts)]
+    )  # fmt: skip
+
+
+def test_two_runs_verdicts_are_compared_and_set_side_by_side(project):
+    other = project / "docs" / "runs" / "other"
+    other.mkdir()
+    (other / RUN_FILE).write_text((project / "docs" / "runs" / "default" / RUN_FILE).read_text())
+    claims_rows(["confirmed", "refuted", "inconclusive"]).to_csv(
+        project / "docs" / "runs" / "default" / "claims.csv", index=False
+    )
+    claims_rows(["refuted", "refuted", "confirmed"]).to_csv(other / "claims.csv", index=False)
+    template(
+        project,
+        "page.md.j2",
+        "{% set v = verdicts_compared(runs.default, runs.other) %}"
+        "{{ v.compared }} {{ v.differ }} {{ v.opposite }}\n"
+        '{{ claims_compare("Side by side", {"one": runs.default, "two": runs.other}) }}',
+    )
+    page = render_documents(project)[project / "docs" / "page.md"]
+    assert page.startswith("3 2 1\n# Side by side")
+    assert "| p (differs) | error | 0 added | confirmed +0.100 [+0.000, +0.200] | refuted" in page

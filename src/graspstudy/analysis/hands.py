@@ -105,7 +105,7 @@ def hands_markdown(agreement: pd.DataFrame, shares: pd.DataFrame, title: str) ->
 
 
 def compare_hands(names, folders, objects, seed, title):
-    """(agreement, confusions, the page) of two runs' labels of the same grasps of
+    """(agreement, outcome shares, confusions, the page) of two runs' labels of the same grasps of
     ``objects``, one run per hand (``names``, their results ``folders``): each grasp's
     approach and chord class from the object, the pairs of labels, their agreement, the
     outcome shares and the confusion of outcomes. Runs whose hypotheses differ are refused."""
@@ -140,5 +140,6 @@ def compare_hands(names, folders, objects, seed, title):
         shares.append(outcome_shares(pairs, name, (first, second)))
         confusions.append(engine_confusion(pairs, name))
     agreement = pd.concat(agreements, ignore_index=True)
-    page = hands_markdown(agreement, pd.concat(shares, ignore_index=True), title)
-    return agreement, pd.concat(confusions, ignore_index=True), page
+    shares = pd.concat(shares, ignore_index=True)
+    page = hands_markdown(agreement, shares, title)
+    return agreement, shares, pd.concat(confusions, ignore_index=True), page

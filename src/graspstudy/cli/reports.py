@@ -552,6 +552,7 @@ def _claims_compare(args) -> None:
     ),
     arg("--objects", nargs="+", required=True, help="the objects both runs labeled"),
     arg("--table", type=Path, help="the agreement table (CSV) to write beside the page"),
+    arg("--shares", type=Path, help="each hand's outcome shares (CSV) to write beside the page"),
     arg("--figure", type=Path, help="the agreement figure (png, and pdf beside it)"),
     arg("--seed", type=int, default=0, help="the bootstrap's seed"),
     arg("--title", default="Two hands on the same hypotheses"),
@@ -561,11 +562,13 @@ def _hands_compare(args) -> None:
     from ..base.io import atomic_output, write_csv
 
     (first, first_dir), (second, second_dir) = args.runs
-    agreement, confusions, page = compare_hands(
+    agreement, shares, confusions, page = compare_hands(
         (first, second), (first_dir, second_dir), args.objects, args.seed, args.title
     )
     if args.table:
         write_csv(agreement, args.table)
+    if args.shares:
+        write_csv(shares, args.shares)
     if args.figure:
         from ..plots.engines import plot_engine_agreement
 

@@ -32,6 +32,8 @@ RUNS = Path("docs") / "runs"
 TEMPLATES = Path("docs") / "templates"
 RUN_FILE = "run.yaml"
 RUN_KEYS = ("config", "commit", "command")
+# graspstudy hands-compare's tables, written into the second hand's results folder
+HANDS_AGREEMENT, HANDS_SHARES = "hands_agreement.csv", "hands_shares.csv"
 # the result files a snapshot keeps (those present): the tables the documents quote
 SNAPSHOT_FILES = (
     "summary.csv",
@@ -50,6 +52,8 @@ SNAPSHOT_FILES = (
     "engine_confusion.csv",
     "replicates.csv",
     "objects.csv",
+    HANDS_AGREEMENT,
+    HANDS_SHARES,
     "learnability.csv",
     "solver_check.csv",
     "unlabeled_size.csv",
@@ -73,11 +77,12 @@ SNAPSHOT_FIGURES = (
     "figures/{object}_strategies.png",
     "figures/{object}_stopping.png",
     "figures/{object}_wide_grid.png",
+    "figures/{object}_replicates.png",
     "{object}/outcomes.png",
     "{object}/affordance.png",
     "{object}/onpolicy_initial.png",
 )
-SNAPSHOT_RUN_FIGURES = ("figures/engine_agreement.png",)
+SNAPSHOT_RUN_FIGURES = ("figures/engine_agreement.png", "figures/hands.png")
 FIGURES_LIMIT = 4_000_000  # bytes
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
 SNAPSHOT_LIMIT = 2_000_000  # bytes: a snapshot stays small enough to keep in the repository
@@ -269,8 +274,9 @@ class Run:
             return float(rows[column].mean())
         return {k: float(v) for k, v in rows.groupby(by, sort=True)[column].mean().items()}
 
-    def paired(self, name: str, column: str, this: dict, that: dict, on: str = "realization",
-               **where) -> dict:  # fmt: skip
+    def paired(
+        self, name: str, column: str, this: dict, that: dict, on: str = "realization", **where
+    ) -> dict:
         """``this`` minus ``that`` in ``column`` of table ``name``, the rows paired on column
         ``on`` (each side's rows selected by its dict and ``where``): ``diff`` (the mean) with
         its 95 % percentile-bootstrap interval over the pairs (``low``, ``high``, as the
@@ -286,8 +292,9 @@ class Run:
         if not a.index.equals(b.index):
             raise ValueError(f"{self.folder / name}: {this} and {that} differ in their {on}s")
         diff, low, high = mean_difference_interval(a.to_numpy(), b.to_numpy())
+        text = f"{signed(diff)} {interval(low, high)}"
         return {"diff": diff, "low": low, "high": high, "pairs": len(a),
-                "higher": int((a > b).sum()), "text": f"{signed(diff)} {interval(low, high)}"}  # fmt: skip
+                "higher": int((a > b).sum()), "text": text}  # fmt: skip
 
     def stage_seconds(self, *names: str) -> float:
         """Job-seconds of the named stages (all of them: none named), from ``stages.csv``."""
@@ -427,7 +434,14 @@ def render_documents(root: Path, extra: dict | None = None) -> dict[Path, str]:
         autoescape=False,  # noqa: S701 (Markdown, not HTML)
     )
     environment.filters.update(FILTERS)
-    environment.globals.update(runs=Runs(root), interval=interval, claims_page=_claims_page)
+    environment.globals.update(
+        runs=Runs(root),
+        interval=interval,
+        claims_page=_claims_page,
+        claims_compare=_claims_compare,
+        hands_page=_hands_page,
+        verdicts_compared=_verdicts_compared,
+    )
     documents = {root / path: text for path, text in (extra or {}).items()}
     for template in sorted((root / TEMPLATES).glob("*.j2")):
         try:
@@ -443,6 +457,39 @@ def _claims_page(run: Run, table: str = "claims.csv", title: str | None = None) 
 
     title = title or f"The paper's claims, judged (the run {run.named})"
     return claims_markdown(run.table(table), title=title)
+
+
+def _claims_compare(title: str, columns: dict, grid: str = "paper") -> str:
+    """Several runs' verdicts side by side (``columns``: a column's name -> its run, in the
+    order of the columns; each run's ``claims.csv``), as ``graspstudy claims-compare``."""
+    from ..analysis.claims import claims_side_by_side
+
+    tables = {name: run.table("claims.csv") for name, run in columns.items()}
+    return claims_side_by_side(tables, grid, title)
+
+
+def _verdicts_compared(first: Run, second: Run, grid: str = "paper") -> dict:
+    """How two runs' claims verdicts compare (on ``grid``, the rows both judged):
+    ``compared``, ``differ`` (another verdict) and ``opposite`` (confirmed in one, refuted in
+    the other)."""
+    keys = ["object", "claim", "measure", "setting"]
+    tables = [run.table("claims.csv") for run in (first, second)]
+    a, b = (t[t["grid"] == grid][keys + ["verdict"]] for t in tables)
+    pairs = a.merge(b, on=keys, suffixes=("_1", "_2"), validate="one_to_one")
+    verdicts = pairs[["verdict_1", "verdict_2"]].apply(frozenset, axis=1)
+    return {
+        "compared": len(pairs),
+        "differ": int((pairs["verdict_1"] != pairs["verdict_2"]).sum()),
+        "opposite": int((verdicts == frozenset({"confirmed", "refuted"})).sum()),
+    }
+
+
+def _hands_page(run: Run, title: str) -> str:
+    """Two hands' labels of the same grasps (``hands_agreement.csv``, ``hands_shares.csv``
+    of ``graspstudy hands-compare``, kept with the run), as that command writes the page."""
+    from ..analysis.hands import hands_markdown
+
+    return hands_markdown(run.table(HANDS_AGREEMENT), run.table(HANDS_SHARES), title)
 
 
 def stale_documents(root: Path, extra: dict | None = None) -> list[str]:
