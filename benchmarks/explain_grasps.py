@@ -2,14 +2,15 @@
 ``results/grasp_quality_disagreements.csv`` replayed (the same trial as its label and its
 recording), printing, phase by phase, which hand parts touch the object.
 
-    python benchmarks/explain_grasps.py [results] [config.yaml]
+    python benchmarks/explain_grasps.py [results] [config.yaml] [--output CSV]
 
 Per grasp: its outcome and epsilon, the parts touching after closing, how far their contact
 points reach off a line, epsilon again from the contacts at the end of the trial (where
-the released object settled), and per phase the parts touching at its start and end.
+the released object settled), the first of those parts to let go and the phase where none
+touches (after closing), and per phase the parts touching at its start and end.
 """
 
-import sys
+import argparse
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ import pandas as pd
 import yaml
 
 from graspstudy.base.grasps import GRASP_COLUMNS
+from graspstudy.base.io import write_csv
 from graspstudy.base.seeds import derive_seed
 from graspstudy.geometry.objects import GraspObject
 from graspstudy.sim.engines import configure_engine
@@ -72,6 +74,8 @@ def explain(results: Path, config: dict) -> pd.DataFrame:
             parts = trace.parts
             phases = trace.phases + [(times[-1] + 1, "end")]
             story = []
+            closed = set(trace.after_close)
+            first_lost = dropped_in = ""  # after closing: the first part to let go, no contact
             for (start, name), (stop, _) in zip(phases[:-1], phases[1:]):
                 inside = [k for k, t in enumerate(times) if start <= t < stop]
                 if not inside or name in ("pregrasp", "approach"):
@@ -80,6 +84,14 @@ def explain(results: Path, config: dict) -> pd.DataFrame:
                 story.append(
                     f"{name}: {'+'.join(sorted(first)) or '-'} -> {'+'.join(sorted(last)) or '-'}"
                 )
+                if name == "close":
+                    continue
+                for k in inside:
+                    lost = closed - set(parts[k])
+                    if lost and not first_lost:
+                        first_lost = f"{name}: {'+'.join(sorted(lost))}"
+                    if not parts[k] and not dropped_in:
+                        dropped_in = name
             rows.append(
                 {
                     "object": obj_name,
@@ -94,14 +106,26 @@ def explain(results: Path, config: dict) -> pd.DataFrame:
                     ),
                     "end_quality": round(end_quality, 4),
                     "time_held": round(result["time_held"], 2),
+                    "first_lost": first_lost,
+                    "dropped_in": dropped_in,
                     "phases": "; ".join(story),
                 }
             )
     return pd.DataFrame(rows)
 
 
-if __name__ == "__main__":
-    results = Path(sys.argv[1] if len(sys.argv) > 1 else "results")
-    config = yaml.safe_load(Path(sys.argv[2] if len(sys.argv) > 2 else "config.yaml").read_text())
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", nargs="?", type=Path, default=Path("results"))
+    parser.add_argument("config", nargs="?", type=Path, default=Path("config.yaml"))
+    parser.add_argument("--output", type=Path, help="also write the table here (CSV)")
+    args = parser.parse_args()
+    table = explain(args.results, yaml.safe_load(args.config.read_text()))
+    if args.output:
+        write_csv(table, args.output)
     pd.set_option("display.max_colwidth", 200)
-    print(explain(results, config).to_string(index=False))
+    print(table.to_string(index=False))
+
+
+if __name__ == "__main__":
+    main()
