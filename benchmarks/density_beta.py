@@ -18,6 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from graspstudy.analysis.strategies import labels_needed
+from graspstudy.base.io import write_csv
 from graspstudy.base.seeds import derive_seed
 from graspstudy.study.object_data import StudyData
 from graspstudy.study.offline import run_curves
@@ -62,6 +63,7 @@ def main() -> None:
     parser.add_argument("--initial", type=int, default=10)
     parser.add_argument("--added", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0, help="the study's seed")
+    parser.add_argument("--output", type=Path, help="also write the table here (CSV)")
     args = parser.parse_args()
     protocol = {
         "folds": args.folds,
@@ -71,6 +73,8 @@ def main() -> None:
     }
     seed = derive_seed(args.seed, args.folder.name, "protocol")
     table = sweep(args.folder, args.betas, protocol, seed)
+    if args.output:
+        write_csv(table, args.output)
     print(table.round(4).to_markdown(index=False))
 
 

@@ -1,7 +1,8 @@
 """MuJoCo's settings against the labels: has the timestep converged, and does any contact
 setting decide where the engines disagree?
 
-    python benchmarks/engine_settings.py [results] [--config config.yaml] [--grasps 120]
+    python benchmarks/engine_settings.py [results] [--config config.yaml] [--grasps 120] \
+        [--output DIR]      # also DIR/engine_steps.csv and DIR/engine_variants.csv
 
 Reads a default study's results (SAPIEN's ``{object}/labels.parquet``, MuJoCo's
 ``engine_labels.parquet``) for the paddle and the watering can.
@@ -25,6 +26,7 @@ import pandas as pd
 import yaml
 
 from graspstudy.base.grasps import GRASP_COLUMNS
+from graspstudy.base.io import write_csv
 from graspstudy.base.seeds import derive_seed
 from graspstudy.geometry.objects import GraspObject
 from graspstudy.sim.trial import simulate_grasps
@@ -57,6 +59,7 @@ def convergence(name, obj, folder, hypotheses, first, seed, simulation, n):
         runs[step] = label(obj, poses, ids, seed, simulation, settings)
     finest = runs[STEPS[-1]][0]["success"].to_numpy()
     sapien = first.loc[ids, "success"].to_numpy()
+    rows = []
     for step, (table, seconds) in runs.items():
         held = table["success"].to_numpy()
         print(
@@ -64,13 +67,21 @@ def convergence(name, obj, folder, hypotheses, first, seed, simulation, n):
             f"{(held == sapien).mean():>12.1%} {(held == finest).mean():>12.1%} {seconds:>8.1f}",
             flush=True,
         )
+        rows.append(
+            {"object": name, "engine": "mujoco", "timestep": step, "grasps": len(ids),
+             "held": held.mean(), "agree_sapien": (held == sapien).mean(),
+             "agree_finest": (held == finest).mean(), "seconds": seconds}
+        )  # fmt: skip
     print(f"{name:>20} {'sapien':>7} {len(ids):>6} {sapien.mean():>6.1%}")
+    rows.append({"object": name, "engine": "sapien", "grasps": len(ids), "held": sapien.mean()})
+    return rows
 
 
 def disagreements(name, obj, hypotheses, first, second, seed, simulation, n):
     both = first.loc[second.index, "success"].to_numpy()
     ids = second.index[both & ~second["success"].to_numpy()][:n].to_numpy()
     poses = hypotheses.loc[ids, list(GRASP_COLUMNS)].to_numpy()
+    rows = []
     for variant, settings in VARIANTS.items():
         table, _ = label(
             obj, poses, ids, seed, simulation, {**simulation.get("mujoco", {}), **settings}
@@ -80,6 +91,11 @@ def disagreements(name, obj, hypotheses, first, second, seed, simulation, n):
             f"{name:>20} {variant:>34} {len(ids):>6} {table['success'].mean():>6.1%}  {counts}",
             flush=True,
         )
+        rows.append(
+            {"object": name, "variant": variant, "grasps": len(ids),
+             "held": table["success"].mean(), "outcomes": counts}
+        )  # fmt: skip
+    return rows
 
 
 def main():
@@ -87,6 +103,7 @@ def main():
     parser.add_argument("results", nargs="?", type=Path, default=Path("results"))
     parser.add_argument("--config", type=Path, default=Path("config.yaml"))
     parser.add_argument("--grasps", type=int, default=120)
+    parser.add_argument("--output", type=Path, help="a folder for the two tables (CSV)")
     args = parser.parse_args()
     config = yaml.safe_load(args.config.read_text())
     simulation = dict(config.get("simulation") or {})
@@ -105,14 +122,20 @@ def main():
         )
     print(f"{'object':>20} {'step ms':>7} {'grasps':>6} {'held':>6} {'vs sapien':>12} "
           f"{'vs finest':>12} {'seconds':>8}")  # fmt: skip
+    steps, variants = [], []
     for name, (obj, folder, hypotheses, first, _, seed) in data.items():
-        convergence(name, obj, folder, hypotheses, first, seed, simulation, args.grasps)
+        steps += convergence(name, obj, folder, hypotheses, first, seed, simulation, args.grasps)
     print(
         f"\n{'object':>20} {'variant (held in SAPIEN only)':>34} {'grasps':>6} {'held':>6}"
         "  outcomes"
     )
     for name, (obj, _, hypotheses, first, second, seed) in data.items():
-        disagreements(name, obj, hypotheses, first, second, seed, simulation, args.grasps)
+        variants += disagreements(
+            name, obj, hypotheses, first, second, seed, simulation, args.grasps
+        )
+    if args.output:
+        write_csv(pd.DataFrame(steps), args.output / "engine_steps.csv")
+        write_csv(pd.DataFrame(variants), args.output / "engine_variants.csv")
 
 
 if __name__ == "__main__":
