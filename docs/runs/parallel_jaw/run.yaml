@@ -1,7 +1,8 @@
-config: workflow/configs/parallel_jaw.yaml
-commit: bf4c388
+config: config.yaml workflow/configs/parallel_jaw.yaml
+commit: 01a8a45
 command: snakemake --cores 2 --configfile config.yaml workflow/configs/parallel_jaw.yaml
-wall_s: 1298
-jobs: 52
-job_seconds: 2542
-note: beside two other studies on the same cores for most of its run, so its wall time is an upper bound; its tables are not kept here yet
+wall_s: 421
+cpu_s: 749
+note: a fresh clone on the 2-core machine, alone; hands_agreement.csv, hands_shares.csv
+  and figures/hands.png are graspstudy hands-compare of its labels against docs/runs/default's
+  (the Barrett on the same hypotheses)
