@@ -191,8 +191,10 @@ class Run:
 
     @property
     def named(self) -> str:
-        """How a document names the run: its folder and its config."""
-        return f"`docs/runs/{self.name}` (`{self.config}`)"
+        """How a document names the run: its folder and its config (none: a benchmark that
+        reads no config)."""
+        folder = f"`docs/runs/{self.name}`"
+        return f"{folder} (`{self.config}`)" if self.config else folder
 
     def setting(self, key: str):
         """A value of the run's config (its copy, ``config.yaml``, beside its tables) by its
