@@ -1,5 +1,5 @@
 config: ""
-commit: PLACEHOLDER
+commit: 3b02b69
 command: python benchmarks/thin_walls.py --output .
 wall_s: 37
 cpu_s: 13
