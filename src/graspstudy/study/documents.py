@@ -17,6 +17,7 @@ import json
 import math
 import re
 import shutil
+import statistics
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -82,7 +83,11 @@ SNAPSHOT_FIGURES = (
     "{object}/affordance.png",
     "{object}/onpolicy_initial.png",
 )
-SNAPSHOT_RUN_FIGURES = ("figures/engine_agreement.png", "figures/hands.png")
+SNAPSHOT_RUN_FIGURES = (
+    "figures/engine_agreement.png",
+    "figures/hands.png",
+    "figures/learnability.png",
+)
 FIGURES_LIMIT = 4_000_000  # bytes
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
 SNAPSHOT_LIMIT = 2_000_000  # bytes: a snapshot stays small enough to keep in the repository
@@ -151,6 +156,7 @@ FILTERS = {
     "num": number,
     "span": span,
     "pick": pick,
+    "median": lambda values: statistics.median(float(v) for v in values),
     "signed": signed,
     "pct": percent,
     "p": p_value,
