@@ -85,6 +85,7 @@ SNAPSHOT_FIGURES = (
 )
 SNAPSHOT_RUN_FIGURES = (
     "figures/engine_agreement.png",
+    "figures/grasp_quality.png",
     "figures/hands.png",
     "figures/learnability.png",
 )
