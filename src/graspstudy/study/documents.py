@@ -153,11 +153,15 @@ def pick(mapping: dict, keys) -> list:
     return [mapping[k] for k in keys]
 
 
+def median(values) -> float:
+    return statistics.median(float(v) for v in values)
+
+
 FILTERS = {
     "num": number,
     "span": span,
     "pick": pick,
-    "median": lambda values: statistics.median(float(v) for v in values),
+    "median": median,
     "signed": signed,
     "pct": percent,
     "p": p_value,
