@@ -282,3 +282,21 @@ def test_two_runs_verdicts_are_compared_and_set_side_by_side(project):
     page = render_documents(project)[project / "docs" / "page.md"]
     assert page.startswith("3 2 1\n# Side by side")
     assert "| p (differs) | error | 0 added | confirmed +0.100 [+0.000, +0.200] | refuted" in page
+
+
+def test_a_setting_the_runs_config_leaves_out_is_the_schemas_default(project):
+    import shutil
+    from pathlib import Path
+
+    schemas = project / "workflow" / "schemas"
+    schemas.mkdir(parents=True)
+    repository = Path(__file__).resolve().parents[2]
+    shutil.copy(repository / "workflow" / "schemas" / "config.schema.yaml", schemas)
+    folder = project / "docs" / "runs" / "default"
+    config = {"objects": {"table_tennis_paddle": {}}, "study": {"train_sets": 2}}
+    (folder / "config.yaml").write_text(yaml.safe_dump(config))
+    run = Runs(project).default
+    assert run.setting("study.train_sets") == 2  # the run's own
+    assert run.setting("study.folds") == 4  # the schema's default
+    with pytest.raises(ValueError, match="no key 'study.no_such_key'"):
+        run.setting("study.no_such_key")

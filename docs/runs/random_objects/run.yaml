@@ -1,7 +1,8 @@
 config: workflow/configs/random_objects.yaml
-commit: e784684
+commit: 01a8a45
 command: snakemake --cores 2 --configfile workflow/configs/random_objects.yaml
-wall_s: 2625
-jobs: 405
-job_seconds: 5191
-note: a fresh clone on the 2-core machine beside other work on the same cores; its tables are not kept here yet
+wall_s: 2324
+cpu_s: 3548
+note: a fresh clone on the 2-core machine, after random_survey in the same results
+  folder; a benchmark (about 20 CPU-minutes) ran beside its first half, so its wall
+  time is an upper bound

@@ -173,6 +173,16 @@ FILTERS = {
 # -- named runs --------------------------------------------------------------------------
 
 
+def _dotted(mapping: dict, key: str):
+    """``mapping["study"]["folds"]`` for ``study.folds`` (KeyError where a part is missing)."""
+    value = mapping
+    for part in key.split("."):
+        if not isinstance(value, dict) or part not in value:
+            raise KeyError(key)
+        value = value[part]
+    return value
+
+
 @dataclass
 class Run:
     """A named run's snapshot (``docs/runs/NAME``): its ``run.yaml`` and its tables."""
@@ -209,16 +219,23 @@ class Run:
 
     def setting(self, key: str):
         """A value of the run's config (its copy, ``config.yaml``, beside its tables) by its
-        dotted key, e.g. ``study.folds``."""
+        dotted key, e.g. ``study.folds``; a key the config leaves out is the schema's default
+        (the config completed as the study completes it, by the project's schema)."""
         path = self.folder / "config.yaml"
         if not path.is_file():
             raise ValueError(f"{path}: no such file (the snapshot keeps the run's config)")
-        value = yaml.safe_load(path.read_text()) or {}
-        for part in key.split("."):
-            if not isinstance(value, dict) or part not in value:
-                raise ValueError(f"{path}: no key {key!r}")
-            value = value[part]
-        return value
+        config = yaml.safe_load(path.read_text()) or {}
+        try:
+            return _dotted(config, key)
+        except KeyError:
+            pass
+        from .config import completed
+
+        schema = self.folder.parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+        try:
+            return _dotted(completed(config, schema) if schema.is_file() else {}, key)
+        except KeyError:
+            raise ValueError(f"{path}: no key {key!r}") from None
 
     def simulation(self, key: str):
         """A simulation setting of the run: its config's ``simulation.KEY``, else the
