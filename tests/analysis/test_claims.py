@@ -106,6 +106,11 @@ def test_uncertainty_sampling_right_on_the_disagreements():
     assert verdict(0.1, 0.4) == "refuted"
     assert verdict(0.4, 0.8) == "inconclusive"
     assert active_right_on_disagreements("can", {"tests": 0}) == []
+    # onpolicy.json's interval is a percentile bootstrap over seeds, and says so
+    result = {"tests": 100, "seeds": 10, "active_right": 60, "active_share": 0.6,
+              "active_share_ci95_over_seeds": [0.5, 0.7]}  # fmt: skip
+    row = active_right_on_disagreements("can", result)[0]
+    assert row["unit"] == "seeds (percentile bootstrap, 95 %)"
 
 
 def test_the_claims_table_and_its_page():

@@ -68,6 +68,16 @@ def test_one_class_groups_have_no_kappa_and_full_agreement():
     assert set(pairs["closure"]) == {"no contact"}
 
 
+def test_a_labeler_of_one_class_gives_no_kappa_however_often_the_other_agrees():
+    # the first holds none, the second one of five: kappa would be 0 by construction
+    pairs = paired_labels(
+        _labels(["dropped"] * 5), _second(["held", "dropped", "dropped", "dropped", "dropped"])
+    )
+    row = engine_agreement(pairs, "box", ENGINES).iloc[0]
+    assert row.agreement == pytest.approx(0.8)
+    assert np.isnan(row.kappa) and np.isnan(row.kappa_low) and np.isnan(row.kappa_high)
+
+
 def test_the_confusion_lists_every_outcome_pair():
     pairs = paired_labels(
         _labels(["held", "held", "dropped"]), _second(["held", "slipped", "dropped"])

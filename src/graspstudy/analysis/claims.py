@@ -51,6 +51,7 @@ SMALL_L = (0, 10)  # added labels the paper's "small l" is judged at
 LARGE_L = 50
 FOLDS = "fold means (t interval, 95 %)"
 REPLICATES = "replicate means (t interval, 95 %)"
+SEEDS = "seeds (percentile bootstrap, 95 %)"  # the on-policy test's interval over its seeds
 INTERVAL_RULE = "the interval excludes 0 on the claimed side (else the other side: refuted)"
 
 
@@ -270,14 +271,14 @@ def active_right_on_disagreements(obj, onpolicy: dict) -> list[dict]:
         return []
     low, high = onpolicy["active_share_ci95_over_seeds"]
     verdict = "confirmed" if low > 0.5 else "refuted" if high < 0.5 else "inconclusive"
-    return [
-        _row(obj, "active_right_on_disagreements",
-             "uncertainty sampling is right where the final models disagree (10 of 10)",
-             "share of the tests AS wins", f"on-policy, {onpolicy['seeds']} seeds",
-             float(onpolicy["active_share"]), float(low), float(high),
-             "the interval over seeds lies above 1/2 (below: refuted)", verdict,
-             f"right on {onpolicy['active_right']} of {onpolicy['tests']} tests")
-    ]  # fmt: skip
+    row = _row(obj, "active_right_on_disagreements",
+               "uncertainty sampling is right where the final models disagree (10 of 10)",
+               "share of the tests AS wins", f"on-policy, {onpolicy['seeds']} seeds",
+               float(onpolicy["active_share"]), float(low), float(high),
+               "the interval over seeds lies above 1/2 (below: refuted)", verdict,
+               f"right on {onpolicy['active_right']} of {onpolicy['tests']} tests")  # fmt: skip
+    # onpolicy.json's interval is a percentile bootstrap over the seeds, not a t interval
+    return [{**row, "unit": SEEDS}]
 
 
 def by_replicate(curves: pd.DataFrame) -> pd.DataFrame:
@@ -315,7 +316,6 @@ def claims_table(
             row["unit"] = REPLICATES
     for obj, result in sorted((onpolicy or {}).items()):
         for row in active_right_on_disagreements(obj, result):
-            row["unit"] = "seeds (t interval, 95 %)"
             row["grid"] = "fixed"
             rows.append(row)
     return pd.DataFrame(rows, columns=list(CLAIM_COLUMNS))

@@ -48,12 +48,14 @@ def wilson_interval(successes: int, n: int) -> tuple[float, float]:
 
 def _binary_kappa(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Cohen's kappa of binary labels along the last axis: (p_o - p_e) / (1 - p_e), NaN
-    where both engines give one and the same class only (kappa is undefined there)."""
+    where either labeler gives one class only: kappa is then 0 (or undefined) whatever the
+    other does, so it says nothing about their agreement (the agreement says it)."""
     observed = (a == b).mean(axis=-1)
     pa, pb = a.mean(axis=-1), b.mean(axis=-1)
     expected = pa * pb + (1 - pa) * (1 - pb)
+    varied = (pa > 0) & (pa < 1) & (pb > 0) & (pb < 1)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(expected < 1, (observed - expected) / (1 - expected), np.nan)
+        return np.where(varied, (observed - expected) / (1 - expected), np.nan)
 
 
 def _kappa(a: np.ndarray, b: np.ndarray, rng) -> tuple[float, float, float]:
