@@ -217,25 +217,31 @@ class Run:
         folder = f"`docs/runs/{self.name}`"
         return f"{folder} (`{self.config}`)" if self.config else folder
 
-    def setting(self, key: str):
-        """A value of the run's config (its copy, ``config.yaml``, beside its tables) by its
-        dotted key, e.g. ``study.folds``; a key the config leaves out is the schema's default
-        (the config completed as the study completes it, by the project's schema)."""
+    @cached_property
+    def _config(self) -> dict:
+        """The run's config as it was given (its copy, ``config.yaml``, beside its tables)."""
         path = self.folder / "config.yaml"
         if not path.is_file():
             raise ValueError(f"{path}: no such file (the snapshot keeps the run's config)")
-        config = yaml.safe_load(path.read_text()) or {}
-        try:
-            return _dotted(config, key)
-        except KeyError:
-            pass
+        return yaml.safe_load(path.read_text()) or {}
+
+    @cached_property
+    def _completed(self) -> dict:
+        """The run's config completed as the study completes it, by the project's schema."""
         from .config import completed
 
         schema = self.folder.parents[2] / "workflow" / "schemas" / "config.schema.yaml"
-        try:
-            return _dotted(completed(config, schema) if schema.is_file() else {}, key)
-        except KeyError:
-            raise ValueError(f"{path}: no key {key!r}") from None
+        return completed(self._config, schema) if schema.is_file() else {}
+
+    def setting(self, key: str):
+        """A value of the run's config by its dotted key, e.g. ``study.folds``; a key the
+        config leaves out is the schema's default (:attr:`_completed`)."""
+        for config in (self._config, self._completed):  # the second only where needed
+            try:
+                return _dotted(config, key)
+            except KeyError:
+                continue
+        raise ValueError(f"{self.folder / 'config.yaml'}: no key {key!r}")
 
     def simulation(self, key: str):
         """A simulation setting of the run: its config's ``simulation.KEY``, else the
