@@ -74,3 +74,19 @@ def test_the_names_the_documents_present_are_importable_from_graspstudy():
     methods |= {"lockstep_problem", "lockstep_solved", "save", "load", "R"}
     missing = sorted(n for n in names - methods if not hasattr(graspstudy, n))
     assert not missing, f"the documents present {missing}, which graspstudy does not export"
+
+
+def test_the_runs_pooled_across_objects_are_the_pooling_of_their_runs():
+    """docs/runs/across_objects (``graspstudy objects-forest`` over two named runs' tables)
+    is what the command makes of those runs' objects.csv now: it cannot go stale."""
+    import pandas as pd
+
+    from graspstudy.analysis.across_objects import merged_effects
+
+    runs = ROOT / "docs" / "runs"
+    info = yaml.safe_load((runs / "across_objects" / "run.yaml").read_text())
+    sources = re.findall(r"docs/runs/(\w+)/objects\.csv", info["command"])
+    assert len(sources) >= 2
+    merged = merged_effects([pd.read_csv(runs / name / "objects.csv") for name in sources])
+    kept = pd.read_csv(runs / "across_objects" / "objects.csv")
+    pd.testing.assert_frame_equal(kept, merged, check_dtype=False, rtol=1e-9)

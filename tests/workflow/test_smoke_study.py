@@ -3,6 +3,7 @@ the report, recordings that verify; then determinism, resume and an interrupted 
 
 import json
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -16,9 +17,9 @@ from runner import ROOT, snakemake
 from graspstudy.study.config import checked_config
 from graspstudy.study.plan import StudyPlan
 
-# Snakemake runs: not in `make test-fast`. One worker runs these tests (they change the
-# shared study: one removes an intermediate and reruns); the SLURM test runs on another.
-pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("smoke_study")]
+# Snakemake runs: not in `make test-fast`. They read the shared study (on any worker, once
+# it has run); the one that changes a study changes its own copy.
+pytestmark = pytest.mark.workflow
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -496,7 +497,9 @@ def _planned_rules(workdir):
     return {line.split()[0] for line in table.splitlines()[3:] if line.strip()}
 
 
-def test_removing_an_intermediate_reruns_only_what_depends_on_it(study):
+def test_removing_an_intermediate_reruns_only_what_depends_on_it(study, tmp_path):
+    # a copy of the shared study, its Snakemake metadata and its files' times with it
+    study = Path(shutil.copytree(study, tmp_path / "study", symlinks=True))
     assert _planned_rules(study) == set()
     # one model's selection: its curves (its family's one job, no merge) and what reads the
     # summary

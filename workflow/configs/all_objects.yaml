@@ -3,22 +3,13 @@
 #   snakemake --configfile workflow/configs/all_objects.yaml --workflow-profile workflow/profiles/slurm
 #   snakemake --configfile workflow/configs/all_objects.yaml --cores 16        # one big machine
 # Everything not set here takes the defaults of config.yaml's schema (the paper's protocol).
-# The protocol needs 100 held grasps per object among its 6000 hypotheses. Measured on all
-# 6000 (README, "Which objects the hand can learn on"): hammer 757, pot 722, cylinder 541,
-# mug 370, cup 227, bowl 178, bottle 123 held, and the paddle and the watering can of the
-# default study. Left out, because the paper's hypothesis type cannot grasp them: the book
-# (48 held: a 3 cm slab held at an edge of its 24 x 17 cm faces), the 6 cm box (0), the
-# bucket (1: a rim grasp holds it 5.5 cm below the rim, the hypotheses sit at the rim), the
-# plate (2 of the 2400 hypotheses its three edge rings give: it is held from the side, in its
-# plane, while co-planar pairs on its rims approach it from above) and the sphere (no edges:
-# its contours give 1900 co-planar pairs, fewer than the 3000 needed).
-# Cost, from the default study's stage times: per object about 4 min of labeling, 1 min per
-# Gram, 18 min of learning curves and 6 min of model selection (core minutes), plus the
-# unlabeled-size curves, the solver check at u = 4000 (about 45 min per Clarabel solve) and
-# the wider grid (study.wide_grid: about 20 core minutes per object, 1200 job-seconds on the
-# paddle in the default study at aafbcf4; `wide_grid: {models: []}` skips it) and the second
-# engine's labels of each object's 200 labeled and 1000 test grasps (engines: MuJoCo, about
-# 2 core minutes per object; `engines: {objects: []}` skips them).
+# The protocol needs 100 held grasps per object among its 6000 hypotheses: these are the
+# library objects that have them (docs/robot.md, "Which objects the hand can learn on", from
+# workflow/configs/objects.yaml and workflow/configs/library_survey.yaml). Left out, because
+# the paper's hypothesis type cannot grasp them: the book, the box, the bucket, the plate and
+# the sphere (no edges). Cost: docs/speed.md gives each stage's cost per object and how to
+# predict a config's; the wider grid (study.wide_grid; `wide_grid: {models: []}` skips it)
+# and the second engine's labels (`engines: {objects: []}` skips them) are among them.
 # Report and summary then compare the objects side by side (figures/objects.png, one summary
 # row per object, kernel, model and strategy).
 seed: 0

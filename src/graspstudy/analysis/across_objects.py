@@ -290,12 +290,30 @@ def soft_label_mass(soft_labels: pd.DataFrame, table: pd.DataFrame) -> pd.DataFr
     return mass.reset_index()
 
 
-def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
-    """The soft labels' mass and accuracy per group and object, and how SSKLR - KLR at the
-    initial step goes with the mass ratio (Spearman's rank correlation over objects, over
-    all and within each group)."""
+def soft_label_groups(mass: pd.DataFrame) -> pd.DataFrame:
+    """Per group of :func:`soft_label_mass`'s objects, and over all: their count, unlabeled
+    sizes, mean mass ratio, soft-label accuracy and SSKLR - KLR at 0 and 10 added, and how
+    SSKLR - KLR at 0 goes with the mass ratio (Spearman's rank correlation over objects,
+    ``spearman`` and ``spearman_p``; the object is the unit)."""
     from scipy.stats import spearmanr
 
+    rows = []
+    for group, members in [*mass.groupby("group"), ("all", mass)]:
+        rho, p = spearmanr(members["mass_ratio"], members["ssklr_minus_klr_0"])
+        rows.append({
+            "group": group,
+            "objects": len(members),
+            "unlabeled": "/".join(str(int(u)) for u in sorted(members["n_unlabeled"].unique())),
+            **members[["mass_ratio", "accuracy", "ssklr_minus_klr_0", "ssklr_minus_klr_10"]].mean(),
+            "spearman": rho,
+            "spearman_p": p,
+        })  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
+    """The soft labels' mass and accuracy per group and object, and how SSKLR - KLR at the
+    initial step goes with the mass ratio (:func:`soft_label_groups`)."""
     lines = [
         f"## The soft labels' mass against SSKLR - KLR at small l ({', '.join(sources)})",
         "",
@@ -309,13 +327,11 @@ def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
         "at 10 | Spearman (mass ratio, SSKLR - KLR at 0) |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    for group, rows in [*mass.groupby("group"), ("all", mass)]:
-        rho, p = spearmanr(rows["mass_ratio"], rows["ssklr_minus_klr_0"])
-        unlabeled = "/".join(str(int(u)) for u in sorted(rows["n_unlabeled"].unique()))
+    for _, r in soft_label_groups(mass).iterrows():
         lines.append(
-            f"| {group} | {len(rows)} | {unlabeled} | {rows['mass_ratio'].mean():.1f} | "
-            f"{rows['accuracy'].mean():.3f} | {rows['ssklr_minus_klr_0'].mean():+.3f} | "
-            f"{rows['ssklr_minus_klr_10'].mean():+.3f} | {rho:+.2f} (p {p:.2g}) |"
+            f"| {r['group']} | {r['objects']} | {r['unlabeled']} | {r['mass_ratio']:.1f} | "
+            f"{r['accuracy']:.3f} | {r['ssklr_minus_klr_0']:+.3f} | "
+            f"{r['ssklr_minus_klr_10']:+.3f} | {r['spearman']:+.2f} (p {r['spearman_p']:.2g}) |"
         )
     lines += ["", "| group | object | unlabeled | mass ratio | soft-label accuracy | "
               "SSKLR - KLR at 0 | at 10 |", "|---|---|---|---|---|---|---|"]  # fmt: skip
@@ -328,33 +344,29 @@ def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
     return "\n".join(lines) + "\n"
 
 
-def objects_forest(tables, runs, summaries=(), soft_labels=(), learnability=()):
-    """(the across-objects table, its page) of several runs' ``objects.csv`` tables: their
-    objects' effects (each object in one run only), the page of their comparisons, and
-    under it each run's headline (``summaries``: summary.csv), soft-label mass
-    (``soft_labels``) and learnability (``learnability``: learnability.csv). ``runs``: a
-    name for each table (then each learnability table), else its path."""
-    from ..base.io import read_table
-    from .learnability import learnability_markdown
-
-    frames = [read_table(path, EFFECT_COLUMNS) for path in tables]
-    effects = pd.concat([t[t["object"] != POOLED] for t in frames], ignore_index=True)
+def merged_effects(tables) -> pd.DataFrame:
+    """The across-objects table of several runs' ``objects.csv`` tables (DataFrames): their
+    objects' effects (each object in one run only), pooled again per group and over all."""
+    effects = pd.concat([t[t["object"] != POOLED] for t in tables], ignore_index=True)
     duplicated = effects.duplicated(["object", "metric", "comparison", "added"])
     if duplicated.any():
         raise ValueError(f"object {effects['object'][duplicated].iloc[0]!r} is in two tables")
-    table = objects_table(effects)
+    return objects_table(effects)
 
-    def named(paths, offset=0):
-        return [runs[offset + k] if offset + k < len(runs) else str(p) for k, p in enumerate(paths)]
 
-    page = objects_markdown(table, named(tables))
-    for path, name in zip(summaries, named(summaries)):
-        page += "\n" + headline_markdown(read_table(path, ("object", "model")), name)
+def objects_page(table, runs, summaries=(), soft_labels=(), learnability=(), surveys=()) -> str:
+    """The page of an across-objects ``table`` from runs ``runs`` (as the page names them):
+    its comparisons, then each run's headline (``summaries``: its summary.csv), the soft
+    labels' mass (``soft_labels``: the runs' soft_labels.csv) and each survey's
+    learnability (``learnability``: learnability.csv, of survey ``surveys[k]``)."""
+    from .learnability import learnability_markdown
+
+    page = objects_markdown(table, runs)
+    for summary, name in zip(summaries, runs):
+        page += "\n" + headline_markdown(summary, name)
     if soft_labels:
-        soft = pd.concat(
-            [read_table(path, ("object", "step", "mass_ratio")) for path in soft_labels]
-        )
-        page += "\n" + soft_label_markdown(soft_label_mass(soft, table), named(soft_labels))
-    for path, name in zip(learnability, named(learnability, len(tables))):
-        page += "\n" + learnability_markdown(read_table(path, ("object", "learnable")), name)
-    return table, page
+        mass = soft_label_mass(pd.concat(soft_labels), table)
+        page += "\n" + soft_label_markdown(mass, runs[: len(soft_labels)])
+    for survey, name in zip(learnability, surveys):
+        page += "\n" + learnability_markdown(survey, name)
+    return page

@@ -372,12 +372,22 @@ def _objects_summary(args) -> None:
     ),
 )
 def _objects_forest(args) -> None:
-    from ..analysis.across_objects import objects_forest
-    from ..base.io import atomic_output, write_csv
+    from ..analysis.across_objects import EFFECT_COLUMNS, merged_effects, objects_page
+    from ..base.io import atomic_output, read_table, write_csv
     from ..plots.across_objects import plot_objects_forest
 
-    table, page = objects_forest(
-        args.tables, args.runs, args.summaries, args.soft_labels, args.learnability
+    def named(paths, offset=0):
+        return [str(args.runs[offset + k]) if offset + k < len(args.runs) else str(p)
+                for k, p in enumerate(paths)]  # fmt: skip
+
+    table = merged_effects([read_table(path, EFFECT_COLUMNS) for path in args.tables])
+    page = objects_page(
+        table,
+        named(args.tables),
+        [read_table(path, ("object", "model")) for path in args.summaries],
+        [read_table(path, ("object", "step", "mass_ratio")) for path in args.soft_labels],
+        [read_table(path, ("object", "learnable")) for path in args.learnability],
+        named(args.learnability, len(args.tables)),
     )
     if args.output:
         write_csv(table, args.output)

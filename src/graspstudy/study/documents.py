@@ -88,6 +88,7 @@ SNAPSHOT_RUN_FIGURES = (
     "figures/grasp_quality.png",
     "figures/hands.png",
     "figures/learnability.png",
+    "figures/objects_forest.png",
 )
 FIGURES_LIMIT = 4_000_000  # bytes
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
@@ -476,6 +477,8 @@ def render_documents(root: Path, extra: dict | None = None) -> dict[Path, str]:
         claims_page=_claims_page,
         claims_compare=_claims_compare,
         hands_page=_hands_page,
+        objects_page=_objects_page,
+        soft_label_groups=_soft_label_groups,
         verdicts_compared=_verdicts_compared,
     )
     documents = {root / path: text for path, text in (extra or {}).items()}
@@ -526,6 +529,33 @@ def _hands_page(run: Run, title: str) -> str:
     from ..analysis.hands import hands_markdown
 
     return hands_markdown(run.table(HANDS_AGREEMENT), run.table(HANDS_SHARES), title)
+
+
+def _objects_page(forest: Run, runs: list, surveys: list = ()) -> str:
+    """The page across objects, as ``graspstudy objects-forest --markdown`` writes it:
+    ``forest``'s ``objects.csv`` (the command's table over ``runs``' objects.csv; a run alone
+    is its own), then each run's headline and soft labels, each survey's learnability."""
+    from ..analysis.across_objects import objects_page
+
+    return objects_page(
+        forest.table("objects.csv"),
+        [run.named for run in runs],
+        [run.table("summary.csv") for run in runs],
+        [run.table("soft_labels.csv") for run in runs],
+        [survey.table("learnability.csv") for survey in surveys],
+        [survey.named for survey in surveys],
+    )
+
+
+def _soft_label_groups(forest: Run, runs: list) -> dict:
+    """Per group of ``forest``'s objects (and ``all``): the soft labels' mass against
+    SSKLR - KLR at small l over ``runs``' soft_labels.csv, as the page across objects has it
+    (``analysis.across_objects.soft_label_groups``)."""
+    from ..analysis.across_objects import soft_label_groups, soft_label_mass
+
+    soft = pd.concat([run.table("soft_labels.csv") for run in runs], ignore_index=True)
+    mass = soft_label_mass(soft, forest.table("objects.csv"))
+    return {row["group"]: row for row in soft_label_groups(mass).to_dict("records")}
 
 
 def stale_documents(root: Path, extra: dict | None = None) -> list[str]:
