@@ -11,6 +11,7 @@ from graspstudy.analysis.across_objects import (
     objects_table,
     pool,
     pooled_sentences,
+    replicate_differences,
 )
 
 
@@ -71,36 +72,73 @@ def test_each_object_is_its_mean_difference_over_replicates():
     assert active[active["metric"] == "test_balanced_error"]["diff"].round(6).eq(-0.02).all()
 
 
-def test_pooled_estimate_is_the_random_effects_mean():
-    same = pd.DataFrame({"diff": [0.03, 0.03, 0.03], "se": [0.01, 0.01, 0.01]})
-    row = pool(same)
-    assert row["diff"] == pytest.approx(0.03)
-    assert row["tau2"] == pytest.approx(0.0)
-    assert row["i2"] == 0.0
-    # far apart beyond their standard errors: heterogeneous, I^2 = (Q - df) / Q
-    spread = pd.DataFrame({"diff": [-0.1, 0.0, 0.1, 0.2], "se": [0.01] * 4})
-    row = pool(spread)
-    weights = 1 / spread["se"] ** 2
-    fixed = (weights * spread["diff"]).sum() / weights.sum()
-    q = (weights * (spread["diff"] - fixed) ** 2).sum()
-    assert row["q"] == pytest.approx(q)
-    assert row["i2"] == pytest.approx((q - 3) / q)
-    assert row["tau2"] > 0.005
-    # equal standard errors: the random-effects mean is the plain mean, its interval wider
-    # than the fixed effect's
-    assert row["diff"] == pytest.approx(0.05)
-    assert row["ci_high"] - row["ci_low"] > 2 * 1.96 * 0.01 / 2
+def _replicates(effects, replicates=3, sigma=0.02, seed=0):
+    """Replicate-level differences of one comparison: object i's replicates drawn around
+    ``effects[i]`` with spread ``sigma``."""
+    rng = np.random.default_rng(seed)
+    return pd.DataFrame(
+        [
+            {"object": f"object{i}", "replicate": r, "diff": effect + rng.normal(0, sigma)}
+            for i, effect in enumerate(effects)
+            for r in range(replicates)
+        ]
+    )
 
 
-def test_objects_without_spread_are_left_out_of_the_pool():
-    row = pool(pd.DataFrame({"diff": [0.01, 0.02, 0.0], "se": [0.01, 0.02, 0.0]}))
-    assert row["n"] == 2 and row["zero_variance"] == 1
+def test_pooled_estimate_is_the_random_effects_model_on_the_replicates():
+    same = pd.DataFrame({"object": ["a", "a", "b", "b", "c", "c"], "diff": [0.03] * 6})
+    row = pool(same, resamples=99)
+    assert row["diff"] == pytest.approx(0.03) and row["tau2"] == pytest.approx(0.0)
+    assert row["p_het"] == 1.0 and row["n"] == 3 and row["replicates"] == 6
+    # balanced replicates: the model's mean is the unweighted mean of the objects' means,
+    # and with tau^2 > 0 its interval is the objects' t interval on k - 1 df
+    rows = _replicates([-0.1, 0.0, 0.1, 0.2], replicates=3, sigma=0.01)
+    row = pool(rows, resamples=99)
+    means = rows.groupby("object")["diff"].mean()
+    half = t.ppf(0.975, 3) * means.std(ddof=1) / 2
+    assert row["diff"] == pytest.approx(means.mean(), abs=1e-9)
+    assert row["mean_unweighted"] == pytest.approx(means.mean())
+    assert row["mean_ci_high"] - row["mean_unweighted"] == pytest.approx(half)
+    assert row["ci_high"] - row["diff"] == pytest.approx(half, rel=1e-3)
+    assert row["tau2"] > 0.005 and row["sigma2"] < 0.001
+    assert row["p_het"] <= 0.05  # objects far apart beyond their replicates' spread
+
+
+def test_no_object_is_dropped_for_replicates_that_agree_exactly():
+    rows = _replicates([0.01, 0.02, 0.0], replicates=3)
+    rows.loc[rows["object"] == "object2", "diff"] = 0.0  # no spread: weighs, not dropped
+    row = pool(rows, resamples=99)
+    assert row["n"] == 3 and np.isfinite(row["diff"])
+    assert row["mean_unweighted"] == pytest.approx(rows.groupby("object")["diff"].mean().mean())
+
+
+def test_at_three_replicates_the_interval_covers_and_the_test_holds_its_level():
+    """Simulated studies of 9 objects with 3 replicates each, where the truth is known: the
+    pooled 95 % interval covers the true mean about 95 % of the time whether the objects
+    differ or not, and the heterogeneity test rejects at about its 5 % level where they do
+    not (and nearly always where they differ by 3 replicate spreads)."""
+    rng = np.random.default_rng(1)
+    truth, sigma, studies = 0.02, 0.02, 60
+    covered, rejected, detected = 0, 0, 0
+    for study in range(studies):
+        for tau in (0.0, 0.01):
+            effects = truth + rng.normal(0, tau, 9)
+            row = pool(_replicates(effects, 3, sigma, seed=int(rng.integers(1 << 30))), 199)
+            covered += row["ci_low"] <= truth <= row["ci_high"]
+            rejected += tau == 0.0 and row["p_het"] <= 0.05
+        spread = _replicates(truth + 3 * sigma * np.arange(-4, 5) / 4, 3, sigma, seed=study)
+        detected += pool(spread, 199)["p_het"] <= 0.05
+    assert 0.89 <= covered / (2 * studies) <= 0.99
+    assert rejected / studies <= 0.12  # 5 % expected (binomial sd 2.8 % at 60 studies)
+    assert detected / studies >= 0.9
 
 
 def test_table_pools_each_group_and_all_of_them():
     means = _means([0.05, 0.04, 0.06, 0.0])
     groups = {"object2": "pybullet_random", "object3": "pybullet_random"}
-    table = objects_table(object_effects(means, groups))
+    table = objects_table(
+        object_effects(means, groups), replicate_differences(means, groups), resamples=99
+    )
     pooled = table[
         (table["object"] == POOLED)
         & (table["metric"] == "test_balanced_error")
@@ -108,6 +146,7 @@ def test_table_pools_each_group_and_all_of_them():
         & (table["added"] == 10)
     ]
     assert dict(zip(pooled["group"], pooled["n"])) == {"library": 2, "pybullet_random": 2, "all": 4}
+    assert set(pooled["replicates"]) == {8, 16}
     lines = pooled_sentences(table)
     assert any(line.startswith("across 4 objects, ssklr - klr (random)") for line in lines)
-    assert all("I^2" in line for line in lines)
+    assert all("permutation p" in line for line in lines)

@@ -292,7 +292,11 @@ def test_the_comparisons_across_objects_are_per_object_and_pooled(study):
     pooled = table[table["object"] == "pooled"]
     assert len(pooled) == 2 and (pooled["n"] <= 2).all()
     assert ((pooled["ci_low"] <= pooled["diff"]) & (pooled["diff"] <= pooled["ci_high"])).all()
-    assert pooled["i2"].between(0, 1).all() and (pooled["tau2"] >= 0).all()
+    assert pooled["p_het"].between(0, 1).all() and (pooled["tau2"] >= 0).all()
+    # the pooling's rows: every replicate of both objects (2 each), beside objects.csv
+    rows = pd.read_csv(results / "objects_replicates.csv")
+    assert len(rows) == 2 * 2 * 2 and set(rows["replicate"]) == {0, 1}
+    assert (pooled["replicates"] == 4).all()
     assert (results / "figures" / "objects_forest.png").read_bytes()[:8] == PNG
     findings = (results / "findings.rst").read_text()
     assert "across 2 library objects, ssklr - klr (random)" in findings

@@ -156,6 +156,7 @@ rule objects_summary:
     output:
         table=report("<results>/objects.csv", caption="../report/objects_forest.rst",
                      category=report_category("Across objects")),
+        replicates="<results>/objects_replicates.csv",
         **figure_files("objects_forest", "../report/objects_forest.rst", report_category("Across objects")),
     params:
         groups=object_groups(),

@@ -1,15 +1,21 @@
 """The headline comparisons across objects: per object over its replicates, pooled over the
-objects by a random-effects meta-analysis.
+objects by a random-effects model on the replicates.
 
 Each object contributes one effect per comparison, metric and step: the mean over its
 independent replicates of the paired difference (SSKLR - KLR with the same strategy,
 uncertainty - random sampling with the same model; each replicate's realizations averaged
-first, ``analysis.replicates``), with its standard error and 95 % t interval over the
-replicates. The objects are then pooled with statsmodels' ``combine_effects`` (Paule-Mandel
-between-object variance tau^2, inverse-variance weights, a t interval on k - 1 degrees of
-freedom), which also gives Cochran's Q and I^2, the share of the spread between objects
-that is not sampling error. The independent unit is the replicate within an object, the
-object across them.
+first, ``analysis.replicates``), with its 95 % t interval over the replicates. The objects
+are pooled on the replicate-level differences themselves, by one model,
+``diff = mu + u_object + e`` (statsmodels' ``MixedLM``, REML; the between-object variance
+``tau2``, the within-object variance ``sigma2`` pooled over every object), so that an
+object's variance is not estimated from its own two or three replicates (inverse-variance
+weights on 2 degrees of freedom are erratic, and objects whose replicates agree exactly
+would weigh infinitely, or be dropped); ``mu`` gets a t interval on k - 1 degrees of
+freedom. Beside it, the unweighted mean over the objects with its t interval on k - 1
+degrees of freedom (the object the unit). Whether the objects differ is a permutation test
+of the one-way F statistic (the replicates shuffled across objects: exact under the null
+that every object's differences come from one distribution, at any replicate count),
+never Cochran's Q, whose chi-squared reference needs known variances.
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ import warnings
 
 import numpy as np
 import pandas as pd
-from scipy.stats import chi2, t
+from scipy.stats import t
 
 from ..base.names import CHECKPOINTS, POOLED
 from .replicates import replicate_tests
@@ -26,9 +32,13 @@ from .replicates import replicate_tests
 # lower is better for the error, higher for the AUC: the differences keep their sign
 METRICS = ("test_balanced_error", "test_auc")
 POOLING = (
-    "random effects over objects (statsmodels combine_effects, Paule-Mandel tau^2, "
-    "t interval on k - 1 df); per object: mean over replicates, t interval"
+    "random-effects model on the replicates (statsmodels MixedLM, REML; t interval on k - 1 "
+    "df), beside the unweighted mean over objects (t on k - 1 df); heterogeneity: permutation "
+    "F test; per object: mean over replicates, t interval"
 )
+PERMUTATIONS = 9999  # resamples of the heterogeneity test (its p resolves to 1e-4)
+# the replicate-level rows the pooling reads (objects_replicates.csv)
+REPLICATE_COLUMNS = ("group", "object", "metric", "comparison", "added", "replicate", "diff")
 # what objects-forest needs of a run's objects.csv
 EFFECT_COLUMNS = (
     "group",
@@ -85,66 +95,134 @@ def object_effects(means: pd.DataFrame, groups: dict, steps=CHECKPOINTS) -> pd.D
     )
 
 
-def pool(effects: pd.DataFrame) -> dict:
-    """The random-effects estimate over the objects of ``effects`` (one comparison, metric
-    and step): estimate, 95 % interval, tau^2, I^2, Q and its p-value, objects pooled.
-    Objects whose replicates agree exactly (standard error 0) have no weight to give and
-    are left out, counted in ``zero_variance``."""
-    from statsmodels.stats.meta_analysis import combine_effects
+def replicate_differences(means: pd.DataFrame, groups: dict, steps=CHECKPOINTS) -> pd.DataFrame:
+    """The pooling's rows: one per object, metric, comparison, step and replicate, the
+    replicate's paired difference (of its realizations' means), for the comparisons that
+    :func:`object_effects` makes."""
+    from .replicates import replicate_pairs
 
-    usable = effects[effects["se"] > 0]
-    k = len(usable)
-    row = {"n": k, "zero_variance": int(len(effects) - k)}
-    if k < 2:
-        return {
-            **row,
-            "diff": np.nan,
-            "ci_low": np.nan,
-            "ci_high": np.nan,
-            "tau2": np.nan,
-            "i2": np.nan,
-            "q": np.nan,
-            "p_q": np.nan,
-        }
-    with warnings.catch_warnings():
-        # use_t without each object's sample size: the per-object intervals (unused) fall
-        # back to the normal; Q = 0 (identical effects) divides by zero in its H^2
-        warnings.simplefilter("ignore")
-        result = combine_effects(
-            usable["diff"].to_numpy(float),
-            usable["se"].to_numpy(float) ** 2,
-            method_re="iterated",
-            use_t=True,
+    rows = []
+    for keys, pair in replicate_pairs(means, steps, METRICS):
+        comparison = comparison_name(
+            keys["model"], keys["strategy"], keys["baseline_model"], keys["baseline_strategy"]
         )
-        frame = result.summary_frame()
-    pooled = frame.loc["random effect"]
-    q, df = float(result.q), k - 1
+        for replicate, (value, baseline) in pair.iterrows():
+            rows.append({
+                "group": groups.get(keys["object"], "library"),
+                "object": keys["object"],
+                "metric": keys["metric"],
+                "comparison": comparison,
+                "added": keys["added"],
+                "replicate": int(replicate),
+                "diff": round(float(value - baseline), 6),
+            })  # fmt: skip
+    return pd.DataFrame(rows, columns=[*REPLICATE_COLUMNS])
+
+
+def _f_statistic(*samples, axis=-1):
+    from scipy.stats import f_oneway
+
+    with np.errstate(divide="ignore", invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # no spread within the objects: F is infinite
+        return f_oneway(*samples, axis=axis).statistic
+
+
+def heterogeneity_p(rows: pd.DataFrame, resamples=PERMUTATIONS, seed=0) -> float:
+    """The permutation test of whether the objects' differences differ: the one-way F
+    statistic of the replicate-level ``rows`` against its distribution over ``resamples``
+    shuffles of the replicates across objects (seeded: the same rows give the same p)."""
+    from scipy.stats import permutation_test
+
+    samples = [g["diff"].to_numpy(float) for _, g in rows.groupby("object", sort=True)]
+    if np.ptp(rows["diff"].to_numpy(float)) == 0:
+        return 1.0  # every replicate alike: nothing to tell the objects apart by
+    result = permutation_test(
+        samples,
+        _f_statistic,
+        permutation_type="independent",
+        vectorized=True,
+        n_resamples=resamples,
+        alternative="greater",
+        random_state=np.random.default_rng(seed),
+    )
+    return float(result.pvalue)
+
+
+def _mixed_model(rows: pd.DataFrame):
+    """(mu, its standard error, tau^2, sigma^2) of ``diff = mu + u_object + e``: the
+    variance components by REML (statsmodels' MixedLM), mu by generalized least squares
+    given them (each object's mean weighted by 1 / (tau^2 + sigma^2 / its replicates),
+    which stays finite with tau^2 on its boundary, 0, where MixedLM's own standard error
+    can blow up); where the model cannot be fitted, the unweighted estimate."""
+    from statsmodels.regression.mixed_linear_model import MixedLM
+
+    y = rows["diff"].to_numpy(float)
+    by = rows.groupby("object", sort=True)["diff"]
+    means, counts = by.mean().to_numpy(float), by.size().to_numpy(float)
+    with warnings.catch_warnings():
+        # tau^2 on the boundary (0) and tiny samples: statsmodels warns, the fit stands
+        warnings.simplefilter("ignore")
+        try:
+            fit = MixedLM(y, np.ones((len(y), 1)), groups=rows["object"].to_numpy()).fit(reml=True)
+            tau2, sigma2 = float(np.asarray(fit.cov_re)[0, 0]), float(fit.scale)
+        except (np.linalg.LinAlgError, ValueError):
+            tau2 = sigma2 = np.nan
+    variance = max(tau2, 0.0) + sigma2 / counts
+    if not (np.isfinite(variance).all() and (variance > 0).all()):
+        spread = float(means.std(ddof=1))
+        return float(means.mean()), spread / np.sqrt(len(means)), spread**2, 0.0
+    weights = 1.0 / variance
+    mu = float((weights * means).sum() / weights.sum())
+    return mu, float(np.sqrt(1.0 / weights.sum())), max(tau2, 0.0), sigma2
+
+
+def pool(rows: pd.DataFrame, resamples=PERMUTATIONS) -> dict:
+    """The estimates over the objects of the replicate-level ``rows`` (one comparison,
+    metric and step; :func:`replicate_differences`): the random-effects model's ``diff``
+    with its t interval on k - 1 df, ``tau2`` and ``sigma2``; the unweighted mean over
+    objects (``mean_unweighted``, t interval on k - 1 df); the heterogeneity test's
+    ``p_het``; ``n`` objects, ``replicates`` rows. Every object counts, whatever its
+    replicates' spread."""
+    means = rows.groupby("object", sort=True)["diff"].mean()
+    k = len(means)
+    row = {"n": k, "replicates": len(rows)}
+    names = ("diff", "ci_low", "ci_high", "se", "tau2", "sigma2", "mean_unweighted",
+             "mean_ci_low", "mean_ci_high", "p_het")  # fmt: skip
+    if k < 2:
+        return {**row, **dict.fromkeys(names, np.nan)}
+    quantile = t.ppf(0.975, k - 1)
+    mu, se, tau2, sigma2 = _mixed_model(rows)
+    mean, mean_se = float(means.mean()), float(means.std(ddof=1) / np.sqrt(k))
     return {
         **row,
-        "diff": float(pooled["eff"]),
-        "ci_low": float(pooled["ci_low"]),
-        "ci_high": float(pooled["ci_upp"]),
-        "se": float(pooled["sd_eff"]),
-        "tau2": float(result.tau2),
-        # statsmodels gives (Q - df) / Q, negative where Q < df; I^2 is truncated at 0
-        "i2": float(max(0.0, result.i2)),
-        "q": q,
-        "p_q": float(chi2.sf(q, df)),
+        "diff": mu,
+        "ci_low": mu - quantile * se,
+        "ci_high": mu + quantile * se,
+        "se": se,
+        "tau2": max(0.0, tau2),
+        "sigma2": sigma2,
+        "mean_unweighted": mean,
+        "mean_ci_low": mean - quantile * mean_se,
+        "mean_ci_high": mean + quantile * mean_se,
+        "p_het": heterogeneity_p(rows, resamples),
     }
 
 
-def objects_table(effects: pd.DataFrame) -> pd.DataFrame:
-    """The per-object effects and, per group (and over all groups where there are
-    several), the pooled random-effects rows (``object`` = "pooled")."""
+def objects_table(effects: pd.DataFrame, differences: pd.DataFrame, resamples=PERMUTATIONS):
+    """The per-object ``effects`` and, per group (and over all groups where there are
+    several), the pooled rows (``object`` = "pooled") of their replicate-level
+    ``differences`` (:func:`pool`)."""
     keys = ["metric", "comparison", "added"]
     pooled = []
     groups = sorted(effects["group"].unique())
-    scopes = [(g, effects[effects["group"] == g]) for g in groups]
+    scopes = [(g, differences[differences["group"] == g]) for g in groups]
     if len(groups) > 1:
-        scopes.append(("all", effects))
+        scopes.append(("all", differences))
     for group, table in scopes:
         for key, rows in table.groupby(keys, sort=True):
-            pooled.append({"group": group, "object": POOLED, **dict(zip(keys, key)), **pool(rows)})
+            pooled.append(
+                {"group": group, "object": POOLED, **dict(zip(keys, key)), **pool(rows, resamples)}
+            )
     table = pd.concat([effects, pd.DataFrame(pooled)], ignore_index=True)
     table["method"] = POOLING
     columns = [
@@ -152,24 +230,26 @@ def objects_table(effects: pd.DataFrame) -> pd.DataFrame:
         "object",
         *keys,
         "n",
+        "replicates",
         "diff",
         "se",
         "ci_low",
         "ci_high",
         "p",
         "tau2",
-        "i2",
-        "q",
-        "p_q",
-        "zero_variance",
+        "sigma2",
+        "mean_unweighted",
+        "mean_ci_low",
+        "mean_ci_high",
+        "p_het",
         "method",
     ]
     return table[[c for c in columns if c in table.columns]]
 
 
 def pooled_sentences(table: pd.DataFrame, metric="test_balanced_error", steps=(10,)) -> list[str]:
-    """The findings' lines: "across N objects, SSKLR minus KLR is ... [interval], I^2 ..."
-    for each comparison at ``steps`` added, per group."""
+    """The findings' lines: "across N objects, SSKLR minus KLR is ... [interval], ..., the
+    objects differ: permutation p ..." for each comparison at ``steps`` added, per group."""
     lines = []
     pooled = table[
         (table["object"] == POOLED) & (table["metric"] == metric) & table["added"].isin(steps)
@@ -181,9 +261,10 @@ def pooled_sentences(table: pd.DataFrame, metric="test_balanced_error", steps=(1
         lines.append(
             f"across {int(row['n'])}{group} objects, {row['comparison']} of the "
             f"{metric.replace('_', ' ')} at {int(row['added'])} added is {row['diff']:+.3f} "
-            f"[{row['ci_low']:+.3f}, {row['ci_high']:+.3f}] (random effects), tau^2 "
-            f"{row['tau2']:.2g}, I^2 {100 * row['i2']:.0f} % (Q {row['q']:.1f}, p "
-            f"{row['p_q']:.2g})"
+            f"[{row['ci_low']:+.3f}, {row['ci_high']:+.3f}] (random effects on the "
+            f"replicates; unweighted mean over objects {row['mean_unweighted']:+.3f} "
+            f"[{row['mean_ci_low']:+.3f}, {row['mean_ci_high']:+.3f}]), tau^2 {row['tau2']:.2g}, "
+            f"objects differ: permutation p {row['p_het']:.2g}"
         )
     return lines
 
@@ -199,20 +280,23 @@ def objects_markdown(table: pd.DataFrame, sources, metric="test_balanced_error")
         f"From {', '.join(sources)} (`graspstudy objects-forest`). Each object: the mean over "
         "its independent replicates of the paired difference of the "
         f"{metric.replace('_', ' ')} (below 0: the first is lower), 95 % t interval; pooled: "
-        f"{POOLING}.",
+        f"{POOLING}. The replicate is the unit within an object, the object across them; the "
+        "permutation p is not corrected for the table's many rows.",
         "",
         "## Pooled",
         "",
-        "| comparison | added | group | objects | difference [95 %] | tau^2 | I^2 | Q (p) |",
-        "|---|---|---|---|---|---|---|---|",
+        "| comparison | added | group | objects | random effects [95 %] | unweighted mean "
+        "[95 %] | tau^2 | sigma^2 | objects differ (permutation p) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in pooled.iterrows():
         if not np.isfinite(r["diff"]):
             continue
         lines.append(
             f"| {r['comparison']} | {int(r['added'])} | {r['group']} | {int(r['n'])} | "
-            f"{r['diff']:+.3f} [{r['ci_low']:+.3f}, {r['ci_high']:+.3f}] | {r['tau2']:.2g} | "
-            f"{100 * r['i2']:.0f} % | {r['q']:.1f} ({r['p_q']:.2g}) |"
+            f"{r['diff']:+.3f} [{r['ci_low']:+.3f}, {r['ci_high']:+.3f}] | "
+            f"{r['mean_unweighted']:+.3f} [{r['mean_ci_low']:+.3f}, {r['mean_ci_high']:+.3f}] | "
+            f"{r['tau2']:.2g} | {r['sigma2']:.2g} | {r['p_het']:.2g} |"
         )
     objects = rows[rows["object"] != POOLED].sort_values(["comparison", "added", "group", "object"])
     lines += [

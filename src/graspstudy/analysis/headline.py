@@ -285,8 +285,10 @@ def headline_rst(
 
         lines += _section("Across objects")
         lines += [
-            "``objects.csv``: each object's mean over its replicates, pooled by random "
-            "effects; below 0 the first is lower.",
+            "``objects.csv``: each object's mean over its replicates, pooled by a random-"
+            "effects model on the replicates (beside it the unweighted mean over objects); "
+            "below 0 the first is lower; the permutation p of whether the objects differ is "
+            "not corrected for the many rows.",
             "",
             *(f"- {line}." for line in pooled_sentences(objects, steps=(0, 10, 50))),
         ]

@@ -99,12 +99,12 @@ def paired_over_replicates(a, b) -> dict:
     }
 
 
-def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS, metrics=METRICS) -> pd.DataFrame:
-    """The headline comparisons at ``steps`` added samples, per object and metric (of
-    ``metrics``), paired over the replicates that have both curves; ``p_holm_vs_baseline``
-    is Holm's correction over every test of the table (one family)."""
+def replicate_pairs(means: pd.DataFrame, steps=CHECKPOINTS, metrics=METRICS):
+    """Each headline comparison at ``steps`` added samples, per object and metric (of
+    ``metrics``), over the replicates that have both curves (two at least): (its keys:
+    object, metric, model, strategy, baseline_model, baseline_strategy, added; the pair, a
+    table of the two curves' means indexed by replicate)."""
     metrics = [m for m in metrics if m in means.columns]
-    rows = []
     for obj, table in means.groupby("object", sort=True):
         curves = sorted(set(zip(table["model"], table["strategy"])))
         models = sorted({m for m, _ in curves})
@@ -124,18 +124,26 @@ def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS, metrics=METRICS) -> 
                     pair = wide.xs(step, level="step")[[this, other]].dropna()
                     if len(pair) < 2:
                         continue
-                    rows.append(
-                        {
-                            "object": obj,
-                            "metric": metric,
-                            "model": this[0],
-                            "strategy": this[1],
-                            "baseline_model": other[0],
-                            "baseline_strategy": other[1],
-                            "added": step,
-                            **paired_over_replicates(pair[this], pair[other]),
-                        }
-                    )
+                    keys = {
+                        "object": obj,
+                        "metric": metric,
+                        "model": this[0],
+                        "strategy": this[1],
+                        "baseline_model": other[0],
+                        "baseline_strategy": other[1],
+                        "added": step,
+                    }
+                    yield keys, pair.set_axis(["value", "baseline"], axis=1)
+
+
+def replicate_tests(means: pd.DataFrame, steps=CHECKPOINTS, metrics=METRICS) -> pd.DataFrame:
+    """The headline comparisons at ``steps`` added samples, per object and metric (of
+    ``metrics``), paired over the replicates that have both curves; ``p_holm_vs_baseline``
+    is Holm's correction over every test of the table (one family)."""
+    rows = [
+        {**keys, **paired_over_replicates(pair["value"], pair["baseline"])}
+        for keys, pair in replicate_pairs(means, steps, metrics)
+    ]
     if not rows:
         raise ValueError("no comparison has two replicates with both curves")
     table = with_holm(pd.DataFrame(rows))

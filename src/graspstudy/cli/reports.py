@@ -269,6 +269,8 @@ def _unlabeled_size(args) -> None:
     print(table.to_string(index=False))
 
 
+# objects-summary's replicate-level differences, beside its objects.csv (objects-forest reads it)
+REPLICATES_TABLE = "objects_replicates.csv"
 # the curves of independent replicates (replicates, objects-summary)
 REPLICATE_CURVES = arg(
     "curves",
@@ -309,8 +311,9 @@ def _replicates(args) -> None:
 @command(
     "objects-summary",
     "the headline comparisons per object over its replicates and pooled over the objects "
-    "(random effects): objects.csv and the forest plot",
-    arg("output", type=Path, help="objects.csv"),
+    "(random effects on the replicates): objects.csv, objects_replicates.csv beside it and "
+    "the forest plot",
+    arg("output", type=Path, help="objects.csv (objects_replicates.csv goes beside it)"),
     arg("figure", type=Path, help="the forest plot, objects_forest.png (and .pdf)"),
     REPLICATE_CURVES,
     arg(
@@ -322,13 +325,20 @@ def _replicates(args) -> None:
     ),
 )
 def _objects_summary(args) -> None:
-    from ..analysis.across_objects import METRICS, object_effects, objects_table
+    from ..analysis.across_objects import (
+        METRICS,
+        object_effects,
+        objects_table,
+        replicate_differences,
+    )
     from ..analysis.replicates import read_replicate_curves, replicate_means
     from ..base.io import write_csv
     from ..plots.across_objects import plot_objects_forest
 
     means = replicate_means(read_replicate_curves(args.curves), METRICS)
-    table = objects_table(object_effects(means, args.groups))
+    differences = replicate_differences(means, args.groups)
+    table = objects_table(object_effects(means, args.groups), differences)
+    write_csv(differences, args.output.with_name(REPLICATES_TABLE))
     write_csv(table, args.output)
     plot_objects_forest(table, args.figure)
     print(table.drop(columns="method").to_string(index=False))
@@ -339,7 +349,12 @@ def _objects_summary(args) -> None:
     "one forest plot from the objects.csv of several runs (their objects pooled again, per "
     "group and over all)",
     arg("figure", type=Path, help="the forest plot (.png, and .pdf beside it)"),
-    arg("tables", type=Path, nargs="+", help="objects.csv of each run"),
+    arg(
+        "tables",
+        type=Path,
+        nargs="+",
+        help="objects.csv of each run (its objects_replicates.csv beside it)",
+    ),
     arg("--output", type=Path, help="also write the merged table here"),
     arg("--markdown", type=Path, help="also write the tables as a Markdown page here"),
     arg(
@@ -454,7 +469,7 @@ def _findings(args) -> None:
     summary = pd.read_csv(args.summary)
     onpolicy = {p.parent.name: read_json(p, ("tests",)) for p in args.onpolicy}
     claims = None if args.claims is None else read_table(args.claims, ("claim", "verdict"))
-    objects = None if args.objects is None else read_table(args.objects, ("object", "i2"))
+    objects = None if args.objects is None else read_table(args.objects, ("object", "p_het"))
     text = headline_rst(summary, onpolicy, claims, args.engine, objects, args.figure)
     with atomic_output(args.output) as tmp:
         tmp.write_text(text)

@@ -1,5 +1,6 @@
 """The forest plot across objects: each object's mean difference over its replicates with
-its 95 % t interval, and each group's pooled random-effects estimate (a diamond)."""
+its 95 % t interval, and each group's pooled random-effects estimate (a diamond) with the
+permutation p of whether its objects differ."""
 
 from __future__ import annotations
 
@@ -39,7 +40,8 @@ def _rows(table):
 
 def plot_objects_forest(table, path, metric="test_balanced_error"):
     """One panel per comparison (rows) and step (columns) of ``objects.csv`` for ``metric``:
-    objects as points with intervals, pooled estimates as diamonds, I^2 beside them."""
+    objects as points with intervals, pooled estimates as diamonds, the heterogeneity
+    test's permutation p beside them."""
     table = table[table["metric"] == metric]
     comparisons = sorted(table["comparison"].unique(), key=lambda c: (" - klr" not in c, c))
     steps = sorted(table["added"].unique())
@@ -92,7 +94,7 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
                     ax.text(
                         0.99,
                         y[key],
-                        f"I² {100 * row['i2']:.0f} %",
+                        f"p_het {row['p_het']:.2g}",
                         transform=ax.get_yaxis_transform(),
                         fontsize=6,
                         va="center",
@@ -110,7 +112,7 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
                         linewidth=0.9,
                         capsize=1.5,
                     )
-            ax.set_xlim(left - pad, right + 3 * pad)  # room for I^2 on the right
+            ax.set_xlim(left - pad, right + 3 * pad)  # room for p_het on the right
             ax.grid(axis="x", alpha=0.3)
             ax.tick_params(labelsize=7)
             if i == 0:

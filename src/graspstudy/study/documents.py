@@ -53,6 +53,7 @@ SNAPSHOT_FILES = (
     "engine_confusion.csv",
     "replicates.csv",
     "objects.csv",
+    "objects_replicates.csv",
     HANDS_AGREEMENT,
     HANDS_SHARES,
     "learnability.csv",
