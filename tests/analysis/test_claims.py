@@ -18,13 +18,15 @@ from graspstudy.analysis.claims import (
 )
 
 
-def curves(ssklr_minus_klr, steps=(0, 10, 50), spread=0.01, strategies=("random",)):
-    """Curves of KLR and SSKLR over 4 folds x 5 realizations: KLR's error 0.3 (AUC 0.7),
-    SSKLR's shifted by ``ssklr_minus_klr[step]`` plus fold-level noise of ``spread``."""
-    rng = np.random.default_rng(0)
+def curves(ssklr_minus_klr, steps=(0, 10, 50), spread=0.01, strategies=("random",), folds=4,
+           seed=0):  # fmt: skip
+    """Curves of KLR and SSKLR over ``folds`` folds x 5 realizations: KLR's error 0.3 (AUC
+    0.7), SSKLR's shifted by ``ssklr_minus_klr[step]`` plus realization-level noise of
+    ``spread``."""
+    rng = np.random.default_rng(seed)
     rows = []
     for strategy in strategies:
-        for realization in range(20):
+        for realization in range(5 * folds):
             fold = realization // 5
             for step in steps:
                 noise = spread * rng.normal()
@@ -57,23 +59,61 @@ def test_ssklr_better_at_small_l_on_every_measure(shift, verdict):
 
 
 def test_the_gap_shrinks_grows_or_has_no_premise():
-    shrinks = gap_shrinks("thing", curves({0: -0.08, 10: -0.05, 50: -0.01}))
+    # the premise on folds 0, 2, 4, 6 and the change on 1, 3, 5, 7
+    shrinks = gap_shrinks("thing", curves({0: -0.08, 10: -0.05, 50: -0.01}, folds=8))
     assert {row["verdict"] for row in shrinks} == {"confirmed"}
-    grows = gap_shrinks("thing", curves({0: -0.02, 10: -0.05, 50: -0.09}))
+    grows = gap_shrinks("thing", curves({0: -0.04, 10: -0.05, 50: -0.09}, folds=8))
     assert {row["verdict"] for row in grows} == {"refuted"}
-    behind = gap_shrinks("thing", curves({0: 0.03, 10: 0.04, 50: 0.08}))
+    behind = gap_shrinks("thing", curves({0: 0.03, 10: 0.04, 50: 0.08}, folds=8))
     assert {row["verdict"] for row in behind} == {"not reproduced"}
-    assert "no SSKLR lead at 0 added" in behind[0]["evidence"] and "grows" in behind[0]["evidence"]
+    assert "no SSKLR lead to shrink" in behind[0]["evidence"] and "grows" in behind[0]["evidence"]
+    few = gap_shrinks("thing", curves({0: -0.08, 10: -0.05, 50: -0.01}).query("fold < 3"))
+    assert {row["verdict"] for row in few} == {"not testable"}
+
+
+def _naive_gap_verdict(table):
+    """The rule the halves replace: the premise and the change on the same units."""
+    from graspstudy.analysis.claims import _difference
+    from graspstudy.analysis.summary import fold_mean_test
+
+    start, folds = _difference(table, ("ssklr", "random"), ("klr", "random"), 0, "error")
+    end, _ = _difference(table, ("ssklr", "random"), ("klr", "random"), 50, "error")
+    _, low0, high0 = fold_mean_test(start, folds)
+    if interval_verdict(low0, high0, -1) != "confirmed":
+        return "not reproduced"
+    _, low, high = fold_mean_test(end - start, folds)
+    return interval_verdict(low, high, +1)
+
+
+def test_a_gap_that_does_not_shrink_is_not_found_to_shrink_by_regression_to_the_mean():
+    """SSKLR a constant 0.005 ahead at every step, each fold's start and end drawn apart
+    (noise 0.03 per realization): a start selected for its lead shrinks back on the same
+    folds (regression to the mean), so the naive rule finds shrinks that are not there;
+    judged on the other half, the change holds its level."""
+    naive, halves, leads = 0, 0, 0
+    for seed in range(60):
+        table = curves({0: -0.005, 10: -0.005, 50: -0.005}, spread=0.03, folds=8, seed=seed)
+        table = table[table["step"] != 10]
+        naive += _naive_gap_verdict(table) == "confirmed"
+        row = next(r for r in gap_shrinks("thing", table) if r["measure"] == "validation error")
+        leads += row["verdict"] != "not reproduced"
+        halves += row["verdict"] == "confirmed"
+    assert naive > halves
+    assert halves <= 0.1 * leads + 1
 
 
 def test_the_active_setting_compares_as_the_random_one():
-    table = curves({0: 0.0, 10: 0.0, 50: 0.05}, strategies=("random", "uncertainty"))
-    assert {r["verdict"] for r in active_like_random("thing", table)} == {"confirmed"}
+    table = curves({0: 0.0, 10: 0.05, 50: 0.05}, strategies=("random", "uncertainty"))
+    rows = active_like_random("thing", table)
+    assert {r["setting"] for r in rows} == {"10 added", "50 added"}  # small l and large
+    assert {r["verdict"] for r in rows} == {"confirmed"}
     flipped = table.copy()
     active = (flipped["strategy"] == "uncertainty") & (flipped["model"] == "ssklr")
     flipped.loc[active, "error"] -= 0.1
-    rows = {r["measure"]: r["verdict"] for r in active_like_random("thing", flipped)}
-    assert rows["validation error"] == "refuted"
+    rows = {(r["measure"], r["setting"]): r for r in active_like_random("thing", flipped)}
+    assert rows["validation error", "10 added"]["verdict"] == "refuted"
+    # the intersection-union test: the row's p is the larger of the two differences'
+    assert rows["validation error", "10 added"]["p"] > 0
     level = curves({0: 0.0, 10: 0.0, 50: 0.0}, strategies=("random", "uncertainty"))
     assert {r["verdict"] for r in active_like_random("thing", level)} == {"inconclusive"}
 
@@ -106,6 +146,16 @@ def test_uncertainty_sampling_right_on_the_disagreements():
     assert verdict(0.1, 0.4) == "refuted"
     assert verdict(0.4, 0.8) == "inconclusive"
     assert active_right_on_disagreements("can", {"tests": 0}) == []
+
+    # the paper's 10 of 10 as stated: every test won, or refuted by an interval below 1
+    def every(right, high):
+        result = {"tests": 10, "seeds": 10, "active_right": right, "active_share": right / 10,
+                  "active_share_ci95_over_seeds": [0.5, high]}  # fmt: skip
+        return active_right_on_disagreements("can", result)[1]["verdict"]
+
+    assert every(10, 1.0) == "confirmed"
+    assert every(9, 0.95) == "refuted"
+    assert every(9, 1.0) == "inconclusive"
     # onpolicy.json's interval is a percentile bootstrap over seeds, and says so
     result = {"tests": 100, "seeds": 10, "active_right": 60, "active_share": 0.6,
               "active_share_ci95_over_seeds": [0.5, 0.7]}  # fmt: skip
@@ -140,7 +190,7 @@ def test_over_replicates_the_replicate_is_the_unit():
     # 3 replicates whose realizations repeat the numbers 0..19: the claims must average each
     # replicate's 20 into one value and take the t interval over the 3
     replicates = []
-    for replicate, shift in enumerate((-0.05, -0.06, -0.04)):
+    for replicate, shift in enumerate((-0.05, -0.051, -0.049)):
         table = curves({0: shift, 10: shift, 50: 0.0}, spread=0.0)
         replicates.append(table.assign(replicate=replicate))
     table = claims_table(pd.concat(replicates, ignore_index=True))
@@ -150,8 +200,8 @@ def test_over_replicates_the_replicate_is_the_unit():
     error = rows[(rows["measure"] == "validation error") & (rows["setting"].str.contains(" 0 "))]
     assert error["estimate"].iloc[0] == pytest.approx(-0.05)
     assert "in 3 units" in error["evidence"].iloc[0]
-    # the t interval over the three replicate means (standard deviation 0.01, t 4.3027)
-    width = 2 * 4.302653 * 0.01 / np.sqrt(3)
+    # the t interval over the three replicate means (standard deviation 0.001, t 4.3027)
+    width = 2 * 4.302653 * 0.001 / np.sqrt(3)
     assert error["ci_high"].iloc[0] - error["ci_low"].iloc[0] == pytest.approx(width, rel=1e-4)
 
 
@@ -173,8 +223,41 @@ def test_no_confidence_to_compare_where_both_predict_one_half():
     table = curves({0: -0.001, 10: -0.001, 50: 0.0}, spread=0.0005)
     table["perplexity"] = 1.999 + table["perplexity"] - 1.5
     rows = [r for r in ssklr_more_confident("thing", table)]
-    assert {r["verdict"] for r in rows} == {"not reproduced"}
+    assert {r["verdict"] for r in rows} == {"not testable"}
     assert all("no confidence to compare" in r["evidence"] for r in rows)
     # confident models are judged by the interval as before
     judged = ssklr_more_confident("thing", curves({0: -0.05, 10: -0.05, 50: 0.0}))
     assert judged[0]["verdict"] == "confirmed"
+    # one dataset's validation sets give one spread per model: no unit to test it over
+    assert judged[1]["verdict"] == "not testable" and np.isnan(judged[1]["ci_low"])
+
+
+def test_over_replicates_the_spread_is_across_each_replicates_validation_sets():
+    replicates = []
+    for replicate in range(4):
+        table = curves({0: -0.05, 10: -0.05, 50: 0.0}, seed=replicate)
+        # SSKLR's validation sets alike, KLR's apart by fold
+        klr = table["model"] == "klr"
+        table.loc[klr, "perplexity"] += 0.05 * table.loc[klr, "fold"]
+        replicates.append(table.assign(replicate=replicate))
+    table = claims_table(pd.concat(replicates, ignore_index=True))
+    row = table[table["claim"] == "ssklr_less_perplexity_variance"].iloc[0]
+    assert row["unit"] == "replicate means (t interval, 95 %)" and row["estimate"] < -1
+    assert row["verdict"] == "confirmed" and row["p_holm"] < 0.05
+
+
+def test_the_verdicts_are_controlled_over_the_tables_tested_rows():
+    from graspstudy.analysis.claims import _row, controlled
+
+    def tested(p):
+        return _row("thing", "c", "", "error", f"p {p}", -0.02, -0.03, -0.01, "", "confirmed",
+                    "", p=p, side=-1)  # fmt: skip
+
+    rows = controlled([tested(0.02), tested(0.02), tested(0.001), tested(0.3)])
+    # Holm: 0.001 x 4 = 0.004 stays; the two at 0.02 become 0.06 (each alone: confirmed)
+    assert [r["verdict"] for r in rows] == ["inconclusive", "inconclusive", "confirmed",
+                                            "inconclusive"]  # fmt: skip
+    assert rows[2]["p_holm"] == pytest.approx(0.004) and "_side" not in rows[0]
+    # a row whose premise failed keeps its verdict, outside the family
+    premise = {**tested(0.001), "verdict": "not reproduced"}
+    assert [r["verdict"] for r in controlled([premise])] == ["not reproduced"]

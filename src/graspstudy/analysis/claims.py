@@ -3,14 +3,19 @@
 Each claim is measured on the main kernel's curves of one object (``results/{object}/
 curves``) or on its on-policy test (``onpolicy.json``) and judged by a stated rule:
 
-- a difference (this minus that, per realization, averaged within each unit) is
-  ``confirmed`` when the 95 % t interval over the unit means excludes 0 on the side the
-  paper claims, ``refuted`` when it excludes 0 on the other side, else ``inconclusive``.
-  Within one dataset the unit is the fold (its realizations share its validation set);
-  over independent replicates (``workflow/configs/replicated.yaml``), the replicate;
-- a claim whose premise does not hold here (the gap that should shrink does not exist; a
-  confidence to compare, where both models predict p = 1/2 nearly everywhere) is
-  ``not reproduced``, as is a threshold the curves never reach.
+- a difference (this minus that, per realization, averaged within each unit) is tested
+  with a one-sample t-test over the unit means (``p``, two-sided; the 95 % t interval
+  beside it). Within one dataset the unit is the fold (its realizations share its
+  validation set); over independent replicates (``workflow/configs/replicated.yaml``),
+  the replicate. The verdicts are controlled for their number: Holm's step-down over
+  every tested row of one table (one run, one grid: ``p_holm``); a row is ``confirmed``
+  where ``p_holm`` < 0.05 and the difference lies on the side the paper claims,
+  ``refuted`` where it lies on the other side, else ``inconclusive``;
+- ``not reproduced``: what the claim rests on does not happen here (the lead that should
+  shrink does not exist; a threshold the curves never reach);
+- ``not testable``: the data cannot test it (both models predict p = 1/2 nearly
+  everywhere, so there is no confidence to compare; one dataset's validation sets give
+  one spread per model, no interval) -- counted apart from the failures.
 
 Each claim is judged with the hyperparameters chosen on the paper's grid and again on the
 wider grid (the ``grid`` column); the on-policy test has fixed ones. Measures: the paper's
@@ -36,6 +41,8 @@ CLAIM_COLUMNS = (
     "estimate",
     "ci_low",
     "ci_high",
+    "p",
+    "p_holm",
     "unit",
     "rule",
     "verdict",
@@ -52,7 +59,11 @@ LARGE_L = 50
 FOLDS = "fold means (t interval, 95 %)"
 REPLICATES = "replicate means (t interval, 95 %)"
 SEEDS = "seeds (percentile bootstrap, 95 %)"  # the on-policy test's interval over its seeds
-INTERVAL_RULE = "the interval excludes 0 on the claimed side (else the other side: refuted)"
+INTERVAL_RULE = (
+    "Holm p < 0.05 over the table's tested rows, on the claimed side (the other side: refuted)"
+)
+ALPHA = 0.05  # the family-wise error rate of the table's verdicts
+VERDICTS = ("confirmed", "refuted", "inconclusive", "not reproduced", "not testable")
 
 
 def interval_verdict(low, high, claimed_sign) -> str:
@@ -87,14 +98,39 @@ def _difference(curves, a, b, step, measure):
     return (x[common] - y[common]).to_numpy(dtype=float), folds[common].to_numpy()
 
 
-def _row(obj, claim, paper, measure, setting, estimate, low, high, rule, verdict, evidence):
-    return dict(
+def _row(obj, claim, paper, measure, setting, estimate, low, high, rule, verdict, evidence,
+         p=np.nan, side=0, centre=None):  # fmt: skip
+    """A claim row; ``p`` and ``side`` (the claimed sign of the difference, 0: the row is not
+    in the table's tested family) let :func:`controlled` decide its verdict over the family;
+    ``verdict`` is the row's own (the uncorrected interval's) until then."""
+    row = dict(
         zip(
             CLAIM_COLUMNS,
             (obj, "", claim, paper, MEASURES.get(measure, (measure,))[0], setting, estimate,
-             low, high, FOLDS if not np.isnan(low) else "", rule, verdict, evidence),
+             low, high, p, np.nan, FOLDS if not np.isnan(low) else "", rule, verdict, evidence),
         )
     )  # fmt: skip
+    return {**row, "_side": side, "_centre": (low + high) / 2 if centre is None else centre}
+
+
+def controlled(rows: list[dict], alpha: float = ALPHA) -> list[dict]:
+    """The verdicts of the tested rows (a claimed side and a p-value) decided together:
+    Holm's step-down over them (statsmodels' ``multipletests``), ``confirmed`` where the
+    corrected p is below ``alpha`` and the unit means' centre is on the claimed side,
+    ``refuted`` on the other, else ``inconclusive``; a row whose premise failed keeps its
+    verdict."""
+    from statsmodels.stats.multitest import multipletests
+
+    tested = [r for r in rows if r["_side"] and np.isfinite(r["p"]) and r["verdict"] in
+              ("confirmed", "refuted", "inconclusive")]  # fmt: skip
+    if tested:
+        corrected = multipletests([r["p"] for r in tested], alpha=alpha, method="holm")[1]
+        for row, p in zip(tested, corrected):
+            row["p_holm"] = float(p)
+            side = np.sign(row["_centre"]) * row["_side"]
+            verdict = "confirmed" if side > 0 else "refuted"
+            row["verdict"] = verdict if p < alpha and side != 0 else "inconclusive"
+    return [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
 
 
 def ssklr_below_klr(obj, curves) -> list[dict]:
@@ -105,44 +141,54 @@ def ssklr_below_klr(obj, curves) -> list[dict]:
             d, folds = _difference(curves, ("ssklr", "random"), ("klr", "random"), step, measure)
             if not len(d):
                 continue
-            _, low, high = fold_mean_test(d, folds)
+            p, low, high = fold_mean_test(d, folds)
             rows.append(
                 _row(obj, "ssklr_better_at_small_l", "SSKLR outperforms KLR at small l",
                      measure, f"random sampling, {step} added", float(d.mean()), low, high,
                      INTERVAL_RULE, interval_verdict(low, high, better),
-                     f"SSKLR - KLR over {len(d)} realizations in {len(set(folds))} units")
+                     f"SSKLR - KLR over {len(d)} realizations in {len(set(folds))} units",
+                     p=p, side=better)
             )  # fmt: skip
     return rows
 
 
 def gap_shrinks(obj, curves) -> list[dict]:
-    """ "The difference shrinks as l grows": SSKLR's lead at 0 added (the premise) and the
-    change of SSKLR - KLR from 0 to 50 added towards 0."""
+    """ "The difference shrinks as l grows", on independent halves of the units: SSKLR's
+    lead at 0 added (the premise) on every other unit (the first, third, ...), the change
+    of SSKLR - KLR from 0 to 50 added towards 0 on the others. A lead found on the same
+    units would be its own evidence: selected where the start's noise favours SSKLR, the
+    gap shrinks back by regression to the mean alone. Fewer than two units in a half:
+    ``not testable``."""
     rows = []
     for measure, (_, better) in _measures(curves).items():
         start, folds = _difference(curves, ("ssklr", "random"), ("klr", "random"), 0, measure)
         end, _ = _difference(curves, ("ssklr", "random"), ("klr", "random"), LARGE_L, measure)
         if not len(start) or len(end) != len(start):
             continue
-        _, low0, high0 = fold_mean_test(start, folds)
+        units = sorted(set(folds))
+        first = np.isin(folds, units[0::2])  # the premise's half; the rest test the change
         change = end - start  # towards 0 from a lead (better * start > 0) is -better
-        _, low, high = fold_mean_test(change, folds)
-        if interval_verdict(low0, high0, better) == "confirmed":
-            verdict = interval_verdict(low, high, -better)
-            premise = "SSKLR leads at 0 added"
+        p, low, high = fold_mean_test(change[~first], folds[~first])
+        _, low0, high0 = fold_mean_test(start[first], folds[first])
+        lead = (f"SSKLR - KLR at 0 added {start[first].mean():+.3f} [{low0:+.3f}, "
+                f"{high0:+.3f}] on units {units[0::2]}")  # fmt: skip
+        if len(units) < 4:
+            verdict, evidence = "not testable", f"{len(units)} units: too few for two halves"
+        elif interval_verdict(low0, high0, better) == "confirmed":
+            verdict, evidence = interval_verdict(low, high, -better), f"{lead}: SSKLR leads"
         else:
             verdict = "not reproduced"
-            premise = (
-                f"no SSKLR lead at 0 added to shrink (SSKLR - KLR {start.mean():+.3f} "
-                f"[{low0:+.3f}, {high0:+.3f}]); the gap "
+            evidence = (
+                f"{lead}: no SSKLR lead to shrink; on the other half the gap "
                 # behind at the start, a change against SSKLR widens the gap
                 f"{'grows' if interval_verdict(low, high, -better) == 'confirmed' else 'changes'}"
             )
         rows.append(
             _row(obj, "gap_shrinks_with_l", "the difference shrinks as l grows", measure,
-                 f"random sampling, 0 to {LARGE_L} added", float(change.mean()), low, high,
-                 "given SSKLR's lead at 0 added, its change excludes 0 towards no difference",
-                 verdict, premise)
+                 f"random sampling, 0 to {LARGE_L} added", float(change[~first].mean()), low,
+                 high, "given SSKLR's lead at 0 added on half the units, its change on the "
+                 "other half towards no difference: Holm p < 0.05", verdict, evidence,
+                 p=p, side=-better)
         )  # fmt: skip
     return rows
 
@@ -155,9 +201,9 @@ COIN_FLIP = 0.01
 
 def ssklr_more_confident(obj, curves) -> list[dict]:
     """ "SSKLR is more confident at small l": lower perplexity on the validation sets, and
-    less variance of it across them (the per-fold standard deviations' log ratio). Where
-    both models predict p = 1/2 nearly everywhere (mean perplexity within ``COIN_FLIP`` of
-    2 bits), the premise of a confidence to compare fails: ``not reproduced``."""
+    less variance of it across them (:func:`_spread_across_validation_sets`). Where both
+    models predict p = 1/2 nearly everywhere (mean perplexity within ``COIN_FLIP`` of 2
+    bits), there is no confidence to compare: ``not testable``."""
     rows = []
     for step in SMALL_L:
         a, b = ("ssklr", "random"), ("klr", "random")
@@ -172,60 +218,82 @@ def ssklr_more_confident(obj, curves) -> list[dict]:
             if flat
             else ""
         )
-        _, low, high = fold_mean_test(d, folds)
+        p, low, high = fold_mean_test(d, folds)
         rows.append(
             _row(obj, "ssklr_lower_perplexity", "SSKLR has the lower perplexity at small l",
                  "perplexity", f"random sampling, {step} added", float(d.mean()), low, high,
-                 INTERVAL_RULE, "not reproduced" if flat else interval_verdict(low, high, -1),
-                 "SSKLR - KLR, bits" + premise)
+                 INTERVAL_RULE, "not testable" if flat else interval_verdict(low, high, -1),
+                 "SSKLR - KLR, bits" + premise, p=p, side=-1)
         )  # fmt: skip
-        spread = {}
-        fold = curves.drop_duplicates("realization").set_index("realization")["fold"]
-        for model in (a, b):
-            values = _at(curves, *model, step, "perplexity")
-            spread[model[0]] = values.groupby(fold[values.index].to_numpy()).std()
-        with np.errstate(divide="ignore"):  # a fold without spread has no ratio
-            ratio = np.log(spread["ssklr"] / spread["klr"])
-        ratio = ratio[np.isfinite(ratio)]
-        _, low, high = fold_mean_test(ratio.to_numpy(), ratio.index.to_numpy())
-        rows.append(
-            _row(obj, "ssklr_less_perplexity_variance",
-                 "SSKLR's perplexity varies less across validation sets at small l",
-                 "perplexity", f"random sampling, {step} added", float(ratio.mean()), low, high,
-                 INTERVAL_RULE, "not reproduced" if flat else interval_verdict(low, high, -1),
-                 "log of SSKLR's over KLR's standard deviation across the realizations of a "
-                 "unit" + premise)
-        )  # fmt: skip
+        rows.append(_spread_across_validation_sets(obj, curves, step, flat, premise))
     return rows
 
 
+def _spread_across_validation_sets(obj, curves, step, flat, premise) -> dict:
+    """ "SSKLR's perplexity varies less across validation sets": per model, the standard
+    deviation across the validation sets (the folds) of their mean perplexity, as the
+    log of SSKLR's over KLR's. One dataset gives one such ratio, no interval: ``not
+    testable``; over replicates (each its own folds), one ratio per replicate, t-tested."""
+    claim = "SSKLR's perplexity varies less across validation sets at small l"
+    setting = f"random sampling, {step} added"
+    index = ["fold", "validation_set"] if "validation_set" in curves.columns else ["fold"]
+    spread = {}
+    for model in ("ssklr", "klr"):
+        rows = curves[(curves["model"] == model) & (curves["strategy"] == "random")
+                      & (curves["step"] == step)]  # fmt: skip
+        per_set = rows.groupby(index)["perplexity"].mean()
+        spread[model] = per_set.groupby(level=0).std() if len(index) == 2 else per_set.std()
+    with np.errstate(divide="ignore", invalid="ignore"):  # no spread: no ratio
+        ratio = np.log(spread["ssklr"] / spread["klr"])
+    evidence = "log of SSKLR's over KLR's standard deviation across the validation sets"
+    if len(index) == 1:
+        evidence += " (one dataset: one ratio, no unit to test it over)"
+        return _row(obj, "ssklr_less_perplexity_variance", claim, "perplexity", setting,
+                    float(ratio), np.nan, np.nan, INTERVAL_RULE, "not testable",
+                    evidence + premise)  # fmt: skip
+    ratio = ratio[np.isfinite(ratio)]
+    p, low, high = fold_mean_test(ratio.to_numpy(), ratio.index.to_numpy())
+    verdict = "not testable" if flat else interval_verdict(low, high, -1)
+    return _row(obj, "ssklr_less_perplexity_variance", claim, "perplexity", setting,
+                float(ratio.mean()), low, high, INTERVAL_RULE, verdict,
+                f"{evidence}, one per replicate" + premise, p=p, side=-1)  # fmt: skip
+
+
 def active_like_random(obj, curves) -> list[dict]:
-    """ "The active setting compares KLR and SSKLR as the random one does": the sign of
-    SSKLR - KLR after 50 added under uncertainty sampling against random sampling's."""
+    """ "The active setting compares KLR and SSKLR as the random one does": SSKLR - KLR
+    under uncertainty sampling against random sampling's, at 10 added (small l, where the
+    paper has SSKLR ahead) and at 50. The row's test is both differences' (an
+    intersection-union test: its p the larger of the two); ``confirmed`` where both lie on
+    one side, ``refuted`` where they lie on opposite sides."""
     rows = []
     for measure, (_, better) in _measures(curves).items():
-        verdicts, texts = [], []
-        for strategy in ("random", "uncertainty"):
-            d, folds = _difference(curves, ("ssklr", strategy), ("klr", strategy), LARGE_L, measure)
-            if not len(d):
-                break
-            _, low, high = fold_mean_test(d, folds)
-            verdicts.append(interval_verdict(low, high, better))
-            texts.append(f"{strategy}: {d.mean():+.3f} [{low:+.3f}, {high:+.3f}]")
-        if len(verdicts) < 2:
-            continue
-        decided = [v for v in verdicts if v != "inconclusive"]
-        if len(decided) < 2:
-            verdict = "inconclusive"
-        else:
-            verdict = "confirmed" if decided[0] == decided[1] else "refuted"
-        rows.append(
-            _row(obj, "active_compares_as_random",
-                 "the active setting compares KLR and SSKLR as the random one does", measure,
-                 f"{LARGE_L} added", np.nan, np.nan, np.nan,
-                 "both intervals of SSKLR - KLR exclude 0, on the same side (opposite: refuted)",
-                 verdict, "SSKLR - KLR, " + "; ".join(texts))
-        )  # fmt: skip
+        for step in (SMALL_L[-1], LARGE_L):
+            tests, texts = [], []
+            for strategy in ("random", "uncertainty"):
+                pair = (("ssklr", strategy), ("klr", strategy))
+                d, folds = _difference(curves, *pair, step, measure)
+                if not len(d):
+                    break
+                p, low, high = fold_mean_test(d, folds)
+                tests.append((p, interval_verdict(low, high, better), (low + high) / 2))
+                texts.append(f"{strategy}: {d.mean():+.3f} [{low:+.3f}, {high:+.3f}]")
+            if len(tests) < 2:
+                continue
+            decided = [v for _, v, _ in tests if v != "inconclusive"]
+            if len(decided) < 2:
+                verdict = "inconclusive"
+            else:
+                verdict = "confirmed" if decided[0] == decided[1] else "refuted"
+            same = np.sign(tests[0][2]) * np.sign(tests[1][2])
+            rows.append(
+                _row(obj, "active_compares_as_random",
+                     "the active setting compares KLR and SSKLR as the random one does", measure,
+                     f"{step} added", np.nan, np.nan, np.nan,
+                     "both differences SSKLR - KLR Holm p < 0.05 (the larger p of the two), on "
+                     "one side (opposite sides: refuted)", verdict,
+                     "SSKLR - KLR, " + "; ".join(texts), p=max(t[0] for t in tests), side=1,
+                     centre=same)
+            )  # fmt: skip
     return rows
 
 
@@ -266,19 +334,31 @@ def active_reaches_sooner(obj, curves, threshold=0.10) -> list[dict]:
 
 def active_right_on_disagreements(obj, onpolicy: dict) -> list[dict]:
     """ "AS is right on the grasps where the final models disagree most (10 of 10)": the
-    share of those tests uncertainty sampling wins, with its interval over seeds."""
+    share of those tests uncertainty sampling wins, with its percentile-bootstrap interval
+    over seeds, judged against a coin (above 1/2) and as the paper states it (all of them:
+    ``confirmed`` where it wins every test, ``refuted`` where the interval lies below 1).
+    Neither has a p-value: they are outside the table's Holm family."""
     if not onpolicy.get("tests"):
         return []
-    low, high = onpolicy["active_share_ci95_over_seeds"]
-    verdict = "confirmed" if low > 0.5 else "refuted" if high < 0.5 else "inconclusive"
-    row = _row(obj, "active_right_on_disagreements",
-               "uncertainty sampling is right where the final models disagree (10 of 10)",
-               "share of the tests AS wins", f"on-policy, {onpolicy['seeds']} seeds",
-               float(onpolicy["active_share"]), float(low), float(high),
-               "the interval over seeds lies above 1/2 (below: refuted)", verdict,
-               f"right on {onpolicy['active_right']} of {onpolicy['tests']} tests")  # fmt: skip
+    low, high = (float(v) for v in onpolicy["active_share_ci95_over_seeds"])
+    share = float(onpolicy["active_share"])
+    right, tests = onpolicy["active_right"], onpolicy["tests"]
+    setting = f"on-policy, {onpolicy['seeds']} seeds"
+    evidence = f"right on {right} of {tests} tests"
+    coin = "confirmed" if low > 0.5 else "refuted" if high < 0.5 else "inconclusive"
+    every = "confirmed" if right == tests else "refuted" if high < 1 else "inconclusive"
+    rows = [
+        _row(obj, "active_right_on_disagreements",
+             "uncertainty sampling is right where the final models disagree (better than a coin)",
+             "share of the tests AS wins", setting, share, low, high,
+             "the interval over seeds lies above 1/2 (below: refuted)", coin, evidence),
+        _row(obj, "active_right_on_every_disagreement",
+             "uncertainty sampling is right where the final models disagree (10 of 10)",
+             "share of the tests AS wins", setting, share, low, high,
+             "right on every test (the interval over seeds below 1: refuted)", every, evidence),
+    ]  # fmt: skip
     # onpolicy.json's interval is a percentile bootstrap over the seeds, not a t interval
-    return [{**row, "unit": SEEDS}]
+    return [{**row, "unit": SEEDS} for row in rows]
 
 
 def by_replicate(curves: pd.DataFrame) -> pd.DataFrame:
@@ -287,7 +367,11 @@ def by_replicate(curves: pd.DataFrame) -> pd.DataFrame:
     that the claims' intervals are over replicate means (the independent unit: each
     replicate draws its own data sets)."""
     realization = curves["replicate"].astype(int) * 10_000 + curves["realization"].astype(int)
-    return curves.assign(realization=realization, fold=curves["replicate"].astype(int))
+    return curves.assign(
+        realization=realization,
+        fold=curves["replicate"].astype(int),
+        validation_set=curves["fold"],  # each replicate's own folds
+    )
 
 
 def claims_table(
@@ -318,7 +402,7 @@ def claims_table(
         for row in active_right_on_disagreements(obj, result):
             row["grid"] = "fixed"
             rows.append(row)
-    return pd.DataFrame(rows, columns=list(CLAIM_COLUMNS))
+    return pd.DataFrame(controlled(rows), columns=list(CLAIM_COLUMNS))
 
 
 def estimate_text(row, unit=False) -> str:
@@ -350,19 +434,39 @@ def _both_grids(rows: pd.DataFrame) -> list[str]:
     return lines + ["", "Each verdict with its evidence:", ""]
 
 
+def holm_text(row) -> str:
+    """A row's Holm p as the pages write it (``-`` outside the family)."""
+    p = row.get("p_holm", np.nan)
+    if pd.isna(p):
+        return "-"
+    return f"{p:.2f}" if p >= 0.01 else f"{p:.1e}"
+
+
+def verdict_tally(table: pd.DataFrame) -> str:
+    """``12 confirmed, 3 refuted, ...``: the verdicts of ``table`` counted, each kind apart
+    (``not testable`` is not a failure to reproduce)."""
+    counts = table["verdict"].value_counts()
+    return ", ".join(f"{int(counts.get(v, 0))} {v}" for v in VERDICTS)
+
+
 def claims_markdown(table: pd.DataFrame, title="The paper's claims, judged") -> str:
-    """The claims table as a Markdown page (rounded numbers, one table per object)."""
+    """The claims table as a Markdown page (rounded numbers, one table per object), each
+    grid's verdicts counted first."""
     lines = [f"# {title}", "", __doc__.split("\n\n", 1)[1].strip(), ""]
+    for grid, rows in table.groupby("grid", sort=False):
+        tested = int(rows["p_holm"].notna().sum()) if "p_holm" in rows.columns else 0
+        lines.append(f"- {grid}: {verdict_tally(rows)} (Holm over {tested} tested rows)")
+    lines.append("")
     for obj, rows in table.groupby("object", sort=True):
         lines += [f"## {obj}", ""] + _both_grids(rows)
         lines += ["| claim | grid | measure | setting | estimate [95 % "
-                  "interval] | unit | verdict | evidence |",
-                  "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+                  "interval] | unit | Holm p | verdict | evidence |",
+                  "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
         for _, row in rows.iterrows():
             lines.append(
                 f"| {row['paper']} | {row['grid']} | {row['measure']} | {row['setting']} | "
-                f"{estimate_text(row)} | {row['unit']} | **{row['verdict']}** | "
-                f"{row['evidence']} |"
+                f"{estimate_text(row)} | {row['unit']} | {holm_text(row)} | "
+                f"**{row['verdict']}** | {row['evidence']} |"
             )
         lines.append("")
     return "\n".join(lines)

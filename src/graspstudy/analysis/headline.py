@@ -11,7 +11,7 @@ import pandas as pd
 
 from ..base.names import MAIN_KERNEL
 from ..learn.models import model_label
-from .claims import estimate_text
+from .claims import estimate_text, holm_text
 from .summary import TESTED_METRICS
 
 # what the headline compares: the paper's validation error first (its figures' measure),
@@ -214,10 +214,10 @@ def verdict_table(claims: pd.DataFrame) -> list[str]:
         key = tuple(row[k] for k in keys)
         wider = _verdict(wide.get(key)) if len(wide) else None
         cells = [row["paper"], row["object"], row["measure"], row["setting"]]
-        cells += [_verdict(row["verdict"]), estimate_text(row), row["unit"]]
+        cells += [_verdict(row["verdict"]), estimate_text(row), row["unit"], holm_text(row)]
         rows.append(cells + ([wider] if wider is not None else []))
     header = ["claim", "object", "measure", "setting", "verdict", "effect [95 % interval]"]
-    header += ["unit"] + (["wider grid"] if len(wide) else [])
+    header += ["unit", "Holm p (claims)"] + (["wider grid"] if len(wide) else [])
     return _list_table(header, rows)
 
 
