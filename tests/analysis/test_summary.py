@@ -231,3 +231,38 @@ def test_the_long_summary_holds_every_stepped_value_once():
     assert row["step"].tolist() == [0] and row["value"].tolist() == [-0.1]
     back = long.pivot_table(index="model", columns=["quantity", "step"], values="value")
     assert back.loc["klr", ("error_mean", 50)] == 0.2
+
+
+def _unlabeled_curves(gap_by_object, folds=4, per_fold=3, seed=0):
+    """SSKLR curves at u = 4000 and at a nested 1000 on the same realizations: at 1000 the
+    test balanced error is ``gap_by_object[object]`` higher, plus realization noise."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for obj, gap in gap_by_object.items():
+        for realization in range(folds * per_fold):
+            for step in (0, 10):
+                base = 0.3 + 0.01 * rng.normal()
+                for size, shift in ((4000, 0.0), (1000, gap + 0.002 * rng.normal())):
+                    rows.append({"object": obj, "model": "ssklr", "strategy": "random",
+                                 "unlabeled": size, "realization": realization,
+                                 "fold": realization // per_fold, "step": step,
+                                 "error": base, "test_balanced_error": base + shift})  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def test_smaller_unlabeled_sets_are_paired_with_the_full_one_on_the_same_realizations():
+    from graspstudy.analysis.summary import unlabeled_size_paired
+
+    table = unlabeled_size_paired(_unlabeled_curves({"a": 0.02, "b": 0.03, "c": 0.04}))
+    one = table[(table["object"] == "a") & (table["measure"] == "test_balanced_error")]
+    assert set(one["unlabeled"]) == {1000} and set(one["full"]) == {4000}
+    # the realization's own noise cancels in the pair: only the small jitter is left
+    assert one["diff"].to_numpy() == pytest.approx([0.02, 0.02], abs=0.003)
+    assert (one["ci_low"] > 0).all() and (one["n"] == 12).all()
+    errors = table[(table["object"] == "a") & (table["measure"] == "error")]
+    assert errors["diff"].abs().max() == 0  # the validation error did not move
+    pooled = table[(table["object"] == "pooled") & (table["measure"] == "test_balanced_error")]
+    assert len(pooled) == 2 and (pooled["n"] == 3).all()
+    assert pooled["diff"].to_numpy() == pytest.approx([0.03, 0.03], abs=0.003)
+    half = pooled["ci_high"] - pooled["diff"]
+    assert half.to_numpy() == pytest.approx(4.302653 * 0.01 / np.sqrt(3), rel=0.2)

@@ -2,6 +2,9 @@
 # held of 6000 hypotheses: workflow/configs/all_objects.yaml lists them with their counts),
 # each over 3 independent replicates, and the headline comparisons per object and pooled
 # across them (results/objects/objects.csv, figures/objects_forest.png):
+# The unlabeled set's share in SSKLR's lag, paired: SSKLR's curves again on a nested subset
+# of 1000 of each object's 4000 unlabeled grasps (the same labeled sets, folds, selection and
+# test set; results/objects/unlabeled_size_paired.csv, the difference per object and pooled).
 #   snakemake --cores 2 --configfile workflow/configs/objects.yaml
 #   snakemake --configfile workflow/configs/objects.yaml --workflow-profile workflow/profiles/slurm
 # The paper's content only: KLR and SSKLR with random and uncertainty sampling on the paper's
@@ -45,7 +48,7 @@ study:
   batch_size: 1
   nested_selection: []
   kernel_comparison: []
-  unlabeled_sizes: []
+  unlabeled_sizes: [1000]        # the paired control of the unlabeled set's size (above)
   soft_label_noise: []
   soft_label_variants: []
   wide_grid: {models: []}

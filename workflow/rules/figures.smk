@@ -128,6 +128,7 @@ rule unlabeled_size:
     output:
         table=report("<results>/unlabeled_size.csv", caption="../report/unlabeled_size.rst",
                      category=report_category("Unlabeled data")),
+        paired="<results>/unlabeled_size_paired.csv",
         **figure_files("{object}_unlabeled_size", "../report/unlabeled_size.rst", report_category("Unlabeled data"), object=OFFLINE),
     params:
         figures=figure_folder,

@@ -305,6 +305,54 @@ def unlabeled_size_table(curves: pd.DataFrame) -> pd.DataFrame:
     ).reset_index()
 
 
+# the measures the unlabeled sizes are compared on (each realization's own test set)
+UNLABELED_PAIRED = ("test_balanced_error", "test_auc", "error")
+
+
+def unlabeled_size_paired(curves: pd.DataFrame) -> pd.DataFrame:
+    """SSKLR on each smaller unlabeled set against the study's full one, paired: the same
+    realizations (labeled sets, folds, test set), the smaller set a nested subset of the
+    full one. KLR reads no unlabeled grasp, so this difference is also the difference of
+    the differences SSKLR - KLR. Per object, strategy, size and checkpoint, each measure's
+    mean difference (smaller minus full) with the fold as the unit (t interval, p); rows
+    with ``object`` = pooled: the objects' mean with its t interval on k - 1 df (the object
+    the unit), where there are two or more."""
+    rows = []
+    ssklr = curves[curves["model"] == "ssklr"]
+    reached = [k for k in CHECKPOINTS if k in set(ssklr["step"])]
+    for (obj, strategy), table in ssklr.groupby(["object", "strategy"], sort=True):
+        full = int(table["unlabeled"].max())
+        for size in sorted(set(table["unlabeled"]) - {full}):
+            for step in reached:
+                if step == 0 and strategy != "random":
+                    continue  # the strategies share the initial step
+                at = table[table["step"] == step]
+                small = at[at["unlabeled"] == size].set_index("realization")
+                large = at[at["unlabeled"] == full].set_index("realization")
+                common = small.index.intersection(large.index)
+                for measure in [m for m in UNLABELED_PAIRED if m in at.columns]:
+                    d = (small.loc[common, measure] - large.loc[common, measure]).to_numpy()
+                    p, low, high = fold_mean_test(d, large.loc[common, "fold"].to_numpy())
+                    rows.append({"object": obj, "strategy": strategy, "unlabeled": size,
+                                 "full": full, "step": step, "measure": measure,
+                                 "n": len(common), "diff": float(d.mean()), "ci_low": low,
+                                 "ci_high": high, "p": p})  # fmt: skip
+    table = pd.DataFrame(rows)
+    pooled = []
+    keys = ["strategy", "unlabeled", "step", "measure"]
+    for key, group in table.groupby(keys, sort=True) if len(table) else []:
+        k = len(group)
+        if k < 2:
+            continue
+        centre, sd = float(group["diff"].mean()), float(group["diff"].std(ddof=1))
+        half = t.ppf(0.975, k - 1) * sd / np.sqrt(k)
+        p = float(2 * t.sf(abs(centre) / (sd / np.sqrt(k)), k - 1)) if sd > 0 else np.nan
+        pooled.append({"object": "pooled", **dict(zip(keys, key)), "full": group["full"].max(),
+                       "n": k, "diff": centre, "ci_low": centre - half,
+                       "ci_high": centre + half, "p": p})  # fmt: skip
+    return pd.concat([table, pd.DataFrame(pooled)], ignore_index=True)
+
+
 # what every curve table holds (graspstudy.study.curves)
 CURVE_COLUMNS = ("model", "strategy", "realization", "step", "error")
 

@@ -253,16 +253,18 @@ def _figures(args) -> None:
 @command(
     "unlabeled-size",
     "SSKLR's error against the unlabeled-set size: table and figure",
-    arg("output", type=Path, help="unlabeled_size.csv"),
+    arg("output", type=Path, help="unlabeled_size.csv (unlabeled_size_paired.csv beside it)"),
     arg("figures", type=Path, help="folder for {object}_unlabeled_size.png/pdf"),
     arg("curves", type=Path, nargs="+", help="SSKLR curves at several sizes"),
 )
 def _unlabeled_size(args) -> None:
-    from ..analysis.summary import read_curves, unlabeled_size_table
+    from ..analysis.summary import read_curves, unlabeled_size_paired, unlabeled_size_table
     from ..base.io import write_csv
     from ..plots.curves import plot_unlabeled_size
 
-    table = unlabeled_size_table(read_curves(args.curves))
+    curves = read_curves(args.curves)
+    table = unlabeled_size_table(curves)
+    write_csv(unlabeled_size_paired(curves), args.output.with_name("unlabeled_size_paired.csv"))
     write_csv(table, args.output)
     for obj in sorted(table["object"].unique()):
         plot_unlabeled_size(table, obj, args.figures / f"{obj}_unlabeled_size.png")

@@ -59,6 +59,7 @@ SNAPSHOT_FILES = (
     "learnability.csv",
     "solver_check.csv",
     "unlabeled_size.csv",
+    "unlabeled_size_paired.csv",
 )
 SNAPSHOT_PER_OBJECT = (
     "onpolicy.json",
