@@ -53,11 +53,13 @@ SNAPSHOT_FILES = (
     "engine_confusion.csv",
     "replicates.csv",
     "objects.csv",
+    "objects_replicates.csv",
     HANDS_AGREEMENT,
     HANDS_SHARES,
     "learnability.csv",
     "solver_check.csv",
     "unlabeled_size.csv",
+    "unlabeled_size_paired.csv",
 )
 SNAPSHOT_PER_OBJECT = (
     "onpolicy.json",
