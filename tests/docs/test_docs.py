@@ -87,6 +87,9 @@ def test_the_runs_pooled_across_objects_are_the_pooling_of_their_runs():
     info = yaml.safe_load((runs / "across_objects" / "run.yaml").read_text())
     sources = re.findall(r"docs/runs/(\w+)/objects\.csv", info["command"])
     assert len(sources) >= 2
-    merged = merged_effects([pd.read_csv(runs / name / "objects.csv") for name in sources])
+    merged = merged_effects(
+        [pd.read_csv(runs / name / "objects.csv") for name in sources],
+        [pd.read_csv(runs / name / "objects_replicates.csv") for name in sources],
+    )
     kept = pd.read_csv(runs / "across_objects" / "objects.csv")
     pd.testing.assert_frame_equal(kept, merged, check_dtype=False, rtol=1e-9)

@@ -428,14 +428,15 @@ def soft_label_markdown(mass: pd.DataFrame, sources) -> str:
     return "\n".join(lines) + "\n"
 
 
-def merged_effects(tables) -> pd.DataFrame:
-    """The across-objects table of several runs' ``objects.csv`` tables (DataFrames): their
+def merged_effects(tables, differences, resamples=PERMUTATIONS) -> pd.DataFrame:
+    """The across-objects table of several runs' ``objects.csv`` tables and their
+    ``objects_replicates.csv`` (``differences``; DataFrames, in the same order): their
     objects' effects (each object in one run only), pooled again per group and over all."""
     effects = pd.concat([t[t["object"] != POOLED] for t in tables], ignore_index=True)
     duplicated = effects.duplicated(["object", "metric", "comparison", "added"])
     if duplicated.any():
         raise ValueError(f"object {effects['object'][duplicated].iloc[0]!r} is in two tables")
-    return objects_table(effects)
+    return objects_table(effects, pd.concat(list(differences), ignore_index=True), resamples)
 
 
 def objects_page(table, runs, summaries=(), soft_labels=(), learnability=(), surveys=()) -> str:

@@ -389,7 +389,12 @@ def _objects_summary(args) -> None:
     ),
 )
 def _objects_forest(args) -> None:
-    from ..analysis.across_objects import EFFECT_COLUMNS, merged_effects, objects_page
+    from ..analysis.across_objects import (
+        EFFECT_COLUMNS,
+        REPLICATE_COLUMNS,
+        merged_effects,
+        objects_page,
+    )
     from ..base.io import atomic_output, read_table, write_csv
     from ..plots.across_objects import plot_objects_forest
 
@@ -397,7 +402,10 @@ def _objects_forest(args) -> None:
         return [str(args.runs[offset + k]) if offset + k < len(args.runs) else str(p)
                 for k, p in enumerate(paths)]  # fmt: skip
 
-    table = merged_effects([read_table(path, EFFECT_COLUMNS) for path in args.tables])
+    table = merged_effects(
+        [read_table(path, EFFECT_COLUMNS) for path in args.tables],
+        [read_table(path.with_name(REPLICATES_TABLE), REPLICATE_COLUMNS) for path in args.tables],
+    )
     page = objects_page(
         table,
         named(args.tables),
