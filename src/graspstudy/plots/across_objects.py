@@ -128,8 +128,9 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
     n = int(table[table["object"] != POOLED]["n"].max())
     fig.suptitle(
         f"Across objects: each object's mean difference over its {n} replicates (95 % t "
-        "interval); diamonds: the random-effects pooled estimate (95 % interval) and the I² "
-        "of its heterogeneity\nbelow 0: the first is lower (for the AUC see objects.csv)",
+        "interval); diamonds: the random-effects model on the replicates (95 % t interval)\n"
+        "p_het: the permutation test of whether the objects differ; below 0: the first is "
+        "lower (for the AUC see objects.csv)",
         fontsize=9,
     )
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.5 / fig.get_figheight()))
