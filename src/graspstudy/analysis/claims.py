@@ -170,8 +170,9 @@ def gap_shrinks(obj, curves) -> list[dict]:
         change = end - start  # towards 0 from a lead (better * start > 0) is -better
         p, low, high = fold_mean_test(change[~first], folds[~first])
         _, low0, high0 = fold_mean_test(start[first], folds[first])
+        premise_units = ", ".join(str(int(u)) for u in units[0::2])
         lead = (f"SSKLR - KLR at 0 added {start[first].mean():+.3f} [{low0:+.3f}, "
-                f"{high0:+.3f}] on units {units[0::2]}")  # fmt: skip
+                f"{high0:+.3f}] on units {premise_units}, the change on the others")  # fmt: skip
         if len(units) < 4:
             verdict, evidence = "not testable", f"{len(units)} units: too few for two halves"
         elif interval_verdict(low0, high0, better) == "confirmed":
@@ -455,7 +456,8 @@ def claims_markdown(table: pd.DataFrame, title="The paper's claims, judged") -> 
     lines = [f"# {title}", "", __doc__.split("\n\n", 1)[1].strip(), ""]
     for grid, rows in table.groupby("grid", sort=False):
         tested = int(rows["p_holm"].notna().sum()) if "p_holm" in rows.columns else 0
-        lines.append(f"- {grid}: {verdict_tally(rows)} (Holm over {tested} tested rows)")
+        family = f"Holm over {tested} tested rows" if tested else "no p-value: outside Holm"
+        lines.append(f"- {grid}: {verdict_tally(rows)} ({family})")
     lines.append("")
     for obj, rows in table.groupby("object", sort=True):
         lines += [f"## {obj}", ""] + _both_grids(rows)
