@@ -1,6 +1,7 @@
 config: tests/smoke.yaml
-commit: 8791ac0
+commit: b0be356
 command: snakemake --cores 2 --configfile tests/smoke.yaml
-wall_s: 210
-cpu_s: 387
-note: a fresh clone on the 2-core machine; a 10-second unit test ran beside it
+wall_s: 216
+cpu_s: 380
+note: a fresh clone on the 2-core machine; renderings of the documents (about 30 CPU-seconds)
+  ran beside it
