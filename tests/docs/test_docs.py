@@ -85,11 +85,16 @@ def test_the_runs_pooled_across_objects_are_the_pooling_of_their_runs():
 
     runs = ROOT / "docs" / "runs"
     info = yaml.safe_load((runs / "across_objects" / "run.yaml").read_text())
-    sources = re.findall(r"docs/runs/(\w+)/objects\.csv", info["command"])
+    sources = [
+        name
+        for name in re.findall(r"docs/runs/(\w+)/objects\.csv", info["command"])
+        if name != "across_objects"
+    ]  # fmt: skip (its own table, the --output)
     assert len(sources) >= 2
     merged = merged_effects(
         [pd.read_csv(runs / name / "objects.csv") for name in sources],
         [pd.read_csv(runs / name / "objects_replicates.csv") for name in sources],
     )
     kept = pd.read_csv(runs / "across_objects" / "objects.csv")
-    pd.testing.assert_frame_equal(kept, merged, check_dtype=False, rtol=1e-9)
+    # as the table is written: six significant digits
+    pd.testing.assert_frame_equal(kept, merged, check_dtype=False, rtol=1e-5)

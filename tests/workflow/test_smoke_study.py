@@ -3,7 +3,6 @@ the report, recordings that verify; then determinism, resume and an interrupted 
 
 import json
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -17,9 +16,9 @@ from runner import ROOT, snakemake
 from graspstudy.study.config import checked_config
 from graspstudy.study.plan import StudyPlan
 
-# Snakemake runs: not in `make test-fast`. They read the shared study (on any worker, once
-# it has run); the one that changes a study changes its own copy.
-pytestmark = pytest.mark.workflow
+# Snakemake runs: not in `make test-fast`. One worker runs these tests (they change the
+# shared study: one removes an intermediate and reruns); the SLURM test runs on another.
+pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("smoke_study")]
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -94,7 +93,7 @@ def test_every_output_exists_and_is_well_formed(study):
     constant = summary[summary["model"] == "constant_test_prior"].iloc[0]
     assert constant["test_balanced_error_mean@0"] == 0.5 and constant["test_auc_mean@0"] == 0.5
     claims = pd.read_csv(results / "claims.csv")
-    verdicts = {"confirmed", "refuted", "inconclusive", "not reproduced"}
+    verdicts = {"confirmed", "refuted", "inconclusive", "not reproduced", "not testable"}
     assert len(claims) and set(claims["verdict"]) <= verdicts
     assert "The paper's claims, each judged" in (results / "findings.rst").read_text()
     readings = {"ssklr_noise0", "ssklr_noise30", "ssklr_consistent", "klr_sum"}
@@ -501,9 +500,7 @@ def _planned_rules(workdir):
     return {line.split()[0] for line in table.splitlines()[3:] if line.strip()}
 
 
-def test_removing_an_intermediate_reruns_only_what_depends_on_it(study, tmp_path):
-    # a copy of the shared study, its Snakemake metadata and its files' times with it
-    study = Path(shutil.copytree(study, tmp_path / "study", symlinks=True))
+def test_removing_an_intermediate_reruns_only_what_depends_on_it(study):
     assert _planned_rules(study) == set()
     # one model's selection: its curves (its family's one job, no merge) and what reads the
     # summary
