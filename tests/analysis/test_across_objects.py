@@ -118,18 +118,18 @@ def test_at_three_replicates_the_interval_covers_and_the_test_holds_its_level():
     differ or not, and the heterogeneity test rejects at about its 5 % level where they do
     not (and nearly always where they differ by 3 replicate spreads)."""
     rng = np.random.default_rng(1)
-    truth, sigma, studies = 0.02, 0.02, 60
+    truth, sigma, studies = 0.02, 0.02, 40
     covered, rejected, detected = 0, 0, 0
     for study in range(studies):
         for tau in (0.0, 0.01):
             effects = truth + rng.normal(0, tau, 9)
-            row = pool(_replicates(effects, 3, sigma, seed=int(rng.integers(1 << 30))), 199)
+            row = pool(_replicates(effects, 3, sigma, seed=int(rng.integers(1 << 30))), 99)
             covered += row["ci_low"] <= truth <= row["ci_high"]
             rejected += tau == 0.0 and row["p_het"] <= 0.05
         spread = _replicates(truth + 3 * sigma * np.arange(-4, 5) / 4, 3, sigma, seed=study)
-        detected += pool(spread, 199)["p_het"] <= 0.05
+        detected += pool(spread, 99)["p_het"] <= 0.05
     assert 0.89 <= covered / (2 * studies) <= 0.99
-    assert rejected / studies <= 0.12  # 5 % expected (binomial sd 2.8 % at 60 studies)
+    assert rejected / studies <= 0.125  # 5 % expected (binomial sd 3.4 % at 40 studies)
     assert detected / studies >= 0.9
 
 

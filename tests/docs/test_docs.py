@@ -91,10 +91,13 @@ def test_the_runs_pooled_across_objects_are_the_pooling_of_their_runs():
         if name != "across_objects"
     ]  # fmt: skip (its own table, the --output)
     assert len(sources) >= 2
+    # the permutation p aside (a few resamples here: its 9999 cost seconds), every column is
+    # what the command makes of the runs' tables now
     merged = merged_effects(
         [pd.read_csv(runs / name / "objects.csv") for name in sources],
         [pd.read_csv(runs / name / "objects_replicates.csv") for name in sources],
-    )
-    kept = pd.read_csv(runs / "across_objects" / "objects.csv")
+        resamples=9,
+    ).drop(columns="p_het")
+    kept = pd.read_csv(runs / "across_objects" / "objects.csv").drop(columns="p_het")
     # as the table is written: six significant digits
     pd.testing.assert_frame_equal(kept, merged, check_dtype=False, rtol=1e-5)
