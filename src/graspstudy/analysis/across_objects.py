@@ -28,6 +28,7 @@ from scipy.stats import t
 
 from ..base.names import CHECKPOINTS, POOLED
 from .replicates import replicate_tests
+from .summary import fold_mean_test
 
 # lower is better for the error, higher for the AUC: the differences keep their sign
 METRICS = ("test_balanced_error", "test_auc")
@@ -192,7 +193,7 @@ def pool(rows: pd.DataFrame, resamples=PERMUTATIONS) -> dict:
         return {**row, **dict.fromkeys(names, np.nan)}
     quantile = t.ppf(0.975, k - 1)
     mu, se, tau2, sigma2 = _mixed_model(rows)
-    mean, mean_se = float(means.mean()), float(means.std(ddof=1) / np.sqrt(k))
+    _, mean_low, mean_high = fold_mean_test(means.to_numpy(), means.index)  # the object the unit
     return {
         **row,
         "diff": mu,
@@ -201,9 +202,9 @@ def pool(rows: pd.DataFrame, resamples=PERMUTATIONS) -> dict:
         "se": se,
         "tau2": max(0.0, tau2),
         "sigma2": sigma2,
-        "mean_unweighted": mean,
-        "mean_ci_low": mean - quantile * mean_se,
-        "mean_ci_high": mean + quantile * mean_se,
+        "mean_unweighted": float(means.mean()),
+        "mean_ci_low": mean_low,
+        "mean_ci_high": mean_high,
         "p_het": heterogeneity_p(rows, resamples),
     }
 

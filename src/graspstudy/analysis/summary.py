@@ -344,12 +344,10 @@ def unlabeled_size_paired(curves: pd.DataFrame) -> pd.DataFrame:
         k = len(group)
         if k < 2:
             continue
-        centre, sd = float(group["diff"].mean()), float(group["diff"].std(ddof=1))
-        half = t.ppf(0.975, k - 1) * sd / np.sqrt(k)
-        p = float(2 * t.sf(abs(centre) / (sd / np.sqrt(k)), k - 1)) if sd > 0 else np.nan
+        p, low, high = fold_mean_test(group["diff"], group["object"])  # the object the unit
         pooled.append({"object": "pooled", **dict(zip(keys, key)), "full": group["full"].max(),
-                       "n": k, "diff": centre, "ci_low": centre - half,
-                       "ci_high": centre + half, "p": p})  # fmt: skip
+                       "n": k, "diff": float(group["diff"].mean()), "ci_low": low,
+                       "ci_high": high, "p": p})  # fmt: skip
     return pd.concat([table, pd.DataFrame(pooled)], ignore_index=True)
 
 
