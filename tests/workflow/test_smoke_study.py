@@ -1,8 +1,9 @@
 """The smoke configuration end to end, as a user runs it: every stage, well-formed outputs,
-the report, recordings that verify; then determinism, resume and an interrupted job."""
+the report, recordings that verify; then that removing an intermediate plans only what needs it."""
 
 import json
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -17,7 +18,7 @@ from graspstudy.study.config import checked_config
 from graspstudy.study.plan import StudyPlan
 
 # Snakemake runs: not in `make test-fast`. One worker runs these tests (they change the
-# shared study: one removes an intermediate and reruns); the SLURM test runs on another.
+# shared study: one removes an intermediate and puts it back); the SLURM test runs on another.
 pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("smoke_study")]
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
@@ -500,14 +501,18 @@ def _planned_rules(workdir):
     return {line.split()[0] for line in table.splitlines()[3:] if line.strip()}
 
 
-def test_removing_an_intermediate_reruns_only_what_depends_on_it(study):
+def test_removing_an_intermediate_plans_only_what_depends_on_it(study, tmp_path):
     assert _planned_rules(study) == set()
     # one model's selection: its curves (its family's one job, no merge) and what reads the
     # summary
-    (study / "results" / "table_tennis_paddle" / "selection" / "labelspreading_knn.json").unlink()
+    selection = study / "results" / "table_tennis_paddle" / "selection" / "labelspreading_knn.json"
+    kept = shutil.copy2(selection, tmp_path)
+    selection.unlink()
     planned = _planned_rules(study)
     assert {"select", "curves_labelspreading_knn", "aggregate", "paper_figures"} <= planned
     assert not planned & {"curves_klr", "curves_ssklr", "curves_part"}
     assert not planned & {"label_chunk", "gram", "hypotheses", "descriptors", "dataset", "curves"}
-    assert snakemake(study, "--configfile", SMOKE).returncode == 0
+    # the same file back, with its time: nothing left to do (the rerun itself is the
+    # selection and summary jobs the full run has already run)
+    shutil.copy2(kept, selection)
     assert _planned_rules(study) == set()
