@@ -4,6 +4,13 @@ import pytest
 from runner import ROOT, snakemake
 
 
+def pytest_collection_modifyitems(items):
+    """The Snakemake runs (marked ``workflow``) first: they are the suite's longest tests, so
+    under pytest-xdist they start at once and the short tests fill the other workers around
+    them (the smoke study's group goes first anyway: xdist sends its largest group first)."""
+    items.sort(key=lambda item: item.get_closest_marker("workflow") is None)
+
+
 @pytest.fixture(scope="session")
 def smoke_study(tmp_path_factory, worker_id):
     """The smoke configuration run once, locally, with its report: the outputs every
