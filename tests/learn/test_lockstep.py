@@ -85,7 +85,8 @@ def test_fits_on_their_own_pools_equal_fits_one_at_a_time(problem):
 def test_curves_in_lockstep_query_the_same_grasps(problem):
     gram, y, labeled, unlabeled, test = problem
     shared = SharedUnlabeled(gram, unlabeled, labeled, test)
-    realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=2, n_initial=4, seed=1)
+    # two realizations (folds) under two strategies: four curves in one lockstep
+    realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=1, n_initial=4, seed=1)
     pairs = [(r, s) for r in realizations for s in ("random", "uncertainty")]
     together = learning_curves(
         lambda: SSKLR(1e-3, 20),

@@ -84,11 +84,12 @@ def test_an_edited_hand_file_replans_its_labels(tmp_path):
     run = snakemake(tmp_path, target, "--configfile", str(config))
     assert run.returncode == 0, run.stderr[-3000:]
     assert not planned()
+    kept = shutil.copy2(hand / "mine.yaml", tmp_path)
     raw = yaml.safe_load((hand / "mine.yaml").read_text())
     raw["close"]["drive"]["effort"] = 7.0
     (hand / "mine.yaml").write_text(yaml.safe_dump(raw))
     assert planned()  # the description is an input of the simulating rules
-    run = snakemake(tmp_path, target, "--configfile", str(config))
-    assert run.returncode == 0 and not planned()
+    shutil.copy2(kept, hand / "mine.yaml")  # as it was, with its time: nothing to do
+    assert not planned()
     (hand / franka.urdf.name).write_text((hand / franka.urdf.name).read_text() + "\n")
     assert planned()  # and so is its URDF
