@@ -15,10 +15,10 @@ from slurm_cluster import SlurmUnavailable, one_node_cluster
 pytestmark = pytest.mark.workflow  # Snakemake runs: not in `make test-fast`
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
-# Each SLURM job starts Snakemake again on the node (seconds each): the short stages of the
-# smoke study's preparation go in one group job per object, while the Gram, selection,
-# curve, on-policy, solver-check and summary jobs go one by one, each with its rule's
-# resources. Grouping, like any cut of the work into jobs, changes no result.
+# Each SLURM job starts Snakemake again on the node (seconds each): the stages of an object
+# go in two group jobs, its preparation and its learning (the Gram, the selections, the
+# curves, the on-policy test), each group with the resources its rules declare. Grouping,
+# like any cut of the work into jobs, changes no result.
 GROUPS = {
     "prepare": (
         "object",
@@ -31,6 +31,7 @@ GROUPS = {
         "recordings",
         "dataset",
     ),
+    "learn": ("gram", "select", "select_nested", "curves_klr", "curves_ssklr", "onpolicy"),
 }
 # The smoke study with the paper's two models only (each SLURM job costs seconds to start):
 # their outputs do not depend on which other models run beside them.
