@@ -303,8 +303,9 @@ def test_the_comparisons_across_objects_are_per_object_and_pooled(study):
     assert "across 2 library objects, ssklr - klr (random)" in findings
     learnability = pd.read_csv(results / "learnability.csv")
     assert list(learnability["object"]) == ["table_tennis_paddle", "watering_can"]
-    assert (learnability["labeled"] == 600).all()
-    assert (learnability["held_share"] * 600).round().eq(learnability["held"]).all()
+    count = yaml.safe_load(Path(SMOKE).read_text())["hypotheses"]["count"]
+    assert (learnability["labeled"] == count).all()
+    assert (learnability["held_share"] * count).round().eq(learnability["held"]).all()
 
 
 def test_the_wider_grid_chooses_again_and_every_claim_is_judged_under_both(study):
