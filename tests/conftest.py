@@ -1,16 +1,7 @@
 import fcntl
-import os
 
 import pytest
 from runner import ROOT, snakemake
-
-
-def pytest_xdist_auto_num_workers(config):
-    """One worker more than this process's cores (``-n auto``; ``--maxprocesses`` caps it):
-    the smoke study's worker and the SLURM run's spend minutes on Snakemake's jobs or
-    waiting for the smoke study, and the extra worker keeps the cores busy with short tests
-    meanwhile."""
-    return len(os.sched_getaffinity(0)) + 1
 
 
 def pytest_collection_modifyitems(items):

@@ -1,4 +1,4 @@
-"""Scale-out and determinism: a second run of the smoke study, from nothing, through
+"""Scale-out and determinism: a second run of the smoke study's offline object, from nothing, through
 snakemake-executor-plugin-slurm on a real one-node SLURM cluster (started here, see
 slurm_cluster.py; where none can start, locally) gives the same labels, selections, curves
 and on-policy test as the local run."""
@@ -42,7 +42,7 @@ COMPARED = (
     "table_tennis_paddle/selection/klr_nested.json",
     "table_tennis_paddle/curves/ssklr_uncertainty.parquet",
     "table_tennis_paddle/curves/klr_random.parquet",
-    "watering_can/onpolicy.json",
+    "table_tennis_paddle/onpolicy.json",
 )
 
 

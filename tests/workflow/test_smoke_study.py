@@ -144,10 +144,10 @@ def test_every_output_exists_and_is_well_formed(study):
     check = pd.read_csv(results / "table_tennis_paddle" / "solver_check.csv")
     readings = {"klr", "ssklr", "ssklr_consistent", "klr_sum", "ssklr_sum"}
     assert check["agree"].all() and set(check["model"]) == readings
-    onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
+    onpolicy = json.loads((results / "table_tennis_paddle" / "onpolicy.json").read_text())
     assert onpolicy["tests"] == 8 and 0 <= onpolicy["active_share"] <= 1
     # every on-policy recordings folder has its index, one row a file, as the others have
-    folders = (results / "watering_can" / "onpolicy_recordings").iterdir()
+    folders = (results / "table_tennis_paddle" / "onpolicy_recordings").iterdir()
     for folder in sorted(f for f in folders if f.is_dir()):  # not Snakemake's timestamp
         index = pd.read_csv(folder / "index.csv")
         assert sorted(index["file"]) == sorted(p.name for p in folder.glob("*.rrd"))
@@ -182,7 +182,7 @@ def test_new_strategies_run_for_every_model_that_queries_and_are_summarized(stud
     stopping = pd.read_csv(results / "stopping.csv")
     assert set(stopping["threshold"]) == {0.9} and stopping["stop_added_mean"].between(0, 4).all()
     assert (stopping["oracle_added_mean"] <= stopping["stop_added_mean"] + 1e-9).all()
-    onpolicy = json.loads((results / "watering_can" / "onpolicy.json").read_text())
+    onpolicy = json.loads((results / "table_tennis_paddle" / "onpolicy.json").read_text())
     challenger = onpolicy["challengers"]["diverse_b2"]
     assert challenger["tests"] == 8 and 0 <= challenger["active_share"] <= 1
     assert onpolicy["queries"]["diverse_b2"]["queries"] == 2 * 4  # 2 seeds, 2 rounds of 2
