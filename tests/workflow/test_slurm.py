@@ -1,7 +1,7 @@
-"""Scale-out and determinism: a second run of the smoke study's offline object, from nothing, through
-snakemake-executor-plugin-slurm on a real one-node SLURM cluster (started here, see
-slurm_cluster.py; where none can start, locally) gives the same labels, selections, curves
-and on-policy test as the local run."""
+"""Scale-out and determinism: a second run of the smoke study's offline object, from
+nothing, through snakemake-executor-plugin-slurm on a real one-node SLURM cluster (started
+here, see slurm_cluster.py; where none can start, locally) gives the same labels,
+selections, curves and on-policy test as the local run."""
 
 import contextlib
 import warnings
