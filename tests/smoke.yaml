@@ -42,6 +42,8 @@ study:
 onpolicy:                        # on the offline object: the SLURM test's second run needs no other
   objects: [table_tennis_paddle]
   params: {initial_per_class: 3, queries: 4, disagreements: 4, seeds: 2, challenger: diverse_b2}
+engines:                         # both objects (the default: the offline and on-policy ones)
+  objects: [table_tennis_paddle, watering_can]
 solver_check:
   unlabeled: 100
   realizations: -1

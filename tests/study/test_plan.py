@@ -105,4 +105,4 @@ def test_without_offline_objects_nothing_is_summarized():
     config["study"]["offline"] = []
     targets = StudyPlan(config).targets()
     assert not [t for t in targets if t.endswith("summary.csv") or t == "rule:paper_figures"]
-    assert "<results>/watering_can/onpolicy.json" in targets
+    assert "<results>/table_tennis_paddle/onpolicy.json" in targets

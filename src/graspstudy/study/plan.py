@@ -188,9 +188,10 @@ class StudyPlan:
         ] + [f"{RESULTS}/{o}/curves/ssklr_{s}.parquet" for o in self.offline for s in paper]
 
     def gram_summaries(self) -> list[str]:
-        """The Gram summaries the study computes: every offline and on-policy object's, the
-        chordal kernel's where it is compared, the wider grid's bandwidths'."""
-        grams = [f"{RESULTS}/{o}/gram.json" for o in sorted(set(self.offline) | set(self.onpolicy))]
+        """The Gram summaries the study computes: every offline, on-policy and cross-object
+        object's, the chordal kernel's where it is compared, the wider grid's bandwidths'."""
+        learned = set(self.offline) | set(self.onpolicy) | set(self.across)
+        grams = [f"{RESULTS}/{o}/gram.json" for o in sorted(learned)]
         chordal = (
             [f"{RESULTS}/{o}/gram_chordal.json" for o in self.offline] if self.kernel_models else []
         )
