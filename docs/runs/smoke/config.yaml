@@ -39,9 +39,11 @@ study:
     ssklr: {epsilon: [10.0, 0.1], n_neighbors: [1, 10], unlabeled_weight: [0.3, 1.0]}
   replicates: 2                  # the main study and one more (klr and ssklr)
   across_objects: [table_tennis_paddle, watering_can]   # the cross-object summary
-onpolicy:
-  objects: [watering_can]
+onpolicy:                        # on the offline object: the SLURM test's second run needs no other
+  objects: [table_tennis_paddle]
   params: {initial_per_class: 3, queries: 4, disagreements: 4, seeds: 2, challenger: diverse_b2}
+engines:                         # both objects (the default: the offline and on-policy ones)
+  objects: [table_tennis_paddle, watering_can]
 solver_check:
   unlabeled: 100
   realizations: -1

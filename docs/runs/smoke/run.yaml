@@ -1,7 +1,5 @@
 config: tests/smoke.yaml
-commit: b0be356
+commit: 00276f8
 command: snakemake --cores 2 --configfile tests/smoke.yaml
-wall_s: 216
-cpu_s: 380
-note: a fresh clone on the 2-core machine; renderings of the documents (about 30 CPU-seconds)
-  ran beside it
+wall_s: 215
+cpu_s: 417
