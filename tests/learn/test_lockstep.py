@@ -121,8 +121,8 @@ def test_curves_in_lockstep_query_the_same_grasps(problem):
 def test_random_curves_recorded_at_checkpoints_are_those_rows_of_the_full_curves(problem):
     gram, y, labeled, unlabeled, test = problem
     shared = SharedUnlabeled(gram, unlabeled, labeled, test)
-    realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=2, n_initial=4, seed=1)
-    pairs = [(r, "random") for r in realizations]
+    realizations = make_realizations(y[labeled], n_folds=2, n_train_sets=1, n_initial=4, seed=1)
+    pairs = [(r, "random") for r in realizations]  # two curves in one lockstep
     args = (gram, labeled, y[labeled], pairs, 8, 5, unlabeled, (test, y[test]))
     full = learning_curves(lambda: SSKLR(1e-3, 20), *args, shared=shared)
     some = learning_curves(lambda: SSKLR(1e-3, 20), *args, record_steps=[0, 5, 8], shared=shared)
