@@ -3,7 +3,6 @@ the report, recordings that verify; then that removing an intermediate plans onl
 
 import json
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from runner import ROOT, snakemake
+from runner import ROOT, put_back, snakemake
 
 from graspstudy.study.config import checked_config
 from graspstudy.study.plan import StudyPlan
@@ -22,6 +21,7 @@ from graspstudy.study.plan import StudyPlan
 pytestmark = [pytest.mark.workflow, pytest.mark.xdist_group("smoke_study")]
 
 SMOKE = str(ROOT / "tests" / "smoke.yaml")
+SMOKE_CONFIG = yaml.safe_load(Path(SMOKE).read_text())
 PNG = b"\x89PNG\r\n\x1a\n"
 # the smoke config's strategies beyond the paper: study.query_strategies, study.batch_strategies
 NEW_STRATEGIES = {"density", "diverse_b2"}
@@ -80,7 +80,7 @@ def test_every_output_exists_and_is_well_formed(study):
     # a row per curve the plan runs (main, chordal, the soft-label ablation), and the two
     # constant predictors of each offline object
     schema = ROOT / "workflow" / "schemas" / "config.schema.yaml"
-    plan = StudyPlan(checked_config(yaml.safe_load(Path(SMOKE).read_text()), schema))
+    plan = StudyPlan(checked_config(SMOKE_CONFIG, schema))
     assert len(summary) == len(plan.study_curves()) + 2 * len(plan.offline)
     # every file the plan names as a target is what the run made
     missing = [
@@ -303,7 +303,7 @@ def test_the_comparisons_across_objects_are_per_object_and_pooled(study):
     assert "across 2 library objects, ssklr - klr (random)" in findings
     learnability = pd.read_csv(results / "learnability.csv")
     assert list(learnability["object"]) == ["table_tennis_paddle", "watering_can"]
-    count = yaml.safe_load(Path(SMOKE).read_text())["hypotheses"]["count"]
+    count = SMOKE_CONFIG["hypotheses"]["count"]
     assert (learnability["labeled"] == count).all()
     assert (learnability["held_share"] * count).round().eq(learnability["held"]).all()
 
@@ -507,13 +507,19 @@ def test_removing_an_intermediate_plans_only_what_depends_on_it(study, tmp_path)
     # one model's selection: its curves (its family's one job, no merge) and what reads the
     # summary
     selection = study / "results" / "table_tennis_paddle" / "selection" / "labelspreading_knn.json"
-    kept = shutil.copy2(selection, tmp_path)
-    selection.unlink()
-    planned = _planned_rules(study)
-    assert {"select", "curves_labelspreading_knn", "aggregate", "paper_figures"} <= planned
-    assert not planned & {"curves_klr", "curves_ssklr", "curves_part"}
-    assert not planned & {"label_chunk", "gram", "hypotheses", "descriptors", "dataset", "curves"}
+    with put_back(selection, tmp_path):
+        selection.unlink()
+        planned = _planned_rules(study)
+        assert {"select", "curves_labelspreading_knn", "aggregate", "paper_figures"} <= planned
+        assert not planned & {"curves_klr", "curves_ssklr", "curves_part"}
+        assert not planned & {
+            "label_chunk",
+            "gram",
+            "hypotheses",
+            "descriptors",
+            "dataset",
+            "curves",
+        }
     # the same file back, with its time: nothing left to do (the rerun itself is the
     # selection and summary jobs the full run has already run)
-    shutil.copy2(kept, selection)
     assert _planned_rules(study) == set()

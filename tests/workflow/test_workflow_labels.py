@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from runner import snakemake
+from runner import put_back, snakemake
 
 from graspstudy.sim.trial import OUTCOMES, RESULT_COLUMNS
 
@@ -84,12 +84,11 @@ def test_an_edited_hand_file_replans_its_labels(tmp_path):
     run = snakemake(tmp_path, target, "--configfile", str(config))
     assert run.returncode == 0, run.stderr[-3000:]
     assert not planned()
-    kept = shutil.copy2(hand / "mine.yaml", tmp_path)
-    raw = yaml.safe_load((hand / "mine.yaml").read_text())
-    raw["close"]["drive"]["effort"] = 7.0
-    (hand / "mine.yaml").write_text(yaml.safe_dump(raw))
-    assert planned()  # the description is an input of the simulating rules
-    shutil.copy2(kept, hand / "mine.yaml")  # as it was, with its time: nothing to do
-    assert not planned()
+    with put_back(hand / "mine.yaml", tmp_path) as description:
+        raw = yaml.safe_load(description.read_text())
+        raw["close"]["drive"]["effort"] = 7.0
+        description.write_text(yaml.safe_dump(raw))
+        assert planned()  # the description is an input of the simulating rules
+    assert not planned()  # as it was, with its time: nothing to do
     (hand / franka.urdf.name).write_text((hand / franka.urdf.name).read_text() + "\n")
     assert planned()  # and so is its URDF
