@@ -67,7 +67,7 @@ def explain(results: Path, config: dict) -> pd.DataFrame:
             body = trial.scene.body
             centre = (body.entity_pose * body.cmass_local_pose).p
             end_quality = ferrari_canny(
-                *trial.scene.contact_forces(), trial.mu, centre, obj.size_about_centre()
+                *trial.scene.contact_forces(), centre, obj.size_about_centre()
             )
             trace = trial.trace
             times = np.array(trace.times)

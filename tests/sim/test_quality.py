@@ -130,11 +130,30 @@ def test_the_tangents_turn_with_the_contacts():
 def test_repeated_contacts_count_once():
     points = np.array([[0.0, 0, 0], [0, 0, 0], [1, 0, 0]])
     normals = np.array([[0.0, 0, 1], [0, 0, 1], [0, 0, 1]])
-    kept, kept_normals = distinct_contacts(points, normals)
+    kept, kept_normals, kept_mu = distinct_contacts(points, normals, [0.3, 0.3, 0.6])
     np.testing.assert_array_equal(kept, points[[0, 2]])
     np.testing.assert_array_equal(kept_normals, normals[[0, 2]])
+    np.testing.assert_array_equal(kept_mu, [0.3, 0.6])  # each contact keeps its friction
     # the same point with another normal is another contact (two faces meeting there)
-    assert len(distinct_contacts(points[:2], [[0, 0, 1.0], [1.0, 0, 0]])[0]) == 2
+    assert len(distinct_contacts(points[:2], [[0, 0, 1.0], [1.0, 0, 0]], 0.5)[0]) == 2
+
+
+def test_each_contact_has_its_own_friction_a_palm_contact_the_palms():
+    """A two-finger pinch against the palm (pads mu 0.65, the palm 0.4): every cone with the
+    smaller coefficient lies inside the larger one's (n is the mean of a cone's edges), so
+    the palm's own friction gives an epsilon between all-palm and all-pad, and the
+    coefficient goes with its contact."""
+    pinch = np.array([[0.02, 0.0, 0.0], [-0.02, 0.0, 0.0], [0.0, -0.03, 0.0]])
+    normals = np.array([[-1.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0]])
+    centre, scale = np.array([0.0, 0.0, 0.005]), 0.05
+    pad, palm = 0.65, 0.4
+    epsilon = lambda mu: ferrari_canny(pinch, normals, mu, centre, scale)  # noqa: E731
+    mixed = epsilon([pad, pad, palm])
+    assert epsilon(palm) < mixed < epsilon(pad)
+    assert epsilon([pad, pad, pad]) == epsilon(pad)
+    assert epsilon([palm, pad, pad]) != pytest.approx(mixed)  # not the palm's coefficient
+    with pytest.raises(ValueError, match="one per contact"):
+        epsilon([pad, palm])
 
 
 def test_quality_does_not_depend_on_the_frame_of_synthetic_contacts():
@@ -161,6 +180,7 @@ def test_quality_does_not_depend_on_the_frame_of_simulated_contacts(monkeypatch)
     contact_sets = []
 
     def capture(points, normals, mu, centre, scale):
+        assert np.shape(mu) == (len(points),)  # the engine's friction, contact by contact
         contact_sets.append((np.array(points), np.array(normals), mu, np.array(centre), scale))
         return ferrari_canny(points, normals, mu, centre, scale)
 

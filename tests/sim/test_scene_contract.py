@@ -96,10 +96,12 @@ def test_closing_on_the_box_senses_the_fingers_pushing_into_it(box, params):
     assert {scene.links["f3_proximal_link"], scene.links["f3_distal_link"]} & {
         link for link, _ in scene.object_contacts()
     }
-    points, normals = scene.contact_forces()
+    points, normals, friction = scene.contact_forces()
     np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-5)
     # each finger pushes the box towards its centre: the normal points from the point inwards
     assert np.all(np.einsum("ij,ij->i", normals, -points) > 0)
+    # the pads' friction with the box's, as the engine applies it (the mean of the two)
+    np.testing.assert_allclose(friction, (params["finger_friction"] + box.friction) / 2, 1e-6)
     # a stalled finger's limit narrowed: it cannot be pushed open past it
     name = PROXIMAL_JOINTS[0]
     value = float(scene.qpos()[scene.index[name]])
@@ -109,6 +111,25 @@ def test_closing_on_the_box_senses_the_fingers_pushing_into_it(box, params):
     for _ in range(round(0.3 / scene.dt)):
         scene.step()
     assert scene.qpos()[scene.index[name]] > value - 0.02
+
+
+def test_the_palm_pressing_on_a_peg_has_the_palms_friction(params):
+    """A 1 cm peg whose end the palm presses between the knuckles (which stand proud of the
+    palm and carry the pads' material in PhysX): its contacts have the palm's friction."""
+    peg = make_object("box", extents=(0.01, 0.01, 0.05))
+    # the palm stops 2 mm inside the peg's near end (grasp_depth behind the tool frame)
+    depth = params["hand"].grasp_depth - 0.025 + 0.002
+    scene = open_scene(peg, np.array([0, -0.015, depth, 1, 0, 0, 0]), params)
+    scene.target[scene.index["wrist_z"]] = 0.0
+    scene.apply_targets(["wrist_z"])
+    for _ in range(round(0.5 / scene.dt)):
+        scene.step()
+    assert {scene.part_of[link] for link, _ in scene.object_contacts()} == {"palm"}
+    assert {scene.links["palm"]} == {link for link, _ in scene.object_contacts()}
+    points, _, friction = scene.contact_forces()
+    # the palm: PhysX's default material (0.3), and MuJoCo's palm as SAPIEN's
+    assert len(points) >= 3
+    np.testing.assert_allclose(friction, (0.3 + peg.friction) / 2, rtol=1e-6)
 
 
 def test_the_schemas_engines_are_the_registrys():

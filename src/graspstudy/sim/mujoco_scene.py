@@ -30,7 +30,14 @@ import numpy as np
 
 from ..base.params import Range, shown, with_defaults
 from .hand import WRIST_GAINS, WRIST_JOINTS, check_loaded, collision_urdf
-from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, frame_points, pose_row
+from .scene import (
+    CONTACT_SEPARATION,
+    STABILITY_PERIOD,
+    Unstable,
+    frame_points,
+    pose_row,
+    sorted_contacts,
+)
 
 # The `simulation.mujoco` block: MuJoCo's own settings (docs/robot.md, "The second engine: MuJoCo").
 MUJOCO_DEFAULTS = {
@@ -373,17 +380,16 @@ class MujocoScene:
         return frozenset(parts), points
 
     def contact_forces(self):
-        """(points, unit normals): MuJoCo's contact normal points from the pair's first geom
-        to its second."""
-        points, normals = [], []
+        """(points, unit normals, friction coefficients): MuJoCo's contact normal points
+        from the pair's first geom to its second; its sliding coefficient is the pair's
+        (the larger of the two geoms', which ``_reset_model`` makes the hand part's)."""
+        points, normals, friction = [], [], []
         contact = self.data.contact
         for _, indices, sign in self._object_contact_pairs():
             points.extend(contact.pos[indices])
             normals.extend(sign * contact.frame[indices, :3])
-        points = np.array(points, dtype=float).reshape(-1, 3)
-        normals = np.array(normals, dtype=float).reshape(-1, 3)
-        order = np.lexsort(np.column_stack([points, normals]).T[::-1])
-        return points[order], normals[order]
+            friction.extend(contact.friction[indices, 0])
+        return sorted_contacts(points, normals, friction)
 
     def _pose(self, body):
         self._sync()

@@ -5,6 +5,7 @@ ball about the origin inside the convex hull of the contacts' primitive wrenches
 and Canny 1992, the L1 form that GraspIt! reports): each contact's friction cone is
 linearised by ``edges`` unit-normal forces (8, an octagonal pyramid;
 ``benchmarks/bench_ferrari_canny.py`` compares 4 to 32) ``f = n + mu (cos t u + sin t v)``,
+``mu`` the contact's own coefficient (a palm contact's is the palm material's, not a pad's),
 each with its torque about the centre of mass divided by the object's size (its largest
 distance from the centre of mass), so forces and torques are comparable. quality is 0 when
 the origin is not strictly inside the hull: no force closure.
@@ -62,22 +63,34 @@ def tangent_basis(points, normals, centre) -> tuple[np.ndarray, np.ndarray]:
     return u, np.cross(normals, u)
 
 
-def distinct_contacts(points, normals) -> tuple[np.ndarray, np.ndarray]:
-    """The contacts with repeats left out (the first of each kept): PhysX reports some
-    points twice, and a repeated wrench adds nothing to the hull but makes qhull's facets
-    degenerate."""
+def contact_friction(mu, k) -> np.ndarray:
+    """Each of ``k`` contacts' Coulomb coefficient: ``mu`` is one for all or one a contact
+    (a palm's material is not a finger pad's)."""
+    mu = np.asarray(mu, dtype=float)
+    if mu.ndim and mu.shape != (k,):
+        raise ValueError(f"friction: one coefficient or one per contact ({k}), got {mu.shape}")
+    return np.broadcast_to(mu, (k,))
+
+
+def distinct_contacts(points, normals, mu) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The contacts (points, normals, friction coefficients) with repeats left out (the
+    first of each kept): PhysX reports some points twice, and a repeated wrench adds nothing
+    to the hull but makes qhull's facets degenerate."""
     points, normals = np.asarray(points, dtype=float), np.asarray(normals, dtype=float)
+    mu = contact_friction(mu, len(points))
     near = lambda x: np.linalg.norm(x[:, None] - x[None], axis=2) < SAME_CONTACT  # noqa: E731
     repeat = np.tril(near(points) & near(normals), -1).any(axis=1)
-    return points[~repeat], normals[~repeat]
+    return points[~repeat], normals[~repeat], mu[~repeat]
 
 
 def primitive_wrenches(points, normals, mu, centre, scale, edges=CONE_EDGES) -> np.ndarray:
     """(k * edges, 6) wrenches [force, torque / scale] of the linearised friction cones at
-    contact ``points`` with inward unit ``normals`` (the direction the hand pushes)."""
+    contact ``points`` with inward unit ``normals`` (the direction the hand pushes) and
+    Coulomb coefficient ``mu`` (one for all, or one a contact)."""
     points = np.asarray(points, dtype=float).reshape(-1, 3)
     normals = np.asarray(normals, dtype=float).reshape(-1, 3)
     normals = normals / np.linalg.norm(normals, axis=1, keepdims=True)
+    mu = contact_friction(mu, len(points))[:, None, None]
     u, v = tangent_basis(points, normals, centre)
     angles = 2 * np.pi * np.arange(edges) / edges
     forces = (
@@ -113,12 +126,14 @@ def hull_ball_radius(wrenches) -> float:
 
 
 def ferrari_canny(points, normals, mu, centre, scale, edges=CONE_EDGES) -> float:
-    """The Ferrari-Canny quality of point contacts with Coulomb friction ``mu`` (see the
-    module docstring)."""
+    """The Ferrari-Canny quality of point contacts with Coulomb friction ``mu`` (one for
+    all, or one a contact: the coefficient its pair of materials has; see the module
+    docstring)."""
     if len(points) == 0:
         return 0.0
-    points, normals = distinct_contacts(
+    points, normals, mu = distinct_contacts(
         np.asarray(points, dtype=float).reshape(-1, 3),
         np.asarray(normals, dtype=float).reshape(-1, 3),
+        mu,
     )
     return hull_ball_radius(primitive_wrenches(points, normals, mu, centre, scale, edges))

@@ -11,7 +11,14 @@ from operator import itemgetter
 import numpy as np
 
 from .hand import WRIST_GAINS, WRIST_JOINTS, check_loaded, collision_urdf
-from .scene import CONTACT_SEPARATION, STABILITY_PERIOD, Unstable, frame_points, pose_row
+from .scene import (
+    CONTACT_SEPARATION,
+    STABILITY_PERIOD,
+    Unstable,
+    frame_points,
+    pose_row,
+    sorted_contacts,
+)
 
 ZERO_TORQUE = np.zeros(3, dtype=np.float32)
 
@@ -199,8 +206,9 @@ class SapienScene:
     # --- sensing ------------------------------------------------------------------------
 
     def _object_contact_pairs(self):
-        """(hand link component, its contact points within ``CONTACT_SEPARATION``, +1 if the
-        object is the pair's first body else -1) for each link touching the object."""
+        """(the PhysX contact, hand link component, its contact points within
+        ``CONTACT_SEPARATION``, +1 if the object is the pair's first body else -1) for each
+        link touching the object."""
         body, part_of = self.body, self.part_of
         for contact in self.system.get_contacts():
             a, b = contact.bodies
@@ -209,12 +217,12 @@ class SapienScene:
                 continue
             touching = [pt for pt in contact.points if pt.separation < CONTACT_SEPARATION]
             if touching:
-                yield other, touching, 1.0 if a is body else -1.0
+                yield contact, other, touching, 1.0 if a is body else -1.0
 
     def object_contacts(self):
         """(hand link component, its contact points within ``CONTACT_SEPARATION``) for each
         link touching the object."""
-        for other, touching, _ in self._object_contact_pairs():
+        for _, other, touching, _ in self._object_contact_pairs():
             yield other, touching
 
     def touching(self) -> bool:
@@ -229,19 +237,19 @@ class SapienScene:
         return frozenset(parts), points
 
     def contact_forces(self):
-        """(points, unit normals) of the hand's contacts on the object, in the world, each
-        normal the direction the hand pushes the object (PhysX's normal points the way its
-        first shape must move to leave the second)."""
-        points, normals = [], []
-        for _, touching, sign in self._object_contact_pairs():
+        """(points, unit normals, friction coefficients) of the hand's contacts on the
+        object, in the world, each normal the direction the hand pushes the object (PhysX's
+        normal points the way its first shape must move to leave the second), each
+        coefficient the one PhysX applies to the pair: the mean of its two shapes'
+        materials (PhysX's default combine mode; static and dynamic are equal here)."""
+        points, normals, friction = [], [], []
+        for contact, _, touching, sign in self._object_contact_pairs():
+            mu = np.mean([shape.physical_material.static_friction for shape in contact.shapes])
             for pt in touching:
                 points.append(pt.position)
                 normals.append(sign * np.asarray(pt.normal, dtype=float))
-        points = np.array(points, dtype=float).reshape(-1, 3)
-        normals = np.array(normals, dtype=float).reshape(-1, 3)
-        # PhysX lists contacts in no fixed order: sorted, a hull of them is computed alike
-        order = np.lexsort(np.column_stack([points, normals]).T[::-1])
-        return points[order], normals[order]
+                friction.append(mu)
+        return sorted_contacts(points, normals, friction)
 
     def hand_frame(self):
         """The tool frame's pose in the world (the grasp frame, moved with the hand)."""

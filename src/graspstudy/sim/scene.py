@@ -71,8 +71,10 @@ class GraspScene(Protocol):
         """(frozenset of the touching hand parts, the Barrett's f1, f2, f3, palm; contacts)."""
 
     def contact_forces(self) -> tuple:
-        """(points, unit normals) of the hand's contacts on the object in the world, each
-        normal the direction the hand pushes the object, sorted."""
+        """(points, unit normals, friction coefficients) of the hand's contacts on the
+        object in the world, each normal the direction the hand pushes the object, each
+        coefficient the one the engine applies to that pair of materials (a palm contact's
+        is not a pad's), sorted (``sorted_contacts``)."""
 
     def hand_rotation(self) -> np.ndarray:
         """3 x 3: the tool frame's axes in the world now."""
@@ -94,6 +96,17 @@ class GraspScene(Protocol):
 
 def pose_row(position, quaternion) -> np.ndarray:
     return np.concatenate([position, quaternion])  # x, y, z, qw, qx, qy, qz
+
+
+def sorted_contacts(points, normals, friction) -> tuple:
+    """Contacts as float arrays (k x 3, k x 3, k) in lexicographic order of point and
+    normal: an engine lists them in no fixed order, and a hull of them is then computed
+    alike in every run."""
+    points = np.array(points, dtype=float).reshape(-1, 3)
+    normals = np.array(normals, dtype=float).reshape(-1, 3)
+    friction = np.array(friction, dtype=float).reshape(-1)
+    order = np.lexsort(np.column_stack([points, normals]).T[::-1])
+    return points[order], normals[order], friction[order]
 
 
 def frame_points(points) -> np.ndarray:

@@ -220,8 +220,6 @@ class GraspTrial:
         per_step = params["timestep"] / self.scene.dt
         self.record_every = max(1, round(int(params["record_every"]) * per_step))
         self.monitor_every = max(1, round(MONITOR_PERIOD * per_step))
-        # for quality: the friction PhysX applies, the mean of the two materials'
-        self.mu = (params["finger_friction"] + obj.friction) / 2
 
     def run(self) -> dict:
         trace = self.trace
@@ -432,11 +430,12 @@ class GraspTrial:
             trace.displacement, trace.rotation = motion
 
     def _ferrari_canny(self) -> float:
-        """The Ferrari-Canny quality of the contacts now; the object is still where it started,
-        so world and object frame agree (torques about its centre of mass over its size)."""
+        """The Ferrari-Canny quality of the contacts now, each with the friction the engine
+        applies to it; the object is still where it started, so world and object frame agree
+        (torques about its centre of mass over its size)."""
         obj = self.obj
         centre = obj.principal_inertia()[1]
-        return ferrari_canny(*self.scene.contact_forces(), self.mu, centre, obj.size_about_centre())
+        return ferrari_canny(*self.scene.contact_forces(), centre, obj.size_about_centre())
 
     def _hold(self, lift, dropped) -> bool:
         """Gravity along each of the six axis directions of the hand frame in turn, while
