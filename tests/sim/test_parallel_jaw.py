@@ -12,7 +12,7 @@ from scipy.spatial.transform import Rotation
 from graspstudy import make_object, simulate_grasps
 from graspstudy.sim.engines import ENGINES, configure_engine, open_scene
 from graspstudy.sim.hand import WRIST_JOINTS, hand_of
-from graspstudy.sim.trial import check_sim_params, robust_success
+from graspstudy.sim.trial import GraspTrial, check_sim_params, robust_success
 
 FRANKA = {"hand": {"name": "franka_hand"}}
 FROM_BELOW = [1.0, 0.0, 0.0, 0.0]
@@ -55,6 +55,43 @@ def test_a_centred_grasp_on_a_small_box_holds_between_both_jaws(box, engine):
     assert (result["contact_links"] == 2).all()  # the two jaws, not the hand's body
     assert (result["ferrari_canny"] > 0).all()  # two opposing pads with friction: force closure
     assert (result["displacement"] < 0.02).all()
+
+
+def test_the_coupled_jaws_close_as_one_and_centre_the_hand_on_an_off_centre_box(box, engine):
+    """One motor drives both jaws (close.coupled): on a box 15 mm off the tool frame's
+    closing axis the jaw that touches first cannot close on alone; it presses the
+    compliant wrist aside until the other jaw arrives, and the two stay equal."""
+    params = check_sim_params({"engine": engine, **FRANKA})
+    configure_engine(params)
+    assert params["hand"].coupled
+    off = 0.015
+    pose = np.array([0, off, 0, *FROM_BELOW])
+    trial = GraspTrial(box, pose, params, np.random.default_rng(0), record=True)
+    result = trial.run()
+    joints = np.array(trial.trace.joints)
+    assert result["outcome"] == "held" and result["contact_links"] == 2
+    # m: the jaws as one (independent jaws part by the whole offset; MuJoCo's soft contacts
+    # and constraint let them part by up to 2 mm as they land, PhysX's by 0.2)
+    assert np.abs(joints[:, 0] - joints[:, 1]).max() < 2e-3
+    # the wrist gave way by about the offset while the jaws closed on the box
+    wrist_y = trial.scene.qpos()[trial.scene.index["wrist_y"]]
+    assert abs(wrist_y) == pytest.approx(off, abs=0.005)
+
+
+def test_coupled_fingers_need_one_stroke(tmp_path):
+    import yaml
+
+    franka = hand_of(FRANKA["hand"])
+    raw = yaml.safe_load(franka.description.read_text())
+    (tmp_path / "franka_hand.urdf").write_text(franka.urdf.read_text())
+    raw["fingers"][1]["closed"] = 0.03
+    (tmp_path / "uneven.yaml").write_text(yaml.safe_dump(raw))
+    with pytest.raises(ValueError, match="coupled fingers have one stroke"):
+        hand_of({"file": str(tmp_path / "uneven.yaml")})
+    raw["close"]["coupled"] = "yes"
+    (tmp_path / "uneven.yaml").write_text(yaml.safe_dump(raw))
+    with pytest.raises(ValueError, match="close.coupled must be true or false"):
+        hand_of({"file": str(tmp_path / "uneven.yaml")})
 
 
 def test_objects_the_jaws_miss_cannot_straddle_or_start_inside_fail(box, engine):

@@ -128,6 +128,9 @@ class Hand:
     stall_velocity: float
     on_stall: str
     backdrivable: bool
+    # the closing joints move as one (one motor through a transmission, the Franka Hand's):
+    # each engine constrains them equal, and they share one command
+    coupled: bool = False
 
     @property
     def files(self) -> tuple:
@@ -328,6 +331,9 @@ def _parse(raw, path) -> Hand:
         raise ValueError(
             f"{path}: close.backdrivable must be true or false, got {shown(backdrivable)}"
         )
+    coupled = close.get("coupled", False)
+    if not isinstance(coupled, bool):
+        raise ValueError(f"{path}: close.coupled must be true or false, got {shown(coupled)}")
     specs = need(raw, "fingers")
     if not isinstance(specs, list):
         raise ValueError(f"{path}: fingers must be a list, got {shown(specs)}")
@@ -360,6 +366,8 @@ def _parse(raw, path) -> Hand:
         fingers[0].follower and len({f.follower_closed / f.closed for f in fingers}) > 1
     ):
         raise ValueError(f"{path}: fingers: every finger has a follower or none, at one ratio")
+    if coupled and (len({f.closed for f in fingers}) > 1 or fingers[0].follower):
+        raise ValueError(f"{path}: close.coupled: coupled fingers have one stroke and no follower")
     driven = (
         preshape_joints
         + tuple(f.joint for f in fingers)
@@ -405,6 +413,7 @@ def _parse(raw, path) -> Hand:
         stall_velocity=number(close, "stall_velocity", "close."),
         on_stall=on_stall,
         backdrivable=backdrivable,
+        coupled=coupled,
     )
 
 

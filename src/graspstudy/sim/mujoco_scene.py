@@ -168,6 +168,16 @@ def build_model(obj, params):
         actuator.set_to_position(kp=kp, kv=kv)
         actuator.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
         actuator.forcerange = [-limit, limit]
+    if hand.coupled:  # one motor: every closing joint held equal to the first
+        first, *others = hand.closing_joints
+        for other in others:
+            equality = spec.add_equality(type=mujoco.mjtEq.mjEQ_JOINT, name1=other, name2=first)
+            polynomial = np.zeros(len(equality.data))  # q_other = 0 + 1 q_first
+            polynomial[1] = 1.0
+            equality.data = polynomial
+            # as stiff as contacts; MuJoCo's default impedance (at the contacts' own the jaws
+            # chatter on a box they squeeze between them)
+            equality.solref = s["solref"]
     body = spec.worldbody.add_body(name=OBJECT_NAME)
     body.add_freejoint()
     mass, com, axes, moments = obj.principal_inertia()

@@ -21,6 +21,13 @@ from .scene import (
 )
 
 ZERO_TORQUE = np.zeros(3, dtype=np.float32)
+# a coupled hand's joints (hand.coupled) are held equal by a fixed tendon this stiff (N/m,
+# N s/m along q_first - q_other), solved with at least this many position iterations: at
+# PhysX's 8 the 70 N Franka jaws, one pressed on an object 2 cm off-centre, part by 2.6 mm,
+# at 32 by 0.15 mm (tests/sim/test_parallel_jaw.py holds it)
+TENDON_STIFFNESS = 1e7
+TENDON_DAMPING = 100.0
+COUPLED_ITERATIONS = 32
 
 
 @lru_cache(maxsize=4)
@@ -136,7 +143,11 @@ class SapienScene:
             link.disable_gravity = True
             if link.name in part_of:
                 self.part_of[link] = part_of[link.name]
-        hand.set_solver_position_iterations(int(self.p["solver_position_iterations"]))
+        iterations = int(self.p["solver_position_iterations"])
+        if hand_description.coupled:
+            self._couple(hand, hand_description.closing_joints)
+            iterations = max(iterations, COUPLED_ITERATIONS)
+        hand.set_solver_position_iterations(iterations)
         hand.set_solver_velocity_iterations(int(self.p["solver_velocity_iterations"]))
         self.joints = {joint.name: joint for joint in hand.active_joints}
         self.index = {joint.name: i for i, joint in enumerate(hand.active_joints)}
@@ -158,6 +169,23 @@ class SapienScene:
         self.hand = hand
         self.apply_targets(self.joints)
         return hand
+
+    @staticmethod
+    def _couple(hand, names):
+        """Hold the joints ``names`` equal: a stiff PhysX fixed tendon of length
+        q_first - q_other from their common parent link, one for each other joint."""
+        joints = {joint.name: joint for joint in hand.active_joints}
+        first, *others = (joints[name] for name in names)
+        for other in others:
+            if other.parent_link != first.parent_link:
+                raise ValueError(f"coupled joints {first.name}, {other.name}: not on one link")
+            hand.create_fixed_tendon(
+                [first.parent_link, first.child_link, other.child_link],
+                [0.0, 1.0, -1.0],
+                [0.0, 1.0, -1.0],
+                stiffness=TENDON_STIFFNESS,
+                damping=TENDON_DAMPING,
+            )
 
     def apply_targets(self, names):
         """Send the joints ``names`` their targets in ``self.target``."""

@@ -288,6 +288,7 @@ class GraspTrial:
         step_size = hand.close_speed * scene.dt
         stall_velocity = hand.stall_velocity
         breakaway = hand.on_stall == "breakaway"
+        coupled = hand.coupled
         followers = bool(hand.follower_joints)  # once: the loop below runs every step
         if followers:
             ratio = hand.follower_ratio
@@ -318,6 +319,8 @@ class GraspTrial:
                 targets = list(command)
             else:
                 targets = [pressed[k] if blocked[k] else command[k] for k in range(n)]
+            if coupled:  # one motor: a finger stalled on the object makes them all press
+                targets = [max(targets)] * n
             if followers:
                 coupled = (ratio * scene.qpos()[closing]).tolist()
                 for k in range(n):

@@ -16,9 +16,10 @@ pads: [left_finger, right_finger]  # rubber tips: simulation.finger_friction; th
 grasp_depth: 0.1034
 pregrasp_distance: 0.10
 preshape: {joints: []}
-# both fingers close from 0 (80 mm open) towards 0.04 m (closed); each is driven on its own,
-# as if the arm's compliance centred the hand on the object, which stays still until the
-# hand has closed (the real Hand couples its fingers through one motor)
+# both fingers close from 0 (80 mm open) towards 0.04 m (closed), coupled (close.coupled)
+# as the real Hand's are through its one motor: against the object, which stays still until
+# the hand has closed, a finger that touches first can only centre the hand by pushing the
+# compliant wrist aside
 fingers:
   - {part: left, joint: left_finger_joint, closed: 0.04, contact_link: left_finger}
   - {part: right, joint: right_finger_joint, closed: 0.04, contact_link: right_finger}
@@ -36,3 +37,6 @@ close:
   # the grasping force is held by the motor, not by a lock: the fingers can be pushed open
   # against it
   backdrivable: true
+  # the two jaws move as one (one motor, a rack-and-pinion transmission): each engine holds
+  # their joints equal, and a jaw stalled on the object makes both press
+  coupled: true
