@@ -4,7 +4,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from graspstudy import make_object
-from graspstudy.geometry.approach import approach_class, closing_thickness
+from graspstudy.geometry.approach import approach_class, closing_span, closing_thickness
 
 
 def _pose(position, euler):
@@ -21,6 +21,20 @@ def test_the_chord_along_the_closing_axis_is_the_wall_the_fingers_close_across()
     assert approach_class(block.mesh, [down_on_the_rim])[0] == "top"
     far = _pose([1.0, 0, 0], [0, 0, 0])
     assert np.isinf(closing_thickness(block.mesh, [far])[0])
+
+
+def test_the_closing_span_is_the_widest_chord_over_the_pads_area():
+    """A rod 6 mm thick beside the grasp centre (7 mm off along the fingers' width): the one
+    probe line passes beside it (no chord), the pads' grid meets it."""
+    rod = make_object("box", extents=(0.006, 0.03, 0.2))
+    beside = _pose([-0.007, 0, 0.1], [np.pi, 0, 0])  # +z down, closing along y, x along x
+    assert np.isinf(closing_thickness(rod.mesh, [beside])[0])
+    assert abs(closing_span(rod.mesh, [beside])[0] - 0.03) < 1e-6
+    far = _pose([1.0, 0, 0], [0, 0, 0])
+    assert np.isinf(closing_span(rod.mesh, [far])[0])
+    # a slab 2 cm thick: every line that meets it has its thickness
+    slab = make_object("box", extents=(0.2, 0.02, 0.2))
+    assert abs(closing_span(slab.mesh, [_pose([0, 0, 0.1], [np.pi, 0, 0])])[0] - 0.02) < 1e-6
 
 
 def test_the_approach_direction_classes_a_grasp_on_a_thick_object():

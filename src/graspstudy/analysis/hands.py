@@ -5,8 +5,9 @@ The unit is the grasp: every hypothesis of an object, executed once by each hand
 poses, the same trial). Shares come with their Wilson interval, the agreement on success
 with its Wilson interval and Cohen's kappa with a percentile bootstrap over the grasps (the
 engine comparison's, ``graspstudy.analysis.engines``); split by the approach class
-(``graspstudy.geometry.approach``) and by the chord of the object along the closing axis
-(``CHORDS``: what a parallel jaw's 80 mm stroke can span and the Barrett's wider reach can).
+(``graspstudy.geometry.approach``) and by the widest chord of the object along the closing
+axis over the pads' area (``closing_span``; ``CHORDS``: what a parallel jaw's 80 mm stroke
+can span and the Barrett's wider reach can).
 """
 
 from __future__ import annotations
@@ -17,7 +18,8 @@ import pandas as pd
 from ..base.names import OUTCOMES
 from .engines import engine_agreement, wilson_interval
 
-# the chord of the object across the closing axis (m): upper bounds and names
+# the widest chord of the object along the closing axis over the pads' area
+# (geometry.approach.closing_span, m): upper bounds and names
 CHORDS = ((0.015, "under 15 mm"), (0.04, "15-40 mm"), (0.08, "40-80 mm"), (np.inf, "over 80 mm"))
 COLUMNS = ("id", "success", "outcome")
 
@@ -72,7 +74,14 @@ def _percent(value, low=None, high=None) -> str:
 
 def hands_markdown(agreement: pd.DataFrame, shares: pd.DataFrame, title: str) -> str:
     """The page: per object, each hand's outcome shares and the two hands' agreement."""
-    lines = [f"# {title}", ""]
+    lines = [
+        f"# {title}",
+        "",
+        "The chord split: the widest chord of the object along the closing axis over a 3 x 3 "
+        "grid of probe lines across 18 x 18 mm about the grasp centre, the area a jaw's pad "
+        "covers (`graspstudy.geometry.approach.closing_span`); none: no line meets the object.",
+        "",
+    ]
     for name, table in agreement.groupby("object", sort=False):
         first, second = table["first"].iloc[0], table["second"].iloc[0]
         lines += [f"## {name}", "", f"| outcome | {first} | {second} |", "|---|---|---|"]
@@ -111,7 +120,7 @@ def compare_hands(names, folders, objects, seed, title):
     outcome shares and the confusion of outcomes. Runs whose hypotheses differ are refused."""
     from ..base.grasps import GRASP_COLUMNS
     from ..base.io import read_table
-    from ..geometry.approach import approach_class, closing_thickness
+    from ..geometry.approach import approach_class, closing_span
     from ..geometry.objects import GraspObject
     from .engines import engine_confusion
 
@@ -128,7 +137,7 @@ def compare_hands(names, folders, objects, seed, title):
             {
                 "id": hypotheses["id"],
                 "approach": approach_class(mesh, poses),
-                "chord": chord_class(closing_thickness(mesh, poses)),
+                "chord": chord_class(closing_span(mesh, poses)),
             }
         )
         pairs = paired_hands(

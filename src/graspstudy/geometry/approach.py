@@ -19,6 +19,9 @@ APPROACHES = ("pinch", "top", "side", "bottom")
 PINCH_THICKNESS = 0.015  # m: a wall the fingers close across, thinner than a finger pad
 PINCH_PROBE = 0.005  # m inside the grasp centre along the approach, where the chord is cut
 REACH = 0.1  # m either side of the probe the chord is looked for
+# (x, z) offsets (m) of the closing span's probe lines from the grasp centre: a 3 x 3 grid
+# over 18 x 18 mm, the Franka Hand's rubber tip (18.5 mm along the approach about its TCP)
+SPAN_PROBES = tuple((x, z) for z in (-0.009, 0.0, 0.009) for x in (-0.009, 0.0, 0.009))
 
 
 def grasp_axes(poses) -> tuple[np.ndarray, np.ndarray]:
@@ -30,13 +33,15 @@ def grasp_axes(poses) -> tuple[np.ndarray, np.ndarray]:
     return matrices[:, :, 1], matrices[:, :, 2]
 
 
-def closing_thickness(mesh, poses) -> np.ndarray:
+def closing_thickness(mesh, poses, offset=(0.0, PINCH_PROBE)) -> np.ndarray:
     """The chord of ``mesh`` along each pose's closing axis through its probe point (m):
     the inside segment containing the probe, or the nearest one within ``REACH``; inf if
-    there is none."""
+    there is none. The probe lies ``offset`` (m along the grasp frame's x, the fingers'
+    width, and z, the approach) from the grasp centre."""
     rows = as_grasp_rows(poses, "poses")
     closing, approach = grasp_axes(rows)
-    probes = rows[:, :3] + PINCH_PROBE * approach
+    across = np.cross(closing, approach)  # the grasp frame's +x
+    probes = rows[:, :3] + offset[0] * across + offset[1] * approach
     # from outside the mesh, so that consecutive hits pair up as entry and exit
     start = float(np.linalg.norm(mesh.extents)) + float(np.abs(mesh.bounds).max()) + 1.0
     origins = probes - start * closing
@@ -53,6 +58,16 @@ def closing_thickness(mesh, poses) -> np.ndarray:
         if gap[nearest] <= REACH:
             thickness[ray] = float(pairs[nearest, 1] - pairs[nearest, 0])
     return thickness
+
+
+def closing_span(mesh, poses) -> np.ndarray:
+    """The widest chord of ``mesh`` along each pose's closing axis over ``SPAN_PROBES``, a
+    grid of probe lines across the area a jaw's pad covers (m; inf where no line meets the
+    object): what the fingers must straddle, where one probe line can pass beside a
+    part the pads still close on."""
+    chords = np.column_stack([closing_thickness(mesh, poses, offset) for offset in SPAN_PROBES])
+    finite = np.where(np.isfinite(chords), chords, -np.inf).max(axis=1)
+    return np.where(np.isfinite(finite), finite, np.inf)
 
 
 def approach_class(mesh, poses) -> np.ndarray:
