@@ -211,7 +211,7 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
     seen = []
     import graspstudy.study.selection as selection
 
-    original = selection.grid_errors
+    original = selection.grid_scores
 
     def spy(make_model, grid, gram_, labeled_, y_, realizations, *rest):
         seen.extend(
@@ -219,7 +219,7 @@ def test_nested_selection_never_sees_the_outer_fold(study_problem, monkeypatch):
         )
         return original(make_model, grid, gram_, labeled_, y_, realizations, *rest)
 
-    monkeypatch.setattr(selection, "grid_errors", spy)
+    monkeypatch.setattr(selection, "grid_scores", spy)
     chosen = select_model_nested(
         lambda **p: KLR(**p), paper_grid(False), gram, labeled, y, n_train_sets=1
     )
@@ -388,3 +388,23 @@ def test_curves_record_the_queried_kernel_and_the_stop_sets_agreement(study_prob
     assert np.isnan(curve.loc[0, "stop_kappa"]) and np.isnan(curve.loc[0, "queried_kernel"])
     kappas = curve["stop_kappa"].to_numpy()[1:]
     assert ((-1 <= kappas) & (kappas <= 1)).all()
+
+
+def test_log_loss_selection_passes_over_the_coin_flip_plateau(study_problem):
+    # a huge epsilon leaves every probability at 1/2 + tiny: its signs win on 0-1 error
+    # here, but its log loss is ln 2 and its Brier score 1/4; a proper score chooses a fit
+    gram, labeled, y, unlabeled = study_problem
+    realizations = make_realizations(y, n_train_sets=2)
+    grid = [{"epsilon": 1e3}, {"epsilon": 1e-2}, {"epsilon": 1e-5}]
+    make = lambda **p: KLR(**p)  # noqa: E731
+    by_error, table = select_model(make, grid, gram, labeled, y, realizations)
+    assert by_error == {"epsilon": 1e3}
+    plateau = table.iloc[0]
+    assert plateau["mean_log_loss"] == pytest.approx(np.log(2), abs=1e-4)
+    assert plateau["mean_brier"] == pytest.approx(0.25, abs=1e-4)
+    for score in ("log_loss", "brier"):
+        best, _ = select_model(make, grid, gram, labeled, y, realizations, by=score)
+        assert best == {"epsilon": 1e-2}
+        assert table[f"mean_{score}"].min() < plateau[f"mean_{score}"]
+    with pytest.raises(ValueError, match="selection score must be one of"):
+        select_model(make, grid, gram, labeled, y, realizations, by="auc")

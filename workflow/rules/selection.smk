@@ -11,6 +11,7 @@ rule select:
     params:
         protocol=protocol_args(),
         seed=stage_seed("protocol"),
+        score=STUDY["selection_score"],
     log:
         "<results>/logs/select/{object}_{model}.log",
     benchmark:
@@ -23,7 +24,8 @@ rule select:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy select {input.gram:q} {input.dataset:q} {input.labels:q} {output:q} "
-        "--model {wildcards.model:q} --seed {params.seed:q} {params.protocol:q} > {log:q} 2>&1"
+        "--model {wildcards.model:q} --seed {params.seed:q} --score {params.score:q} "
+        "{params.protocol:q} > {log:q} 2>&1"
 
 
 rule select_nested:
@@ -36,6 +38,7 @@ rule select_nested:
     params:
         protocol=protocol_args(),
         seed=stage_seed("protocol"),
+        score=STUDY["selection_score"],
     log:
         "<results>/logs/select_nested/{object}_{model}.log",
     benchmark:
@@ -48,4 +51,5 @@ rule select_nested:
         "../envs/graspstudy.yaml"
     shell:
         "graspstudy select {input.gram:q} {input.dataset:q} {input.labels:q} {output:q} --nested "
-        "--model {wildcards.model:q} --seed {params.seed:q} {params.protocol:q} > {log:q} 2>&1"
+        "--model {wildcards.model:q} --seed {params.seed:q} --score {params.score:q} "
+        "{params.protocol:q} > {log:q} 2>&1"

@@ -306,6 +306,15 @@ properties:
         description: >
           smaller unlabeled sets (nested subsets of dataset.unlabeled) on which SSKLR's curves
           are run again, for the error-against-u figure; needs ssklr under study.models
+      selection_score:
+        enum: [error, log_loss, brier]
+        default: error
+        description: >
+          the mean validation score the paper's-grid selection (and the nested one)
+          minimises at the initial step: error, the paper's 0-1 error; log_loss or brier, a
+          proper scoring rule, which an uninformative p = 1/2 everywhere does not win (the
+          selection JSON then also says what each score would choose); the wider grid is
+          chosen by error
       nested_selection:
         type: [array, "null"]
         items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}

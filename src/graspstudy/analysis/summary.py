@@ -11,7 +11,7 @@ from scipy.stats import bootstrap, t, ttest_1samp, wilcoxon
 from statsmodels.stats.multitest import multipletests
 
 from ..base.io import read_json, read_table
-from ..base.names import CHECKPOINTS, CONSTANT_PREDICTORS, MAIN_KERNEL
+from ..base.names import CHECKPOINTS, CONSTANT_PREDICTORS, MAIN_KERNEL, SCORE_COLUMNS
 from ..learn.query import PAPER_STRATEGIES
 
 METRICS = (
@@ -380,13 +380,10 @@ SELECTION_COLUMNS = (
 )
 
 
-SCORES = ("mean_error", "std_error")  # a selection grid row's scores beside its parameters
-
-
 def grid_ends(grid: list[dict]) -> dict:
     """{hyperparameter: (lowest, highest value)} of a selection ``grid``'s rows, for the
     hyperparameters with more than one value (one value has no edge)."""
-    names = {name for row in grid for name in row if name not in SCORES}
+    names = {name for row in grid for name in row if name not in SCORE_COLUMNS}
     ends = {}
     for name in names:
         values = sorted({row[name] for row in grid if name in row})
@@ -408,31 +405,37 @@ def grid_edges(selected: dict, grid: list[dict], ends: dict | None = None) -> st
     return "; ".join(edges)
 
 
-def edge_gap(selected: dict, grid: list[dict], realizations) -> float:
-    """How much an edge decides a choice at an edge of the ``grid``: the lowest mean error
-    of the grid points with no hyperparameter at an edge, minus the choice's, in standard
-    errors of the choice's mean (its ``std_error`` over ``realizations``); 0 for a choice
-    inside the grid, NaN without inner points or without the count. Below about 1 the
-    edge point's lead is within the selection's noise."""
+def edge_gap(selected: dict, grid: list[dict], realizations, score="error") -> float:
+    """How much an edge decides a choice at an edge of the ``grid``: the lowest mean
+    ``score`` (the one the selection minimised) of the grid points with no hyperparameter at
+    an edge, minus the choice's, in standard errors of the choice's mean (its spread over
+    ``realizations``); 0 for a choice inside the grid, NaN without inner points or without
+    the count. Below about 1 the edge point's lead is within the selection's noise."""
     ends = grid_ends(grid)
     if not grid_edges(selected, grid, ends):
         return 0.0
-    chosen = next(row for row in grid if all(row.get(k) == v for k, v in selected.items()))
+    chosen = chosen_row(selected, grid)
     inner = [
-        row["mean_error"]
+        row[f"mean_{score}"]
         for row in grid
         if not any(name in row and row[name] in pair for name, pair in ends.items())
     ]
-    if not inner or not realizations or not chosen["std_error"] > 0:
+    if not inner or not realizations or not chosen[f"std_{score}"] > 0:
         return float("nan")
-    standard_error = chosen["std_error"] / np.sqrt(realizations)
-    return float((min(inner) - chosen["mean_error"]) / standard_error)
+    standard_error = chosen[f"std_{score}"] / np.sqrt(realizations)
+    return float((min(inner) - chosen[f"mean_{score}"]) / standard_error)
+
+
+def chosen_row(selected: dict, grid: list[dict]) -> dict:
+    """The row of a selection ``grid`` of the ``selected`` hyperparameters."""
+    return next(row for row in grid if all(row.get(k) == v for k, v in selected.items()))
 
 
 def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
     """The summary with each model's selections (``results/{object}/selection/*.json``):
-    the paper's choice and its grid error, the nested choices and their honest error, the
-    wider grid's choice (``{model}_wide.json``) and its error.
+    the paper's choice and its validation error, the nested choices and their honest error,
+    the wider grid's choice (``{model}_wide.json``) and its error; a choice's edge gap in
+    the score its selection minimised.
     Every kernel's curves use the hyperparameters selected with the main kernel."""
     selection = {}
     for path in paths:
@@ -441,10 +444,11 @@ def add_selections(summary: pd.DataFrame, paths) -> pd.DataFrame:
         for key, prefix in (("paper", ""), ("wide", "wide_")):
             if key in data:
                 entry[f"{prefix}selected"] = json.dumps(data[key], sort_keys=True)
-                entry[f"{prefix}selection_error"] = min(row["mean_error"] for row in data["grid"])
+                chosen = chosen_row(data[key], data["grid"])
+                entry[f"{prefix}selection_error"] = chosen["mean_error"]
                 entry[f"{prefix}selected_at_edge"] = grid_edges(data[key], data["grid"])
                 entry[f"{prefix}edge_gap_se"] = edge_gap(
-                    data[key], data["grid"], data.get("realizations")
+                    data[key], data["grid"], data.get("realizations"), data.get("score", "error")
                 )
         if "nested" in data:
             entry["nested_selected"] = json.dumps(data["nested"], sort_keys=True)

@@ -29,6 +29,11 @@ CONSTANT_PREDICTORS = {"constant_training_prior": "labels", "constant_test_prior
 # the soft-label ablation's variants (graspstudy.learn.ablation)
 SOFT_LABEL_VARIANTS = ("success_flips", "failure_flips", "class_flips", "prior_corrected")
 MAIN_KERNEL = "geodesic"  # the paper's; the chordal one is the comparison
+# the validation scores a selection can minimise (study.selection_score): the paper's 0-1
+# error, and two proper scoring rules (log loss, Brier), which p = 1/2 everywhere does not win
+SELECTION_SCORES = ("error", "log_loss", "brier")
+# a selection grid row's columns beside its parameters: each score's mean and spread
+SCORE_COLUMNS = tuple(f"{stat}_{score}" for score in SELECTION_SCORES for stat in ("mean", "std"))
 
 PAPER_FIGURES = {
     # name: (metric, strategies, title)

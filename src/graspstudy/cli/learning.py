@@ -8,7 +8,7 @@ import json
 import sys
 from pathlib import Path
 
-from ..base.names import ROTATIONS, SOFT_LABEL_VARIANTS, SOLVERS
+from ..base.names import ROTATIONS, SELECTION_SCORES, SOFT_LABEL_VARIANTS, SOLVERS
 from ..learn.models import MODELS
 from .registry import (
     FIGURE,
@@ -91,15 +91,24 @@ def _gram(args) -> None:
         default=1.0,
         help="with --wide: the multiplier the Gram's bandwidths were computed with",
     ),
+    arg(
+        "--score",
+        choices=SELECTION_SCORES,
+        default="error",
+        help="the mean validation score the choice minimises: the paper's 0-1 error, or a "
+        "proper scoring rule, log loss or Brier (the wider grid: error only)",
+    ),
     *PROTOCOL,
 )
 def _select(args) -> None:
     from ..base.io import write_json
     from ..study.offline import run_selection
 
+    if args.wide is not None and args.score != "error":
+        raise ValueError("--score: the wider grid is chosen by the paper's error only")
     result = run_selection(
         _study_data(args), args.model, _protocol(args), args.seed, args.nested, args.wide,
-        args.bandwidth_scale,
+        args.bandwidth_scale, args.score,
     )  # fmt: skip
     write_json(result, args.output)
     print(f"{args.model}: {result.get('paper') or result.get('wide') or result.get('nested')}")

@@ -15,11 +15,11 @@ from .curves import learning_curves
 from .factories import model_factory, oracle_factory
 from .object_data import StudyData, realizations
 from .selection import (
+    SCORES,
     best_of_grid,
     best_over_bandwidths,
     fit_and_validate,
-    grid_errors,
-    select_model,
+    grid_scores,
     select_model_nested,
 )
 
@@ -32,13 +32,15 @@ def run_selection(
     nested: bool = False,
     wide=None,
     bandwidth_scale=1.0,
+    score="error",
 ) -> dict:
     """The paper's selection (validation error at the initial step, averaged over the
-    realizations), or with ``nested`` the honest one per fold, which never sees the
-    fold it is judged on (it needs at least 3 folds). With ``wide`` (the wider grid's
-    axes), the same protocol on the wider grid at the Gram's bandwidths (``bandwidth_scale``
-    times the paper's), under the key ``wide`` (:func:`graspstudy.study.selection.
-    best_over_bandwidths` merges the multipliers)."""
+    realizations; ``score``: or another of ``selection.SCORES``, a proper scoring rule), or
+    with ``nested`` the honest one per fold, which never sees the fold it is judged on (it
+    needs at least 3 folds). With ``wide`` (the wider grid's axes), the same protocol on the
+    wider grid at the Gram's bandwidths (``bandwidth_scale`` times the paper's), under the
+    key ``wide`` (:func:`graspstudy.study.selection.best_over_bandwidths` merges the
+    multipliers). The grid table has every score; ``choices`` what each would choose."""
     make, grid, _ = model_factory(model, data.gram, wide=wide)
     unlabeled = data.unlabeled
     shared = data.shared_for(make(**grid[0]))
@@ -46,19 +48,23 @@ def run_selection(
     if wide is not None:
         if nested:
             raise ValueError("the wider grid has the paper's selection only, not the nested one")
-        errors = grid_errors(
+        scores = grid_scores(
             make, grid, data.gram, data.labeled, data.labels, every, unlabeled, shared
         )
-        _, table = best_of_grid(grid, errors)
+        _, table = best_of_grid(grid, scores)
         best, rows = best_over_bandwidths({bandwidth_scale: table.to_dict(orient="records")})
         return {"model": model, "bandwidth_scale": float(bandwidth_scale), "wide": best,
                 "grid": rows, "realizations": len(every)}  # fmt: skip
     if not nested:
-        best, table = select_model(
+        scores = grid_scores(
             make, grid, data.gram, data.labeled, data.labels, every, unlabeled, shared
         )
-        return {"model": model, "paper": best, "grid": table.to_dict(orient="records"),
-                "realizations": len(every)}  # fmt: skip
+        best, table = best_of_grid(grid, scores, score)
+        document = {"model": model, "paper": best}
+        if score != "error":  # the paper's selection's files stay as they were
+            document["score"] = score
+            document["choices"] = {name: best_of_grid(grid, scores, name)[0] for name in SCORES}
+        return {**document, "grid": table.to_dict(orient="records"), "realizations": len(every)}
     if protocol["folds"] < 3:
         raise ValueError(f"nested selection needs at least 3 folds, got {protocol['folds']}")
     chosen = select_model_nested(
@@ -73,16 +79,18 @@ def run_selection(
         seed,
         unlabeled,
         shared,
+        score,
     )
     # the honest estimate: each outer fold judged with the choice made without it
     outer = realizations(data, protocol, seed)
     models = [make(**chosen[r.fold]) for r in outer]
     errors = fit_and_validate(
         models, data.gram, data.labeled, data.labels, outer, unlabeled, shared
-    )
+    )["error"]
     return {
         "model": model,
         "nested": {str(fold): params for fold, params in chosen.items()},
+        **({"score": score} if score != "error" else {}),
         "mean_error": float(np.mean(errors)),
         "std_error": float(np.std(errors)),
     }

@@ -9,10 +9,12 @@ import numpy as np
 import pandas as pd
 
 from ..base.grasps import as_labels
+from ..base.names import SCORE_COLUMNS, SELECTION_SCORES
 from ..learn.lockstep import fit_all, fit_groups, in_lockstep, predictors
-from ..learn.metrics import error_rate
+from ..learn.metrics import brier_score, error_rate, log_loss
 from .dataset import Realization, make_realizations
 
+SCORES = dict(zip(SELECTION_SCORES, (error_rate, log_loss, brier_score)))
 PAPER_NEIGHBORS = (10, 20, 30, 50)
 PAPER_EPSILONS = (1e-2, 1e-3, 1e-4)
 SPREADING_ALPHAS = (0.2, 0.5, 0.8)
@@ -54,7 +56,7 @@ def wide_grid(semi_supervised: bool, axes: dict | None = None) -> list[dict]:
     """The wider grid at one bandwidth (each bandwidth multiplier is its own Gram): epsilon
     for KLR; K x lambda x epsilon for SSKLR (``axes`` overrides ``WIDE_GRID``'s). Epsilon
     varies fastest, from large to small, so that each fit warm-starts from the last (see
-    :func:`grid_errors`)."""
+    :func:`grid_scores`)."""
     axes = {**WIDE_GRID["ssklr" if semi_supervised else "klr"], **(axes or {})}
     epsilons = sorted(axes["epsilon"], reverse=True)
     if not semi_supervised:
@@ -81,7 +83,7 @@ def best_over_bandwidths(selections: dict) -> tuple[dict, list[dict]]:
     errors = np.array([row["mean_error"] for row in rows])
     tied = np.flatnonzero(np.isclose(errors, errors.min(), rtol=0, atol=1e-12))
     best = rows[min(tied, key=lambda i: (rows[i]["epsilon"], i))]
-    return {k: v for k, v in best.items() if k not in ("mean_error", "std_error")}, rows
+    return {k: v for k, v in best.items() if k not in SCORE_COLUMNS}, rows
 
 
 def chosen_params(document: dict, path="selection") -> dict:
@@ -94,24 +96,27 @@ def chosen_params(document: dict, path="selection") -> dict:
     raise ValueError(f"{path}: no 'paper' or 'wide' choice in it")
 
 
-def select_model(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
+def select_model(
+    make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None, by="error"
+):
     """The paper's selection: fit each grid point on every realization's initial set and
-    pick the lowest validation error averaged over realizations (ties: first in the grid).
+    pick the lowest validation score ``by`` (one of ``SCORES``: the paper's error by
+    default) averaged over realizations (ties: first in the grid).
 
     ``make_model(**params)`` builds an unfitted model. ``shared``: the
     :class:`graspstudy.learn.lockstep.SharedUnlabeled` of ``gram`` and ``unlabeled``, to fit the
     realizations of a grid point in lockstep. Returns (best params, table).
     """
-    errors = grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled, shared)
-    return best_of_grid(grid, errors)
+    scores = grid_scores(make_model, grid, gram, labeled, y, realizations, unlabeled, shared)
+    return best_of_grid(grid, scores, by)
 
 
-def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
-    """(grid points x realizations): the validation error of each grid point fit on each
-    realization's initial set (see :func:`select_model`)."""
+def grid_scores(make_model, grid, gram, labeled, y, realizations, unlabeled=(), shared=None):
+    """{score: (grid points x realizations)}: each ``SCORES`` entry on the validation fold of
+    each grid point fit on each realization's initial set (see :func:`select_model`)."""
     labeled = np.asarray(labeled)
     y = as_labels(y, len(labeled), "y")
-    errors = np.zeros((len(grid), len(realizations)))
+    scores = {name: np.zeros((len(grid), len(realizations))) for name in SCORES}
     # each fit warm-starts from the previous one of its realization with the same soft
     # labels (the grid orders epsilon from large to small within them): the same certified
     # optimum, found in fewer iterations
@@ -120,34 +125,49 @@ def grid_errors(make_model, grid, gram, labeled, y, realizations, unlabeled=(), 
         soft = {k: v for k, v in params.items() if k != "epsilon"}
         warm = previous if soft == previous_labels else None
         models = [make_model(**params) for _ in realizations]
-        errors[i] = fit_and_validate(
-            models, gram, labeled, y, realizations, unlabeled, shared, warm
-        )
+        point = fit_and_validate(models, gram, labeled, y, realizations, unlabeled, shared, warm)
+        for name in SCORES:
+            scores[name][i] = point[name]
         previous, previous_labels = models, soft
-    return errors
+    return scores
 
 
-def best_of_grid(grid, errors):
-    """(the grid point with the lowest mean error, first on ties; the table)."""
+def check_score(by: str) -> str:
+    if by not in SCORES:
+        raise ValueError(f"selection score must be one of {', '.join(SCORES)}, got {by!r}")
+    return by
+
+
+def best_of_grid(grid, scores, by="error"):
+    """(the grid point with the lowest mean score ``by``, first on ties; the table: each
+    point's mean and spread over realizations of every score)."""
+    check_score(by)
     rows = [
-        {**params, "mean_error": float(errors[i].mean()), "std_error": float(errors[i].std())}
+        {
+            **params,
+            **{
+                f"{stat}_{name}": float(getattr(np, stat)(scores[name][i]))
+                for name in SCORES
+                for stat in ("mean", "std")
+            },
+        }
         for i, params in enumerate(grid)
     ]
     table = pd.DataFrame(rows)
-    best = grid[int(np.argmin(table["mean_error"].to_numpy()))]
+    best = grid[int(np.argmin(table[f"mean_{by}"].to_numpy()))]
     return dict(best), table
 
 
 def fit_and_validate(
     models, gram, labeled, y, realizations, unlabeled=(), shared=None, warm_starts=None
-) -> np.ndarray:
+) -> dict:
     """Fit model j on realization j's initial set (in lockstep over ``shared`` where the
-    models go in lockstep) and return each one's error on its realization's validation
-    fold."""
+    models go in lockstep) and return {score: each one's score on its realization's
+    validation fold} for every one of ``SCORES``."""
     sets = [(labeled[r.initial], y[r.initial]) for r in realizations]
     shared = shared if shared is not None and in_lockstep(models[0], unlabeled) else None
     warm_starts = warm_starts or [None] * len(models)
-    errors = np.zeros(len(models))
+    scores = {name: np.zeros(len(models)) for name in SCORES}
     for group in fit_groups(len(models), shared):  # each fit and judged in turn unless in lockstep
         fit_all(
             [models[j] for j in group],
@@ -160,8 +180,10 @@ def fit_and_validate(
         probas = predictors([models[j] for j in group], shared)
         for j, proba in zip(group, probas):
             r = realizations[j]
-            errors[j] = error_rate(y[r.validation], proba(labeled[r.validation]))
-    return errors
+            p = proba(labeled[r.validation])
+            for name, score in SCORES.items():
+                scores[name][j] = score(y[r.validation], p)
+    return scores
 
 
 def select_model_nested(
@@ -176,9 +198,11 @@ def select_model_nested(
     seed=0,
     unlabeled=(),
     shared=None,
+    by="error",
 ) -> dict[int, dict]:
     """The honest selection: for each outer fold, choose by the same protocol run inside the
-    other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen.
+    other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen;
+    each choice the lowest mean score ``by``.
 
     Returns {fold: params}.
     """
@@ -196,6 +220,9 @@ def select_model_nested(
                 Realization(r.number, r.fold, side[r.validation], side[r.initial], side[r.pool])
             )
             folds.append(fold)
-    errors = grid_errors(make_model, grid, gram, labeled, y, inner, unlabeled, shared)
+    scores = grid_scores(make_model, grid, gram, labeled, y, inner, unlabeled, shared)
     folds = np.array(folds)
-    return {fold: best_of_grid(grid, errors[:, folds == fold])[0] for fold in range(n_folds)}
+    return {
+        fold: best_of_grid(grid, {k: v[:, folds == fold] for k, v in scores.items()}, by)[0]
+        for fold in range(n_folds)
+    }
