@@ -62,6 +62,7 @@ include: "workflow/rules/wide_grid.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/onpolicy.smk"
 include: "workflow/rules/replicates.smk"
+include: "workflow/rules/wide_replicated.smk"
 
 
 rule all:

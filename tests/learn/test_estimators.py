@@ -134,3 +134,21 @@ def test_the_docstring_documents_every_parameter_and_fitted_attribute(model):
     listed = {n for line in re.findall(r"^    (\w+_(?:, \w+_)*) :", attributes, re.M)
               for n in line.split(", ")}  # fmt: skip
     assert {a for a in vars(fitted) if a.endswith("_") and not a.startswith("_")} <= listed
+
+
+def test_lambda_on_the_whole_unlabeled_term_goes_to_klr_and_on_the_soft_labels_does_not():
+    X, y, U = _problem(seed=5)
+    rows = np.vstack([X, U])
+    gram = ProjectedGram.compute(rows, *bandwidths(rows))
+    labeled, unlabeled = np.arange(len(X)), np.arange(len(X), len(rows))
+    klr = KLR(1e-2).fit_indices(gram, labeled, y).predict_proba(unlabeled)[:, 1]
+
+    def ssklr(marginal, weight):
+        model = SSKLR(1e-2, n_neighbors=10, marginal=marginal, unlabeled_weight=weight)
+        return model.fit_indices(gram, labeled, y, unlabeled).predict_proba(unlabeled)[:, 1]
+
+    np.testing.assert_allclose(ssklr("weighted", 1e-9), klr, atol=1e-6)
+    # lambda on the soft labels only: the log-partition still weighs every grasp at 1/n,
+    # the unlabeled pulled towards 1/2 and the labeled at 1/n, not 1/l: not KLR
+    assert np.abs(ssklr("paper", 1e-9) - klr).max() > 0.05
+    np.testing.assert_allclose(ssklr("weighted", 1.0), ssklr("paper", 1.0), atol=1e-10)

@@ -156,3 +156,21 @@ def test_tall_blocks_of_a_symmetric_matrix_are_gathered_exactly():
     expected = asymmetric.matrix[np.ix_(rows, cols)]
     assert not np.array_equal(gather(asymmetric.matrix, rows, cols, symmetric=True), expected)
     np.testing.assert_array_equal(asymmetric.block(rows, cols), expected)
+
+
+def test_the_two_hop_gram_is_one_kernel_step_to_every_point_and_one_on():
+    X = random_grasps(120, 3)
+    gram = ProjectedGram.compute(X, *bandwidths(X), head_size=None)
+    two_hop = gram.two_hop()
+    n = len(X)
+    i, j = 4, 77
+    expected = sum(gram.matrix[i, h] * gram.matrix[h, j] for h in range(n)) / n
+    assert two_hop.block([i], [j])[0, 0] == pytest.approx(expected, rel=1e-10)
+    # its eigenpairs are the Gram's, squared over n, largest first: the Newton preconditioner
+    V, w = two_hop.head_vectors, two_hop.head_values
+    np.testing.assert_allclose(two_hop.matrix @ V[:, :5], V[:, :5] * w[:5], atol=1e-10)
+    assert np.all(np.diff(w) <= 0) and np.min(np.linalg.eigvalsh(two_hop.matrix)) > -1e-10
+    # smoother than the kernel it hops: each point's own value is a smaller share of its row
+    assert np.mean(np.diag(two_hop.matrix) / two_hop.matrix.sum(axis=1)) < np.mean(
+        np.diag(gram.matrix) / gram.matrix.sum(axis=1)
+    )

@@ -150,3 +150,50 @@ def test_the_landscape_figure_profiles_each_axis():
     assert values.tolist() == [0.1, 1.0] and best.tolist() == [0.25, 0.2]
     assert se.tolist() == [0.01, 0.01]
     assert len(profile(grid, "n_neighbors", 16)[0]) == 0  # KLR has no K
+
+
+def _nested_part(scale, inner, params, errors):
+    folds = [0, 0, 1, 1]
+    return {
+        "model": "klr",
+        "bandwidth_scale": scale,
+        "nested": {"0": params[0], "1": params[1]},
+        "inner": {"0": inner[0], "1": inner[1]},
+        "outer": {"fold": folds, "error": errors, "log_loss": errors, "brier": errors},
+    }
+
+
+def test_the_nested_choice_over_bandwidths_judges_each_fold_by_its_own_winner():
+    from graspstudy.study.selection import nested_over_bandwidths
+
+    paper = _nested_part(1.0, [0.30, 0.20], [{"epsilon": 1}, {"epsilon": 2}], [0.4, 0.4, 0.1, 0.3])
+    wider = _nested_part(0.5, [0.25, 0.20], [{"epsilon": 3}, {"epsilon": 4}], [0.2, 0.0, 0.9, 0.9])
+    merged = nested_over_bandwidths([wider, paper])
+    # fold 0 goes to 0.5 (inner 0.25 < 0.30), fold 1 ties and goes to the paper's bandwidths
+    assert merged["nested"] == {
+        "0": {"bandwidth_scale": 0.5, "epsilon": 3},
+        "1": {"bandwidth_scale": 1.0, "epsilon": 2},
+    }
+    # judged on the winners' outer folds only: 0.2, 0.0 (fold 0 at 0.5), 0.1, 0.3 (fold 1 at 1)
+    assert merged["mean_error"] == pytest.approx(0.15)
+    assert merged["selection_score"] == pytest.approx(0.225)
+    assert merged["outer_realizations"] == 4
+
+
+def test_nested_selection_on_the_wider_grid_keeps_what_the_merge_over_bandwidths_needs():
+    from graspstudy.study.object_data import StudyData
+    from graspstudy.study.offline import run_selection
+
+    X = random_grasps(260, 8)
+    y_all = smooth_labels(X)
+    labeled = np.r_[np.flatnonzero(y_all == 1)[:24], np.flatnonzero(y_all == -1)[:24]]
+    rest = np.setdiff1d(np.arange(len(X)), labeled)
+    gram = ProjectedGram.compute(X, *bandwidths(X))
+    data = StudyData(gram, labeled, y_all[labeled], rest[:150], rest[150:], y_all[rest[150:]])
+    protocol = {"folds": 3, "train_sets": 2, "initial": 4}
+    axes = {"epsilon": [1.0, 1e-2]}
+    part = run_selection(data, "klr", protocol, 1, nested=True, wide=axes, bandwidth_scale=1.0)
+    assert part["bandwidth_scale"] == 1.0 and sorted(part["inner"]) == ["0", "1", "2"]
+    assert len(part["outer"]["error"]) == 3 * 2 and set(part["outer"]["fold"]) == {0, 1, 2}
+    plain = run_selection(data, "klr", protocol, 1, nested=True)  # the paper's grid
+    assert set(plain) == {"model", "nested", "mean_error", "std_error"}

@@ -442,3 +442,36 @@ def test_a_run_says_which_analyses_its_config_turns_on():
     own = analyses_on(checked_config({"objects": {"mug": {}}}, SCHEMA))
     assert own.startswith("graspstudy: 1 object;") and "robust labels off" in own
     assert "models klr, ssklr, selftraining;" in own and "on-policy off" in own
+
+
+def _wide_replicated():
+    config = _default()
+    for name in ("replicated", "wide_replicated"):
+        extra = yaml.safe_load((ROOT / "workflow" / "configs" / f"{name}.yaml").read_text())
+        for key, value in extra.items():
+            config[key] = {**config.get(key, {}), **value} if isinstance(value, dict) else value
+    return config
+
+
+@pytest.mark.parametrize(
+    "arm, comparison, message",
+    [
+        ({"model": "klr", "bandwidth_scale": [1], "epsilon": [1], "n_neighbors": [10]},
+         None, "arms.bad: n_neighbors is for the SSKLR models, not klr"),
+        ({"model": "ssklr", "bandwidth_scale": [1], "epsilon": [1], "n_neighbors": [10]},
+         None, "arms.bad: unlabeled_weight needs ssklr"),
+        ({"model": "ssklr", "kernel": "two_hop", "bandwidth_scale": [1], "epsilon": [1],
+          "n_neighbors": [10], "unlabeled_weight": [1]}, None, "two-hop kernel is KLR's"),
+        (None, ["ssklr", "klr_coarse"], r"comparisons\[7\]: no arm 'klr_coarse'"),
+    ],
+)  # fmt: skip
+def test_a_bad_arm_of_the_wider_grid_taken_apart_is_named(arm, comparison, message):
+    config = _wide_replicated()
+    checked_config(config, SCHEMA)  # the config as it ships is valid
+    section = config["study"]["wide_replicated"]
+    if arm:
+        section["arms"]["bad"] = arm
+    if comparison:
+        section["comparisons"].append(comparison)
+    with pytest.raises(ValueError, match=message):
+        checked_config(config, SCHEMA)

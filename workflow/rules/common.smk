@@ -278,6 +278,40 @@ def wide_choice_gram(wildcards):
     return scaled_gram(wildcards.object, scale)
 
 
+# the wider grid taken apart over replicates (workflow/rules/wide_replicated.smk): each arm's
+# model, kernel, bandwidth multipliers and axes
+ARMS = PLAN.wide_arms
+ARM_AXES = ("epsilon", "n_neighbors", "unlabeled_weight")
+
+
+def arm_gram(wildcards):
+    """The Gram of an arm at a bandwidth multiplier: the joint kernel's, or its two-hop."""
+    if ARMS[wildcards.arm].get("kernel", "joint") == "two_hop":
+        return f"<results>/{wildcards.object}/gram_twohop_x{float(wildcards.scale):g}.npz"
+    return scaled_gram(wildcards.object, wildcards.scale)
+
+
+def arm_dataset(wildcards):
+    """Replicate 0 is the main study's dataset; replicate k its own draw."""
+    if int(wildcards.rep) == 0:
+        return f"<results>/{wildcards.object}/dataset.json"
+    return f"<results>/{wildcards.object}/replicates/{wildcards.rep}/dataset.json"
+
+
+def arm_seed(wildcards):
+    """The protocol seed of the replicate: the main study's in replicate 0."""
+    if int(wildcards.rep) == 0:
+        return derive_seed(config["seed"], wildcards.object, "protocol")
+    return derive_seed(config["seed"], wildcards.object, "protocol", "replicate",
+                       int(wildcards.rep))
+
+
+def arm_axes(wildcards):
+    """The arm's grid axes as JSON for `graspstudy select --wide`."""
+    return json.dumps({k: v for k, v in ARMS[wildcards.arm].items() if k in ARM_AXES},
+                      sort_keys=True)
+
+
 # smaller unlabeled sets for SSKLR (the study's full set is the main curves)
 UNLABELED_SIZES = PLAN.unlabeled_sizes
 

@@ -34,6 +34,7 @@ use rule select as select_wide_part with:
         protocol=lambda w: protocol_args() + ["--wide", wide_axes(w.model),
                                               "--bandwidth-scale", w.scale],
         seed=stage_seed("protocol"),
+        score="error",  # the wider grid is chosen by the paper's error
     log:
         "<results>/logs/select_wide/{object}_{model}_x{scale}.log",
     benchmark:

@@ -230,8 +230,8 @@ properties:
       models:
         type: array
         items:
-          enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum, labelspreading,
-                 labelspreading_knn, gaussian_process]
+          enum: [klr, ssklr, selftraining, ssklr_consistent, ssklr_weighted, klr_sum, ssklr_sum,
+                 labelspreading, labelspreading_knn, gaussian_process]
         minItems: 1
         default: [klr, ssklr, selftraining]
       strategies:
@@ -317,7 +317,7 @@ properties:
           chosen by error
       nested_selection:
         type: [array, "null"]
-        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, ssklr_weighted, klr_sum, ssklr_sum]}
         default: null
         description: >
           models (of study.models) that also get the honest nested selection, which chooses
@@ -344,6 +344,57 @@ properties:
           the real soft labels' error rate there in the same fit; or the real soft labels with
           each class's mass scaled for the unlabeled set's true class prior (prior_corrected);
           needs ssklr under study.models
+      wide_replicated:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          beyond the paper: the wider grid taken apart over study.replicates replicates
+          (replicate 0 the main dataset): each arm chosen by nested selection over its own
+          grid and bandwidth multipliers, its honest validation scores at the initial labels
+          compared with its baseline arms', paired over replicates
+          (results/claims_wide_replicated.csv)
+        properties:
+          arms:
+            type: object
+            default: {}
+            description: >
+              name -> an arm: a model on a kernel (joint, or two_hop, K K / n over the
+              object's hypotheses) with its bandwidth multipliers and axes (epsilon; K and
+              lambda for the SSKLR models), fixed before the run
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [model, bandwidth_scale, epsilon]
+              properties:
+                model: {enum: [klr, ssklr, ssklr_weighted]}
+                kernel: {enum: [joint, two_hop], default: joint}
+                bandwidth_scale:
+                  type: array
+                  items: {type: number, exclusiveMinimum: 0}
+                  minItems: 1
+                  uniqueItems: true
+                epsilon:
+                  type: array
+                  items: {type: number, exclusiveMinimum: 0}
+                  minItems: 1
+                n_neighbors:
+                  type: array
+                  items: {type: integer, minimum: 0}
+                  minItems: 1
+                unlabeled_weight:
+                  type: array
+                  items: {type: number, exclusiveMinimum: 0}
+                  minItems: 1
+          comparisons:
+            type: array
+            default: []
+            description: "[arm, baseline arm] pairs, each judged arm minus baseline"
+            items:
+              type: array
+              items: {type: string}
+              minItems: 2
+              maxItems: 2
       replicates:
         type: integer
         minimum: 1
@@ -355,13 +406,14 @@ properties:
           headline comparisons are tested paired over replicates (results/replicates.csv)
       replicate_models:
         type: [array, "null"]
-        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
-        minItems: 1
+        items:
+          enum: [klr, ssklr, selftraining, ssklr_consistent, ssklr_weighted, klr_sum, ssklr_sum]
         uniqueItems: true
         default: null
         description: >
           the models of every replicate (each must be under study.models), with every
-          strategy of study.strategies; null: those of klr and ssklr under study.models
+          strategy of study.strategies; null: those of klr and ssklr under study.models; []:
+          no replicate curves (the replicates' datasets serve study.wide_replicated alone)
       across_objects:
         type: [array, "null"]
         items: {type: string}
@@ -375,7 +427,7 @@ properties:
           study.offline. An object here but not offline gets only these curves
       random_at_checkpoints:
         type: array
-        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum]}
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, ssklr_weighted, klr_sum]}
         uniqueItems: true
         default: []
         description: >
@@ -394,7 +446,7 @@ properties:
         properties:
           models:
             type: array
-            items: {enum: [klr, ssklr]}
+            items: {enum: [klr, ssklr, ssklr_weighted]}
             uniqueItems: true
             default: []
             description: >
@@ -446,7 +498,7 @@ properties:
                 description: lambda, the weight of the soft-labeled term (1 is the paper's)
       kernel_comparison:
         type: array
-        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, klr_sum, ssklr_sum]}
+        items: {enum: [klr, ssklr, selftraining, ssklr_consistent, ssklr_weighted, klr_sum, ssklr_sum]}
         default: [klr, ssklr]
         description: >
           models whose curves are run again with the PSD chordal kernel in place of the

@@ -42,6 +42,11 @@ from .registry import (
         default=1.0,
         help="both bandwidths times this (the wider grid's multiplier; default 1)",
     ),
+    arg(
+        "--two-hop",
+        action="store_true",
+        help="write the two-hop Gram K K / n instead (the matched-capacity control's kernel)",
+    ),
     arg("--summary", type=Path, help="also write the summary JSON here"),
 )
 def _gram(args) -> None:
@@ -58,8 +63,10 @@ def _gram(args) -> None:
         str(args.hypotheses),
         args.bandwidth_scale,
     )
+    if args.two_hop:
+        gram = gram.two_hop()
     gram.save(args.output)
-    summary = gram.summary()
+    summary = {**gram.summary(), **({"kernel": "two_hop"} if args.two_hop else {})}
     if args.bandwidth_scale != 1:
         summary["bandwidth_scale"] = args.bandwidth_scale
     if args.summary:
@@ -118,19 +125,35 @@ def _select(args) -> None:
     "select-wide",
     "one model's wider-grid choice over its selections at each bandwidth multiplier",
     arg("output", type=Path, help="selection JSON ({model}_wide.json)"),
-    arg("parts", type=Path, nargs="+", help="the model's `select --wide` JSON, one per multiplier"),
+    arg(
+        "parts",
+        type=Path,
+        nargs="+",
+        help="the model's `select --wide` JSON, one per multiplier (all `--nested`, or none)",
+    ),
 )
 def _select_wide(args) -> None:
     from ..base.io import read_json, write_json
-    from ..study.selection import best_over_bandwidths
+    from ..study.selection import best_over_bandwidths, nested_over_bandwidths
 
-    parts = [read_json(p, ("model", "bandwidth_scale", "grid")) for p in args.parts]
+    parts = [read_json(p, ("model", "bandwidth_scale")) for p in args.parts]
     models = sorted({part["model"] for part in parts})
     if len(models) != 1:
         raise ValueError(f"{args.parts[0]}: the parts are of several models: {', '.join(models)}")
     scales = [part["bandwidth_scale"] for part in parts]
     if len(set(scales)) != len(scales):
         raise ValueError(f"{args.parts[0]}: a bandwidth multiplier repeats among the parts")
+    kinds = {"nested" if "inner" in part else "paper" for part in parts}
+    if len(kinds) != 1:
+        raise ValueError(f"{args.parts[0]}: the parts mix nested and paper selections")
+    if kinds == {"nested"}:
+        document = nested_over_bandwidths(parts)
+        write_json(document, args.output)
+        print(f"{models[0]}: honest error {document['mean_error']:.4f}")
+        return
+    for path, part in zip(args.parts, parts):
+        if "grid" not in part:
+            raise ValueError(f"{path}: no 'grid' in it")
     best, rows = best_over_bandwidths({part["bandwidth_scale"]: part["grid"] for part in parts})
     document = {"model": models[0], "wide": best, "grid": rows}
     if "realizations" in parts[0]:

@@ -311,6 +311,41 @@ def _replicates(args) -> None:
 
 
 @command(
+    "wide-replicated",
+    "the wider grid taken apart over replicates: each arm's honest scores (nested selection "
+    "over its grid and bandwidths) and the arms compared paired over replicates",
+    arg("table", type=Path, help="wide_replicated.csv: one row per object, replicate and arm"),
+    arg("claims", type=Path, help="claims_wide_replicated.csv: the comparisons"),
+    arg("markdown", type=Path, help="claims_wide_replicated.md: the comparisons as a page"),
+    arg("figures", type=Path, help="folder for {object}_wide_replicated.png/pdf"),
+    arg("selections", type=Path, nargs="+", help="OBJECT/wide_replicated/REPLICATE/ARM.json"),
+    arg("--arms", type=_json, required=True, help="JSON: study.wide_replicated.arms"),
+    arg(
+        "--comparisons",
+        type=_json,
+        required=True,
+        help='JSON: [[arm, baseline], ...], e.g. [["ssklr", "klr"]]',
+    ),
+)
+def _wide_replicated(args) -> None:
+    from ..analysis.wide_replicated import arm_comparisons, arm_table, wide_replicated_markdown
+    from ..base.io import atomic_output, write_csv
+    from ..plots.wide_replicated import plot_wide_replicated
+
+    table = arm_table(args.selections, args.arms)
+    tests = arm_comparisons(table, args.comparisons)
+    write_csv(table, args.table)
+    write_csv(tests, args.claims)
+    title = "The wider grid taken apart, over replicates"
+    with atomic_output(args.markdown) as tmp:
+        tmp.write_text(wide_replicated_markdown(tests, table, title))
+    for obj in sorted(table["object"].unique()):
+        plot_wide_replicated(table, tests, obj, args.figures / f"{obj}_wide_replicated.png")
+    print(tests[["arm", "baseline", "measure", "diff", "ci_low", "ci_high", "verdict"]]
+          .to_string(index=False))  # fmt: skip
+
+
+@command(
     "objects-summary",
     "the headline comparisons per object over its replicates and pooled over the objects "
     "(random effects on the replicates): objects.csv, objects_replicates.csv beside it and "

@@ -19,7 +19,7 @@ from .row_grams import ROW_GRAMS
 from .soft_labels import soft_labels
 from .solvers import DIRECT_SIZE, newton_steps, solve
 
-MARGINALS = ("paper", "consistent")  # SSKLR's readings of p_m in eq. (3)
+MARGINALS = ("paper", "consistent", "weighted")  # SSKLR's readings of p_m in eq. (3)
 LIKELIHOODS = ("mean", "sum")  # the labeled log-likelihood: averaged (MaxEnt) or eq. (1)'s sum
 
 
@@ -332,6 +332,12 @@ class SSKLR(_KernelLogisticRegression):
       so that R = sum_i m_i [t_i s_i - log(e^s_i + e^-s_i)] - epsilon |w|^2 with the soft
       target t_i = (p_j(x_i, +1) - p_j(x_i, -1)) / m_i: a soft-label log-likelihood
       weighted by each grasp's mass (grasps without a soft label drop out).
+    - ``"weighted"``: p_m(x_i) proportional to 1 on a labeled grasp and to lambda
+      (``unlabeled_weight``) on an unlabeled one, so that lambda weighs the whole unlabeled
+      term, its soft labels and its log-partition, and lambda -> 0 is KLR; at lambda = 1 it is
+      ``"paper"``. With ``"paper"`` lambda weighs the soft labels' mass in p_j only: as
+      lambda -> 0 the log-partition still weighs every grasp at 1/n (an unlabeled one
+      pulled towards p = 1/2, a labeled one at 1/n, not KLR's 1/l), so the limit is not KLR.
 
     ``likelihood``: as for KLR; ``"sum"`` scales the whole data term by l, which is the
     mean form at epsilon / l. It is not eq. (1)'s sum in the labeled term: a labeled grasp's
@@ -339,8 +345,9 @@ class SSKLR(_KernelLogisticRegression):
     labeled mass, ``soft_labels.csv``'s mass_ratio), so scaled by l it becomes l / Z_j, not 1.
     ``rank``: as for KLR; the landmarks are then drawn from the unlabeled rows.
     ``unlabeled_weight`` (lambda): each soft-label mass of eq. (2) times lambda before the
-    joint is normalized, the weight of the soft-labeled term against the labeled one
-    (1 as printed; the wider grid's axis, ``graspstudy.study.selection.wide_grid``).
+    joint is normalized, the soft labels' weight against the labeled term (1 as printed; the
+    wider grid's axis, ``graspstudy.study.selection.wide_grid``); with ``marginal=
+    "weighted"`` the weight of the whole unlabeled term.
 
     Parameters
     ----------
@@ -450,6 +457,9 @@ class SSKLR(_KernelLogisticRegression):
         if self.marginal == "consistent":
             mass = joint.sum(axis=1)
             weights = np.concatenate([mass[l:], mass[:l]])
+        elif self.marginal == "weighted":
+            u, lam = len(unlabeled), self.unlabeled_weight
+            weights = np.r_[np.full(u, lam), np.ones(l)] / (l + lam * u)
         return train, np.concatenate([c[l:], c[:l]]), weights
 
 

@@ -261,6 +261,25 @@ class ProjectedGram:
             sigma_s, sigma_r = sigma_s * bandwidth_scale, sigma_r * bandwidth_scale
         return cls.compute(points, sigma_s, sigma_r, rotation)
 
+    def two_hop(self):
+        """The two-hop Gram K2 = K+ K+ / n over these n points: k2(x, x') = (1/n) sum_h
+        k(x, h) k(h, x'), one kernel step to every point and one on, the smoother kernel that
+        spreading labels through unlabeled grasps (SSKLR's soft labels) and fitting on them
+        amounts to. The same eigenvectors, each eigenvalue w^2 / n (PSD, none removed)."""
+        n = len(self.points)
+        matrix = self.matrix @ self.matrix / n
+        return ProjectedGram(
+            points=self.points,
+            sigma_s=self.sigma_s,
+            sigma_r=self.sigma_r,
+            rotation=self.rotation,
+            matrix=(matrix + matrix.T) / 2,
+            head_values=self.head_values**2 / n,
+            head_vectors=self.head_vectors,
+            negative_mass=0.0,
+            rank=self.rank,
+        )
+
     def summary(self) -> dict:
         """Size, kernel, bandwidths, rank and the negative spectral mass removed."""
         return {

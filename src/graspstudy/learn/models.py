@@ -103,6 +103,17 @@ for _spec in (
         solver_checked=True,
         reading=True,
     ),
+    # lambda on the whole unlabeled term (p_m of an unlabeled grasp lambda times a labeled
+    # one's), so that lambda -> 0 is KLR; ssklr's lambda weighs the soft labels' mass only
+    ModelSpec(
+        "ssklr_weighted",
+        SSKLR,
+        "SSKLR, lambda on the whole unlabeled term",
+        "#ff7f0e",
+        "ssklr",
+        options={"marginal": "weighted"},
+        wide_grid=True,
+    ),
     # eq. (1) as printed: the summed likelihood
     ModelSpec(
         "klr_sum",

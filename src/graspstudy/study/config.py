@@ -291,6 +291,7 @@ def _check_study(config: dict) -> None:
     replicate_models = study["replicate_models"]
     if (
         study["replicates"] > 1
+        and replicate_models
         and "klr" not in replicate_models
         and (len(study["strategies"]) < 2 or not replicate_models)
     ):
@@ -344,6 +345,7 @@ def _check_study(config: dict) -> None:
             f"for, the test set holds {test} (hypotheses.count - 2 dataset.per_class - "
             "dataset.unlabeled)"
         )
+    _check_wide_replicated(study)
     if not study["offline"] and not study["across_objects"]:
         return  # no offline study: its protocol does not constrain the data
     per_class, folds = dataset["per_class"], study["folds"]
@@ -364,6 +366,29 @@ def _check_study(config: dict) -> None:
             raise ValueError(
                 f"solver_check.models: {model!r} is not one of study.models ({', '.join(models)})"
             )
+
+
+def _check_wide_replicated(study: dict) -> None:
+    """The arms of study.wide_replicated: the SSKLR models with K and lambda axes, KLR with
+    epsilon only, the two-hop kernel for KLR only; comparisons of arms it has, over at least
+    two replicates."""
+    section = study["wide_replicated"]
+    arms = section["arms"]
+    for name, arm in arms.items():
+        where = f"study.wide_replicated.arms.{name}"
+        soft = arm["model"] != "klr"
+        for axis in ("n_neighbors", "unlabeled_weight"):
+            if soft != (axis in arm):
+                need = "needs" if soft else "is for the SSKLR models, not"
+                raise ValueError(f"{where}: {axis} {need} {arm['model']}")
+        if arm.get("kernel") == "two_hop" and soft:
+            raise ValueError(f"{where}: the two-hop kernel is KLR's control, not {arm['model']}'s")
+    for k, pair in enumerate(section["comparisons"]):
+        for name in pair:
+            if name not in arms:
+                raise ValueError(f"study.wide_replicated.comparisons[{k}]: no arm {name!r}")
+    if arms and study["replicates"] < 2:
+        raise ValueError("study.wide_replicated: needs study.replicates of at least 2")
 
 
 def job_memory_mb(config: dict, copies: int) -> int:

@@ -60,6 +60,8 @@ SNAPSHOT_FILES = (
     "solver_check.csv",
     "unlabeled_size.csv",
     "unlabeled_size_paired.csv",
+    "wide_replicated.csv",
+    "claims_wide_replicated.csv",
 )
 SNAPSHOT_PER_OBJECT = (
     "onpolicy.json",
@@ -81,6 +83,7 @@ SNAPSHOT_FIGURES = (
     "figures/{object}_stopping.png",
     "figures/{object}_wide_grid.png",
     "figures/{object}_replicates.png",
+    "figures/{object}_wide_replicated.png",
     "{object}/outcomes.png",
     "{object}/affordance.png",
     "{object}/onpolicy_initial.png",

@@ -20,7 +20,7 @@ from .selection import (
     best_over_bandwidths,
     fit_and_validate,
     grid_scores,
-    select_model_nested,
+    nested_choices,
 )
 
 
@@ -40,14 +40,14 @@ def run_selection(
     needs at least 3 folds). With ``wide`` (the wider grid's axes), the same protocol on the
     wider grid at the Gram's bandwidths (``bandwidth_scale`` times the paper's), under the
     key ``wide`` (:func:`graspstudy.study.selection.best_over_bandwidths` merges the
-    multipliers). The grid table has every score; ``choices`` what each would choose."""
+    multipliers), or with ``nested`` too the nested one at those bandwidths (merged by
+    :func:`graspstudy.study.selection.nested_over_bandwidths`). The grid table has every
+    score; ``choices`` what each would choose."""
     make, grid, _ = model_factory(model, data.gram, wide=wide)
     unlabeled = data.unlabeled
     shared = data.shared_for(make(**grid[0]))
     every = realizations(data, protocol, seed)
-    if wide is not None:
-        if nested:
-            raise ValueError("the wider grid has the paper's selection only, not the nested one")
+    if wide is not None and not nested:
         scores = grid_scores(
             make, grid, data.gram, data.labeled, data.labels, every, unlabeled, shared
         )
@@ -67,7 +67,7 @@ def run_selection(
         return {**document, "grid": table.to_dict(orient="records"), "realizations": len(every)}
     if protocol["folds"] < 3:
         raise ValueError(f"nested selection needs at least 3 folds, got {protocol['folds']}")
-    chosen = select_model_nested(
+    choices = nested_choices(
         make,
         grid,
         data.gram,
@@ -82,17 +82,23 @@ def run_selection(
         score,
     )
     # the honest estimate: each outer fold judged with the choice made without it
-    outer = realizations(data, protocol, seed)
-    models = [make(**chosen[r.fold]) for r in outer]
-    errors = fit_and_validate(
-        models, data.gram, data.labeled, data.labels, outer, unlabeled, shared
-    )["error"]
-    return {
+    models = [make(**choices[r.fold][0]) for r in every]
+    outer = fit_and_validate(models, data.gram, data.labeled, data.labels, every, unlabeled, shared)
+    document = {
         "model": model,
-        "nested": {str(fold): params for fold, params in chosen.items()},
+        "nested": {str(fold): params for fold, (params, _) in choices.items()},
         **({"score": score} if score != "error" else {}),
-        "mean_error": float(np.mean(errors)),
-        "std_error": float(np.std(errors)),
+        "mean_error": float(np.mean(outer["error"])),
+        "std_error": float(np.std(outer["error"])),
+    }
+    if wide is None:
+        return document
+    # a part of the nested choice over bandwidths: what the merge needs to judge each fold
+    return {
+        **document,
+        "bandwidth_scale": float(bandwidth_scale),
+        "inner": {str(fold): inner for fold, (_, inner) in choices.items()},
+        "outer": {"fold": [r.fold for r in every], **{k: v.tolist() for k, v in outer.items()}},
     }
 
 

@@ -81,6 +81,9 @@ class StudyPlan:
             [m for m in wide["models"] if m in study["models"]] if self.offline else []
         )
         self.wide_scales = [f"{float(s):g}" for s in wide["bandwidth_scale"]]
+        # the wider grid taken apart over replicates: its arms (name -> model, kernel, grid)
+        arms = study["wide_replicated"]["arms"]
+        self.wide_arms = dict(arms) if self.offline else {}
         self.unlabeled_sizes = list(study.get("unlabeled_sizes", []))  # SSKLR's smaller sets
         # the objects with a dataset (and its recordings and closure table): every object,
         # but in a survey (learnability.survey) only those something learns on
@@ -274,7 +277,8 @@ class StudyPlan:
             summary += ["rule:unlabeled_size"] if self.unlabeled_sizes else []
             summary += ["rule:soft_label_figures"] if "ssklr" in self.study["models"] else []
             summary += ["rule:readings_figure"] if self.reading_models else []
-            summary += ["rule:replicates", "rule:claims_replicates"] if self.replicates > 1 else []
+            if self.replicates > 1 and self.replicate_models:
+                summary += ["rule:replicates", "rule:claims_replicates"]
         summary += ["rule:objects_summary"] if self.across_summary else []
         if self.wide_models:
             summary += [
@@ -282,6 +286,7 @@ class StudyPlan:
                 *self.wide_selections(),
                 "rule:wide_grid_figure",
             ]
+        summary += ["rule:wide_replicated"] if self.wide_arms else []
         spectra = [f"{RESULTS}/kernels.csv"] if self.gram_summaries() else []
         engines = (
             [

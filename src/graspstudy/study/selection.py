@@ -204,8 +204,22 @@ def select_model_nested(
     other folds only (n_folds - 1 inner folds), so the outer validation fold is never seen;
     each choice the lowest mean score ``by``.
 
-    Returns {fold: params}.
+    Returns {fold: params}; :func:`nested_choices` gives each choice's inner score too.
     """
+    choices = nested_choices(
+        make_model, grid, gram, labeled, y, n_folds, n_train_sets, n_initial, seed, unlabeled,
+        shared, by,
+    )  # fmt: skip
+    return {fold: params for fold, (params, _) in choices.items()}
+
+
+def nested_choices(
+    make_model, grid, gram, labeled, y, n_folds=4, n_train_sets=5, n_initial=10, seed=0,
+    unlabeled=(), shared=None, by="error",
+) -> dict[int, tuple[dict, float]]:  # fmt: skip
+    """{fold: (the params :func:`select_model_nested` chooses for it, their mean inner score
+    ``by``)}: the score the selection saw, which the outer fold's is judged against (their
+    difference the selection's optimism)."""
     labeled = np.asarray(labeled)
     y = as_labels(y, len(labeled), "y")
     outer = make_realizations(y, n_folds, n_train_sets, n_initial, seed)
@@ -222,7 +236,39 @@ def select_model_nested(
             folds.append(fold)
     scores = grid_scores(make_model, grid, gram, labeled, y, inner, unlabeled, shared)
     folds = np.array(folds)
+    choices = {}
+    for fold in range(n_folds):
+        best, table = best_of_grid(grid, {k: v[:, folds == fold] for k, v in scores.items()}, by)
+        choices[fold] = (best, float(table[f"mean_{by}"].min()))
+    return choices
+
+
+def nested_over_bandwidths(parts: list[dict]) -> dict:
+    """One model's nested choice over the bandwidth multipliers: ``parts`` its nested
+    selections, one per multiplier (each with ``inner``, each fold's inner score, and
+    ``outer``, the outer realizations' folds and scores at that multiplier's choice). Each
+    fold takes the multiplier whose choice scored lowest inside it (ties: as
+    :func:`best_over_bandwidths`, the paper's bandwidths, then the smaller multiplier), and
+    is judged by that choice's outer scores: the honest estimate over every bandwidth."""
+    order = sorted(parts, key=lambda part: (part["bandwidth_scale"] != 1, part["bandwidth_scale"]))
+    folds = sorted(order[0]["inner"], key=int)
+    nested, inner, outer = {}, {}, {name: [] for name in SCORES}
+    fold_of = np.array(order[0]["outer"]["fold"])
+    for fold in folds:
+        scores = np.array([part["inner"][fold] for part in order])
+        best = order[int(np.flatnonzero(np.isclose(scores, scores.min(), rtol=0, atol=1e-12))[0])]
+        nested[fold] = {"bandwidth_scale": best["bandwidth_scale"], **best["nested"][fold]}
+        inner[fold] = best["inner"][fold]
+        for name in SCORES:
+            outer[name].extend(np.asarray(best["outer"][name])[fold_of == int(fold)].tolist())
+    selection = float(np.mean(list(inner.values())))
+    honest = {f"mean_{name}": float(np.mean(values)) for name, values in outer.items()}
     return {
-        fold: best_of_grid(grid, {k: v[:, folds == fold] for k, v in scores.items()}, by)[0]
-        for fold in range(n_folds)
+        "model": order[0]["model"],
+        "nested": nested,
+        "inner": inner,
+        **honest,
+        "std_error": float(np.std(outer["error"])),
+        "selection_score": selection,
+        "outer_realizations": len(outer["error"]),
     }
