@@ -8,13 +8,15 @@
 #   snakemake --cores 2 --configfile workflow/configs/replicated.yaml \
 #     workflow/configs/wide_replicated.yaml
 # The grid is fixed here, before the run, from the axes of config.yaml's wider grid alone
-# (none of its choices): the same ranges at coarser steps (epsilon every other decade, K and
-# lambda every other value, three bandwidth multipliers a factor 4 apart) so that the ten
-# replicates' nested selections of both SSKLR forms fit the 2-core budget; SSKLR searches
-# 3 x 4 x 3 x 3 = 108 points. The controls:
+# (none of its choices): the same ranges at coarser steps, sized so that the ten replicates'
+# nested selections of both SSKLR forms fit an hour on 2 cores (a nested SSKLR point costs
+# about 7 CPU-seconds a replicate): three bandwidth multipliers a factor 4 apart, epsilon
+# every third decade (its plateau, the middle, the paper's edge), K at the paper's bottom and
+# the wider grid's top, lambda low and at the paper's 1; SSKLR searches 3 x 3 x 2 x 2 = 36
+# points. The controls:
 #   klr        KLR on the same bandwidths, epsilon every decade (27 points);
-#   klr_fine   KLR searching as many points as SSKLR (108): 9 bandwidth multipliers sqrt(2)
-#              apart, the intermediate ones included, x 12 epsilons;
+#   klr_fine   KLR searching as many points as SSKLR (36): 9 bandwidth multipliers sqrt(2)
+#              apart, the intermediate ones included, x 4 epsilons;
 #   klr_twohop KLR on the two-hop kernel K K / n, the smoother kernel that spreading labels
 #              to the unlabeled grasps amounts to, at the same bandwidths;
 #   ssklr_weighted  lambda on the whole unlabeled term (soft labels and log-partition, so
@@ -42,7 +44,7 @@ study:
       klr_fine:
         model: klr
         bandwidth_scale: [0.125, 0.18, 0.25, 0.35, 0.5, 0.71, 1.0, 1.41, 2.0]
-        epsilon: [1000.0, 100.0, 10.0, 3.0, 1.0, 0.3, 0.1, 0.03, 0.01, 0.001, 0.0001, 0.00001]
+        epsilon: [1000.0, 10.0, 0.1, 0.001]
       klr_twohop:
         model: klr
         kernel: two_hop
@@ -51,15 +53,15 @@ study:
       ssklr:
         model: ssklr
         bandwidth_scale: [0.125, 0.5, 2.0]
-        epsilon: [1000.0, 10.0, 0.1, 0.001]
-        n_neighbors: [1, 10, 100]
-        unlabeled_weight: [0.03, 0.3, 3.0]
+        epsilon: [1000.0, 1.0, 0.001]
+        n_neighbors: [10, 100]
+        unlabeled_weight: [0.03, 1.0]
       ssklr_weighted:
         model: ssklr_weighted
         bandwidth_scale: [0.125, 0.5, 2.0]
-        epsilon: [1000.0, 10.0, 0.1, 0.001]
-        n_neighbors: [1, 10, 100]
-        unlabeled_weight: [0.03, 0.3, 3.0]
+        epsilon: [1000.0, 1.0, 0.001]
+        n_neighbors: [10, 100]
+        unlabeled_weight: [0.03, 1.0]
       klr_paper:
         model: klr
         bandwidth_scale: [1.0]

@@ -481,6 +481,7 @@ def render_documents(root: Path, extra: dict | None = None) -> dict[Path, str]:
         interval=interval,
         claims_page=_claims_page,
         claims_compare=_claims_compare,
+        wide_replicated_page=_wide_replicated_page,
         hands_page=_hands_page,
         objects_page=_objects_page,
         soft_label_groups=_soft_label_groups,
@@ -510,6 +511,15 @@ def _claims_compare(title: str, columns: dict, grid: str = "paper") -> str:
 
     tables = {name: run.table("claims.csv") for name, run in columns.items()}
     return claims_side_by_side(tables, grid, title)
+
+
+def _wide_replicated_page(run: Run, title: str) -> str:
+    """The wider grid taken apart over replicates (``claims_wide_replicated.csv`` and
+    ``wide_replicated.csv``), as ``graspstudy wide-replicated`` writes the page."""
+    from ..analysis.wide_replicated import wide_replicated_markdown
+
+    tests, table = run.table("claims_wide_replicated.csv"), run.table("wide_replicated.csv")
+    return wide_replicated_markdown(tests, table, title)
 
 
 def _verdicts_compared(first: Run, second: Run, grid: str = "paper") -> dict:
