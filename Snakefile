@@ -63,6 +63,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/onpolicy.smk"
 include: "workflow/rules/replicates.smk"
 include: "workflow/rules/wide_replicated.smk"
+include: "workflow/rules/cold_start.smk"
 
 
 rule all:

@@ -338,6 +338,25 @@ def test_the_wider_grid_chooses_again_and_every_claim_is_judged_under_both(study
     assert paper and paper == wider
 
 
+def test_robots_from_their_first_grasp_count_every_execution_and_are_reported(study):
+    results = study / "results"
+    section = SMOKE_CONFIG["cold_start"]
+    runs = pd.read_parquet(results / "table_tennis_paddle" / "cold_start.parquet")
+    assert set(runs["arm"]) == set(section["arms"]) and runs["seed"].nunique() == section["seeds"]
+    for _, robot in runs.groupby(["arm", "seed"]):
+        assert robot["execution"].tolist() == list(range(1, section["executions"] + 1))
+        assert robot["picked"].is_unique  # no grasp executed twice
+    test = json.loads((results / "table_tennis_paddle" / "dataset.json").read_text())["test"]
+    assert not set(runs["picked"]) & set(test)  # the test set held out
+    summary = pd.read_csv(results / "cold_start_summary.csv")
+    assert set(summary["arm"]) == set(section["arms"])
+    tests = pd.read_csv(results / "cold_start_tests.csv")
+    assert set(tests["execution"]) == {6, 12} and "klr_random" not in set(tests["arm"])
+    page = (results / "cold_start.md").read_text()
+    assert all(f"| {arm} |" in page for arm in section["arms"])
+    assert (results / "figures" / "cold_start_top1_held.png").read_bytes()[:8] == PNG
+
+
 def test_robust_labels_repeat_noisy_executions_of_labeled_and_test_grasps(study):
     folder = study / "results" / "table_tennis_paddle"
     data = json.loads((folder / "dataset.json").read_text())

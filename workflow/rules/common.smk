@@ -92,6 +92,7 @@ def figure_files(name, caption, category, **wildcards):
 
 STUDY = config["study"]
 ONPOLICY = config["onpolicy"]
+COLD_START = config["cold_start"]
 OFFLINE = STUDY["offline"]
 
 # which model runs which strategy, the curve files, the family jobs: graspstudy.study.plan

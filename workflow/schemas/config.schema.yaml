@@ -554,6 +554,48 @@ properties:
               batch executed in SAPIEN when asked for), tested against RS by the paper's test;
               queries must be whole rounds
           beta: {type: number, minimum: 0, default: 0.25, description: "the challenger's density power (challenger: density), as study.density_beta"}
+  cold_start:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      beyond the paper: robots from their first grasp (graspstudy cold-start): from zero
+      labels on each object's pool (every hypothesis but the test set, at its natural success
+      rate), every execution counted; each arm's model on the study's selection of it
+    properties:
+      objects:
+        type: array
+        items: {type: string}
+        default: []
+        description: objects of study.offline to run it on (none by default)
+      seeds: {type: integer, minimum: 2, default: 10, description: robots per arm (the unit)}
+      executions: {type: integer, minimum: 2, default: 80, description: executions per robot}
+      top: {type: integer, minimum: 1, default: 10, description: the top-k whose held share is read}
+      arms:
+        type: object
+        default: {}
+        description: >
+          arm name -> model (one of study.models), strategy (random, uncertainty, density,
+          greedy, ucb, thompson: the last two the GP's), start (cold, or balanced: the paper's
+          10 + 10 found by random executions, counted), exploration until both classes are
+          seen (random, k_center), beta (density's power), ucb_beta (GP-UCB's width)
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [model, strategy]
+          properties:
+            model: {type: string}
+            strategy: {enum: [random, uncertainty, density, greedy, ucb, thompson]}
+            start: {enum: [cold, balanced]}
+            exploration: {enum: [random, k_center]}
+            beta: {type: number, minimum: 0}
+            ucb_beta: {type: number, minimum: 0}
+      baseline: {type: [string, "null"], default: null, description: the arm the others are tested against}
+      at:
+        type: array
+        items: {type: integer, minimum: 1}
+        default: [20, 40]
+        description: the executions at which the arms are tested against the baseline (and the last)
   hypotheses:
     type: object
     additionalProperties: false

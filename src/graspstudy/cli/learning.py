@@ -494,3 +494,44 @@ def _batch(args) -> None:
             step.run(step)
         except (ValueError, FileNotFoundError) as error:
             raise ValueError(f"{step.command}: {error}") from None
+
+
+@command(
+    "cold-start",
+    "robots from their first grasp on an object's pool at its natural success rate: each arm "
+    "(model, strategy, start) over seeds, every execution counted",
+    *STUDY_INPUTS,
+    arg("output", type=Path, help="the runs (parquet): a row per arm, seed and execution"),
+    arg(
+        "--arms",
+        type=_json,
+        required=True,
+        help='JSON: arm name -> {"model", "strategy"[, "start": cold|balanced, '
+        '"exploration": random|k_center, "beta", "ucb_beta"]}',
+    ),
+    arg(
+        "--selections",
+        type=Path,
+        nargs="+",
+        required=True,
+        help="each model's selection JSON (its hyperparameters: the `paper` choice)",
+    ),
+    arg("--seeds", type=int, default=10, help="robots per arm (default 10)"),
+    arg("--executions", type=int, default=80, help="executions per robot (default 80)"),
+    arg("--top", type=int, default=10, help="the top-k whose held share is read (default 10)"),
+    SEED,
+)
+def _cold_start(args) -> None:
+    from ..base.io import read_json, write_parquet
+    from ..study.cold_start import run_arms
+
+    params = {}
+    for path in args.selections:
+        document = read_json(path, ("model", "paper"))
+        params[document["model"]] = document["paper"]
+    runs = run_arms(_study_data(args), args.arms, params, args.seeds, args.executions,
+                    args.seed, top=args.top)  # fmt: skip
+    runs.insert(0, "object", args.dataset.parent.name)
+    write_parquet(runs, args.output)
+    last = runs[runs["execution"] == args.executions]
+    print(last.groupby("arm")[["successes", "top1_held", "test_auc"]].mean().to_string())

@@ -311,6 +311,60 @@ def _replicates(args) -> None:
 
 
 @command(
+    "cold-start-report",
+    "robots from their first grasp over seeds: each arm's measures against the executions, "
+    "the executions to the target, the stopping rule, each arm against a baseline",
+    arg("table", type=Path, help="cold_start.csv: each arm's measures at each execution"),
+    arg("summary", type=Path, help="cold_start_summary.csv: one row per object and arm"),
+    arg("tests", type=Path, help="cold_start_tests.csv: each arm against the baseline"),
+    arg("markdown", type=Path, help="cold_start.md: the arms as a page"),
+    arg("figures", type=Path, help="folder for cold_start_{measure}.png/pdf"),
+    arg("runs", type=Path, nargs="+", help="each object's runs of `graspstudy cold-start`"),
+    arg("--baseline", required=True, help="the arm the others are compared with"),
+    arg(
+        "--at",
+        type=int,
+        nargs="+",
+        default=[20, 40],
+        help="the executions at which the arms are compared (default 20 40; the last one too)",
+    ),
+)
+def _cold_start_report(args) -> None:
+    import pandas as pd
+
+    from ..analysis.cold_start import (
+        MEASURES,
+        TARGET,
+        arm_summary,
+        cold_start_markdown,
+        curves,
+        paired_against,
+    )
+    from ..base.io import atomic_output, read_table, write_csv
+    from ..plots.cold_start import plot_cold_start
+
+    runs = pd.concat([read_table(path) for path in args.runs], ignore_index=True)
+    table, summary = curves(runs), arm_summary(runs)
+    last = int(runs["execution"].max())
+    tests = pd.concat(
+        [paired_against(runs, args.baseline, measure, at)
+         for at in sorted({*args.at, last}) for measure in ("top1_held", "successes", "test_auc")],
+        ignore_index=True,
+    )  # fmt: skip
+    write_csv(table, args.table)
+    write_csv(summary, args.summary)
+    write_csv(tests, args.tests)
+    with atomic_output(args.markdown) as tmp:
+        tmp.write_text(cold_start_markdown(summary, tests, "A robot from its first grasp"))
+    for measure, label in MEASURES.items():
+        target = TARGET if measure == "top1_held" else None
+        path = args.figures / f"cold_start_{measure}.png"
+        plot_cold_start(table, measure, label, path, target)
+    print(summary[["object", "arm", "first_fit", "to_target", "successes_end", "top1_held_end"]]
+          .to_string(index=False))  # fmt: skip
+
+
+@command(
     "wide-replicated",
     "the wider grid taken apart over replicates: each arm's honest scores (nested selection "
     "over its grid and bandwidths) and the arms compared paired over replicates",

@@ -134,6 +134,17 @@ class JointGaussianProcess(ClassifierMixin, BaseEstimator):
         out[:, np.searchsorted(CLASSES, self.gp_.classes_)] = proba
         return out
 
+    def latent_mean_and_variance(self, X) -> tuple[np.ndarray, np.ndarray]:
+        """The Laplace posterior's mean and variance of the latent function at ``X`` (as
+        :meth:`predict_proba` takes it), the success class positive: what GP-UCB and
+        Thompson sampling score."""
+        check_is_fitted(self, "gp_")
+        mean, variance = self.gp_.latent_mean_and_variance(
+            prediction_samples(X, self.gram_ is not None)
+        )
+        sign = 1.0 if self.gp_.classes_[-1] == CLASSES[-1] else -1.0
+        return sign * mean, variance
+
     def predict(self, X) -> np.ndarray:
         proba = self.predict_proba(X)
         return self.classes_[(proba[:, 1] > proba[:, 0]).astype(int)]

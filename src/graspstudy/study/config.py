@@ -346,6 +346,7 @@ def _check_study(config: dict) -> None:
             "dataset.unlabeled)"
         )
     _check_wide_replicated(study)
+    _check_cold_start(config)
     if not study["offline"] and not study["across_objects"]:
         return  # no offline study: its protocol does not constrain the data
     per_class, folds = dataset["per_class"], study["folds"]
@@ -389,6 +390,40 @@ def _check_wide_replicated(study: dict) -> None:
                 raise ValueError(f"study.wide_replicated.comparisons[{k}]: no arm {name!r}")
     if arms and study["replicates"] < 2:
         raise ValueError("study.wide_replicated: needs study.replicates of at least 2")
+
+
+def _check_cold_start(config: dict) -> None:
+    """cold_start: objects the config has, arms on models the registry has (each chosen by
+    the study's selection on the object's labeled set), the GP's strategies on the GP, a
+    baseline among the arms, the executions within the pool."""
+    from ..learn.models import MODELS
+
+    section = config["cold_start"]
+    if not section["objects"]:
+        return
+    for obj in section["objects"]:
+        if obj not in config["objects"]:
+            raise ValueError(f"cold_start.objects: {obj} is not among the config's objects")
+    if not section["arms"]:
+        raise ValueError("cold_start.arms: none given for cold_start.objects")
+    for name, arm in section["arms"].items():
+        where = f"cold_start.arms.{name}"
+        if arm["model"] not in MODELS:
+            raise ValueError(
+                f"{where}: model must be one of {', '.join(MODELS)}, got {arm['model']!r}"
+            )
+        if arm["strategy"] in ("ucb", "thompson") and arm["model"] != "gaussian_process":
+            raise ValueError(
+                f"{where}: {arm['strategy']} needs the GP's posterior (gaussian_process)"
+            )
+    if section["baseline"] is not None and section["baseline"] not in section["arms"]:
+        raise ValueError(f"cold_start.baseline: no arm {section['baseline']!r}")
+    dataset = config["dataset"]
+    pool = 2 * dataset["per_class"] + dataset["unlabeled"]  # every hypothesis but the test set
+    if section["executions"] > pool:
+        raise ValueError(
+            f"cold_start.executions: {section['executions']} exceed the pool of {pool}"
+        )
 
 
 def job_memory_mb(config: dict, copies: int) -> int:

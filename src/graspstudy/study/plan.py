@@ -35,6 +35,7 @@ REPORT_CATEGORIES = (
     "Replicates",
     "Objects",
     "Across objects",
+    "A robot from its first grasp",
     "Solver check",
 )
 
@@ -85,9 +86,12 @@ class StudyPlan:
         arms = study["wide_replicated"]["arms"]
         self.wide_arms = dict(arms) if self.offline else {}
         self.unlabeled_sizes = list(study.get("unlabeled_sizes", []))  # SSKLR's smaller sets
+        # robots from their first grasp: the objects, and the models their arms fit
+        self.cold_start = list(config.get("cold_start", {}).get("objects", []))
         # the objects with a dataset (and its recordings and closure table): every object,
         # but in a survey (learnability.survey) only those something learns on
         learned = set(self.offline) | set(self.onpolicy) | set(self.across)
+        learned |= set(self.cold_start)
         self.learned = [
             o for o in self.objects if not config["learnability"]["survey"] or o in learned
         ]
@@ -287,6 +291,7 @@ class StudyPlan:
                 "rule:wide_grid_figure",
             ]
         summary += ["rule:wide_replicated"] if self.wide_arms else []
+        summary += ["rule:cold_start_report"] if self.cold_start else []
         spectra = [f"{RESULTS}/kernels.csv"] if self.gram_summaries() else []
         engines = (
             [
