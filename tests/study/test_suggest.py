@@ -16,6 +16,8 @@ from graspstudy.geometry.descriptors import extract_descriptors
 from graspstudy.geometry.hypotheses import generate_hypotheses
 from graspstudy.learn.kernels import ProjectedGram
 from graspstudy.study import onpolicy
+from graspstudy.study.cold_start import run_arm
+from graspstudy.study.object_data import StudyData
 from graspstudy.study.suggest import suggest
 
 SEED = 5
@@ -59,6 +61,36 @@ def test_suggest_queries_what_the_on_policy_loop_queries(loop, strategy):
         executed = pd.concat([executed, _robot(obj, hypotheses, ids, seed)], ignore_index=True)
     assert suggested == expected
     assert len(state["kappas"]) == len(state["rounds"])  # one kappa a round after the first
+
+
+@pytest.mark.parametrize(
+    "exploration, strategy", [("k_center", "greedy"), ("random", "uncertainty")]
+)
+def test_suggest_from_zero_labels_to_the_stop_queries_what_the_cold_start_loop_queries(
+    loop, exploration, strategy
+):
+    obj, hypotheses, labels, gram, _ = loop
+    truth = np.where(labels["success"], 1, -1)
+    test = np.arange(100, 150)  # held out: the pool is the rest
+    data = StudyData(gram, np.arange(0), truth[:0], np.arange(100), test, truth[test], truth)
+    params = {"epsilon": 1e-3}
+    arm = run_arm(data, "klr", params, strategy, SEED, 60, exploration=exploration,
+                  stop_window=2)  # fmt: skip
+    executed = pd.DataFrame({"id": [], "success": []})  # the robot's first round
+    state, suggested, reasons = None, [], []
+    while state is None or state["stop_round"] is None:
+        step = suggest(hypotheses, executed, gram, "klr", strategy, SEED, np.arange(100), state,
+                       params, stop_window=2, exploration=exploration)  # fmt: skip
+        state = json.loads(json.dumps(step.state))
+        suggested += step.table["id"].tolist()
+        reasons.append(step.reason)
+        executed = pd.concat([executed, _robot(obj, hypotheses, step.table["id"].tolist(), 0)],
+                             ignore_index=True)  # fmt: skip
+        assert len(suggested) <= 60, "no stopping decision within 60 executions"
+    assert suggested == arm["picked"].tolist()[: len(suggested)]
+    assert reasons[0].startswith("no labels yet: no model can be fit until both classes")
+    # suggest says stop on the round after the execution at which the loop's rule fired
+    assert arm.loc[len(suggested) - 2, "stopped"] and not arm.loc[len(suggested) - 3, "stopped"]
 
 
 def test_a_rerun_without_new_labels_repeats_the_suggestion(loop):
@@ -121,10 +153,6 @@ def test_poses_are_matched_to_hypotheses_within_the_tolerance(loop):
         (
             {"id": [3, 4, 3], "success": [1, 0, 0]},
             "hypothesis 3 is labeled twice with different outcomes \\(rows 0 and 2\\)",
-        ),
-        (
-            {"id": [3, 4], "success": [1, 1]},
-            "every label is a success; the model needs both classes",
         ),
         ({"id": [3, 4], "outcome": ["success", "maybe"]}, "row 1 has outcome 'maybe'"),
         ({"id": [3, 4], "result": [1, 0]}, "labels: no column success or outcome"),
@@ -246,3 +274,37 @@ def test_the_on_policy_recordings_folder_has_an_index_of_its_files(loop, tmp_pat
     )
     executed = set(run.table["id"])  # every query and test, each recorded once
     assert set(index["id"]) == executed and index["id"].is_unique
+
+
+def test_labels_of_one_class_get_the_exploration_rules_pick_and_say_why(loop):
+    _, hypotheses, _, gram, pool = loop
+    only = pd.DataFrame({"id": [int(pool[0]), int(pool[1])], "success": [1, 1]})
+    step = suggest(hypotheses, only, gram, "klr", "uncertainty", 0, pool, exploration="k_center")
+    assert step.reason.startswith("only successes so far (2): no model can be fit")
+    assert "farthest from those executed" in step.reason
+    assert step.table["p_success"].isna().all() and step.table["id"].item() in set(pool[2:])
+
+
+def test_the_command_starts_from_nothing_on_a_selection_and_keeps_its_gram(loop, tmp_path, capsys):
+    _, hypotheses, labels, gram, _ = loop
+    hypotheses.to_parquet(tmp_path / "hypotheses.parquet")
+    (tmp_path / "labels.csv").write_text("id,success\n")  # nothing executed yet
+    selection = {"model": "klr", "paper": {"epsilon": 0.01}, "grid": []}
+    (tmp_path / "klr.json").write_text(json.dumps(selection))
+    files = [tmp_path / name for name in ("hypotheses.parquet", "labels.csv", "next.csv")]
+    command = ["suggest", *map(str, files), "--selection", str(tmp_path / "klr.json")]
+    main(command)
+    out = capsys.readouterr().out
+    assert "computing the Gram of 150 hypotheses once" in out and "no labels yet:" in out
+    kept = ProjectedGram.load(tmp_path / "hypotheses.gram.npz")
+    assert np.allclose(kept.matrix, gram.matrix)
+    first = pd.read_csv(tmp_path / "next.csv")
+    labels.set_index("id").loc[first["id"], ["success"]].reset_index().to_csv(
+        tmp_path / "labels.csv", index=False
+    )
+    main(command)
+    assert (
+        f"the Gram of 150 hypotheses: {tmp_path / 'hypotheses.gram.npz'}" in capsys.readouterr().out
+    )
+    assert main([*command, "--model", "gaussian_process"]) == 2
+    assert "klr.json is klr's, not gaussian_process's" in capsys.readouterr().err

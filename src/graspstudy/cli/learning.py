@@ -408,33 +408,83 @@ def _onpolicy(args) -> None:
         "pose x, y, z, qw, qx, qy, qz) and success or outcome (success/failure, 1/0, true/false)",
     ),
     arg("output", type=Path, help="suggestions.csv: rank, id, pose, p_success, round"),
-    arg("--model", choices=MODELS, default="ssklr"),
+    arg(
+        "--model",
+        choices=MODELS,
+        default=None,
+        help="the model (default: the --selection's, else klr, the study's better one)",
+    ),
+    arg(
+        "--selection",
+        type=Path,
+        help="a study's selection/MODEL.json: its model and the hyperparameters the study "
+        "chose for it (default: none; --params, else the estimator's defaults)",
+    ),
     arg(
         "--strategy",
         default="uncertainty",
-        help="random, uncertainty, density or a batch (random|uncertainty|diverse)_b<size>",
+        help="uncertainty (default), random, density, greedy (the highest p(success)), ucb "
+        "and thompson (GP-UCB and Thompson sampling: --model gaussian_process), or a batch: "
+        "(random|uncertainty|diverse|greedy|ucb|thompson)_b<size>",
     ),
-    arg("--gram", type=Path, help="the hypotheses' gram.npz (default: computed here)"),
-    arg("--pool", type=Path, help="dataset.json (its unlabeled set) or a JSON list of ids"),
-    arg("--params", type=_json, default={}, help="the model's parameters as JSON"),
-    arg("--beta", type=float, default=0.25, help="the density strategy's power"),
+    arg(
+        "--exploration",
+        choices=("random", "k_center"),
+        default="random",
+        help="until the labels hold a success and a failure (none, on the first round): a "
+        "random pick, or the grasp farthest (kernel distance) from those executed "
+        "(default: random)",
+    ),
+    arg(
+        "--gram",
+        type=Path,
+        help="the hypotheses' gram.npz (default: computed once and kept beside the "
+        "hypotheses as HYPOTHESES.gram.npz)",
+    ),
+    arg(
+        "--pool",
+        type=Path,
+        help="dataset.json (its unlabeled set: the study's on-policy pool) or a JSON list of "
+        "ids (default: every hypothesis)",
+    ),
+    arg("--params", type=_json, default={}, help="the model's parameters as JSON (default: {})"),
+    arg("--beta", type=float, default=0.25, help="the density strategy's power (default: 0.25)"),
+    arg("--ucb-beta", type=float, default=4.0, help="GP-UCB's width beta (default: 4)"),
     arg("--state", type=Path, help="the loop's state (default: OUTPUT with .state.json)"),
-    arg("--position-tolerance", type=float, default=1e-3, help="m, to match label poses"),
-    arg("--rotation-tolerance", type=float, default=0.01, help="rad, to match label poses"),
-    SEED,
+    arg(
+        "--position-tolerance",
+        type=float,
+        default=1e-3,
+        help="m, to match label poses (default: 0.001)",
+    ),
+    arg(
+        "--rotation-tolerance",
+        type=float,
+        default=0.01,
+        help="rad, to match label poses (default: 0.01)",
+    ),
+    arg("--seed", type=int, default=0, help="the draws' seed (default: 0)"),
 )
 def _suggest(args) -> None:
-    from ..study.suggest import stopping_text, suggest_round
+    from ..study.suggest import selection_params, stopping_text, suggest_round
 
+    model, params = args.model or "klr", args.params
+    if args.selection is not None:
+        model, chosen = selection_params(args.selection)
+        if args.model is not None and args.model != model:
+            raise ValueError(f"--selection: {args.selection} is {model}'s, not {args.model}'s")
+        params = {**chosen, **args.params}
     pool = None if args.pool is None else _read_ids(args.pool, "unlabeled")
     result, state_path = suggest_round(
-        args.hypotheses, args.labels, args.output, args.model, args.strategy, args.seed,
+        args.hypotheses, args.labels, args.output, model, args.strategy, args.seed,
         state_path=args.state, pool=pool, pool_source=args.pool, gram_path=args.gram,
-        params=args.params, beta=args.beta, position_tolerance=args.position_tolerance,
-        rotation_tolerance=args.rotation_tolerance,
+        params=params, beta=args.beta, position_tolerance=args.position_tolerance,
+        rotation_tolerance=args.rotation_tolerance, exploration=args.exploration,
+        ucb_beta=args.ucb_beta,
     )  # fmt: skip
     round_ = int(result.table["round"].iloc[0])
-    print(f"round {round_}: try {len(result.table)} grasp(s) ({args.model}, {args.strategy})")
+    print(f"round {round_}: try {len(result.table)} grasp(s) ({model}, {args.strategy})")
+    print(result.reason)
     print(result.table.to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     print(stopping_text(result))
     print(f"wrote {args.output} and {state_path}; add the outcomes to {args.labels} and rerun")

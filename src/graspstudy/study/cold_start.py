@@ -25,14 +25,15 @@ import pandas as pd
 from sklearn.metrics import balanced_accuracy_score, roc_auc_score
 
 from ..learn.models import model_spec
-from ..learn.query import representativeness
+from ..learn.query import query_positions, representativeness, top_batch
 from ..learn.stopping import StabilizingPredictions
 
 EXPLORATIONS = ("random", "k_center")
 STARTS = ("cold", "balanced")
-# what picks a grasp once a model is fit: each scores every unexecuted grasp, the highest
-# asked next (ties: the lowest index); greedy, UCB and Thompson exploit as they learn
-STRATEGIES = ("random", "uncertainty", "density", "greedy", "ucb", "thompson")
+# what picks a grasp once a model is fit: the paper's two and density as everywhere in the
+# study, and three that exploit as they learn, each scoring every unexecuted grasp
+EXPLOIT = ("greedy", "ucb", "thompson")
+STRATEGIES = ("random", "uncertainty", "density", *EXPLOIT)
 LATENT = ("ucb", "thompson")  # GP-UCB and Thompson sampling: on the GP's latent posterior
 BALANCED_PER_CLASS = 10  # the paper's initial set: 10 successes and 10 failures
 
@@ -67,27 +68,43 @@ def explore(rule: str, candidates, executed, gram, rng) -> int:
     return int(candidates[np.argmax(distance.min(axis=1))])
 
 
-def utility(strategy, model, candidates, rng, density=None, beta=1.0, ucb_beta=4.0):
-    """Each candidate's score under ``strategy`` (the highest is asked next): the model's
-    uncertainty (entropy), its density-weighted entropy, its success probability (greedy),
-    the GP's upper confidence bound on the latent function (mean + sqrt(ucb_beta) std,
-    Srinivas et al. 2010) or one draw of it (Thompson sampling, each candidate's marginal);
-    random: a uniform draw."""
-    from ..learn.query import binary_entropy
-
-    if strategy == "random":
-        return rng.random(len(candidates))
-    if strategy in LATENT:
-        mean, variance = model.latent_mean_and_variance(candidates)
-        std = np.sqrt(np.maximum(variance, 0.0))
-        if strategy == "ucb":
-            return mean + np.sqrt(ucb_beta) * std
-        return mean + std * rng.standard_normal(len(candidates))
-    proba = model.predict_proba(candidates)
+def utility(strategy, model, candidates, rng, ucb_beta=4.0):
+    """Each candidate's score under an exploiting ``strategy`` (the highest is asked next):
+    its success probability (greedy), the GP's upper confidence bound on the latent function
+    (mean + sqrt(ucb_beta) std, Srinivas et al. 2010) or one draw of it (Thompson sampling,
+    each candidate's marginal)."""
     if strategy == "greedy":
-        return proba[:, 1]
-    entropy = binary_entropy(proba)
-    return entropy if strategy == "uncertainty" else entropy * density**beta
+        return model.predict_proba(candidates)[:, 1]
+    mean, variance = model.latent_mean_and_variance(candidates)
+    std = np.sqrt(np.maximum(variance, 0.0))
+    if strategy == "ucb":
+        return mean + np.sqrt(ucb_beta) * std
+    return mean + std * rng.standard_normal(len(candidates))
+
+
+def picks(strategy, size, model, candidates, rng, density=None, beta=1.0, ucb_beta=4.0):
+    """The positions among ``candidates`` (Gram indices) of the next ``size`` grasps by
+    ``strategy`` on ``model``: the paper's and the study's strategies as the offline curves
+    and the on-policy loop pick (:func:`graspstudy.learn.query.query_positions`), the
+    exploiting ones by their :func:`utility`, highest first (ties: the first)."""
+    if strategy in EXPLOIT:
+        return top_batch(utility(strategy, model, candidates, rng, ucb_beta), size).tolist()
+    return query_positions(strategy, size, len(candidates),
+                           proba=lambda: model.predict_proba(candidates), rng=rng,
+                           density=density, beta=beta)  # fmt: skip
+
+
+def explorations(rule, size, candidates, executed, gram, rng) -> list[int]:
+    """The positions among ``candidates`` of ``size`` grasps by the exploration rule, one
+    after another (each one counts as executed for the next k-center pick)."""
+    executed, chosen = list(executed), []
+    left = np.asarray(candidates, dtype=int)
+    for _ in range(size):
+        remaining = np.delete(left, chosen) if chosen else left
+        pick = explore(rule, remaining, executed, gram, rng)
+        chosen.append(int(np.flatnonzero(left == pick)[0]))
+        executed.append(pick)
+    return chosen
 
 
 def run_arm(
@@ -110,7 +127,7 @@ def run_arm(
     ``truth`` the outcome of every hypothesis, its test set held out); ``params``: the
     model's hyperparameters."""
     check_arm(model, strategy, start, exploration)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng([int(seed), 1])  # suggest's draws: it queries as this does
     truth, gram, test = data.truth, data.gram, np.asarray(data.test, dtype=int)
     left = np.ones(len(truth), dtype=bool)
     left[test] = False
@@ -131,8 +148,8 @@ def run_arm(
             pick = explore(rule, candidates, executed, gram, rng)
         else:
             at = None if density is None else density.loc[candidates].to_numpy()
-            scores = utility(strategy, fitted, candidates, rng, at, beta, ucb_beta)
-            pick = int(candidates[np.argmax(scores)])
+            pick = int(candidates[picks(strategy, 1, fitted, candidates, rng, at, beta,
+                                        ucb_beta)[0]])  # fmt: skip
         explored = fitted is None
         executed.append(pick)
         left[pick] = False

@@ -22,8 +22,9 @@ import pandas as pd
 from ..base.grasps import GRASP_COLUMNS, as_grasp_rows, check_ids, check_positions
 from ..base.params import shown
 from ..learn.models import MODELS, model_spec
-from ..learn.query import QueryPool, batch_strategy, representativeness, strategy_spec
+from ..learn.query import QueryPool, batch_strategy, representativeness
 from ..learn.stopping import agreement, stop_round
+from .cold_start import EXPLOIT, EXPLORATIONS, LATENT, explorations, picks
 
 POSITION_TOLERANCE = 1e-3  # m: a pose matches a hypothesis within 1 mm ...
 ROTATION_TOLERANCE = 0.01  # rad: ... and 0.01 rad (0.57 deg)
@@ -40,12 +41,14 @@ class Suggestion:
     """One round's suggestion: ``table`` (rank, id, the pose, p(success)), the ``state``
     to carry to the next round, and the stopping rule's reading (``kappa`` of this
     round's predictions of the pool against the last round's, NaN on the first round;
-    ``stop_round``, the round the rule says stop at, or None)."""
+    ``stop_round``, the round the rule says stop at, or None; ``reason``: why these grasps,
+    in one line)."""
 
     table: pd.DataFrame
     state: dict
     kappa: float
     stop_round: int | None
+    reason: str = ""  # why these grasps, in one line
 
 
 def read_outcomes(labels: pd.DataFrame, source="labels") -> np.ndarray:
@@ -90,14 +93,18 @@ def match_ids(labels: pd.DataFrame, hypotheses: pd.DataFrame, source="labels", *
             f"{source}: no column id and no pose columns ({', '.join(GRASP_COLUMNS)}): each "
             "row names its grasp by one of them"
         )
+    if len(labels) == 0:  # a robot's first round: nothing executed yet
+        return np.array([], dtype=int)
     if "id" in labels.columns:
         ids = labels["id"]
-        if not pd.api.types.is_integer_dtype(ids):
+        if not pd.api.types.is_integer_dtype(ids):  # whole numbers read as floats are ids
             whole = pd.to_numeric(ids, errors="coerce")
-            row = int(np.flatnonzero((whole.isna() | (whole % 1 != 0)).to_numpy())[0])
-            raise ValueError(
-                f"{source}: row {row} has id {shown(ids.tolist()[row])}, not an integer"
-            )
+            bad = np.flatnonzero((whole.isna() | (whole % 1 != 0)).to_numpy())
+            if len(bad):
+                raise ValueError(
+                    f"{source}: row {bad[0]} has id {shown(ids.tolist()[bad[0]])}, not an integer"
+                )
+            ids = whole.astype(np.int64)
         ids = ids.to_numpy()
         unknown = ~np.isin(ids, known)
         if unknown.any():
@@ -197,11 +204,6 @@ def labeled_so_far(labels: pd.DataFrame, hypotheses: pd.DataFrame, source="label
             )
         first.setdefault(grasp, (row, outcome))
     y = np.array([1 if outcome else -1 for _, outcome in first.values()], dtype=int)
-    if len(y) and (y == y[0]).all():
-        raise ValueError(
-            f"{source}: every label is a {'success' if y[0] == 1 else 'failure'}; "
-            "the model needs both classes"
-        )
     return np.array(list(first), dtype=int), y
 
 
@@ -209,7 +211,7 @@ def suggest(
     hypotheses,
     labels,
     gram,
-    model="ssklr",
+    model="klr",
     strategy="uncertainty",
     seed=0,
     pool=None,
@@ -219,6 +221,8 @@ def suggest(
     stop_threshold=0.99,
     stop_window=3,
     source="labels",
+    exploration="random",
+    ucb_beta=4.0,
     **tolerances,
 ) -> Suggestion:
     """The next round's grasps to try (see the module's docstring).
@@ -228,14 +232,19 @@ def suggest(
     ``ProjectedGram``; ``pool``: the ids the strategy may pick from (default every
     hypothesis; read on the first round, the state's from then on); ``state``: the last
     round's (None on the first). A state from another model, strategy or seed is refused.
+    Until the labels hold a success and a failure (none at all, on the first round) the
+    ``exploration`` rule picks (:func:`graspstudy.study.cold_start.explore`), as the cold
+    start's loop does.
     """
-    name, size = batch_strategy(strategy)
+    name, size = suggest_strategy(strategy, model)
     check_model_params(model, model_params or {})
+    if exploration not in EXPLORATIONS:
+        raise ValueError(
+            f"exploration must be one of {', '.join(EXPLORATIONS)}, got {exploration!r}"
+        )
     if state is not None:
         check_state(state)
     ids, y = labeled_so_far(labels, hypotheses, source, **tolerances)
-    if len(y) == 0:
-        raise ValueError(f"{source}: no labels yet; execute a few grasps of each class first")
     position = pd.Series(np.arange(len(hypotheses)), index=hypotheses["id"].to_numpy())
     pool = hypotheses["id"].to_numpy() if pool is None else np.asarray(pool, dtype=int)
     unknown = ~np.isin(pool, hypotheses["id"].to_numpy())
@@ -259,17 +268,30 @@ def suggest(
     original = position.loc[state["pool"]].to_numpy()
     labeled = set(ids.tolist())
     left = np.array([i not in labeled for i in state["pool"]], dtype=bool)
+    rng = np.random.default_rng([int(seed), 1])  # the on-policy and cold-start loops' draws
+    if state["rng"] is not None:
+        rng.bit_generator.state = state["rng"]
+    if not ((y == 1).any() and (y == -1).any()):  # no model yet: explore
+        executed = position.loc[ids].to_numpy()
+        at = explorations(exploration, size, original[left], executed, gram, rng)
+        picked = original[left][at]
+        state["rng"] = copy.deepcopy(rng.bit_generator.state)
+        chosen = hypotheses["id"].to_numpy()[picked]
+        state["pending"], state["proba"] = chosen.tolist(), [np.nan] * len(chosen)
+        kappa = state["kappas"][-1] if state["kappas"] else np.nan
+        return Suggestion(_table(hypotheses, state), state, kappa, state["stop_round"],
+                          _exploring(y, exploration))  # fmt: skip
     # the model of the labels so far, the pool left as its unlabeled set
     fitted = model_spec(model).make(**(model_params or {}), rotation=gram.rotation)
     fitted.fit_indices(gram, position.loc[ids].to_numpy(), y, original[left])
     density = None
-    if strategy_spec(name).needs_density:
+    if name == "density":
         density = representativeness(gram.matrix[np.ix_(original, original)])[left]
-    rng = np.random.default_rng([int(seed), 1])  # the on-policy loop's draws
-    if state["rng"] is not None:
-        rng.bit_generator.state = state["rng"]
-    candidates = QueryPool(original[left], name, size, rng, gram.matrix, density, beta)
-    picked = candidates.take(candidates.pick(fitted.predict_proba))
+    if name in EXPLOIT:
+        picked = original[left][picks(name, size, fitted, original[left], rng, ucb_beta=ucb_beta)]
+    else:
+        candidates = QueryPool(original[left], name, size, rng, gram.matrix, density, beta)
+        picked = candidates.take(candidates.pick(fitted.predict_proba))
     state["rng"] = copy.deepcopy(rng.bit_generator.state)
     # the stopping rule: this round's predictions of the whole pool against the last's
     p_pool = fitted.predict_proba(original)[:, 1]
@@ -285,7 +307,33 @@ def suggest(
     at = pd.Series(np.arange(len(original)), index=original)
     state["proba"] = p_pool[at.loc[list(picked)].to_numpy()].tolist()  # the picks are in the pool
     state["stop_round"] = stopped
-    return Suggestion(_table(hypotheses, state), state, kappa, stopped)
+    reason = f"{model} fit on {len(y)} labels ({int((y == 1).sum())} successes): {strategy}"
+    return Suggestion(_table(hypotheses, state), state, kappa, stopped, reason)
+
+
+def suggest_strategy(strategy: str, model: str) -> tuple[str, int]:
+    """(strategy, batch size) of a suggest strategy: the study's (:func:`batch_strategy`) or
+    an exploiting one (greedy, ucb, thompson; the last two the GP's), optionally a batch
+    ``_b<size>`` of its highest scores."""
+    name, _, size = strategy.rpartition("_b")
+    name, size = (name, int(size)) if name in EXPLOIT and size.isdigit() else (strategy, 1)
+    if name in EXPLOIT:
+        if name in LATENT and model != "gaussian_process":
+            raise ValueError(
+                f"strategy {name}: needs the GP's posterior (--model gaussian_process)"
+            )
+        if size < 1:
+            raise ValueError(f"strategy {strategy}: a batch of at least 1")
+        return name, size
+    return batch_strategy(strategy)
+
+
+def _exploring(y, rule) -> str:
+    """Why an exploration pick, in one line."""
+    seen = ("no labels yet" if len(y) == 0
+            else f"only {'successes' if y[0] == 1 else 'failures'} so far ({len(y)})")  # fmt: skip
+    what = "a random pick" if rule == "random" else "the grasp farthest from those executed"
+    return f"{seen}: no model can be fit until both classes are seen; {what} (--exploration {rule})"
 
 
 def _continued(state, settings, ids, source) -> dict:
@@ -354,13 +402,16 @@ def suggest_round(
     beta: float = 0.25,
     position_tolerance: float = POSITION_TOLERANCE,
     rotation_tolerance: float = ROTATION_TOLERANCE,
+    exploration: str = "random",
+    ucb_beta: float = 4.0,
 ) -> tuple[Suggestion, Path]:
     """One round of the loop from files: every input checked before any work (the
     hypotheses, the labels executed so far, the state, the ``pool`` ids read from
     ``pool_source``, the Gram, which must be of these hypotheses), the suggestions written
     to ``output`` and the state beside it (``state_path``, default OUTPUT with
-    ``.state.json``), atomically, neither ever over an input. Returns (the suggestion, the
-    state's path)."""
+    ``.state.json``), atomically, neither ever over an input. Without ``gram_path`` the
+    Gram is computed once and kept beside the hypotheses (:func:`cached_gram`). Returns (the
+    suggestion, the state's path)."""
     from ..base.io import outputs_apart, read_json, read_table, write_csv, write_json
     from ..learn.kernels import ProjectedGram
 
@@ -369,14 +420,14 @@ def suggest_round(
         "position_tolerance": position_tolerance,
         "rotation_tolerance": rotation_tolerance,
     }
-    batch_strategy(strategy)  # everything checked before any work
+    suggest_strategy(strategy, model)  # everything checked before any work
     stop_round([])
     check_model_params(model, params)
     state_path = Path(state_path) if state_path else Path(output).with_suffix(".state.json")
     outputs_apart(
         {"OUTPUT": output, "--state": state_path},
-        {"HYPOTHESES": hypotheses_path, "LABELS": labels_path, "--gram": gram_path,
-         "--pool": pool_source},
+        {"HYPOTHESES": hypotheses_path, "LABELS": labels_path, "--pool": pool_source,
+         "--gram": gram_path or gram_cache_path(hypotheses_path)},
     )  # fmt: skip
     hypotheses = read_table(hypotheses_path, GRASP_COLUMNS)
     if "id" not in hypotheses.columns:
@@ -398,16 +449,50 @@ def suggest_round(
                 f"({len(gram.points)} grasps, {len(hypotheses)} hypotheses)"
             )
     else:
-        print(f"computing the Gram of {len(hypotheses)} hypotheses (--gram reuses one)")
-        rows = hypotheses[list(GRASP_COLUMNS)]
-        gram = ProjectedGram.of_hypotheses(rows, name=str(hypotheses_path))
+        gram = cached_gram(hypotheses_path, hypotheses)
     result = suggest(
         hypotheses, labels, gram, model, strategy, seed, pool, state, params, beta,
-        source=str(labels_path), **tolerances,
+        source=str(labels_path), exploration=exploration, ucb_beta=ucb_beta, **tolerances,
     )  # fmt: skip
     write_csv(result.table, output, float_format="%.9g")
     write_json(result.state, state_path)
     return result, state_path
+
+
+def gram_cache_path(hypotheses_path) -> Path:
+    """Where :func:`cached_gram` keeps the Gram of a hypotheses file: beside it, its name
+    with ``.gram.npz`` (``hypotheses.parquet`` -> ``hypotheses.gram.npz``)."""
+    return Path(hypotheses_path).with_suffix(".gram.npz")
+
+
+def cached_gram(hypotheses_path, hypotheses: pd.DataFrame):
+    """The study's Gram of ``hypotheses`` (positions standardized, the paper's bandwidths):
+    read from beside the file where it is these grasps', else computed (minutes at 6000
+    hypotheses) and written there atomically for the next round."""
+    from ..learn.kernels import ProjectedGram
+
+    rows = hypotheses[list(GRASP_COLUMNS)]
+    path = gram_cache_path(hypotheses_path)
+    if path.is_file():
+        gram = ProjectedGram.load(path)
+        if gram.is_of(rows):
+            print(f"the Gram of {len(hypotheses)} hypotheses: {path}")
+            return gram
+    print(f"computing the Gram of {len(hypotheses)} hypotheses once, kept as {path}")
+    gram = ProjectedGram.of_hypotheses(rows, name=str(hypotheses_path))
+    gram.save(path)
+    return gram
+
+
+def selection_params(path) -> tuple[str, dict]:
+    """(model, hyperparameters) of a study's selection file (``selection/MODEL.json``: the
+    choice of the paper's protocol on the object's labeled set, under ``paper``)."""
+    from ..base.io import read_json
+
+    document = read_json(path, ("model", "paper"))
+    if not isinstance(document["paper"], dict):
+        raise ValueError(f"{path}: paper is not the chosen hyperparameters")
+    return document["model"], dict(document["paper"])
 
 
 def stopping_text(result: Suggestion) -> str:
