@@ -155,6 +155,7 @@ def run_arm(
         left[pick] = False
         labeled = _labeled(executed, training, truth, explored)
         fitted = None if labeled is None else _fit(spec, params, gram, labeled, truth, left)
+        fitted = None if fitted is None else _Predicted(fitted, len(truth))
         row = {"execution": t, "picked": pick, "held": bool(truth[pick] == 1),
                "successes": int((truth[executed] == 1).sum()), "explored": explored,
                "labeled": 0 if labeled is None else len(labeled)}  # fmt: skip
@@ -167,6 +168,21 @@ def run_arm(
         row["stopped"] = stopped_at is not None
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+class _Predicted:
+    """A fit model's probabilities of every hypothesis, computed once: the pick, the
+    readings and the stopping rule all read them (the GP's latent posterior is asked of the
+    model itself)."""
+
+    def __init__(self, model, n):
+        self.model, self.proba = model, model.predict_proba(np.arange(n))
+
+    def predict_proba(self, rows):
+        return self.proba[np.asarray(rows, dtype=int)]
+
+    def latent_mean_and_variance(self, rows):
+        return self.model.latent_mean_and_variance(rows)
 
 
 def _labeled(executed, training, truth, explored):
