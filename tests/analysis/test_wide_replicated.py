@@ -56,3 +56,32 @@ def test_an_arm_file_names_its_object_replicate_and_arm_and_its_grid_counts_ever
            "unlabeled_weight": [0.3]}  # fmt: skip
     assert grid_points(arm) == 12
     assert grid_points({"bandwidth_scale": [1], "epsilon": [1, 2]}) == 2
+
+
+def test_the_command_writes_the_tables_the_page_and_the_figure(tmp_path):
+    import json
+
+    from graspstudy.cli import main
+
+    rng = np.random.default_rng(0)
+    arms = {"klr": {"model": "klr", "bandwidth_scale": [1.0], "epsilon": [1.0]},
+            "ssklr": {"model": "ssklr", "bandwidth_scale": [1.0], "epsilon": [1.0],
+                      "n_neighbors": [10], "unlabeled_weight": [1.0]}}  # fmt: skip
+    paths = []
+    for replicate in range(4):
+        for arm, shift in (("klr", 0.0), ("ssklr", 0.05)):
+            error = 0.3 + shift + rng.normal(0, 0.01)
+            path = tmp_path / "paddle" / "wide_replicated" / str(replicate) / f"{arm}.json"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps({"nested": {"0": {"epsilon": 1.0}}, "mean_error": error,
+                                        "mean_log_loss": 0.69, "mean_brier": 0.25,
+                                        "selection_score": error - 0.01}))  # fmt: skip
+            paths.append(str(path))
+    out = [tmp_path / n for n in ("table.csv", "claims.csv", "page.md")] + [tmp_path / "figures"]
+    command = ["wide-replicated", *map(str, out), *paths, "--arms", json.dumps(arms),
+               "--comparisons", json.dumps([["ssklr", "klr"]])]  # fmt: skip
+    assert main(command) == 0
+    claims = pd.read_csv(tmp_path / "claims.csv")
+    assert claims.set_index("measure").loc["error", "verdict"] == "higher"
+    assert "| ssklr | klr | honest validation error |" in (tmp_path / "page.md").read_text()
+    assert (tmp_path / "figures" / "paddle_wide_replicated.png").exists()

@@ -5,6 +5,7 @@ findings and the claims."""
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 from ..sim.engines import ENGINES
@@ -364,6 +365,19 @@ def _cold_start_report(args) -> None:
           .to_string(index=False))  # fmt: skip
 
 
+def _pairs(text: str) -> list:
+    """A JSON list of [arm, baseline] pairs of names."""
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise argparse.ArgumentTypeError(f"not JSON: {error}") from None
+    if not (isinstance(value, list) and all(
+        isinstance(p, list) and len(p) == 2 and all(isinstance(n, str) for n in p) for p in value
+    )):  # fmt: skip
+        raise argparse.ArgumentTypeError("expected a JSON list of [arm, baseline] pairs")
+    return value
+
+
 @command(
     "wide-replicated",
     "the wider grid taken apart over replicates: each arm's honest scores (nested selection "
@@ -376,7 +390,7 @@ def _cold_start_report(args) -> None:
     arg("--arms", type=_json, required=True, help="JSON: study.wide_replicated.arms"),
     arg(
         "--comparisons",
-        type=_json,
+        type=_pairs,
         required=True,
         help='JSON: [[arm, baseline], ...], e.g. [["ssklr", "klr"]]',
     ),
