@@ -1,9 +1,8 @@
 config: config.yaml
-commit: 82a7f3d
+commit: 084a67c
 command: make study
-wall_s: 1624
-cpu_s: 2887
-note: a fresh clone on the 2-core machine; short unit tests and dry runs (about 4
-  CPU-minutes) ran beside it, so its wall time is an upper bound; its claims (and
-  objects.csv, unlabeled_size_paired.csv where it has them) recomputed at 35d2709
-  from the run's own curves
+wall_s: 1384
+cpu_s: 2664
+note: 'a fresh clone on the 2-core machine: make study''s workflow run (snakemake
+  --cores 2 --configfile config.yaml), its report step not timed; document rendering
+  (about 15 CPU-seconds) ran beside it'
