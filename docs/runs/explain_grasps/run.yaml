@@ -1,4 +1,4 @@
 config: config.yaml
-commit: 492567e
+commit: 084a67c
 command: python benchmarks/explain_grasps.py results config.yaml --output explain_grasps.csv
-note: on the results of docs/runs/default (82a7f3d), the benchmark at this commit
+note: on the results of docs/runs/default (084a67c), the benchmark at the same commit
