@@ -134,9 +134,8 @@ def test_every_output_exists_and_is_well_formed(study):
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
     # Ferrari-Canny quality, strategies, stopping, the wider grid, the engines' agreement,
-    # learnability,
-    # the forest across objects
-    assert len(figures) == 18 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # learnability, the forest across objects, the cold start's five measures
+    assert len(figures) == 23 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     summary, long = (pd.read_csv(results / f"{name}.csv") for name in ("summary", "summary_long"))
     stepped = summary[[c for c in summary.columns if "@" in c]]

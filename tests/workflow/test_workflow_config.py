@@ -328,7 +328,7 @@ def _outputs(dry_run: str, rules) -> set:
     """The curve tables (not their parts) that the dry run's jobs of ``rules`` write."""
     files, rule = set(), None
     for line in dry_run.splitlines():
-        head = re.match(r"^(?:local)?rule (\w+):$", line)
+        head = re.match(r"^(?:local)?(?:rule|checkpoint) (\w+):$", line)
         if head:
             rule = head.group(1)
         elif rule in rules and line.strip().startswith("output:"):

@@ -4,8 +4,8 @@
 # 10 + 10 (the `balanced` arm). Each arm is a model and a strategy; the measures a robot user
 # reads (the held share of the grasp the model would pick, and of its top 10; the successes
 # so far; the balanced test error and AUC) against the executions, over 10 seeds (the unit),
-# each arm against random sampling, Holm-corrected per object (results/cold_start*.csv, .md,
-# figures/cold_start_*.png). Given after config.yaml:
+# each arm against the paper's start and strategy, Holm-corrected per object
+# (results/cold_start*.csv, .md, figures/cold_start_*.png). Given after config.yaml:
 #   snakemake --cores 2 --configfile config.yaml workflow/configs/from_scratch.yaml
 # Each model's hyperparameters are the study's selection of it (the paper's protocol on the
 # object's 200 balanced labeled grasps, selection/MODEL.json): a cold-started robot has no
@@ -43,7 +43,7 @@ cold_start:
   objects: [table_tennis_paddle, watering_can]
   seeds: 10
   executions: 80
-  baseline: klr_random
+  baseline: klr_balanced_uncertainty   # the paper's start and strategy, its search counted
   at: [20, 40]
   arms:
     klr_random: {model: klr, strategy: random}

@@ -62,6 +62,9 @@ SNAPSHOT_FILES = (
     "unlabeled_size_paired.csv",
     "wide_replicated.csv",
     "claims_wide_replicated.csv",
+    "cold_start.csv",
+    "cold_start_summary.csv",
+    "cold_start_tests.csv",
 )
 SNAPSHOT_PER_OBJECT = (
     "onpolicy.json",
@@ -94,6 +97,11 @@ SNAPSHOT_RUN_FIGURES = (
     "figures/hands.png",
     "figures/learnability.png",
     "figures/objects_forest.png",
+    "figures/cold_start_top1_held.png",
+    "figures/cold_start_top_held.png",
+    "figures/cold_start_successes.png",
+    "figures/cold_start_test_balanced_error.png",
+    "figures/cold_start_test_auc.png",
 )
 FIGURES_LIMIT = 4_000_000  # bytes
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
