@@ -490,6 +490,7 @@ def render_documents(root: Path, extra: dict | None = None) -> dict[Path, str]:
         claims_page=_claims_page,
         claims_compare=_claims_compare,
         wide_replicated_page=_wide_replicated_page,
+        cold_start_page=_cold_start_page,
         hands_page=_hands_page,
         objects_page=_objects_page,
         soft_label_groups=_soft_label_groups,
@@ -528,6 +529,16 @@ def _wide_replicated_page(run: Run, title: str) -> str:
 
     tests, table = run.table("claims_wide_replicated.csv"), run.table("wide_replicated.csv")
     return wide_replicated_markdown(tests, table, title)
+
+
+def _cold_start_page(run: Run, title: str) -> str:
+    """Robots from their first grasp (``cold_start_summary.csv``, ``cold_start_tests.csv``),
+    as ``graspstudy cold-start-report`` writes the page."""
+    from ..analysis.cold_start import cold_start_markdown
+
+    return cold_start_markdown(
+        run.table("cold_start_summary.csv"), run.table("cold_start_tests.csv"), title
+    )
 
 
 def _verdicts_compared(first: Run, second: Run, grid: str = "paper") -> dict:
