@@ -35,4 +35,5 @@ def test_the_target_counts_every_seed_and_the_stop_reads_each_seed_where_it_fire
     tests = paired_against(table, "random", "top1_held", 4)  # +0.8 in 9 seeds, -0.2 in one
     assert np.isclose(tests["diff"].item(), 0.7) and tests["p_holm_vs_baseline"].item() < 0.05
     page = cold_start_markdown(arm_summary(table), tests, "A robot")
-    assert "| greedy | 2.0 | 3 | 1.00 [1.00, 1.00]" in page and "| random | 2.0 | n/a |" in page
+    # 10 of 10 seeds hold at the end: Wilson's interval, inside [0, 1] and not a point
+    assert "| greedy | 2.0 | 3 | 1.00 [0.72, 1.00]" in page and "| random | 2.0 | n/a |" in page

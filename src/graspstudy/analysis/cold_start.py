@@ -1,6 +1,7 @@
 """A robot from its first grasp, over seeds: each arm's measures against the executions
-from the first grasp, the seed the independent unit (a mean with its 95 % t interval over
-the seeds), the executions each arm takes to a target, and where its stopping rule fires."""
+from the first grasp, the seed the independent unit (a mean with its 95 % interval over
+the seeds: Wilson's for a share of seeds, else t), the executions each arm takes to a
+target, and where its stopping rule fires."""
 
 from __future__ import annotations
 
@@ -19,14 +20,18 @@ MEASURES = {
 TARGET = 0.9  # the top-1 grasp holding 9 times in 10
 
 
-def t_interval(values) -> tuple[float, float, float]:
-    """The mean of ``values`` (NaN dropped) with its 95 % t interval (n - 1 df); a single
-    value or no spread: the mean at both ends."""
+def t_interval(values, shares: bool = True) -> tuple[float, float, float]:
+    """The mean of ``values`` (NaN dropped) with its 95 % interval over them: Wilson's score
+    interval where every value is 0 or 1 and ``shares`` (a share of seeds: within [0, 1]), else
+    the t interval (n - 1 df); a single value or no spread otherwise: the mean at both ends."""
     values = np.asarray(values, dtype=float)
     values = values[~np.isnan(values)]
     if len(values) == 0:
         return np.nan, np.nan, np.nan
     mean = float(values.mean())
+    if shares and np.isin(values, (0.0, 1.0)).all():
+        interval = stats.binomtest(int(values.sum()), len(values)).proportion_ci(0.95, "wilson")
+        return mean, float(interval.low), float(interval.high)
     if len(values) < 2 or np.ptp(values) == 0:
         return mean, mean, mean
     low, high = stats.t.interval(0.95, len(values) - 1, loc=mean, scale=stats.sem(values))
@@ -94,7 +99,7 @@ def paired_against(runs: pd.DataFrame, baseline: str, measure: str, execution: i
         for arm in wide.columns.drop(baseline):
             pair = wide[[arm, baseline]].dropna()
             difference = (pair[arm] - pair[baseline]).to_numpy()
-            mean, low, high = t_interval(difference)
+            mean, low, high = t_interval(difference, shares=False)
             p = (stats.ttest_1samp(difference, 0.0).pvalue
                  if len(difference) > 1 and np.ptp(difference) > 0 else np.nan)  # fmt: skip
             rows.append({"object": obj, "arm": arm, "baseline": baseline, "measure": measure,
@@ -113,13 +118,14 @@ def _cell(row, measure, where="end", digits=2) -> str:
 
 def cold_start_markdown(summary: pd.DataFrame, tests: pd.DataFrame, title: str) -> str:
     """The arms per object: when a model could first be fit, the executions to the target,
-    each measure at the end of the budget with its t interval over the seeds, the stopping
+    each measure at the end of the budget with its interval over the seeds, the stopping
     rule's execution; then each arm against the baseline, Holm-corrected per object."""
     lines = [f"# {title}", ""]
     lines.append(
         "Each robot starts from zero labels on the object's pool (every hypothesis but the "
         "test set, at its natural success rate) and executes one grasp at a time; the seed is "
-        "the unit (mean and 95 % t interval over the seeds). `first fit`: the executions "
+        "the unit (mean and 95 % interval over the seeds: Wilson's for a share of seeds, "
+        "else t). `first fit`: the executions "
         "until a model could be fit (a success and a failure seen; the paper's start: 10 of "
         f"each); `to target`: the first execution at which the top-1 grasp holds in {TARGET:.0%}"
         " of the seeds (n/a: not within the budget); `stop`: the mean execution at which the "

@@ -1,5 +1,5 @@
 """A robot from its first grasp: one measure against the executions, a panel per object,
-a line per arm with its 95 % t band over the seeds."""
+a line per arm with its 95 % band over the seeds (Wilson for a share of seeds, else t)."""
 
 from __future__ import annotations
 
@@ -29,6 +29,6 @@ def plot_cold_start(table, measure: str, label: str, path, target=None):
         ax.set_xlabel("executions from the first grasp")
         ax.set_ylabel(label)
     axes[0][-1].legend(fontsize=7, loc="best")
-    fig.suptitle(f"{label}: mean and 95 % t band over the seeds")
+    fig.suptitle(f"{label}: mean and 95 % band over the seeds (Wilson for a share, else t)")
     fig.tight_layout()
     return save_figure(fig, path, formats=(".png", ".pdf"))
