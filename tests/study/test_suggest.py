@@ -89,6 +89,7 @@ def test_suggest_from_zero_labels_to_the_stop_queries_what_the_cold_start_loop_q
         assert len(suggested) <= 60, "no stopping decision within 60 executions"
     assert suggested == arm["picked"].tolist()[: len(suggested)]
     assert reasons[0].startswith("no labels yet: no model can be fit until both classes")
+    assert step.stop_round == step.table["round"].iloc[0]  # the round it first says stop
     # suggest says stop on the round after the execution at which the loop's rule fired
     assert arm.loc[len(suggested) - 2, "stopped"] and not arm.loc[len(suggested) - 3, "stopped"]
 

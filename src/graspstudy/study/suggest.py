@@ -302,6 +302,8 @@ def suggest(
         state["kappas"].append(float(kappa))
     state["predictions"] = "".join("+" if c == 1 else "-" for c in calls)
     stopped = stop_round(state["kappas"], stop_threshold, stop_window)
+    if stopped is not None:  # the rule counts kappas; a round of this loop is what it says
+        stopped = len(state["rounds"]) + 1 - (len(state["kappas"]) - stopped)
     chosen = np.array([int(hypotheses["id"].iloc[g]) for g in picked])
     state["pending"] = chosen.tolist()
     at = pd.Series(np.arange(len(original)), index=original)
