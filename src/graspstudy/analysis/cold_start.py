@@ -20,16 +20,16 @@ MEASURES = {
 TARGET = 0.9  # the top-1 grasp holding 9 times in 10
 
 
-def t_interval(values, shares: bool = True) -> tuple[float, float, float]:
+def t_interval(values) -> tuple[float, float, float]:
     """The mean of ``values`` (NaN dropped) with its 95 % interval over them: Wilson's score
-    interval where every value is 0 or 1 and ``shares`` (a share of seeds: within [0, 1]), else
+    interval where every value is 0 or 1 (a share of seeds: within [0, 1]), else
     the t interval (n - 1 df); a single value or no spread otherwise: the mean at both ends."""
     values = np.asarray(values, dtype=float)
     values = values[~np.isnan(values)]
     if len(values) == 0:
         return np.nan, np.nan, np.nan
     mean = float(values.mean())
-    if shares and np.isin(values, (0.0, 1.0)).all():
+    if np.isin(values, (0.0, 1.0)).all():
         interval = stats.binomtest(int(values.sum()), len(values)).proportion_ci(0.95, "wilson")
         return mean, float(interval.low), float(interval.high)
     if len(values) < 2 or np.ptp(values) == 0:
@@ -85,9 +85,11 @@ def arm_summary(runs: pd.DataFrame, target=TARGET) -> pd.DataFrame:
 
 def paired_against(runs: pd.DataFrame, baseline: str, measure: str, execution: int) -> pd.DataFrame:
     """Each arm minus ``baseline`` on ``measure`` at ``execution``, paired by seed (the same
-    seed draws the same first grasps where the arms explore alike): the mean difference with
-    its 95 % t interval over the seeds and the Holm-corrected paired t p-value over the arms
-    of each object."""
+    seed draws the same first grasps where the arms explore alike): the paired t-test over
+    the seeds (:func:`graspstudy.analysis.replicates.paired_over_replicates`, its mean
+    difference with the 95 % t interval) and its p-value Holm-corrected over the arms of
+    each object."""
+    from .replicates import paired_over_replicates
     from .summary import with_holm
 
     at = runs[runs["execution"] == execution]
@@ -98,13 +100,10 @@ def paired_against(runs: pd.DataFrame, baseline: str, measure: str, execution: i
             raise ValueError(f"{obj}: no arm {baseline!r} to compare with")
         for arm in wide.columns.drop(baseline):
             pair = wide[[arm, baseline]].dropna()
-            difference = (pair[arm] - pair[baseline]).to_numpy()
-            mean, low, high = t_interval(difference, shares=False)
-            p = (stats.ttest_1samp(difference, 0.0).pvalue
-                 if len(difference) > 1 and np.ptp(difference) > 0 else np.nan)  # fmt: skip
+            test = paired_over_replicates(pair[arm], pair[baseline])
+            test["seeds"] = test.pop("replicates")
             rows.append({"object": obj, "arm": arm, "baseline": baseline, "measure": measure,
-                         "execution": execution, "seeds": len(pair), "diff": mean,
-                         "ci_low": low, "ci_high": high, "p_vs_baseline": p})  # fmt: skip
+                         "execution": execution, **test})  # fmt: skip
     return with_holm(pd.DataFrame(rows), family=[r["object"] for r in rows])
 
 
