@@ -134,8 +134,9 @@ def test_every_output_exists_and_is_well_formed(study):
     figures = sorted((results / "figures").glob("*.png"))
     # Fig. 3-7, kernels, unlabeled size, readings, soft labels, replicates, calibration,
     # Ferrari-Canny quality, strategies, stopping, the wider grid, the engines' agreement,
-    # learnability, the forest across objects, the cold start's five measures
-    assert len(figures) == 23 and all(f.read_bytes()[:8] == PNG for f in figures)
+    # learnability, the forest across objects, the cold start's five measures and its three
+    # forests across objects
+    assert len(figures) == 26 and all(f.read_bytes()[:8] == PNG for f in figures)
     assert all(f.with_suffix(".pdf").read_bytes()[:4] == b"%PDF" for f in figures)
     summary, long = (pd.read_csv(results / f"{name}.csv") for name in ("summary", "summary_long"))
     stepped = summary[[c for c in summary.columns if "@" in c]]
@@ -354,6 +355,10 @@ def test_robots_from_their_first_grasp_count_every_execution_and_are_reported(st
     page = (results / "cold_start.md").read_text()
     assert all(f"| {arm} |" in page for arm in section["arms"])
     assert (results / "figures" / "cold_start_top1_held.png").read_bytes()[:8] == PNG
+    objects = pd.read_csv(results / "cold_start_objects.csv")  # one object: nothing pooled
+    per_object = objects[objects["object"] != "pooled"]
+    assert set(per_object["object"]) == {"table_tennis_paddle"} and len(per_object) == len(tests)
+    assert objects.loc[objects["object"] == "pooled", "diff"].isna().all()
 
 
 def test_robust_labels_repeat_noisy_executions_of_labeled_and_test_grasps(study):

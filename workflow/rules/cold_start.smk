@@ -47,15 +47,18 @@ rule cold_start_report:
         summary=report("<results>/cold_start_summary.csv", caption="../report/cold_start.rst",
                        category=report_category("A robot from its first grasp")),
         tests="<results>/cold_start_tests.csv",
+        objects="<results>/cold_start_objects.csv",
         markdown="<results>/cold_start.md",
         **figure_files("cold_start_{measure}", "../report/cold_start.rst",
                        report_category("A robot from its first grasp"),
                        measure=["top1_held", "top_held", "successes", "test_balanced_error",
-                                "test_auc"]),
+                                "test_auc", "objects_top1_held", "objects_successes",
+                                "objects_test_auc"]),
     params:
         figures=figure_folder,
         baseline=COLD_START["baseline"] or next(iter(COLD_START["arms"]), ""),
         at=COLD_START["at"],
+        groups=object_groups(COLD_START["objects"]),
     log:
         "<results>/logs/cold_start_report.log",
     benchmark:
@@ -69,4 +72,5 @@ rule cold_start_report:
     shell:
         "graspstudy cold-start-report {output.table:q} {output.summary:q} {output.tests:q} "
         "{output.markdown:q} {params.figures:q} {input:q} --baseline {params.baseline:q} "
-        "--at {params.at} > {log:q} 2>&1"
+        "--at {params.at} --objects {output.objects:q} --groups {params.groups:q} "
+        "> {log:q} 2>&1"

@@ -359,6 +359,8 @@ def object_group(spec):
     return spec.get("source") or ("user mesh" if "mesh" in spec else "library")
 
 
-def object_groups():
-    """Each compared object's group as JSON."""
-    return json.dumps({o: object_group(config["objects"][o]) for o in ACROSS}, sort_keys=True)
+def object_groups(objects=None):
+    """Each compared object's group (of ``objects``, study.across_objects by default) as
+    JSON."""
+    objects = ACROSS if objects is None else objects
+    return json.dumps({o: object_group(config["objects"][o]) for o in objects}, sort_keys=True)

@@ -329,34 +329,60 @@ def _replicates(args) -> None:
         default=[20, 40],
         help="the executions at which the arms are compared (default 20 40; the last one too)",
     ),
+    arg(
+        "--objects",
+        type=Path,
+        help="cold_start_objects.csv: the arms against the baseline "
+        "per object and pooled across the objects (random effects on the seeds; with "
+        "figures/cold_start_objects_*.png)",
+    ),
+    arg("--groups", type=_json, default={}, help="JSON: each object's group (library by default)"),
 )
 def _cold_start_report(args) -> None:
     import pandas as pd
 
     from ..analysis.cold_start import (
+        COMPARED,
         MEASURES,
+        POOLED_FROM,
         TARGET,
         arm_summary,
         cold_start_markdown,
         curves,
+        objects_against,
         paired_against,
+        pooled_curves,
+        pooled_summary,
     )
     from ..base.io import atomic_output, read_table, write_csv
-    from ..plots.cold_start import plot_cold_start
+    from ..plots.cold_start import plot_cold_start, plot_cold_start_objects
 
     runs = pd.concat([read_table(path) for path in args.runs], ignore_index=True)
     table, summary = curves(runs), arm_summary(runs)
     last = int(runs["execution"].max())
     tests = pd.concat(
         [paired_against(runs, args.baseline, measure, at)
-         for at in sorted({*args.at, last}) for measure in ("top1_held", "successes", "test_auc")],
+         for at in sorted({*args.at, last}) for measure in COMPARED],
         ignore_index=True,
     )  # fmt: skip
+    objects = None
+    if runs["object"].nunique() >= POOLED_FROM:  # each measure's mean over the objects
+        pooled = pooled_curves(table)
+        table = pd.concat([table, pooled], ignore_index=True)
+        summary = pd.concat([summary, pooled_summary(summary, pooled)], ignore_index=True)
+    if args.objects is not None or runs["object"].nunique() > 1:
+        # as the cross-object summary pools (one object: nothing pooled)
+        objects = objects_against(runs, tests, args.groups)
     write_csv(table, args.table)
     write_csv(summary, args.summary)
     write_csv(tests, args.tests)
+    if args.objects is not None:
+        write_csv(objects, args.objects)
+        for measure in COMPARED:
+            path = args.figures / f"cold_start_objects_{measure}.png"
+            plot_cold_start_objects(objects, measure, MEASURES[measure], path)
     with atomic_output(args.markdown) as tmp:
-        tmp.write_text(cold_start_markdown(summary, tests, "A robot from its first grasp"))
+        tmp.write_text(cold_start_markdown(summary, tests, "A robot from its first grasp", objects))
     for measure, label in MEASURES.items():
         target = TARGET if measure == "top1_held" else None
         path = args.figures / f"cold_start_{measure}.png"

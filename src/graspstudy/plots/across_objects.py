@@ -38,10 +38,21 @@ def _rows(table):
     return order, groups
 
 
-def plot_objects_forest(table, path, metric="test_balanced_error"):
+def plot_objects_forest(
+    table,
+    path,
+    metric="test_balanced_error",
+    label=_label,
+    step="{} added",
+    unit="replicates",
+    measure=None,
+    note=" (for the AUC see objects.csv)",
+):
     """One panel per comparison (rows) and step (columns) of ``objects.csv`` for ``metric``:
     objects as points with intervals, pooled estimates as diamonds, the heterogeneity
-    test's permutation p beside them."""
+    test's permutation p beside them. ``label`` names a comparison, ``step`` titles a step,
+    ``unit`` is what an object's interval is over, ``measure`` names the metric on the x
+    axis (its name by default) and ``note`` ends the title."""
     table = table[table["metric"] == metric]
     comparisons = sorted(table["comparison"].unique(), key=lambda c: (" - klr" not in c, c))
     steps = sorted(table["added"].unique())
@@ -63,9 +74,9 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
         left = min(0.0, float(np.nanmin(shown["ci_low"])))
         right = max(0.0, float(np.nanmax(shown["ci_high"])))
         pad = 0.08 * (right - left or 1.0)
-        for j, step in enumerate(steps):
+        for j, value in enumerate(steps):
             ax = axes[i, j]
-            rows = table[(table["comparison"] == comparison) & (table["added"] == step)]
+            rows = table[(table["comparison"] == comparison) & (table["added"] == value)]
             ax.axvline(0.0, color="0.4", linewidth=0.8)
             if rows.empty:
                 ax.text(
@@ -116,21 +127,21 @@ def plot_objects_forest(table, path, metric="test_balanced_error"):
             ax.grid(axis="x", alpha=0.3)
             ax.tick_params(labelsize=7)
             if i == 0:
-                ax.set_title(f"{step} added", fontsize=9)
+                ax.set_title(step.format(value), fontsize=9)
             if j == 0:
-                ax.set_ylabel(_label(comparison), fontsize=8)
+                ax.set_ylabel(label(comparison), fontsize=8)
     labels = [f"pooled ({g})" if name == POOLED else name for g, name in order]
     axes[0, 0].set_yticks(list(y.values()), labels)
     for ax in axes[:, 0]:
         ax.set_yticks(list(y.values()), labels, fontsize=7)
     for ax in axes[-1]:
-        ax.set_xlabel(f"difference of the {metric.replace('_', ' ')}", fontsize=8)
+        ax.set_xlabel(f"difference of the {measure or metric.replace('_', ' ')}", fontsize=8)
     n = int(table[table["object"] != POOLED]["n"].max())
     fig.suptitle(
-        f"Across objects: each object's mean difference over its {n} replicates (95 % t "
-        "interval); diamonds: the random-effects model on the replicates (95 % t interval)\n"
+        f"Across objects: each object's mean difference over its {n} {unit} (95 % t "
+        f"interval); diamonds: the random-effects model on the {unit} (95 % t interval)\n"
         "p_het: the permutation test of whether the objects differ; below 0: the first is "
-        "lower (for the AUC see objects.csv)",
+        f"lower{note}",
         fontsize=9,
     )
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.5 / fig.get_figheight()))

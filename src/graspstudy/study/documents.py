@@ -65,6 +65,7 @@ SNAPSHOT_FILES = (
     "cold_start.csv",
     "cold_start_summary.csv",
     "cold_start_tests.csv",
+    "cold_start_objects.csv",
 )
 SNAPSHOT_PER_OBJECT = (
     "onpolicy.json",
@@ -102,6 +103,9 @@ SNAPSHOT_RUN_FIGURES = (
     "figures/cold_start_successes.png",
     "figures/cold_start_test_balanced_error.png",
     "figures/cold_start_test_auc.png",
+    "figures/cold_start_objects_top1_held.png",
+    "figures/cold_start_objects_successes.png",
+    "figures/cold_start_objects_test_auc.png",
 )
 FIGURES_LIMIT = 4_000_000  # bytes
 STAGES = "stages.csv"  # job-seconds, CPU seconds and peak memory per stage (study.costs)
@@ -532,13 +536,14 @@ def _wide_replicated_page(run: Run, title: str) -> str:
 
 
 def _cold_start_page(run: Run, title: str) -> str:
-    """Robots from their first grasp (``cold_start_summary.csv``, ``cold_start_tests.csv``),
-    as ``graspstudy cold-start-report`` writes the page."""
+    """Robots from their first grasp (``cold_start_summary.csv``, ``cold_start_tests.csv``,
+    ``cold_start_objects.csv``), as ``graspstudy cold-start-report`` writes the page."""
     from ..analysis.cold_start import cold_start_markdown
 
     return cold_start_markdown(
-        run.table("cold_start_summary.csv"), run.table("cold_start_tests.csv"), title
-    )
+        run.table("cold_start_summary.csv"), run.table("cold_start_tests.csv"), title,
+        run.table("cold_start_objects.csv"),
+    )  # fmt: skip
 
 
 def _verdicts_compared(first: Run, second: Run, grid: str = "paper") -> dict:
