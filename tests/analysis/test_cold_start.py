@@ -76,3 +76,11 @@ def test_across_objects_the_seeds_differences_pool_by_random_effects_and_the_cur
     assert summary.loc["greedy", "objects_to_target"] == 3  # c: 9 of 10 from execution 3
     assert summary.loc["greedy", "to_target"] == 3
     assert summary.loc["random", "objects_to_target"] == 0
+    page = cold_start_markdown(
+        pd.concat([arm_summary(runs), summary.reset_index()]), tests, "A robot", table
+    )
+    assert "## Across 3 objects" in page and "| greedy | 2.0 (30) | 3 (3 of 3) |" in page
+    assert (
+        f"| greedy - random | the top-1 grasp holds (share of seeds) | 4 | {pooled['diff']:+.3f}"
+        in page
+    )

@@ -273,7 +273,7 @@ def cold_start_markdown(
         for _, row in rows.iterrows():
             target = "n/a" if np.isnan(row["to_target"]) else f"{row['to_target']:.0f}"
             if obj == POOLED:
-                target += f" ({row['objects_to_target']} of {row['objects']})"
+                target += f" ({int(row['objects_to_target'])} of {int(row['objects'])})"
             stop = ("never" if not row["stopped_seeds"]
                     else f"{row['stop_execution']:.0f} ({row['stopped_seeds']})")  # fmt: skip
             cells = [_cell(row, "top1_held"), _cell(row, "top_held"),

@@ -58,5 +58,6 @@ def plot_cold_start_objects(objects, measure: str, label: str, path):
     baseline = objects["comparison"].iloc[0].partition(" - ")[2]
     return plot_objects_forest(objects, path, metric=measure,
                                label=lambda comparison: comparison.partition(" - ")[0],
-                               step="after {} executions", unit="seeds", measure=label,
+                               step="after {} executions", unit="seeds",
+                               measure=label.removeprefix("the "),
                                note=f"; each row: the arm minus {baseline}")  # fmt: skip
