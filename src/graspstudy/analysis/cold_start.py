@@ -279,7 +279,8 @@ def cold_start_markdown(
             cells = [_cell(row, "top1_held"), _cell(row, "top_held"),
                      _cell(row, "successes", digits=1), _cell(row, "test_balanced_error", digits=3),
                      _cell(row, "test_auc", digits=3)]  # fmt: skip
-            lines.append(f"| {row['arm']} | {row['first_fit']:.1f} ({row['fitted_seeds']}) | "
+            fit = "n/a" if np.isnan(row["first_fit"]) else f"{row['first_fit']:.1f}"
+            lines.append(f"| {row['arm']} | {fit} ({row['fitted_seeds']}) | "
                          f"{target} | " + " | ".join(cells) + f" | {stop} |")  # fmt: skip
         if obj == POOLED:
             lines += _pooled_lines(objects)
