@@ -47,3 +47,13 @@ engines:                         # both objects (the default: the offline and on
 solver_check:
   unlabeled: 100
   realizations: -1
+cold_start:                      # robots from their first grasp, two seeds of a few arms
+  objects: [table_tennis_paddle]
+  seeds: 2
+  executions: 12
+  baseline: klr_random
+  at: [6]
+  arms:
+    klr_random: {model: klr, strategy: random}
+    klr_greedy: {model: klr, strategy: greedy, exploration: k_center}
+    gp_ucb: {model: gaussian_process, strategy: ucb, ucb_beta: 4.0}

@@ -1,5 +1,5 @@
 config: tests/smoke.yaml
-commit: 00276f8
+commit: 10ccb33
 command: snakemake --cores 2 --configfile tests/smoke.yaml
-wall_s: 215
-cpu_s: 417
+wall_s: 181
+cpu_s: 345
