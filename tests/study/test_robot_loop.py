@@ -72,3 +72,29 @@ def test_k_center_explores_the_grasp_farthest_from_those_executed(data):
     K = data.gram.matrix
     distance = K[candidates, candidates] + K[0, 0] - 2 * K[candidates, 0]
     assert pick == candidates[np.argmax(distance)]
+
+
+def test_a_diverse_batch_is_picked_at_once_on_one_model_and_executed_before_the_next_fit(data):
+    from graspstudy.learn.models import model_spec
+    from graspstudy.learn.query import query_positions
+
+    params = {"epsilon": 1e-2}
+    arm = run_arm(data, "klr", params, "diverse", seed=3, executions=30, batch=5)
+    first = int(np.flatnonzero(arm["fitted"])[0])  # the execution that made the first model
+    executed = arm["picked"].to_numpy()
+    # the five after it: the diverse batch of the model fit on every grasp up to it, picked
+    # at once (kernel k-center among the 50 most uncertain), not one model a grasp
+    model = model_spec("klr").make(**params)
+    model.fit_indices(data.gram, executed[: first + 1], data.truth[executed[: first + 1]], ())
+    left = np.setdiff1d(np.arange(200), executed[: first + 1])
+
+    def kernel(rows):
+        return data.gram.matrix[np.ix_(left[rows], left[rows])]
+
+    at = query_positions("diverse", 5, len(left), proba=lambda: model.predict_proba(left),
+                         kernel=kernel)  # fmt: skip
+    batch = left[at]
+    assert executed[first + 1 : first + 6].tolist() == batch.tolist()
+    assert len(set(batch)) == 5
+    with pytest.raises(ValueError, match="batch must be an integer"):
+        run_arm(data, "klr", params, "diverse", seed=3, executions=5, batch=0)

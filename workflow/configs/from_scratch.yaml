@@ -11,7 +11,8 @@
 # object's 200 balanced labeled grasps, selection/MODEL.json): a cold-started robot has no
 # folds to choose them on, so they are the best a robot could be handed, stated as such.
 # GP-UCB's width beta is swept (1, 4, 16: Srinivas et al.'s beta_t grows like log t, a few
-# units at these sizes); density's power is the study's 0.25.
+# units at these sizes); density's power is the study's 0.25; the diverse batch (kernel
+# k-center among the uncertain) picks 5 grasps at once, executed before the model is fit again.
 results: results/from_scratch
 
 study:
@@ -50,6 +51,7 @@ cold_start:
     klr_uncertainty: {model: klr, strategy: uncertainty}
     klr_uncertainty_k_center: {model: klr, strategy: uncertainty, exploration: k_center}
     klr_density: {model: klr, strategy: density, beta: 0.25}
+    klr_diverse_b5: {model: klr, strategy: diverse, batch: 5}   # 5 picked at once, then a fit
     klr_greedy: {model: klr, strategy: greedy}
     klr_balanced_uncertainty: {model: klr, strategy: uncertainty, start: balanced}
     ssklr_uncertainty: {model: ssklr, strategy: uncertainty}

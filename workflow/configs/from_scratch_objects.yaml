@@ -8,8 +8,8 @@
 # figures as in workflow/configs/from_scratch.yaml). Given after config.yaml:
 #   snakemake --cores 2 --configfile config.yaml workflow/configs/from_scratch_objects.yaml
 # The arms a robot would choose among (from_scratch.yaml's answer on the paddle and the can),
-# not all thirteen: random, uncertainty (random and k-center exploration), greedy, the paper's
-# start, GP-UCB at beta 4 and Thompson sampling; SSKLR is left out for its cost (about 45
+# not all fourteen: random, uncertainty (random and k-center exploration), the diverse batch of
+# 5, greedy, the paper's start, GP-UCB at beta 4 and Thompson sampling; SSKLR is left out for its cost (about 45
 # CPU-seconds a robot against about 1 for the others: seven minutes an object). Each model's
 # hyperparameters are the study's selection of it, as in from_scratch.yaml.
 results: results/from_scratch_objects
@@ -65,6 +65,7 @@ cold_start:
     klr_random: {model: klr, strategy: random}
     klr_uncertainty: {model: klr, strategy: uncertainty}
     klr_uncertainty_k_center: {model: klr, strategy: uncertainty, exploration: k_center}
+    klr_diverse_b5: {model: klr, strategy: diverse, batch: 5}
     klr_greedy: {model: klr, strategy: greedy}
     klr_balanced_uncertainty: {model: klr, strategy: uncertainty, start: balanced}
     gp_ucb_4: {model: gaussian_process, strategy: ucb, ucb_beta: 4.0}

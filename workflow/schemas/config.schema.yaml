@@ -576,20 +576,22 @@ properties:
         default: {}
         description: >
           arm name -> model (one of study.models), strategy (random, uncertainty, density,
-          greedy, ucb, thompson: the last two the GP's), start (cold, or balanced: the paper's
-          10 + 10 found by random executions, counted), exploration until both classes are
-          seen (random, k_center), beta (density's power), ucb_beta (GP-UCB's width)
+          diverse, greedy, ucb, thompson: the last two the GP's), start (cold, or balanced: the
+          paper's 10 + 10 found by random executions, counted), exploration until both classes
+          are seen (random, k_center), beta (density's power), ucb_beta (GP-UCB's width),
+          batch (grasps picked a round, executed before the model is fit again; default 1)
         additionalProperties:
           type: object
           additionalProperties: false
           required: [model, strategy]
           properties:
             model: {type: string}
-            strategy: {enum: [random, uncertainty, density, greedy, ucb, thompson]}
+            strategy: {enum: [random, uncertainty, density, diverse, greedy, ucb, thompson]}
             start: {enum: [cold, balanced]}
             exploration: {enum: [random, k_center]}
             beta: {type: number, minimum: 0}
             ucb_beta: {type: number, minimum: 0}
+            batch: {type: integer, minimum: 1}
       baseline: {type: [string, "null"], default: null, description: the arm the others are tested against}
       at:
         type: array

@@ -5,9 +5,11 @@ The pool is every hypothesis but the held-out test set. Until the robot has seen
 and a failure no model can be fit, and an exploration rule picks the next grasp
 (``random``; ``k_center``: the grasp farthest in kernel distance from those executed, the
 first one at random); from then on a strategy picks it from the model fit on every grasp
-executed so far. The paper's start is one arm beside it (``start="balanced"``): random
-executions until 10 successes and 10 failures are in, the model fit on those 20 (as the
-paper's initial set), every execution spent finding them counted.
+executed so far (``batch`` grasps a round: the model is fit again once they are all
+executed, as a robot executing a batch would). The paper's start is one arm beside it
+(``start="balanced"``): random executions until 10 successes and 10 failures are in, the
+model fit on those 20 (as the paper's initial set), every execution spent finding them
+counted.
 
 An execution is the hypothesis's simulated outcome, read from the object's labels (the
 simulator's outcome of that grasp, with the study's seed). After each execution: the
@@ -30,17 +32,20 @@ from ..learn.stopping import StabilizingPredictions
 
 EXPLORATIONS = ("random", "k_center")
 STARTS = ("cold", "balanced")
-# what picks a grasp once a model is fit: the paper's two and density as everywhere in the
-# study, and three that exploit as they learn, each scoring every unexecuted grasp
+# what picks a grasp once a model is fit: the paper's two, density and the diverse batch
+# (kernel k-center among the uncertain) as everywhere in the study, and three that exploit
+# as they learn, each scoring every unexecuted grasp
 EXPLOIT = ("greedy", "ucb", "thompson")
-STRATEGIES = ("random", "uncertainty", "density", *EXPLOIT)
+STRATEGIES = ("random", "uncertainty", "density", "diverse", *EXPLOIT)
 LATENT = ("ucb", "thompson")  # GP-UCB and Thompson sampling: on the GP's latent posterior
 BALANCED_PER_CLASS = 10  # the paper's initial set: 10 successes and 10 failures
 
 
-def check_arm(model: str, strategy: str, start: str, exploration: str) -> None:
+def check_arm(model: str, strategy: str, start: str, exploration: str, batch: int = 1) -> None:
     """Refuse an arm that cannot run, naming what is wrong."""
     model_spec(model)  # an unknown model raises, naming it
+    if not (isinstance(batch, (int, np.integer)) and batch >= 1):
+        raise ValueError(f"batch must be an integer of at least 1, got {batch!r}")
     if strategy not in STRATEGIES:
         raise ValueError(f"strategy must be one of {', '.join(STRATEGIES)}, got {strategy!r}")
     if strategy in LATENT and model != "gaussian_process":
@@ -82,16 +87,24 @@ def utility(strategy, model, candidates, rng, ucb_beta=4.0):
     return mean + std * rng.standard_normal(len(candidates))
 
 
-def picks(strategy, size, model, candidates, rng, density=None, beta=1.0, ucb_beta=4.0):
+def picks(strategy, size, model, candidates, rng, density=None, beta=1.0, ucb_beta=4.0,
+          gram=None):  # fmt: skip
     """The positions among ``candidates`` (Gram indices) of the next ``size`` grasps by
     ``strategy`` on ``model``: the paper's and the study's strategies as the offline curves
-    and the on-policy loop pick (:func:`graspstudy.learn.query.query_positions`), the
-    exploiting ones by their :func:`utility`, highest first (ties: the first)."""
+    and the on-policy loop pick (:func:`graspstudy.learn.query.query_positions`; the
+    diverse batch on ``gram``'s kernel), the exploiting ones by their :func:`utility`,
+    highest first (ties: the first)."""
     if strategy in EXPLOIT:
         return top_batch(utility(strategy, model, candidates, rng, ucb_beta), size).tolist()
+    candidates = np.asarray(candidates, dtype=int)
+
+    def kernel(positions):
+        rows = candidates[np.asarray(positions, dtype=int)]
+        return gram.matrix[np.ix_(rows, rows)]
+
     return query_positions(strategy, size, len(candidates),
                            proba=lambda: model.predict_proba(candidates), rng=rng,
-                           density=density, beta=beta)  # fmt: skip
+                           density=density, beta=beta, kernel=kernel)  # fmt: skip
 
 
 def explorations(rule, size, candidates, executed, gram, rng) -> list[int]:
@@ -119,14 +132,18 @@ def run_arm(
     top: int = 10,
     beta: float = 1.0,
     ucb_beta: float = 4.0,
+    batch: int = 1,
     stop_threshold: float = 0.99,
     stop_window: int = 3,
 ) -> pd.DataFrame:
     """One robot from its first grasp to ``executions``: a row per execution (see the
     module's docstring). ``data``: a :class:`~graspstudy.study.object_data.StudyData` (its
     ``truth`` the outcome of every hypothesis, its test set held out); ``params``: the
-    model's hyperparameters."""
-    check_arm(model, strategy, start, exploration)
+    model's hyperparameters. With ``batch`` above 1 the strategy picks that many grasps at
+    once; they are executed one after another (each read after its execution on the model
+    that picked it), and the model is fit again, and the stopping rule read, once the last
+    of them is."""
+    check_arm(model, strategy, start, exploration, batch)
     rng = np.random.default_rng([int(seed), 1])  # suggest's draws: it queries as this does
     truth, gram, test = data.truth, data.gram, np.asarray(data.test, dtype=int)
     left = np.ones(len(truth), dtype=bool)
@@ -141,27 +158,33 @@ def run_arm(
     executed, rows, fitted = [], [], None
     training = [] if start == "balanced" else None  # the paper's arm: the 20, then its picks
     stop, stopped_at = StabilizingPredictions(stop_threshold, stop_window), None
+    queued = []  # a batch's grasps not yet executed
     for t in range(1, executions + 1):
         candidates = np.flatnonzero(left)
         if fitted is None:  # no model yet: the exploration rule (the paper's arm: random)
             rule = "random" if start == "balanced" else exploration
             pick = explore(rule, candidates, executed, gram, rng)
         else:
-            at = None if density is None else density.loc[candidates].to_numpy()
-            pick = int(candidates[picks(strategy, 1, fitted, candidates, rng, at, beta,
-                                        ucb_beta)[0]])  # fmt: skip
+            if not queued:
+                at = None if density is None else density.loc[candidates].to_numpy()
+                size = min(batch, executions - t + 1, len(candidates))
+                queued = candidates[picks(strategy, size, fitted, candidates, rng, at, beta,
+                                          ucb_beta, gram)].tolist()  # fmt: skip
+            pick = int(queued.pop(0))
         explored = fitted is None
         executed.append(pick)
         left[pick] = False
         labeled = _labeled(executed, training, truth, explored)
-        fitted = None if labeled is None else _fit(spec, params, gram, labeled, truth, left)
-        fitted = None if fitted is None else _Predicted(fitted, len(truth))
+        refit = not queued  # one at a time, or the batch's last
+        if refit:
+            fitted = None if labeled is None else _fit(spec, params, gram, labeled, truth, left)
+            fitted = None if fitted is None else _Predicted(fitted, len(truth))
         row = {"execution": t, "picked": pick, "held": bool(truth[pick] == 1),
                "successes": int((truth[executed] == 1).sum()), "explored": explored,
                "labeled": 0 if labeled is None else len(labeled)}  # fmt: skip
         row.update(_readings(fitted, truth, left, test, top))
         row["fitted"] = fitted is not None
-        if fitted is not None:
+        if fitted is not None and refit:
             calls = np.where(fitted.predict_proba(pool)[:, 1] > 0.5, 1, -1)
             if stop.update(calls) and stopped_at is None:
                 stopped_at = t
@@ -233,11 +256,12 @@ def _readings(model, truth, left, test, top):
     }
 
 
-ARM_KEYS = ("model", "strategy", "start", "exploration", "beta", "ucb_beta")
+ARM_KEYS = ("model", "strategy", "start", "exploration", "beta", "ucb_beta", "batch")
 
 
 def run_arms(data, arms: dict, params: dict, seeds: int, executions: int, seed: int, **options):
-    """Every arm (name -> model, strategy and optionally start, exploration, beta, ucb_beta)
+    """Every arm (name -> model, strategy and optionally start, exploration, beta, ucb_beta,
+    batch)
     over ``seeds`` seeds, each arm's model on ``params[model]`` (its hyperparameters): one
     table, a row per arm, seed and execution. Seed k is the same for every arm (the same
     first draws where the arms explore alike), derived from ``seed``."""
@@ -252,7 +276,7 @@ def run_arms(data, arms: dict, params: dict, seeds: int, executions: int, seed: 
         if arm["model"] not in params:
             raise ValueError(f"arm {name}: no hyperparameters for {arm['model']}")
         check_arm(arm["model"], arm["strategy"], arm.get("start", "cold"),
-                  arm.get("exploration", "random"))  # fmt: skip
+                  arm.get("exploration", "random"), arm.get("batch", 1))  # fmt: skip
     tables = []
     jobs = [(name, k) for name in arms for k in range(seeds)]
     for name, k in progress_bar(jobs, desc="cold start", unit="robot"):
