@@ -115,6 +115,10 @@ cold_start:
       model: klr
       strategy: density
       beta: 0.25
+    klr_diverse_b5:
+      model: klr
+      strategy: diverse
+      batch: 5
     klr_greedy:
       model: klr
       strategy: greedy

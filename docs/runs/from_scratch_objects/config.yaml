@@ -125,6 +125,10 @@ cold_start:
       model: klr
       strategy: uncertainty
       exploration: k_center
+    klr_diverse_b5:
+      model: klr
+      strategy: diverse
+      batch: 5
     klr_greedy:
       model: klr
       strategy: greedy
