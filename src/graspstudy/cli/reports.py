@@ -366,11 +366,12 @@ def _cold_start_report(args) -> None:
         ignore_index=True,
     )  # fmt: skip
     objects = None
-    if runs["object"].nunique() >= POOLED_FROM:  # each measure's mean over the objects
+    pooling = runs["object"].nunique() >= POOLED_FROM
+    if pooling:  # each measure's mean over the objects
         pooled = pooled_curves(table)
         table = pd.concat([table, pooled], ignore_index=True)
         summary = pd.concat([summary, pooled_summary(summary, pooled)], ignore_index=True)
-    if args.objects is not None or runs["object"].nunique() > 1:
+    if args.objects is not None or pooling:
         # as the cross-object summary pools (one object: nothing pooled)
         objects = objects_against(runs, tests, args.groups)
     write_csv(table, args.table)

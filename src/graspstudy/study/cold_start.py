@@ -27,7 +27,7 @@ import pandas as pd
 from sklearn.metrics import balanced_accuracy_score, roc_auc_score
 
 from ..learn.models import model_spec
-from ..learn.query import query_positions, representativeness, top_batch
+from ..learn.query import QueryPool, representativeness, top_batch
 from ..learn.stopping import StabilizingPredictions
 
 EXPLORATIONS = ("random", "k_center")
@@ -91,20 +91,15 @@ def picks(strategy, size, model, candidates, rng, density=None, beta=1.0, ucb_be
           gram=None):  # fmt: skip
     """The positions among ``candidates`` (Gram indices) of the next ``size`` grasps by
     ``strategy`` on ``model``: the paper's and the study's strategies as the offline curves
-    and the on-policy loop pick (:func:`graspstudy.learn.query.query_positions`; the
-    diverse batch on ``gram``'s kernel), the exploiting ones by their :func:`utility`,
+    and the on-policy loop pick (:class:`graspstudy.learn.query.QueryPool`; the diverse
+    batch on ``gram``'s kernel), the exploiting ones by their :func:`utility`,
     highest first (ties: the first)."""
     if strategy in EXPLOIT:
         return top_batch(utility(strategy, model, candidates, rng, ucb_beta), size).tolist()
-    candidates = np.asarray(candidates, dtype=int)
-
-    def kernel(positions):
-        rows = candidates[np.asarray(positions, dtype=int)]
-        return gram.matrix[np.ix_(rows, rows)]
-
-    return query_positions(strategy, size, len(candidates),
-                           proba=lambda: model.predict_proba(candidates), rng=rng,
-                           density=density, beta=beta, kernel=kernel)  # fmt: skip
+    kernel = None if gram is None else gram.matrix
+    return QueryPool(candidates, strategy, size, rng, kernel, density, beta).pick(
+        model.predict_proba
+    )
 
 
 def explorations(rule, size, candidates, executed, gram, rng) -> list[int]:
